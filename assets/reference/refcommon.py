@@ -1,0 +1,43 @@
+"""Shared writer for the reference tables in assets/reference/.
+
+Every table is JSON: {"description", "generator", "mpmath_version", "dps", "cases": [...]}.
+Inputs are the exact IEEE doubles the program receives, written with repr() (round-trip);
+mpmath converts them exactly (mpf(float) is exact). Outputs are decimal strings with 30
+significant digits, computed at `dps` decimal digits; "inf"/"-inf" for infinities.
+The tables' own accuracy: every generator works at >= 50 digits and checks its results at a
+higher precision (see each script), so a stored value is correct to all 30 written digits
+unless the script says otherwise.
+"""
+import json
+import os
+import sys
+
+import mpmath
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DIGITS = 30
+
+
+def s(x):
+    """An mpmath number (or float/int) as a 30-digit decimal string."""
+    if x == mpmath.inf:
+        return "inf"
+    if x == -mpmath.inf:
+        return "-inf"
+    return mpmath.nstr(mpmath.mpf(x), DIGITS)
+
+
+def write_table(name, description, cases, dps):
+    path = os.path.join(HERE, name + ".json")
+    doc = {
+        "description": description,
+        "generator": "assets/reference/" + os.path.basename(sys.argv[0]),
+        "mpmath_version": mpmath.__version__,
+        "dps": dps,
+        "cases": cases,
+    }
+    with open(path + ".tmp", "w") as f:
+        json.dump(doc, f, indent=1)
+        f.write("\n")
+    os.replace(path + ".tmp", path)
+    print(f"wrote {path}: {len(cases)} cases")

@@ -1,0 +1,16 @@
+//! `hcs-model`: the physics and numerics of a heavy impurity in a granular fluid in its
+//! homogeneous cooling state (A. Santos and J. W. Dufty, "Nonequilibrium phase transition for a
+//! heavy particle in a granular fluid"). Equation numbers in the docs are the paper's unless
+//! marked DLMF.
+//!
+//! This crate is the single source of truth for every chart, command, benchmark and test of
+//! `hcs`. It has no terminal code.
+//!
+//! - [`params`]: validated ξ*, h and the physical inputs that map onto them (2.3, 2.6).
+//! - [`quadrature`]: the shared Gauss–Legendre rule.
+#![forbid(unsafe_code)]
+
+pub mod params;
+pub mod quadrature;
+
+pub use params::{Collision, Inputs, ParamError, Params, Resolved};

@@ -1,0 +1,400 @@
+//! Validated parameters of the heavy-impurity model.
+//!
+//! The model is fixed by two numbers: the control parameter ξ* (fluid cooling rate over the
+//! impurity–fluid collision rate) and the field h (a measure of the mass ratio). Physical inputs
+//! map onto them through the paper's relations (2.3) and (2.6):
+//!
+//! ```text
+//! h  = (1 + α0)/2 · 1/(1 + m0/m)                 (2.3)
+//! ξ* = κ (1 − α²) / (4√2 h),  κ = (g/g0)(σ/σ̄)²,  σ̄ = (σ + σ0)/2     (2.6)
+//! ```
+//!
+//! Domain: ξ* ∈ [0, 10⁶] (the range over which every accuracy target is stated), h ∈ [0, 1).
+//! Every violation is a [`ParamError`] that names the parameter and its allowed range.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+
+/// Largest ξ* the model accepts: the accuracy targets are stated on ξ* ∈ [0, 10⁶].
+pub const XI_MAX: f64 = 1e6;
+
+/// A parameter that was missing, out of range or in conflict with another.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ParamError {
+    /// `name` is outside `allowed` (or not a finite number).
+    OutOfRange {
+        name: &'static str,
+        allowed: &'static str,
+        value: f64,
+    },
+    /// Both `a` and `b` were given, but they determine the same quantity.
+    Overdetermined { a: &'static str, b: &'static str },
+    /// Neither of the two ways to give a quantity was used.
+    Missing { a: &'static str, b: &'static str },
+    /// A derived quantity fell outside the model's domain.
+    Derived {
+        name: &'static str,
+        from: &'static str,
+        reason: String,
+    },
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::OutOfRange {
+                name,
+                allowed,
+                value,
+            } => {
+                write!(f, "{name} must be {allowed}, got {value}")
+            }
+            Self::Overdetermined { a, b } => {
+                write!(
+                    f,
+                    "{a} and {b} both determine the same quantity: give only one"
+                )
+            }
+            Self::Missing { a, b } => write!(f, "give {a} or {b}"),
+            Self::Derived { name, from, reason } => {
+                write!(f, "{name} derived from {from} is out of range: {reason}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+impl ParamError {
+    /// The parameter the error is about (the first one for a conflict).
+    pub fn param(&self) -> &'static str {
+        match self {
+            Self::OutOfRange { name, .. } | Self::Derived { from: name, .. } => name,
+            Self::Overdetermined { a, .. } | Self::Missing { a, .. } => a,
+        }
+    }
+}
+
+fn check(
+    name: &'static str,
+    allowed: &'static str,
+    value: f64,
+    ok: bool,
+) -> Result<f64, ParamError> {
+    if value.is_finite() && ok {
+        Ok(value)
+    } else {
+        Err(ParamError::OutOfRange {
+            name,
+            allowed,
+            value,
+        })
+    }
+}
+
+/// The two numbers that fix the model: ξ* ∈ [0, 10⁶] and h ∈ [0, 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Params {
+    xi: f64,
+    h: f64,
+}
+
+impl Params {
+    /// Validates ξ* ∈ [0, 10⁶] and h ∈ [0, 1).
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] naming `xi` or `h` when a value is NaN, infinite or outside
+    /// its range.
+    pub fn new(xi: f64, h: f64) -> Result<Self, ParamError> {
+        let xi = check(
+            "xi",
+            "a finite number in [0, 1e6]",
+            xi,
+            (0.0..=XI_MAX).contains(&xi),
+        )?;
+        let h = check("h", "a finite number in [0, 1)", h, (0.0..1.0).contains(&h))?;
+        // −0.0 passes the range checks; store +0 so that sign-sensitive code never sees it.
+        Ok(Self {
+            xi: xi + 0.0,
+            h: h + 0.0,
+        })
+    }
+
+    /// The control parameter ξ*.
+    pub fn xi(self) -> f64 {
+        self.xi
+    }
+
+    /// The field h.
+    pub fn h(self) -> f64 {
+        self.h
+    }
+}
+
+/// The collision constants that enter κ = (g/g0)(σ/σ̄)² and h: impurity restitution α0,
+/// diameter ratio σ0/σ and contact values g, g0. Defaults: all 1 (κ = 1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Collision {
+    pub alpha0: f64,
+    pub sigma_ratio: f64,
+    pub g: f64,
+    pub g0: f64,
+}
+
+impl Default for Collision {
+    fn default() -> Self {
+        Self {
+            alpha0: 1.0,
+            sigma_ratio: 1.0,
+            g: 1.0,
+            g0: 1.0,
+        }
+    }
+}
+
+impl Collision {
+    /// Validates α0 ∈ [0, 1] and σ0/σ, g, g0 > 0.
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] naming the offending constant.
+    pub fn new(alpha0: f64, sigma_ratio: f64, g: f64, g0: f64) -> Result<Self, ParamError> {
+        let positive = "a finite number > 0";
+        Ok(Self {
+            alpha0: check(
+                "alpha0",
+                "a finite number in [0, 1]",
+                alpha0,
+                (0.0..=1.0).contains(&alpha0),
+            )?,
+            sigma_ratio: check("sigma-ratio", positive, sigma_ratio, sigma_ratio > 0.0)?,
+            g: check("g", positive, g, g > 0.0)?,
+            g0: check("g0", positive, g0, g0 > 0.0)?,
+        })
+    }
+
+    /// κ = (g/g0)(σ/σ̄)² with σ̄/σ = (1 + σ0/σ)/2 (2.6).
+    pub fn kappa(self) -> f64 {
+        let half_sum = 0.5 * (1.0 + self.sigma_ratio);
+        self.g / self.g0 / (half_sum * half_sum)
+    }
+
+    /// h = (1 + α0)/2 · 1/(1 + m0/m) (2.3).
+    pub fn h_from_mass_ratio(self, mass_ratio: f64) -> f64 {
+        0.5 * (1.0 + self.alpha0) / (1.0 + mass_ratio)
+    }
+
+    /// m0/m = (1 + α0)/(2h) − 1, when it is positive and finite (2.3).
+    pub fn mass_ratio_from_h(self, h: f64) -> Option<f64> {
+        let m = (0.5 * (1.0 + self.alpha0) - h) / h;
+        (m.is_finite() && m > 0.0).then_some(m)
+    }
+
+    /// ξ* = κ(1 − α²)/(4√2 h) (2.6), with ξ* = 0 for α = 1 at any h (no fluid cooling).
+    /// `None` when α < 1 and h = 0 (ξ* infinite).
+    pub fn xi_from_alpha(self, alpha: f64, h: f64) -> Option<f64> {
+        // 1 − α² = (1 − α)(1 + α) is exact for α near 1, where the subtraction would round.
+        let cooling = (1.0 - alpha) * (1.0 + alpha);
+        if cooling == 0.0 {
+            return Some(0.0);
+        }
+        let xi = self.kappa() * cooling / (4.0 * std::f64::consts::SQRT_2 * h);
+        xi.is_finite().then_some(xi)
+    }
+
+    /// The α ∈ [0, 1] with ξ*(α, h) = `xi`, if there is one: α = √(1 − 4√2 h ξ*/κ).
+    pub fn alpha_from_xi(self, xi: f64, h: f64) -> Option<f64> {
+        let cooling = 4.0 * std::f64::consts::SQRT_2 * h * xi / self.kappa();
+        (cooling.is_finite() && cooling <= 1.0).then(|| (1.0 - cooling).sqrt())
+    }
+}
+
+/// What a user may give: ξ* or α, h or m0/m, and the collision constants.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    pub xi: Option<f64>,
+    pub h: Option<f64>,
+    pub alpha: Option<f64>,
+    pub mass_ratio: Option<f64>,
+    pub alpha0: Option<f64>,
+    pub sigma_ratio: Option<f64>,
+    pub g: Option<f64>,
+    pub g0: Option<f64>,
+}
+
+/// Validated inputs: the model parameters and what is known of the physical ones.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Resolved {
+    pub params: Params,
+    pub collision: Collision,
+    /// α, when it was given.
+    pub alpha: Option<f64>,
+    /// m0/m, when given or derivable from h (positive and finite).
+    pub mass_ratio: Option<f64>,
+}
+
+impl Inputs {
+    /// Resolves the inputs into [`Params`]: ξ* from `xi` or from `alpha` (2.6); h from `h` or
+    /// from `mass_ratio` (2.3).
+    ///
+    /// # Errors
+    /// A [`ParamError`] naming the parameter: out of range, both of a pair given, neither given,
+    /// or a derived ξ* outside [0, 10⁶].
+    pub fn resolve(&self) -> Result<Resolved, ParamError> {
+        let d = Collision::default();
+        let collision = Collision::new(
+            self.alpha0.unwrap_or(d.alpha0),
+            self.sigma_ratio.unwrap_or(d.sigma_ratio),
+            self.g.unwrap_or(d.g),
+            self.g0.unwrap_or(d.g0),
+        )?;
+        let alpha = self
+            .alpha
+            .map(|a| {
+                check(
+                    "alpha",
+                    "a finite number in [0, 1]",
+                    a,
+                    (0.0..=1.0).contains(&a),
+                )
+            })
+            .transpose()?;
+        let h = match (self.h, self.mass_ratio) {
+            (Some(_), Some(_)) => {
+                return Err(ParamError::Overdetermined {
+                    a: "h",
+                    b: "mass-ratio",
+                });
+            }
+            (None, None) => {
+                return Err(ParamError::Missing {
+                    a: "h",
+                    b: "mass-ratio",
+                });
+            }
+            (Some(h), None) => check("h", "a finite number in [0, 1)", h, (0.0..1.0).contains(&h))?,
+            (None, Some(m)) => {
+                let m = check("mass-ratio", "a finite number > 0", m, m > 0.0)?;
+                collision.h_from_mass_ratio(m)
+            }
+        };
+        let xi = match (self.xi, alpha) {
+            (Some(_), Some(_)) => {
+                return Err(ParamError::Overdetermined {
+                    a: "xi",
+                    b: "alpha",
+                });
+            }
+            (None, None) => {
+                return Err(ParamError::Missing {
+                    a: "xi",
+                    b: "alpha",
+                });
+            }
+            (Some(xi), None) => xi,
+            (None, Some(a)) => {
+                let derived = collision
+                    .xi_from_alpha(a, h)
+                    .ok_or_else(|| ParamError::Derived {
+                        name: "xi",
+                        from: "alpha",
+                        reason: "ξ* = κ(1−α²)/(4√2 h) is infinite at h = 0 unless α = 1".into(),
+                    })?;
+                if derived > XI_MAX {
+                    return Err(ParamError::Derived {
+                        name: "xi",
+                        from: "alpha",
+                        reason: format!("ξ* = {derived} exceeds the model's domain [0, 1e6]"),
+                    });
+                }
+                derived
+            }
+        };
+        let params = Params::new(xi, h)?;
+        let mass_ratio = self
+            .mass_ratio
+            .or_else(|| collision.mass_ratio_from_h(params.h()));
+        Ok(Resolved {
+            params,
+            collision,
+            alpha,
+            mass_ratio,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rejects_each_bad_value_by_name() {
+        for (xi, h, name) in [
+            (f64::NAN, 0.1, "xi"),
+            (-1.0, 0.1, "xi"),
+            (2e6, 0.1, "xi"),
+            (f64::INFINITY, 0.1, "xi"),
+            (1.0, 1.0, "h"),
+            (1.0, -1e-300, "h"),
+            (1.0, f64::NAN, "h"),
+        ] {
+            assert_eq!(
+                Params::new(xi, h).unwrap_err().param(),
+                name,
+                "xi={xi} h={h}"
+            );
+        }
+    }
+
+    #[test]
+    fn alpha_and_mass_ratio_map_onto_xi_and_h() {
+        let r = Inputs {
+            alpha: Some(0.9),
+            mass_ratio: Some(99.0),
+            ..Default::default()
+        }
+        .resolve()
+        .unwrap();
+        assert_eq!(r.params.h(), 0.01);
+        let xi = (1.0 - 0.81) / (4.0 * std::f64::consts::SQRT_2 * 0.01);
+        assert!((r.params.xi() - xi).abs() <= 4.0 * f64::EPSILON * xi);
+        let back = r
+            .collision
+            .alpha_from_xi(r.params.xi(), r.params.h())
+            .unwrap();
+        assert!((back - 0.9).abs() < 1e-15);
+    }
+
+    #[test]
+    fn conflicts_and_gaps_are_named() {
+        let both = Inputs {
+            xi: Some(1.0),
+            alpha: Some(0.9),
+            h: Some(0.1),
+            ..Default::default()
+        };
+        assert_eq!(
+            both.resolve().unwrap_err(),
+            ParamError::Overdetermined {
+                a: "xi",
+                b: "alpha"
+            }
+        );
+        let none = Inputs {
+            h: Some(0.1),
+            ..Default::default()
+        };
+        assert_eq!(none.resolve().unwrap_err().param(), "xi");
+        let infinite = Inputs {
+            alpha: Some(0.5),
+            h: Some(0.0),
+            ..Default::default()
+        };
+        assert_eq!(infinite.resolve().unwrap_err().param(), "alpha");
+        let elastic = Inputs {
+            alpha: Some(1.0),
+            h: Some(0.0),
+            ..Default::default()
+        };
+        assert_eq!(elastic.resolve().unwrap().params.xi(), 0.0);
+    }
+}
