@@ -8,9 +8,11 @@
 //!
 //! - [`params`]: validated ξ*, h and the physical inputs that map onto them (2.3, 2.6).
 //! - [`quadrature`]: the shared Gauss–Legendre rule.
+//! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
 #![forbid(unsafe_code)]
 
 pub mod params;
+pub mod kinetic;
 pub mod quadrature;
 
 pub use params::{Collision, Inputs, ParamError, Params, Resolved};
