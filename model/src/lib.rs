@@ -8,11 +8,15 @@
 //!
 //! - [`params`]: validated ξ*, h and the physical inputs that map onto them (2.3, 2.6).
 //! - [`quadrature`]: the shared Gauss–Legendre rule.
+//! - [`maxent`]: the maximum-entropy theory: φ_s, free energies, response functions (Sec. II).
+//! - [`diffusion`]: ω_D, D*, D*(s) and the mean square displacement (Sec. IV).
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
 #![forbid(unsafe_code)]
 
-pub mod params;
+pub mod diffusion;
 pub mod kinetic;
+pub mod maxent;
+pub mod params;
 pub mod quadrature;
 
 pub use params::{Collision, Inputs, ParamError, Params, Resolved};
