@@ -1,7 +1,9 @@
 //! `hcs`, the HCS Explorer: the command line, the headless commands and the dashboard.
 #![forbid(unsafe_code)]
 
+pub mod args;
 pub mod cli;
+pub mod commands;
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> std::process::ExitCode {

@@ -293,7 +293,8 @@ impl Stationary {
 
     /// The "entropy" Σ = ∂Φ/∂ξ* = −2[(2+φ_s)/(1+φ_s)^½ − 2] = −2ε²/(1+ε) (2.13).
     pub fn entropy(&self) -> f64 {
-        -2.0 * self.eps * self.eps / self.u()
+        // 0 − x rather than −x: +0 (not −0) at φ_s = 0.
+        0.0 - 2.0 * self.eps * self.eps / self.u()
     }
 
     /// The susceptibility χ = ∂φ_s/∂h = (1+φ_s)^{5/2}/[(1+φ_s)^½ − ξ*(1 − φ_s/2)] (2.14);

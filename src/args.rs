@@ -1,0 +1,109 @@
+//! Command-line arguments shared by several commands, and how their errors read.
+
+use clap::Args;
+use hcs_model::params::{Inputs, ParamError, Resolved};
+
+/// The model parameters, in any of the ways the paper allows: ξ* or α; h or m0/m.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ParamArgs {
+    /// Control parameter ξ* ∈ [0, 1e6]: fluid cooling rate over impurity collision rate.
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub xi: Option<f64>,
+    /// Field h ∈ [0, 1): (1+α0)/2 · m/(m+m0).
+    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    pub h: Option<f64>,
+    /// Fluid restitution α ∈ [0, 1], in place of --xi: ξ* = κ(1−α²)/(4√2 h).
+    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    pub alpha: Option<f64>,
+    /// Mass ratio m0/m > 0, in place of --h.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub mass_ratio: Option<f64>,
+    /// Impurity restitution α0 ∈ [0, 1] (default 1).
+    #[arg(long, value_name = "A0", allow_negative_numbers = true)]
+    pub alpha0: Option<f64>,
+    /// Diameter ratio σ0/σ > 0 (default 1).
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    pub sigma_ratio: Option<f64>,
+    /// Fluid–fluid contact value g > 0 (default 1).
+    #[arg(long, value_name = "G", allow_negative_numbers = true)]
+    pub g: Option<f64>,
+    /// Fluid–impurity contact value g0 > 0 (default 1).
+    #[arg(long, value_name = "G0", allow_negative_numbers = true)]
+    pub g0: Option<f64>,
+}
+
+impl ParamArgs {
+    /// The model's view of these arguments.
+    pub fn inputs(&self) -> Inputs {
+        Inputs {
+            xi: self.xi,
+            h: self.h,
+            alpha: self.alpha,
+            mass_ratio: self.mass_ratio,
+            alpha0: self.alpha0,
+            sigma_ratio: self.sigma_ratio,
+            g: self.g,
+            g0: self.g0,
+        }
+    }
+
+    /// Validates and resolves the parameters.
+    ///
+    /// # Errors
+    /// A [`UsageError`] naming the flag and its allowed range.
+    pub fn resolve(&self) -> Result<Resolved, UsageError> {
+        self.inputs()
+            .resolve()
+            .map_err(|e| UsageError(describe(&e)))
+    }
+}
+
+/// Bad input from the user: printed as one line on stderr, exit code 2.
+#[derive(Debug, Clone, PartialEq)]
+pub struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+/// A [`ParamError`] in the words of the command line (flags with their dashes).
+pub fn describe(e: &ParamError) -> String {
+    match e {
+        ParamError::OutOfRange {
+            name,
+            allowed,
+            value,
+        } => format!("--{name} must be {allowed}, got {value}"),
+        ParamError::Overdetermined { a, b } => {
+            format!("--{a} and --{b} both determine the same quantity: give only one")
+        }
+        ParamError::Missing { a, b } => format!("give --{a} or --{b}"),
+        ParamError::Derived { from, reason, .. } => format!("--{from}: {reason}"),
+    }
+}
+
+/// Checks a named value against a range, for the command-specific numbers (times, φ0, …).
+///
+/// # Errors
+/// A [`UsageError`] "--{name} must be {allowed}, got {value}".
+pub fn check(
+    name: &str,
+    allowed: &str,
+    value: f64,
+    ok: impl Fn(f64) -> bool,
+) -> Result<f64, UsageError> {
+    if value.is_finite() && ok(value) {
+        Ok(value)
+    } else {
+        Err(UsageError(format!(
+            "--{name} must be {allowed}, got {value}"
+        )))
+    }
+}
+
+/// `Some(x)` for finite x, `None` (JSON null) for ±∞.
+pub fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}

@@ -1,0 +1,3 @@
+//! The headless commands: each prints JSON (or text) on stdout for scripts and tests.
+
+pub mod eval;

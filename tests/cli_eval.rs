@@ -1,0 +1,115 @@
+//! The `hcs eval` contract (README, "hcs eval"): the keys, round-trip numbers, nulls for
+//! infinities, and bad input → exit code 2, one line on stderr, nothing on stdout.
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn hcs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args(args)
+        .output()
+        .expect("the hcs binary runs")
+}
+
+fn eval_json(args: &[&str]) -> Value {
+    let out = hcs(&[&["eval"], args].concat());
+    assert!(
+        out.status.success(),
+        "hcs eval {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stderr.is_empty());
+    serde_json::from_slice(&out.stdout).expect("one JSON object on stdout")
+}
+
+const KEYS: [&str; 12] = [
+    "xi",
+    "h",
+    "phase",
+    "phi_s",
+    "free_energy",
+    "entropy",
+    "susceptibility",
+    "expansion_coefficient",
+    "heat_capacity",
+    "tau",
+    "omega_d",
+    "diffusion",
+];
+
+#[test]
+fn prints_every_key_with_round_trip_numbers() {
+    let v = eval_json(&["--xi", "1.1", "--h", "1e-3"]);
+    for key in KEYS {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert_eq!(v["phase"], "ordered");
+    // The number printed is the model's double, bit for bit.
+    let st = hcs_model::maxent::stationary(hcs_model::Params::new(1.1, 1e-3).unwrap());
+    assert_eq!(v["phi_s"].as_f64().unwrap().to_bits(), st.phi.to_bits());
+    assert_eq!(v["mass_ratio"].as_f64().unwrap(), 999.0);
+    assert!(v.get("alpha").is_none(), "alpha is not known from --xi");
+}
+
+#[test]
+fn physical_inputs_are_reported_and_derive_xi_and_h() {
+    let v = eval_json(&["--alpha", "0.99", "--mass-ratio", "9"]);
+    assert_eq!(v["alpha"], 0.99);
+    assert_eq!(v["h"], 0.1);
+    let xi = (1.0 - 0.99) * (1.0 + 0.99) / (4.0 * std::f64::consts::SQRT_2 * 0.1);
+    assert!((v["xi"].as_f64().unwrap() - xi).abs() <= 2.0 * f64::EPSILON * xi);
+    let energy = v["mass_ratio"].as_f64().unwrap() * v["phi_s"].as_f64().unwrap();
+    assert_eq!(v["energy_ratio"].as_f64().unwrap(), energy);
+}
+
+#[test]
+fn infinities_are_null_at_the_critical_point() {
+    let v = eval_json(&["--xi", "1", "--h", "0"]);
+    for key in [
+        "susceptibility",
+        "expansion_coefficient",
+        "tau",
+        "diffusion",
+    ] {
+        assert!(v[key].is_null(), "{key} = {}", v[key]);
+    }
+    assert_eq!(v["phi_s"], 0.0);
+    assert!(v.get("mass_ratio").is_none(), "m0/m is infinite at h = 0");
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_naming_the_parameter() {
+    for (args, flag) in [
+        (&["--xi", "nan", "--h", "0.1"][..], "--xi"),
+        (&["--xi", "inf", "--h", "0.1"], "--xi"),
+        (&["--xi", "-1", "--h", "0.1"], "--xi"),
+        (&["--xi", "2e6", "--h", "0.1"], "--xi"),
+        (&["--xi", "1", "--h", "1"], "--h"),
+        (&["--xi", "1", "--h", "-0.5"], "--h"),
+        (&["--xi", "abc", "--h", "0.1"], "--xi"),
+        (&["--h", "0.1"], "--xi"),
+        (&["--xi", "1"], "--h"),
+        (&["--xi", "1", "--alpha", "0.9", "--h", "0.1"], "--xi"),
+        (&["--xi", "1", "--h", "0.1", "--mass-ratio", "3"], "--h"),
+        (&["--alpha", "1.5", "--h", "0.1"], "--alpha"),
+        (&["--alpha", "0.5", "--h", "0"], "--alpha"),
+        (&["--alpha", "0.1", "--h", "1e-9"], "--alpha"),
+        (&["--xi", "1", "--mass-ratio", "0"], "--mass-ratio"),
+        (&["--xi", "1", "--h", "0.1", "--alpha0", "2"], "--alpha0"),
+        (&["--xi", "1", "--h", "0.1", "--g0", "0"], "--g0"),
+        (&["--xi", "1", "--h", "0.1", "--phi0", "-1"], "--phi0"),
+        (&["--xi", "1", "--h", "0.1", "--s", "1,-2"], "--s"),
+        (&["--xi", "1", "--h", "0.1", "--s", "1,nan"], "--s"),
+        (&["--xi", "1", "--h", "0.1", "--bogus"], "--bogus"),
+    ] {
+        let out = hcs(&[&["eval"], args].concat());
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(flag),
+            "{args:?}: {stderr} does not name {flag}"
+        );
+    }
+}
