@@ -23,7 +23,9 @@ from refcommon import s, write_table
 XIS = [0.0, 0.1, 0.5, 0.9, 0.99, 1.0 - 1e-12, 1.0, 1.0 + 1e-12, 1.0 + 1e-6, 1.01, 1.1, 1.25,
        1.4142135623730951, 1.5, 2.0, 3.0, 10.0, 1e3, 1e6]
 HS = [0.0, 1e-300, 1e-100, 1e-30, 1e-12, 1e-8, 1e-4, 1e-3, 1e-2, 0.1, 0.3, 0.5, 0.9, 0.99,
-      1.0 - 1e-9]
+      1.0 - 1e-9,
+      # Inputs that once exposed a bug (a converged initial guess taken for a failed step).
+      2.612754564084009e-281, 3.5725259218486847e-6]
 TIMES = [0.0, 1e-12, 1e-6, 1e-3, 1.0, 1e3, 1e6, 1e15]
 
 

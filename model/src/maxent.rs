@@ -162,10 +162,11 @@ pub fn phi_s(p: Params) -> f64 {
     stationary(p).phi
 }
 
-/// Safeguarded Newton on an increasing-through-the-root function on [lo, hi] with f(lo) < 0 ≤
-/// f(hi) (signs at the ends are those of the cubics above; rounding may make an end's sign
-/// wrong by an ulp, which only moves the root onto that end). Bisects whenever a Newton step
-/// leaves the bracket or fails to halve it; stops when the step is below an ulp of the iterate.
+/// Safeguarded Newton on a function that increases through its root on [lo, hi], with
+/// f(lo) < 0 ≤ f(hi) (rounding may make an end's sign wrong by an ulp, which only moves the
+/// root onto that end). Returns as soon as a Newton step is below an ulp of the iterate (the
+/// guess may already be the root); bisects whenever a step leaves the bracket or fails to halve
+/// the one before, so it converges from any guess.
 fn newton_bracketed(f: impl Fn(f64) -> (f64, f64), mut lo: f64, mut hi: f64, guess: f64) -> f64 {
     let mut x = guess.clamp(lo, hi);
     let mut last_step = hi - lo;
@@ -180,18 +181,17 @@ fn newton_bracketed(f: impl Fn(f64) -> (f64, f64), mut lo: f64, mut hi: f64, gue
             hi = x;
         }
         let newton = x - value / slope;
-        let step = if newton > lo && newton < hi && (newton - x).abs() <= 0.5 * last_step {
-            let step = newton - x;
-            x = newton;
-            step
+        if (newton - x).abs() <= f64::EPSILON * x.abs() {
+            return newton;
+        }
+        let next = if newton > lo && newton < hi && (newton - x).abs() <= 0.5 * last_step {
+            newton
         } else {
-            let mid = 0.5 * (lo + hi);
-            let step = mid - x;
-            x = mid;
-            step
+            0.5 * (lo + hi)
         };
-        last_step = step.abs();
-        if last_step <= f64::EPSILON * x.abs() || hi - lo <= f64::EPSILON * x.abs() {
+        last_step = (next - x).abs();
+        x = next;
+        if hi - lo <= 2.0 * f64::EPSILON * x.abs() {
             break;
         }
     }
