@@ -1,0 +1,79 @@
+//! Criterion benchmarks of the model's hot paths, against issue 2's speed targets:
+//! φ_s ≤ 200 ns per evaluation; the data of the dashboard's charts ≤ 1 ms at 200 points each.
+//! Run: `cargo bench --bench model`. Medians are quoted in the README with the machine.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use hcs_model::{Params, diffusion, maxent};
+use std::hint::black_box;
+
+/// The parameter points the benchmarks cycle through: each phase, the critical point, and the
+/// hard corners of the domain (DESIGN, hard case 1).
+fn points() -> Vec<Params> {
+    [
+        (0.5, 1e-3),
+        (0.9, 1e-2),
+        (1.0, 1e-3),
+        (1.0, 1e-300),
+        (1.0 + 1e-12, 1e-12),
+        (1.1, 1e-3),
+        (1.5, 1e-8),
+        (3.0, 0.5),
+        (1e6, 1e-300),
+        (0.0, 1.0 - 1e-9),
+    ]
+    .into_iter()
+    .map(|(xi, h)| Params::new(xi, h).unwrap())
+    .collect()
+}
+
+fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|i| lo * (hi / lo).powf(i as f64 / (n - 1) as f64))
+        .collect()
+}
+
+fn bench(c: &mut Criterion) {
+    let points = points();
+    c.bench_function("phi_s (mean over 10 points incl. hard corners)", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % points.len();
+            black_box(maxent::phi_s(black_box(points[i])))
+        })
+    });
+    c.bench_function("stationary state and all response functions", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % points.len();
+            let s = maxent::stationary(black_box(points[i]));
+            black_box((
+                s.free_energy(),
+                s.entropy(),
+                s.susceptibility(),
+                s.expansion_coefficient(),
+            ));
+            black_box((s.heat_capacity(), s.tau(), diffusion::omega_d(&s)))
+        })
+    });
+    let hs = log_grid(1e-8, 0.99, 200);
+    c.bench_function("order-parameter chart: phi_s on 200 h at one xi", |b| {
+        b.iter(|| {
+            hs.iter()
+                .map(|&h| maxent::phi_s(Params::new(black_box(1.05), h).unwrap()))
+                .sum::<f64>()
+        })
+    });
+    let times = log_grid(1e-3, 1e6, 200);
+    c.bench_function("MSD chart: MSD on 200 s", |b| {
+        let omega = diffusion::omega_d(&maxent::stationary(Params::new(1.1, 1e-3).unwrap()));
+        b.iter(|| {
+            times
+                .iter()
+                .map(|&s| diffusion::msd(black_box(omega), s))
+                .sum::<f64>()
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
