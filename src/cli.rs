@@ -26,6 +26,22 @@ pub enum Command {
     /// The maximum-entropy theory at one point: φ_s, free energies, response functions,
     /// relaxation and diffusion, as JSON.
     Eval(commands::eval::EvalArgs),
+    /// Speed against error for every computation and method, against the shipped references.
+    Bench(BenchArgs),
+}
+
+/// Arguments of `hcs bench`.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// A shorter run (≤ 5 s) with the same cases and fewer timing passes.
+    #[arg(long)]
+    pub quick: bool,
+    /// JSON on stdout instead of the table and plots.
+    #[arg(long)]
+    pub json: bool,
+    /// 7-bit output.
+    #[arg(long)]
+    pub ascii: bool,
 }
 
 /// Entry point of the binary.
@@ -49,6 +65,7 @@ pub fn main() -> ExitCode {
     };
     let outcome = match &cli.command {
         Some(Command::Eval(args)) => commands::eval::evaluate(args).map(|e| json(&e)),
+        Some(Command::Bench(args)) => Ok(bench(args)),
         None => Err(UsageError(
             "the dashboard is not built yet; try `hcs eval --help`".into(),
         )),
@@ -59,6 +76,23 @@ pub fn main() -> ExitCode {
             eprintln!("error: {message}");
             ExitCode::from(2)
         }
+    }
+}
+
+/// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
+/// 4 s with --quick, errors included).
+fn bench(args: &BenchArgs) -> String {
+    let computations = crate::bench::computations();
+    let methods: usize = computations.iter().map(|c| c.methods.len()).sum();
+    let total = if args.quick { 3.0 } else { 24.0 };
+    let rows = crate::bench::measure(
+        &computations,
+        std::time::Duration::from_secs_f64(total / methods as f64),
+    );
+    if args.json {
+        crate::bench::render_json(&rows)
+    } else {
+        crate::bench::render_text(&rows, args.ascii)
     }
 }
 

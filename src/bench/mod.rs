@@ -1,0 +1,154 @@
+//! `hcs bench`: speed against error for every computation the dashboard and the CLI use.
+//!
+//! A [`Computation`] is one quantity with its reference cases (from the mpmath tables under
+//! assets/reference/, embedded in the binary: the tests read the same files) and several
+//! [`Method`]s: the one the program uses, and the ones a user would naively write. For each
+//! method the bench measures the maximum relative error over the cases, which span the hard
+//! corners, and the median time per call. The report is a table and a log–log plot of error
+//! against time, one letter per method, so the fastest method meeting each target is obvious.
+
+mod maxent;
+mod plot;
+mod report;
+
+use serde::Serialize;
+use std::time::{Duration, Instant};
+
+pub use report::{render_json, render_text};
+
+/// Reference cases: the inputs of each call and the value it must give.
+#[derive(Debug, Clone, Default)]
+pub struct Cases {
+    pub inputs: Vec<Vec<f64>>,
+    pub expected: Vec<f64>,
+}
+
+impl Cases {
+    /// Adds one case.
+    pub fn push(&mut self, inputs: Vec<f64>, expected: f64) {
+        self.inputs.push(inputs);
+        self.expected.push(expected);
+    }
+}
+
+/// One way to compute a quantity: a function of a case's inputs.
+pub struct Method {
+    pub name: &'static str,
+    /// What the method is, in a few words.
+    pub note: &'static str,
+    /// Whether the dashboard or the CLI uses it.
+    pub used: bool,
+    pub eval: Box<dyn Fn(&[f64]) -> f64>,
+}
+
+impl Method {
+    /// A method.
+    pub fn new(
+        name: &'static str,
+        note: &'static str,
+        used: bool,
+        eval: impl Fn(&[f64]) -> f64 + 'static,
+    ) -> Self {
+        Self {
+            name,
+            note,
+            used,
+            eval: Box::new(eval),
+        }
+    }
+}
+
+/// One quantity, its accuracy target, its reference cases and the methods that compute it.
+pub struct Computation {
+    pub name: &'static str,
+    pub target: f64,
+    pub cases: Cases,
+    pub methods: Vec<Method>,
+}
+
+/// What the bench measured for one method.
+#[derive(Debug, Clone, Serialize)]
+pub struct Measurement {
+    pub computation: &'static str,
+    pub method: &'static str,
+    pub note: &'static str,
+    pub used: bool,
+    pub target: f64,
+    /// Max relative error over the cases; `None` when a method returned NaN or ±∞ where the
+    /// reference is finite (it fails outright).
+    pub max_rel_err: Option<f64>,
+    /// Median time per call, in nanoseconds.
+    pub median_ns: f64,
+    pub cases: usize,
+}
+
+impl Measurement {
+    /// Whether the method meets the computation's accuracy target.
+    pub fn meets_target(&self) -> bool {
+        self.max_rel_err.is_some_and(|e| e <= self.target)
+    }
+}
+
+/// All computations the bench knows.
+pub fn computations() -> Vec<Computation> {
+    maxent::computations()
+}
+
+/// Relative error with the conventions of the tests: equal values (zeros, infinities) are exact;
+/// NaN, or an infinite error (a non-finite result, or a finite one where the reference is 0), is a
+/// failure (`None`).
+fn rel_err(got: f64, want: f64) -> Option<f64> {
+    let err = if got == want {
+        0.0
+    } else {
+        ((got - want) / want).abs()
+    };
+    err.is_finite().then_some(err)
+}
+
+/// Measures every method of every computation. `budget` is the wall time given to timing each
+/// method (the error pass is extra and cheap).
+pub fn measure(computations: &[Computation], budget: Duration) -> Vec<Measurement> {
+    let mut out = Vec::new();
+    for c in computations {
+        for m in &c.methods {
+            let mut worst = Some(0.0f64);
+            for (input, &want) in c.cases.inputs.iter().zip(&c.cases.expected) {
+                worst = match (worst, rel_err((m.eval)(input), want)) {
+                    (Some(w), Some(e)) => Some(w.max(e)),
+                    _ => None,
+                };
+            }
+            out.push(Measurement {
+                computation: c.name,
+                method: m.name,
+                note: m.note,
+                used: m.used,
+                target: c.target,
+                max_rel_err: worst,
+                median_ns: median_ns_per_call(&c.cases, &m.eval, budget),
+                cases: c.cases.inputs.len(),
+            });
+        }
+    }
+    out
+}
+
+/// Median over repeated passes of the time of one pass over all cases, divided by the number of
+/// cases. Passes run until the budget is spent (at least 5).
+fn median_ns_per_call(cases: &Cases, eval: &dyn Fn(&[f64]) -> f64, budget: Duration) -> f64 {
+    let n = cases.inputs.len().max(1);
+    let start = Instant::now();
+    let mut samples = Vec::new();
+    while samples.len() < 5 || (start.elapsed() < budget && samples.len() < 10_000) {
+        let t = Instant::now();
+        let mut sink = 0.0;
+        for input in &cases.inputs {
+            sink += eval(std::hint::black_box(input));
+        }
+        std::hint::black_box(sink);
+        samples.push(t.elapsed().as_secs_f64() * 1e9 / n as f64);
+    }
+    samples.sort_by(f64::total_cmp);
+    samples[samples.len() / 2]
+}
