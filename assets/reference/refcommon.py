@@ -19,12 +19,20 @@ DIGITS = 30
 
 
 def s(x):
-    """An mpmath number (or float/int) as a 30-digit decimal string."""
+    """An mpmath number (or float/int) as a 30-digit decimal string.
+
+    An mpf is formatted from its own binary value: converting it with mpf(x) first would round
+    it to the *global* precision (15 digits unless the caller raised it) and silently store a
+    15-digit value.
+    """
     if x == mpmath.inf:
         return "inf"
     if x == -mpmath.inf:
         return "-inf"
-    return mpmath.nstr(mpmath.mpf(x), DIGITS)
+    if not isinstance(x, mpmath.mpf):
+        with mpmath.workprec(113):
+            x = mpmath.mpf(x)
+    return mpmath.nstr(x, DIGITS)
 
 
 def write_table(name, description, cases, dps):

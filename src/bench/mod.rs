@@ -31,6 +31,9 @@ impl Cases {
     }
 }
 
+/// A method's computation: a function of a case's inputs.
+pub type Eval = Box<dyn Fn(&[f64]) -> f64>;
+
 /// One way to compute a quantity: a function of a case's inputs.
 pub struct Method {
     pub name: &'static str,
@@ -38,7 +41,7 @@ pub struct Method {
     pub note: &'static str,
     /// Whether the dashboard or the CLI uses it.
     pub used: bool,
-    pub eval: Box<dyn Fn(&[f64]) -> f64>,
+    pub eval: Eval,
 }
 
 impl Method {

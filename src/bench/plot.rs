@@ -40,11 +40,12 @@ fn decade_step(span: f64, max: f64) -> i64 {
         .unwrap_or(500)
 }
 
-fn time_label(decade: i64) -> String {
+fn time_label(decade: i64, ascii: bool) -> String {
+    let micro = if ascii { "us" } else { "µs" };
     match decade {
         i64::MIN..=-1 => "0.1ns".into(),
         0..=2 => format!("{}ns", 10i64.pow(decade as u32)),
-        3..=5 => format!("{}µs", 10i64.pow(decade as u32 - 3)),
+        3..=5 => format!("{}{micro}", 10i64.pow(decade as u32 - 3)),
         6..=8 => format!("{}ms", 10i64.pow(decade as u32 - 6)),
         _ => format!("{}s", 10i64.pow(decade as u32 - 9)),
     }
@@ -131,7 +132,7 @@ pub fn scatter(
     ));
     let mut ticks = vec![' '; LABEL + 2 + width + 6];
     for d in (x_lo as i64)..=(x_hi as i64) {
-        let text: Vec<char> = time_label(d).chars().collect();
+        let text: Vec<char> = time_label(d, ascii).chars().collect();
         // Each label starts at its decade; the last one ends at the edge of the plot.
         let start = (LABEL + 2 + x.cell(d as f64)).min(ticks.len() - text.len());
         ticks[start..start + text.len()].copy_from_slice(&text);
