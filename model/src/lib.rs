@@ -8,11 +8,13 @@
 //!
 //! - [`params`]: validated ξ*, h and the physical inputs that map onto them (2.3, 2.6).
 //! - [`quadrature`]: the shared Gauss–Legendre rule.
+//! - [`erf`]: erf and erfc to about one ulp (fdlibm's rational approximations).
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
 #![forbid(unsafe_code)]
 
-pub mod params;
+pub mod erf;
 pub mod kinetic;
+pub mod params;
 pub mod quadrature;
 
 pub use params::{Collision, Inputs, ParamError, Params, Resolved};
