@@ -11,7 +11,8 @@
 //! bit for bit (given as IEEE-754 bit patterns). With a = |x|:
 //!
 //! 1. a < 0.84375: erf(x) = x + x·R(x²), R = P/Q a rational minimax fit of (erf(x) − x)/x
-//!    (error ≤ 2^−57.9). erfc = 1 − erf for x < 1/4, else ½ − ((x − ½) + x·R), so that no
+//!    (error ≤ 2^−57.9); x + x·R is one fused multiply-add, which brings the worst case from
+//!    one ulp (fdlibm's separate multiply and add) to about half an ulp. erfc = 1 − erf for x < 1/4, else ½ − ((x − ½) + x·R), so that no
 //!    digits are lost where erfc is still ≥ 0.23.
 //! 2. 0.84375 ≤ a < 1.25: with s = a − 1, erf(a) = c + P₁(s)/Q₁(s) where c is erf(1) rounded to
 //!    24 bits, so c, 1 − c and 1 + c are exact (fit error ≤ 2^−59.06).
@@ -24,10 +25,11 @@
 //!    erf = 1 − erfc for a < 6; erf rounds to ±1 beyond 6.
 //! 4. a ≥ 28: erfc(x) underflows to 0 (its value is below 1e−342); erfc(−x) = 2 − erfc(x).
 //!
-//! Accuracy, measured against 30-digit mpmath values (assets/reference/erf.json, over 400 points:
-//! tiny, subnormal, both sides of every branch point, the underflow edge, negative x):
-//! erf ≤ 1.7e−16 relative everywhere, erfc ≤ 3.4e−16 relative wherever it is normal (relative
-//! accuracy is lost only where the true erfc is subnormal, x > 26.5).
+//! Accuracy, measured against 30-digit mpmath values (assets/reference/erf.json, 656 points:
+//! tiny, subnormal, both sides of every branch point, the underflow edge, negative x, a grid and
+//! a random sample; `cargo test -p hcs-model --test erf`): erf ≤ 1.2e−16 relative everywhere
+//! (about half an ulp), erfc ≤ 3.1e−16 relative wherever it is a normal number (x < 26.5;
+//! beyond, where erfc is subnormal, within 2·2^−1074 absolute).
 
 /// Reads an IEEE-754 binary64 bit pattern (the way the fdlibm coefficients are published).
 const fn b(bits: u64) -> f64 {
@@ -169,19 +171,20 @@ fn tail(a: f64) -> f64 {
 
 /// The error function erf(x) (DLMF 7.2.1), for every real x.
 ///
-/// erf(±∞) = ±1, erf(−0) = −0, NaN propagates. Accuracy: ≤ 1.7e−16 relative (about one ulp)
-/// for all x, measured against mpmath (see the module documentation for the method).
+/// erf(±∞) = ±1, erf(−0) = −0, NaN propagates. Accuracy: ≤ 1.2e−16 relative for all x,
+/// measured against mpmath (see the module documentation for the method).
 pub fn erf(x: f64) -> f64 {
     let a = x.abs();
     let value = if a < TINY {
         if a < SUBNORMAL_GUARD {
             // 8a + 8a·EFX is computed far from the subnormal range, then scaled back once.
-            0.125 * (8.0 * a + (8.0 * EFX) * a)
+            0.125 * (8.0 * EFX).mul_add(a, 8.0 * a)
         } else {
-            a + EFX * a
+            // One rounding of a + EFX·a (fused).
+            EFX.mul_add(a, a)
         }
     } else if a < SMALL_END {
-        a + a * small_ratio(a)
+        a.mul_add(small_ratio(a), a)
     } else if a < NEAR_ONE_END {
         ERX + near_one(a)
     } else if a < ERF_ONE {
@@ -196,9 +199,9 @@ pub fn erf(x: f64) -> f64 {
 
 /// The complementary error function erfc(x) = 1 − erf(x) (DLMF 7.2.2), for every real x.
 ///
-/// erfc(−∞) = 2, erfc(+∞) = 0, NaN propagates. Accuracy: ≤ 3.4e−16 relative wherever
-/// erfc(x) is a normal number (x < 26.5); beyond, the result is the correctly scaled subnormal
-/// to within a few units of 2^−1074, and 0 once the true value is below half of 2^−1074.
+/// erfc(−∞) = 2, erfc(+∞) = 0, NaN propagates. Accuracy: ≤ 3.1e−16 relative wherever
+/// erfc(x) is a normal number (x < 26.5); beyond, within 2 units of 2^−1074, and 0 once the
+/// true value is below half of 2^−1074.
 pub fn erfc(x: f64) -> f64 {
     let a = x.abs();
     if a < SMALL_END {
@@ -207,9 +210,9 @@ pub fn erfc(x: f64) -> f64 {
         }
         let r = small_ratio(a);
         if x < 0.25 {
-            1.0 - (x + x * r)
+            1.0 - x.mul_add(r, x)
         } else {
-            0.5 - ((x - 0.5) + x * r)
+            0.5 - x.mul_add(r, x - 0.5)
         }
     } else if a < NEAR_ONE_END {
         let d = near_one(a);
