@@ -8,10 +8,12 @@
 //!
 //! - [`params`]: validated ξ*, h and the physical inputs that map onto them (2.3, 2.6).
 //! - [`quadrature`]: the shared Gauss–Legendre rule.
+//! - [`deterministic`]: the deterministic limit φ̄_0s(ξ*) of the kinetic theory (3.10).
 //! - [`erf`]: erf and erfc to about one ulp (fdlibm's rational approximations).
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
 #![forbid(unsafe_code)]
 
+pub mod deterministic;
 pub mod erf;
 pub mod kinetic;
 pub mod params;
