@@ -1,7 +1,8 @@
 """Reference table for the friction and noise of the maximum-entropy fluid (App. B).
 
-For ~170 doubles phi (0, subnormals, tiny, dense around every branch switch of
-model/src/kinetic.rs and model/src/erf.rs, large, up to f64::MAX) it stores
+For 244 doubles phi (0, subnormals, tiny, dense around every branch switch of
+model/src/kinetic.rs and model/src/erf.rs, large, up to f64::MAX, and a seeded log-uniform
+sample of 100 on [1e-6, 1e3]) it stores
 gamma* (b6a), gamma*' (the phi-derivative of b6a), gamma* - 1, n1* (b6b), n2* (b6c) and
 B (3.15) = ((2/3) n1* + (4/5) phi n2*) / gamma*'.
 
@@ -20,6 +21,7 @@ Values beyond f64::MAX (n1* for phi > ~3.6e205, B for phi > ~8e153) are stored a
 double parse gives +inf, which is the correct double result.
 """
 import math
+import random
 
 import mpmath
 import sympy
@@ -102,6 +104,8 @@ def inputs():
     phis += [6.0, 7.0, 8.0, 10.0, 12.5, 15.0, 20.0, 30.0, 50.0, 100.0, 200.0, 300.0, 400.0]
     phis += [600.0, 1e3, 3e3, 1e4, 1e5, 1e6, 1e8, 1e10, 1e12, 1e15, 1e20, 1e30, 1e50, 1e100]
     phis += [1e150, 8e153, 1e154, 1e200, 3e205, 4e205, 1e250, 1e300, 1e307, 1.7976931348623157e308]
+    rng = random.Random(20261212)
+    phis += [10 ** rng.uniform(-6, 3) for _ in range(100)]  # a seeded log-uniform sample
     return sorted(set(phis))
 
 

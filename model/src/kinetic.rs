@@ -38,7 +38,8 @@
 //!   - n1* = [(5 + 2u)E + (3/x + 12x)H]/8 + H x u/2,
 //!   - n2* = (5/64)[(4 + 4v − 3v²)E + (8x + (12 − 6v + 3v²)/x)H].
 //!
-//!   For u > 3/2 every bracket is a sum of positive terms. E is skipped once it underflows, and
+//!   For u ≥ 3/4 (φ ≥ [`PHI_SERIES`]) every term is positive except γ*′'s E-term, negative
+//!   for u < 3/2 and at most 40% of the H-term (at u = 3/4), so at most one bit is lost. E is skipped once it underflows, and
 //!   erf(x) = 1 in double beyond x = 6, so the same formulas are the large-φ asymptotics
 //!   γ* ≃ (3√π/8)(x + 1/x), γ*′ ≃ (9√π/32)/x, n1* ≃ (√π/4)x³, n2* ≃ (5√π/16)x.
 //!
@@ -60,10 +61,18 @@ pub const N2_0: f64 = 1.0;
 /// B(0) = 2n1*(0)/(3γ*′(0)) = 20/9 (3.15, 1.23).
 pub const B_0: f64 = 20.0 / 9.0;
 
-/// The switch from the power series to the closed forms, chosen by measurement: the series'
-/// rounding error grows like u·ε (the terms peak at n ≈ u), the closed forms' error is a few ε
-/// for u ≥ 3/2 and grows below it as their terms start to cancel.
-pub const PHI_SERIES: f64 = 2.0;
+/// The switch from the power series to the closed forms, chosen by measurement (the ignored
+/// unit test `kinetic::tests::crossover` prints both branches against the mpmath table): the
+/// series' worst error over γ*, γ*′, n1*, n2* is 2–3e−16 up to φ = 0.5 and creeps up (terms peak
+/// at n ≈ u) to 6–9e−16 by φ = 3–24; the closed forms are 1.2–2e−15 for φ ≤ 0.2, where their
+/// terms start to cancel, and ≤ 4e−16 from φ = 0.25 on. Above 0.5 the closed forms are also the
+/// cheaper (one erf and one exp against ~20 terms).
+pub const PHI_SERIES: f64 = 0.5;
+
+/// The switch of [`gamma_minus_one`] from its own positive series to γ* − 1 (same measurement):
+/// the series stays ≤ 4e−16 to φ = 3, while γ* − 1 from the closed form loses the bits of
+/// γ*/(γ* − 1), ~1e−15 near φ = 1; at φ = 2, γ* = 1.50 and the subtraction costs under 2 bits.
+pub const GAMMA_MINUS_ONE_SERIES: f64 = 2.0;
 
 /// √π/2.
 const SQRT_PI_2: f64 = 0.886_226_925_452_758;
@@ -120,7 +129,8 @@ impl KineticPoint {
     }
 }
 
-/// [γ*, γ*′, n1*, n2*] at u = 3φ/2 ≤ 3 by the positive series (module docs).
+/// [γ*, γ*′, n1*, n2*] at u = 3φ/2 by the positive series (module docs); used for
+/// u ≤ 3/4, accurate (2–9e−16) to u ≈ 40.
 fn series(u: f64) -> [f64; 4] {
     let (mut s_g, mut s_gp, mut s_n1, mut s_n2) = (0.0, 0.0, 0.0, 0.0);
     let mut w = 1.0;
@@ -173,7 +183,7 @@ fn closed(phi: f64) -> [f64; 4] {
     ]
 }
 
-/// γ*(φ) − 1 at u = 3φ/2 ≤ 3, as φ e^{−u} Σ_{n≥1} (3/2) c_n u^{n−1}/n! with
+/// γ*(φ) − 1 at u = 3φ/2 ≤ 3 (φ ≤ [`GAMMA_MINUS_ONE_SERIES`]), as φ e^{−u} Σ_{n≥1} (3/2) c_n u^{n−1}/n! with
 /// c_n = (3)_n/(5/2)_n − 1 > 0, from γ* − 1 = e^{−u}[M(3, 5/2, u) − e^u]. The c_n obey
 /// c_{n+1} = ((n + 3)c_n + ½)/(n + 5/2), c_0 = 0, so every operation adds positive numbers.
 fn gamma_minus_one_series(phi: f64) -> f64 {
@@ -209,13 +219,13 @@ pub fn gamma(phi: f64) -> f64 {
 /// γ*(φ) − 1 without cancellation (needed where γ* ≈ 1, e.g. the deterministic limit at
 /// ξ* = 1 + 10⁻⁶, 3.10).
 ///
-/// φ ≤ [`PHI_SERIES`]: a series of positive terms (see the source); above, γ*(φ) − 1 with
-/// γ* > 1.3, which loses under two bits. Domain φ ≥ 0 (0 at φ = 0, ≃ 3φ/10 as φ → 0; NaN for
+/// φ ≤ [`GAMMA_MINUS_ONE_SERIES`]: a series of positive terms (see the source); above,
+/// γ*(φ) − 1 with γ* > 1.5, which loses under two bits. Domain φ ≥ 0 (0 at φ = 0, ≃ 3φ/10 as φ → 0; NaN for
 /// φ < 0). Accuracy ≤ 1e−13 relative wherever the result is a normal number.
 pub fn gamma_minus_one(phi: f64) -> f64 {
     if phi.is_nan() || phi < 0.0 {
         f64::NAN
-    } else if phi <= PHI_SERIES {
+    } else if phi <= GAMMA_MINUS_ONE_SERIES {
         gamma_minus_one_series(phi)
     } else {
         gamma(phi) - 1.0
@@ -257,4 +267,46 @@ pub fn n2(phi: f64) -> f64 {
 /// beyond φ ≈ 1.3e154. Accuracy ≤ 1e−12 relative (target).
 pub fn b(phi: f64) -> f64 {
     KineticPoint::at(phi).b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The measurement behind [`PHI_SERIES`]: the worst relative error of each branch over
+    /// [γ*, γ*′, n1*, n2*] against the mpmath table, at every table φ in [0.1, 30].
+    /// `cargo test -p hcs-model --lib kinetic::tests::crossover -- --ignored --nocapture`
+    #[test]
+    #[ignore = "a measurement, printed; the asserted accuracy is in tests/kinetic.rs"]
+    fn crossover() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../assets/reference/kinetic.json"
+        );
+        let table: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let worst = |got: [f64; 4], c: &serde_json::Value| {
+            ["gamma", "gamma_prime", "n1", "n2"]
+                .iter()
+                .zip(got)
+                .map(|(k, g)| {
+                    let want: f64 = c[*k].as_str().unwrap().parse().unwrap();
+                    ((g - want) / want).abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        for c in table["cases"].as_array().unwrap() {
+            let phi = c["phi"].as_f64().unwrap();
+            if (0.1..=30.0).contains(&phi) {
+                let (s, k) = (worst(series(1.5 * phi), c), worst(closed(phi), c));
+                let want: f64 = c["gamma_minus_one"].as_str().unwrap().parse().unwrap();
+                let gs = ((gamma_minus_one_series(phi) - want) / want).abs();
+                let gk = ((closed(phi)[0] - 1.0 - want) / want).abs();
+                eprintln!(
+                    "phi {phi:<20} series {s:.1e}  closed {k:.1e}   gamma-1: series {gs:.1e}  \
+                     closed {gk:.1e}"
+                );
+            }
+        }
+    }
 }

@@ -5,8 +5,8 @@ mod common;
 
 use common::{cases, num, rel_err};
 use hcs_model::kinetic::{
-    B_0, GAMMA_PRIME_0, KineticPoint, N1_0, N2_0, PHI_SERIES, b, gamma, gamma_minus_one,
-    gamma_prime, n1, n2,
+    B_0, GAMMA_MINUS_ONE_SERIES, GAMMA_PRIME_0, KineticPoint, N1_0, N2_0, PHI_SERIES, b, gamma,
+    gamma_minus_one, gamma_prime, n1, n2,
 };
 use proptest::prelude::*;
 
@@ -125,6 +125,7 @@ fn continuous_at_the_branch_switches() {
         0.84375f64 * 0.84375 / 1.5,
         1.25 * 1.25 / 1.5,
         PHI_SERIES,
+        GAMMA_MINUS_ONE_SERIES,
         (1.0 / 0.35) * (1.0 / 0.35) / 1.5,
         24.0,
         745.2 / 1.5,
