@@ -46,7 +46,7 @@ fn solve(xi: f64) -> (f64, u32) {
     if xi <= 1.0 {
         return (0.0, 0);
     }
-    if xi >= gamma(f64::MAX) {
+    if xi > 1e150 && xi >= gamma(f64::MAX) {
         return (f64::INFINITY, 0);
     }
     let d = xi - 1.0;

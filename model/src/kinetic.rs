@@ -21,7 +21,7 @@
 //! | n2*(φ)   | M(−½, 7/2, −u)   | e^{−u} M(4, 7/2, u)       |
 //!
 //! (γ*′ by DLMF 13.3.15.) The tables in `assets/reference/kinetic.py` check these identities
-//! against (b6a–b6c) to 50 digits.
+//! against (b6a–b6c) to 45 digits.
 //!
 //! # Evaluation
 //!
@@ -39,9 +39,10 @@
 //!   - n2* = (5/64)[(4 + 4v − 3v²)E + (8x + (12 − 6v + 3v²)/x)H].
 //!
 //!   For u ≥ 3/4 (φ ≥ [`PHI_SERIES`]) every term is positive except γ*′'s E-term, negative
-//!   for u < 3/2 and at most 40% of the H-term (at u = 3/4), so at most one bit is lost. E is skipped once it underflows, and
-//!   erf(x) = 1 in double beyond x = 6, so the same formulas are the large-φ asymptotics
-//!   γ* ≃ (3√π/8)(x + 1/x), γ*′ ≃ (9√π/32)/x, n1* ≃ (√π/4)x³, n2* ≃ (5√π/16)x.
+//!   for u < 3/2 and at most 40% of the H-term (at u = 3/4), so at most one bit is lost.
+//!   E is skipped once negligible (u > 700), and erf(x) = 1 in double beyond x = 6, so the
+//!   same formulas are the large-φ asymptotics γ* ≃ (3√π/8)(x + 1/x), γ*′ ≃ (9√π/32)/x,
+//!   n1* ≃ (√π/4)x³, n2* ≃ (5√π/16)x.
 //!
 //! Accuracy (measured against assets/reference/kinetic.json, 30-digit mpmath values, φ from 0
 //! through subnormals, every branch switch, to 1e300): see each function.
@@ -76,8 +77,9 @@ pub const GAMMA_MINUS_ONE_SERIES: f64 = 2.0;
 
 /// √π/2.
 const SQRT_PI_2: f64 = 0.886_226_925_452_758;
-/// Above this u, e^{−u} is zero in double (e^{−745.2} < 2^{−1075}).
-const EXP_UNDERFLOW: f64 = 745.2;
+/// Above this u the E-terms of the closed forms are below e^{−700} ≈ 1e−304 of the H-terms and
+/// are skipped (which also keeps (5 + 2u)·e^{−u} from becoming ∞·0 when u overflows).
+const E_NEGLIGIBLE: f64 = 700.0;
 /// A series stops once its next term is below this fraction of its sum (the remaining tail
 /// is then below 2^{−55} relative).
 const SERIES_STOP: f64 = f64::EPSILON / 8.0;
@@ -107,7 +109,7 @@ impl KineticPoint {
     /// for the formulas and accuracies).
     ///
     /// Domain: φ ≥ 0, subnormals and φ up to `f64::MAX` included. n1* overflows to +∞ for
-    /// φ ≳ 3.6e205 and B for φ ≳ 1.3e154, where their true values exceed `f64::MAX`. A
+    /// φ ≳ 3.6e205 and B for φ ≳ 8.2e153, where their true values exceed `f64::MAX`. A
     /// negative or NaN φ (not a kinetic energy) gives NaN in every field but `phi`.
     pub fn at(phi: f64) -> Self {
         let [gamma, gamma_prime, n1, n2] = if phi.is_nan() || phi < 0.0 {
@@ -168,7 +170,7 @@ fn closed(phi: f64) -> [f64; 4] {
     let mut gp = (2.0 - 2.0 * v + 1.5 * v * v) * h / x;
     let mut n1 = (3.0 / x + 12.0 * x) * h;
     let mut n2 = (8.0 * x + (12.0 - 6.0 * v + 3.0 * v * v) / x) * h;
-    if u < EXP_UNDERFLOW {
+    if u < E_NEGLIGIBLE {
         let e = (-u).exp();
         g += (2.0 + v) * e;
         gp += (v - 1.5 * v * v) * e;
@@ -210,8 +212,8 @@ fn gamma_minus_one_series(phi: f64) -> f64 {
 /// = M(−½, 5/2, −3φ/2).
 ///
 /// Domain φ ≥ 0 (γ*(0) = 1; NaN for φ < 0). γ* ≥ 1 and increases (b6.2, b6.1bis); for large φ,
-/// γ* ≃ (3√π/8)(3φ/2)^{1/2}. Accuracy ≤ 1e−13 relative (target; measured in
-/// `model/tests/kinetic.rs`).
+/// γ* ≃ (3√π/8)(3φ/2)^{1/2}. Accuracy: target 1e−13 relative; measured ≤ 4.5e−16
+/// (`cargo test -p hcs-model --test kinetic`, 244 φ).
 pub fn gamma(phi: f64) -> f64 {
     KineticPoint::at(phi).gamma
 }
@@ -221,7 +223,8 @@ pub fn gamma(phi: f64) -> f64 {
 ///
 /// φ ≤ [`GAMMA_MINUS_ONE_SERIES`]: a series of positive terms (see the source); above,
 /// γ*(φ) − 1 with γ* > 1.5, which loses under two bits. Domain φ ≥ 0 (0 at φ = 0, ≃ 3φ/10 as φ → 0; NaN for
-/// φ < 0). Accuracy ≤ 1e−13 relative wherever the result is a normal number.
+/// φ < 0). Accuracy: target 1e−13 relative; measured ≤ 7.1e−16 wherever the result is a normal
+/// number (within 2^−1074 where it is subnormal).
 pub fn gamma_minus_one(phi: f64) -> f64 {
     if phi.is_nan() || phi < 0.0 {
         f64::NAN
@@ -235,7 +238,7 @@ pub fn gamma_minus_one(phi: f64) -> f64 {
 /// The derivative γ*′(φ) = dγ*/dφ of (b6a), = (3/10) M(½, 7/2, −3φ/2).
 ///
 /// Domain φ ≥ 0 (γ*′(0) = 3/10; NaN for φ < 0). γ*′ > 0 (b6.1bis) and decreases like
-/// (9√π/32)(3φ/2)^{−1/2}. Accuracy ≤ 1e−12 relative (target).
+/// (9√π/32)(3φ/2)^{−1/2}. Accuracy: target 1e−12 relative; measured ≤ 3.9e−16.
 pub fn gamma_prime(phi: f64) -> f64 {
     KineticPoint::at(phi).gamma_prime
 }
@@ -245,7 +248,7 @@ pub fn gamma_prime(phi: f64) -> f64 {
 /// = M(−3/2, 3/2, −3φ/2).
 ///
 /// Domain φ ≥ 0 (n1*(0) = 1; NaN for φ < 0); n1* ≃ (√π/4)(3φ/2)^{3/2} for large φ and
-/// overflows to +∞ beyond φ ≈ 3.6e205. Accuracy ≤ 1e−13 relative (target).
+/// overflows to +∞ beyond φ ≈ 3.6e205. Accuracy: target 1e−13 relative; measured ≤ 4.8e−16.
 pub fn n1(phi: f64) -> f64 {
     KineticPoint::at(phi).n1
 }
@@ -256,7 +259,7 @@ pub fn n1(phi: f64) -> f64 {
 /// = M(−½, 7/2, −3φ/2).
 ///
 /// Domain φ ≥ 0 (n2*(0) = 1; NaN for φ < 0); n2* ≃ (5√π/16)(3φ/2)^{1/2} for large φ.
-/// Accuracy ≤ 1e−13 relative (target).
+/// Accuracy: target 1e−13 relative; measured ≤ 4.5e−16.
 pub fn n2(phi: f64) -> f64 {
     KineticPoint::at(phi).n2
 }
@@ -264,7 +267,7 @@ pub fn n2(phi: f64) -> f64 {
 /// The ordered-phase variance coefficient (3.15): B(φ) = [(2/3)n1*(φ) + (4/5)φ n2*(φ)]/γ*′(φ).
 ///
 /// Domain φ ≥ 0 (B(0) = 20/9; NaN for φ < 0); B grows like (32/27)(3φ/2)² and overflows to +∞
-/// beyond φ ≈ 1.3e154. Accuracy ≤ 1e−12 relative (target).
+/// beyond φ ≈ 8.2e153. Accuracy: target 1e−12 relative; measured ≤ 7.3e−16.
 pub fn b(phi: f64) -> f64 {
     KineticPoint::at(phi).b
 }

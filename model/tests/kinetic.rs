@@ -93,6 +93,17 @@ fn values_at_zero() {
 }
 
 #[test]
+fn infinite_phi_gives_the_limits() {
+    let p = KineticPoint::at(f64::INFINITY);
+    assert_eq!((p.gamma, p.gamma_prime), (f64::INFINITY, 0.0));
+    assert_eq!(
+        (p.n1, p.n2, p.b),
+        (f64::INFINITY, f64::INFINITY, f64::INFINITY)
+    );
+    assert_eq!(gamma_minus_one(f64::INFINITY), f64::INFINITY);
+}
+
+#[test]
 fn invalid_phi_is_nan() {
     for phi in [-1.0, -f64::MIN_POSITIVE, f64::NAN] {
         let p = KineticPoint::at(phi);
@@ -119,8 +130,8 @@ fn derivative_matches_a_finite_difference() {
 /// accuracy target plus the function's own change over one ulp of φ.
 #[test]
 fn continuous_at_the_branch_switches() {
-    // φ where x = (3φ/2)^{1/2} crosses erf's branch points, the series switch, and e^{−u}'s
-    // underflow.
+    // φ where x = (3φ/2)^{1/2} crosses erf's branch points, the series switches, and where
+    // the e^{−u} terms are dropped (u = 700).
     let switches = [
         0.84375f64 * 0.84375 / 1.5,
         1.25 * 1.25 / 1.5,
@@ -128,7 +139,7 @@ fn continuous_at_the_branch_switches() {
         GAMMA_MINUS_ONE_SERIES,
         (1.0 / 0.35) * (1.0 / 0.35) / 1.5,
         24.0,
-        745.2 / 1.5,
+        700.0 / 1.5,
     ];
     for s in switches {
         let lo = KineticPoint::at(s.next_down());
@@ -181,4 +192,15 @@ proptest! {
         prop_assert!(gamma(lo) <= gamma(hi));
         prop_assert!(gamma_minus_one(lo) <= gamma_minus_one(hi));
     }
+}
+
+/// The CLI's `hcs kinetic --phi` prints KineticPoint as JSON: field names are the contract.
+#[test]
+fn serializes_with_the_cli_field_names() {
+    let v = serde_json::to_value(KineticPoint::at(1.5)).unwrap();
+    let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    keys.sort_unstable();
+    assert_eq!(keys, ["b", "gamma", "gamma_prime", "n1", "n2", "phi"]);
+    assert_eq!(v["phi"].as_f64(), Some(1.5));
+    assert_eq!(v["gamma"].as_f64(), Some(gamma(1.5)));
 }
