@@ -42,7 +42,8 @@
 //!   for u < 3/2 and at most 40% of the H-term (at u = 3/4), so at most one bit is lost.
 //!   E is skipped once negligible (u > 700), and erf(x) = 1 in double beyond x = 6, so the
 //!   same formulas are the large-φ asymptotics γ* ≃ (3√π/8)(x + 1/x), γ*′ ≃ (9√π/32)/x,
-//!   n1* ≃ (√π/4)x³, n2* ≃ (5√π/16)x.
+//!   n1* ≃ (√π/4)x³, n2* ≃ (5√π/16)x. (Evaluated as printed, (b6c)'s 9φ³ overflows beyond
+//!   φ ≈ 2.7e102 and (b6a)'s 9φ² beyond φ ≈ 4.5e153, giving ∞/∞ = NaN.)
 //!
 //! Accuracy (measured against assets/reference/kinetic.json, 30-digit mpmath values, φ from 0
 //! through subnormals, every branch switch, to 1e300): see each function.
@@ -275,6 +276,23 @@ pub fn b(phi: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The two branches are independent methods: around the switch, φ ∈ [0.25, 4], they must
+    /// agree to the accuracy target, at 2000 log-spaced points. (Measured: 1.8e−15, from the
+    /// closed form of γ*′ near φ = 0.26, where its E-term cancels; out to φ = 25 the series'
+    /// own error, ~u ε, reaches 1.9e−15.)
+    #[test]
+    fn series_and_closed_forms_agree() {
+        let mut max: f64 = 0.0;
+        for k in 0..2000 {
+            let phi = 0.25 * 16f64.powf(f64::from(k) / 1999.0);
+            for (a, c) in series(1.5 * phi).into_iter().zip(closed(phi)) {
+                max = max.max(((a - c) / c).abs());
+            }
+        }
+        eprintln!("series vs closed forms on [0.25, 4]: max rel difference {max:.1e}");
+        assert!(max <= 1e-13, "{max:e}");
+    }
 
     /// The measurement behind [`PHI_SERIES`]: the worst relative error of each branch over
     /// [γ*, γ*′, n1*, n2*] against the mpmath table, at every table φ in [0.1, 30].
