@@ -26,6 +26,8 @@ pub enum Command {
     /// The maximum-entropy theory at one point: φ_s, free energies, response functions,
     /// relaxation and diffusion, as JSON.
     Eval(commands::eval::EvalArgs),
+    /// The kinetic theory: friction and noise functions at φ, or the stationary state at (ξ*, h).
+    Kinetic(commands::kinetic::KineticArgs),
     /// Speed against error for every computation and method, against the shipped references.
     Bench(BenchArgs),
 }
@@ -56,15 +58,22 @@ pub fn main() -> ExitCode {
             };
         }
         Err(e) => {
-            // Bad usage: clap's first line only (it names the flag and the problem).
+            // Bad usage: clap's first paragraph (it names the flag and the problem) on one line;
+            // the usage summary and the hint that follow it are left out.
             let rendered = e.render().to_string();
-            let line = rendered.lines().next().unwrap_or("error: bad usage");
-            eprintln!("{line}");
+            let first = rendered.split("\n\n").next().unwrap_or("error: bad usage");
+            let line: Vec<&str> = first
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .collect();
+            eprintln!("{}", line.join(" "));
             return ExitCode::from(2);
         }
     };
     let outcome = match &cli.command {
         Some(Command::Eval(args)) => commands::eval::evaluate(args).map(|e| json(&e)),
+        Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args).map(|k| json(&k)),
         Some(Command::Bench(args)) => Ok(bench(args)),
         None => Err(UsageError(
             "the dashboard is not built yet; try `hcs eval --help`".into(),

@@ -1,3 +1,4 @@
 //! The headless commands: each prints JSON (or text) on stdout for scripts and tests.
 
 pub mod eval;
+pub mod kinetic;

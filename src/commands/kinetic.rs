@@ -1,0 +1,85 @@
+//! `hcs kinetic`: the kinetic theory (Sec. V, App. B) as JSON — the friction and noise functions
+//! at a list of φ, or the stationary state at (ξ*, h): the deterministic limit φ̄_0s (3.10) and,
+//! at h > 0, the Fokker–Planck stationary mean, width and relaxation rate (3.4).
+
+use crate::args::{UsageError, check};
+use clap::Args;
+use hcs_model::{deterministic, kinetic};
+use serde::Serialize;
+
+/// Arguments of `hcs kinetic`: either `--phi LIST`, or `--xi X [--h H]`.
+#[derive(Debug, Clone, Args)]
+pub struct KineticArgs {
+    /// Values φ ≥ 0 at which to evaluate γ*, γ*′, n1*, n2* and B (b6a–b6c, 3.15), comma-separated.
+    #[arg(
+        long,
+        value_name = "P1,P2,...",
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        required_unless_present = "xi",
+        conflicts_with = "xi"
+    )]
+    pub phi: Vec<f64>,
+    /// Control parameter ξ* ∈ [0, 1e6]: report φ̄_0s(ξ*) (3.10).
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    pub xi: Option<f64>,
+    /// Field h ∈ [0, 1) with --xi: add the Fokker–Planck stationary state at h > 0.
+    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    pub h: Option<f64>,
+}
+
+/// The stationary state of the kinetic theory at (ξ*, h).
+#[derive(Debug, Serialize)]
+pub struct KineticState {
+    pub xi: f64,
+    pub phi_0s: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
+}
+
+/// What `hcs kinetic` prints.
+#[derive(Debug, Serialize)]
+#[serde(untagged)]
+pub enum KineticOutput {
+    Functions(Vec<kinetic::KineticPoint>),
+    State(KineticState),
+}
+
+/// Evaluates `hcs kinetic`.
+///
+/// # Errors
+/// A [`UsageError`] naming the first bad value.
+pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
+    if let Some(xi) = args.xi {
+        let xi = check("xi", "a finite number in [0, 1e6]", xi, |x| {
+            (0.0..=1e6).contains(&x)
+        })?;
+        let h = args
+            .h
+            .map(|h| {
+                check("h", "a finite number in [0, 1)", h, |h| {
+                    (0.0..1.0).contains(&h)
+                })
+            })
+            .transpose()?;
+        return Ok(KineticOutput::State(KineticState {
+            xi,
+            phi_0s: deterministic::phi_0s(xi),
+            h,
+        }));
+    }
+    if args.h.is_some() {
+        return Err(UsageError(
+            "--h goes with --xi (the stationary state at ξ*, h)".into(),
+        ));
+    }
+    let points = args
+        .phi
+        .iter()
+        .map(|&phi| {
+            check("phi", "a list of finite numbers ≥ 0", phi, |p| p >= 0.0)
+                .map(kinetic::KineticPoint::at)
+        })
+        .collect::<Result<_, _>>()?;
+    Ok(KineticOutput::Functions(points))
+}

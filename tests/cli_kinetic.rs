@@ -1,0 +1,78 @@
+//! The `hcs kinetic` contract: `--phi LIST` → an array of {phi, gamma, gamma_prime, n1, n2, b};
+//! `--xi X [--h H]` → {xi, phi_0s, …}; bad input → exit code 2, one line on stderr, no stdout.
+
+use serde_json::Value;
+use std::process::{Command, Output};
+
+fn hcs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args(args)
+        .output()
+        .expect("the hcs binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = hcs(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+#[test]
+fn functions_at_a_list_of_phi_are_the_model_values() {
+    let v = json(&["kinetic", "--phi", "0,1e-300,0.25,1,40"]);
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 5);
+    for row in rows {
+        let phi = row["phi"].as_f64().unwrap();
+        let want = hcs_model::kinetic::KineticPoint::at(phi);
+        for (key, value) in [
+            ("gamma", want.gamma),
+            ("gamma_prime", want.gamma_prime),
+            ("n1", want.n1),
+            ("n2", want.n2),
+            ("b", want.b),
+        ] {
+            assert_eq!(
+                row[key].as_f64().unwrap().to_bits(),
+                value.to_bits(),
+                "{key} at {phi}"
+            );
+        }
+    }
+    assert_eq!(rows[0]["gamma"], 1.0);
+}
+
+#[test]
+fn the_deterministic_limit_at_xi() {
+    let v = json(&["kinetic", "--xi", "1.5"]);
+    assert_eq!(
+        v["phi_0s"].as_f64().unwrap(),
+        hcs_model::deterministic::phi_0s(1.5)
+    );
+    assert_eq!(json(&["kinetic", "--xi", "0.9"])["phi_0s"], 0.0);
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    for (args, flag) in [
+        (&["kinetic", "--phi", "-1"][..], "--phi"),
+        (&["kinetic", "--phi", "1,nan"], "--phi"),
+        (&["kinetic", "--phi", "inf"], "--phi"),
+        (&["kinetic", "--xi", "-0.5"], "--xi"),
+        (&["kinetic", "--xi", "1", "--h", "1.5"], "--h"),
+        (&["kinetic", "--h", "0.1"], "--h"),
+        (&["kinetic", "--phi", "1", "--xi", "1"], "--xi"),
+        (&["kinetic"], "--phi"),
+    ] {
+        let out = hcs(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(flag), "{args:?}: {stderr}");
+    }
+}
