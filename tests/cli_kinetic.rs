@@ -64,7 +64,7 @@ fn bad_input_exits_2_with_one_line() {
         (&["kinetic", "--phi", "inf"], "--phi"),
         (&["kinetic", "--xi", "-0.5"], "--xi"),
         (&["kinetic", "--xi", "1", "--h", "1.5"], "--h"),
-        (&["kinetic", "--h", "0.1"], "--h"),
+        (&["kinetic", "--h", "0.1"], "--phi"),
         (&["kinetic", "--phi", "1", "--xi", "1"], "--xi"),
         (&["kinetic"], "--phi"),
     ] {
