@@ -1,18 +1,10 @@
 //! The bench's entries for the maximum-entropy theory and the diffusion (issue 2's targets),
 //! with the reference cases of assets/reference/maxent.json.
 
-use super::{Cases, Computation, Method};
+use super::{Cases, Computation, Method, cases, num, rows};
 use hcs_model::{Params, diffusion, maxent};
-use serde_json::Value;
 
 const TABLE: &str = include_str!("../../assets/reference/maxent.json");
-
-fn num(v: &Value) -> f64 {
-    match v {
-        Value::String(s) => s.parse().expect("reference numbers parse"),
-        other => other.as_f64().expect("reference numbers are numbers"),
-    }
-}
 
 fn stationary(x: &[f64]) -> maxent::Stationary {
     maxent::stationary(Params::new(x[0], x[1]).expect("reference inputs are in the domain"))
@@ -67,17 +59,8 @@ fn phi_s_expanded_cubic(xi: f64, h: f64) -> f64 {
 
 /// The maximum-entropy computations and their methods.
 pub fn computations() -> Vec<Computation> {
-    let table: Value = serde_json::from_str(TABLE).expect("the embedded table is JSON");
-    let rows = table["cases"].as_array().expect("a cases array");
-    let by_key = |key: &str| {
-        let mut cases = Cases::default();
-        for r in rows {
-            if !r[key].is_null() {
-                cases.push(vec![num(&r["xi"]), num(&r["h"])], num(&r[key]));
-            }
-        }
-        cases
-    };
+    let rows = rows(TABLE);
+    let by_key = |key: &str| cases(&rows, &["xi", "h"], key);
     let phi = by_key("phi_s");
     let free_energy = by_key("free_energy");
     let chi = by_key("susceptibility");
@@ -85,7 +68,7 @@ pub fn computations() -> Vec<Computation> {
     let omega = by_key("omega_d");
     let mut msd = Cases::default();
     let mut ds = Cases::default();
-    for r in rows {
+    for r in &rows {
         for (i, t) in r["times"].as_array().expect("times").iter().enumerate() {
             let input = vec![num(&r["xi"]), num(&r["h"]), num(t)];
             msd.push(input.clone(), num(&r["msd"][i]));

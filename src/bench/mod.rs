@@ -7,11 +7,13 @@
 //! corners, and the median time per call. The report is a table and a log–log plot of error
 //! against time, one letter per method, so the fastest method meeting each target is obvious.
 
+mod kinetic;
 mod maxent;
 mod plot;
 mod report;
 
 use serde::Serialize;
+use serde_json::Value;
 use std::time::{Duration, Instant};
 
 pub use report::{render_json, render_text};
@@ -94,7 +96,36 @@ impl Measurement {
 
 /// All computations the bench knows.
 pub fn computations() -> Vec<Computation> {
-    maxent::computations()
+    let mut all = maxent::computations();
+    all.extend(kinetic::computations());
+    all
+}
+
+/// The rows of an embedded reference table.
+fn rows(table: &str) -> Vec<Value> {
+    let doc: Value = serde_json::from_str(table).expect("the embedded tables are JSON");
+    doc["cases"].as_array().expect("a cases array").clone()
+}
+
+/// A number of a reference table: a decimal string ("inf" allowed) or a JSON number.
+fn num(v: &Value) -> f64 {
+    match v {
+        Value::String(s) => s.parse().expect("reference numbers parse"),
+        other => other.as_f64().expect("reference numbers are numbers"),
+    }
+}
+
+/// The cases of a table: the `inputs` columns of each row, and its `output` column (rows where
+/// it is null are left out).
+fn cases(rows: &[Value], inputs: &[&str], output: &str) -> Cases {
+    let mut cases = Cases::default();
+    for r in rows.iter().filter(|r| !r[output].is_null()) {
+        cases.push(
+            inputs.iter().map(|k| num(&r[*k])).collect(),
+            num(&r[output]),
+        );
+    }
+    cases
 }
 
 /// Relative error with the conventions of the tests: equal values (zeros, infinities) are exact;

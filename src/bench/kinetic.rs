@@ -1,0 +1,162 @@
+//! The bench's entries for the kinetic theory (issue 4's targets): erf, the friction and noise
+//! functions and the deterministic limit, with the cases of assets/reference/{erf,kinetic,
+//! deterministic}.json.
+
+use super::{Computation, Method, cases, rows};
+use hcs_model::{deterministic, erf, kinetic};
+
+const ERF: &str = include_str!("../../assets/reference/erf.json");
+const KINETIC: &str = include_str!("../../assets/reference/kinetic.json");
+const DETERMINISTIC: &str = include_str!("../../assets/reference/deterministic.json");
+
+/// γ*(φ) as printed in the paper (b6a), with a given erf.
+fn gamma_closed_form(phi: f64, erf: fn(f64) -> f64) -> f64 {
+    let root = (2.0 * std::f64::consts::PI / 3.0).sqrt();
+    (1.0 + 3.0 * phi) * (-1.5 * phi).exp() / (8.0 * phi)
+        - root * (1.0 - 6.0 * phi - 9.0 * phi * phi) * erf((1.5 * phi).sqrt())
+            / (16.0 * phi.powf(1.5))
+}
+
+/// n2*(φ) as printed in the paper (b6c), whose terms are ~φ^{−5/2} and cancel to O(1).
+fn n2_closed_form(phi: f64) -> f64 {
+    let root = (2.0 * std::f64::consts::PI / 3.0).sqrt();
+    5.0 * (-1.0 + 2.0 * phi + 3.0 * phi * phi) * (-1.5 * phi).exp() / (48.0 * phi * phi)
+        + 5.0
+            * root
+            * (1.0 - 3.0 * phi + 9.0 * phi * phi + 9.0 * phi.powi(3))
+            * erf::erf((1.5 * phi).sqrt())
+            / (96.0 * phi.powf(2.5))
+}
+
+/// Bisection on γ*(φ) = ξ* over [0, 2ξ*²] to a relative width of 1e-16: what one writes first.
+fn phi_0s_bisection(xi: f64) -> f64 {
+    if xi <= 1.0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (0.0, 2.0 * xi * xi + 1.0);
+    while hi - lo > 1e-16 * hi {
+        let mid = 0.5 * (lo + hi);
+        if kinetic::gamma(mid) < xi {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// The kinetic-theory computations and their methods.
+pub fn computations() -> Vec<Computation> {
+    let erf_rows = rows(ERF);
+    let kinetic_rows = rows(KINETIC);
+    let det_rows = rows(DETERMINISTIC);
+    vec![
+        Computation {
+            name: "erf",
+            target: 2e-16,
+            cases: cases(&erf_rows, &["x"], "erf"),
+            methods: vec![
+                Method::new(
+                    "fdlibm rational",
+                    "hcs_model::erf (FMA-evaluated)",
+                    true,
+                    |x| erf::erf(x[0]),
+                ),
+                Method::new("statrs 0.19.1", "statrs::function::erf::erf", false, |x| {
+                    statrs::function::erf::erf(x[0])
+                }),
+            ],
+        },
+        Computation {
+            name: "γ*(φ)",
+            target: 1e-13,
+            cases: cases(&kinetic_rows, &["phi"], "gamma"),
+            methods: vec![
+                Method::new(
+                    "series + closed form",
+                    "Kummer series below φ = 0.5",
+                    true,
+                    |x| kinetic::gamma(x[0]),
+                ),
+                Method::new("closed form (b6a)", "as printed, our erf", false, |x| {
+                    gamma_closed_form(x[0], erf::erf)
+                }),
+                Method::new(
+                    "closed form, statrs erf",
+                    "as printed, statrs erf",
+                    false,
+                    |x| gamma_closed_form(x[0], statrs::function::erf::erf),
+                ),
+            ],
+        },
+        Computation {
+            name: "n2*(φ)",
+            target: 1e-13,
+            cases: cases(&kinetic_rows, &["phi"], "n2"),
+            methods: vec![
+                Method::new(
+                    "series + closed form",
+                    "Kummer series below φ = 0.5",
+                    true,
+                    |x| kinetic::n2(x[0]),
+                ),
+                Method::new(
+                    "closed form (b6c)",
+                    "as printed: φ^{−5/2} terms cancel",
+                    false,
+                    |x| n2_closed_form(x[0]),
+                ),
+            ],
+        },
+        Computation {
+            name: "γ*′(φ)",
+            target: 1e-12,
+            cases: cases(&kinetic_rows, &["phi"], "gamma_prime"),
+            methods: vec![
+                Method::new(
+                    "series + closed form",
+                    "(3/10)M(½, 7/2, −3φ/2)",
+                    true,
+                    |x| kinetic::gamma_prime(x[0]),
+                ),
+                Method::new(
+                    "central difference",
+                    "[γ*(φ+d) − γ*(φ−d)]/2d, d = 1e-6(1+φ)",
+                    false,
+                    |x| {
+                        let d = 1e-6 * (1.0 + x[0]);
+                        let lo = (x[0] - d).max(0.0);
+                        (kinetic::gamma(x[0] + d) - kinetic::gamma(lo)) / (x[0] + d - lo)
+                    },
+                ),
+            ],
+        },
+        Computation {
+            name: "B(φ)",
+            target: 1e-12,
+            cases: cases(&kinetic_rows, &["phi"], "b"),
+            methods: vec![Method::new(
+                "shared point",
+                "KineticPoint::at: one exp, one erf",
+                true,
+                |x| kinetic::KineticPoint::at(x[0]).b,
+            )],
+        },
+        Computation {
+            name: "φ_0s(ξ*)",
+            target: 1e-12,
+            cases: cases(&det_rows, &["xi"], "phi_0s"),
+            methods: vec![
+                Method::new(
+                    "bracketed Newton",
+                    "on (γ*−1) − (ξ*−1)",
+                    true,
+                    |x| deterministic::phi_0s(x[0]),
+                ),
+                Method::new("bisection", "on γ*(φ) − ξ*", false, |x| {
+                    phi_0s_bisection(x[0])
+                }),
+            ],
+        },
+    ]
+}
