@@ -11,8 +11,10 @@
 //! - [`maxent`]: the maximum-entropy theory: φ_s, free energies, response functions (Sec. II).
 //! - [`diffusion`]: ω_D, D*, D*(s) and the mean square displacement (Sec. IV).
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
+//! - [`critical`]: the critical domain: η̄_s(δ), Δη_s(δ), P*_s(x) and φ̄_s ≈ √h η̄_s (Sec. V.C).
 #![forbid(unsafe_code)]
 
+pub mod critical;
 pub mod diffusion;
 pub mod kinetic;
 pub mod maxent;

@@ -1,0 +1,225 @@
+//! The critical domain of the kinetic theory (Sec. V.C): the scaled order parameter η̄_s(δ)
+//! (n1–n4), its width Δη_s(δ) (n6), the normalised shape P*_s(x) (eq. "new", n13) and the
+//! equation of state φ̄_s ≈ √h η̄_s((ξ* − 1)/√h) (n8).
+//!
+//! With γ′ = γ*′(0) = 3/10, n1 = n1*(0) = 1 and B = B(0) = 2n1/(3γ′) = 20/9, the stationary
+//! density of the scaled Fokker–Planck equation (3.16) is (1.23)
+//! 𝒫_s(η) ∝ η^(1/2) exp[−(η − δ/γ′)²/(2B)]. In u = η/√B it is the weight
+//! w_a(u) = u^(1/2) e^(−(u − a)²/2) on u > 0 with a = 2z = δ/(γ′√B) (= √5 δ), so that
+//!
+//! - η̄_s = √B ⟨u⟩ (n1), with ⟨u⟩ = M_(3/2)(a)/M_(1/2)(a), M_ν(a) = ∫₀^∞ u^ν e^(−(u−a)²/2) du
+//!   = Γ(ν+1) e^(−a²/4) D_(−ν−1)(−a) (DLMF 12.5.1);
+//! - Δη_s² = B Var u; the identity M_(ν+1) = a M_ν + ν M_(ν−1) (integration by parts) gives
+//!   ⟨u²⟩ = a⟨u⟩ + 3/2, which is (n6): Δη_s² = (n1 + δ η̄_s)/γ′ − η̄_s²;
+//! - P*_s(x) = ⟨u⟩^(3/2) x^(1/2) e^(−(x⟨u⟩ − a)²/2) / M_(1/2)(a).
+//!
+//! Everything follows from four numbers of a ([`Shape`]): the mean m = ⟨u⟩, the excess
+//! s = m − a = ⟨1/u⟩/2 (integration by parts once more), the variance V = Var u = 3/2 − m s and
+//! ln M_(1/2)(a) (plus a²/2 when a < 0, so that it neither under- nor overflows). Each is computed
+//! without cancellation: where m s → 3/2 (a → −∞) V comes from its own expansion or a centred
+//! quadrature, never from the difference.
+//!
+//! Two independent methods ([`Method`]) compute the shape:
+//!
+//! - [`Method::Bessel`]: the paper's Bessel forms (n2–n4), reduced by the recurrences
+//!   DLMF 10.29.1 to two orders (see [`bessel`]), with the Taylor series in a for |a| ≤ 1
+//!   (where I_(−ν)(z²) and K_ν(z²) blow up and Ψ1 cancels) and the asymptotic expansions in
+//!   1/a² for a ≥ 12 and a ≤ −10 (where I_ν(z²) overflows and the K combination cancels),
+//!   see [`series`];
+//! - [`Method::Moments`]: Gauss–Legendre quadrature of the moments of w_a in v = √u, with the
+//!   variance as a centred second moment (see [`moments`]).
+//!
+//! The default functions ([`eta_s`], [`width`], [`p_star`]) use the Taylor and asymptotic
+//! series where they apply and the Bessel forms between them: that is the fastest choice meeting
+//! the accuracy targets in every region (measured, see `model/tests/critical.rs`).
+//!
+//! Accuracy (relative, measured against the mpmath table `assets/reference/critical.json` over
+//! δ ∈ [−1e4, 1e4]): see each function.
+
+mod bessel;
+mod moments;
+mod series;
+
+use crate::kinetic::{B_0, GAMMA_PRIME_0};
+
+/// Γ(5/4)/Γ(3/4) = 0.73966877979715972307770531… (mpmath, 40 digits).
+const GAMMA_RATIO: f64 = 0.739_668_779_797_159_7;
+
+/// λ1 = 2B(0)[Γ(5/4)/Γ(3/4)]² ≈ 2.4315995724738629 (below n7.2): η̄_s(0) = √λ1 (n7).
+pub const LAMBDA1: f64 = 2.0 * B_0 * GAMMA_RATIO * GAMMA_RATIO;
+
+/// λ2 = 3B(0)/2 − λ1 ≈ 0.90173376085947040 (below n7.2): Δη_s(0) = √λ2 (n7.2).
+pub const LAMBDA2: f64 = 1.5 * B_0 - LAMBDA1;
+
+/// How the shape of the critical distribution is computed; see the module docs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// The Bessel forms (n2–n4) with exponentially scaled I_ν, K_ν (complex-bessel), the
+    /// Taylor series in a near δ = 0 and the asymptotic expansions in 1/a² for |δ| ≳ 5.
+    Bessel,
+    /// Gauss–Legendre quadrature of the moments in (n1).
+    Moments,
+}
+
+/// The moments of the weight w_a(u) = u^(1/2) e^(−(u−a)²/2) on u > 0 that fix the critical
+/// distribution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Shape {
+    /// a = δ/(γ′√B).
+    a: f64,
+    /// m = ⟨u⟩ = M_(3/2)/M_(1/2).
+    mean: f64,
+    /// s = m − a = ⟨1/u⟩/2 > 0.
+    excess: f64,
+    /// V = Var u = 3/2 − m s.
+    var: f64,
+    /// ln M_(1/2)(a) for a > 0, ln M_(1/2)(a) + a²/2 for a ≤ 0.
+    ln_norm: f64,
+}
+
+/// √B(0).
+fn sqrt_b() -> f64 {
+    B_0.sqrt()
+}
+
+/// a = 2z = δ/(γ*′(0)√B(0)) (below n1).
+fn scaled_a(delta: f64) -> f64 {
+    delta / (GAMMA_PRIME_0 * sqrt_b())
+}
+
+/// The fastest accurate shape for each region (the default method).
+fn shape_default(a: f64) -> Shape {
+    series::shape(a).unwrap_or_else(|| bessel::shape(a))
+}
+
+fn shape_with(method: Method, a: f64) -> Shape {
+    match method {
+        Method::Bessel => shape_default(a),
+        Method::Moments => moments::shape(a),
+    }
+}
+
+/// The scaled order parameter η̄_s(δ) (n1–n4) by `method`.
+///
+/// Limits: η̄_s(−∞) = 0, η̄_s(+∞) = +∞ (n7); NaN for NaN.
+pub fn eta_s_with(method: Method, delta: f64) -> f64 {
+    if delta.is_nan() || delta == f64::INFINITY {
+        return delta;
+    }
+    if delta == f64::NEG_INFINITY {
+        return 0.0;
+    }
+    sqrt_b() * shape_with(method, scaled_a(delta)).mean
+}
+
+/// The scaled order parameter in the critical domain (n1–n4),
+/// η̄_s(δ) = √B(0) ∫₀^∞ u^(3/2) e^(−(u−2z)²/2) du / ∫₀^∞ u^(1/2) e^(−(u−2z)²/2) du,
+/// z = δ/(2γ*′(0)√B(0)).
+///
+/// Domain: every δ, with η̄_s(−∞) = 0 and η̄_s(+∞) = +∞ (n7: η̄_s ≈ n1*(0)/|δ| as δ → −∞,
+/// √λ1 at 0, δ/γ*′(0) as δ → +∞). Accuracy: relative error ≤ 1e-12 (measured ≤ 1e-15 for
+/// |δ| ≤ 1e4 against the mpmath table).
+pub fn eta_s(delta: f64) -> f64 {
+    eta_s_with(Method::Bessel, delta)
+}
+
+/// The width Δη_s(δ) (n6) by `method`. Limits: 0 at δ = −∞, √B(0) at +∞ (n7.2); NaN for NaN.
+pub fn width_with(method: Method, delta: f64) -> f64 {
+    if delta.is_nan() {
+        return delta;
+    }
+    if delta == f64::INFINITY {
+        return sqrt_b();
+    }
+    if delta == f64::NEG_INFINITY {
+        return 0.0;
+    }
+    sqrt_b() * shape_with(method, scaled_a(delta)).var.sqrt()
+}
+
+/// The width of the critical distribution (n6),
+/// Δη_s(δ) = [(n1*(0) + δ η̄_s)/γ*′(0) − η̄_s²]^(1/2) = √B(0) (Var u)^(1/2).
+///
+/// Computed without the cancellation of (n6) as δ → −∞ (where Δη_s ≈ √(2/3) n1*(0)/|δ|).
+/// Domain: every δ; 0 at δ = −∞ and √B(0) at +∞ (n7.2). Accuracy: relative error ≤ 1e-11.
+pub fn width(delta: f64) -> f64 {
+    width_with(Method::Bessel, delta)
+}
+
+/// The normalised critical distribution P*_s(x) (eq. "new") by `method`; see [`p_star`].
+pub fn p_star_with(method: Method, delta: f64, x: f64) -> f64 {
+    if delta.is_nan() || x.is_nan() {
+        return f64::NAN;
+    }
+    if x <= 0.0 || x == f64::INFINITY {
+        return 0.0;
+    }
+    if delta == f64::NEG_INFINITY {
+        // 3 (3x/(2π))^(1/2) e^(−3x/2) (n13), in logs so that large x underflows cleanly.
+        const LN_3_SQRT_3_OVER_2PI: f64 = 0.728_979_899_797_491_9;
+        return (LN_3_SQRT_3_OVER_2PI + 0.5 * x.ln() - 1.5 * x).exp();
+    }
+    if delta == f64::INFINITY {
+        return if x == 1.0 { f64::INFINITY } else { 0.0 };
+    }
+    let shape = shape_with(method, scaled_a(delta));
+    shape.p_star(x)
+}
+
+/// The shape of the stationary distribution in the critical domain, normalised to mean 1
+/// (eq. "new"): P*_s(x) = η̄_s 𝒫_s(x η̄_s)
+/// ∝ x^(1/2) exp[−(x η̄_s/√B(0) − 2z)²/2], with ∫₀^∞ P*_s dx = 1 and ∫₀^∞ x P*_s dx = 1.
+///
+/// Domain: every δ and x (0 for x ≤ 0 and x = +∞). Limits (n13): at δ = −∞ the
+/// Maxwell–Boltzmann form 3(3x/(2π))^(1/2) e^(−3x/2); at δ = +∞ the distribution is the Dirac
+/// mass at x = 1 (the pointwise limit: +∞ at x = 1, 0 elsewhere); for large finite δ it
+/// approaches (2/π)^(1/2) z e^(−2z²(x−1)²).
+///
+/// Accuracy: relative error ≤ 1e-10 where P*_s ≥ 2.2e-308 (f64::MIN_POSITIVE); below that the
+/// value is the subnormal rounding of the exponential, and 0 where it underflows.
+pub fn p_star(delta: f64, x: f64) -> f64 {
+    p_star_with(Method::Bessel, delta, x)
+}
+
+/// The order parameter in the critical domain of the kinetic theory (n8):
+/// φ̄_s(ξ*, h) = √h η̄_s((ξ* − 1)/√h), for h > 0 small and ξ* near 1.
+///
+/// Where |δ| is large the expansions are written in ξ* − 1 and h directly, so that tiny h
+/// neither overflows δ nor loses the limits (n9): φ̄_s → h n1*(0)/(1 − ξ*) for ξ* < 1 and
+/// (ξ* − 1)/γ*′(0) for ξ* > 1. At h = 0 the value is that limit (0 for ξ* ≤ 1). NaN for h < 0
+/// or NaN input. Accuracy: relative error ≤ 1e-12 (that of [`eta_s`]).
+pub fn phi_s_critical(xi: f64, h: f64) -> f64 {
+    if xi.is_nan() || h.is_nan() || h < 0.0 {
+        return f64::NAN;
+    }
+    let dxi = xi - 1.0;
+    if h == 0.0 {
+        return (dxi / GAMMA_PRIME_0).max(0.0);
+    }
+    let root_h = h.sqrt();
+    let delta = dxi / root_h;
+    if delta.is_finite() {
+        if let Some(phi) = series::phi_far(dxi, h) {
+            return phi;
+        }
+        return root_h * eta_s(delta);
+    }
+    series::phi_far(dxi, h).unwrap_or(f64::NAN)
+}
+
+impl Shape {
+    /// P*_s(x) for x > 0 finite.
+    fn p_star(&self, x: f64) -> f64 {
+        let m = self.mean;
+        let a = self.a;
+        // −(x m − a)²/2, written for each sign of a without the large cancelling terms.
+        let exponent = if a > 0.0 {
+            let t = x * self.excess + (x - 1.0) * a;
+            -0.5 * t * t
+        } else {
+            let xm = x * m;
+            -xm * (0.5 * xm - a)
+        };
+        (1.5 * m.ln() + 0.5 * x.ln() + exponent - self.ln_norm).exp()
+    }
+}

@@ -1,0 +1,358 @@
+//! The critical domain (Sec. V.C) against the mpmath table `critical.json`, the two methods
+//! against each other, the limits (n7), (n7.2), (n13), the normalisation of P*_s, and
+//! properties over δ ∈ [−1e4, 1e4].
+mod common;
+
+use common::{cases, num, rel_err};
+use hcs_model::critical::{
+    LAMBDA1, LAMBDA2, Method, eta_s, eta_s_with, p_star, p_star_with, phi_s_critical, width,
+    width_with,
+};
+use hcs_model::kinetic::{B_0, GAMMA_PRIME_0, N1_0};
+use hcs_model::quadrature::GaussLegendre;
+use proptest::prelude::*;
+
+/// The accuracy targets of the issue (relative).
+const TOL_ETA: f64 = 1e-12;
+const TOL_WIDTH: f64 = 1e-11;
+const TOL_P: f64 = 1e-10;
+
+type Eval = fn(f64) -> f64;
+
+fn methods() -> [(&'static str, Eval, Eval); 3] {
+    [
+        ("default", eta_s, width),
+        (
+            "bessel",
+            |d| eta_s_with(Method::Bessel, d),
+            |d| width_with(Method::Bessel, d),
+        ),
+        (
+            "moments",
+            |d| eta_s_with(Method::Moments, d),
+            |d| width_with(Method::Moments, d),
+        ),
+    ]
+}
+
+#[test]
+fn eta_and_width_match_the_table() {
+    let rows: Vec<_> = cases("critical")
+        .into_iter()
+        .filter(|c| c["kind"] == "moments")
+        .collect();
+    assert!(rows.len() > 100);
+    for (name, eta, wid) in methods() {
+        let (mut worst_eta, mut worst_width) = (0.0_f64, 0.0_f64);
+        for c in &rows {
+            let delta = num(&c["delta"]);
+            let (e, w) = (
+                rel_err(eta(delta), num(&c["eta_s"])),
+                rel_err(wid(delta), num(&c["width"])),
+            );
+            assert!(e <= TOL_ETA, "{name} eta_s({delta:e}): rel err {e:e}");
+            assert!(w <= TOL_WIDTH, "{name} width({delta:e}): rel err {w:e}");
+            worst_eta = worst_eta.max(e);
+            worst_width = worst_width.max(w);
+        }
+        eprintln!("{name}: max rel err eta_s {worst_eta:.2e}, width {worst_width:.2e}");
+    }
+}
+
+#[test]
+fn p_star_matches_the_table() {
+    let rows: Vec<_> = cases("critical")
+        .into_iter()
+        .filter(|c| c["kind"] == "pstar")
+        .collect();
+    assert!(rows.len() > 100);
+    for method in [None, Some(Method::Bessel), Some(Method::Moments)] {
+        let mut worst = 0.0_f64;
+        for c in &rows {
+            let (delta, x, want) = (num(&c["delta"]), num(&c["x"]), num(&c["p"]));
+            let got = method.map_or_else(|| p_star(delta, x), |m| p_star_with(m, delta, x));
+            if want >= f64::MIN_POSITIVE || want.is_infinite() {
+                let e = rel_err(got, want);
+                assert!(
+                    e <= TOL_P,
+                    "{method:?} P*({delta:e}, {x}) = {got:e}, want {want:e}"
+                );
+                worst = worst.max(e);
+            } else {
+                // Below the normal range: the subnormal rounding of the true value, or 0.
+                assert!(
+                    (got - want).abs() <= TOL_P * f64::MIN_POSITIVE,
+                    "{delta:e}, {x}: {got:e}"
+                );
+            }
+        }
+        eprintln!("{method:?}: max rel err P* {worst:.2e}");
+    }
+}
+
+/// δ on a dense two-sided logarithmic grid over [1e-6, 1e4], plus 0.
+fn dense_deltas() -> Vec<f64> {
+    let mut out = vec![0.0];
+    for i in 0..=1000 {
+        let d = 10f64.powf(-6.0 + 10.0 * i as f64 / 1000.0);
+        out.push(d);
+        out.push(-d);
+    }
+    out
+}
+
+#[test]
+fn bessel_and_moments_agree_over_the_whole_range() {
+    let (mut worst_eta, mut worst_width, mut worst_p) = (0.0_f64, 0.0_f64, 0.0_f64);
+    for delta in dense_deltas() {
+        let e = rel_err(
+            eta_s_with(Method::Bessel, delta),
+            eta_s_with(Method::Moments, delta),
+        );
+        let w = rel_err(
+            width_with(Method::Bessel, delta),
+            width_with(Method::Moments, delta),
+        );
+        assert!(e <= TOL_ETA, "eta_s({delta:e}): methods differ by {e:e}");
+        assert!(w <= TOL_WIDTH, "width({delta:e}): methods differ by {w:e}");
+        worst_eta = worst_eta.max(e);
+        worst_width = worst_width.max(w);
+        // P* at the mean and two widths either side.
+        let rel_width = width(delta) / eta_s(delta);
+        for x in [1.0 - 2.0 * rel_width, 1.0, 1.0 + 2.0 * rel_width] {
+            if x > 0.0 {
+                let p = rel_err(
+                    p_star_with(Method::Bessel, delta, x),
+                    p_star_with(Method::Moments, delta, x),
+                );
+                assert!(p <= TOL_P, "P*({delta:e}, {x}): methods differ by {p:e}");
+                worst_p = worst_p.max(p);
+            }
+        }
+    }
+    eprintln!(
+        "bessel vs moments: eta_s {worst_eta:.2e}, width {worst_width:.2e}, P* {worst_p:.2e}"
+    );
+}
+
+/// The table's value of a column at an exact δ.
+fn table_value(delta: f64, column: &str) -> f64 {
+    cases("critical")
+        .into_iter()
+        .find(|c| c["kind"] == "moments" && num(&c["delta"]) == delta)
+        .map(|c| num(&c[column]))
+        .unwrap_or_else(|| panic!("δ = {delta} not in the table"))
+}
+
+#[test]
+fn lambdas_are_reproduced() {
+    // λ1 = η̄_s(0)², λ2 = Δη_s(0)² (n7, n7.2); squaring the table's 30 digits adds one rounding.
+    let l1 = table_value(0.0, "eta_s").powi(2);
+    let l2 = table_value(0.0, "width").powi(2);
+    assert!(
+        rel_err(LAMBDA1, l1) <= 4.0 * f64::EPSILON,
+        "λ1 = {LAMBDA1}, want {l1}"
+    );
+    assert!(
+        rel_err(LAMBDA2, l2) <= 8.0 * f64::EPSILON,
+        "λ2 = {LAMBDA2}, want {l2}"
+    );
+    assert!(rel_err(eta_s(0.0), LAMBDA1.sqrt()) <= TOL_ETA);
+    assert!(rel_err(width(0.0), LAMBDA2.sqrt()) <= TOL_WIDTH);
+    // The paper's rounded values (below n7.2).
+    assert!((LAMBDA1 - 2.4316).abs() < 5e-5 && (LAMBDA2 - 0.9017).abs() < 5e-5);
+}
+
+/// y = 1/a² = (γ′√B/δ)², the expansion variable of the limits.
+fn inverse_a_squared(delta: f64) -> f64 {
+    (GAMMA_PRIME_0 * B_0.sqrt() / delta).powi(2)
+}
+
+#[test]
+fn limits_n7_and_n7_2() {
+    for delta in [-1e2, -1e3, -1e4] {
+        let y = inverse_a_squared(delta);
+        // η̄_s |δ|/n1 = 1 − 5/2 y + …, Δη_s |δ|/(√(2/3) n1) = 1 − 15/4 y + …
+        let eta = eta_s(delta) * delta.abs() / N1_0;
+        let wid = width(delta) * delta.abs() / ((2.0_f64 / 3.0).sqrt() * N1_0);
+        assert!((eta - 1.0).abs() <= 3.0 * y, "δ = {delta}: η̄|δ| = {eta}");
+        assert!((wid - 1.0).abs() <= 4.0 * y, "δ = {delta}: Δη|δ| = {wid}");
+        // Δη/η̄ → √(2/3): the Maxwell–Boltzmann ratio.
+        let ratio = width(delta) / eta_s(delta) / (2.0_f64 / 3.0).sqrt();
+        assert!(
+            (ratio - 1.0).abs() <= 2.0 * y,
+            "δ = {delta}: Δη/η̄ = {ratio}"
+        );
+    }
+    for delta in [1e2, 1e3, 1e4] {
+        let y = inverse_a_squared(delta);
+        let a = delta / (GAMMA_PRIME_0 * B_0.sqrt());
+        // η̄_s − δ/γ′ = √B s with a s = 1/2 + y/4 + …; Δη_s/√B = 1 − y/4 + …
+        let excess = (eta_s(delta) - delta / GAMMA_PRIME_0) / B_0.sqrt() * a;
+        assert!(
+            (excess - 0.5).abs() <= 0.3 * y + 1e-12 * a * a,
+            "δ = {delta}: a s = {excess}"
+        );
+        assert!(
+            (width(delta) / B_0.sqrt() - 1.0).abs() <= 0.3 * y,
+            "δ = {delta}"
+        );
+    }
+    assert_eq!(eta_s(f64::NEG_INFINITY), 0.0);
+    assert_eq!(eta_s(f64::INFINITY), f64::INFINITY);
+    assert_eq!(width(f64::NEG_INFINITY), 0.0);
+    assert_eq!(width(f64::INFINITY), B_0.sqrt());
+    assert!(eta_s(f64::NAN).is_nan() && width(f64::NAN).is_nan());
+}
+
+/// Γ(3/4) and Γ(5/4) from mpmath (40 digits), for the closed form of P*_s at δ = 0 (n13).
+const GAMMA_3_4: f64 = 1.225_416_702_465_177_6;
+const GAMMA_5_4: f64 = 0.906_402_477_055_477;
+
+#[test]
+fn limits_n13() {
+    let g = GAMMA_5_4 / GAMMA_3_4;
+    let c0 = 2.0 * GAMMA_5_4.powf(1.5) / GAMMA_3_4.powf(2.5);
+    let mb = |x: f64| 3.0 * (3.0 * x / (2.0 * std::f64::consts::PI)).sqrt() * (-1.5 * x).exp();
+    for x in [1e-6_f64, 0.01, 0.3, 1.0, 1.7, 3.0, 6.0] {
+        // δ = 0: the closed form is exact.
+        let want = c0 * x.sqrt() * (-(g * x).powi(2)).exp();
+        assert!(rel_err(p_star(0.0, x), want) <= TOL_P, "P*(0, {x})");
+        assert!(rel_err(p_star(f64::NEG_INFINITY, x), mb(x)) <= TOL_P);
+        // δ → −∞: Maxwell–Boltzmann, with corrections O(x²/a²).
+        let y = inverse_a_squared(-1e4);
+        assert!(
+            rel_err(p_star(-1e4, x), mb(x)) <= 10.0 * (1.0 + x * x) * y.sqrt(),
+            "x = {x}"
+        );
+    }
+    // δ → +∞: the Gaussian of width 1/(2z) about x = 1, corrections O(1/z).
+    for delta in [1e3, 1e4] {
+        let z = delta / (2.0 * GAMMA_PRIME_0 * B_0.sqrt());
+        for k in [-2.0, -1.0, 0.0, 1.0, 2.0] {
+            let x = 1.0 + k / (2.0 * z);
+            let want =
+                (2.0 / std::f64::consts::PI).sqrt() * z * (-2.0 * z * z * (x - 1.0).powi(2)).exp();
+            assert!(
+                rel_err(p_star(delta, x), want) <= 5.0 / z,
+                "δ = {delta}, x = {x}"
+            );
+        }
+    }
+    assert_eq!(p_star(f64::INFINITY, 1.0), f64::INFINITY);
+    assert_eq!(p_star(f64::INFINITY, 0.999), 0.0);
+    assert_eq!(p_star(2.0, 0.0), 0.0);
+    assert_eq!(p_star(2.0, -1.0), 0.0);
+    assert_eq!(p_star(2.0, f64::INFINITY), 0.0);
+}
+
+#[test]
+fn p_star_is_normalised_with_unit_mean() {
+    let rule = GaussLegendre::new(32);
+    for delta in [-1e2, -3.0, -1.0, 0.0, 0.5, 2.0, 5.0, 30.0, 1e3] {
+        for method in [Method::Bessel, Method::Moments] {
+            // In v = √x the integrands 2v P*(v²) (v, v³) are smooth; the range covers e^(−60).
+            let w = width_with(method, delta) / eta_s_with(method, delta);
+            let (lo, hi) = ((1.0 - 12.0 * w).max(0.0).sqrt(), (1.0 + 45.0 * w).sqrt());
+            let panels = 16;
+            let step = (hi - lo) / panels as f64;
+            let (mut mass, mut mean) = (0.0, 0.0);
+            for p in 0..panels {
+                let (a, b) = (lo + p as f64 * step, lo + (p + 1) as f64 * step);
+                mass += rule.integrate(a, b, |v| 2.0 * v * p_star_with(method, delta, v * v));
+                mean += rule.integrate(a, b, |v| {
+                    2.0 * v.powi(3) * p_star_with(method, delta, v * v)
+                });
+            }
+            assert!(
+                (mass - 1.0).abs() <= TOL_P,
+                "{method:?} δ = {delta}: ∫P* = {mass}"
+            );
+            assert!(
+                (mean - 1.0).abs() <= TOL_P,
+                "{method:?} δ = {delta}: ⟨x⟩ = {mean}"
+            );
+        }
+    }
+}
+
+/// The δ at the branch switches of the default and Bessel methods: a = −10, −2, 1, 12.
+fn switches() -> [f64; 4] {
+    [-10.0, -2.0, 1.0, 12.0].map(|a| a * GAMMA_PRIME_0 * B_0.sqrt())
+}
+
+#[test]
+fn continuous_at_every_branch_switch() {
+    for method in [Method::Bessel, Method::Moments] {
+        for d0 in switches() {
+            let mut d = d0;
+            for _ in 0..8 {
+                d = d.next_down();
+            }
+            let mut prev = d;
+            for _ in 0..16 {
+                let next = prev.next_up();
+                let jump = |f: &dyn Fn(f64) -> f64| rel_err(f(next), f(prev));
+                assert!(
+                    jump(&|d| eta_s_with(method, d)) <= TOL_ETA,
+                    "{method:?} η̄ at {next:e}"
+                );
+                assert!(
+                    jump(&|d| width_with(method, d)) <= TOL_WIDTH,
+                    "{method:?} Δη at {next:e}"
+                );
+                let w = width(d0) / eta_s(d0);
+                for x in [1.0 - w, 1.0, 1.0 + 2.0 * w] {
+                    let p = jump(&|d| p_star_with(method, d, x));
+                    assert!(p <= TOL_P, "{method:?} P*({next:e}, {x})");
+                }
+                prev = next;
+            }
+        }
+    }
+}
+
+#[test]
+fn phi_s_critical_is_the_scaled_eta() {
+    // h = 2^−40 and integer δ make ξ* = 1 + δ√h exact, so the table's δ is what φ̄_s sees;
+    // the far branches (|a| ≥ 10) are written in ξ* − 1 and h.
+    let h = 2f64.powi(-40);
+    for delta in [
+        -1e4, -1e3, -1e2, -10.0, -2.0, -1.0, 0.0, 1.0, 2.0, 10.0, 1e2, 1e3, 1e4,
+    ] {
+        let xi = 1.0 + delta * h.sqrt();
+        let got = phi_s_critical(xi, h) / h.sqrt();
+        let want = table_value(delta, "eta_s");
+        assert!(
+            rel_err(got, want) <= TOL_ETA,
+            "δ = {delta}: {got} vs {want}"
+        );
+    }
+    // (n9): the h → 0 limits, through subnormal h, and h = 0 itself.
+    for h in [1e-30, 1e-300, 5e-324] {
+        assert!(rel_err(phi_s_critical(0.5, h), 2.0 * N1_0 * h) <= 1e-12);
+        assert!(rel_err(phi_s_critical(1.3, h), (1.3 - 1.0) / GAMMA_PRIME_0) <= 1e-12);
+    }
+    assert!(rel_err(phi_s_critical(1.0, 1e-20), (LAMBDA1 * 1e-20).sqrt()) <= TOL_ETA);
+    assert_eq!(phi_s_critical(0.5, 0.0), 0.0);
+    assert_eq!(phi_s_critical(1.3, 0.0), (1.3 - 1.0) / GAMMA_PRIME_0);
+    assert!(phi_s_critical(1.0, -1.0).is_nan());
+}
+
+proptest! {
+    #[test]
+    fn eta_and_width_are_finite_positive_and_eta_increases(
+        d1 in -1e4..1e4f64,
+        gap in 1e-9..1e2f64,
+        x in 0.0..5.0f64,
+    ) {
+        let d2 = d1 + gap;
+        let (e1, e2) = (eta_s(d1), eta_s(d2));
+        prop_assert!(e1.is_finite() && e1 > 0.0);
+        prop_assert!(e2 >= e1 * (1.0 - 2.0 * TOL_ETA), "η̄({d1}) = {e1} > η̄({d2}) = {e2}");
+        let w = width(d1);
+        prop_assert!(w.is_finite() && w > 0.0);
+        let p = p_star(d1, x);
+        prop_assert!(p.is_finite() && p >= 0.0);
+    }
+}
