@@ -12,6 +12,8 @@ P*_s(x) = <u>^{3/2} x^{1/2} exp(-(x<u> - a)^2/2) / M_{1/2}(a), with M_{1/2} from
 and at delta = -inf / +inf the limits of (n13) (Maxwell-Boltzmann; the Dirac mass at x = 1,
 stored pointwise as 0 and "inf"). For the finite deltas of the P* grid the script also checks
 int P* dx = 1 and int x P* dx = 1 by mpmath quadrature.
+Rows of kind "bessel" hold e^{-x} I_nu(x) and e^x K_nu(x) for nu = 1/4, 3/4 (dps 90, checked
+against dps 60), on which the tests measure the complex-bessel crate.
 The script prints the largest relative disagreement of the two methods (stored in the table's
 description); every stored value is correct to its 30 written digits.
 
@@ -114,6 +116,28 @@ def deltas():
         for f in (1 - 1e-12, 1.0, 1 + 1e-12):
             out += [v * f, -v * f]
     return sorted(set(out))
+
+
+BESSEL_XS = [1e-6, 1e-3, 0.01, 0.1, 0.25, 0.5, 1.0, 1.7, 2.5, 4.0, 7.0, 10.0, 17.0, 25.0, 36.0,
+             70.0, 100.0, 1e3, 1e4]
+
+
+def bessel_rows():
+    """e^{-x} I_nu(x) and e^x K_nu(x), nu = 1/4, 3/4: the crate's accuracy is measured on these.
+    Computed at dps 60 and checked against dps 90."""
+    rows, worst = [], 0
+    for nu in (0.25, 0.75):
+        for x in BESSEL_XS:
+            vals = []
+            for dps in (60, 90):
+                with mp.workdps(dps):
+                    X = mp.mpf(x)
+                    vals.append((mp.besseli(nu, X) * mp.exp(-X), mp.besselk(nu, X) * mp.exp(X)))
+            worst = max(worst, rel(vals[0][0], vals[1][0]), rel(vals[0][1], vals[1][1]))
+            rows.append({"kind": "bessel", "nu": nu, "x": x, "i_scaled": refcommon.s(vals[1][0]),
+                         "k_scaled": refcommon.s(vals[1][1])})
+    assert worst < mp.mpf(10) ** -50, worst
+    return rows
 
 
 XS = [1e-8, 1e-3, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 0.997, 0.999, 0.9999, 1.0, 1.0001,
@@ -222,6 +246,7 @@ def main():
                     worst_p = max(worst_p, rel(p_star(d, x, m1, n1), p))
             cases.append({"kind": "pstar", "delta": refcommon.s(d) if abs(d) == float("inf")
                           else d, "x": x, "p": refcommon.s(p)})
+    cases += bessel_rows()
     print("max rel disagreement pcfd vs Bessel:", {k: mp.nstr(v, 3) for k, v in worst.items()},
           "P*:", mp.nstr(worst_p, 3), "quadrature |int P* - 1|, |<x> - 1|:", mp.nstr(worst_quad, 3))
     assert max(worst.values()) < mp.mpf(10) ** -40 and worst_p < mp.mpf(10) ** -40
@@ -232,7 +257,8 @@ def main():
             "at dps 110) agree to " + mp.nstr(max(max(worst.values()), worst_p), 2) +
             " relative; P* is normalised with <x> = 1 to " + mp.nstr(worst_quad, 2) +
             " (mpmath quad). Values correct to the 30 written digits. delta = +inf: P* is the "
-            "Dirac mass at x = 1, stored pointwise.")
+            "Dirac mass at x = 1, stored pointwise. kind = bessel: e^-x I_nu(x), e^x K_nu(x), "
+            "nu = 1/4, 3/4 (dps 90, checked at dps 60), to measure the Bessel crate.")
     refcommon.write_table("critical", desc, cases, 60)
 
 

@@ -13,7 +13,7 @@
 //!   ⟨u²⟩ = a⟨u⟩ + 3/2, which is (n6): Δη_s² = (n1 + δ η̄_s)/γ′ − η̄_s²;
 //! - P*_s(x) = ⟨u⟩^(3/2) x^(1/2) e^(−(x⟨u⟩ − a)²/2) / M_(1/2)(a).
 //!
-//! Everything follows from four numbers of a ([`Shape`]): the mean m = ⟨u⟩, the excess
+//! Everything follows from four numbers of a (the private `Shape`): the mean m = ⟨u⟩, the excess
 //! s = m − a = ⟨1/u⟩/2 (integration by parts once more), the variance V = Var u = 3/2 − m s and
 //! ln M_(1/2)(a) (plus a²/2 when a < 0, so that it neither under- nor overflows). Each is computed
 //! without cancellation: where m s → 3/2 (a → −∞) V comes from its own expansion or a centred
@@ -22,19 +22,27 @@
 //! Two independent methods ([`Method`]) compute the shape:
 //!
 //! - [`Method::Bessel`]: the paper's Bessel forms (n2–n4), reduced by the recurrences
-//!   DLMF 10.29.1 to two orders (see [`bessel`]), with the Taylor series in a for |a| ≤ 1
-//!   (where I_(−ν)(z²) and K_ν(z²) blow up and Ψ1 cancels) and the asymptotic expansions in
-//!   1/a² for a ≥ 12 and a ≤ −10 (where I_ν(z²) overflows and the K combination cancels),
-//!   see [`series`];
+//!   DLMF 10.29.1 to the orders ±1/4, ±3/4 with exponentially scaled I_ν (1 < a < 12), the
+//!   continued fraction of the same three-term recurrence for −10 < a < −2 (where the K
+//!   combination cancels; K gives only the normalisation there), the Taylor series in a for
+//!   −2 ≤ a ≤ 1 (where I_(−ν)(z²), K_ν(z²) blow up and Ψ1 cancels) and the asymptotic
+//!   expansions in 1/a² for a ≥ 12 and a ≤ −10 (where I_ν(z²) overflows and the K combination
+//!   and (n6) cancel); see `critical/bessel.rs` and `critical/series.rs`;
 //! - [`Method::Moments`]: Gauss–Legendre quadrature of the moments of w_a in v = √u, with the
-//!   variance as a centred second moment (see [`moments`]).
+//!   variance as a centred second moment (see `critical/moments.rs`).
 //!
-//! The default functions ([`eta_s`], [`width`], [`p_star`]) use the Taylor and asymptotic
-//! series where they apply and the Bessel forms between them: that is the fastest choice meeting
-//! the accuracy targets in every region (measured, see `model/tests/critical.rs`).
+//! The default functions ([`eta_s`], [`width`], [`p_star`]) take in each region the faster
+//! method that meets the targets (measured in release, best of 5, on a loaded 2-core machine,
+//! by the ignored test `timing` in `model/tests/critical.rs`): the series (0.05–0.15 µs per
+//! call), the continued fraction (0.3 µs; 1.4 µs for P*_s, which adds two K calls) and, for
+//! 1 < a < 12, the quadrature (1.5–2.8 µs) rather than the I form's four Bessel calls
+//! (3.3–4.5 µs).
 //!
-//! Accuracy (relative, measured against the mpmath table `assets/reference/critical.json` over
-//! δ ∈ [−1e4, 1e4]): see each function.
+//! Accuracy (relative, against the mpmath table `assets/reference/critical.json`,
+//! 120 δ in [−1e4, 1e4] incl. every branch switch, and 224 P*_s points): η̄_s ≤ 2.1e-15,
+//! Δη_s ≤ 8.8e-15, P*_s ≤ 1.4e-13 for both methods and the default; the two methods agree to
+//! 7.8e-15, 3.2e-14 and 3.5e-13 on 2001 δ over [−1e4, 1e4]. The targets are 1e-12, 1e-11 and
+//! 1e-10.
 
 mod bessel;
 mod moments;
@@ -54,10 +62,12 @@ pub const LAMBDA2: f64 = 1.5 * B_0 - LAMBDA1;
 /// How the shape of the critical distribution is computed; see the module docs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// The Bessel forms (n2–n4) with exponentially scaled I_ν, K_ν (complex-bessel), the
-    /// Taylor series in a near δ = 0 and the asymptotic expansions in 1/a² for |δ| ≳ 5.
+    /// The Bessel forms (n2–n4) with exponentially scaled I_ν, K_ν (complex-bessel) and the
+    /// continued fraction of their recurrence, the Taylor series in a near δ = 0 and the
+    /// asymptotic expansions in 1/a² for δ ≤ −4.47 and δ ≥ 5.37.
     Bessel,
-    /// Gauss–Legendre quadrature of the moments in (n1).
+    /// Gauss–Legendre quadrature of the moments in (n1) (96 nodes in v = √u), for finite δ
+    /// with |δ| ≤ 1e100.
     Moments,
 }
 
@@ -73,6 +83,12 @@ struct Shape {
     excess: f64,
     /// V = Var u = 3/2 − m s.
     var: f64,
+}
+
+/// A [`Shape`] with the normalisation that P*_s needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Normalised {
+    shape: Shape,
     /// ln M_(1/2)(a) for a > 0, ln M_(1/2)(a) + a²/2 for a ≤ 0.
     ln_norm: f64,
 }
@@ -87,22 +103,34 @@ fn scaled_a(delta: f64) -> f64 {
     delta / (GAMMA_PRIME_0 * sqrt_b())
 }
 
-/// The fastest accurate shape for each region (the default method).
-fn shape_default(a: f64) -> Shape {
-    series::shape(a).unwrap_or_else(|| bessel::shape(a))
-}
-
-fn shape_with(method: Method, a: f64) -> Shape {
+/// The shape and its normalisation at finite a by `method`; `None` is the default choice per
+/// region: the series where they apply, else the continued fraction (a < 0) or the quadrature
+/// (a > 0; four Bessel calls cost more, see the module docs).
+fn normalised_with(method: Option<Method>, a: f64) -> Normalised {
     match method {
-        Method::Bessel => shape_default(a),
-        Method::Moments => moments::shape(a),
+        Some(Method::Moments) => moments::normalised(a),
+        Some(Method::Bessel) => series::normalised(a).unwrap_or_else(|| bessel::normalised(a)),
+        None => series::normalised(a).unwrap_or_else(|| {
+            if a > 0.0 {
+                moments::normalised(a)
+            } else {
+                bessel::normalised(a)
+            }
+        }),
     }
 }
 
-/// The scaled order parameter η̄_s(δ) (n1–n4) by `method`.
-///
-/// Limits: η̄_s(−∞) = 0, η̄_s(+∞) = +∞ (n7); NaN for NaN.
-pub fn eta_s_with(method: Method, delta: f64) -> f64 {
+/// The shape at finite a by `method` ([`normalised_with`] without the normalisation where it
+/// costs extra: the K form for a < 0).
+fn shape_with(method: Option<Method>, a: f64) -> Shape {
+    if a < 0.0 && method != Some(Method::Moments) && series::normalised(a).is_none() {
+        return bessel::normal_shape(a);
+    }
+    normalised_with(method, a).shape
+}
+
+/// η̄_s(δ) by `method` (`None`: the default choice per region).
+fn eta(method: Option<Method>, delta: f64) -> f64 {
     if delta.is_nan() || delta == f64::INFINITY {
         return delta;
     }
@@ -112,19 +140,8 @@ pub fn eta_s_with(method: Method, delta: f64) -> f64 {
     sqrt_b() * shape_with(method, scaled_a(delta)).mean
 }
 
-/// The scaled order parameter in the critical domain (n1–n4),
-/// η̄_s(δ) = √B(0) ∫₀^∞ u^(3/2) e^(−(u−2z)²/2) du / ∫₀^∞ u^(1/2) e^(−(u−2z)²/2) du,
-/// z = δ/(2γ*′(0)√B(0)).
-///
-/// Domain: every δ, with η̄_s(−∞) = 0 and η̄_s(+∞) = +∞ (n7: η̄_s ≈ n1*(0)/|δ| as δ → −∞,
-/// √λ1 at 0, δ/γ*′(0) as δ → +∞). Accuracy: relative error ≤ 1e-12 (measured ≤ 1e-15 for
-/// |δ| ≤ 1e4 against the mpmath table).
-pub fn eta_s(delta: f64) -> f64 {
-    eta_s_with(Method::Bessel, delta)
-}
-
-/// The width Δη_s(δ) (n6) by `method`. Limits: 0 at δ = −∞, √B(0) at +∞ (n7.2); NaN for NaN.
-pub fn width_with(method: Method, delta: f64) -> f64 {
+/// Δη_s(δ) by `method` (`None`: the default choice per region).
+fn spread(method: Option<Method>, delta: f64) -> f64 {
     if delta.is_nan() {
         return delta;
     }
@@ -137,17 +154,8 @@ pub fn width_with(method: Method, delta: f64) -> f64 {
     sqrt_b() * shape_with(method, scaled_a(delta)).var.sqrt()
 }
 
-/// The width of the critical distribution (n6),
-/// Δη_s(δ) = [(n1*(0) + δ η̄_s)/γ*′(0) − η̄_s²]^(1/2) = √B(0) (Var u)^(1/2).
-///
-/// Computed without the cancellation of (n6) as δ → −∞ (where Δη_s ≈ √(2/3) n1*(0)/|δ|).
-/// Domain: every δ; 0 at δ = −∞ and √B(0) at +∞ (n7.2). Accuracy: relative error ≤ 1e-11.
-pub fn width(delta: f64) -> f64 {
-    width_with(Method::Bessel, delta)
-}
-
-/// The normalised critical distribution P*_s(x) (eq. "new") by `method`; see [`p_star`].
-pub fn p_star_with(method: Method, delta: f64, x: f64) -> f64 {
+/// P*_s(x) by `method` (`None`: the default choice per region).
+fn shape_density(method: Option<Method>, delta: f64, x: f64) -> f64 {
     if delta.is_nan() || x.is_nan() {
         return f64::NAN;
     }
@@ -162,23 +170,60 @@ pub fn p_star_with(method: Method, delta: f64, x: f64) -> f64 {
     if delta == f64::INFINITY {
         return if x == 1.0 { f64::INFINITY } else { 0.0 };
     }
-    let shape = shape_with(method, scaled_a(delta));
-    shape.p_star(x)
+    normalised_with(method, scaled_a(delta)).p_star(x)
+}
+
+/// The scaled order parameter in the critical domain (n1–n4),
+/// η̄_s(δ) = √B(0) ∫₀^∞ u^(3/2) e^(−(u−2z)²/2) du / ∫₀^∞ u^(1/2) e^(−(u−2z)²/2) du,
+/// z = δ/(2γ*′(0)√B(0)).
+///
+/// Domain: every δ, with η̄_s(−∞) = 0 and η̄_s(+∞) = +∞ (n7: η̄_s ≈ n1*(0)/|δ| as δ → −∞,
+/// √λ1 at 0, δ/γ*′(0) as δ → +∞); NaN for NaN. Accuracy: relative error ≤ 1e-12 (measured
+/// ≤ 2.1e-15 against the mpmath table over δ ∈ [−1e4, 1e4]).
+pub fn eta_s(delta: f64) -> f64 {
+    eta(None, delta)
+}
+
+/// η̄_s(δ) by a chosen `method` (see [`eta_s`]); both methods meet the same accuracy target.
+pub fn eta_s_with(method: Method, delta: f64) -> f64 {
+    eta(Some(method), delta)
+}
+
+/// The width of the critical distribution (n6),
+/// Δη_s(δ) = [(n1*(0) + δ η̄_s)/γ*′(0) − η̄_s²]^(1/2) = √B(0) (Var u)^(1/2).
+///
+/// Computed without the cancellation of (n6) as δ → −∞ (where Δη_s ≈ √(2/3) n1*(0)/|δ|).
+/// Domain: every δ; 0 at δ = −∞ and √B(0) at +∞ (n7.2); NaN for NaN. Accuracy: relative error
+/// ≤ 1e-11 (measured ≤ 8.8e-15 against the mpmath table over δ ∈ [−1e4, 1e4]).
+pub fn width(delta: f64) -> f64 {
+    spread(None, delta)
+}
+
+/// Δη_s(δ) by a chosen `method` (see [`width`]).
+pub fn width_with(method: Method, delta: f64) -> f64 {
+    spread(Some(method), delta)
 }
 
 /// The shape of the stationary distribution in the critical domain, normalised to mean 1
 /// (eq. "new"): P*_s(x) = η̄_s 𝒫_s(x η̄_s)
 /// ∝ x^(1/2) exp[−(x η̄_s/√B(0) − 2z)²/2], with ∫₀^∞ P*_s dx = 1 and ∫₀^∞ x P*_s dx = 1.
 ///
-/// Domain: every δ and x (0 for x ≤ 0 and x = +∞). Limits (n13): at δ = −∞ the
+/// Domain: every δ and x (0 for x ≤ 0 and x = +∞; NaN for NaN). Limits (n13): at δ = −∞ the
 /// Maxwell–Boltzmann form 3(3x/(2π))^(1/2) e^(−3x/2); at δ = +∞ the distribution is the Dirac
 /// mass at x = 1 (the pointwise limit: +∞ at x = 1, 0 elsewhere); for large finite δ it
 /// approaches (2/π)^(1/2) z e^(−2z²(x−1)²).
 ///
 /// Accuracy: relative error ≤ 1e-10 where P*_s ≥ 2.2e-308 (f64::MIN_POSITIVE); below that the
-/// value is the subnormal rounding of the exponential, and 0 where it underflows.
+/// value is the subnormal rounding of the exponential, and 0 where it underflows. Measured
+/// ≤ 1.4e-13 against the mpmath table (the largest errors are in the far tails, where the
+/// exponent is ~ −700 and its rounding is amplified 700-fold).
 pub fn p_star(delta: f64, x: f64) -> f64 {
-    p_star_with(Method::Bessel, delta, x)
+    shape_density(None, delta, x)
+}
+
+/// P*_s(x) by a chosen `method` (see [`p_star`]).
+pub fn p_star_with(method: Method, delta: f64, x: f64) -> f64 {
+    shape_density(Some(method), delta, x)
 }
 
 /// The order parameter in the critical domain of the kinetic theory (n8):
@@ -207,14 +252,15 @@ pub fn phi_s_critical(xi: f64, h: f64) -> f64 {
     series::phi_far(dxi, h).unwrap_or(f64::NAN)
 }
 
-impl Shape {
+impl Normalised {
     /// P*_s(x) for x > 0 finite.
     fn p_star(&self, x: f64) -> f64 {
-        let m = self.mean;
-        let a = self.a;
+        let Shape {
+            a, mean: m, excess, ..
+        } = self.shape;
         // −(x m − a)²/2, written for each sign of a without the large cancelling terms.
         let exponent = if a > 0.0 {
-            let t = x * self.excess + (x - 1.0) * a;
+            let t = x * excess + (x - 1.0) * a;
             -0.5 * t * t
         } else {
             let xm = x * m;

@@ -135,6 +135,34 @@ fn bessel_and_moments_agree_over_the_whole_range() {
     );
 }
 
+#[test]
+fn complex_bessel_accuracy() {
+    // The Bessel crate this module relies on, at the orders and arguments it is used with.
+    use complex_bessel::{besseli_scaled, besselk_scaled};
+    use num_complex::Complex;
+    let (mut worst_i, mut worst_k) = (0.0_f64, 0.0_f64);
+    for c in cases("critical")
+        .into_iter()
+        .filter(|c| c["kind"] == "bessel")
+    {
+        let (nu, x) = (num(&c["nu"]), num(&c["x"]));
+        let i = besseli_scaled(nu, Complex::new(x, 0.0))
+            .expect("in the crate's domain")
+            .re;
+        let k = besselk_scaled(nu, Complex::new(x, 0.0))
+            .expect("in the crate's domain")
+            .re;
+        worst_i = worst_i.max(rel_err(i, num(&c["i_scaled"])));
+        worst_k = worst_k.max(rel_err(k, num(&c["k_scaled"])));
+    }
+    eprintln!("complex-bessel: max rel err e^-x I {worst_i:.2e}, e^x K {worst_k:.2e}");
+    // The figures stated in critical/bessel.rs.
+    assert!(
+        worst_i <= 4e-14 && worst_k <= 4e-14,
+        "I {worst_i:e}, K {worst_k:e}"
+    );
+}
+
 /// The table's value of a column at an exact δ.
 fn table_value(delta: f64, column: &str) -> f64 {
     cases("critical")
@@ -276,35 +304,40 @@ fn p_star_is_normalised_with_unit_mean() {
     }
 }
 
-/// The δ at the branch switches of the default and Bessel methods: a = −10, −2, 1, 12.
-fn switches() -> [f64; 4] {
-    [-10.0, -2.0, 1.0, 12.0].map(|a| a * GAMMA_PRIME_0 * B_0.sqrt())
+/// The δ at every branch switch: a = −10, −2, 1, 12 (series, continued fraction, Bessel forms,
+/// quadrature) and a = 0, 10 (the quadrature's ranges).
+fn switches() -> [f64; 6] {
+    [-10.0, -2.0, 0.0, 1.0, 10.0, 12.0].map(|a| a * GAMMA_PRIME_0 * B_0.sqrt())
 }
 
 #[test]
 fn continuous_at_every_branch_switch() {
-    for method in [Method::Bessel, Method::Moments] {
+    type PStar = fn(f64, f64) -> f64;
+    let p_stars: [PStar; 3] = [
+        p_star,
+        |d, x| p_star_with(Method::Bessel, d, x),
+        |d, x| p_star_with(Method::Moments, d, x),
+    ];
+    for ((name, eta, wid), p) in methods().into_iter().zip(p_stars) {
         for d0 in switches() {
-            let mut d = d0;
+            // 16 steps of one ulp across the switch (for a = 0: across ±1e-300).
+            let mut prev = if d0 == 0.0 { -1e-300 } else { d0 };
             for _ in 0..8 {
-                d = d.next_down();
+                prev = prev.next_down();
             }
-            let mut prev = d;
+            let w = width(d0) / eta_s(d0);
             for _ in 0..16 {
-                let next = prev.next_up();
+                let next = if prev == -1e-300 {
+                    1e-300
+                } else {
+                    prev.next_up()
+                };
                 let jump = |f: &dyn Fn(f64) -> f64| rel_err(f(next), f(prev));
-                assert!(
-                    jump(&|d| eta_s_with(method, d)) <= TOL_ETA,
-                    "{method:?} η̄ at {next:e}"
-                );
-                assert!(
-                    jump(&|d| width_with(method, d)) <= TOL_WIDTH,
-                    "{method:?} Δη at {next:e}"
-                );
-                let w = width(d0) / eta_s(d0);
+                assert!(jump(&eta) <= TOL_ETA, "{name} η̄ jumps at {next:e}");
+                assert!(jump(&wid) <= TOL_WIDTH, "{name} Δη jumps at {next:e}");
                 for x in [1.0 - w, 1.0, 1.0 + 2.0 * w] {
-                    let p = jump(&|d| p_star_with(method, d, x));
-                    assert!(p <= TOL_P, "{method:?} P*({next:e}, {x})");
+                    let j = jump(&|d| p(d, x));
+                    assert!(j <= TOL_P, "{name} P*(·, {x}) jumps at {next:e}");
                 }
                 prev = next;
             }
@@ -354,5 +387,43 @@ proptest! {
         prop_assert!(w.is_finite() && w > 0.0);
         let p = p_star(d1, x);
         prop_assert!(p.is_finite() && p >= 0.0);
+    }
+}
+
+/// Timing per call of each method in each region (run with
+/// `cargo test --release -p hcs-model --test critical -- --ignored --nocapture timing`).
+#[test]
+#[ignore]
+fn timing() {
+    let regions = [
+        ("normal series, a <= -10", -1e3),
+        ("continued fraction, -10 < a < -2", -2.0),
+        ("Taylor, -2 <= a <= 1", 0.1),
+        ("I form / quadrature, 1 < a < 12", 3.0),
+        ("ordered series, a >= 12", 1e3),
+    ];
+    let evals: [(&str, Eval); 6] = [
+        ("width default", width),
+        ("width bessel", |d| width_with(Method::Bessel, d)),
+        ("width moments", |d| width_with(Method::Moments, d)),
+        ("P* default", |d| p_star(d, 1.1)),
+        ("P* bessel", |d| p_star_with(Method::Bessel, d, 1.1)),
+        ("P* moments", |d| p_star_with(Method::Moments, d, 1.1)),
+    ];
+    for (name, delta) in regions {
+        for (label, f) in evals {
+            let n = 20_000;
+            let mut best = f64::INFINITY;
+            for _ in 0..5 {
+                let start = std::time::Instant::now();
+                let mut sink = 0.0;
+                for i in 0..n {
+                    sink += f(delta * (1.0 + 1e-9 * i as f64));
+                }
+                assert!(sink.is_finite());
+                best = best.min(start.elapsed().as_nanos() as f64 / n as f64);
+            }
+            eprintln!("{name:34} {label:14} {best:7.0} ns/call (best of 5)");
+        }
     }
 }

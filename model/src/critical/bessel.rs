@@ -1,4 +1,5 @@
-//! The Bessel forms (n2–n4) of the critical shape for 1 < |a| < 12 (a = 2z, x = z² = a²/4).
+//! The Bessel forms (n2–n4) of the critical shape, used for 1 < a < 12 and −10 < a < −2
+//! (a = 2z, x = z² = a²/4).
 //!
 //! The recurrences I_(ν−1) − I_(ν+1) = (2ν/x) I_ν and K_(ν+1) − K_(ν−1) = (2ν/x) K_ν
 //! (DLMF 10.29.1) remove the orders ±5/4 and ±7/4 from Ψ1 (n3). With
@@ -8,7 +9,8 @@
 //! - z > 0: Ψ1 = 8z² Ψ2 + 2C1, hence ⟨u⟩ = Ψ1/(4zΨ2) = a + s with s = C1/(a(C1 + C3));
 //! - z < 0: Ψ1 = 8z² Ψ2 + 2K_(1/4), hence s = K_(1/4)/(b(K_(3/4) − K_(1/4))), b = −a;
 //!
-//! in which the cancellation of (n3) near z = 0 has been done exactly. The normalisations are
+//! in which the cancellation of (n3) near z = 0 has been done exactly. I_(−ν) comes from
+//! I_(−ν) = I_ν + (2/π) sin(νπ) K_ν (DLMF 10.27.2), all terms positive. The normalisations are
 //! M_(1/2)(a) = (π/√2) z^(3/2) e^(−z²) Ψ2 (z > 0) and
 //! e^(a²/2) M_(1/2)(a) = |z|^(3/2) e^(z²) (K_(3/4) − K_(1/4)) (z < 0), from DLMF 12.7.10 and
 //! 12.5.1 (checked in mpmath to 40 digits). Only exponentially scaled functions appear
@@ -16,16 +18,17 @@
 //!
 //! For z < 0 the difference K_(3/4) − K_(1/4) = K_(3/4)/(4x) (1 + O(1/x)) loses a factor 4x,
 //! m = s − b a further b²/(2m s) and V = 3/2 − m s another b²: with complex-bessel's K (errors
-//! up to 2e-14 near x = 1.7) this form was measured 1.6e-12 off in η̄_s and 3e-11 in Δη_s at
+//! up to 4e-14 near x = 1.7) this form was measured 1.6e-12 off in η̄_s and 3e-11 in Δη_s at
 //! δ ≈ −1.2 and −4.2, above the targets. So for z < 0 the K form gives only the normalisation
 //! (P*_s needs 1e-10), and m and V come from the continued fraction of the same three-term
 //! recurrence ([`normal_fraction`]).
 //!
-//! The functions come from the complex-bessel crate (Amos' algorithm 644). Measured against
-//! mpmath at the orders ±1/4, ±3/4 for x ∈ [1e-6, 1e4]: relative error ≤ 4e-14 (I, worst near
-//! x = 17) and ≤ 2e-14 (K, worst near x = 1.7); ≈ 0.3 µs (K) and 0.7 µs (I) per call.
+//! The functions come from the complex-bessel crate (Amos' algorithm 644), measured against
+//! mpmath at the orders 1/4, 3/4 for x ∈ [1e-6, 1e4] by the test `complex_bessel_accuracy` in
+//! `model/tests/critical.rs`: relative error ≤ 4e-14 for e^(−x) I_ν (worst near x = 17) and
+//! ≤ 4e-14 for e^x K_ν (worst near x = 1.7); ≈ 0.3 µs (K) and 0.7 µs (I) per call.
 
-use super::Shape;
+use super::{Normalised, Shape};
 use complex_bessel::{besseli_scaled, besselk_scaled};
 use num_complex::Complex;
 
@@ -43,35 +46,57 @@ fn k_scaled(nu: f64, x: f64) -> f64 {
     besselk_scaled(nu, Complex::new(x, 0.0)).map_or(f64::NAN, |c| c.re)
 }
 
-/// The shape at a ≠ 0 by the Bessel forms: I for a > 0, K (normalisation) and the continued
-/// fraction for a < 0. Used for 1 < a < 12 and −10 < a < −2 (see the module docs); valid for
-/// 0 < |a| ≤ 1e4.
-pub(super) fn shape(a: f64) -> Shape {
+/// The shape at a < 0 from [`normal_fraction`], without the normalisation (which needs two K
+/// calls). Used for −10 < a < −2; valid for −1e4 ≤ a < 0.
+pub(super) fn normal_shape(a: f64) -> Shape {
+    let b = -a;
+    let (mean, var) = normal_fraction(b);
+    Shape {
+        a,
+        mean,
+        excess: b + mean,
+        var,
+    }
+}
+
+/// The shape with its normalisation at a ≠ 0: the I form for a > 0 (used for 1 < a < 12), the
+/// continued fraction and the K form for a < 0 (used for −10 < a < −2).
+pub(super) fn normalised(a: f64) -> Normalised {
+    if a > 0.0 {
+        ordered_side(a)
+    } else {
+        let z = 0.5 * a;
+        let x = z * z;
+        let diff = k_scaled(0.75, x) - k_scaled(0.25, x);
+        Normalised {
+            shape: normal_shape(a),
+            ln_norm: 1.5 * (-z).ln() + diff.ln(),
+        }
+    }
+}
+
+/// √2/π = (2/π) sin(π/4) = (2/π) sin(3π/4) (mpmath).
+const SQRT2_OVER_PI: f64 = 0.450_158_158_078_553_03;
+
+/// The I form at a > 0, with I_(−ν) = I_ν + (2/π) sin(νπ) K_ν (DLMF 10.27.2), so that four
+/// calls give C1 and C3 (a sum of positive terms: no cancellation).
+fn ordered_side(a: f64) -> Normalised {
     let z = 0.5 * a;
     let x = z * z;
-    if a > 0.0 {
-        let c1 = i_scaled(0.25, x) + i_scaled(-0.25, x);
-        let c3 = i_scaled(0.75, x) + i_scaled(-0.75, x);
-        let excess = c1 / (a * (c1 + c3));
-        let mean = a + excess;
-        Shape {
+    // e^(−x) I_(−ν) = e^(−x) I_ν + (√2/π) e^(−2x) (e^x K_ν) for ν = 1/4, 3/4.
+    let decay = SQRT2_OVER_PI * (-2.0 * x).exp();
+    let c1 = 2.0 * i_scaled(0.25, x) + decay * k_scaled(0.25, x);
+    let c3 = 2.0 * i_scaled(0.75, x) + decay * k_scaled(0.75, x);
+    let excess = c1 / (a * (c1 + c3));
+    let mean = a + excess;
+    Normalised {
+        shape: Shape {
             a,
             mean,
             excess,
             var: 1.5 - mean * excess,
-            ln_norm: LN_PI_OVER_SQRT2 + 1.5 * z.ln() + (c1 + c3).ln(),
-        }
-    } else {
-        let b = -a;
-        let (mean, var) = normal_fraction(b);
-        let diff = k_scaled(0.75, x) - k_scaled(0.25, x);
-        Shape {
-            a,
-            mean,
-            excess: b + mean,
-            var,
-            ln_norm: 1.5 * (-z).ln() + diff.ln(),
-        }
+        },
+        ln_norm: LN_PI_OVER_SQRT2 + 1.5 * z.ln() + (c1 + c3).ln(),
     }
 }
 

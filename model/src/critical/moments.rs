@@ -13,7 +13,7 @@
 //! there is no cancellation anywhere; the error of m enters V only at second order.
 //! Domain: finite a with |a| ≤ 1e100.
 
-use super::Shape;
+use super::{Normalised, Shape};
 use crate::quadrature::GaussLegendre;
 use std::sync::OnceLock;
 
@@ -38,8 +38,8 @@ struct Node {
     w_over_u: f64,
 }
 
-/// The shape at finite a by quadrature.
-pub(super) fn shape(a: f64) -> Shape {
+/// The shape and its normalisation at finite a by quadrature.
+pub(super) fn normalised(a: f64) -> Normalised {
     let half_width = (2.0 * EXPONENT_DROP).sqrt();
     let root_a = a.max(0.0).sqrt();
     // The range in v and v_lo − √a.
@@ -102,11 +102,13 @@ pub(super) fn shape(a: f64) -> Shape {
             / sum_w;
         (mean, var)
     };
-    Shape {
-        a,
-        mean,
-        excess,
-        var,
+    Normalised {
+        shape: Shape {
+            a,
+            mean,
+            excess,
+            var,
+        },
         ln_norm: sum_w.ln(),
     }
 }

@@ -34,7 +34,7 @@
 //! So η̄_s = √B (a + s) → δ/γ*′(0) and Δη_s → √B(0) (n7, n7.2). 24 terms give relative error
 //! < 1e-17 for a ≥ 12.
 
-use super::Shape;
+use super::{Normalised, Shape};
 use crate::kinetic::{B_0, GAMMA_PRIME_0};
 
 /// The Taylor series is used for −2 ≤ a ≤ 1: further out on the ordered side it needs many
@@ -48,7 +48,7 @@ pub(super) const NORMAL_MIN: f64 = 10.0;
 pub(super) const ORDERED_MIN: f64 = 12.0;
 
 /// The shape from a series, where one applies (−2 ≤ a ≤ 1, a ≤ −10 or a ≥ 12).
-pub(super) fn shape(a: f64) -> Option<Shape> {
+pub(super) fn normalised(a: f64) -> Option<Normalised> {
     if (-TAYLOR_NEG..=TAYLOR_POS).contains(&a) {
         Some(taylor(a))
     } else if a <= -NORMAL_MIN {
@@ -68,7 +68,7 @@ const MU: [f64; 3] = [
 ];
 
 /// The Taylor series T_(−1/2), T_(1/2), T_(3/2) at −2 ≤ a ≤ 1.
-fn taylor(a: f64) -> Shape {
+fn taylor(a: f64) -> Normalised {
     // c_j = μ_(j − 1/2), c_(j+2) = (j + 1/2) c_j; term_k = a^k/k!.
     let mut c = MU;
     let mut term = 1.0;
@@ -88,11 +88,13 @@ fn taylor(a: f64) -> Shape {
     let mean = t_p / t_h;
     let excess = 0.5 * t_m / t_h;
     let ln_t = t_h.ln();
-    Shape {
-        a,
-        mean,
-        excess,
-        var: 1.5 - mean * excess,
+    Normalised {
+        shape: Shape {
+            a,
+            mean,
+            excess,
+            var: 1.5 - mean * excess,
+        },
         ln_norm: if a > 0.0 { ln_t - 0.5 * a * a } else { ln_t },
     }
 }
@@ -108,27 +110,31 @@ const LN_GAMMA_3_2: f64 = -0.120_782_237_635_245_22;
 const LN_SQRT_2PI: f64 = 0.918_938_533_204_672_8;
 
 /// The normal-phase expansion at a = −b, b ≥ 10.
-fn normal_phase(b: f64) -> Shape {
+fn normal_phase(b: f64) -> Normalised {
     let y = (1.0 / b) / b;
     let mean = 1.5 * horner(&MEAN_NEG, y) / b;
-    Shape {
-        a: -b,
-        mean,
-        excess: b + mean,
-        var: horner(&VAR_NEG, y) * y,
+    Normalised {
+        shape: Shape {
+            a: -b,
+            mean,
+            excess: b + mean,
+            var: horner(&VAR_NEG, y) * y,
+        },
         ln_norm: LN_GAMMA_3_2 - 1.5 * b.ln() + horner(&NORM_NEG, y).ln(),
     }
 }
 
 /// The ordered-phase expansion at a ≥ 12.
-fn ordered_phase(a: f64) -> Shape {
+fn ordered_phase(a: f64) -> Normalised {
     let y = (1.0 / a) / a;
     let excess = horner(&EXCESS_POS, y) / a;
-    Shape {
-        a,
-        mean: a + excess,
-        excess,
-        var: horner(&VAR_POS, y),
+    Normalised {
+        shape: Shape {
+            a,
+            mean: a + excess,
+            excess,
+            var: horner(&VAR_POS, y),
+        },
         ln_norm: LN_SQRT_2PI + 0.5 * a.ln() + horner(&NORM_POS, y).ln(),
     }
 }
