@@ -38,17 +38,18 @@
 //! 1 < a < 12, the quadrature (1.5–2.8 µs) rather than the I form's four Bessel calls
 //! (3.3–4.5 µs).
 //!
-//! Accuracy (relative, against the mpmath table `assets/reference/critical.json`,
-//! 120 δ in [−1e4, 1e4] incl. every branch switch, and 224 P*_s points): η̄_s ≤ 2.1e-15,
-//! Δη_s ≤ 8.8e-15, P*_s ≤ 1.4e-13 for both methods and the default; the two methods agree to
-//! 7.8e-15, 3.2e-14 and 3.5e-13 on 2001 δ over [−1e4, 1e4]. The targets are 1e-12, 1e-11 and
-//! 1e-10.
+//! Accuracy (relative, against the mpmath table `assets/reference/critical.json`: 120 δ in
+//! [−1e4, 1e4] incl. every branch switch, and 224 P*_s points): default η̄_s ≤ 2.1e-15,
+//! Δη_s ≤ 8.8e-15, P*_s ≤ 9.6e-14; Bessel 2.1e-15, 8.8e-15, 1.4e-13; Moments 1.1e-15, 8.1e-16,
+//! 7.9e-13 (P*_s at x = 50, δ = −1, where the exponent −(x⟨u⟩ − a)²/2 ≈ −360 amplifies the
+//! rounding of ⟨u⟩). The two methods agree to 7.8e-15, 3.2e-14 and 3.5e-13 on 2001 δ over
+//! [−1e4, 1e4]. The targets are 1e-12, 1e-11 and 1e-10.
 
 mod bessel;
 mod moments;
 mod series;
 
-use crate::kinetic::{B_0, GAMMA_PRIME_0};
+use crate::kinetic::{B_0, GAMMA_PRIME_0, N1_0};
 
 /// Γ(5/4)/Γ(3/4) = 0.73966877979715972307770531… (mpmath, 40 digits).
 const GAMMA_RATIO: f64 = 0.739_668_779_797_159_7;
@@ -81,8 +82,9 @@ struct Shape {
     mean: f64,
     /// s = m − a = ⟨1/u⟩/2 > 0.
     excess: f64,
-    /// V = Var u = 3/2 − m s.
-    var: f64,
+    /// √V, the standard deviation of u (V = Var u = 3/2 − m s), kept as a root so that it does
+    /// not underflow for |a| > 1e154.
+    sd: f64,
 }
 
 /// A [`Shape`] with the normalisation that P*_s needs.
@@ -129,48 +131,68 @@ fn shape_with(method: Option<Method>, a: f64) -> Shape {
     normalised_with(method, a).shape
 }
 
+/// Where δ lies: at finite a = δ/(γ′√B), or in one of the limits δ → ±∞ (reached also by
+/// finite |δ| > 8e307, where a overflows); NaN is nowhere.
+enum Place {
+    Finite(f64),
+    NormalLimit,
+    OrderedLimit,
+    Nowhere,
+}
+
+fn place(delta: f64) -> Place {
+    let a = scaled_a(delta);
+    if a.is_nan() {
+        Place::Nowhere
+    } else if a == f64::NEG_INFINITY {
+        Place::NormalLimit
+    } else if a == f64::INFINITY {
+        Place::OrderedLimit
+    } else {
+        Place::Finite(a)
+    }
+}
+
 /// η̄_s(δ) by `method` (`None`: the default choice per region).
 fn eta(method: Option<Method>, delta: f64) -> f64 {
-    if delta.is_nan() || delta == f64::INFINITY {
-        return delta;
+    match place(delta) {
+        Place::Nowhere => f64::NAN,
+        Place::Finite(a) => sqrt_b() * shape_with(method, a).mean,
+        // n1*(0)/|δ| (n7), exact to rounding for |δ| > 8e307; 0 at δ = −∞.
+        Place::NormalLimit => N1_0 / delta.abs(),
+        Place::OrderedLimit => f64::INFINITY,
     }
-    if delta == f64::NEG_INFINITY {
-        return 0.0;
-    }
-    sqrt_b() * shape_with(method, scaled_a(delta)).mean
 }
 
 /// Δη_s(δ) by `method` (`None`: the default choice per region).
 fn spread(method: Option<Method>, delta: f64) -> f64 {
-    if delta.is_nan() {
-        return delta;
+    match place(delta) {
+        Place::Nowhere => f64::NAN,
+        Place::Finite(a) => sqrt_b() * shape_with(method, a).sd,
+        // √(2/3) n1*(0)/|δ| (n7.2); 0 at δ = −∞.
+        Place::NormalLimit => (2.0_f64 / 3.0).sqrt() * N1_0 / delta.abs(),
+        Place::OrderedLimit => sqrt_b(),
     }
-    if delta == f64::INFINITY {
-        return sqrt_b();
-    }
-    if delta == f64::NEG_INFINITY {
-        return 0.0;
-    }
-    sqrt_b() * shape_with(method, scaled_a(delta)).var.sqrt()
 }
 
 /// P*_s(x) by `method` (`None`: the default choice per region).
 fn shape_density(method: Option<Method>, delta: f64, x: f64) -> f64 {
-    if delta.is_nan() || x.is_nan() {
+    if x.is_nan() {
         return f64::NAN;
     }
-    if x <= 0.0 || x == f64::INFINITY {
-        return 0.0;
+    match place(delta) {
+        Place::Nowhere => f64::NAN,
+        _ if x <= 0.0 || x == f64::INFINITY => 0.0,
+        Place::Finite(a) => normalised_with(method, a).p_star(x),
+        Place::NormalLimit => {
+            // 3 (3x/(2π))^(1/2) e^(−3x/2) (n13), in logs so that large x underflows cleanly.
+            const LN_3_SQRT_3_OVER_2PI: f64 = 0.728_979_899_797_491_9;
+            (LN_3_SQRT_3_OVER_2PI + 0.5 * x.ln() - 1.5 * x).exp()
+        }
+        // The Dirac mass at x = 1, pointwise.
+        Place::OrderedLimit if x == 1.0 => f64::INFINITY,
+        Place::OrderedLimit => 0.0,
     }
-    if delta == f64::NEG_INFINITY {
-        // 3 (3x/(2π))^(1/2) e^(−3x/2) (n13), in logs so that large x underflows cleanly.
-        const LN_3_SQRT_3_OVER_2PI: f64 = 0.728_979_899_797_491_9;
-        return (LN_3_SQRT_3_OVER_2PI + 0.5 * x.ln() - 1.5 * x).exp();
-    }
-    if delta == f64::INFINITY {
-        return if x == 1.0 { f64::INFINITY } else { 0.0 };
-    }
-    normalised_with(method, scaled_a(delta)).p_star(x)
 }
 
 /// The scaled order parameter in the critical domain (n1–n4),
@@ -215,8 +237,8 @@ pub fn width_with(method: Method, delta: f64) -> f64 {
 ///
 /// Accuracy: relative error ≤ 1e-10 where P*_s ≥ 2.2e-308 (f64::MIN_POSITIVE); below that the
 /// value is the subnormal rounding of the exponential, and 0 where it underflows. Measured
-/// ≤ 1.4e-13 against the mpmath table (the largest errors are in the far tails, where the
-/// exponent is ~ −700 and its rounding is amplified 700-fold).
+/// ≤ 9.6e-14 against the mpmath table (the largest errors are in the far tails, where the
+/// exponent is large and its rounding is amplified by its size).
 pub fn p_star(delta: f64, x: f64) -> f64 {
     shape_density(None, delta, x)
 }

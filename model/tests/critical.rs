@@ -305,9 +305,9 @@ fn p_star_is_normalised_with_unit_mean() {
 }
 
 /// The δ at every branch switch: a = −10, −2, 1, 12 (series, continued fraction, Bessel forms,
-/// quadrature) and a = 0, 10 (the quadrature's ranges).
-fn switches() -> [f64; 6] {
-    [-10.0, -2.0, 0.0, 1.0, 10.0, 12.0].map(|a| a * GAMMA_PRIME_0 * B_0.sqrt())
+/// quadrature) and a = 0, 10, 20 (the quadrature's ranges and substitutions).
+fn switches() -> [f64; 7] {
+    [-10.0, -2.0, 0.0, 1.0, 10.0, 12.0, 20.0].map(|a| a * GAMMA_PRIME_0 * B_0.sqrt())
 }
 
 #[test]
@@ -341,6 +341,64 @@ fn continuous_at_every_branch_switch() {
                 }
                 prev = next;
             }
+        }
+    }
+}
+
+#[test]
+fn far_outside_the_table_the_limits_hold() {
+    // |δ| up to f64::MAX (a overflows past 8e307) and down to the smallest subnormal: the
+    // corrections to (n7), (n7.2), (n13) are O(1/δ²), far below the targets here.
+    let sqrt_2_3 = (2.0_f64 / 3.0).sqrt();
+    let mb = 3.0 * (3.0 / (2.0 * std::f64::consts::PI)).sqrt() * (-1.5_f64).exp();
+    for ((name, eta, wid), method) in
+        methods()
+            .into_iter()
+            .zip([None, Some(Method::Bessel), Some(Method::Moments)])
+    {
+        let p = |d: f64, x: f64| method.map_or_else(|| p_star(d, x), |m| p_star_with(m, d, x));
+        for delta in [-1e20, -1e100, -1e300, -f64::MAX] {
+            assert!(
+                rel_err(eta(delta) * -delta, N1_0) <= TOL_ETA,
+                "{name} η̄({delta:e})"
+            );
+            assert!(
+                rel_err(wid(delta) * -delta, sqrt_2_3 * N1_0) <= TOL_WIDTH,
+                "{name} Δη({delta:e})"
+            );
+            assert!(
+                rel_err(p(delta, 1.0), mb) <= TOL_P,
+                "{name} P*({delta:e}, 1)"
+            );
+        }
+        for delta in [1e20, 1e100, 1e300] {
+            assert!(
+                rel_err(eta(delta), delta / GAMMA_PRIME_0) <= TOL_ETA,
+                "{name} η̄({delta:e})"
+            );
+            assert!(
+                rel_err(wid(delta), B_0.sqrt()) <= TOL_WIDTH,
+                "{name} Δη({delta:e})"
+            );
+            // The peak of the Gaussian limit of (n13): (2/π)^(1/2) z.
+            let z = delta / (2.0 * GAMMA_PRIME_0 * B_0.sqrt());
+            let peak = (2.0 / std::f64::consts::PI).sqrt() * z;
+            assert!(
+                rel_err(p(delta, 1.0), peak) <= TOL_P,
+                "{name} P*({delta:e}, 1)"
+            );
+        }
+        assert_eq!(eta(f64::MAX), f64::INFINITY, "{name}: δ/γ′ overflows");
+        assert_eq!(wid(f64::MAX), B_0.sqrt());
+        for delta in [5e-324, -5e-324] {
+            assert!(
+                rel_err(eta(delta), LAMBDA1.sqrt()) <= TOL_ETA,
+                "{name} η̄({delta:e})"
+            );
+            assert!(
+                rel_err(wid(delta), LAMBDA2.sqrt()) <= TOL_WIDTH,
+                "{name} Δη({delta:e})"
+            );
         }
     }
 }

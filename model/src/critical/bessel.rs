@@ -55,7 +55,7 @@ pub(super) fn normal_shape(a: f64) -> Shape {
         a,
         mean,
         excess: b + mean,
-        var,
+        sd: var.sqrt(),
     }
 }
 
@@ -94,7 +94,7 @@ fn ordered_side(a: f64) -> Normalised {
             a,
             mean,
             excess,
-            var: 1.5 - mean * excess,
+            sd: (1.5 - mean * excess).sqrt(),
         },
         ln_norm: LN_PI_OVER_SQRT2 + 1.5 * z.ln() + (c1 + c3).ln(),
     }

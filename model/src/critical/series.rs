@@ -93,7 +93,7 @@ fn taylor(a: f64) -> Normalised {
             a,
             mean,
             excess,
-            var: 1.5 - mean * excess,
+            sd: (1.5 - mean * excess).sqrt(),
         },
         ln_norm: if a > 0.0 { ln_t - 0.5 * a * a } else { ln_t },
     }
@@ -118,7 +118,7 @@ fn normal_phase(b: f64) -> Normalised {
             a: -b,
             mean,
             excess: b + mean,
-            var: horner(&VAR_NEG, y) * y,
+            sd: horner(&VAR_NEG, y).sqrt() / b,
         },
         ln_norm: LN_GAMMA_3_2 - 1.5 * b.ln() + horner(&NORM_NEG, y).ln(),
     }
@@ -133,7 +133,7 @@ fn ordered_phase(a: f64) -> Normalised {
             a,
             mean: a + excess,
             excess,
-            var: horner(&VAR_POS, y),
+            sd: horner(&VAR_POS, y).sqrt(),
         },
         ln_norm: LN_SQRT_2PI + 0.5 * a.ln() + horner(&NORM_POS, y).ln(),
     }
