@@ -67,8 +67,8 @@ pub enum Method {
     /// continued fraction of their recurrence, the Taylor series in a near δ = 0 and the
     /// asymptotic expansions in 1/a² for δ ≤ −4.47 and δ ≥ 5.37.
     Bessel,
-    /// Gauss–Legendre quadrature of the moments in (n1) (96 nodes in v = √u), for finite δ
-    /// with |δ| ≤ 1e100.
+    /// Gauss–Legendre quadrature of the moments in (n1) (96 nodes, in w ∝ √u for a < 20 and
+    /// in t = u − a beyond), for every finite δ.
     Moments,
 }
 
@@ -122,13 +122,18 @@ fn normalised_with(method: Option<Method>, a: f64) -> Normalised {
     }
 }
 
-/// The shape at finite a by `method` ([`normalised_with`] without the normalisation where it
-/// costs extra: the K form for a < 0).
+/// The shape at finite a by `method`, as [`normalised_with`] but without the normalisation
+/// where it costs extra (the K form for a < 0).
 fn shape_with(method: Option<Method>, a: f64) -> Shape {
-    if a < 0.0 && method != Some(Method::Moments) && series::normalised(a).is_none() {
-        return bessel::normal_shape(a);
+    if method == Some(Method::Moments) {
+        return moments::normalised(a).shape;
     }
-    normalised_with(method, a).shape
+    match series::normalised(a) {
+        Some(n) => n.shape,
+        None if a < 0.0 => bessel::normal_shape(a),
+        None if method.is_none() => moments::normalised(a).shape,
+        None => bessel::normalised(a).shape,
+    }
 }
 
 /// Where δ lies: at finite a = δ/(γ′√B), or in one of the limits δ → ±∞ (reached also by
@@ -263,15 +268,9 @@ pub fn phi_s_critical(xi: f64, h: f64) -> f64 {
     if h == 0.0 {
         return (dxi / GAMMA_PRIME_0).max(0.0);
     }
-    let root_h = h.sqrt();
-    let delta = dxi / root_h;
-    if delta.is_finite() {
-        if let Some(phi) = series::phi_far(dxi, h) {
-            return phi;
-        }
-        return root_h * eta_s(delta);
-    }
-    series::phi_far(dxi, h).unwrap_or(f64::NAN)
+    // |a| ≥ 10 (this includes every δ = (ξ* − 1)/√h that overflows) by the expansions in
+    // ξ* − 1 and h, else √h η̄_s(δ).
+    series::phi_far(dxi, h).unwrap_or_else(|| h.sqrt() * eta_s(dxi / h.sqrt()))
 }
 
 impl Normalised {
