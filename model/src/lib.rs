@@ -11,11 +11,15 @@
 //! - [`maxent`]: the maximum-entropy theory: φ_s, free energies, response functions (Sec. II).
 //! - [`diffusion`]: ω_D, D*, D*(s) and the mean square displacement (Sec. IV).
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
+//! - [`deterministic`]: the deterministic limit φ̄_0s(ξ*) of the kinetic theory (3.10).
 //! - [`critical`]: the critical domain: η̄_s(δ), Δη_s(δ), P*_s(x) and φ̄_s ≈ √h η̄_s (Sec. V.C).
+//! - [`erf`]: erf and erfc to about one ulp (fdlibm's rational approximations).
 #![forbid(unsafe_code)]
 
 pub mod critical;
+pub mod deterministic;
 pub mod diffusion;
+pub mod erf;
 pub mod kinetic;
 pub mod maxent;
 pub mod params;
