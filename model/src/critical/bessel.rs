@@ -47,7 +47,8 @@ fn k_scaled(nu: f64, x: f64) -> f64 {
 }
 
 /// The shape at a < 0 from [`normal_fraction`], without the normalisation (which needs two K
-/// calls). Used for −10 < a < −2; valid for −1e4 ≤ a < 0.
+/// calls). Used for −10 < a < −2; accurate for a ≤ −2 (the fraction converges slowly as
+/// a → 0).
 pub(super) fn normal_shape(a: f64) -> Shape {
     let b = -a;
     let (mean, var) = normal_fraction(b);
@@ -106,7 +107,7 @@ fn ordered_side(a: f64) -> Normalised {
 ///
 /// All terms are positive, so the fraction is evaluated backward without cancellation; the tail
 /// starts from the fixed point r = ν/(b + r). V = dm/da = −dm/db is carried along as a forward
-/// derivative, r′_ν = −ν(1 + r′_(ν+1))/(b + r_(ν+1))², again with no cancellation (|r′| < 1),
+/// derivative, r′_ν = −ν(1 + r′_(ν+1))/(b + r_(ν+1))², with little cancellation (|r′| < 1),
 /// where 3/2 − m s would lose a factor b². Measured against mpmath: relative error < 1e-15 in
 /// m and < 1e-14 in V for b ≥ 2 with ⌈250/b⌉ terms.
 fn normal_fraction(b: f64) -> (f64, f64) {
