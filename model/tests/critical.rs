@@ -163,6 +163,46 @@ fn complex_bessel_accuracy() {
     );
 }
 
+#[test]
+fn the_paper_s_bessel_forms_as_printed_agree() {
+    // (n2)–(n4) literally, with all eight orders, in double precision, where they do not yet
+    // cancel badly (|z| ≥ 0.7; for z < 0 the K combination loses ~|z|³, so |z| ≤ 1.5). The
+    // module evaluates them reduced by DLMF 10.29.1; this checks the reduction. The common
+    // exponential scaling cancels in Ψ1/Ψ2.
+    use complex_bessel::{besseli_scaled, besselk_scaled};
+    use num_complex::Complex;
+    let i = |nu: f64, x: f64| {
+        besseli_scaled(nu, Complex::new(x, 0.0))
+            .expect("in domain")
+            .re
+    };
+    let k = |nu: f64, x: f64| {
+        besselk_scaled(nu, Complex::new(x, 0.0))
+            .expect("in domain")
+            .re
+    };
+    for z in [-1.5, -1.0, -0.7, 0.7, 1.0, 1.5, 3.0, 5.0, 8.0_f64] {
+        let x = z * z;
+        let (psi1, psi2) = if z > 0.0 {
+            let psi2 = i(0.75, x) + i(-0.75, x) + i(0.25, x) + i(-0.25, x);
+            let s7 = i(1.75, x) + i(-1.75, x) + i(1.25, x) + i(-1.25, x);
+            ((3.0 + 6.0 * x) * psi2 + 2.0 * x * s7, psi2)
+        } else {
+            let psi2 = k(0.25, x) - k(0.75, x);
+            let s7 = k(1.75, x) + k(-0.25, x) - k(1.25, x) - k(-0.75, x);
+            ((3.0 + 4.0 * x) * psi2 + 2.0 * x * s7, psi2)
+        };
+        let printed = B_0.sqrt() * psi1 / (4.0 * z * psi2);
+        let delta = 2.0 * z * GAMMA_PRIME_0 * B_0.sqrt();
+        let e = rel_err(printed, eta_s(delta));
+        assert!(
+            e <= TOL_ETA,
+            "z = {z}: (n2) as printed {printed}, eta_s {}: {e:e}",
+            eta_s(delta)
+        );
+    }
+}
+
 /// The table's value of a column at an exact δ.
 fn table_value(delta: f64, column: &str) -> f64 {
     cases("critical")
