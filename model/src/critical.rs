@@ -42,7 +42,7 @@
 //! [−1e4, 1e4] incl. every branch switch, and 224 P*_s points): default η̄_s ≤ 2.1e-15,
 //! Δη_s ≤ 8.8e-15, P*_s ≤ 9.6e-14; Bessel 2.1e-15, 8.8e-15, 1.4e-13; Moments 1.1e-15, 8.1e-16,
 //! 7.9e-13 (P*_s at x = 50, δ = −1, where the exponent −(x⟨u⟩ − a)²/2 ≈ −360 amplifies the
-//! rounding of ⟨u⟩). The two methods agree to 7.8e-15, 3.2e-14 and 3.5e-13 on 2001 δ over
+//! rounding of ⟨u⟩). The two methods agree to 8.1e-15, 3.2e-14 and 3.6e-13 on 2001 δ over
 //! [−1e4, 1e4]. The targets are 1e-12, 1e-11 and 1e-10.
 
 mod bessel;
