@@ -13,8 +13,10 @@
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
 //! - [`deterministic`]: the deterministic limit φ̄_0s(ξ*) of the kinetic theory (3.10).
 //! - [`erf`]: erf and erfc to about one ulp (fdlibm's rational approximations).
+//! - [`critical`]: the critical domain: η̄_s(δ), Δη_s(δ), P*_s(x) and φ̄_s ≈ √h η̄_s (Sec. V.C).
 #![forbid(unsafe_code)]
 
+pub mod critical;
 pub mod deterministic;
 pub mod diffusion;
 pub mod erf;
