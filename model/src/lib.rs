@@ -14,12 +14,15 @@
 //! - [`deterministic`]: the deterministic limit φ̄_0s(ξ*) of the kinetic theory (3.10).
 //! - [`erf`]: erf and erfc to about one ulp (fdlibm's rational approximations).
 //! - [`critical`]: the critical domain: η̄_s(δ), Δη_s(δ), P*_s(x) and φ̄_s ≈ √h η̄_s (Sec. V.C).
+//! - [`fokker_planck`]: the Fokker–Planck equation (3.4) at finite h: stationary state, relaxation
+//!   rate, time evolution (finite volumes, Scharfetter–Gummel flux).
 #![forbid(unsafe_code)]
 
 pub mod critical;
 pub mod deterministic;
 pub mod diffusion;
 pub mod erf;
+pub mod fokker_planck;
 pub mod kinetic;
 pub mod maxent;
 pub mod params;

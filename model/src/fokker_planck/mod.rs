@@ -1,0 +1,301 @@
+//! The Fokker–Planck equation (3.4) of the kinetic theory at finite h: stationary state,
+//! relaxation rate and time evolution, by finite volumes on a log-spaced grid.
+//!
+//! # The equation
+//!
+//! (3.4) (= b9) reads ∂_s P = ∂_φ{φ[γ*(φ) − ξ*] − (1 − (2/3)∂_φ φ) h n1*(φ) + (4/5)∂_φ φ² h n2*(φ)} P,
+//! the operators acting on everything to their right. Expanding the braces,
+//! −(1 − (2/3)∂_φ φ)(h n1* P) = −h n1* P + ∂_φ[(2/3) h φ n1* P], so (3.4) is the conservation law
+//!
+//!   ∂_s P = ∂_φ[A P + ∂_φ(D P)],
+//!   A(φ) = φ(γ*(φ) − ξ*) − h n1*(φ),  D(φ) = h[(2/3) φ n1*(φ) + (4/5) φ² n2*(φ)],
+//!
+//! with zero flux F = −(A P + (D P)′) at φ = 0 and φ = ∞ (checked against the paper: with
+//! γ* = 1 and n1*, n2* at φ = 0 it reduces to (b25), whose stationary solution is (3.11); near
+//! the critical point, in η = φ/√h, to (3.16)). Its stationary state has F = 0:
+//! D P_s = C e^{−U}, U′ = A/D, so P_s ~ φ^{1/2} as φ → 0 (D ~ (2/3)h n1*(0) φ).
+//!
+//! # Numerics
+//!
+//! In x = ln φ everything is smooth and bounded: dU/dx = φA/D → −3/2 as φ → 0 and → 3(1 − h)/(4h)
+//! as φ → ∞ (P_s has the power-law tail φ^{−3(1−h)/(4h)−5/2}). See [`grid`] for the cells, the
+//! Scharfetter–Gummel flux (exact discrete stationary state, zero-flux boundaries), [`spectrum`]
+//! for the relaxation rate, [`evolution`] for backward Euler and the Lyapunov functional.
+//!
+//! - Span: from the minimum of U outward until the stationary density (and, on the right,
+//!   φ² times it) has fallen by e^{−36}: normal phase ~ [1e−11, 40]·h/(1 − ξ*), critical
+//!   ~ [1e−11, 10]·√h, ordered ~ φ_0s ± 8√(B h) (wider near the critical point).
+//! - Stationary mean and width: sums over the sampled P_s (the midpoint rule in x, which
+//!   converges faster than any power of 1/N for this smooth, decaying integrand); U between
+//!   centres by 4-point Gauss–Legendre (order Δx⁸).
+//! - Relaxation rate: λ1 of the discrete operator, second order in Δx (measured order 2.00).
+//!
+//! Written by hand (no crate does Scharfetter–Gummel finite volumes with a relatively accurate
+//! tridiagonal eigenvalue): the whole solver is a few hundred lines.
+
+pub mod evolution;
+pub mod grid;
+pub mod spectrum;
+
+pub use evolution::{Initial, Snapshot};
+pub use grid::Grid;
+
+use crate::kinetic::KineticPoint;
+use crate::params::{ParamError, Params};
+use serde::Serialize;
+
+/// Default number of cells: the stationary mean to ≤ 1e−10 relative (measured against the
+/// mpmath table in all three regimes) and λ1 to ~1e−5 relative.
+pub const DEFAULT_CELLS: usize = 400;
+/// Fewest cells accepted.
+pub const MIN_CELLS: usize = 8;
+
+/// The coefficients of ∂_s P = ∂_φ[A P + ∂_φ(D P)] in the reduced form the solver uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reduced {
+    /// u = φ A(φ)/D(φ) = dU/dx, x = ln φ.
+    pub drift: f64,
+    /// κ = D(φ)/φ > 0.
+    pub diffusion: f64,
+}
+
+/// A drift and a diffusion coefficient for the solver: any one-dimensional Fokker–Planck
+/// equation ∂_s P = ∂_φ[A P + ∂_φ(D P)] on φ > 0 with D > 0, D/φ finite at 0, and a confining
+/// drift (φA/D < 0 at small φ, > 0 at large φ).
+pub trait Coefficients {
+    /// (φA/D, D/φ) at φ > 0.
+    fn reduced(&self, phi: f64) -> Reduced;
+    /// Where the stationary state is expected (a starting point for the search of the minimum
+    /// of U; any positive value works).
+    fn scale(&self) -> f64 {
+        1.0
+    }
+}
+
+/// The coefficients of (3.4) for the maximum-entropy fluid (γ*, n1*, n2* of b6a–b6c):
+/// u = [φ(γ* − ξ*) − h n1*]/(h[(2/3)n1* + (4/5)φ n2*]), κ = h[(2/3)n1* + (4/5)φ n2*], with
+/// γ* − ξ* formed as (γ* − 1) + (1 − ξ*) (no cancellation near the critical point).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MaxEntropy {
+    xi: f64,
+    h: f64,
+}
+
+impl Coefficients for MaxEntropy {
+    fn reduced(&self, phi: f64) -> Reduced {
+        let k = KineticPoint::at(phi);
+        let excess = crate::kinetic::gamma_minus_one(phi) + (1.0 - self.xi);
+        let noise = 2.0 / 3.0 * k.n1 + 0.8 * phi * k.n2;
+        Reduced {
+            drift: (phi * excess - self.h * k.n1) / (self.h * noise),
+            diffusion: self.h * noise,
+        }
+    }
+
+    fn scale(&self) -> f64 {
+        let root = self.h.sqrt();
+        if self.xi < 1.0 - root {
+            self.h / (1.0 - self.xi)
+        } else if self.xi > 1.0 + root {
+            crate::deterministic::phi_0s(self.xi)
+        } else {
+            root
+        }
+    }
+}
+
+/// The discretised Fokker–Planck operator for one (ξ*, h) (or one set of [`Coefficients`]).
+///
+/// Construction evaluates the coefficients at ~5N points (most of the cost: ~0.1 ms per 100
+/// cells for [`MaxEntropy`]); every query after that is O(N).
+#[derive(Debug, Clone)]
+pub struct FokkerPlanck {
+    discrete: grid::Discrete,
+}
+
+/// The stationary solution on the grid.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stationary {
+    /// The cell centres φ_j.
+    pub phi: Vec<f64>,
+    /// P_s(φ_j), normalised on the grid (Σ_j P_s(φ_j) φ_j Δx = 1).
+    pub density: Vec<f64>,
+    /// φ̄_s = ∫ φ P_s dφ.
+    pub mean: f64,
+    /// (∫ (φ − φ̄_s)² P_s dφ)^{1/2}.
+    pub width: f64,
+}
+
+fn params(xi: f64, h: f64, cells: usize) -> Result<MaxEntropy, ParamError> {
+    let p = Params::new(xi, h)?;
+    if p.h() == 0.0 {
+        return Err(ParamError::OutOfRange {
+            name: "h",
+            allowed: "in (0, 1) for the Fokker-Planck equation (at h = 0 it has no noise)",
+            value: h,
+        });
+    }
+    if cells < MIN_CELLS {
+        return Err(ParamError::OutOfRange {
+            name: "cells",
+            allowed: "at least 8",
+            value: cells as f64,
+        });
+    }
+    Ok(MaxEntropy {
+        xi: p.xi(),
+        h: p.h(),
+    })
+}
+
+impl FokkerPlanck {
+    /// (3.4) for the maximum-entropy fluid at (ξ*, h), on `cells` cells spanning the
+    /// stationary state (module docs).
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] for ξ* outside [0, 1e6], h outside (0, 1), or fewer than
+    /// [`MIN_CELLS`] cells.
+    pub fn new(xi: f64, h: f64, cells: usize) -> Result<Self, ParamError> {
+        let c = params(xi, h, cells)?;
+        Ok(Self::from_coefficients(&c, cells, None).expect("(3.4) is confining for h < 1"))
+    }
+
+    /// As [`Self::new`], on a grid that also covers [φ_lo, φ_hi] (e.g. an initial state's
+    /// [`Initial::support`]), clamped to φ ∈ [1e−300, 1e300].
+    ///
+    /// # Errors
+    /// As [`Self::new`].
+    pub fn covering(
+        xi: f64,
+        h: f64,
+        cells: usize,
+        phi_lo: f64,
+        phi_hi: f64,
+    ) -> Result<Self, ParamError> {
+        let c = params(xi, h, cells)?;
+        Ok(Self::from_coefficients(&c, cells, Some((phi_lo, phi_hi)))
+            .expect("(3.4) is confining for h < 1"))
+    }
+
+    /// The solver for any [`Coefficients`] on `cells` cells (at least 2), spanning their
+    /// stationary state and, if given, `cover` = (φ_lo, φ_hi). `None` if the drift is not
+    /// confining (no sign change of φA/D for φ in [1e−304, 1e304]).
+    pub fn from_coefficients<C: Coefficients + ?Sized>(
+        c: &C,
+        cells: usize,
+        cover: Option<(f64, f64)>,
+    ) -> Option<Self> {
+        let (mut lo, mut hi) = grid::span(c)?;
+        if let Some((a, b)) = cover {
+            let clamp = |p: f64| p.clamp(1e-300, 1e300).ln();
+            if a.is_finite() && b.is_finite() && a > 0.0 && b > 0.0 {
+                lo = lo.min(clamp(a.min(b)));
+                hi = hi.max(clamp(a.max(b)));
+            }
+        }
+        Some(Self {
+            discrete: grid::Discrete::new(c, lo, hi, cells.max(2)),
+        })
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &Grid {
+        &self.discrete.grid
+    }
+
+    /// The stationary cell masses π_j = Δx φ_j P_s(φ_j) (Σ = 1; entries may underflow to 0
+    /// far from the stationary state, see [`Self::log_stationary_masses`]).
+    pub fn stationary_masses(&self) -> Vec<f64> {
+        self.discrete.log_pi.iter().map(|l| l.exp()).collect()
+    }
+
+    /// ln π_j (finite even where π_j underflows).
+    pub fn log_stationary_masses(&self) -> &[f64] {
+        &self.discrete.log_pi
+    }
+
+    /// The transition rates of the discrete operator: (r⁺_j, r⁻_{j+1}), j = 0 … N − 2, from cell
+    /// j up to j + 1 and from j + 1 down to j ([`grid`]). The semi-discrete equation is
+    /// dm_j/ds = r⁺_{j−1} m_{j−1} + r⁻_{j+1} m_{j+1} − (r⁺_j + r⁻_j) m_j.
+    pub fn rates(&self) -> (&[f64], &[f64]) {
+        (&self.discrete.up, &self.discrete.down)
+    }
+
+    /// The stationary mean Σ_j φ_j π_j (no allocation).
+    pub fn stationary_mean(&self) -> f64 {
+        self.moments().0
+    }
+
+    /// (mean, width) of the stationary masses, the width by a second pass about the mean.
+    fn moments(&self) -> (f64, f64) {
+        let phi = self.grid().phi();
+        let pis = || self.discrete.log_pi.iter().map(|l| l.exp());
+        let mean: f64 = phi.iter().zip(pis()).map(|(p, w)| p * w).sum();
+        let var: f64 = phi
+            .iter()
+            .zip(pis())
+            .map(|(p, w)| (p - mean) * (p - mean) * w)
+            .sum();
+        (mean, var.sqrt())
+    }
+
+    /// The stationary solution: P_s sampled at the cell centres, its mean φ̄_s and its width.
+    ///
+    /// Accuracy at [`DEFAULT_CELLS`]: mean and width to ≤ 1e−10 relative against the mpmath
+    /// table (assets/reference/fokker_planck.json) in the normal, critical and ordered regimes.
+    pub fn stationary(&self) -> Stationary {
+        let dx = self.grid().dx();
+        let phi = self.grid().phi().to_vec();
+        let density = phi
+            .iter()
+            .zip(&self.discrete.log_pi)
+            .map(|(p, l)| l.exp() / (p * dx))
+            .collect();
+        let (mean, width) = self.moments();
+        Stationary {
+            phi,
+            density,
+            mean,
+            width,
+        }
+    }
+
+    /// The k-th smallest nonzero eigenvalue λ_k (k = 1, 2, …) of the discrete operator −L
+    /// ([`spectrum`]), to a few ulp of the discrete value; `None` if k = 0 or k ≥ N.
+    pub fn eigenvalue(&self, k: usize) -> Option<f64> {
+        spectrum::eigenvalue(&self.discrete.up, &self.discrete.down, k)
+    }
+
+    /// The relaxation rate: the smallest nonzero eigenvalue λ1 of the discrete operator, the
+    /// slowest rate at which P(φ, s) approaches P_s (F[y] decays at least like e^{−2λ1 s}).
+    /// Second order in the grid: at [`DEFAULT_CELLS`] within ~1e−5 relative of the
+    /// continuum value (measured by Richardson extrapolation).
+    pub fn relaxation_rate(&self) -> f64 {
+        self.eigenvalue(1).expect("the grid has at least two cells")
+    }
+}
+
+/// Cells of the coarser of the two grids of [`relaxation_rate`].
+pub const RATE_CELLS: usize = 800;
+
+/// The relaxation rate of (3.4) for the maximum-entropy fluid, converged in the grid: the
+/// Richardson extrapolation (4λ1(2N) − λ1(N))/3 of the discrete λ1 on N = [`RATE_CELLS`] and 2N
+/// cells (the discrete value is second order in Δx; measured: within 1e−8 relative of the
+/// extrapolation from 1600 and 3200 cells in the normal, critical and ordered regimes). ~3 ms.
+///
+/// # Errors
+/// As [`FokkerPlanck::new`].
+pub fn relaxation_rate(xi: f64, h: f64) -> Result<f64, ParamError> {
+    let coarse = FokkerPlanck::new(xi, h, RATE_CELLS)?.relaxation_rate();
+    let fine = FokkerPlanck::new(xi, h, 2 * RATE_CELLS)?.relaxation_rate();
+    Ok((4.0 * fine - coarse) / 3.0)
+}
+
+/// The stationary mean φ̄_s(ξ*, h) of (3.4) for the maximum-entropy fluid, at
+/// [`DEFAULT_CELLS`]: relative error ≤ 1e−10 (measured) against the mpmath table.
+///
+/// # Errors
+/// As [`FokkerPlanck::new`].
+pub fn stationary_mean(xi: f64, h: f64) -> Result<f64, ParamError> {
+    Ok(FokkerPlanck::new(xi, h, DEFAULT_CELLS)?.stationary_mean())
+}

@@ -1,0 +1,275 @@
+//! The Fokker–Planck solver (3.4): stationary mean and width against the mpmath table, exact
+//! discrete stationarity, the spectrum of an exactly solvable case, convergence order in the
+//! grid, and the evolution's positivity, mass conservation and Lyapunov functional (n16–n18).
+mod common;
+
+use common::{cases, num, rel_err};
+use hcs_model::fokker_planck::{self, Coefficients, DEFAULT_CELLS, FokkerPlanck, Initial, Reduced};
+use proptest::prelude::*;
+
+/// The issue's target for the stationary mean (item 4).
+const MEAN_TOL: f64 = 1e-6;
+
+/// A = cφ − h n, D = (2/3) h n φ: the normal-phase limit (b25) of (3.4). Its stationary law is
+/// Gamma(3/2) with mean h n/c, P_s ∝ φ^{1/2} e^{−3cφ/(2hn)} (3.11), and its spectrum is
+/// λ_k = k c exactly (the Laguerre/Cox–Ingersoll–Ross process; the eigenfunctions of the
+/// backward operator are the Laguerre polynomials L_k^{(1/2)}(3cφ/(2hn))).
+struct Laguerre {
+    c: f64,
+    hn: f64,
+}
+
+impl Coefficients for Laguerre {
+    fn reduced(&self, phi: f64) -> Reduced {
+        Reduced {
+            drift: 1.5 * self.c * phi / self.hn - 1.5,
+            diffusion: 2.0 / 3.0 * self.hn,
+        }
+    }
+}
+
+const OU: Laguerre = Laguerre { c: 0.5, hn: 1e-3 };
+
+fn ou(cells: usize) -> FokkerPlanck {
+    FokkerPlanck::from_coefficients(&OU, cells, None).expect("confining")
+}
+
+/// (L m)_j, the semi-discrete right side, and the scale Σ of the terms' magnitudes.
+fn apply(fp: &FokkerPlanck, m: &[f64]) -> Vec<(f64, f64)> {
+    let (up, down) = fp.rates();
+    let n = m.len();
+    (0..n)
+        .map(|j| {
+            let mut terms = vec![];
+            if j > 0 {
+                terms.push(up[j - 1] * m[j - 1]);
+                terms.push(-down[j - 1] * m[j]);
+            }
+            if j + 1 < n {
+                terms.push(down[j] * m[j + 1]);
+                terms.push(-up[j] * m[j]);
+            }
+            (terms.iter().sum(), terms.iter().map(|t| t.abs()).sum())
+        })
+        .collect()
+}
+
+#[test]
+fn stationary_mean_and_width_match_the_table() {
+    let mut worst: f64 = 0.0;
+    for case in cases("fokker_planck") {
+        let (xi, h) = (num(&case["xi"]), num(&case["h"]));
+        let fp = FokkerPlanck::new(xi, h, DEFAULT_CELLS).unwrap();
+        let st = fp.stationary();
+        let (em, ew) = (
+            rel_err(st.mean, num(&case["mean"])),
+            rel_err(st.width, num(&case["width"])),
+        );
+        eprintln!("xi={xi} h={h}: mean rel err {em:.1e}, width {ew:.1e}");
+        assert!(
+            em <= MEAN_TOL && ew <= MEAN_TOL,
+            "xi={xi} h={h}: {em:e} {ew:e}"
+        );
+        assert_eq!(fokker_planck::stationary_mean(xi, h).unwrap(), st.mean);
+        worst = worst.max(em).max(ew);
+    }
+    eprintln!("worst relative error {worst:.1e}");
+}
+
+/// Hard case 9: the discrete operator annihilates the sampled stationary state, to rounding,
+/// for the real coefficients in every regime and any resolution.
+#[test]
+fn sampled_stationary_state_is_exactly_stationary() {
+    for &(xi, h, cells) in &[
+        (0.5, 1e-3, 60),
+        (1.0, 1e-4, 400),
+        (1.5, 1e-3, 33),
+        (3.0, 0.5, 200),
+    ] {
+        let fp = FokkerPlanck::new(xi, h, cells).unwrap();
+        let pi = fp.stationary_masses();
+        let log_pi = fp.log_stationary_masses();
+        for (j, (lm, scale)) in apply(&fp, &pi).into_iter().enumerate() {
+            // ln π_j carries an absolute rounding of ~ε|ln π_j|, which e^{·} makes relative.
+            let tol = 4.0 * f64::EPSILON * (1.0 + log_pi[j].abs()) * scale;
+            assert!(lm.abs() <= tol, "xi={xi} h={h} j={j}: {lm:e} vs {scale:e}");
+        }
+    }
+}
+
+/// The exactly solvable case: stationary mean h n/c (spectral convergence in N), and the
+/// spectrum λ_k = k c: the discrete eigenvalues converge at order 2 (Richardson ratio 4) and
+/// their Richardson extrapolation matches k c.
+#[test]
+fn laguerre_case_mean_and_spectrum() {
+    let mean = OU.hn / OU.c;
+    assert!(rel_err(ou(DEFAULT_CELLS).stationary_mean(), mean) <= 1e-13);
+    let lam = |n: usize, k: usize| ou(n).eigenvalue(k).unwrap();
+    for k in 1..=3 {
+        let (a, b, c) = (lam(400, k), lam(800, k), lam(1600, k));
+        let ratio = (a - b) / (b - c);
+        let order = ratio.log2();
+        let extrapolated = (4.0 * c - b) / 3.0;
+        let exact = k as f64 * OU.c;
+        eprintln!(
+            "k={k}: λ(400) {a:.12} λ(800) {b:.12} λ(1600) {c:.12}; order {order:.3}; \
+             extrapolated rel err {:.1e}",
+            rel_err(extrapolated, exact)
+        );
+        assert!((order - 2.0).abs() < 0.05, "order {order}");
+        assert!(rel_err(c, exact) < 1e-3);
+        assert!(rel_err(extrapolated, exact) < 1e-6);
+    }
+}
+
+/// The relaxation rate of (3.4) converges at second order in the grid in every regime
+/// (Richardson: the error ratio between N and 2N is 4), and the extrapolated rate
+/// [`fokker_planck::relaxation_rate`] is converged.
+#[test]
+fn relaxation_rate_converges_at_second_order() {
+    for &(xi, h) in &[(0.5, 1e-3), (1.0, 1e-4), (1.5, 1e-3)] {
+        let lam = |n: usize| FokkerPlanck::new(xi, h, n).unwrap().relaxation_rate();
+        let (a, b, c) = (lam(200), lam(400), lam(800));
+        let order = ((a - b) / (b - c)).log2();
+        eprintln!("xi={xi} h={h}: λ1 {a:.10} {b:.10} {c:.10}, order {order:.3}");
+        assert!((order - 2.0).abs() < 0.05, "xi={xi} h={h}: order {order}");
+        let rate = fokker_planck::relaxation_rate(xi, h).unwrap();
+        let finer = (4.0 * lam(3200) - lam(1600)) / 3.0;
+        eprintln!("  extrapolated {rate:.12} vs finer {finer:.12}");
+        assert!(rel_err(rate, finer) < 1e-6);
+    }
+}
+
+/// The stationary mean converges faster than any power of the cell count: the error falls by
+/// more than 2⁸ per doubling until it reaches rounding (~1e−15).
+#[test]
+fn stationary_mean_converges_spectrally() {
+    for case in cases("fokker_planck") {
+        let (xi, h) = (num(&case["xi"]), num(&case["h"]));
+        let want = num(&case["mean"]);
+        let err = |n: usize| rel_err(FokkerPlanck::new(xi, h, n).unwrap().stationary_mean(), want);
+        let (e1, e2) = (err(50), err(100));
+        eprintln!("xi={xi} h={h}: error at N = 50: {e1:.1e}, at 100: {e2:.1e}");
+        assert!(
+            e2 <= (e1 / 256.0).max(1e-14),
+            "xi={xi} h={h}: {e1:e} -> {e2:e}"
+        );
+    }
+}
+
+/// In the Laguerre case the mean obeys dφ̄/ds = −c φ̄ + h n exactly, so φ̄(s) = φ̄_s +
+/// (φ̄0 − φ̄_s)e^{−cs}. Backward Euler is first order in Δs (its difference from a 16 times
+/// finer run halves with Δs), and at the default step the deviation is within the documented
+/// (Δs λ1/2)·λ1 s of the exact one, plus the grid's error.
+#[test]
+fn laguerre_mean_relaxes_exponentially() {
+    let init = Initial::Maxwellian(5.0 * OU.hn / OU.c);
+    let (lo, hi) = init.support();
+    let times: Vec<f64> = (1..=8).map(f64::from).collect();
+    let means = |fp: &FokkerPlanck, ds: f64| -> Vec<f64> {
+        fp.evolve_with(&init, &times, ds)
+            .iter()
+            .map(|snap| snap.mean)
+            .collect()
+    };
+
+    let fp = FokkerPlanck::from_coefficients(&OU, 200, Some((lo, hi))).unwrap();
+    let ds = 8.0 * fp.default_step();
+    let (a, b, r) = (means(&fp, 2.0 * ds), means(&fp, ds), means(&fp, ds / 16.0));
+    for k in 0..times.len() {
+        let ratio = (a[k] - r[k]) / (b[k] - r[k]);
+        assert!(
+            (ratio - 2.0).abs() < 0.1,
+            "s={}: error ratio {ratio}",
+            times[k]
+        );
+    }
+
+    let fp = FokkerPlanck::from_coefficients(&OU, 1600, Some((lo, hi))).unwrap();
+    let mean_s = fp.stationary_mean();
+    let m0 = fp.mean_of(&fp.initial_masses(&init));
+    let (ds, lam) = (fp.default_step(), fp.relaxation_rate());
+    for (mean, s) in means(&fp, ds).iter().zip(&times) {
+        let dev = (m0 - mean_s) * (-OU.c * s).exp();
+        let err = (mean - mean_s - dev).abs() / dev.abs();
+        // Backward Euler's part, and the grid's (second order in Δx; measured at 1600 cells
+        // with a 4 times smaller step: 5e−4 at s = 1, 2.1e−3 at s = 8).
+        let bound = 0.5 * ds * lam * lam * s + 5e-4 * (1.0 + lam * s);
+        eprintln!("s={s}: relative error of the deviation {err:.2e} (bound {bound:.2e})");
+        assert!(err <= bound, "s={s}: {err:e} > {bound:e}");
+    }
+}
+
+fn check_evolution(fp: &FokkerPlanck, init: &Initial, times: &[f64]) {
+    let snaps = fp.evolve(init, times);
+    let dx = fp.grid().dx();
+    let mut last = f64::INFINITY;
+    for snap in &snaps {
+        let mass: f64 = snap
+            .density
+            .iter()
+            .zip(fp.grid().phi())
+            .map(|(p, phi)| p * phi * dx)
+            .sum();
+        assert!((mass - 1.0).abs() <= 1e-12, "s={} mass {mass}", snap.s);
+        assert!(snap.density.iter().all(|&p| p >= 0.0), "negative density");
+        assert!(
+            snap.lyapunov <= last,
+            "F rose at s={}: {} > {last}",
+            snap.s,
+            snap.lyapunov
+        );
+        assert!(snap.lyapunov >= 0.0);
+        last = snap.lyapunov;
+    }
+}
+
+/// Sharp starts far from the stationary state in every regime (hard case 9): P ≥ 0, mass to
+/// 1e−12, F non-increasing, and the state reaches P_s.
+#[test]
+fn sharp_start_relaxes_to_the_stationary_state() {
+    for &(xi, h, phi0) in &[(0.5, 1e-3, 0.05), (1.0, 1e-4, 1e-4), (1.5, 1e-3, 0.3)] {
+        let fp = FokkerPlanck::covering(xi, h, 300, phi0, phi0).unwrap();
+        let init = Initial::Sharp(phi0);
+        let tau = 1.0 / fp.relaxation_rate();
+        let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.5 * tau).collect();
+        check_evolution(&fp, &init, &times);
+        let end = fp.evolve(&init, &[30.0 * tau]).pop().unwrap();
+        assert!(
+            rel_err(end.mean, fp.stationary_mean()) < 1e-6,
+            "xi={xi} h={h}"
+        );
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Random regimes and starts (sharp or Maxwellian): P ≥ 0, mass conserved to 1e−12 and
+    /// F[y] never increasing (n18), over 200 backward-Euler output times.
+    #[test]
+    fn evolution_is_positive_conservative_and_lyapunov(
+        xi in 0.0..2.5f64,
+        log_h in -4.0..-1.0f64,
+        log_phi0 in -5.0..0.5f64,
+        sharp in any::<bool>(),
+        span in 0.1..20.0f64,
+    ) {
+        let h = 10f64.powf(log_h);
+        let phi0 = 10f64.powf(log_phi0);
+        let init = if sharp { Initial::Sharp(phi0) } else { Initial::Maxwellian(phi0) };
+        let (lo, hi) = init.support();
+        let fp = FokkerPlanck::covering(xi, h, 120, lo, hi).unwrap();
+        let times: Vec<f64> = (1..=200).map(|k| span * k as f64 / 200.0).collect();
+        check_evolution(&fp, &init, &times);
+    }
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    assert!(FokkerPlanck::new(0.5, 0.0, 100).is_err());
+    assert!(FokkerPlanck::new(0.5, 1.0, 100).is_err());
+    assert!(FokkerPlanck::new(f64::NAN, 1e-3, 100).is_err());
+    assert!(FokkerPlanck::new(0.5, 1e-3, 3).is_err());
+    assert!(fokker_planck::stationary_mean(-1.0, 1e-3).is_err());
+}
