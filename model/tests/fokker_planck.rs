@@ -273,3 +273,170 @@ fn bad_input_is_an_error() {
     assert!(FokkerPlanck::new(0.5, 1e-3, 3).is_err());
     assert!(fokker_planck::stationary_mean(-1.0, 1e-3).is_err());
 }
+
+/// The critical-domain equation (3.16) in η = φ/√h, τ = √h s:
+/// A = −δη + γ*′(0)η² − n1*(0), D = (2/3) n1*(0) η.
+struct Critical {
+    delta: f64,
+}
+
+impl Coefficients for Critical {
+    fn reduced(&self, eta: f64) -> Reduced {
+        use hcs_model::kinetic::{GAMMA_PRIME_0, N1_0};
+        let d = 2.0 / 3.0 * N1_0;
+        Reduced {
+            drift: (eta * (GAMMA_PRIME_0 * eta - self.delta) - N1_0) / d,
+            diffusion: d,
+        }
+    }
+}
+
+/// λ1 of a solver family, Richardson-extrapolated from 800 and 1600 cells.
+fn extrapolated_rate<C: Coefficients>(c: &C) -> f64 {
+    let lam = |n| {
+        FokkerPlanck::from_coefficients(c, n, None)
+            .unwrap()
+            .relaxation_rate()
+    };
+    (4.0 * lam(1600) - lam(800)) / 3.0
+}
+
+/// Near the critical point (3.4) reduces to (3.16) as h → 0 with δ = (ξ* − 1)/√h fixed: the
+/// scaled rate λ1/√h and mean φ̄_s/√h approach the (3.16) rate and η̄_s(δ) (n1–n4, from
+/// `critical::eta_s`) with corrections of order √h (a factor ~10 smaller from h = 1e−4 to 1e−6).
+/// Also prints the paper's estimate (n19), √h[δ + 2n1*(0)/η̄_s], and the maximum-entropy 1/τ*
+/// (2.26) beside the rate (informative: (n19) closes the moment hierarchy approximately and
+/// 1/τ* belongs to another theory, so neither is asserted).
+#[test]
+fn critical_domain_rate_and_mean_scale_as_3_16() {
+    use hcs_model::{Params, critical, kinetic::N1_0, maxent};
+    for delta in [-1.0, 0.0, 2.0] {
+        let limit = extrapolated_rate(&Critical { delta });
+        let eta = critical::eta_s(delta);
+        let n19 = delta + 2.0 * N1_0 / eta;
+        let mut errs = vec![];
+        for h in [1e-4, 1e-6] {
+            let root = f64::sqrt(h);
+            let xi = 1.0 + root * delta;
+            let rate = fokker_planck::relaxation_rate(xi, h).unwrap() / root;
+            let mean = fokker_planck::stationary_mean(xi, h).unwrap() / root;
+            let tau = maxent::stationary(Params::new(xi, h).unwrap()).inv_tau() / root;
+            eprintln!(
+                "delta={delta} h={h:e}: rate/√h {rate:.6} (3.16: {limit:.6}, n19: {n19:.6}, \
+                 maxent 1/τ*/√h: {tau:.6}); mean/√h {mean:.6} (η̄_s {eta:.6})"
+            );
+            errs.push((rel_err(rate, limit), rel_err(mean, eta)));
+        }
+        let ((r4, m4), (r6, m6)) = (errs[0], errs[1]);
+        assert!(
+            r6 < 1e-2 && r6 <= r4 / 5.0,
+            "delta={delta}: rate errors {r4:e} -> {r6:e}"
+        );
+        assert!(
+            m6 < 1e-2 && m6 <= m4 / 5.0,
+            "delta={delta}: mean errors {m4:e} -> {m6:e}"
+        );
+    }
+}
+
+/// Timing of the stationary solve at the default grid (run in release:
+/// `cargo test --release -p hcs-model --test fokker_planck timing -- --ignored --nocapture`).
+#[test]
+#[ignore]
+fn timing() {
+    for (xi, h) in [(0.5, 1e-3), (1.0, 1e-4), (1.5, 1e-3)] {
+        let mut t: Vec<f64> = (0..201)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                std::hint::black_box(fokker_planck::stationary_mean(xi, h).unwrap());
+                start.elapsed().as_secs_f64()
+            })
+            .collect();
+        t.sort_by(f64::total_cmp);
+        let start = std::time::Instant::now();
+        std::hint::black_box(fokker_planck::relaxation_rate(xi, h).unwrap());
+        let rate = start.elapsed().as_secs_f64();
+        eprintln!(
+            "xi={xi} h={h}: stationary_mean median {:.3} ms (min {:.3}, max {:.3}); relaxation_rate {:.2} ms",
+            1e3 * t[100],
+            1e3 * t[0],
+            1e3 * t[200],
+            1e3 * rate
+        );
+    }
+}
+
+/// Edges of the domain: tiny and large h, huge ξ*. Everything finite (the width infinite for
+/// h ≥ 0.6, where ∫ φ² P_s diverges), the rate positive, the mean in the right place.
+#[test]
+fn extreme_parameters_give_finite_results() {
+    for &(xi, h) in &[
+        (0.5, 1e-12),
+        (1.0, 1e-12),
+        (1.5, 1e-12),
+        (1e6, 1e-3),
+        (0.0, 0.9),
+        (3.0, 0.999),
+    ] {
+        let fp = FokkerPlanck::new(xi, h, 200).unwrap();
+        let st = fp.stationary();
+        let rate = fp.relaxation_rate();
+        eprintln!(
+            "xi={xi} h={h}: mean {:e} width {:e} rate {rate:e}",
+            st.mean, st.width
+        );
+        assert!(st.mean.is_finite() && st.mean > 0.0);
+        assert!(rate.is_finite() && rate > 0.0);
+        assert!(st.density.iter().all(|p| p.is_finite() && *p >= 0.0));
+        assert_eq!(
+            st.width.is_infinite(),
+            h >= fokker_planck::H_INFINITE_VARIANCE
+        );
+        if xi > 1.0 && h < 1e-2 {
+            let phi0 = hcs_model::deterministic::phi_0s(xi);
+            assert!(rel_err(st.mean, phi0) < 1e-2, "{} vs {phi0}", st.mean);
+        }
+    }
+}
+
+/// The bisection eigenvalues agree with nalgebra's dense symmetric eigensolver on
+/// S = Π^{−½}(−L)Π^{½}: the zero mode within ~ε‖S‖, the five lowest nonzero eigenvalues to
+/// 1e−12 relative (measured: ≤ 9e−14), far inside the dense solver's guaranteed ε‖S‖.
+#[test]
+fn bisection_matches_dense_eigensolver() {
+    for &(xi, h) in &[(0.5, 1e-3), (1.0, 1e-4), (1.5, 1e-3)] {
+        let fp = FokkerPlanck::new(xi, h, 120).unwrap();
+        let (up, down) = fp.rates();
+        let n = up.len() + 1;
+        let mut s = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for j in 0..n - 1 {
+            s[(j, j)] += up[j];
+            s[(j + 1, j + 1)] += down[j];
+            let off = -(up[j] * down[j]).sqrt();
+            s[(j, j + 1)] = off;
+            s[(j + 1, j)] = off;
+        }
+        let norm = s.iter().fold(0.0_f64, |a, x| a.max(x.abs())) * 3.0;
+        let mut dense: Vec<f64> = nalgebra::SymmetricEigen::new(s)
+            .eigenvalues
+            .iter()
+            .copied()
+            .collect();
+        dense.sort_by(f64::total_cmp);
+        assert!(
+            dense[0].abs() <= 1e3 * f64::EPSILON * norm,
+            "zero mode {}",
+            dense[0]
+        );
+        for (k, &want) in dense.iter().enumerate().take(6).skip(1) {
+            let bis = fp.eigenvalue(k).unwrap();
+            let diff = (bis - want).abs();
+            eprintln!(
+                "xi={xi} h={h} k={k}: bisection {bis:.15e} dense {:.15e} (ε‖S‖ = {:.1e})",
+                dense[k],
+                f64::EPSILON * norm
+            );
+            assert!(diff <= 1e-12 * want, "k={k}: {bis} vs {want}");
+        }
+    }
+}

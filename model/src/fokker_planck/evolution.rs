@@ -169,7 +169,8 @@ impl FokkerPlanck {
     /// P(φ, s) at the output times `times` (s ≥ 0, increasing; a time not after the previous
     /// one repeats the previous state) from `initial`, by backward Euler with equal substeps of
     /// at most `max_step` between consecutive outputs (the first from s = 0). Every snapshot
-    /// has m ≥ 0 exactly, Σ m conserved to rounding (≤ 1e−12, tested) and F non-increasing.
+    /// has m ≥ 0 exactly, Σ m conserved to rounding (measured: ≤ 8e−14 after 10⁴ steps at
+    /// N = 400; the drift grows about linearly with the number of steps) and F non-increasing.
     /// A non-positive or NaN `max_step` is replaced by [`Self::default_step`].
     ///
     /// Cost: O(N) per substep (one factorisation per distinct substep), one allocation per

@@ -25,6 +25,8 @@ pub(super) const TAIL: f64 = 36.0;
 const GL_NODES: usize = 4;
 /// The grid never leaves x ∈ [−X_LIMIT, X_LIMIT] (φ between 1e−304 and 1e304).
 const X_LIMIT: f64 = 700.0;
+/// How far (in ln φ) beyond the minimum of U the span may go for the variance's tail alone.
+const VARIANCE_REACH: f64 = 60.0;
 /// Most panels of the span search on either side.
 const MAX_PANELS: usize = 4000;
 
@@ -133,8 +135,10 @@ fn minimum<C: Coefficients + ?Sized>(c: &C) -> Option<f64> {
 /// The x-span that holds the stationary state: from the minimum of U, march outward over
 /// panels (width w/4, w = 1/√u′ the peak's width in x, growing by 1.15 per panel up to ½),
 /// integrating U with Gauss–Legendre, until −ln of the x-density e^{−U}/κ has risen by
-/// [`TAIL`] (on the right, −ln of e^{−U}φ²/κ, the integrand of the second moment, which decays
-/// slowest in the power-law tail φ^{−3(1−h)/(4h)−5/2} of P_s).
+/// [`TAIL`]. On the right the integrands of the moments decay slower (P_s of (3.4) has the
+/// power-law tail φ^{−3(1−h)/(4h)−5/2}): the march goes on until −ln of φ e^{−U}/κ (the mean's
+/// integrand) has risen by [`TAIL`], and of φ² e^{−U}/κ (the variance's) too unless that takes
+/// more than [`VARIANCE_REACH`] beyond the minimum (the variance diverges for h ≥ 0.6).
 pub(super) fn span<C: Coefficients + ?Sized>(c: &C) -> Option<(f64, f64)> {
     let xm = minimum(c)?;
     let rule = GaussLegendre::new(GL_NODES);
@@ -153,9 +157,14 @@ pub(super) fn span<C: Coefficients + ?Sized>(c: &C) -> Option<(f64, f64)> {
             let next = (x + sign * step).clamp(-X_LIMIT, X_LIMIT);
             u += rule.integrate(x, next, |t| at(c, t).drift);
             x = next;
-            let moment = if sign > 0.0 { 2.0 * (x - xm) } else { 0.0 };
-            let rise = u + at(c, x).diffusion.ln() - lk0 - moment;
-            if rise > TAIL || x.abs() >= X_LIMIT {
+            let rise = u + at(c, x).diffusion.ln() - lk0;
+            let done = if sign > 0.0 {
+                let d = x - xm;
+                rise - d > TAIL && (rise - 2.0 * d > TAIL || d > VARIANCE_REACH)
+            } else {
+                rise > TAIL
+            };
+            if done || x.abs() >= X_LIMIT {
                 break;
             }
             step = (step * 1.15).min(0.5);

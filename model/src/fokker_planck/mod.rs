@@ -23,8 +23,9 @@
 //! for the relaxation rate, [`evolution`] for backward Euler and the Lyapunov functional.
 //!
 //! - Span: from the minimum of U outward until the stationary density (and, on the right,
-//!   φ² times it) has fallen by e^{−36}: normal phase ~ [1e−11, 40]·h/(1 − ξ*), critical
-//!   ~ [1e−11, 10]·√h, ordered ~ φ_0s ± 8√(B h) (wider near the critical point).
+//!   φ and φ² times it) has fallen by e^{−36} ([`grid`]): e.g. [1e−11, 42]·h/(1 − ξ*) in the
+//!   normal phase (0.5, 1e−3), [3e−11, 21]·√h at the critical point (1, 1e−4), and
+//!   [φ_0s − 7Δ, φ_0s + 12Δ], Δ = √(B(φ_0s) h), in the ordered phase (1.5, 1e−3).
 //! - Stationary mean and width: sums over the sampled P_s (the midpoint rule in x, which
 //!   converges faster than any power of 1/N for this smooth, decaying integrand); U between
 //!   centres by 4-point Gauss–Legendre (order Δx⁸).
@@ -37,15 +38,16 @@ pub mod evolution;
 pub mod grid;
 pub mod spectrum;
 
-pub use evolution::{Initial, Snapshot};
+pub use evolution::{Initial, STEP, Snapshot};
 pub use grid::Grid;
 
 use crate::kinetic::KineticPoint;
 use crate::params::{ParamError, Params};
 use serde::Serialize;
 
-/// Default number of cells: the stationary mean to ≤ 1e−10 relative (measured against the
-/// mpmath table in all three regimes) and λ1 to ~1e−5 relative.
+/// Default number of cells: the stationary mean and width to ≤ 1e−13 relative (measured against
+/// the mpmath table, every regime); the discrete λ1 is then within ~3e−3 of its continuum value
+/// (second order: use [`relaxation_rate`] for the converged rate).
 pub const DEFAULT_CELLS: usize = 400;
 /// Fewest cells accepted.
 pub const MIN_CELLS: usize = 8;
@@ -111,7 +113,13 @@ impl Coefficients for MaxEntropy {
 #[derive(Debug, Clone)]
 pub struct FokkerPlanck {
     discrete: grid::Discrete,
+    /// ∫ φ² P_s dφ = ∞ (the max-entropy coefficients at h ≥ 0.6).
+    infinite_variance: bool,
 }
+
+/// For h ≥ this the stationary state of (3.4) has an infinite variance: its tail
+/// φ^{−3(1−h)/(4h)−5/2} makes ∫ φ² P_s dφ diverge once 3(1−h)/(4h) ≤ ½.
+pub const H_INFINITE_VARIANCE: f64 = 0.6;
 
 /// The stationary solution on the grid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -122,7 +130,7 @@ pub struct Stationary {
     pub density: Vec<f64>,
     /// φ̄_s = ∫ φ P_s dφ.
     pub mean: f64,
-    /// (∫ (φ − φ̄_s)² P_s dφ)^{1/2}.
+    /// (∫ (φ − φ̄_s)² P_s dφ)^{1/2}; +∞ for (3.4) at h ≥ [`H_INFINITE_VARIANCE`].
     pub width: f64,
 }
 
@@ -156,12 +164,12 @@ impl FokkerPlanck {
     /// [`ParamError::OutOfRange`] for ξ* outside [0, 1e6], h outside (0, 1), or fewer than
     /// [`MIN_CELLS`] cells.
     pub fn new(xi: f64, h: f64, cells: usize) -> Result<Self, ParamError> {
-        let c = params(xi, h, cells)?;
-        Ok(Self::from_coefficients(&c, cells, None).expect("(3.4) is confining for h < 1"))
+        Self::covering(xi, h, cells, f64::NAN, f64::NAN)
     }
 
     /// As [`Self::new`], on a grid that also covers [φ_lo, φ_hi] (e.g. an initial state's
-    /// [`Initial::support`]), clamped to φ ∈ [1e−300, 1e300].
+    /// [`Initial::support`]), clamped to φ ∈ [1e−300, 1e300]; a non-finite or non-positive
+    /// bound is ignored.
     ///
     /// # Errors
     /// As [`Self::new`].
@@ -173,8 +181,10 @@ impl FokkerPlanck {
         phi_hi: f64,
     ) -> Result<Self, ParamError> {
         let c = params(xi, h, cells)?;
-        Ok(Self::from_coefficients(&c, cells, Some((phi_lo, phi_hi)))
-            .expect("(3.4) is confining for h < 1"))
+        let mut fp = Self::from_coefficients(&c, cells, Some((phi_lo, phi_hi)))
+            .expect("(3.4) is confining for 0 < h < 1: φA/D → −3/2 at 0, → 3(1−h)/(4h) at ∞");
+        fp.infinite_variance = c.h >= H_INFINITE_VARIANCE;
+        Ok(fp)
     }
 
     /// The solver for any [`Coefficients`] on `cells` cells (at least 2), spanning their
@@ -195,6 +205,7 @@ impl FokkerPlanck {
         }
         Some(Self {
             discrete: grid::Discrete::new(c, lo, hi, cells.max(2)),
+            infinite_variance: false,
         })
     }
 
@@ -223,25 +234,33 @@ impl FokkerPlanck {
 
     /// The stationary mean Σ_j φ_j π_j (no allocation).
     pub fn stationary_mean(&self) -> f64 {
-        self.moments().0
+        let phi = self.grid().phi();
+        phi.iter()
+            .zip(&self.discrete.log_pi)
+            .map(|(p, l)| p * l.exp())
+            .sum()
     }
 
     /// (mean, width) of the stationary masses, the width by a second pass about the mean.
     fn moments(&self) -> (f64, f64) {
-        let phi = self.grid().phi();
-        let pis = || self.discrete.log_pi.iter().map(|l| l.exp());
-        let mean: f64 = phi.iter().zip(pis()).map(|(p, w)| p * w).sum();
-        let var: f64 = phi
+        let mean = self.stationary_mean();
+        let var: f64 = self
+            .grid()
+            .phi()
             .iter()
-            .zip(pis())
-            .map(|(p, w)| (p - mean) * (p - mean) * w)
+            .zip(&self.discrete.log_pi)
+            .map(|(p, l)| (p - mean) * (p - mean) * l.exp())
             .sum();
-        (mean, var.sqrt())
+        if self.infinite_variance {
+            (mean, f64::INFINITY)
+        } else {
+            (mean, var.sqrt())
+        }
     }
 
     /// The stationary solution: P_s sampled at the cell centres, its mean φ̄_s and its width.
     ///
-    /// Accuracy at [`DEFAULT_CELLS`]: mean and width to ≤ 1e−10 relative against the mpmath
+    /// Accuracy at [`DEFAULT_CELLS`]: mean and width to ≤ 1e−13 relative against the mpmath
     /// table (assets/reference/fokker_planck.json) in the normal, critical and ordered regimes.
     pub fn stationary(&self) -> Stationary {
         let dx = self.grid().dx();
@@ -268,8 +287,9 @@ impl FokkerPlanck {
 
     /// The relaxation rate: the smallest nonzero eigenvalue λ1 of the discrete operator, the
     /// slowest rate at which P(φ, s) approaches P_s (F[y] decays at least like e^{−2λ1 s}).
-    /// Second order in the grid: at [`DEFAULT_CELLS`] within ~1e−5 relative of the
-    /// continuum value (measured by Richardson extrapolation).
+    /// Second order in the grid (measured order 2.00 ± 0.01): at [`DEFAULT_CELLS`] within
+    /// ~3e−3 relative of the continuum value, at 1600 cells ~2e−4; [`relaxation_rate`] gives
+    /// the extrapolated, converged value.
     pub fn relaxation_rate(&self) -> f64 {
         self.eigenvalue(1).expect("the grid has at least two cells")
     }
@@ -280,8 +300,9 @@ pub const RATE_CELLS: usize = 800;
 
 /// The relaxation rate of (3.4) for the maximum-entropy fluid, converged in the grid: the
 /// Richardson extrapolation (4λ1(2N) − λ1(N))/3 of the discrete λ1 on N = [`RATE_CELLS`] and 2N
-/// cells (the discrete value is second order in Δx; measured: within 1e−8 relative of the
-/// extrapolation from 1600 and 3200 cells in the normal, critical and ordered regimes). ~3 ms.
+/// cells (the discrete value is second order in Δx; measured: within 3e−8 relative of the
+/// extrapolation from 1600 and 3200 cells at (0.5, 1e−3), (1, 1e−4), (1.5, 1e−3)). 3–10 ms
+/// (release; most of it the 2400 evaluations of the kinetic functions and the bisection).
 ///
 /// # Errors
 /// As [`FokkerPlanck::new`].
@@ -292,7 +313,8 @@ pub fn relaxation_rate(xi: f64, h: f64) -> Result<f64, ParamError> {
 }
 
 /// The stationary mean φ̄_s(ξ*, h) of (3.4) for the maximum-entropy fluid, at
-/// [`DEFAULT_CELLS`]: relative error ≤ 1e−10 (measured) against the mpmath table.
+/// [`DEFAULT_CELLS`]: relative error ≤ 1e−13 (measured) against the mpmath table, in ~0.1–0.3 ms
+/// (release build, median of 201 calls).
 ///
 /// # Errors
 /// As [`FokkerPlanck::new`].

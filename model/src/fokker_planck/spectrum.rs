@@ -15,10 +15,11 @@
 //! in which the only subtraction is that of the shift. The rates span many decades (the diffusion
 //! in x, D/φ², grows like h/φ toward φ → 0), and a plain Sturm count on S would then only locate
 //! λ1 to ~ε·‖S‖; the factored form keeps high relative accuracy for the small eigenvalues
-//! (measured: the exactly solvable test case's λ_k agree with bisection at 1e−14 relative).
+//! (measured: the five lowest agree with nalgebra's dense `SymmetricEigen` on S to ≤ 9e−14
+//! relative at N = 120 in the three regimes, test `bisection_matches_dense_eigensolver`).
 //!
-//! Written by hand: nalgebra's `SymmetricEigen` is dense (O(N³) for N in the thousands) and
-//! gives eigenvalues only to ~ε‖S‖ absolute.
+//! Written by hand: nalgebra's `SymmetricEigen` is dense, O(N³) for N in the thousands (seconds
+//! where bisection takes milliseconds), and guarantees only ~ε‖S‖ absolute.
 
 /// The number of eigenvalues of GGᵀ below σ (see the module docs).
 fn count_below(up: &[f64], down: &[f64], sigma: f64) -> usize {
