@@ -225,7 +225,8 @@ fn check_evolution(fp: &FokkerPlanck, init: &Initial, times: &[f64]) {
 }
 
 /// Sharp starts far from the stationary state in every regime (hard case 9): P ≥ 0, mass to
-/// 1e−12, F non-increasing, and the state reaches P_s.
+/// 1e−12, F non-increasing and decaying at least at the rate set by λ1, and the state reaches
+/// P_s.
 #[test]
 fn sharp_start_relaxes_to_the_stationary_state() {
     for &(xi, h, phi0) in &[(0.5, 1e-3, 0.05), (1.0, 1e-4, 1e-4), (1.5, 1e-3, 0.3)] {
@@ -234,6 +235,21 @@ fn sharp_start_relaxes_to_the_stationary_state() {
         let tau = 1.0 / fp.relaxation_rate();
         let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.5 * tau).collect();
         check_evolution(&fp, &init, &times);
+        // Each backward-Euler step contracts y by at least 1/(1 + Δs λ1) in the π-norm, so F
+        // falls at least by (1 + Δs λ1)^{−2n} over n steps (the spectral gap at work).
+        let ds = 0.25 * tau;
+        let snaps = fp.evolve_with(&init, &times, ds);
+        let factor = (1.0 + ds / tau).powi(-4);
+        for pair in snaps.windows(2).skip(1) {
+            let (before, after) = (pair[0].lyapunov, pair[1].lyapunov);
+            assert!(
+                // (Slack for rounding: late on F is dominated by the λ1 mode, so the bound is
+                // attained, and m − π carries ~ε m of rounding.)
+                after <= before * factor * (1.0 + 1e-6) + 1e-28,
+                "xi={xi} h={h} s={}: F {before:e} -> {after:e}, bound factor {factor}",
+                pair[1].s
+            );
+        }
         let end = fp.evolve(&init, &[30.0 * tau]).pop().unwrap();
         assert!(
             rel_err(end.mean, fp.stationary_mean()) < 1e-6,

@@ -2,7 +2,7 @@
 //!
 //! Backward Euler solves (I − Δs L) m_{n+1} = m_n. The matrix is an M-matrix whose columns sum
 //! to 1, so the step conserves mass, keeps m ≥ 0 and, because L is self-adjoint in the
-//! π-weighted inner product, is a contraction of F[y] = Σ_j π_j y_j², y_j = m_j/π_j − 1
+//! π-weighted inner product, is a contraction of F\[y\] = Σ_j π_j y_j², y_j = m_j/π_j − 1
 //! (its eigenvalues in that inner product are 1/(1 + Δs λ_k) ∈ (0, 1]): F never increases.
 //! It is first order in Δs and L-stable (the fast modes of sharp data are damped, never
 //! oscillate). Crank–Nicolson is not used: it is not positive on sharp data (hard case 9).
@@ -50,7 +50,7 @@ pub struct Snapshot {
     pub density: Vec<f64>,
     /// The mean φ̄(s) = Σ_j φ_j m_j.
     pub mean: f64,
-    /// The Lyapunov functional F[y] = Σ_j π_j y_j² (n16) (+∞ if beyond the f64 range).
+    /// The Lyapunov functional F\[y\] = Σ_j π_j y_j² (n16) (+∞ if beyond the f64 range).
     pub lyapunov: f64,
 }
 
@@ -133,7 +133,7 @@ impl FokkerPlanck {
         self.grid().phi().iter().zip(m).map(|(p, mj)| p * mj).sum()
     }
 
-    /// F[y] = Σ_j π_j (m_j/π_j − 1)² = Σ_j (m_j − π_j)²/π_j for cell masses `m` (n16), the
+    /// F\[y\] = Σ_j π_j (m_j/π_j − 1)² = Σ_j (m_j − π_j)²/π_j for cell masses `m` (n16), the
     /// discrete form of ∫ P_s y² dφ. Terms whose π_j underflows are formed in logarithms; the
     /// result is +∞ only if F exceeds `f64::MAX`.
     pub fn lyapunov(&self, m: &[f64]) -> f64 {

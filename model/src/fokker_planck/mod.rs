@@ -286,7 +286,7 @@ impl FokkerPlanck {
     }
 
     /// The relaxation rate: the smallest nonzero eigenvalue λ1 of the discrete operator, the
-    /// slowest rate at which P(φ, s) approaches P_s (F[y] decays at least like e^{−2λ1 s}).
+    /// slowest rate at which P(φ, s) approaches P_s (F\[y\] decays at least like e^{−2λ1 s}).
     /// Second order in the grid (measured order 2.00 ± 0.01): at [`DEFAULT_CELLS`] within
     /// ~3e−3 relative of the continuum value, at 1600 cells ~2e−4; [`relaxation_rate`] gives
     /// the extrapolated, converged value.
