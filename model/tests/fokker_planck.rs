@@ -281,6 +281,32 @@ proptest! {
     }
 }
 
+/// Degenerate evolution requests: huge and infinite times, NaN times, a non-Maxwellian start.
+#[test]
+fn evolution_handles_degenerate_requests() {
+    let fp = FokkerPlanck::new(0.5, 1e-3, 100).unwrap();
+    let pi = fp.stationary_masses();
+    let snaps = fp.evolve(
+        &Initial::Maxwellian(-1.0),
+        &[f64::NAN, 1e300, f64::INFINITY],
+    );
+    assert_eq!(snaps[0].s, 0.0);
+    for snap in &snaps {
+        assert!(snap.density.iter().all(|p| p.is_finite() && *p >= 0.0));
+    }
+    assert!(rel_err(snaps[1].mean, fp.stationary_mean()) < 1e-12);
+    assert_eq!(snaps[2].lyapunov, 0.0);
+    let m_inf: Vec<f64> = snaps[2]
+        .density
+        .iter()
+        .zip(fp.grid().phi())
+        .map(|(p, phi)| p * phi * fp.grid().dx())
+        .collect();
+    for (a, b) in m_inf.iter().zip(&pi) {
+        assert!((a - b).abs() <= 1e-15 * b.max(1e-300) + 1e-300);
+    }
+}
+
 #[test]
 fn bad_input_is_an_error() {
     assert!(FokkerPlanck::new(0.5, 0.0, 100).is_err());

@@ -17,6 +17,11 @@ use serde::Serialize;
 
 /// The default backward-Euler step in units of the relaxation time: Δs = STEP/λ1.
 pub const STEP: f64 = 1e-3;
+/// Most substeps between two output times; a longer gap takes proportionally larger steps
+/// (backward Euler is unconditionally stable and positive, only less accurate).
+const MAX_SUBSTEPS: f64 = 1e5;
+/// −ln of the deviation √F below which the evolution jumps to the stationary state.
+const SETTLED: f64 = 40.0;
 
 /// An initial distribution P(φ, 0).
 #[derive(Debug, Clone, PartialEq)]
@@ -24,7 +29,8 @@ pub enum Initial {
     /// Sharp: all the mass in the cell that contains φ0 (clamped to the grid; see
     /// [`FokkerPlanck::covering`] for a grid that contains it).
     Sharp(f64),
-    /// The Maxwellian impurity distribution with mean φ̄0 > 0 (a Maxwell–Boltzmann f0 at the
+    /// The Maxwellian impurity distribution with mean φ̄0 > 0 (a non-positive, NaN or infinite
+    /// φ̄0 is taken as `Sharp(φ̄0)`) (a Maxwell–Boltzmann f0 at the
     /// temperature that gives ⟨φ⟩ = φ̄0): P(φ) = (3/(2φ̄0))^{3/2} (2/√π) φ^{1/2} e^{−3φ/(2φ̄0)},
     /// as in (3.11), renormalised to the grid.
     Maxwellian(f64),
@@ -115,6 +121,10 @@ impl FokkerPlanck {
         let mut m = vec![0.0; phi.len()];
         match *initial {
             Initial::Sharp(phi0) => m[self.grid().cell_of(phi0)] = 1.0,
+            // Not a Maxwellian (mean ≤ 0, NaN or ∞): the sharp start at the clamped cell.
+            Initial::Maxwellian(mean) if !(mean > 0.0 && mean.is_finite()) => {
+                m[self.grid().cell_of(mean)] = 1.0;
+            }
             Initial::Maxwellian(mean) => {
                 // Mass ∝ φ_j P(φ_j) ∝ φ_j^{3/2} e^{−3φ_j/(2φ̄0)}, normalised by log-sum-exp.
                 let logs: Vec<f64> = phi.iter().map(|&p| 1.5 * p.ln() - 1.5 * p / mean).collect();
@@ -167,8 +177,11 @@ impl FokkerPlanck {
     }
 
     /// P(φ, s) at the output times `times` (s ≥ 0, increasing; a time not after the previous
-    /// one repeats the previous state) from `initial`, by backward Euler with equal substeps of
-    /// at most `max_step` between consecutive outputs (the first from s = 0). Every snapshot
+    /// one, or NaN, repeats the previous state) from `initial`, by backward Euler with equal
+    /// substeps of at most `max_step` between consecutive outputs (the first from s = 0; at
+    /// most 10⁵ substeps per gap). Once the deviation √F[y] would have decayed below e^{−40}
+    /// within a gap (λ1 Δt > 40 + ½ ln F), the state is set to the discrete stationary state
+    /// (so s = +∞ and huge times cost nothing). Every snapshot
     /// has m ≥ 0 exactly, Σ m conserved to rounding (measured: ≤ 8e−14 after 10⁴ steps at
     /// N = 400; the drift grows about linearly with the number of steps) and F non-increasing.
     /// A non-positive or NaN `max_step` is replaced by [`Self::default_step`].
@@ -185,9 +198,17 @@ impl FokkerPlanck {
         let mut out = Vec::with_capacity(times.len());
         let mut now = 0.0;
         let mut cache: Option<(f64, Step)> = None;
+        let lambda = self.relaxation_rate();
         for &t in times {
-            if t > now {
-                let steps = ((t - now) / dsmax).ceil().max(1.0) as usize;
+            // Past the point where √F e^{−λ1 (t − now)} < e^{−SETTLED}, the state is the
+            // stationary one to rounding: set it (this also covers s = +∞).
+            if t > now && lambda * (t - now) > SETTLED + 0.5 * self.lyapunov(&m).ln() {
+                m.iter_mut()
+                    .zip(&self.discrete.log_pi)
+                    .for_each(|(mj, l)| *mj = l.exp());
+                now = t;
+            } else if t > now {
+                let steps = ((t - now) / dsmax).ceil().clamp(1.0, MAX_SUBSTEPS) as usize;
                 let ds = (t - now) / steps as f64;
                 // Equal gaps (the usual case) reuse one factorisation.
                 if !matches!(&cache, Some((cached, _)) if *cached == ds) {
