@@ -179,7 +179,7 @@ impl FokkerPlanck {
     /// P(φ, s) at the output times `times` (s ≥ 0, increasing; a time not after the previous
     /// one, or NaN, repeats the previous state) from `initial`, by backward Euler with equal
     /// substeps of at most `max_step` between consecutive outputs (the first from s = 0; at
-    /// most 10⁵ substeps per gap). Once the deviation √F[y] would have decayed below e^{−40}
+    /// most 10⁵ substeps per gap). Once the deviation √F\[y\] would have decayed below e^{−40}
     /// within a gap (λ1 Δt > 40 + ½ ln F), the state is set to the discrete stationary state
     /// (so s = +∞ and huge times cost nothing). Every snapshot
     /// has m ≥ 0 exactly, Σ m conserved to rounding (measured: ≤ 8e−14 after 10⁴ steps at
