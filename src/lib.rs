@@ -2,6 +2,7 @@
 #![forbid(unsafe_code)]
 
 pub mod cli;
+pub mod monte_carlo;
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> std::process::ExitCode {

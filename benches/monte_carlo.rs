@@ -1,0 +1,55 @@
+//! Monte Carlo throughput: impurity–bath collisions per second on one core.
+//!
+//! One block of particles runs on the calling thread (no rayon), so the figure is per core.
+//! The element count is the number of collisions of that (deterministic) block, so criterion's
+//! throughput line reads directly in collisions per second (wall clock). On a shared machine the
+//! wall clock undercounts, so the benchmark also prints collisions per second of this thread's
+//! CPU time (Linux: /proc/thread-self/schedstat), the figure that is "per core".
+use std::hint::black_box;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use hcs::monte_carlo::{Control, Spec, run_tally_block};
+
+/// This thread's CPU time in seconds, where the kernel reports it.
+fn cpu_seconds() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+fn bench(c: &mut Criterion) {
+    let mut group = c.benchmark_group("monte_carlo");
+    for (name, xi, h) in [
+        ("ordered_xi1.5_h0.01", 1.5, 0.01),
+        ("elastic_xi0_h0.5", 0.0, 0.5),
+    ] {
+        let mut spec = Spec::new(xi, h);
+        spec.particles = 200;
+        spec.blocks = 2;
+        spec.s_max = if h < 0.1 { 5.0 } else { 100.0 };
+        spec.phi0 = if xi > 1.0 { 2.0 } else { 1.0 };
+        let config = spec.validate().expect("valid spec");
+        let collisions = run_tally_block(&config, 0, &Control::new())
+            .expect("not cancelled")
+            .blocks()[0]
+            .collisions;
+        if let Some(t0) = cpu_seconds() {
+            let reps = 20;
+            for _ in 0..reps {
+                black_box(run_tally_block(&config, 0, &Control::new()).is_ok());
+            }
+            if let Some(t1) = cpu_seconds() {
+                let rate = (reps * collisions) as f64 / (t1 - t0);
+                println!("{name}: {rate:.3e} collisions per CPU-second ({collisions} per run)");
+            }
+        }
+        group.throughput(Throughput::Elements(collisions));
+        group.bench_function(name, |b| {
+            b.iter(|| run_tally_block(black_box(&config), 0, &Control::new()))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

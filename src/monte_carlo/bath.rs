@@ -1,0 +1,145 @@
+//! The bath and the random numbers: a Maxwellian fluid with ⟨c²⟩ = 1 in the scaled velocity
+//! c = v/v_f(t), v_f = ⟨v²⟩^½ (the maximum-entropy fluid of (a28)), and one independent random
+//! stream per impurity.
+//!
+//! The Maxwellian f(c) = (3/2π)^{3/2} e^{−3c²/2} (a28) has per-component variance 1/3 and mean
+//! speed ⟨c⟩ = (8/3π)^½ = 0.921317731923561… (the mpmath table `monte_carlo.json` checks it).
+
+use rand_core::{Rng, SeedableRng};
+use rand_distr::{Distribution, Exp1, StandardNormal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+/// Per-component standard deviation of the bath, 1/√3 (⟨c²⟩ = 1).
+pub const SIGMA: f64 = 0.577_350_269_189_625_8;
+
+/// Mean speed of the bath, ⟨c⟩ = (8/3π)^½ (correctly rounded).
+pub const MEAN_SPEED: f64 = 0.921_317_731_923_561_3;
+
+/// The SplitMix64 finalizer (Stafford's mix 13): a bijection of u64 with full avalanche.
+fn mix(mut z: u64) -> u64 {
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The random stream of one impurity: Xoshiro256++ seeded from (seed, particle index) only.
+///
+/// The 64-bit key is mix(mix(seed) ⊕ index); for a fixed seed it is injective in the index (mix
+/// is a bijection), and `seed_from_u64` expands it to the 256-bit state with SplitMix64. A
+/// particle's trajectory therefore depends on nothing but (seed, index): not on the thread that
+/// runs it, the shard, or the order of the other particles.
+pub struct Stream(Xoshiro256PlusPlus);
+
+impl Stream {
+    /// The stream of particle `index` for the run seeded by `seed`.
+    pub fn new(seed: u64, index: u64) -> Self {
+        Self(Xoshiro256PlusPlus::seed_from_u64(mix(mix(seed) ^ index)))
+    }
+
+    /// A uniform variate on [0, 1) with 53 random bits (the top bits of one output).
+    #[inline]
+    pub fn uniform(&mut self) -> f64 {
+        (self.0.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// A standard normal variate (ziggurat, rand_distr).
+    #[inline]
+    pub fn normal(&mut self) -> f64 {
+        StandardNormal.sample(&mut self.0)
+    }
+
+    /// A standard exponential variate, density e^{−x} on x > 0 (ziggurat, rand_distr).
+    #[inline]
+    pub fn exp1(&mut self) -> f64 {
+        Exp1.sample(&mut self.0)
+    }
+
+    /// A vector of three independent standard normals.
+    #[inline]
+    pub fn normal3(&mut self) -> [f64; 3] {
+        [self.normal(), self.normal(), self.normal()]
+    }
+
+    /// A Maxwellian vector with ⟨|c|²⟩ = `phi` ≥ 0 (per-component variance φ/3).
+    pub fn maxwellian(&mut self, phi: f64) -> [f64; 3] {
+        let s = (phi / 3.0).sqrt();
+        let [x, y, z] = self.normal3();
+        [s * x, s * y, s * z]
+    }
+
+    /// A bath velocity from f (⟨c²⟩ = 1), and its length.
+    #[inline(always)]
+    pub fn bath(&mut self) -> ([f64; 3], f64) {
+        let [x, y, z] = self.normal3();
+        let c = [SIGMA * x, SIGMA * y, SIGMA * z];
+        (c, dot(c, c).sqrt())
+    }
+
+    /// A bath velocity from the speed-weighted Maxwellian |c| f(c)/⟨c⟩, and its length.
+    ///
+    /// Its speed density ∝ c³ e^{−3c²/2} is that of σ·χ₄ (σ = 1/√3): the length of a 4-D
+    /// standard normal (x, y, z, w) times σ. The direction of (x, y, z) is uniform and
+    /// independent of that length (a 4-D normal is its length times a uniform point of S³), so
+    /// c = σ |(x, y, z, w)| (x, y, z)/|(x, y, z)| is exact.
+    #[inline(always)]
+    pub fn speed_weighted(&mut self) -> ([f64; 3], f64) {
+        loop {
+            let [x, y, z] = self.normal3();
+            let w = self.normal();
+            let r3 = x * x + y * y + z * z;
+            if r3 > 0.0 {
+                let speed = SIGMA * (r3 + w * w).sqrt();
+                let k = speed / r3.sqrt();
+                return ([k * x, k * y, k * z], speed);
+            }
+        }
+    }
+}
+
+/// a · b.
+#[inline]
+pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn constants_are_the_maxwellian_s() {
+        let third = (1.0f64 / 3.0).sqrt();
+        assert!((SIGMA - third).abs() <= f64::EPSILON * third);
+        let want = (8.0 / (3.0 * std::f64::consts::PI)).sqrt();
+        assert!((MEAN_SPEED - want).abs() <= f64::EPSILON * want);
+    }
+
+    #[test]
+    fn streams_differ_by_index_and_seed() {
+        let a = Stream::new(7, 0).uniform();
+        assert_ne!(a, Stream::new(7, 1).uniform());
+        assert_ne!(a, Stream::new(8, 0).uniform());
+        assert_eq!(a, Stream::new(7, 0).uniform());
+    }
+
+    /// ⟨|c|⟩ and ⟨|c|²⟩ of the speed-weighted law are ⟨c²⟩/⟨c⟩ = 1/⟨c⟩ and ⟨c³⟩/⟨c⟩ = 4/3
+    /// (Maxwellian moments), within 5 standard errors.
+    #[test]
+    fn speed_weighted_moments() {
+        let mut rng = Stream::new(1, 2);
+        let n = 200_000;
+        let (mut s1, mut s2, mut s4) = (0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let (c, speed) = rng.speed_weighted();
+            assert!((dot(c, c).sqrt() - speed).abs() <= 1e-12 * speed);
+            s1 += speed;
+            s2 += speed * speed;
+            s4 += speed.powi(4);
+        }
+        let (m1, m2, m4) = (s1 / n as f64, s2 / n as f64, s4 / n as f64);
+        let se1 = ((m2 - m1 * m1) / n as f64).sqrt();
+        let se2 = ((m4 - m2 * m2) / n as f64).sqrt();
+        assert!((m1 - 1.0 / MEAN_SPEED).abs() < 5.0 * se1, "{m1}");
+        assert!((m2 - 4.0 / 3.0).abs() < 5.0 * se2, "{m2}");
+    }
+}

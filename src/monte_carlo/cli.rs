@@ -1,0 +1,232 @@
+//! `hcs mc`: the Monte Carlo from the command line, and `hcs mc merge` for sharded runs.
+//!
+//! `hcs mc --xi X --h H [--phi0 P] [--particles N] [--s-max S] [--seed K] [--shard i/n] …`
+//! prints one JSON object: the [`Summary`] fields (`phi_mean`, `phi_mean_err`, `particles`,
+//! `collisions`, the series `s`/`phi`/`phi_err`, `lag`/`vacf`/`msd` with errors, the
+//! histogram), then `config`, `shard`, `complete` and `tally` (every block's sums, which
+//! `merge` needs). `hcs mc merge FILES…` prints the same object for the union of the parts; with
+//! all parts present it is identical to the unsharded run's output. Bad input: exit code 2, one
+//! line on stderr naming the parameter, nothing on stdout. A progress bar is drawn on stderr
+//! only when stderr is a terminal.
+
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use clap::{Args, Subcommand};
+use serde::{Deserialize, Serialize};
+
+use super::{Cancelled, Config, Control, Shard, Spec, Summary, Tally, run as simulate};
+
+/// Arguments of `hcs mc`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct McArgs {
+    /// `merge FILES…`: combine shards instead of running.
+    #[command(subcommand)]
+    pub command: Option<McCommand>,
+    /// Control parameter ξ* ∈ [0, 1e6].
+    #[arg(long, required = true, allow_negative_numbers = true)]
+    pub xi: Option<f64>,
+    /// Field h ∈ (0, 1).
+    #[arg(long, required = true, allow_negative_numbers = true)]
+    pub h: Option<f64>,
+    /// Initial ⟨c0²⟩ of the Maxwellian start (> 0).
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub phi0: f64,
+    /// Number of impurities.
+    #[arg(long, default_value_t = 10_000)]
+    pub particles: u64,
+    /// Length of the run in the paper's s.
+    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
+    pub s_max: f64,
+    /// Start of the stationary window [default: s-max/2].
+    #[arg(long, allow_negative_numbers = true)]
+    pub s_relax: Option<f64>,
+    /// Grid intervals on [0, s-max].
+    #[arg(long, default_value_t = 200)]
+    pub points: usize,
+    /// Blocks of particles for the error bars (and the unit of sharding).
+    #[arg(long, default_value_t = 32)]
+    pub blocks: usize,
+    /// Seed of the random streams.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Run only shard i of n (0 ≤ i < n ≤ blocks/2); combine with `hcs mc merge`.
+    #[arg(long, default_value = "0/1")]
+    pub shard: String,
+    /// Histogram bins of P(φ).
+    #[arg(long, default_value_t = 200)]
+    pub hist_bins: usize,
+    /// Upper end of the histogram [default: from ξ* and h].
+    #[arg(long, allow_negative_numbers = true)]
+    pub hist_max: Option<f64>,
+}
+
+/// Subcommands of `hcs mc`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum McCommand {
+    /// Combine the JSON outputs of shards of one run exactly.
+    Merge {
+        /// The shards' JSON files.
+        #[arg(required = true)]
+        files: Vec<PathBuf>,
+    },
+}
+
+/// A failure of `hcs mc`, with the process exit code.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct McError {
+    /// 2 for bad input (arguments, merge files), 130 when cancelled.
+    pub code: u8,
+    /// One line naming the parameter or file.
+    pub message: String,
+}
+
+impl std::fmt::Display for McError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for McError {}
+
+fn bad(message: String) -> McError {
+    McError { code: 2, message }
+}
+
+/// The JSON object printed by `hcs mc` and `hcs mc merge`.
+#[derive(Debug, Serialize, Deserialize)]
+struct Output {
+    #[serde(flatten)]
+    summary: Summary,
+    config: Config,
+    /// "i/n" for a shard; "0/1" for a complete run (also after a complete merge).
+    shard: Option<String>,
+    complete: bool,
+    tally: Tally,
+}
+
+/// Runs `hcs mc` (or `hcs mc merge`) and returns the JSON for stdout.
+///
+/// # Errors
+/// [`McError`] with code 2 and a message naming the parameter (or file) for bad input; code 130
+/// if the run was cancelled.
+pub fn run(args: &McArgs) -> Result<String, McError> {
+    match &args.command {
+        Some(McCommand::Merge { files }) => merge(files),
+        None => run_simulation(args),
+    }
+}
+
+fn run_simulation(args: &McArgs) -> Result<String, McError> {
+    let missing = |name: &str| bad(format!("{name}: missing (give --{name})"));
+    let spec = Spec {
+        xi: args.xi.ok_or_else(|| missing("xi"))?,
+        h: args.h.ok_or_else(|| missing("h"))?,
+        phi0: args.phi0,
+        particles: args.particles,
+        s_max: args.s_max,
+        s_relax: args.s_relax,
+        points: args.points,
+        blocks: args.blocks,
+        seed: args.seed,
+        hist_bins: args.hist_bins,
+        hist_max: args.hist_max,
+    };
+    let config = spec
+        .validate()
+        .map_err(|e| bad(format!("{}: {e}", e.param())))?;
+    let shard: Shard = args.shard.parse().map_err(|e| bad(format!("shard: {e}")))?;
+    if 2 * shard.count() > config.blocks() {
+        return Err(bad(format!(
+            "shard: n = {} needs at least 2 blocks per shard (blocks = {})",
+            shard.count(),
+            config.blocks()
+        )));
+    }
+    let control = Control::new();
+    let total = config.shard_particles(shard);
+    let tally = with_progress(&control, total, || simulate(&config, shard, &control)).map_err(
+        |Cancelled| McError {
+            code: 130,
+            message: Cancelled.to_string(),
+        },
+    )?;
+    render(&tally, (shard != Shard::ALL).then(|| shard.to_string()))
+}
+
+fn merge(files: &[PathBuf]) -> Result<String, McError> {
+    let mut parts = Vec::with_capacity(files.len());
+    for path in files {
+        let name = path.display();
+        let text = std::fs::read_to_string(path).map_err(|e| bad(format!("files: {name}: {e}")))?;
+        let out: Output = serde_json::from_str(&text)
+            .map_err(|e| bad(format!("files: {name}: not an `hcs mc` output: {e}")))?;
+        let tally = out.tally;
+        if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
+            return Err(bad(format!("files: {name}: invalid config")));
+        }
+        parts.push(tally);
+    }
+    let tally = Tally::merge(parts).map_err(|e| bad(format!("files: {e}")))?;
+    if tally.blocks().len() < 2 {
+        return Err(bad("files: the parts hold fewer than 2 blocks".into()));
+    }
+    render(&tally, None)
+}
+
+fn render(tally: &Tally, shard: Option<String>) -> Result<String, McError> {
+    let summary = tally
+        .summary()
+        .ok_or_else(|| bad("blocks: fewer than 2 blocks, no error bars".into()))?;
+    let complete = tally.is_complete();
+    let out = Output {
+        summary,
+        config: *tally.config(),
+        shard: shard.or_else(|| complete.then(|| Shard::ALL.to_string())),
+        complete,
+        tally: tally.clone(),
+    };
+    serde_json::to_string(&out).map_err(|e| bad(format!("output: {e}")))
+}
+
+/// Runs `work` while a thread redraws a progress bar on stderr, if stderr is a terminal.
+///
+/// A bar redrawn from two atomics needs ~20 lines; a progress crate would add a dependency tree
+/// for no more than that.
+fn with_progress<T: Send>(control: &Control, total: u64, work: impl FnOnce() -> T + Send) -> T {
+    if !std::io::stderr().is_terminal() {
+        return work();
+    }
+    let done = AtomicBool::new(false);
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            let start = Instant::now();
+            let mut err = std::io::stderr();
+            while !done.load(Ordering::Relaxed) {
+                std::thread::sleep(Duration::from_millis(200));
+                let n = control.particles_done();
+                let frac = n as f64 / total.max(1) as f64;
+                let width = 30;
+                let fill = (frac * width as f64) as usize;
+                let rate = control.collisions() as f64 / start.elapsed().as_secs_f64();
+                // Writing to a terminal may fail only if it went away; the bar is best effort.
+                let _ = write!(
+                    err,
+                    "\r[{}{}] {:5.1}%  {n}/{total} particles  {rate:.2e} collisions/s ",
+                    "#".repeat(fill.min(width)),
+                    " ".repeat(width - fill.min(width)),
+                    100.0 * frac,
+                );
+                let _ = err.flush();
+            }
+            let _ = write!(err, "\r\x1b[2K");
+            let _ = err.flush();
+        });
+        let out = work();
+        done.store(true, Ordering::Relaxed);
+        out
+    })
+}

@@ -1,0 +1,476 @@
+//! Monte Carlo of the Boltzmann–Lorentz equation: N independent heavy impurities in a bath in
+//! its homogeneous cooling state, the direct test of the phase transition the paper asks for
+//! (Sec. V). Independent of both theories: no friction, noise or maximum-entropy closure for
+//! the impurity enters, only the hard-sphere collision rule and rate.
+//!
+//! # Model
+//! Velocities are scaled by the bath's v_f(t) = ⟨v²⟩^½: c = v/v_f. The bath is the Maxwellian
+//! f(c) = (3/2π)^{3/2} e^{−3c²/2} (⟨c²⟩ = 1, the maximum-entropy fluid (a28)); time is the
+//! paper's s, ds = ν_c dt (2.5).
+//!
+//! - **Free flight.** Between collisions v0 is constant while the bath cools,
+//!   ∂_t ln v_f = −ξ/2 (2.2), so dc0/ds = (ξ*/2) c0 with ξ* = ξ/ν_c (2.5), integrated exactly:
+//!   c0(s + τ) = c0(s) e^{ξ*τ/2}.
+//! - **Collisions** with a bath particle c1 at impact direction σ̂ (g = c0 − c1 approaching,
+//!   g·σ̂ > 0): c0′ = c0 − 2h (g·σ̂) σ̂, from (a8)–(a9) with h = μ(1 + α0)/2 (2.3); the bath
+//!   particle is not updated (Lorentz limit).
+//! - **Rate.** The Enskog–Lorentz collision operator (a6) gives the impurity–fluid collision
+//!   frequency at fixed v0: ν(v0) = n σ̄² g0 ∫d³v1 f(v1) ∫dΩ Θ(g·σ̂)(g·σ̂)
+//!   = n σ̄² g0 π ⟨|v0 − v1|⟩_{v1}, since ∫dΩ Θ(g·σ̂)(g·σ̂) = π|g|. With
+//!   ν_c = (8/3) h n π σ̄² g0 ⟨v⟩ (2.3), the rate per unit s is
+//!
+//!   ```text
+//!   ν(v0)/ν_c = 3⟨|v0 − v1|⟩/(8h⟨v⟩) = 3⟨|c0 − c1|⟩_{c1}/(8h⟨c⟩),   ⟨c⟩ = (8/3π)^½,
+//!   ```
+//!
+//!   (the ratio is scale free, so it holds in scaled velocities at every t), i.e. the density
+//!   per unit s, d³c1 and dΩ is K f(c1)Θ(g·σ̂)(g·σ̂) with K = 3/(8πh⟨c⟩). It grows with |c0|: the
+//!   true hard-sphere rate, not a mean rate (with a velocity-independent rate there is no
+//!   transition; Ben-Naim & Krapivsky, cond-mat/0203099). Collisions are drawn by exact
+//!   thinning of a majorant process ([`collision`] proves the bound), with no time step.
+//!
+//! - **Position.** dr/dt = v0 and r* = r/ℓ, ℓ = ⟨v0²⟩_s^½/ν_c (Sec. IV). Both ⟨v0²⟩_s^½ =
+//!   φ̄_s^½ v_f and ν_c are ∝ v_f, so ℓ is constant in time and dr*/ds = v0/(ℓν_c) = c0/φ̄_s^½.
+//!   Then ⟨|Δr*|²⟩ = ⟨|∫c0 ds|²⟩/φ̄_s, consistent with (4.2) and (4.11):
+//!   ∂_s⟨|Δr*|²⟩ = (2/φ̄_s)∫₀^s⟨c0(s′)·c0(s)⟩ds′ = 6D*(s) in the stationary state.
+//!
+//! # Run
+//! Each particle starts from a Maxwellian with ⟨c0²⟩ = φ0 (isotropic; a sharp |c0|² = φ0 gives
+//! the same φ̄(s) at h → 0 by (3.6) but is not the default), runs to s_max, and is observed on
+//! the grid s_k = k s_max/K; samples from s_r (the relaxation time, default s_max/2, rounded to
+//! the grid) on are stationary ([`observables`] lists the estimates and their errors). Each
+//! particle has its own random stream from (seed, index) ([`bath::Stream`]); blocks of
+//! particles run in parallel (rayon) and are summed in block order, so the output is bit for
+//! bit the same for any thread count and for any sharding merged back ([`shard`]).
+//!
+//! # Clusters
+//! `--shard i/n` runs the blocks b ≡ i (mod n) and `hcs mc merge` combines the parts exactly
+//! (the JSON carries every block's sums). A Slurm job array:
+//!
+//! ```text
+//! #!/bin/bash
+//! #SBATCH --job-name=hcs-mc --array=0-15 --cpus-per-task=8 --time=01:00:00
+//! export RAYON_NUM_THREADS=$SLURM_CPUS_PER_TASK
+//! hcs mc --xi 1.5 --h 0.01 --particles 1000000 --s-max 100 --blocks 64 --seed 42 \
+//!     --shard "$SLURM_ARRAY_TASK_ID/16" > part-$SLURM_ARRAY_TASK_ID.json
+//! # afterwards: sbatch --dependency=afterok:<jobid> --wrap 'hcs mc merge part-*.json > mc.json'
+//! ```
+//!
+//! With GNU parallel on a few hosts (`{#}` counts from 1):
+//!
+//! ```text
+//! seq 0 15 | parallel -S host1,host2 'hcs mc --xi 1.5 --h 0.01 --particles 1000000 \
+//!     --blocks 64 --seed 42 --shard {}/16 > part-{}.json' && hcs mc merge part-*.json > mc.json
+//! ```
+//!
+//! Every shard must use the same parameters, `--particles`, `--blocks` and `--seed`
+//! (`merge` checks it); each shard needs at least two blocks (n ≤ blocks/2).
+
+pub mod bath;
+pub mod cli;
+pub mod collision;
+pub mod observables;
+pub mod shard;
+
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+
+use hcs_model::params::{ParamError, Params};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use bath::Stream;
+use collision::{Dynamics, Impurity};
+pub use observables::{BlockTally, Layout, Summary};
+pub use shard::{MergeError, Shard};
+
+/// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spec {
+    /// ξ* ∈ [0, 10⁶].
+    pub xi: f64,
+    /// h ∈ (0, 1).
+    pub h: f64,
+    /// Initial ⟨c0²⟩ > 0 (Maxwellian).
+    pub phi0: f64,
+    /// Number of impurities N ≥ blocks.
+    pub particles: u64,
+    /// Length of the run in s, > 0.
+    pub s_max: f64,
+    /// Start of the stationary window, in [0, s_max); `None`: s_max/2.
+    pub s_relax: Option<f64>,
+    /// Grid intervals K ∈ [2, 10⁵].
+    pub points: usize,
+    /// Blocks of particles for the error bars, in [2, 10⁴].
+    pub blocks: usize,
+    /// Seed of the random streams.
+    pub seed: u64,
+    /// Histogram bins ∈ [1, 10⁵].
+    pub hist_bins: usize,
+    /// Upper end of the histogram, > 0; `None`: [`default_hist_max`].
+    pub hist_max: Option<f64>,
+}
+
+impl Spec {
+    /// A run at (ξ*, h) with the CLI's defaults: φ0 = 1, N = 10⁴, s_max = 50, K = 200, 32 blocks,
+    /// seed 1, 200 bins.
+    pub fn new(xi: f64, h: f64) -> Self {
+        Self {
+            xi,
+            h,
+            phi0: 1.0,
+            particles: 10_000,
+            s_max: 50.0,
+            s_relax: None,
+            points: 200,
+            blocks: 32,
+            seed: 1,
+            hist_bins: 200,
+            hist_max: None,
+        }
+    }
+
+    /// Validates every field (ranges in the field docs).
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] naming the first bad field by its CLI name (`xi`, `h`,
+    /// `phi0`, `particles`, `s-max`, `s-relax`, `points`, `blocks`, `hist-bins`, `hist-max`).
+    pub fn validate(&self) -> Result<Config, ParamError> {
+        fn need(
+            name: &'static str,
+            allowed: &'static str,
+            v: f64,
+            ok: bool,
+        ) -> Result<(), ParamError> {
+            if ok && v.is_finite() {
+                Ok(())
+            } else {
+                Err(ParamError::OutOfRange {
+                    name,
+                    allowed,
+                    value: v,
+                })
+            }
+        }
+        let params = Params::new(self.xi, self.h)?;
+        need(
+            "h",
+            "a finite number in (0, 1) for the Monte Carlo",
+            self.h,
+            self.h > 0.0,
+        )?;
+        need("phi0", "a finite number > 0", self.phi0, self.phi0 > 0.0)?;
+        need("s-max", "a finite number > 0", self.s_max, self.s_max > 0.0)?;
+        let s_relax = self.s_relax.unwrap_or(0.5 * self.s_max);
+        need(
+            "s-relax",
+            "a finite number in [0, s-max)",
+            s_relax,
+            (0.0..self.s_max).contains(&s_relax),
+        )?;
+        need(
+            "points",
+            "an integer in [2, 100000]",
+            self.points as f64,
+            (2..=100_000).contains(&self.points),
+        )?;
+        need(
+            "blocks",
+            "an integer in [2, 10000]",
+            self.blocks as f64,
+            (2..=10_000).contains(&self.blocks),
+        )?;
+        need(
+            "particles",
+            "an integer >= blocks",
+            self.particles as f64,
+            self.particles >= self.blocks as u64,
+        )?;
+        need(
+            "hist-bins",
+            "an integer in [1, 100000]",
+            self.hist_bins as f64,
+            (1..=100_000).contains(&self.hist_bins),
+        )?;
+        let hist_max = self
+            .hist_max
+            .unwrap_or_else(|| default_hist_max(params.xi(), params.h()));
+        need("hist-max", "a finite number > 0", hist_max, hist_max > 0.0)?;
+        let ds = self.s_max / self.points as f64;
+        let relax = ((s_relax / ds).round() as usize).min(self.points - 1);
+        Ok(Config {
+            xi: params.xi(),
+            h: params.h(),
+            phi0: self.phi0,
+            particles: self.particles,
+            s_max: self.s_max,
+            relax,
+            points: self.points,
+            blocks: self.blocks,
+            seed: self.seed,
+            hist_bins: self.hist_bins,
+            hist_max,
+        })
+    }
+}
+
+/// The default upper end of the histogram: 5 × a scale of φ_s that needs no solver,
+/// max(h/(1−h), h/max(1−ξ*, √h), 1.6(ξ*² − 1)) (equipartition (2.8a) at ξ* = 0; the normal
+/// phase h/(1−ξ*) (2.8b) capped by the critical √h; the ordered phase φ_0s ≤ 1.6(ξ*² − 1),
+/// since γ*(φ) ≥ 1 and grows like 0.81 φ^½). The run keeps the overflow count.
+pub fn default_hist_max(xi: f64, h: f64) -> f64 {
+    let normal = h / (1.0 - xi).max(h.sqrt());
+    let ordered = 1.6 * (xi * xi - 1.0);
+    5.0 * (h / (1.0 - h)).max(normal).max(ordered)
+}
+
+/// A validated run (see [`Spec`]); serialised into every output so parts can be merged.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    xi: f64,
+    h: f64,
+    phi0: f64,
+    particles: u64,
+    s_max: f64,
+    /// The relaxation index k_r on the grid.
+    relax: usize,
+    points: usize,
+    blocks: usize,
+    seed: u64,
+    hist_bins: usize,
+    hist_max: f64,
+}
+
+impl Config {
+    /// The spec this config came from (with s_relax on the grid): validating it gives the
+    /// config back, which checks a config read from a file.
+    pub fn spec(&self) -> Spec {
+        Spec {
+            xi: self.xi,
+            h: self.h,
+            phi0: self.phi0,
+            particles: self.particles,
+            s_max: self.s_max,
+            s_relax: Some(self.relax as f64 * self.s_max / self.points as f64),
+            points: self.points,
+            blocks: self.blocks,
+            seed: self.seed,
+            hist_bins: self.hist_bins,
+            hist_max: Some(self.hist_max),
+        }
+    }
+
+    /// Number of particles N.
+    pub fn particles(&self) -> u64 {
+        self.particles
+    }
+
+    /// Number of blocks.
+    pub fn blocks(&self) -> usize {
+        self.blocks
+    }
+
+    /// Grid intervals K.
+    pub fn points(&self) -> usize {
+        self.points
+    }
+
+    /// Histogram bins.
+    pub fn hist_bins(&self) -> usize {
+        self.hist_bins
+    }
+
+    /// The grid and window of the estimates.
+    pub fn layout(&self) -> Layout {
+        Layout {
+            ds: self.s_max / self.points as f64,
+            points: self.points,
+            relax: self.relax,
+            bin_width: self.hist_max / self.hist_bins as f64,
+        }
+    }
+
+    /// The particle indices of block `b`: ⌊bN/n_b⌋ .. ⌊(b+1)N/n_b⌋.
+    pub fn block_particles(&self, b: usize) -> std::ops::Range<u64> {
+        let cut = |b: usize| (b as u128 * self.particles as u128 / self.blocks as u128) as u64;
+        cut(b)..cut(b + 1)
+    }
+
+    /// Number of particles in a shard's blocks.
+    pub fn shard_particles(&self, shard: Shard) -> u64 {
+        shard
+            .blocks(self.blocks)
+            .map(|b| self.block_particles(b).count() as u64)
+            .sum()
+    }
+}
+
+/// Progress and cancellation shared with a running simulation (all atomics, so a UI or a
+/// progress bar can poll it from another thread while the run goes on).
+#[derive(Debug, Default)]
+pub struct Control {
+    cancel: AtomicBool,
+    particles: AtomicU64,
+    collisions: AtomicU64,
+}
+
+impl Control {
+    /// A fresh control: not cancelled, nothing done.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Asks the run to stop; it returns [`Cancelled`] within one grid step of every particle
+    /// in flight.
+    pub fn cancel(&self) {
+        self.cancel.store(true, Ordering::Relaxed);
+    }
+
+    /// True once [`Control::cancel`] was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+
+    /// Particles finished so far.
+    pub fn particles_done(&self) -> u64 {
+        self.particles.load(Ordering::Relaxed)
+    }
+
+    /// Collisions of the finished particles so far.
+    pub fn collisions(&self) -> u64 {
+        self.collisions.load(Ordering::Relaxed)
+    }
+}
+
+/// The run was cancelled through its [`Control`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Cancelled;
+
+impl std::fmt::Display for Cancelled {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the Monte Carlo run was cancelled")
+    }
+}
+
+impl std::error::Error for Cancelled {}
+
+/// The sums of some blocks of one run, in block order (see [`shard`] to merge parts).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Tally {
+    config: Config,
+    blocks: Vec<BlockTally>,
+}
+
+impl Tally {
+    /// The run's config.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The blocks present, in increasing index.
+    pub fn blocks(&self) -> &[BlockTally] {
+        &self.blocks
+    }
+
+    /// True when every block of the run is present.
+    pub fn is_complete(&self) -> bool {
+        self.blocks.len() == self.config.blocks
+    }
+
+    /// The estimates with errors; `None` with fewer than two blocks (no error bar yet).
+    pub fn summary(&self) -> Option<Summary> {
+        (self.blocks.len() >= 2).then(|| Summary::new(&self.blocks, &self.config.layout()))
+    }
+}
+
+/// Runs the blocks of `shard` in parallel on the current rayon pool.
+///
+/// # Errors
+/// [`Cancelled`] when `control` was cancelled before the run ended.
+pub fn run(config: &Config, shard: Shard, control: &Control) -> Result<Tally, Cancelled> {
+    let blocks: Vec<usize> = shard.blocks(config.blocks).collect();
+    let blocks = blocks
+        .par_iter()
+        .map(|&b| run_block(config, b, control))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Tally {
+        config: *config,
+        blocks,
+    })
+}
+
+/// Runs one block (sequentially): a [`Tally`] of that block alone, to merge with others (a
+/// dashboard can accumulate blocks one by one and show the error bars as they shrink).
+///
+/// # Errors
+/// [`Cancelled`] when `control` was cancelled.
+///
+/// # Panics
+/// If `block` ≥ `config.blocks()`.
+pub fn run_tally_block(
+    config: &Config,
+    block: usize,
+    control: &Control,
+) -> Result<Tally, Cancelled> {
+    assert!(block < config.blocks, "block {block} out of range");
+    Ok(Tally {
+        config: *config,
+        blocks: vec![run_block(config, block, control)?],
+    })
+}
+
+fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTally, Cancelled> {
+    let layout = config.layout();
+    let mut tally = BlockTally::new(block, config.points, layout.lags(), config.hist_bins);
+    let dynamics = Dynamics::new(config.xi, config.h);
+    for index in config.block_particles(block) {
+        let before = tally.collisions;
+        simulate(config, &dynamics, &layout, index, &mut tally, control)?;
+        control.particles.fetch_add(1, Ordering::Relaxed);
+        control
+            .collisions
+            .fetch_add(tally.collisions - before, Ordering::Relaxed);
+    }
+    Ok(tally)
+}
+
+/// One impurity from s = 0 to s_max, added to `tally`.
+fn simulate(
+    config: &Config,
+    dynamics: &Dynamics,
+    layout: &Layout,
+    index: u64,
+    tally: &mut BlockTally,
+    control: &Control,
+) -> Result<(), Cancelled> {
+    let mut rng = Stream::new(config.seed, index);
+    let mut imp = Impurity::new(rng.maxwellian(config.phi0), &mut rng);
+    let mut r = [0.0; 3];
+    let mut c_ref = imp.c0;
+    tally.particles += 1;
+    tally.record(0, imp.c0);
+    if layout.relax == 0 {
+        tally.record_stationary(0, imp.c0, c_ref, r, layout.bin_width);
+    }
+    for k in 1..=layout.points {
+        if control.is_cancelled() {
+            return Err(Cancelled);
+        }
+        let counts = if k > layout.relax {
+            let c = dynamics.advance::<true>(&mut imp, &mut rng, layout.ds, &mut r);
+            tally.stationary_collisions += c.collisions;
+            c
+        } else {
+            dynamics.advance::<false>(&mut imp, &mut rng, layout.ds, &mut r)
+        };
+        tally.collisions += counts.collisions;
+        tally.candidates += counts.candidates;
+        tally.record(k, imp.c0);
+        if k == layout.relax {
+            c_ref = imp.c0;
+        }
+        if k >= layout.relax {
+            tally.record_stationary(k - layout.relax, imp.c0, c_ref, r, layout.bin_width);
+        }
+    }
+    Ok(())
+}

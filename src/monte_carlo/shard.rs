@@ -1,0 +1,133 @@
+//! Shards: independent parts of one run, and their exact merge.
+//!
+//! A run of N particles is cut into `blocks` fixed blocks (block b holds the particles
+//! ⌊bN/n_b⌋ .. ⌊(b+1)N/n_b⌋ − 1); shard i/n runs the blocks b ≡ i (mod n). Each particle's
+//! stream depends only on (seed, particle index) and each block's sums only on its particles,
+//! so the union of the shards' blocks is bit-for-bit the unsharded run's, and
+//! [`Tally::merge`] of all n shards reproduces its output exactly.
+
+use std::fmt;
+use std::str::FromStr;
+
+use serde::{Deserialize, Serialize};
+
+use super::Tally;
+
+/// Shard `index` of `count` (written "i/n", 0 ≤ i < n).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    index: usize,
+    count: usize,
+}
+
+impl Shard {
+    /// The whole run, "0/1".
+    pub const ALL: Self = Self { index: 0, count: 1 };
+
+    /// Shard i of n, when 0 ≤ i < n.
+    pub fn new(index: usize, count: usize) -> Option<Self> {
+        (index < count).then_some(Self { index, count })
+    }
+
+    /// The shard's index i.
+    pub fn index(self) -> usize {
+        self.index
+    }
+
+    /// The number of shards n.
+    pub fn count(self) -> usize {
+        self.count
+    }
+
+    /// The blocks this shard runs, in increasing order.
+    pub fn blocks(self, blocks: usize) -> impl Iterator<Item = usize> {
+        (self.index..blocks).step_by(self.count)
+    }
+}
+
+impl fmt::Display for Shard {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = String;
+
+    /// Parses "i/n" with 0 ≤ i < n.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let bad = || format!("shard must be i/n with 0 <= i < n, got {s:?}");
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let i = i.trim().parse().map_err(|_| bad())?;
+        let n = n.trim().parse().map_err(|_| bad())?;
+        Self::new(i, n).ok_or_else(bad)
+    }
+}
+
+/// Why tallies cannot be merged.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum MergeError {
+    /// Nothing to merge.
+    Empty,
+    /// Two parts come from different runs (parameters, sizes or seed differ).
+    Mismatch,
+    /// A block appears twice.
+    Duplicate(usize),
+    /// A block does not fit its run (index, particle count or vector lengths).
+    Malformed(usize),
+}
+
+impl fmt::Display for MergeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Empty => write!(f, "nothing to merge"),
+            Self::Mismatch => write!(f, "the parts come from different runs (config differs)"),
+            Self::Duplicate(b) => write!(f, "block {b} appears in more than one part"),
+            Self::Malformed(b) => write!(f, "block {b} does not match its run's config"),
+        }
+    }
+}
+
+impl std::error::Error for MergeError {}
+
+impl Tally {
+    /// Combines parts of one run (same config) exactly: the union of their blocks in block
+    /// order. With every block present the result equals the unsharded run bit for bit.
+    ///
+    /// # Errors
+    /// [`MergeError`] when there is nothing to merge, the configs differ, a block repeats, or a
+    /// block does not fit the config.
+    pub fn merge(parts: Vec<Tally>) -> Result<Tally, MergeError> {
+        let config = parts.first().ok_or(MergeError::Empty)?.config;
+        if parts.iter().any(|p| p.config != config) {
+            return Err(MergeError::Mismatch);
+        }
+        let mut blocks: Vec<_> = parts.into_iter().flat_map(|p| p.blocks).collect();
+        blocks.sort_by_key(|b| b.index);
+        for pair in blocks.windows(2) {
+            if pair[0].index == pair[1].index {
+                return Err(MergeError::Duplicate(pair[0].index));
+            }
+        }
+        let tally = Tally { config, blocks };
+        tally.check()?;
+        Ok(tally)
+    }
+
+    /// Checks that every block fits the config (after reading a part from a file).
+    ///
+    /// # Errors
+    /// [`MergeError::Malformed`] naming the first block that does not.
+    pub fn check(&self) -> Result<(), MergeError> {
+        let c = &self.config;
+        for b in &self.blocks {
+            let ok = b.index < c.blocks()
+                && b.particles == c.block_particles(b.index).count() as u64
+                && b.has_shape(c.points(), c.layout().lags(), c.hist_bins());
+            if !ok {
+                return Err(MergeError::Malformed(b.index));
+            }
+        }
+        Ok(())
+    }
+}

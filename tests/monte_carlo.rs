@@ -1,0 +1,383 @@
+//! Validation of the Monte Carlo (src/monte_carlo): exact results, the h → 0 kinetic limits
+//! (assets/reference/monte_carlo.json, mpmath), reproducibility, sharding and the CLI contract.
+//!
+//! Statistical tests are seeded; each tolerance is 4 standard errors of the run's own
+//! (jackknife) error bar, and each also checks that the error bar is small enough for the test
+//! to mean something. The small-h sweeps are `#[ignore]`: run them with
+//! `cargo test --release --test monte_carlo -- --ignored`.
+
+use clap::Parser;
+use hcs::monte_carlo::cli::{McArgs, run as mc};
+use hcs::monte_carlo::{Config, Control, Shard, Spec, Summary, Tally, run};
+use serde_json::Value;
+
+/// A reference value from assets/reference/monte_carlo.json.
+fn reference(quantity: &str) -> f64 {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/reference/monte_carlo.json"
+    );
+    let table: Value =
+        serde_json::from_str(&std::fs::read_to_string(path).expect(path)).expect(path);
+    let case = table["cases"]
+        .as_array()
+        .expect("cases")
+        .iter()
+        .find(|c| c["quantity"] == quantity)
+        .unwrap_or_else(|| panic!("no {quantity} in the table"));
+    case["value"]
+        .as_str()
+        .expect("a string")
+        .parse()
+        .expect("a number")
+}
+
+fn config(xi: f64, h: f64, phi0: f64, particles: u64, s_max: f64, s_relax: f64) -> Config {
+    let mut spec = Spec::new(xi, h);
+    spec.phi0 = phi0;
+    spec.particles = particles;
+    spec.s_max = s_max;
+    spec.s_relax = Some(s_relax);
+    spec.points = 100;
+    spec.blocks = 20;
+    spec.seed = 20_261_212;
+    spec.validate().expect("a valid spec")
+}
+
+fn summary(c: &Config) -> Summary {
+    run(c, Shard::ALL, &Control::new())
+        .expect("not cancelled")
+        .summary()
+        .expect("two blocks or more")
+}
+
+/// |got − want| ≤ 4 err, and err is at most `rel` of |want| (so the test has teeth).
+fn within(what: &str, got: f64, err: f64, want: f64, rel: f64) {
+    eprintln!(
+        "{what}: {got} ± {err} vs {want} ({:+.2} standard errors)",
+        (got - want) / err
+    );
+    assert!(
+        err > 0.0 && err <= rel * want.abs(),
+        "{what}: error bar {err} too large for {want}"
+    );
+    assert!(
+        (got - want).abs() <= 4.0 * err,
+        "{what}: {got} ± {err} vs {want} ({:.1} standard errors)",
+        (got - want) / err
+    );
+}
+
+/// ξ* = 0: φ̄_s = h/(1−h) at any h (equipartition / Martin–Piasecki), the stationary
+/// distribution is the Maxwellian (Δφ_s = √(2/3) φ̄_s), and the collision rate per unit s is
+/// 3(1+φ̄_s)^½/(8h) = 3/(8h(1−h)^½) (the normalisation of s).
+#[test]
+fn elastic_bath_equipartition() {
+    for h in [0.2, 0.5, 0.8] {
+        let phi = h / (1.0 - h);
+        let s = summary(&config(0.0, h, 1.0, 1000, 24.0, 8.0));
+        within(
+            &format!("phi_s at h = {h}"),
+            s.phi_mean,
+            s.phi_mean_err,
+            phi,
+            0.02,
+        );
+        within(
+            &format!("width at h = {h}"),
+            s.phi_width,
+            s.phi_width_err,
+            (2.0f64 / 3.0).sqrt() * phi,
+            0.03,
+        );
+        within(
+            &format!("rate at h = {h}"),
+            s.collision_rate,
+            s.collision_rate_err,
+            3.0 / (8.0 * h * (1.0 - h).sqrt()),
+            0.02,
+        );
+    }
+}
+
+/// The relaxation from φ0 = 3 at ξ* = 0, h = 0.5 ends at h/(1−h) = 1; φ̄(0) is the initial
+/// Maxwellian's φ0.
+#[test]
+fn relaxation_starts_at_phi0_and_ends_at_equipartition() {
+    let s = summary(&config(0.0, 0.5, 3.0, 1000, 24.0, 8.0));
+    within("phi(0)", s.phi[0], s.phi_err[0], 3.0, 0.05);
+    let last = s.phi.len() - 1;
+    within("phi(s_max)", s.phi[last], s.phi_err[last], 1.0, 0.05);
+    assert!(
+        s.phi[5] < s.phi[0] && s.phi[5] > s.phi[last],
+        "monotone relaxation"
+    );
+}
+
+/// Ordered phase, ξ* = 1.5, h = 0.02: ω_D ≈ h ξ*³/(2(ξ*²−1)) ≈ 0.03, so for τ ≤ 0.3 the MSD is
+/// ballistic, MSD*(τ) = τ² (4.12) to within ω_D τ/3 ≤ 0.003, below the error bar.
+#[test]
+fn msd_is_ballistic_at_short_times() {
+    let c = config(1.5, 0.02, reference("phi_0s"), 2000, 9.0, 8.0);
+    let s = summary(&c);
+    for j in 1..=3 {
+        let tau = s.lag[j];
+        let ratio = s.msd[j] / (tau * tau);
+        within(
+            &format!("MSD/tau^2 at {tau}"),
+            ratio,
+            s.msd_err[j] / (tau * tau),
+            1.0,
+            0.02,
+        );
+    }
+    // The velocity stays correlated over the window: no D* is reported.
+    assert_eq!(s.d_star, None);
+}
+
+/// The maximum-entropy theory misses the ordered phase: at ξ* = 1.5 and small h the Monte
+/// Carlo sits near the kinetic φ_0s ≈ 1.985, far from ξ*² − 1 = 1.25.
+#[test]
+fn ordered_phase_is_kinetic_not_maximum_entropy() {
+    let s = summary(&config(1.5, 0.02, reference("phi_0s"), 4000, 16.0, 8.0));
+    eprintln!(
+        "xi = 1.5, h = 0.02: phi_s = {} ± {}",
+        s.phi_mean, s.phi_mean_err
+    );
+    assert!(s.phi_mean_err < 0.01, "error bar {}", s.phi_mean_err);
+    let kinetic = reference("phi_0s");
+    let maxent = 1.5f64 * 1.5 - 1.0;
+    assert!(
+        (s.phi_mean - maxent).abs() > 50.0 * s.phi_mean_err,
+        "{}",
+        s.phi_mean
+    );
+    assert!(
+        (s.phi_mean - kinetic).abs() < 0.1 * (kinetic - maxent),
+        "{}",
+        s.phi_mean
+    );
+}
+
+/// The same seed gives the same bits on 1 and 2 threads.
+#[test]
+fn reproducible_whatever_the_thread_count() {
+    let c = config(1.2, 0.1, 1.0, 200, 4.0, 2.0);
+    let on = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool")
+            .install(|| run(&c, Shard::ALL, &Control::new()).expect("not cancelled"))
+    };
+    let (one, two) = (on(1), on(2));
+    assert_eq!(one, two);
+    assert_eq!(one.summary(), two.summary());
+}
+
+/// A cancelled run stops with `Cancelled`.
+#[test]
+fn cancel_stops_the_run() {
+    let control = Control::new();
+    control.cancel();
+    let c = config(1.2, 0.1, 1.0, 200, 4.0, 2.0);
+    assert!(run(&c, Shard::ALL, &control).is_err());
+    assert_eq!(control.particles_done(), 0);
+}
+
+#[derive(Parser)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(clap::Subcommand)]
+enum Command {
+    Mc(McArgs),
+}
+
+fn parse(args: &[&str]) -> Result<McArgs, clap::Error> {
+    let Command::Mc(a) = Cli::try_parse_from(["hcs", "mc"].iter().chain(args))?.command;
+    Ok(a)
+}
+
+const SMALL: [&str; 10] = [
+    "--xi",
+    "1.2",
+    "--h",
+    "0.1",
+    "--particles",
+    "120",
+    "--s-max",
+    "3",
+    "--blocks",
+    "6",
+];
+
+/// `hcs mc` prints the contract's fields; the shards merged equal the unsharded output exactly.
+#[test]
+fn cli_output_and_exact_merge() {
+    let whole = mc(&parse(&SMALL).expect("parses")).expect("runs");
+    let v: Value = serde_json::from_str(&whole).expect("json");
+    for key in [
+        "phi_mean",
+        "phi_mean_err",
+        "particles",
+        "collisions",
+        "phi",
+        "s",
+        "msd",
+        "lag",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}");
+    }
+    assert_eq!(v["particles"], 120);
+    let dir = std::env::temp_dir().join(format!("hcs-mc-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut files = Vec::new();
+    for i in 0..3 {
+        let shard = format!("{i}/3");
+        let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", &shard]).collect();
+        let part = mc(&parse(&args).expect("parses")).expect("runs");
+        let path = dir.join(format!("part-{i}.json"));
+        std::fs::write(&path, part).expect("write");
+        files.push(path.display().to_string());
+    }
+    let mut merge_args = vec!["merge"];
+    merge_args.extend(files.iter().map(String::as_str));
+    let merged = mc(&parse(&merge_args).expect("parses")).expect("merges");
+    assert_eq!(merged, whole);
+    // A part given twice is refused.
+    let twice = ["merge", files[0].as_str(), files[0].as_str()];
+    assert_eq!(mc(&parse(&twice).expect("parses")).unwrap_err().code, 2);
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+/// Bad input: exit code 2 and a message that names the parameter.
+#[test]
+fn cli_bad_input() {
+    for (args, name) in [
+        (vec!["--xi", "1", "--h", "0"], "h"),
+        (vec!["--xi", "-1", "--h", "0.1"], "xi"),
+        (vec!["--xi", "1", "--h", "1"], "h"),
+        (vec!["--xi", "1", "--h", "0.1", "--phi0", "0"], "phi0"),
+        (
+            vec!["--xi", "1", "--h", "0.1", "--particles", "3"],
+            "particles",
+        ),
+        (vec!["--xi", "1", "--h", "0.1", "--s-max", "nan"], "s-max"),
+        (vec!["--xi", "1", "--h", "0.1", "--shard", "3/2"], "shard"),
+        (vec!["--xi", "1", "--h", "0.1", "--shard", "0/20"], "shard"),
+    ] {
+        let err = mc(&parse(&args).expect("parses")).unwrap_err();
+        assert_eq!(err.code, 2, "{args:?}");
+        assert!(err.message.starts_with(name), "{args:?}: {}", err.message);
+        assert!(!err.message.contains('\n'));
+    }
+    // Missing or unparsable values are clap's usage errors, also exit code 2.
+    for args in [vec!["--xi", "1"], vec!["--xi", "x", "--h", "0.1"]] {
+        assert_eq!(
+            parse(&args).expect_err("refused").exit_code(),
+            2,
+            "{args:?}"
+        );
+    }
+    let missing = mc(&parse(&["merge", "/nonexistent/part.json"]).expect("parses")).unwrap_err();
+    assert_eq!(missing.code, 2);
+    assert!(missing.message.starts_with("files"));
+}
+
+/// Merge refuses parts of different runs.
+#[test]
+fn merge_refuses_other_runs() {
+    let a = run(
+        &config(1.2, 0.1, 1.0, 40, 1.0, 0.5),
+        Shard::new(0, 2).unwrap(),
+        &Control::new(),
+    );
+    let b = run(
+        &config(1.3, 0.1, 1.0, 40, 1.0, 0.5),
+        Shard::new(1, 2).unwrap(),
+        &Control::new(),
+    );
+    assert!(Tally::merge(vec![a.unwrap(), b.unwrap()]).is_err());
+}
+
+/// Stationary φ̄_s at h and h/2, extrapolated linearly to h → 0: 2φ(h/2) − φ(h), with its error.
+fn extrapolated(
+    xi: f64,
+    h: f64,
+    scale: impl Fn(f64) -> f64,
+    particles: u64,
+    s_max: f64,
+    phi0: f64,
+) -> (f64, f64) {
+    let at = |h: f64| {
+        let s = summary(&config(xi, h, phi0, particles, s_max, 0.4 * s_max));
+        eprintln!(
+            "xi = {xi}, h = {h}: phi_s = {} ± {}",
+            s.phi_mean, s.phi_mean_err
+        );
+        (s.phi_mean / scale(h), s.phi_mean_err / scale(h))
+    };
+    let (y1, e1) = at(h);
+    let (y2, e2) = at(0.5 * h);
+    (2.0 * y2 - y1, (4.0 * e2 * e2 + e1 * e1).sqrt())
+}
+
+/// Normal phase ξ* = 0.5: φ̄_s/h → n1*(0)/(1−ξ*) = 2 (3.12).
+#[test]
+#[ignore]
+fn small_h_normal_phase() {
+    let (y, e) = extrapolated(0.5, 0.02, |h| h, 20_000, 30.0, 0.02);
+    eprintln!("normal: phi_s/h -> {y} ± {e}");
+    within(
+        "normal phase phi_s/h",
+        y,
+        e,
+        reference("phi_s_over_h"),
+        0.02,
+    );
+}
+
+/// Critical point ξ* = 1: φ̄_s/√h → √λ1 (n7); the correction is O(√h), so the extrapolation is
+/// linear in √h: with h and h/4.
+#[test]
+#[ignore]
+fn small_h_critical_point() {
+    let at = |h: f64| {
+        let s = summary(&config(
+            1.0,
+            h,
+            1.5 * h.sqrt(),
+            20_000,
+            20.0 / h.sqrt(),
+            8.0 / h.sqrt(),
+        ));
+        eprintln!(
+            "critical h = {h}: phi_s = {} ± {}",
+            s.phi_mean, s.phi_mean_err
+        );
+        (s.phi_mean / h.sqrt(), s.phi_mean_err / h.sqrt())
+    };
+    let (y1, e1) = at(0.01);
+    let (y2, e2) = at(0.0025);
+    let (y, e) = (2.0 * y2 - y1, (4.0 * e2 * e2 + e1 * e1).sqrt());
+    eprintln!("critical: phi_s/sqrt(h) -> {y} ± {e}");
+    within(
+        "critical phi_s/sqrt(h)",
+        y,
+        e,
+        reference("phi_s_over_sqrt_h"),
+        0.03,
+    );
+}
+
+/// Ordered phase ξ* = 1.5: φ̄_s → φ_0s ≈ 1.985 (3.10), not the maximum-entropy 1.25.
+#[test]
+#[ignore]
+fn small_h_ordered_phase() {
+    let (y, e) = extrapolated(1.5, 0.02, |_| 1.0, 10_000, 30.0, reference("phi_0s"));
+    eprintln!("ordered: phi_s -> {y} ± {e}");
+    within("ordered phase phi_s", y, e, reference("phi_0s"), 0.01);
+}
