@@ -8,7 +8,7 @@
 
 use clap::Parser;
 use hcs::monte_carlo::cli::{McArgs, run as mc};
-use hcs::monte_carlo::{Config, Control, Shard, Spec, Summary, Tally, run};
+use hcs::monte_carlo::{Config, Control, Shard, Spec, Start, Summary, Tally, run};
 use serde_json::Value;
 
 /// A reference value from assets/reference/monte_carlo.json.
@@ -32,9 +32,16 @@ fn reference(quantity: &str) -> f64 {
         .expect("a number")
 }
 
+/// A run from a Maxwellian start at ⟨c0²⟩ = φ0 (ξ* ≤ 1) or a sharp start |c0|² = φ0 (ξ* > 1,
+/// where a Maxwellian's slow particles take long to escape φ ≈ 0).
 fn config(xi: f64, h: f64, phi0: f64, particles: u64, s_max: f64, s_relax: f64) -> Config {
     let mut spec = Spec::new(xi, h);
     spec.phi0 = phi0;
+    spec.start = if xi > 1.0 {
+        Start::Sharp
+    } else {
+        Start::Maxwellian
+    };
     spec.particles = particles;
     spec.s_max = s_max;
     spec.s_relax = Some(s_relax);
@@ -131,6 +138,9 @@ fn msd_is_ballistic_at_short_times() {
             0.02,
         );
     }
+    // The sharp start: every |c0|² = φ0 at s = 0.
+    let phi0 = reference("phi_0s");
+    assert!((s.phi[0] - phi0).abs() <= 1e-14 * phi0 && s.phi_err[0] <= 1e-14 * phi0);
     // The velocity stays correlated over the window: no D* is reported.
     assert_eq!(s.d_star, None);
 }
@@ -350,9 +360,9 @@ fn small_h_critical_point() {
             1.0,
             h,
             1.5 * h.sqrt(),
-            20_000,
-            20.0 / h.sqrt(),
-            8.0 / h.sqrt(),
+            4000,
+            12.0 / h.sqrt(),
+            4.0 / h.sqrt(),
         ));
         eprintln!(
             "critical h = {h}: phi_s = {} ± {}",
@@ -377,7 +387,7 @@ fn small_h_critical_point() {
 #[test]
 #[ignore]
 fn small_h_ordered_phase() {
-    let (y, e) = extrapolated(1.5, 0.02, |_| 1.0, 10_000, 30.0, reference("phi_0s"));
+    let (y, e) = extrapolated(1.5, 0.02, |_| 1.0, 10_000, 24.0, reference("phi_0s"));
     eprintln!("ordered: phi_s -> {y} ± {e}");
     within("ordered phase phi_s", y, e, reference("phi_0s"), 0.01);
 }

@@ -67,6 +67,18 @@ impl Stream {
         [s * x, s * y, s * z]
     }
 
+    /// A uniform random unit vector (a normalised standard normal vector).
+    pub fn direction(&mut self) -> [f64; 3] {
+        loop {
+            let v = self.normal3();
+            let n2 = dot(v, v);
+            if n2 > 0.0 {
+                let k = 1.0 / n2.sqrt();
+                return [k * v[0], k * v[1], k * v[2]];
+            }
+        }
+    }
+
     /// A bath velocity from f (⟨c²⟩ = 1), and its length.
     #[inline(always)]
     pub fn bath(&mut self) -> ([f64; 3], f64) {

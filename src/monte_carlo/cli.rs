@@ -1,6 +1,7 @@
 //! `hcs mc`: the Monte Carlo from the command line, and `hcs mc merge` for sharded runs.
 //!
-//! `hcs mc --xi X --h H [--phi0 P] [--particles N] [--s-max S] [--seed K] [--shard i/n] …`
+//! `hcs mc --xi X --h H [--phi0 P] [--start maxwellian|sharp] [--particles N] [--s-max S]
+//! [--seed K] [--shard i/n] …`
 //! prints one JSON object: the [`Summary`] fields (`phi_mean`, `phi_mean_err`, `particles`,
 //! `collisions`, the series `s`/`phi`/`phi_err`, `lag`/`vacf`/`msd` with errors, the
 //! histogram), then `config`, `shard`, `complete` and `tally` (every block's sums, which
@@ -17,7 +18,7 @@ use std::time::{Duration, Instant};
 use clap::{Args, Subcommand};
 use serde::{Deserialize, Serialize};
 
-use super::{Cancelled, Config, Control, Shard, Spec, Summary, Tally, run as simulate};
+use super::{Cancelled, Config, Control, Shard, Spec, Start, Summary, Tally, run as simulate};
 
 /// Arguments of `hcs mc`.
 #[derive(Debug, Clone, Args)]
@@ -35,6 +36,9 @@ pub struct McArgs {
     /// Initial ⟨c0²⟩ of the Maxwellian start (> 0).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub phi0: f64,
+    /// Initial distribution: maxwellian (⟨c0²⟩ = phi0) or sharp (|c0|² = phi0).
+    #[arg(long, value_enum, default_value_t = Start::Maxwellian)]
+    pub start: Start,
     /// Number of impurities.
     #[arg(long, default_value_t = 10_000)]
     pub particles: u64,
@@ -126,6 +130,7 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
         xi: args.xi.ok_or_else(|| missing("xi"))?,
         h: args.h.ok_or_else(|| missing("h"))?,
         phi0: args.phi0,
+        start: args.start,
         particles: args.particles,
         s_max: args.s_max,
         s_relax: args.s_relax,

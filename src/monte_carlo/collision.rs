@@ -30,8 +30,9 @@
 //! candidates are exactly the hard-sphere collisions, with c1 distributed as f(c1)|g| and σ̂ then
 //! drawn from its conditional density: the joint density f(c1)Θ(g·σ̂)(g·σ̂) is sampled exactly.
 //! A window ends at a collision (c0 jumps, B is recomputed), at a grid time, or after
-//! T = ln(1 + 1/32)/a, so B exceeds |c0| by at most 1/32 and ≥ 1/(1 + 1/32 + ⟨c⟩/|c0|)… of the
-//! candidates are useful (measured: ≈ 1.5 candidates per collision).
+//! T = ln(1 + 1/32)/a, so B exceeds |c0| by at most a factor 1 + 1/32. The acceptance rate is
+//! ⟨|g|⟩/(B + ⟨c⟩): near 1 when |c0| ≪ ⟨c⟩ or |c0| ≫ ⟨c⟩, lowest for |c0| ~ ⟨c⟩ (measured:
+//! 1.11 candidates per collision at ξ* = 0, h = 0.01; 1.43 at ξ* = 1.5, h = 0.01).
 //!
 //! Candidate times use one Exp(1) budget E: the next candidate is E/M after the present time;
 //! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
@@ -127,7 +128,11 @@ impl Dynamics {
     pub fn new(xi: f64, h: f64) -> Self {
         let a = 0.5 * xi;
         let (window, growth) = if a > 0.0 {
-            (WINDOW_GROWTH.ln() / a, WINDOW_GROWTH)
+            // Shortened by 4 ulp so that e^{aT} < 1 + 1/32 also after rounding.
+            (
+                WINDOW_GROWTH.ln() / a * (1.0 - 4.0 * f64::EPSILON),
+                WINDOW_GROWTH,
+            )
         } else {
             (f64::INFINITY, 1.0)
         };

@@ -35,8 +35,8 @@
 //!   ∂_s⟨|Δr*|²⟩ = (2/φ̄_s)∫₀^s⟨c0(s′)·c0(s)⟩ds′ = 6D*(s) in the stationary state.
 //!
 //! # Run
-//! Each particle starts from a Maxwellian with ⟨c0²⟩ = φ0 (isotropic; a sharp |c0|² = φ0 gives
-//! the same φ̄(s) at h → 0 by (3.6) but is not the default), runs to s_max, and is observed on
+//! Each particle starts from a Maxwellian with ⟨c0²⟩ = φ0 (default) or from |c0|² = φ0 in a
+//! random direction ([`Start`]), runs to s_max, and is observed on
 //! the grid s_k = k s_max/K; samples from s_r (the relaxation time, default s_max/2, rounded to
 //! the grid) on are stationary ([`observables`] lists the estimates and their errors). Each
 //! particle has its own random stream from (seed, index) ([`bath::Stream`]); blocks of
@@ -83,6 +83,18 @@ use collision::{Dynamics, Impurity};
 pub use observables::{BlockTally, Layout, Summary};
 pub use shard::{MergeError, Shard};
 
+/// The initial velocity distribution of the impurities.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Start {
+    /// Maxwellian with ⟨c0²⟩ = φ0 (the default).
+    Maxwellian,
+    /// Sharp, |c0|² = φ0 in a uniform random direction (P(φ, 0) = δ(φ − φ0), as in (3.6)):
+    /// in the ordered phase it relaxes in O(1) time, while a Maxwellian's slow particles first
+    /// have to escape φ ≈ 0 at the rate ξ* − 1.
+    Sharp,
+}
+
 /// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Spec {
@@ -90,8 +102,10 @@ pub struct Spec {
     pub xi: f64,
     /// h ∈ (0, 1).
     pub h: f64,
-    /// Initial ⟨c0²⟩ > 0 (Maxwellian).
+    /// Initial ⟨c0²⟩ > 0.
     pub phi0: f64,
+    /// Initial distribution (with mean φ0).
+    pub start: Start,
     /// Number of impurities N ≥ blocks.
     pub particles: u64,
     /// Length of the run in s, > 0.
@@ -111,13 +125,14 @@ pub struct Spec {
 }
 
 impl Spec {
-    /// A run at (ξ*, h) with the CLI's defaults: φ0 = 1, N = 10⁴, s_max = 50, K = 200, 32 blocks,
+    /// A run at (ξ*, h) with the CLI's defaults: Maxwellian start with φ0 = 1, N = 10⁴, s_max = 50, K = 200, 32 blocks,
     /// seed 1, 200 bins.
     pub fn new(xi: f64, h: f64) -> Self {
         Self {
             xi,
             h,
             phi0: 1.0,
+            start: Start::Maxwellian,
             particles: 10_000,
             s_max: 50.0,
             s_relax: None,
@@ -201,6 +216,7 @@ impl Spec {
             xi: params.xi(),
             h: params.h(),
             phi0: self.phi0,
+            start: self.start,
             particles: self.particles,
             s_max: self.s_max,
             relax,
@@ -229,6 +245,7 @@ pub struct Config {
     xi: f64,
     h: f64,
     phi0: f64,
+    start: Start,
     particles: u64,
     s_max: f64,
     /// The relaxation index k_r on the grid.
@@ -248,6 +265,7 @@ impl Config {
             xi: self.xi,
             h: self.h,
             phi0: self.phi0,
+            start: self.start,
             particles: self.particles,
             s_max: self.s_max,
             s_relax: Some(self.relax as f64 * self.s_max / self.points as f64),
@@ -443,7 +461,11 @@ fn simulate(
     control: &Control,
 ) -> Result<(), Cancelled> {
     let mut rng = Stream::new(config.seed, index);
-    let mut imp = Impurity::new(rng.maxwellian(config.phi0), &mut rng);
+    let c0 = match config.start {
+        Start::Maxwellian => rng.maxwellian(config.phi0),
+        Start::Sharp => rng.direction().map(|x| x * config.phi0.sqrt()),
+    };
+    let mut imp = Impurity::new(c0, &mut rng);
     let mut r = [0.0; 3];
     let mut c_ref = imp.c0;
     tally.particles += 1;
