@@ -8,7 +8,7 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use hcs::monte_carlo::{Control, Spec, run_tally_block};
+use hcs::monte_carlo::{Control, Spec, Start, run_tally_block};
 
 /// This thread's CPU time in seconds, where the kernel reports it.
 fn cpu_seconds() -> Option<f64> {
@@ -19,15 +19,19 @@ fn cpu_seconds() -> Option<f64> {
 
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("monte_carlo");
-    for (name, xi, h) in [
-        ("ordered_xi1.5_h0.01", 1.5, 0.01),
-        ("elastic_xi0_h0.5", 0.0, 0.5),
+    // The CLI's grid (200 points over s_max); s_max long enough for ~10 collisions per grid
+    // step, as in real runs (at h = 0.01 and s_max = 50: ~15 per step).
+    for (name, xi, h, s_max) in [
+        ("ordered_xi1.5_h0.01", 1.5, 0.01, 50.0),
+        ("critical_xi1_h0.01", 1.0, 0.01, 50.0),
+        ("elastic_xi0_h0.5", 0.0, 0.5, 2000.0),
     ] {
         let mut spec = Spec::new(xi, h);
-        spec.particles = 200;
+        spec.particles = 40;
         spec.blocks = 2;
-        spec.s_max = if h < 0.1 { 5.0 } else { 100.0 };
-        spec.phi0 = if xi > 1.0 { 2.0 } else { 1.0 };
+        spec.s_max = s_max;
+        spec.start = Start::Sharp;
+        spec.phi0 = if xi > 1.0 { 2.0 } else { 0.1 };
         let config = spec.validate().expect("valid spec");
         let collisions = run_tally_block(&config, 0, &Control::new())
             .expect("not cancelled")

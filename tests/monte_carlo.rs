@@ -8,7 +8,7 @@
 
 use clap::Parser;
 use hcs::monte_carlo::cli::{McArgs, run as mc};
-use hcs::monte_carlo::{Config, Control, Shard, Spec, Start, Summary, Tally, run};
+use hcs::monte_carlo::{Config, Control, Shard, Spec, Start, Summary, Tally, run, run_tally_block};
 use serde_json::Value;
 
 /// A reference value from assets/reference/monte_carlo.json.
@@ -183,6 +183,13 @@ fn reproducible_whatever_the_thread_count() {
     let (one, two) = (on(1), on(2));
     assert_eq!(one, two);
     assert_eq!(one.summary(), two.summary());
+    // Block by block (the dashboard's way), folded with merge: the same tally.
+    let mut acc = run_tally_block(&c, 0, &Control::new()).expect("not cancelled");
+    for b in 1..c.blocks() {
+        let part = run_tally_block(&c, b, &Control::new()).expect("not cancelled");
+        acc = Tally::merge(vec![acc, part]).expect("same run");
+    }
+    assert_eq!(acc, one);
 }
 
 /// A cancelled run stops with `Cancelled`.

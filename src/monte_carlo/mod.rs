@@ -43,6 +43,14 @@
 //! particles run in parallel (rayon) and are summed in block order, so the output is bit for
 //! bit the same for any thread count and for any sharding merged back ([`shard`]).
 //!
+//! # Live use (the dashboard)
+//! Run off the UI thread with a shared [`Control`]: [`Control::cancel`] stops the run within
+//! one grid step ([`Cancelled`]); [`Control::particles_done`] and [`Control::collisions`] are
+//! progress counters (total: [`Config::shard_particles`]). For error bars that shrink as the
+//! run goes, run blocks one at a time with [`run_tally_block`], fold them with
+//! [`Tally::merge`] and redraw [`Tally::summary`] (available from two blocks on); the result
+//! after all blocks is identical to [`run`]'s.
+//!
 //! # Clusters
 //! `--shard i/n` runs the blocks b ≡ i (mod n) and `hcs mc merge` combines the parts exactly
 //! (the JSON carries every block's sums). A Slurm job array:
