@@ -59,7 +59,7 @@ const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
 ///
 /// Truncation error ≤ x¹⁰/10! ≤ 2.2e-22, i.e. < 1e-20 relative to e^x − 1 ≥ x; with the
 /// rounding the result is within 2 ulp of e^x − 1 (tested against `f64::exp_m1` over the
-/// range). Written by hand because libm's expm1 took a quarter of the run time (perf) and no
+/// range). Written by hand because libm's exp and expm1 took a fifth of the run time (perf) and no
 /// crate offers a range-restricted exponential.
 #[inline(always)]
 pub fn expm1_small(x: f64) -> f64 {
