@@ -1,8 +1,125 @@
-//! The command line: parses the arguments and dispatches to a command.
+//! The command line: parses the arguments, dispatches to a command, and turns the outcome into
+//! an exit code. Bad input: one line on stderr, nothing on stdout, exit code 2.
 
+use crate::args::{ParamArgs, UsageError};
+use crate::commands;
+use clap::{Parser, Subcommand};
+use std::io::Write;
 use std::process::ExitCode;
+
+/// hcs — the HCS Explorer: a heavy impurity in a cooling granular fluid (Santos & Dufty).
+///
+/// With no command, opens the interactive dashboard (or prints a snapshot of it when stdout is
+/// not a terminal).
+#[derive(Debug, Parser)]
+#[command(name = "hcs", version, about, long_about = None)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+/// The commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// The maximum-entropy theory at one point: φ_s, free energies, response functions,
+    /// relaxation and diffusion, as JSON.
+    Eval(commands::eval::EvalArgs),
+    /// The kinetic theory: friction and noise functions at φ, or the stationary state at (ξ*, h).
+    Kinetic(commands::kinetic::KineticArgs),
+    /// Speed against error for every computation and method, against the shipped references.
+    Bench(BenchArgs),
+}
+
+/// Arguments of `hcs bench`.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// A shorter run (≤ 5 s) with the same cases and fewer timing passes.
+    #[arg(long)]
+    pub quick: bool,
+    /// JSON on stdout instead of the table and plots.
+    #[arg(long)]
+    pub json: bool,
+    /// 7-bit output.
+    #[arg(long)]
+    pub ascii: bool,
+}
 
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
-    ExitCode::SUCCESS
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version: print them as clap would, on stdout.
+            return match e.print() {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(_) => ExitCode::FAILURE,
+            };
+        }
+        Err(e) => {
+            // Bad usage: clap's first paragraph (it names the flag and the problem) on one line;
+            // the usage summary and the hint that follow it are left out.
+            let rendered = e.render().to_string();
+            let first = rendered.split("\n\n").next().unwrap_or("error: bad usage");
+            let line: Vec<&str> = first
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .collect();
+            eprintln!("{}", line.join(" "));
+            return ExitCode::from(2);
+        }
+    };
+    let outcome = match &cli.command {
+        Some(Command::Eval(args)) => commands::eval::evaluate(args).map(|e| json(&e)),
+        Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args).map(|k| json(&k)),
+        Some(Command::Bench(args)) => Ok(bench(args)),
+        None => Err(UsageError(
+            "the dashboard is not built yet; try `hcs eval --help`".into(),
+        )),
+    };
+    match outcome {
+        Ok(text) => print(&text),
+        Err(UsageError(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
+/// 4 s with --quick, errors included).
+fn bench(args: &BenchArgs) -> String {
+    let computations = crate::bench::computations();
+    let methods: usize = computations.iter().map(|c| c.methods.len()).sum();
+    let total = if args.quick { 3.0 } else { 24.0 };
+    let rows = crate::bench::measure(
+        &computations,
+        std::time::Duration::from_secs_f64(total / methods as f64),
+    );
+    if args.json {
+        crate::bench::render_json(&rows)
+    } else {
+        crate::bench::render_text(&rows, args.ascii)
+    }
+}
+
+/// Serializes a command's result. Non-finite numbers never reach here: the commands map them
+/// to `None` (JSON null) themselves.
+fn json(value: &impl serde::Serialize) -> String {
+    serde_json::to_string_pretty(value).expect("command results are plain data")
+}
+
+/// Writes the result to stdout; a closed pipe (`hcs eval … | head`) is not an error.
+fn print(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    match writeln!(out, "{text}").and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: writing the output: {e}");
+            ExitCode::FAILURE
+        }
+    }
 }

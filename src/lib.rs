@@ -1,7 +1,10 @@
 //! `hcs`, the HCS Explorer: the command line, the headless commands and the dashboard.
 #![forbid(unsafe_code)]
 
+pub mod args;
+pub mod bench;
 pub mod cli;
+pub mod commands;
 pub mod monte_carlo;
 
 /// Runs the command line and returns the process exit code.

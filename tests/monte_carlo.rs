@@ -156,6 +156,12 @@ fn ordered_phase_is_kinetic_not_maximum_entropy() {
     );
     assert!(s.phi_mean_err < 0.01, "error bar {}", s.phi_mean_err);
     let kinetic = reference("phi_0s");
+    // The table (mpmath, radial quadrature of (a27)) and the model's deterministic limit agree.
+    let model = hcs_model::deterministic::phi_0s(1.5);
+    assert!(
+        (model - kinetic).abs() <= 1e-13 * kinetic,
+        "{model} vs {kinetic}"
+    );
     let maxent = 1.5f64 * 1.5 - 1.0;
     assert!(
         (s.phi_mean - maxent).abs() > 50.0 * s.phi_mean_err,
