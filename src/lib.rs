@@ -5,6 +5,7 @@ pub mod args;
 pub mod bench;
 pub mod cli;
 pub mod commands;
+pub mod monte_carlo;
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> std::process::ExitCode {
