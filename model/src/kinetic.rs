@@ -71,6 +71,13 @@ pub const B_0: f64 = 20.0 / 9.0;
 /// cheaper (one erf and one exp against ~20 terms).
 pub const PHI_SERIES: f64 = 0.5;
 
+/// Below this φ the four functions come from their own Taylor series, γ* = M(−½, 5/2, −u),
+/// γ*′ = (3/10) M(½, 7/2, −u), n1* = M(−3/2, 3/2, −u), n2* = M(−½, 7/2, −u) (u = 3φ/2, DLMF
+/// 13.2.2), whose terms fall by a factor ≤ u: 1 plus a small correction of known sign, so the
+/// bounds γ*, n1*, n2* ≥ 1 ≥ γ*′/γ*′(0) (b6.2, b6.1bis) hold exactly in floating point. The
+/// positive series e^{−u}·S loses them by an ulp at tiny u, where e^{−u} rounds below 1 − u.
+pub const PHI_TAYLOR: f64 = 1e-3;
+
 /// The switch of [`gamma_minus_one`] from its own positive series to γ* − 1 (same measurement):
 /// the series stays ≤ 4e−16 to φ = 3, while γ* − 1 from the closed form loses the bits of
 /// γ*/(γ* − 1), ~1e−15 near φ = 1; at φ = 2, γ* = 1.50 and the subtraction costs under 2 bits.
@@ -115,6 +122,14 @@ impl KineticPoint {
     pub fn at(phi: f64) -> Self {
         let [gamma, gamma_prime, n1, n2] = if phi.is_nan() || phi < 0.0 {
             [f64::NAN; 4]
+        } else if phi <= PHI_TAYLOR {
+            let u = 1.5 * phi;
+            [
+                kummer_taylor(-0.5, 2.5, u),
+                GAMMA_PRIME_0 * kummer_taylor(0.5, 3.5, u),
+                kummer_taylor(-1.5, 1.5, u),
+                kummer_taylor(-0.5, 3.5, u),
+            ]
         } else if phi <= PHI_SERIES {
             series(1.5 * phi)
         } else {
@@ -130,6 +145,19 @@ impl KineticPoint {
             b,
         }
     }
+}
+
+/// M(a, b, −u) = Σ (a)_n (−u)^n / ((b)_n n!) (DLMF 13.2.2) for u ≤ 1.5e−3: the terms fall by
+/// a factor ≤ u(|a|+n)/((b+n)(n+1)) < 2e−3, so the sum is 1 + t1 + … correctly rounded to
+/// within an ulp, with the sign of t1.
+fn kummer_taylor(a: f64, b: f64, u: f64) -> f64 {
+    let (mut sum, mut term, mut n) = (1.0, 1.0f64, 0.0);
+    while term.abs() > SERIES_STOP * sum {
+        term *= (a + n) * (-u) / ((b + n) * (n + 1.0));
+        sum += term;
+        n += 1.0;
+    }
+    sum
 }
 
 /// [γ*, γ*′, n1*, n2*] at u = 3φ/2 by the positive series (module docs); used for

@@ -90,8 +90,10 @@ fn sampled_stationary_state_is_exactly_stationary() {
         let pi = fp.stationary_masses();
         let log_pi = fp.log_stationary_masses();
         for (j, (lm, scale)) in apply(&fp, &pi).into_iter().enumerate() {
-            // ln π_j carries an absolute rounding of ~ε|ln π_j|, which e^{·} makes relative.
-            let tol = 4.0 * f64::EPSILON * (1.0 + log_pi[j].abs()) * scale;
+            // Each term r·m carries ≤ 4 ulp from its rate (the Bernoulli function ≤ 2, three
+            // products and quotients 1.5, the product with m 0.5), and ln π_j an absolute
+            // rounding of ~ε|ln π_j| that e^{·} makes relative: 8ε(1 + |ln π_j|) of the scale.
+            let tol = 8.0 * f64::EPSILON * (1.0 + log_pi[j].abs()) * scale;
             assert!(lm.abs() <= tol, "xi={xi} h={h} j={j}: {lm:e} vs {scale:e}");
         }
     }

@@ -5,8 +5,8 @@ mod common;
 
 use common::{cases, num, rel_err};
 use hcs_model::kinetic::{
-    B_0, GAMMA_MINUS_ONE_SERIES, GAMMA_PRIME_0, KineticPoint, N1_0, N2_0, PHI_SERIES, b, gamma,
-    gamma_minus_one, gamma_prime, n1, n2,
+    B_0, GAMMA_MINUS_ONE_SERIES, GAMMA_PRIME_0, KineticPoint, N1_0, N2_0, PHI_SERIES, PHI_TAYLOR,
+    b, gamma, gamma_minus_one, gamma_prime, n1, n2,
 };
 use proptest::prelude::*;
 
@@ -135,6 +135,7 @@ fn continuous_at_the_branch_switches() {
     let switches = [
         0.84375f64 * 0.84375 / 1.5,
         1.25 * 1.25 / 1.5,
+        PHI_TAYLOR,
         PHI_SERIES,
         GAMMA_MINUS_ONE_SERIES,
         (1.0 / 0.35) * (1.0 / 0.35) / 1.5,
