@@ -28,6 +28,10 @@ pub enum Command {
     Eval(commands::eval::EvalArgs),
     /// The kinetic theory: friction and noise functions at φ, or the stationary state at (ξ*, h).
     Kinetic(commands::kinetic::KineticArgs),
+    /// The critical domain: η̄_s(δ), Δη_s(δ) and P*_s(x) at a list of δ = (ξ*−1)/√h.
+    Critical(commands::critical::CriticalArgs),
+    /// Monte Carlo of the Boltzmann–Lorentz equation (or `hcs mc merge` of shards).
+    Mc(crate::monte_carlo::cli::McArgs),
     /// Speed against error for every computation and method, against the shipped references.
     Bench(BenchArgs),
 }
@@ -71,19 +75,31 @@ pub fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    let usage = |e: UsageError| (2, e.0);
     let outcome = match &cli.command {
-        Some(Command::Eval(args)) => commands::eval::evaluate(args).map(|e| json(&e)),
-        Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args).map(|k| json(&k)),
+        Some(Command::Eval(args)) => commands::eval::evaluate(args)
+            .map(|e| json(&e))
+            .map_err(usage),
+        Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args)
+            .map(|k| json(&k))
+            .map_err(usage),
+        Some(Command::Critical(args)) => commands::critical::evaluate(args)
+            .map(|c| json(&c))
+            .map_err(usage),
+        Some(Command::Mc(args)) => {
+            crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
+        }
         Some(Command::Bench(args)) => Ok(bench(args)),
-        None => Err(UsageError(
+        None => Err((
+            2,
             "the dashboard is not built yet; try `hcs eval --help`".into(),
         )),
     };
     match outcome {
         Ok(text) => print(&text),
-        Err(UsageError(message)) => {
+        Err((code, message)) => {
             eprintln!("error: {message}");
-            ExitCode::from(2)
+            ExitCode::from(code)
         }
     }
 }

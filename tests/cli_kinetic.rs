@@ -76,3 +76,24 @@ fn bad_input_exits_2_with_one_line() {
         assert!(stderr.contains(flag), "{args:?}: {stderr}");
     }
 }
+
+/// With h > 0 the Fokker–Planck stationary state joins: its mean near φ̄_0s in the ordered phase
+/// at small h (P_s is Gaussian about φ̄_0s with width √(B h), 3.14), and a null width where
+/// ∫φ²P_s diverges (h ≥ 0.6).
+#[test]
+fn the_fokker_planck_state_at_finite_h() {
+    let v = json(&["kinetic", "--xi", "1.5", "--h", "1e-4"]);
+    let (mean, phi_0s) = (
+        v["fp_phi_mean"].as_f64().unwrap(),
+        v["phi_0s"].as_f64().unwrap(),
+    );
+    let width = v["fp_phi_width"].as_f64().unwrap();
+    let b = hcs_model::kinetic::b(phi_0s);
+    assert!((mean - phi_0s).abs() < 3.0 * 1e-4 * b, "{mean} vs {phi_0s}");
+    assert!(
+        (width / (b * 1e-4).sqrt() - 1.0).abs() < 0.05,
+        "width {width}"
+    );
+    assert!(v["fp_relaxation_rate"].as_f64().unwrap() > 0.0);
+    assert!(json(&["kinetic", "--xi", "0.5", "--h", "0.7"])["fp_phi_width"].is_null());
+}

@@ -2,8 +2,10 @@
 //! at a list of φ, or the stationary state at (ξ*, h): the deterministic limit φ̄_0s (3.10) and,
 //! at h > 0, the Fokker–Planck stationary mean, width and relaxation rate (3.4).
 
-use crate::args::{UsageError, check};
+use crate::args::{UsageError, check, describe};
 use clap::Args;
+use hcs_model::fokker_planck::{self, FokkerPlanck};
+use hcs_model::params::ParamError;
 use hcs_model::{deterministic, kinetic};
 use serde::Serialize;
 
@@ -28,13 +30,28 @@ pub struct KineticArgs {
     pub h: Option<f64>,
 }
 
-/// The stationary state of the kinetic theory at (ξ*, h).
+/// The stationary state of the kinetic theory at (ξ*, h): φ̄_0s, and at h > 0 the
+/// Fokker–Planck stationary mean, width (null where ∫φ²P_s diverges, h ≥ 0.6) and relaxation
+/// rate (the smallest nonzero eigenvalue, converged in the grid).
 #[derive(Debug, Serialize)]
 pub struct KineticState {
     pub xi: f64,
     pub phi_0s: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub h: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fp_phi_mean: Option<f64>,
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        serialize_with = "null_if_infinite"
+    )]
+    pub fp_phi_width: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fp_relaxation_rate: Option<f64>,
+}
+
+fn null_if_infinite<S: serde::Serializer>(x: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
+    x.and_then(crate::args::finite).serialize(s)
 }
 
 /// What `hcs kinetic` prints.
@@ -62,11 +79,23 @@ pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
                 })
             })
             .transpose()?;
-        return Ok(KineticOutput::State(KineticState {
+        let mut state = KineticState {
             xi,
             phi_0s: deterministic::phi_0s(xi),
             h,
-        }));
+            fp_phi_mean: None,
+            fp_phi_width: None,
+            fp_relaxation_rate: None,
+        };
+        if let Some(h) = h.filter(|&h| h > 0.0) {
+            let fail = |e: ParamError| UsageError(describe(&e));
+            let fp = FokkerPlanck::new(xi, h, fokker_planck::DEFAULT_CELLS).map_err(fail)?;
+            let stationary = fp.stationary();
+            state.fp_phi_mean = Some(stationary.mean);
+            state.fp_phi_width = Some(stationary.width);
+            state.fp_relaxation_rate = Some(fokker_planck::relaxation_rate(xi, h).map_err(fail)?);
+        }
+        return Ok(KineticOutput::State(state));
     }
     if args.h.is_some() {
         return Err(UsageError(

@@ -125,7 +125,7 @@ pub fn run(args: &McArgs) -> Result<String, McError> {
 }
 
 fn run_simulation(args: &McArgs) -> Result<String, McError> {
-    let missing = |name: &str| bad(format!("{name}: missing (give --{name})"));
+    let missing = |name: &str| bad(format!("--{name} is missing"));
     let spec = Spec {
         xi: args.xi.ok_or_else(|| missing("xi"))?,
         h: args.h.ok_or_else(|| missing("h"))?,
@@ -142,11 +142,14 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
     };
     let config = spec
         .validate()
-        .map_err(|e| bad(format!("{}: {e}", e.param())))?;
-    let shard: Shard = args.shard.parse().map_err(|e| bad(format!("shard: {e}")))?;
+        .map_err(|e| bad(crate::args::describe(&e)))?;
+    let shard: Shard = args
+        .shard
+        .parse()
+        .map_err(|e| bad(format!("--shard: {e}")))?;
     if 2 * shard.count() > config.blocks() {
         return Err(bad(format!(
-            "shard: n = {} needs at least 2 blocks per shard (blocks = {})",
+            "--shard: n = {} needs at least 2 blocks per shard (blocks = {})",
             shard.count(),
             config.blocks()
         )));

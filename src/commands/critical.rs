@@ -1,0 +1,98 @@
+//! `hcs critical`: the critical domain of the kinetic theory (Sec. V.C) as JSON — the scaled
+//! order parameter η̄_s(δ) (n1–n4), the width Δη_s(δ) (n6) and, with `--x`, the normalised
+//! stationary distribution P*_s(x) (eq. "new", n13), at a list of δ = (ξ*−1)/√h.
+//!
+//! δ may be ±∞ (written `inf`, `-inf`), the limits (n7, n7.2, n13). JSON has no infinity, so
+//! an infinite number in the output (δ itself, η̄_s(+∞), P*_s(1) at δ = +∞, a Dirac peak) is
+//! written as the string "inf" or "-inf".
+
+use crate::args::{UsageError, check};
+use clap::Args;
+use hcs_model::critical;
+use serde::{Serialize, Serializer};
+
+/// Arguments of `hcs critical`.
+#[derive(Debug, Clone, Args)]
+pub struct CriticalArgs {
+    /// Scaled control parameters δ = (ξ*−1)/√h, comma-separated; inf and -inf allowed.
+    #[arg(
+        long,
+        value_name = "D1,D2,...",
+        value_delimiter = ',',
+        allow_hyphen_values = true,
+        required = true
+    )]
+    pub delta: Vec<f64>,
+    /// Points x ≥ 0 (x = φ/φ̄_s) at which to give P*_s(x), comma-separated.
+    #[arg(
+        long,
+        value_name = "X1,X2,...",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub x: Vec<f64>,
+}
+
+/// A number that may be infinite: a JSON number, or the string "inf"/"-inf".
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extended(pub f64);
+
+impl Serialize for Extended {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self.0 {
+            f64::INFINITY => s.serialize_str("inf"),
+            f64::NEG_INFINITY => s.serialize_str("-inf"),
+            x => s.serialize_f64(x),
+        }
+    }
+}
+
+/// P*_s at one x.
+#[derive(Debug, Serialize)]
+pub struct PStar {
+    pub x: f64,
+    pub p: Extended,
+}
+
+/// One δ of `hcs critical`.
+#[derive(Debug, Serialize)]
+pub struct CriticalPoint {
+    pub delta: Extended,
+    pub eta_s: Extended,
+    pub width: Extended,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub pstar: Option<Vec<PStar>>,
+}
+
+/// Evaluates `hcs critical`.
+///
+/// # Errors
+/// A [`UsageError`] naming `--delta` (NaN) or `--x` (negative, NaN or infinite).
+pub fn evaluate(args: &CriticalArgs) -> Result<Vec<CriticalPoint>, UsageError> {
+    if let Some(bad) = args.delta.iter().find(|d| d.is_nan()) {
+        return Err(UsageError(format!(
+            "--delta must be a list of numbers or ±inf, got {bad}"
+        )));
+    }
+    for &x in &args.x {
+        check("x", "a list of finite numbers ≥ 0", x, |x| x >= 0.0)?;
+    }
+    Ok(args
+        .delta
+        .iter()
+        .map(|&delta| CriticalPoint {
+            delta: Extended(delta),
+            eta_s: Extended(critical::eta_s(delta)),
+            width: Extended(critical::width(delta)),
+            pstar: (!args.x.is_empty()).then(|| {
+                args.x
+                    .iter()
+                    .map(|&x| PStar {
+                        x,
+                        p: Extended(critical::p_star(delta, x)),
+                    })
+                    .collect()
+            }),
+        })
+        .collect())
+}
