@@ -294,7 +294,11 @@ fn cli_bad_input() {
     ] {
         let err = mc(&parse(&args).expect("parses")).unwrap_err();
         assert_eq!(err.code, 2, "{args:?}");
-        assert!(err.message.starts_with(name), "{args:?}: {}", err.message);
+        assert!(
+            err.message.starts_with(&format!("--{name}")),
+            "{args:?}: {}",
+            err.message
+        );
         assert!(!err.message.contains('\n'));
     }
     // Missing or unparsable values are clap's usage errors, also exit code 2.
