@@ -471,6 +471,8 @@ fn phi_s_critical_is_the_scaled_eta() {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
     #[test]
     fn eta_and_width_are_finite_positive_and_eta_increases(
         d1 in -1e4..1e4f64,

@@ -40,6 +40,8 @@ fn edge_values() {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
     /// φ̄_0s solves (3.10): γ*(φ̄_0s) − 1 = ξ* − 1 to a few ulps, and φ̄_0s increases with ξ*.
     #[test]
     fn solves_and_increases(e1 in -15.0..150.0f64, e2 in -15.0..150.0f64) {

@@ -126,6 +126,8 @@ fn special_values() {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
     /// erf is odd, erfc(−x) = 2 − erfc(x) (DLMF 7.4.1) and erf + erfc = 1, all to rounding.
     #[test]
     fn symmetries(x in -30.0..30.0f64) {

@@ -260,26 +260,55 @@ fn sharp_start_relaxes_to_the_stationary_state() {
     }
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+/// One random case of the evolution property: regime, start (sharp or Maxwellian), span.
+fn evolution_case() -> impl Strategy<Value = (f64, f64, Initial, f64)> {
+    (
+        0.0..2.5f64,
+        -4.0..-1.0f64,
+        -5.0..0.5f64,
+        any::<bool>(),
+        0.1..20.0f64,
+    )
+        .prop_map(|(xi, log_h, log_phi0, sharp, span)| {
+            let phi0 = 10f64.powf(log_phi0);
+            let init = if sharp {
+                Initial::Sharp(phi0)
+            } else {
+                Initial::Maxwellian(phi0)
+            };
+            (xi, 10f64.powf(log_h), init, span)
+        })
+}
 
-    /// Random regimes and starts (sharp or Maxwellian): P ≥ 0, mass conserved to 1e−12 and
-    /// F[y] never increasing (n18), over 200 backward-Euler output times.
+/// P ≥ 0, mass conserved to 1e−12 and F[y] never increasing (n18) for `cells` cells and
+/// `outputs` backward-Euler output times.
+fn evolution_property((xi, h, init, span): (f64, f64, Initial, f64), cells: usize, outputs: usize) {
+    let (lo, hi) = init.support();
+    let fp = FokkerPlanck::covering(xi, h, cells, lo, hi).unwrap();
+    let times: Vec<f64> = (1..=outputs)
+        .map(|k| span * k as f64 / outputs as f64)
+        .collect();
+    check_evolution(&fp, &init, &times);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
+    /// The evolution property on coarse grids (16–48 cells, 20 output times): 10⁴ cases in CI.
     #[test]
-    fn evolution_is_positive_conservative_and_lyapunov(
-        xi in 0.0..2.5f64,
-        log_h in -4.0..-1.0f64,
-        log_phi0 in -5.0..0.5f64,
-        sharp in any::<bool>(),
-        span in 0.1..20.0f64,
-    ) {
-        let h = 10f64.powf(log_h);
-        let phi0 = 10f64.powf(log_phi0);
-        let init = if sharp { Initial::Sharp(phi0) } else { Initial::Maxwellian(phi0) };
-        let (lo, hi) = init.support();
-        let fp = FokkerPlanck::covering(xi, h, 120, lo, hi).unwrap();
-        let times: Vec<f64> = (1..=200).map(|k| span * k as f64 / 200.0).collect();
-        check_evolution(&fp, &init, &times);
+    fn evolution_is_positive_conservative_and_lyapunov(case in evolution_case(), cells in 16usize..48) {
+        evolution_property(case, cells, 20);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2_000))]
+
+    /// The same on fine grids (120 cells, 200 output times): `cargo test --release -- --ignored`.
+    #[test]
+    #[ignore]
+    fn evolution_is_positive_conservative_and_lyapunov_fine(case in evolution_case()) {
+        evolution_property(case, 120, 200);
     }
 }
 

@@ -171,6 +171,8 @@ fn phi_strategy() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
     /// Finite and positive on φ ∈ [0, 1e300] (n1* and B may overflow to +∞ where their true
     /// value does), γ* ≥ 1 (b6.2), γ*′ > 0 (b6.1bis).
     #[test]

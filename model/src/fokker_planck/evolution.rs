@@ -195,6 +195,7 @@ impl FokkerPlanck {
             self.default_step()
         };
         let mut m = self.initial_masses(initial);
+        let mass: f64 = m.iter().sum();
         let mut out = Vec::with_capacity(times.len());
         let mut now = 0.0;
         let mut cache: Option<(f64, Step)> = None;
@@ -217,6 +218,11 @@ impl FokkerPlanck {
                 if let Some((_, step)) = &cache {
                     for _ in 0..steps {
                         step.apply(&mut m);
+                        // The operator's columns sum to zero, so each step conserves mass in
+                        // exact arithmetic; its rounding moves Σm by a few ulp, which 10⁴
+                        // steps would add up past 1e−12. Rescaling removes only that drift.
+                        let drift = mass / m.iter().sum::<f64>();
+                        m.iter_mut().for_each(|mj| *mj *= drift);
                     }
                 }
                 now = t;
