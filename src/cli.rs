@@ -18,6 +18,8 @@ pub struct Cli {
     pub command: Option<Command>,
     #[command(flatten)]
     pub params: ParamArgs,
+    #[command(flatten)]
+    pub dash: crate::dashboard::DashArgs,
 }
 
 /// The commands.
@@ -26,6 +28,8 @@ pub enum Command {
     /// The maximum-entropy theory at one point: φ_s, free energies, response functions,
     /// relaxation and diffusion, as JSON.
     Eval(commands::eval::EvalArgs),
+    /// Print the frame the dashboard would draw (plain text unless colour is asked for).
+    Snapshot(crate::dashboard::SnapshotArgs),
 }
 
 /// Entry point of the binary.
@@ -49,9 +53,17 @@ pub fn main() -> ExitCode {
     };
     let outcome = match &cli.command {
         Some(Command::Eval(args)) => commands::eval::evaluate(args).map(|e| json(&e)),
-        None => Err(UsageError(
-            "the dashboard is not built yet; try `hcs eval --help`".into(),
-        )),
+        Some(Command::Snapshot(a)) => {
+            crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size).map(trim_newline)
+        }
+        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
+            match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
+                Ok(()) => return ExitCode::SUCCESS,
+                Err(e) => Err(e),
+            }
+        }
+        None => crate::dashboard::start::snapshot(&cli.params.inputs(), &cli.dash, None)
+            .map(trim_newline),
     };
     match outcome {
         Ok(text) => print(&text),
@@ -60,6 +72,14 @@ pub fn main() -> ExitCode {
             ExitCode::from(2)
         }
     }
+}
+
+/// A snapshot without its final newline (`print` adds one).
+fn trim_newline(mut s: String) -> String {
+    if s.ends_with('\n') {
+        s.pop();
+    }
+    s
 }
 
 /// Serializes a command's result. Non-finite numbers never reach here: the commands map them

@@ -4,6 +4,10 @@
 pub mod args;
 pub mod cli;
 pub mod commands;
+pub mod config;
+pub mod dashboard;
+pub mod snapshot;
+pub mod theme;
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> std::process::ExitCode {

@@ -1,0 +1,194 @@
+//! The dashboard state: the parameters under the user's hands and everything on screen.
+
+use super::model::Shared;
+use super::scenes::{Scene, SceneView};
+use super::{Lock, MarkerKind};
+use crate::theme::Theme;
+use hcs_model::params::Collision;
+
+/// The parameters the dashboard moves. ξ* and α are tied by ξ* = κ(1−α²)/(4√2 h) (2.6);
+/// `alpha` is `None` when no α ∈ [0, 1] gives this ξ* at this h ("α unreachable").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Knobs {
+    pub xi: f64,
+    pub h: f64,
+    pub alpha: Option<f64>,
+    /// Initial value φ(0) of the relaxation (2.7).
+    pub phi0: f64,
+    pub lock: Lock,
+}
+
+/// A control of the parameter panel, in the order Tab visits them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Control {
+    Xi,
+    H,
+    Alpha,
+    Phi0,
+}
+
+impl Control {
+    pub const ALL: [Control; 4] = [Control::Xi, Control::H, Control::Alpha, Control::Phi0];
+
+    /// Position in [`Control::ALL`].
+    pub fn index(self) -> usize {
+        Self::ALL.iter().position(|&c| c == self).unwrap_or(0)
+    }
+}
+
+/// How serious a status message is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tone {
+    Info,
+    Warning,
+}
+
+/// An exact value being typed for a control.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Entry {
+    pub control: Control,
+    pub text: String,
+}
+
+/// A named starting point (the paper's Figs. 1, 3 and 7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Preset {
+    pub name: &'static str,
+    pub xi: Option<f64>,
+    pub alpha: Option<f64>,
+    pub h: f64,
+}
+
+/// The presets `p` cycles through: ξ* = 0.9, 1, 1.1 at h = 10⁻² and 10⁻³ (Figs. 1, 7), and
+/// α = 0.95, 0.99, 1 at h = 10⁻² (Fig. 3, with the α lock).
+pub const PRESETS: [Preset; 9] = {
+    const fn xi(name: &'static str, xi: f64, h: f64) -> Preset {
+        Preset {
+            name,
+            xi: Some(xi),
+            alpha: None,
+            h,
+        }
+    }
+    const fn alpha(name: &'static str, alpha: f64) -> Preset {
+        Preset {
+            name,
+            xi: None,
+            alpha: Some(alpha),
+            h: 1e-2,
+        }
+    }
+    [
+        xi("xi=0.9 h=1e-2", 0.9, 1e-2),
+        xi("xi=1 h=1e-2", 1.0, 1e-2),
+        xi("xi=1.1 h=1e-2", 1.1, 1e-2),
+        xi("xi=0.9 h=1e-3", 0.9, 1e-3),
+        xi("xi=1 h=1e-3", 1.0, 1e-3),
+        xi("xi=1.1 h=1e-3", 1.1, 1e-3),
+        alpha("alpha=0.95 h=1e-2", 0.95),
+        alpha("alpha=0.99 h=1e-2", 0.99),
+        alpha("alpha=1 h=1e-2", 1.0),
+    ]
+};
+
+/// Everything the dashboard shows and remembers.
+pub struct App {
+    pub knobs: Knobs,
+    /// Where `r` goes back to: the starting point of this run.
+    pub start: Knobs,
+    pub collision: Collision,
+    pub focus: Control,
+    pub entry: Option<Entry>,
+    pub help: bool,
+    pub message: Option<(String, Tone)>,
+    /// The preset last chosen with `p` (cleared by any other change).
+    pub preset: Option<usize>,
+    /// Themes `t` cycles through, loaded at start, and the index of the current one.
+    pub themes: Vec<Theme>,
+    pub theme_index: usize,
+    /// False for `--color never`/NO_COLOR: every colour is the terminal default.
+    pub color: bool,
+    pub marker: MarkerKind,
+    /// Show 1/τ* instead of τ* (Fig. 7).
+    pub inverse_tau: bool,
+    /// First chart shown when the window holds fewer than all of them (`c` pages).
+    pub chart_page: usize,
+    pub scene: Scene,
+    pub scenes: Vec<Box<dyn SceneView>>,
+    /// Shared model quantities (φ_s and what derives from it), once per step.
+    pub shared: Shared,
+    /// The terminal size the last frame was drawn at (for mouse hit tests).
+    pub size: (u16, u16),
+    /// The control a mouse drag holds.
+    pub dragging: Option<Control>,
+    pub quit: bool,
+}
+
+impl App {
+    /// A dashboard at `knobs` with the given themes (at least one) and marker.
+    pub fn new(
+        knobs: Knobs,
+        collision: Collision,
+        themes: Vec<Theme>,
+        theme_index: usize,
+        marker: MarkerKind,
+    ) -> Self {
+        let themes = if themes.is_empty() {
+            vec![Theme::builtin_default()]
+        } else {
+            themes
+        };
+        let mut app = Self {
+            knobs,
+            start: knobs,
+            collision,
+            focus: Control::Xi,
+            entry: None,
+            help: false,
+            message: None,
+            preset: None,
+            theme_index: theme_index.min(themes.len() - 1),
+            themes,
+            color: true,
+            marker,
+            inverse_tau: false,
+            chart_page: 0,
+            scene: Scene::ALL[0],
+            scenes: Scene::ALL.iter().map(|s| s.build()).collect(),
+            shared: Shared::default(),
+            size: (0, 0),
+            dragging: None,
+            quit: false,
+        };
+        app.refresh();
+        app
+    }
+
+    /// The theme in use (colours stripped when colour is off).
+    pub fn theme(&self) -> Theme {
+        let t = &self.themes[self.theme_index];
+        if self.color {
+            t.clone()
+        } else {
+            t.without_color()
+        }
+    }
+
+    /// The view of the current scene.
+    pub fn scene_view(&self) -> &dyn SceneView {
+        self.scenes[self.scene.index()].as_ref()
+    }
+
+    /// Recomputes what the current parameters changed: the shared quantities, then the
+    /// current scene's charts (each checks its own inputs). Cheap when nothing changed.
+    pub fn refresh(&mut self) {
+        self.shared.refresh(&self.knobs);
+        let i = self.scene.index();
+        self.scenes[i].refresh(&self.knobs, &self.shared, self.inverse_tau);
+    }
+
+    /// Sets a status message.
+    pub fn say(&mut self, text: impl Into<String>, tone: Tone) {
+        self.message = Some((text.into(), tone));
+    }
+}

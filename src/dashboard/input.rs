@@ -1,0 +1,155 @@
+//! Terminal events to [`Action`]s: keys (presses only; repeats and releases are ignored) and
+//! mouse (click, drag and wheel over the sliders; plain moves are ignored).
+
+use super::app::{App, Control};
+use super::render::{controls, layout};
+use super::update::Action;
+use ratatui::crossterm::event::{
+    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
+use ratatui::layout::{Position, Rect};
+
+/// The action for a terminal event, if any. `app` gives the mode (typing or not) and, for the
+/// mouse, the geometry of the last frame.
+pub fn action(app: &App, event: &Event) -> Option<Action> {
+    match event {
+        Event::Key(k) if k.kind == KeyEventKind::Press => key(app, k),
+        Event::Mouse(m) => mouse(app, m),
+        Event::Resize(w, h) => Some(Action::Resize(*w, *h)),
+        _ => None,
+    }
+}
+
+fn key(app: &App, k: &KeyEvent) -> Option<Action> {
+    let ctrl = k.modifiers.contains(KeyModifiers::CONTROL);
+    let shift = k.modifiers.contains(KeyModifiers::SHIFT);
+    if ctrl && matches!(k.code, KeyCode::Char('c')) {
+        return Some(Action::Quit);
+    }
+    if app.entry.is_some() {
+        return match k.code {
+            KeyCode::Enter => Some(Action::EntryCommit),
+            KeyCode::Esc => Some(Action::Escape),
+            KeyCode::Backspace => Some(Action::EntryBackspace),
+            KeyCode::Char(c) if c.is_ascii_digit() || matches!(c, '.' | '-' | '+' | 'e' | 'E') => {
+                Some(Action::EntryChar(c))
+            }
+            _ => None,
+        };
+    }
+    Some(match k.code {
+        KeyCode::Tab | KeyCode::Down => Action::Focus(1),
+        KeyCode::BackTab | KeyCode::Up => Action::Focus(-1),
+        KeyCode::Left => Action::Step {
+            dir: -1,
+            coarse: shift,
+        },
+        KeyCode::Right => Action::Step {
+            dir: 1,
+            coarse: shift,
+        },
+        KeyCode::Char('[') => Action::Step {
+            dir: -1,
+            coarse: true,
+        },
+        KeyCode::Char(']') => Action::Step {
+            dir: 1,
+            coarse: true,
+        },
+        KeyCode::Enter | KeyCode::Char('e') => Action::BeginEntry,
+        KeyCode::Esc => Action::Escape,
+        KeyCode::Char('q') => Action::Quit,
+        KeyCode::Char('l') => Action::ToggleLock,
+        KeyCode::Char('r') => Action::Reset,
+        KeyCode::Char('p') => Action::NextPreset,
+        KeyCode::Char('t') => Action::NextTheme,
+        KeyCode::Char('?') => Action::ToggleHelp,
+        KeyCode::Char('i') => Action::ToggleInverseTau,
+        KeyCode::Char('c') => Action::NextCharts,
+        KeyCode::Char(d @ '1'..='9') => Action::Scene(d as usize - '1' as usize),
+        _ => return None,
+    })
+}
+
+/// The control whose row contains `pos`, and the row.
+fn row_at(area: Rect, pos: Position) -> Option<(Control, Rect)> {
+    let a = layout(area)?;
+    Control::ALL
+        .into_iter()
+        .map(|c| (c, controls::row(a.controls, c)))
+        .find(|(_, r)| r.contains(pos))
+}
+
+/// Where on the slider of `control` (in row `r`) column `x` points: `Some(None)` is the h = 0
+/// stop, `Some(Some(f))` a fraction of the track, `None` outside the slider.
+fn slider_at(control: Control, r: Rect, x: u16) -> Option<Option<f64>> {
+    let pos = Position { x, y: r.y };
+    if control == Control::H && controls::end_stop(r).contains(pos) {
+        return Some(None);
+    }
+    let t = controls::track(r, control);
+    t.contains(pos).then(|| Some(controls::fraction_at(t, x)))
+}
+
+fn mouse(app: &App, m: &MouseEvent) -> Option<Action> {
+    let area = Rect::new(0, 0, app.size.0, app.size.1);
+    let pos = Position {
+        x: m.column,
+        y: m.row,
+    };
+    match m.kind {
+        MouseEventKind::Down(MouseButton::Left) => {
+            let (c, r) = row_at(area, pos)?;
+            Some(match slider_at(c, r, m.column) {
+                Some(f) => Action::Slide(c, f),
+                None => Action::Select(c),
+            })
+        }
+        MouseEventKind::Drag(MouseButton::Left) => {
+            let c = app.dragging?;
+            let a = layout(area)?;
+            let r = controls::row(a.controls, c);
+            let t = controls::track(r, c);
+            // A drag left of the track pins to its start (for h: the end stop).
+            if m.column < t.x && c == Control::H {
+                return Some(Action::Slide(c, None));
+            }
+            Some(Action::Slide(
+                c,
+                Some(controls::fraction_at(t, m.column.max(t.x))),
+            ))
+        }
+        MouseEventKind::ScrollUp => row_at(area, pos).map(|(c, _)| Action::StepControl(c, 1)),
+        MouseEventKind::ScrollDown => row_at(area, pos).map(|(c, _)| Action::StepControl(c, -1)),
+        _ => None,
+    }
+}
+
+/// Updates the drag state for a mouse event (a press on a slider starts a drag, a release ends it).
+pub fn track_drag(app: &mut App, event: &Event) {
+    if let Event::Mouse(m) = event {
+        match m.kind {
+            MouseEventKind::Down(MouseButton::Left) => {
+                let area = Rect::new(0, 0, app.size.0, app.size.1);
+                let pos = Position {
+                    x: m.column,
+                    y: m.row,
+                };
+                app.dragging = row_at(area, pos)
+                    .filter(|(c, r)| slider_at(*c, *r, m.column).is_some())
+                    .map(|(c, _)| c);
+            }
+            MouseEventKind::Up(_) => app.dragging = None,
+            _ => {}
+        }
+    }
+}
+
+/// Handles one event: drag bookkeeping, then the action. Returns whether a redraw is needed.
+pub fn handle(app: &mut App, event: &Event) -> bool {
+    track_drag(app, event);
+    match action(app, event) {
+        Some(a) => super::update::update(app, a),
+        None => false,
+    }
+}

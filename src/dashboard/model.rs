@@ -1,0 +1,138 @@
+//! What the charts need from `hcs-model`, and the bookkeeping that recomputes only what changed.
+//!
+//! Each chart declares the knobs it depends on as a [`Deps`] set; its data sits in a [`Memo`]
+//! keyed by exactly those knobs, so a change to φ0 recomputes only the decay chart, a change
+//! to h leaves the h-sweeps alone, and an unchanged state recomputes nothing. The quantities at
+//! the current point (φ_s and everything derived from it) are [`Shared`] and computed once per
+//! step. Every value is the model's own full-accuracy function: the dashboard uses no cheaper
+//! method than `hcs eval`, so there is no interactive-only error to report.
+
+use super::app::Knobs;
+use hcs_model::diffusion;
+use hcs_model::maxent::{self, Stationary};
+use hcs_model::params::Params;
+
+/// A set of knobs a chart depends on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Deps {
+    pub xi: bool,
+    pub h: bool,
+    pub phi0: bool,
+}
+
+impl Deps {
+    /// The key of `k` under these dependencies: the bits of the knobs depended on (0 for the
+    /// others), so equal keys mean equal inputs.
+    pub fn key(self, k: &Knobs) -> [u64; 3] {
+        let bits = |on: bool, v: f64| if on { v.to_bits() } else { 0 };
+        [
+            bits(self.xi, k.xi),
+            bits(self.h, k.h),
+            bits(self.phi0, k.phi0),
+        ]
+    }
+}
+
+/// A value computed from some knobs, kept until those knobs change.
+#[derive(Debug, Clone, Default)]
+pub struct Memo<T> {
+    key: Option<[u64; 3]>,
+    value: T,
+    /// How many times the value was computed (for tests and the benchmark).
+    pub computes: u64,
+}
+
+impl<T> Memo<T> {
+    /// Recomputes the value with `f` if `deps.key(k)` differs from the last key; returns
+    /// whether it did.
+    pub fn refresh(&mut self, deps: Deps, k: &Knobs, f: impl FnOnce() -> T) -> bool {
+        let key = deps.key(k);
+        if self.key == Some(key) {
+            return false;
+        }
+        self.value = f();
+        self.key = Some(key);
+        self.computes += 1;
+        true
+    }
+
+    /// The value last computed.
+    pub fn get(&self) -> &T {
+        &self.value
+    }
+}
+
+/// The model quantities at the current (ξ*, h), shared by the readouts and all charts.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    pub st: Stationary,
+    /// ω_D = ½[(1+φ_s)^½ − ξ*] (4.5, 4.8).
+    pub omega: f64,
+    /// D* = 1/(3ω_D) (4.7); `None` when ω_D = 0 (ballistic motion).
+    pub diffusion: Option<f64>,
+}
+
+impl Point {
+    /// The quantities at `(xi, h)` (which the knobs keep inside the model's domain).
+    pub fn at(xi: f64, h: f64) -> Self {
+        let p = Params::new(xi, h).unwrap_or_else(|e| panic!("knobs outside the domain: {e}"));
+        let st = maxent::stationary(p);
+        let omega = diffusion::omega_d(&st);
+        Self {
+            st,
+            omega,
+            diffusion: diffusion::diffusion(omega),
+        }
+    }
+}
+
+impl Default for Point {
+    fn default() -> Self {
+        Self::at(0.0, 0.0)
+    }
+}
+
+/// The shared quantities: the current point, once per (ξ*, h).
+#[derive(Debug, Clone, Default)]
+pub struct Shared {
+    pub point: Memo<Point>,
+}
+
+impl Shared {
+    /// φ_s and what derives from it depend on ξ* and h.
+    pub const DEPS: Deps = Deps {
+        xi: true,
+        h: true,
+        phi0: false,
+    };
+
+    /// Recomputes the current point if ξ* or h changed.
+    pub fn refresh(&mut self, k: &Knobs) {
+        self.point.refresh(Self::DEPS, k, || Point::at(k.xi, k.h));
+    }
+
+    /// The current point.
+    pub fn now(&self) -> &Point {
+        self.point.get()
+    }
+}
+
+/// log10 of the h range of the h-sweeps: 10⁻⁸ … 1 (the top sample is h = 0.99 < 1).
+pub const SWEEP_DECADES: (f64, f64) = (-8.0, 0.0);
+/// Samples of the h-sweeps: 40 per decade, so that the piecewise-linear curve between samples
+/// is within a small fraction of a braille dot of the exact one at any window size up to 400
+/// columns (the curves are smooth in log–log coordinates).
+pub const SWEEP_SAMPLES: usize = 321;
+
+/// The stationary states along h ∈ [10⁻⁸, 0.99] at fixed ξ*, log-spaced: the x values of the
+/// order-parameter and relaxation-time charts, which share them.
+pub fn sweep(xi: f64) -> Vec<Stationary> {
+    let (lo, hi) = SWEEP_DECADES;
+    (0..SWEEP_SAMPLES)
+        .map(|i| {
+            let d = lo + (hi - lo) * i as f64 / (SWEEP_SAMPLES - 1) as f64;
+            let h = 10f64.powf(d).min(0.99);
+            Point::at(xi, h).st
+        })
+        .collect()
+}

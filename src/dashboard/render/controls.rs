@@ -1,0 +1,204 @@
+//! The parameter panel: a slider per control (ξ*, h, α, φ0) and the lock line.
+//!
+//! Row layout (inner width W): `▶ξ*    0.9000 ━━━━━●────── L`: focus mark, name, value in 7
+//! cells, the slider, and the lock mark `L` on the locked one of ξ* and α. The h slider starts
+//! with a `0` cell, the h = 0 end stop. The geometry functions here are shared with the mouse
+//! hit tests.
+
+use super::{Ctx, num};
+use crate::dashboard::Lock;
+use crate::dashboard::app::{App, Control, Knobs};
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Widget};
+
+/// Height of the panel: borders, four sliders, the lock line.
+pub const HEIGHT: u16 = 7;
+/// Cells before the slider: focus mark, name (5), space, value (7), space.
+const LEAD: u16 = 15;
+/// Cells after the slider: space and the lock mark.
+const TAIL: u16 = 2;
+
+/// The row of `control` inside the panel at `area`.
+pub fn row(area: Rect, control: Control) -> Rect {
+    Rect {
+        x: area.x + 1,
+        y: area.y + 1 + control.index() as u16,
+        width: area.width.saturating_sub(2),
+        height: 1,
+    }
+}
+
+/// The slider track of a row (for h, without its end-stop cell).
+pub fn track(row: Rect, control: Control) -> Rect {
+    let stop = u16::from(control == Control::H);
+    Rect {
+        x: row.x + LEAD + stop,
+        width: row.width.saturating_sub(LEAD + TAIL + stop),
+        ..row
+    }
+}
+
+/// The h = 0 end-stop cell of the h row.
+pub fn end_stop(row: Rect) -> Rect {
+    Rect {
+        x: row.x + LEAD,
+        width: 1,
+        ..row
+    }
+}
+
+/// The slider fraction at column `x` of a track.
+pub fn fraction_at(track: Rect, x: u16) -> f64 {
+    if track.width <= 1 {
+        return 0.0;
+    }
+    f64::from(x.saturating_sub(track.x).min(track.width - 1)) / f64::from(track.width - 1)
+}
+
+/// A value in at most 7 cells: 4 significant digits in [10⁻³, 10⁵), else `1.0e-4`.
+fn short(x: f64, ctx: &Ctx) -> String {
+    if x == 0.0 || (1e-3..1e5).contains(&x.abs()) {
+        num(x, &ctx.glyphs)
+    } else {
+        format!("{x:.1e}")
+    }
+}
+
+fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
+    match control {
+        Control::Xi => short(k.xi, ctx),
+        Control::H if k.h == 0.0 => "0".into(),
+        Control::H => format!("{:.2e}", k.h),
+        Control::Alpha => k.alpha.map_or("unreach".into(), |a| format!("{a:.4}")),
+        Control::Phi0 => short(k.phi0, ctx),
+    }
+}
+
+/// Draws the panel.
+pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let g = &ctx.glyphs;
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(th.style("border"))
+        .title(Span::styled(
+            " Parameters ",
+            th.style("title").add_modifier(Modifier::BOLD),
+        ));
+    block.render(area, buf);
+    let k = &app.knobs;
+    for control in Control::ALL {
+        let r = row(area, control);
+        if r.bottom() > area.bottom().saturating_sub(1) {
+            break;
+        }
+        let focused = app.focus == control;
+        let name = match control {
+            Control::Xi => g.xi,
+            Control::H => "h",
+            Control::Alpha => g.alpha,
+            Control::Phi0 => g.phi0,
+        };
+        let name: String = name.chars().take(5).collect();
+        let mark = if focused {
+            if ctx.unicode() { "▶" } else { ">" }
+        } else {
+            " "
+        };
+        let name_style = if focused {
+            th.style("focus").add_modifier(Modifier::BOLD)
+        } else {
+            th.style("text")
+        };
+        buf.set_string(r.x, r.y, mark, th.style("focus"));
+        buf.set_stringn(r.x + 1, r.y, format!("{name:<5}"), 5, name_style);
+        let editing = app.entry.as_ref().filter(|e| e.control == control);
+        let (value, style) = match editing {
+            Some(e) => {
+                let cursor = if ctx.unicode() { "▏" } else { "_" };
+                let t = format!("{}{cursor}", e.text);
+                let skip = t.chars().count().saturating_sub(7);
+                (
+                    t.chars().skip(skip).collect::<String>(),
+                    th.style("focus").add_modifier(Modifier::REVERSED),
+                )
+            }
+            None => {
+                let unreachable = control == Control::Alpha && k.alpha.is_none();
+                let style = if unreachable {
+                    th.style("warning")
+                } else if focused {
+                    th.style("focus").add_modifier(th.focus_modifier())
+                } else {
+                    th.style("text")
+                };
+                (value_text(control, k, ctx), style)
+            }
+        };
+        buf.set_stringn(r.x + 7, r.y, format!("{value:>7}"), 7, style);
+        slider(control, k, r, buf, ctx);
+        let locked = matches!(
+            (control, k.lock),
+            (Control::Xi, Lock::Xi) | (Control::Alpha, Lock::Alpha)
+        );
+        if locked {
+            buf.set_string(
+                r.right() - 1,
+                r.y,
+                "L",
+                th.style("lock")
+                    .add_modifier(Modifier::BOLD | Modifier::REVERSED),
+            );
+        }
+    }
+    let lock_row = area.y + 1 + Control::ALL.len() as u16;
+    if lock_row < area.bottom().saturating_sub(1) {
+        let locked = match k.lock {
+            Lock::Xi => g.xi,
+            Lock::Alpha => g.alpha,
+        };
+        let line = Line::from(vec![
+            Span::styled(" L", th.style("lock").add_modifier(Modifier::BOLD)),
+            Span::styled(format!(" lock: {locked} (l toggles)"), th.style("muted")),
+        ]);
+        buf.set_line(area.x + 1, lock_row, &line, area.width.saturating_sub(2));
+    }
+}
+
+/// Draws a slider track: filled to the knob, the knob, the empty rest; for h the end stop.
+fn slider(control: Control, k: &Knobs, r: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let t = track(r, control);
+    if t.width < 2 {
+        return;
+    }
+    let f = control.fraction(k);
+    if control == Control::H {
+        let s = end_stop(r);
+        let style = if k.h == 0.0 {
+            th.style("marker")
+                .add_modifier(Modifier::BOLD | Modifier::REVERSED)
+        } else {
+            th.style("muted")
+        };
+        buf.set_string(s.x, s.y, "0", style);
+    }
+    let knob = f.map(|f| (f * f64::from(t.width - 1)).round() as u16);
+    for i in 0..t.width {
+        let (sym, style) = match knob {
+            Some(kx) if i < kx => ("━", th.style("slider")),
+            Some(kx) if i == kx => ("●", th.style("marker").add_modifier(Modifier::BOLD)),
+            _ => ("─", th.style("track")),
+        };
+        buf[(t.x + i, t.y)].set_symbol(sym).set_style(style);
+    }
+    // ξ* typed beyond the slider's range: an arrow at the end says so.
+    if control == Control::Xi && k.xi > crate::dashboard::update::XI_SLIDER_MAX {
+        buf[(t.right() - 1, t.y)]
+            .set_symbol("▶")
+            .set_style(th.style("marker").add_modifier(Modifier::BOLD));
+    }
+}

@@ -1,0 +1,159 @@
+//! Chart: the Lyapunov free-energy decay ΔΦ(s) = Φ(φ(s)) − Φ(φ_s) ≥ 0 (2.24b) from φ(0) = φ0,
+//! log y against linear s, with the linear-relaxation slope ∝ e^{−2s/τ*} (2.26) dotted for
+//! comparison, anchored at the latest point of the decay. The s range covers twelve decades
+//! of the linear decay, s_max ≈ 6 ln 10 · τ*·2 (a power law at the critical point, τ* = ∞).
+
+use super::plot::{Axis, Plot, Scale, Series, Stroke, nice_step};
+use super::{Ctx, num};
+use crate::dashboard::model::{Deps, Point};
+
+/// The decay depends on all three knobs.
+pub const DEPS: Deps = Deps {
+    xi: true,
+    h: true,
+    phi0: true,
+};
+
+/// Decades of ΔΦ the y axis shows below its top.
+const DECADES: f64 = 12.0;
+/// Samples of s.
+const SAMPLES: usize = 241;
+
+/// The curves in plotted coordinates (s, log10 ΔΦ).
+#[derive(Debug, Clone, Default)]
+pub struct Data {
+    pub decay: Vec<(f64, f64)>,
+    pub linear: Vec<(f64, f64)>,
+    /// The marker: the start (0, ΔΦ(0)).
+    pub start: Option<(f64, f64)>,
+    pub x: [f64; 2],
+    pub y: [f64; 2],
+}
+
+/// The s range: enough for the linear decay e^{−2s/τ*} to fall [`DECADES`] decades, rounded
+/// up to a nice number; 10³ when τ* is infinite (the critical point).
+fn s_max(tau: f64) -> f64 {
+    let target = if tau.is_finite() {
+        (DECADES * std::f64::consts::LN_10 * tau / 2.0).clamp(1e-3, 1e8)
+    } else {
+        1e3
+    };
+    let step = nice_step(target, 5);
+    (target / step).ceil() * step
+}
+
+/// Computes the decay at the current point from φ0.
+pub fn compute(p: &Point, phi0: f64) -> Data {
+    let tau = p.st.tau();
+    let x = [0.0, s_max(tau)];
+    let s: Vec<f64> = (0..SAMPLES)
+        .map(|i| x[1] * i as f64 / (SAMPLES - 1) as f64)
+        .collect();
+    let dphi = temporary_relaxation::delta_free_energy(&p.st, phi0, &s);
+    let log = |v: f64| if v > 0.0 { v.log10() } else { f64::NAN };
+    let decay: Vec<(f64, f64)> = s.iter().zip(&dphi).map(|(&s, &d)| (s, log(d))).collect();
+    let top = decay.first().map_or(0.0, |d| d.1);
+    let y = if top.is_finite() {
+        let t = (top - 1e-9).ceil();
+        [t - DECADES, t]
+    } else {
+        [-DECADES, 0.0]
+    };
+    let anchor = decay
+        .iter()
+        .rev()
+        .find(|d| d.1.is_finite() && d.1 > y[0] + 1.0)
+        .copied();
+    let linear = match anchor {
+        Some((sa, la)) if tau.is_finite() => {
+            let slope = -2.0 / tau / std::f64::consts::LN_10;
+            s.iter().map(|&s| (s, la + slope * (s - sa))).collect()
+        }
+        _ => Vec::new(),
+    };
+    Data {
+        start: top.is_finite().then_some((0.0, top)),
+        decay,
+        linear,
+        x,
+        y,
+    }
+}
+
+/// The chart for the current state.
+pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
+    let g = &ctx.glyphs;
+    let th = ctx.theme;
+    let mut series = vec![Series {
+        name: format!("{}(s) (2.24b)", g.dphi),
+        points: &d.decay,
+        stroke: Stroke::Solid,
+        color: th.color("curve"),
+    }];
+    if !d.linear.is_empty() {
+        series.push(Series {
+            name: format!("e^(-2s/{})", g.tau),
+            points: &d.linear,
+            stroke: Stroke::Dotted,
+            color: th.color("asymptote"),
+        });
+    }
+    Plot {
+        title: format!(
+            "Free-energy decay from {} = {}",
+            g.phi0,
+            num(ctx.knobs.phi0, g)
+        ),
+        short_title: format!("{}(s)", g.dphi),
+        x: Axis {
+            title: "s (collisions)".into(),
+            bounds: d.x,
+            scale: Scale::Linear,
+        },
+        y: Axis {
+            title: g.dphi.into(),
+            bounds: d.y,
+            scale: Scale::Log,
+        },
+        series,
+        marker: d.start,
+        note: d
+            .start
+            .is_none()
+            .then(|| format!("{} = {}: nothing to relax", g.phi0, g.phi_s)),
+    }
+}
+
+/// TEMPORARY(relaxation): stands in for `hcs_model::relaxation::trajectory` until it lands on
+/// main, and is removed then. Classical RK4 on (2.7) with ΔΦ by subtraction, so it shows the
+/// ~1e-16·|Φ| noise floor the real module avoids (DESIGN, hard case 3).
+mod temporary_relaxation {
+    use hcs_model::maxent::{Stationary, free_energy};
+
+    fn rate(xi: f64, h: f64, phi: f64) -> f64 {
+        let u = (1.0 + phi).sqrt();
+        h * u * u * u - (u - xi) * phi
+    }
+
+    pub fn delta_free_energy(st: &Stationary, phi0: f64, s: &[f64]) -> Vec<f64> {
+        let (xi, h) = (st.xi, st.h);
+        let floor = free_energy(xi, h, st.phi);
+        let mut phi = phi0;
+        let mut t = 0.0;
+        s.iter()
+            .map(|&target| {
+                let n = 20;
+                let dt = (target - t) / f64::from(n);
+                for _ in 0..n {
+                    let k1 = rate(xi, h, phi);
+                    let k2 = rate(xi, h, phi + 0.5 * dt * k1);
+                    let k3 = rate(xi, h, phi + 0.5 * dt * k2);
+                    let k4 = rate(xi, h, phi + dt * k3);
+                    phi = (phi + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)).max(0.0);
+                }
+                t = target;
+                free_energy(xi, h, phi) - floor
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,128 @@
+//! The help overlay (`?`), listing every key, and the short key panel under the readouts.
+
+use super::Ctx;
+use crate::dashboard::app::Control;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
+
+/// Every key, as (keys, what they do); the overlay lists them all.
+pub fn keys(ctx: &Ctx) -> Vec<(&'static str, String)> {
+    let g = &ctx.glyphs;
+    let u = ctx.unicode();
+    vec![
+        (
+            if u {
+                "Tab ⇧Tab ↑ ↓"
+            } else {
+                "Tab S-Tab Up Dn"
+            },
+            "select a control".into(),
+        ),
+        (if u { "← →" } else { "Left Right" }, "step (fine)".into()),
+        (
+            if u {
+                "⇧← ⇧→  [ ]"
+            } else {
+                "S-Left S-Right [ ]"
+            },
+            "step (coarse)".into(),
+        ),
+        ("Enter e", "type an exact value".into()),
+        ("l", format!("lock {}/{} as h moves", g.xi, g.alpha)),
+        ("r", "reset to the start".into()),
+        ("p", "next preset (paper)".into()),
+        ("t", "next theme".into()),
+        ("i", format!("{} or {}", g.tau, g.inv_tau)),
+        ("c", "page charts".into()),
+        ("1-9", "scene".into()),
+        ("mouse", "click, drag, wheel".into()),
+        ("?", "this help".into()),
+        ("q Ctrl-C", "quit; Esc closes".into()),
+    ]
+}
+
+/// The allowed range of typed values for `control`.
+pub fn range_text(control: Control, ctx: &Ctx) -> String {
+    let g = &ctx.glyphs;
+    match control {
+        Control::Xi => format!("{} in [0, 1e6]", g.xi),
+        Control::H => "h in [0, 1)".into(),
+        Control::Alpha => format!("{} in [0, 1]", g.alpha),
+        Control::Phi0 => format!("{} in [1e-4, 1e3]", g.phi0),
+    }
+}
+
+/// The help overlay, centred over `area`.
+pub fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let keys = keys(ctx);
+    let key_w = keys
+        .iter()
+        .map(|(k, _)| k.chars().count())
+        .max()
+        .unwrap_or(0);
+    let lines: Vec<Line> = keys
+        .iter()
+        .map(|(k, what)| {
+            Line::from(vec![
+                Span::styled(
+                    format!(" {k:<key_w$}  "),
+                    th.style("focus").add_modifier(Modifier::BOLD),
+                ),
+                Span::styled(what.clone(), th.style("text")),
+            ])
+        })
+        .collect();
+    let w = (lines.iter().map(Line::width).max().unwrap_or(0) as u16 + 3).min(area.width);
+    let h = (lines.len() as u16 + 2).min(area.height);
+    let rect = Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    };
+    Clear.render(rect, buf);
+    Paragraph::new(lines)
+        .style(th.style("text"))
+        .block(
+            Block::default()
+                .borders(Borders::ALL)
+                .border_style(th.style("focus"))
+                .title(Span::styled(
+                    " Keys (Esc or ? closes) ",
+                    th.style("title").add_modifier(Modifier::BOLD),
+                )),
+        )
+        .render(rect, buf);
+}
+
+/// The key panel under the readouts, when the window leaves room for it.
+pub fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    if area.height < 4 || area.width < 34 {
+        return;
+    }
+    let th = ctx.theme;
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(th.style("border"))
+        .title(Span::styled(
+            " Keys ",
+            th.style("title").add_modifier(Modifier::BOLD),
+        ));
+    let inner = block.inner(area);
+    block.render(area, buf);
+    for (i, (k, what)) in keys(ctx)
+        .into_iter()
+        .enumerate()
+        .take(inner.height as usize)
+    {
+        let line = Line::from(vec![
+            Span::styled(format!(" {k:<11} "), th.style("focus")),
+            Span::styled(what, th.style("muted")),
+        ]);
+        buf.set_line(inner.x, inner.y + i as u16, &line, inner.width);
+    }
+}

@@ -1,0 +1,241 @@
+//! Rendering: a pure function of the state and its cached data into a frame.
+//!
+//! [`draw`] is the one entry point, used by the terminal loop, `hcs snapshot` and the tests
+//! alike, so a snapshot is exactly the frame the dashboard draws. [`layout`] is the geometry,
+//! shared with the mouse hit tests. One file per panel: [`controls`], [`readouts`], [`help`],
+//! [`status`]; charts draw through [`plot`]. In ASCII mode [`ascii::transliterate`] maps every
+//! drawn cell to 7-bit characters after the widgets have drawn.
+
+pub mod ascii;
+pub mod controls;
+pub mod help;
+pub mod plot;
+pub mod readouts;
+pub mod status;
+
+pub mod decay;
+pub mod msd;
+pub mod order;
+pub mod tau;
+
+use super::MarkerKind;
+use super::app::{App, Knobs};
+use super::model::Point;
+use crate::theme::Theme;
+use ratatui::Frame;
+use ratatui::buffer::Buffer;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::text::Line;
+use ratatui::widgets::{Paragraph, Widget};
+
+/// Smallest usable window.
+pub const MIN_SIZE: (u16, u16) = (60, 20);
+
+/// Names of the quantities on screen, in Unicode or in ASCII.
+#[derive(Debug, Clone, Copy)]
+pub struct Glyphs {
+    pub xi: &'static str,
+    pub alpha: &'static str,
+    pub phi_s: &'static str,
+    pub phi0: &'static str,
+    pub tau: &'static str,
+    pub inv_tau: &'static str,
+    pub omega: &'static str,
+    pub delta: &'static str,
+    pub eps_ratio: &'static str,
+    pub dphi: &'static str,
+    pub infinity: &'static str,
+    pub times: &'static str,
+}
+
+const UNICODE: Glyphs = Glyphs {
+    xi: "ξ*",
+    alpha: "α",
+    phi_s: "φ_s",
+    phi0: "φ0",
+    tau: "τ*",
+    inv_tau: "1/τ*",
+    omega: "ω_D",
+    delta: "δ",
+    eps_ratio: "ε0/ε",
+    dphi: "ΔΦ",
+    infinity: "∞",
+    times: "×",
+};
+
+const ASCII: Glyphs = Glyphs {
+    xi: "xi*",
+    alpha: "alpha",
+    phi_s: "phi_s",
+    phi0: "phi0",
+    tau: "tau*",
+    inv_tau: "1/tau*",
+    omega: "w_D",
+    delta: "delta",
+    eps_ratio: "e0/e",
+    dphi: "dPhi",
+    infinity: "inf",
+    times: "x",
+};
+
+/// What every panel reads while drawing.
+pub struct Ctx<'a> {
+    pub theme: &'a Theme,
+    pub glyphs: Glyphs,
+    pub marker: MarkerKind,
+    pub knobs: &'a Knobs,
+    pub now: &'a Point,
+    pub inverse_tau: bool,
+}
+
+impl Ctx<'_> {
+    /// False in ASCII mode.
+    pub fn unicode(&self) -> bool {
+        self.marker != MarkerKind::Ascii
+    }
+}
+
+/// The glyphs for a marker kind.
+pub fn glyphs(marker: MarkerKind) -> Glyphs {
+    if marker == MarkerKind::Ascii {
+        ASCII
+    } else {
+        UNICODE
+    }
+}
+
+/// Formats a number in at most 9 cells: 4 significant digits, exponent form outside
+/// [10⁻³, 10⁵), `∞`/`inf` for infinity.
+pub fn num(x: f64, g: &Glyphs) -> String {
+    if x.is_infinite() {
+        return if x > 0.0 {
+            g.infinity.into()
+        } else {
+            format!("-{}", g.infinity)
+        };
+    }
+    if x.is_nan() {
+        return "-".into();
+    }
+    let a = x.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if (1e-3..1e5).contains(&a) {
+        let digits = (3 - a.log10().floor() as i32).clamp(0, 6) as usize;
+        format!("{x:.digits$}")
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// Where everything goes in a window of `area`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Areas {
+    pub title: Rect,
+    pub controls: Rect,
+    pub readouts: Rect,
+    /// Key hints below the readouts when there is room (else empty).
+    pub keys: Rect,
+    pub scene: Rect,
+    pub status: Rect,
+}
+
+/// The geometry of the dashboard, or `None` below [`MIN_SIZE`].
+pub fn layout(area: Rect) -> Option<Areas> {
+    if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
+        return None;
+    }
+    let [title, body, status] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Fill(1),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    let panel_w = if area.width < 100 { 28 } else { 36 };
+    let [panel, scene] =
+        Layout::horizontal([Constraint::Length(panel_w), Constraint::Fill(1)]).areas(body);
+    let [controls, readouts, keys] = Layout::vertical([
+        Constraint::Length(controls::HEIGHT),
+        Constraint::Length(readouts::HEIGHT),
+        Constraint::Fill(1),
+    ])
+    .areas(panel);
+    Some(Areas {
+        title,
+        controls,
+        readouts,
+        keys,
+        scene,
+        status,
+    })
+}
+
+/// Draws the whole dashboard for `app` into `frame`.
+pub fn draw(frame: &mut Frame, app: &App) {
+    let area = frame.area();
+    render(app, area, frame.buffer_mut());
+}
+
+/// Draws the whole dashboard into `buf` over `area` (what [`draw`] does, without a terminal).
+pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
+    let theme = app.theme();
+    let ctx = Ctx {
+        theme: &theme,
+        glyphs: glyphs(app.marker),
+        marker: app.marker,
+        knobs: &app.knobs,
+        now: app.shared.now(),
+        inverse_tau: app.inverse_tau,
+    };
+    buf.set_style(area, theme.style("text"));
+    match layout(area) {
+        None => too_small(area, buf, &ctx),
+        Some(a) => {
+            status::title(app, a.title, buf, &ctx);
+            controls::render(app, a.controls, buf, &ctx);
+            readouts::render(a.readouts, buf, &ctx, mass_ratio(app));
+            help::hints(a.keys, buf, &ctx);
+            app.scene_view().render(a.scene, buf, &ctx, app.chart_page);
+            status::render(app, a.status, buf, &ctx);
+            if app.help {
+                help::overlay(area, buf, &ctx);
+            }
+        }
+    }
+    if app.marker == MarkerKind::Ascii {
+        ascii::transliterate(buf, area);
+    }
+}
+
+/// m0/m at the current h (2.3): ∞ at h = 0, `None` when not positive and finite otherwise.
+fn mass_ratio(app: &App) -> Option<f64> {
+    if app.knobs.h == 0.0 {
+        Some(f64::INFINITY)
+    } else {
+        app.collision.mass_ratio_from_h(app.knobs.h)
+    }
+}
+
+/// The message shown instead of the dashboard below the minimum size.
+fn too_small(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let g = ctx.glyphs;
+    let lines = vec![
+        Line::from(format!(
+            "terminal too small (need {}{}{})",
+            MIN_SIZE.0, g.times, MIN_SIZE.1
+        ))
+        .style(ctx.theme.style("warning")),
+        Line::from(format!(
+            "now {}{}{}; q quits",
+            area.width, g.times, area.height
+        ))
+        .style(ctx.theme.style("muted")),
+    ];
+    let y = area.y + area.height.saturating_sub(2) / 2;
+    let rect = Rect {
+        y,
+        height: area.height.min(2),
+        ..area
+    };
+    Paragraph::new(lines).centered().render(rect, buf);
+}

@@ -1,0 +1,100 @@
+//! Chart: the order parameter φ_s versus h (log–log) at the current ξ* (Fig. 1), with the
+//! small-h asymptotes (2.9) dashed: normal h/(1−ξ*) for ξ* < 1, critical (2h)^½, ordered
+//! ξ*²−1+2ξ*⁴h/(ξ*²−1) for ξ* > 1. The marker is the current (h, φ_s).
+
+use super::plot::{Axis, Plot, Scale, Series, Stroke, decade_bounds};
+use super::{Ctx, num};
+use crate::dashboard::model::{Deps, SWEEP_DECADES};
+use hcs_model::maxent::{Stationary, asymptotes};
+
+/// The curve depends on ξ* alone (the marker is read from the shared point).
+pub const DEPS: Deps = Deps {
+    xi: true,
+    h: false,
+    phi0: false,
+};
+
+/// The curves in plotted coordinates (log10 h, log10 φ).
+#[derive(Debug, Clone, Default)]
+pub struct Data {
+    pub phi: Vec<(f64, f64)>,
+    /// (name, curve) for the asymptotes that apply at this ξ*.
+    pub asymptotes: Vec<(&'static str, Vec<(f64, f64)>)>,
+    pub y: [f64; 2],
+}
+
+/// Computes the curves from the shared h-sweep at ξ* = `xi`.
+pub fn compute(xi: f64, sweep: &[Stationary]) -> Data {
+    let log = |h: f64, v: f64| (h.log10(), if v > 0.0 { v.log10() } else { f64::NAN });
+    let phi: Vec<(f64, f64)> = sweep.iter().map(|s| log(s.h, s.phi)).collect();
+    let mut asy: Vec<(&'static str, Vec<(f64, f64)>)> = Vec::new();
+    let curve = |f: &dyn Fn(f64) -> f64| sweep.iter().map(|s| log(s.h, f(s.h))).collect();
+    if xi < 1.0 {
+        asy.push(("normal (2.9)", curve(&|h| asymptotes::normal(xi, h))));
+    }
+    asy.push(("critical (2.9)", curve(&|h| asymptotes::critical(h))));
+    if xi > 1.0 {
+        asy.push(("ordered (2.9)", curve(&|h| asymptotes::ordered(xi, h))));
+    }
+    let y = decade_bounds(phi.iter().map(|p| p.1), 12.0);
+    Data {
+        phi,
+        asymptotes: asy,
+        y,
+    }
+}
+
+/// The chart for the current state.
+pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
+    let g = &ctx.glyphs;
+    let th = ctx.theme;
+    let mut series = vec![Series {
+        name: g.phi_s.to_string(),
+        points: &d.phi,
+        stroke: Stroke::Solid,
+        color: th.color("curve"),
+    }];
+    for (name, pts) in &d.asymptotes {
+        series.push(Series {
+            name: (*name).to_string(),
+            points: pts,
+            stroke: Stroke::Dashed,
+            color: th.color("asymptote"),
+        });
+    }
+    let st = &ctx.now.st;
+    let (marker, note) = if st.h > 0.0 && st.phi > 0.0 {
+        (Some((st.h.log10(), st.phi.log10())), None)
+    } else {
+        (
+            None,
+            Some(format!(
+                "h = 0: {} = {}, off the log axis",
+                g.phi_s,
+                num(st.phi, g)
+            )),
+        )
+    };
+    Plot {
+        title: format!(
+            "Order parameter {}(h), {} = {}",
+            g.phi_s,
+            g.xi,
+            num(ctx.knobs.xi, g)
+        ),
+        short_title: format!("{}(h)", g.phi_s),
+        x: Axis {
+            title: "h".into(),
+            bounds: [SWEEP_DECADES.0, SWEEP_DECADES.1],
+            scale: Scale::Log,
+        },
+        y: Axis {
+            title: g.phi_s.into(),
+            bounds: d.y,
+            scale: Scale::Log,
+        },
+        series,
+        marker,
+        note,
+    }
+}

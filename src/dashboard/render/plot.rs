@@ -1,0 +1,539 @@
+//! A chart with exactly placed ticks: log axes as whole decades with decade labels, a legend
+//! in the emptiest corner, solid, dashed and dotted strokes, and a marker cell.
+//!
+//! ratatui's `Chart` has no log axes and spreads its labels evenly over the axis, which puts
+//! intermediate labels off their ticks; so the axes are drawn here and the curves on a
+//! ratatui `Canvas`. Data are given in plotted coordinates (log10 of the value on a log axis).
+
+use super::Ctx;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::symbols::Marker;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::canvas::{Canvas, Painter, Shape};
+use ratatui::widgets::{Block, Borders, Widget};
+
+/// How an axis maps values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scale {
+    /// Plotted coordinate = log10(value); bounds are whole decades.
+    Log,
+    Linear,
+}
+
+/// One axis: title, bounds (plotted coordinates) and scale.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    pub title: String,
+    pub bounds: [f64; 2],
+    pub scale: Scale,
+}
+
+/// How a series is stroked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    Solid,
+    /// Dashes of 3 dots on, 3 off (asymptotes).
+    Dashed,
+    /// One dot in three (comparison lines, crossovers).
+    Dotted,
+}
+
+impl Stroke {
+    fn pattern(self) -> Option<(u32, u32)> {
+        match self {
+            Stroke::Solid => None,
+            Stroke::Dashed => Some((3, 3)),
+            Stroke::Dotted => Some((1, 2)),
+        }
+    }
+
+    fn sample(self, unicode: bool) -> &'static str {
+        match (self, unicode) {
+            (Stroke::Solid, true) => "━━",
+            (Stroke::Dashed, true) => "╌╌",
+            (Stroke::Dotted, true) => "┈┈",
+            (Stroke::Solid, false) => "==",
+            (Stroke::Dashed, false) => "--",
+            (Stroke::Dotted, false) => "..",
+        }
+    }
+}
+
+/// A named curve in plotted coordinates. Non-finite points break the curve.
+#[derive(Debug, Clone)]
+pub struct Series<'a> {
+    pub name: String,
+    pub points: &'a [(f64, f64)],
+    pub stroke: Stroke,
+    pub color: Color,
+}
+
+/// A chart: title, axes, curves, an optional marker at the current parameters, and an
+/// optional note (shown in the bottom border, e.g. why the marker is off the axis).
+#[derive(Debug, Clone)]
+pub struct Plot<'a> {
+    pub title: String,
+    /// The title used when `title` does not fit the border.
+    pub short_title: String,
+    pub x: Axis,
+    pub y: Axis,
+    pub series: Vec<Series<'a>>,
+    pub marker: Option<(f64, f64)>,
+    pub note: Option<String>,
+}
+
+/// The label of 10^e: `10⁻³` with superscripts, or `1e-3` in ASCII.
+pub fn decade_label(e: i32, unicode: bool) -> String {
+    if !unicode {
+        return format!("1e{e}");
+    }
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let digits: String = e
+        .unsigned_abs()
+        .to_string()
+        .chars()
+        .map(|d| SUP[d.to_digit(10).unwrap_or(0) as usize])
+        .collect();
+    format!("10{}{digits}", if e < 0 { "⁻" } else { "" })
+}
+
+/// A short label for a linear tick value.
+fn linear_label(v: f64) -> String {
+    if v == 0.0 {
+        "0".into()
+    } else if v.abs() >= 1e4 || v.abs() < 1e-2 {
+        format!("{v:.0e}")
+    } else {
+        let s = format!("{v:.2}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// A "nice" step (1, 2 or 5 × 10^k) giving at most `max_ticks` intervals over `span`.
+pub fn nice_step(span: f64, max_ticks: usize) -> f64 {
+    let raw = span / max_ticks.max(1) as f64;
+    let mag = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * mag)
+        .find(|&s| s >= raw)
+        .unwrap_or(10.0 * mag)
+}
+
+/// Ticks of an axis: (plotted coordinate, label), with a label stride chosen so that labels of
+/// width `room(label)` fit in `cells` cells.
+fn ticks(axis: &Axis, cells: u16, unicode: bool, along_x: bool) -> Vec<(f64, Option<String>)> {
+    let [lo, hi] = axis.bounds;
+    let span = hi - lo;
+    if span.is_nan() || span <= 0.0 || cells < 2 {
+        return Vec::new();
+    }
+    let per_unit = f64::from(cells) / span;
+    match axis.scale {
+        Scale::Log => {
+            let (a, b) = (lo.ceil() as i32, hi.floor() as i32);
+            let width = (a..=b)
+                .map(|e| decade_label(e, unicode).chars().count())
+                .max()
+                .unwrap_or(1) as f64;
+            let need = if along_x { width + 1.0 } else { 2.0 };
+            let stride = [1, 2, 3, 4, 5, 10, 20, 50, 100]
+                .into_iter()
+                .find(|&k| f64::from(k) * per_unit >= need)
+                .unwrap_or(100);
+            (a..=b)
+                .map(|e| {
+                    let labelled = (e - b).rem_euclid(stride) == 0;
+                    (f64::from(e), labelled.then(|| decade_label(e, unicode)))
+                })
+                .collect()
+        }
+        Scale::Linear => {
+            let max_ticks = if along_x {
+                (cells / 8).max(1)
+            } else {
+                (cells / 2).max(1)
+            };
+            let step = nice_step(span, max_ticks as usize);
+            let first = (lo / step).ceil() as i64;
+            let last = (hi / step + 1e-9).floor() as i64;
+            (first..=last)
+                .map(|i| {
+                    let v = i as f64 * step;
+                    (v, Some(linear_label(v)))
+                })
+                .collect()
+        }
+    }
+}
+
+/// Column (or row from the top) of plotted coordinate `v` in a span of `cells` cells, as the
+/// canvas rounds it.
+fn cell_of(v: f64, bounds: [f64; 2], cells: u16, flip: bool) -> u16 {
+    let f = ((v - bounds[0]) / (bounds[1] - bounds[0])).clamp(0.0, 1.0);
+    let f = if flip { 1.0 - f } else { f };
+    (f * f64::from(cells.saturating_sub(1))).round() as u16
+}
+
+/// Liang–Barsky clipping of the segment a–b to the box; `None` if it misses.
+fn clip(
+    a: (f64, f64),
+    b: (f64, f64),
+    xb: [f64; 2],
+    yb: [f64; 2],
+) -> Option<((f64, f64), (f64, f64))> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [
+        (-dx, a.0 - xb[0]),
+        (dx, xb[1] - a.0),
+        (-dy, a.1 - yb[0]),
+        (dy, yb[1] - a.1),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+        }
+    }
+    (t0 <= t1).then(|| {
+        let at = |t: f64| {
+            (
+                (a.0 + t * dx).clamp(xb[0], xb[1]),
+                (a.1 + t * dy).clamp(yb[0], yb[1]),
+            )
+        };
+        (at(t0), at(t1))
+    })
+}
+
+/// A polyline painted dot by dot (Bresenham) so that dashes are even in screen space.
+struct Polyline<'a> {
+    points: &'a [(f64, f64)],
+    color: Color,
+    pattern: Option<(u32, u32)>,
+}
+
+impl Shape for Polyline<'_> {
+    fn draw(&self, painter: &mut Painter) {
+        let (xb, yb) = painter.bounds();
+        let (xb, yb) = (*xb, *yb);
+        let mut phase = 0u32;
+        let finite = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite();
+        let single = self.points.len() == 1;
+        for w in self.points.windows(if single { 1 } else { 2 }) {
+            let (a, b) = (w[0], *w.last().unwrap_or(&w[0]));
+            if !(finite(&a) && finite(&b)) {
+                continue;
+            }
+            let Some((a, b)) = clip(a, b, xb, yb) else {
+                continue;
+            };
+            let (Some((x0, y0)), Some((x1, y1))) =
+                (painter.get_point(a.0, a.1), painter.get_point(b.0, b.1))
+            else {
+                continue;
+            };
+            let (x0, y0, x1, y1) = (x0 as i64, y0 as i64, x1 as i64, y1 as i64);
+            let (dx, dy) = ((x1 - x0).abs(), -(y1 - y0).abs());
+            let (sx, sy) = (if x0 < x1 { 1 } else { -1 }, if y0 < y1 { 1 } else { -1 });
+            let (mut x, mut y, mut err) = (x0, y0, dx + dy);
+            loop {
+                let on = self.pattern.is_none_or(|(on, off)| phase % (on + off) < on);
+                if on {
+                    painter.paint(x as usize, y as usize, self.color);
+                }
+                if x == x1 && y == y1 {
+                    break;
+                }
+                phase += 1;
+                let e2 = 2 * err;
+                if e2 >= dy {
+                    err += dy;
+                    x += sx;
+                }
+                if e2 <= dx {
+                    err += dx;
+                    y += sy;
+                }
+            }
+        }
+    }
+}
+
+/// The ratatui marker for a marker kind (ASCII uses dots, transliterated afterwards).
+fn canvas_marker(m: super::super::MarkerKind) -> Marker {
+    use super::super::MarkerKind as K;
+    match m {
+        K::Braille => Marker::Braille,
+        K::Halfblock => Marker::HalfBlock,
+        K::Dot | K::Ascii => Marker::Dot,
+    }
+}
+
+impl Plot<'_> {
+    /// Draws the chart into `area` of `buf`.
+    pub fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+        let th = ctx.theme;
+        let unicode = ctx.unicode();
+        let title = if self.title.chars().count() + 4 <= usize::from(area.width) {
+            &self.title
+        } else {
+            &self.short_title
+        };
+        let mut block = Block::default()
+            .borders(Borders::ALL)
+            .border_style(th.style("border"))
+            .style(th.style("text"))
+            .title(Line::from(Span::styled(
+                format!(" {title} "),
+                th.style("title").add_modifier(Modifier::BOLD),
+            )))
+            .title_bottom(Line::from(Span::styled(
+                format!(" {} {} ", if unicode { "↑" } else { "^" }, self.y.title),
+                th.style("muted"),
+            )))
+            .title_bottom(
+                Line::from(Span::styled(
+                    format!(" {} {} ", self.x.title, if unicode { "→" } else { ">" }),
+                    th.style("muted"),
+                ))
+                .right_aligned(),
+            );
+        if let Some(note) = &self.note {
+            block = block.title_bottom(
+                Line::from(Span::styled(format!(" {note} "), th.style("warning"))).centered(),
+            );
+        }
+        let inner = block.inner(area);
+        block.render(area, buf);
+        if inner.width < 12 || inner.height < 4 {
+            return;
+        }
+        let yt_probe = ticks(&self.y, inner.height.saturating_sub(2), unicode, false);
+        let label_w = yt_probe
+            .iter()
+            .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
+            .max()
+            .unwrap_or(1) as u16;
+        let plot = Rect {
+            x: inner.x + label_w + 1,
+            y: inner.y,
+            width: inner.width.saturating_sub(label_w + 1),
+            height: inner.height - 2,
+        };
+        if plot.width < 4 || plot.height < 2 {
+            return;
+        }
+        let marker = canvas_marker(ctx.marker);
+        let series = &self.series;
+        Canvas::default()
+            .marker(marker)
+            .background_color(th.color("background"))
+            .x_bounds(self.x.bounds)
+            .y_bounds(self.y.bounds)
+            .paint(|c| {
+                for s in series {
+                    c.draw(&Polyline {
+                        points: s.points,
+                        color: s.color,
+                        pattern: s.stroke.pattern(),
+                    });
+                    c.layer();
+                }
+            })
+            .render(plot, buf);
+        self.render_axes(inner, plot, label_w, buf, ctx);
+        if let Some((mx, my)) = self.marker
+            && mx.is_finite()
+            && my.is_finite()
+            && (self.x.bounds[0]..=self.x.bounds[1]).contains(&mx)
+            && (self.y.bounds[0]..=self.y.bounds[1]).contains(&my)
+        {
+            let col = plot.x + cell_of(mx, self.x.bounds, plot.width, false);
+            let row = plot.y + cell_of(my, self.y.bounds, plot.height, true);
+            if let Some(cell) = buf.cell_mut((col, row)) {
+                cell.set_symbol(if unicode { "●" } else { "O" })
+                    .set_style(th.style("marker").add_modifier(Modifier::BOLD));
+            }
+        }
+        self.render_legend(plot, buf, ctx);
+    }
+
+    fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Ctx) {
+        let th = ctx.theme;
+        let unicode = ctx.unicode();
+        let axis_style = th.style("border");
+        let label_style = th.style("muted");
+        let axis_x = plot.x - 1;
+        let axis_y = plot.bottom();
+        for row in plot.y..plot.bottom() {
+            buf[(axis_x, row)].set_symbol("│").set_style(axis_style);
+        }
+        for col in plot.x..plot.right() {
+            buf[(col, axis_y)].set_symbol("─").set_style(axis_style);
+        }
+        buf[(axis_x, axis_y)].set_symbol("└").set_style(axis_style);
+        for (v, label) in ticks(&self.y, plot.height, unicode, false) {
+            let row = plot.y + cell_of(v, self.y.bounds, plot.height, true);
+            buf[(axis_x, row)].set_symbol("┤").set_style(axis_style);
+            if let Some(l) = label {
+                let w = l.chars().count() as u16;
+                buf.set_string(inner.x + label_w - w, row, l, label_style);
+            }
+        }
+        let mut free_from = inner.x;
+        let label_row = axis_y + 1;
+        for (v, label) in ticks(&self.x, plot.width, unicode, true) {
+            let col = plot.x + cell_of(v, self.x.bounds, plot.width, false);
+            buf[(col, axis_y)].set_symbol("┬").set_style(axis_style);
+            if let Some(l) = label {
+                let w = l.chars().count() as u16;
+                let start = col
+                    .saturating_sub(w / 2)
+                    .clamp(inner.x, inner.right().saturating_sub(w));
+                if start >= free_from {
+                    buf.set_string(start, label_row, l, label_style);
+                    free_from = start + w + 1;
+                }
+            }
+        }
+    }
+
+    /// The legend, in whichever corner of the plot holds the fewest painted cells.
+    fn render_legend(&self, plot: Rect, buf: &mut Buffer, ctx: &Ctx) {
+        let th = ctx.theme;
+        let unicode = ctx.unicode();
+        let entries: Vec<&Series> = self.series.iter().filter(|s| !s.name.is_empty()).collect();
+        let mut rows = entries.len() as u16;
+        let has_marker = self.marker.is_some();
+        if has_marker {
+            rows += 1;
+        }
+        let width = entries
+            .iter()
+            .map(|s| s.name.chars().count())
+            .max()
+            .unwrap_or(0)
+            .max(if has_marker { 3 } else { 0 }) as u16
+            + 3;
+        if rows == 0 || width + 2 > plot.width || rows > plot.height {
+            return;
+        }
+        let corners = [
+            (plot.right() - width, plot.y),
+            (plot.x + 1, plot.y),
+            (plot.right() - width, plot.bottom() - rows),
+            (plot.x + 1, plot.bottom() - rows),
+        ];
+        let busy = |(x, y): (u16, u16)| {
+            let mut n = 0;
+            for r in y..y + rows {
+                for c in x..x + width {
+                    if buf[(c, r)].symbol() != " " && buf[(c, r)].symbol() != "\u{2800}" {
+                        n += 1;
+                    }
+                }
+            }
+            n
+        };
+        let (x, y) = corners
+            .into_iter()
+            .min_by_key(|&c| busy(c))
+            .unwrap_or(corners[0]);
+        let bg = th.style("text");
+        for (i, s) in entries.iter().enumerate() {
+            let row = y + i as u16;
+            buf.set_stringn(x, row, " ".repeat(width as usize), width as usize, bg);
+            buf.set_string(
+                x,
+                row,
+                s.stroke.sample(unicode),
+                Style::new().fg(s.color).bg(th.color("background")),
+            );
+            buf.set_stringn(x + 3, row, &s.name, (width - 3) as usize, th.style("text"));
+        }
+        if has_marker {
+            let row = y + entries.len() as u16;
+            buf.set_stringn(x, row, " ".repeat(width as usize), width as usize, bg);
+            buf.set_string(
+                x,
+                row,
+                if unicode { "●" } else { "O" },
+                th.style("marker").add_modifier(Modifier::BOLD),
+            );
+            buf.set_string(x + 3, row, "now", th.style("text"));
+        }
+    }
+}
+
+/// Whole-decade bounds [floor(log10 lo), ceil(log10 hi)] covering positive values in `ys`
+/// (plotted as log10), with at most `max_decades` decades counted down from the top, and at
+/// least one decade.
+pub fn decade_bounds(log_values: impl Iterator<Item = f64>, max_decades: f64) -> [f64; 2] {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in log_values.filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return [-1.0, 0.0];
+    }
+    let top = (hi - 1e-9).ceil();
+    let bottom = (lo + 1e-9).floor().max(top - max_decades);
+    [bottom.min(top - 1.0), top]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decade_labels() {
+        assert_eq!(decade_label(-8, true), "10⁻⁸");
+        assert_eq!(decade_label(12, true), "10¹²");
+        assert_eq!(decade_label(0, false), "1e0");
+        assert_eq!(decade_label(-3, false), "1e-3");
+    }
+
+    #[test]
+    fn bounds_are_whole_decades() {
+        let b = decade_bounds([-7.3, -0.2, 0.5].into_iter(), 20.0);
+        assert_eq!(b, [-8.0, 1.0]);
+        let b = decade_bounds([-30.0, 2.0].into_iter(), 10.0);
+        assert_eq!(b, [-8.0, 2.0]);
+        assert_eq!(decade_bounds([3.0].into_iter(), 10.0), [2.0, 3.0]);
+    }
+
+    #[test]
+    fn clipping() {
+        let c = clip((-1.0, 0.5), (2.0, 0.5), [0.0, 1.0], [0.0, 1.0]).unwrap();
+        assert_eq!(c, ((0.0, 0.5), (1.0, 0.5)));
+        assert!(clip((-1.0, 2.0), (-0.5, 3.0), [0.0, 1.0], [0.0, 1.0]).is_none());
+    }
+
+    #[test]
+    fn x_log_labels_sit_on_their_ticks() {
+        let axis = Axis {
+            title: "h".into(),
+            bounds: [-8.0, 0.0],
+            scale: Scale::Log,
+        };
+        let t = ticks(&axis, 81, false, true);
+        assert_eq!(t.len(), 9);
+        // 80 cells over 8 decades: every decade 10 cells apart, labels fit.
+        assert!(t.iter().all(|(_, l)| l.is_some()));
+        assert_eq!(cell_of(-4.0, axis.bounds, 81, false), 40);
+        let sparse = ticks(&axis, 17, false, true);
+        assert!(sparse.iter().filter(|(_, l)| l.is_some()).count() < 9);
+    }
+}

@@ -1,0 +1,76 @@
+//! The title bar (program, scene list, theme) and the status line (message or key hints).
+
+use super::Ctx;
+use crate::dashboard::app::{App, Tone};
+use crate::dashboard::scenes::Scene;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+
+/// The title bar: `hcs`, the scenes with their number keys (the current one highlighted),
+/// and the theme.
+pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let mut spans = vec![Span::styled(
+        " hcs ",
+        th.style("title")
+            .add_modifier(Modifier::BOLD | Modifier::REVERSED),
+    )];
+    if area.width >= 100 {
+        spans.push(Span::styled(
+            " heavy impurity in a cooling granular fluid ",
+            th.style("muted"),
+        ));
+    }
+    for (i, s) in Scene::ALL.iter().enumerate() {
+        let style = if *s == app.scene {
+            th.style("focus").add_modifier(Modifier::BOLD)
+        } else {
+            th.style("muted")
+        };
+        spans.push(Span::styled(format!(" {} {} ", i + 1, s.title()), style));
+    }
+    buf.set_line(area.x, area.y, &Line::from(spans), area.width);
+    let right = format!(" theme {}  ? help ", app.themes[app.theme_index].name);
+    let w = right.chars().count() as u16;
+    if area.width > w + 60 {
+        buf.set_string(area.right() - w, area.y, right, th.style("muted"));
+    }
+}
+
+/// The status line: the current message, or what the keys do.
+pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let line = match (&app.entry, &app.message) {
+        (Some(e), _) => Line::from(vec![
+            Span::styled(
+                " typing ",
+                th.style("focus").add_modifier(Modifier::REVERSED),
+            ),
+            Span::styled(
+                format!(
+                    " {}: Enter accepts, Esc cancels",
+                    super::help::range_text(e.control, ctx)
+                ),
+                th.style("text"),
+            ),
+        ]),
+        (None, Some((text, tone))) => {
+            let style = match tone {
+                Tone::Warning => th.style("warning").add_modifier(Modifier::BOLD),
+                Tone::Info => th.style("ok"),
+            };
+            Line::from(Span::styled(format!(" {text}"), style))
+        }
+        (None, None) => Line::from(Span::styled(
+            if ctx.unicode() {
+                " ↑↓ select  ←→ step  ⇧/[ ] coarse  e type  l lock  p preset  t theme  i 1/τ*  c charts  ? help  q quit"
+            } else {
+                " up/down select  left/right step  shift/[ ] coarse  e type  l lock  p preset  t theme  ? help  q quit"
+            },
+            th.style("muted"),
+        )),
+    };
+    buf.set_line(area.x, area.y, &line, area.width);
+}

@@ -1,0 +1,64 @@
+//! The maximum-entropy explorer: order parameter, free-energy decay, relaxation time and
+//! mean square displacement, each recomputed only when its own inputs change.
+
+use super::{SceneView, grid};
+use crate::dashboard::app::Knobs;
+use crate::dashboard::model::{Deps, Memo, Shared, sweep};
+use crate::dashboard::render::{Ctx, decay, msd, order, tau};
+use hcs_model::maxent::Stationary;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+
+/// The four charts' caches, and the h-sweep the order-parameter and τ* charts share.
+#[derive(Default)]
+pub struct Explorer {
+    sweep: Memo<Vec<Stationary>>,
+    order: Memo<order::Data>,
+    decay: Memo<decay::Data>,
+    tau: Memo<tau::Data>,
+    msd: Memo<msd::Data>,
+}
+
+/// The h-sweep depends on ξ* alone.
+const SWEEP_DEPS: Deps = Deps {
+    xi: true,
+    h: false,
+    phi0: false,
+};
+
+impl SceneView for Explorer {
+    fn refresh(&mut self, k: &Knobs, shared: &Shared, _inverse_tau: bool) {
+        self.sweep.refresh(SWEEP_DEPS, k, || sweep(k.xi));
+        let s = self.sweep.get();
+        self.order
+            .refresh(order::DEPS, k, || order::compute(k.xi, s));
+        self.tau.refresh(tau::DEPS, k, || tau::compute(s));
+        let now = shared.now();
+        self.decay
+            .refresh(decay::DEPS, k, || decay::compute(now, k.phi0));
+        self.msd.refresh(msd::DEPS, k, || msd::compute(now));
+    }
+
+    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
+        let shown = grid(area, 4, page);
+        for &(i, rect) in &shown {
+            match i {
+                0 => order::plot(self.order.get(), ctx).render(rect, buf, ctx),
+                1 => decay::plot(self.decay.get(), ctx).render(rect, buf, ctx),
+                2 => tau::plot(self.tau.get(), ctx).render(rect, buf, ctx),
+                _ => msd::plot(self.msd.get(), ctx).render(rect, buf, ctx),
+            }
+        }
+        super::page_hint(&shown, 4, buf, ctx);
+    }
+
+    fn computes(&self) -> Vec<(&'static str, u64)> {
+        vec![
+            ("sweep", self.sweep.computes),
+            ("order", self.order.computes),
+            ("decay", self.decay.computes),
+            ("tau", self.tau.computes),
+            ("msd", self.msd.computes),
+        ]
+    }
+}

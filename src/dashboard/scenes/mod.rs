@@ -1,0 +1,112 @@
+//! Scenes: what the chart area shows. The parameter panel, readouts and status line are
+//! common; a scene owns its charts and their caches.
+//!
+//! Adding a scene is one new file implementing [`SceneView`] plus one arm of [`Scene`] (the
+//! variant, listed in [`Scene::ALL`], built in [`Scene::build`]); the number keys select
+//! scenes in the order of [`Scene::ALL`].
+
+pub mod explorer;
+
+use super::app::Knobs;
+use super::model::Shared;
+use super::render::Ctx;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+
+/// What a scene does: recompute what changed, draw from its caches.
+pub trait SceneView {
+    /// Brings the scene's cached data up to date with `knobs` (each chart checks its own
+    /// inputs; nothing is recomputed when they did not change).
+    fn refresh(&mut self, knobs: &Knobs, shared: &Shared, inverse_tau: bool);
+    /// Draws the scene into `area` from its caches; `page` picks which charts show first when
+    /// the area holds fewer than all of them.
+    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize);
+    /// How many times each chart's data has been computed, by chart name.
+    fn computes(&self) -> Vec<(&'static str, u64)>;
+}
+
+/// The scenes, selected with the number keys.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scene {
+    /// The maximum-entropy theory (Sec. II) and diffusion (Sec. IV): four live charts.
+    Explorer,
+}
+
+impl Scene {
+    /// Every scene, in number-key order.
+    pub const ALL: [Scene; 1] = [Scene::Explorer];
+
+    /// Position in [`Scene::ALL`] (its number key minus one).
+    pub fn index(self) -> usize {
+        Self::ALL.iter().position(|&s| s == self).unwrap_or(0)
+    }
+
+    /// The name in the title bar.
+    pub fn title(self) -> &'static str {
+        match self {
+            Scene::Explorer => "max-entropy",
+        }
+    }
+
+    /// A fresh view of this scene.
+    pub fn build(self) -> Box<dyn SceneView> {
+        match self {
+            Scene::Explorer => Box::new(explorer::Explorer::default()),
+        }
+    }
+}
+
+/// When only some of `n` charts are shown, says which and that `c` shows the next, on the
+/// top border of the last one shown.
+pub fn page_hint(shown: &[(usize, Rect)], n: usize, buf: &mut Buffer, ctx: &Ctx) {
+    let (Some(&(first, _)), Some(&(_, last))) = (shown.first(), shown.last()) else {
+        return;
+    };
+    if shown.len() >= n {
+        return;
+    }
+    let text = format!(
+        " c: next ({}/{}) ",
+        first / shown.len() + 1,
+        n.div_ceil(shown.len())
+    );
+    let w = text.chars().count() as u16;
+    if last.width > w + 4 {
+        buf.set_string(last.right() - w - 1, last.y, text, ctx.theme.style("focus"));
+    }
+}
+
+/// Smallest chart that stays readable, in cells.
+pub const MIN_CHART: (u16, u16) = (30, 10);
+
+/// Splits `area` into a grid for `n` charts: as many columns (≤ 2) and rows (≤ 2) as keep each
+/// chart at least [`MIN_CHART`]; returns (chart index, rect) for the charts shown, starting at
+/// chart `page × shown` (wrapping), so that `c` pages through them in small windows.
+pub fn grid(area: Rect, n: usize, page: usize) -> Vec<(usize, Rect)> {
+    let cols = if area.width >= 2 * MIN_CHART.0 { 2 } else { 1 };
+    let rows = if area.height >= 2 * MIN_CHART.1 { 2 } else { 1 };
+    let shown = (cols * rows).min(n).max(1);
+    let first = (page % n.div_ceil(shown)) * shown;
+    let w = area.width / cols as u16;
+    let h = area.height / rows as u16;
+    (0..shown)
+        .map(|i| {
+            let (c, r) = ((i % cols) as u16, (i / cols) as u16);
+            let rect = Rect {
+                x: area.x + c * w,
+                y: area.y + r * h,
+                width: if c + 1 == cols as u16 {
+                    area.width - c * w
+                } else {
+                    w
+                },
+                height: if r + 1 == rows as u16 {
+                    area.height - r * h
+                } else {
+                    h
+                },
+            };
+            ((first + i) % n, rect)
+        })
+        .collect()
+}

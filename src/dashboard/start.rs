@@ -1,0 +1,195 @@
+//! Starting the dashboard (or its snapshot) from the command line: the starting point from the
+//! parameter flags and the saved settings, the themes, the marker, colour; saving on exit.
+
+use super::app::{App, Knobs, Tone};
+use super::{DashArgs, Lock, MarkerKind, Size, ascii_from_env, use_color};
+use crate::args::{UsageError, describe};
+use crate::config::{Settings, Store, config_dir};
+use crate::theme::Theme;
+use hcs_model::params::Inputs;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+/// Where no flag or saved setting says otherwise: the paper's ξ* = 0.9 at h = 10⁻² (Fig. 1).
+const DEFAULT_XI: f64 = 0.9;
+const DEFAULT_H: f64 = 1e-2;
+const DEFAULT_PHI0: f64 = 1.0;
+/// Size of a snapshot when none is given and stdout is not a terminal.
+pub const DEFAULT_SNAPSHOT: Size = Size {
+    width: 120,
+    height: 40,
+};
+
+/// The config file: `--config PATH`, else `<config dir>/config.toml`.
+fn config_path(args: &DashArgs) -> Option<PathBuf> {
+    args.config
+        .clone()
+        .or_else(|| config_dir().map(|d| d.join("config.toml")))
+}
+
+/// The starting knobs: parameter flags first, then the saved settings, then the defaults.
+///
+/// # Errors
+/// A [`UsageError`] naming the flag when the parameters are out of the model's domain.
+pub fn starting_knobs(
+    inputs: &Inputs,
+    saved: &Settings,
+) -> Result<(Knobs, hcs_model::params::Collision), UsageError> {
+    let mut i = *inputs;
+    let flag_xi = i.xi.is_some() || i.alpha.is_some();
+    if !flag_xi {
+        i.xi = Some(saved.xi.unwrap_or(DEFAULT_XI));
+    }
+    if i.h.is_none() && i.mass_ratio.is_none() {
+        i.h = Some(saved.h.unwrap_or(DEFAULT_H));
+    }
+    let r = i.resolve().map_err(|e| UsageError(describe(&e)))?;
+    let (xi, h) = (r.params.xi(), r.params.h());
+    let lock = if flag_xi {
+        if inputs.alpha.is_some() {
+            Lock::Alpha
+        } else {
+            Lock::Xi
+        }
+    } else {
+        saved.lock.unwrap_or_default()
+    };
+    let alpha = r.alpha.or_else(|| r.collision.alpha_from_xi(xi, h));
+    let knobs = Knobs {
+        xi,
+        h,
+        alpha,
+        phi0: saved.phi0.unwrap_or(DEFAULT_PHI0),
+        lock: if alpha.is_none() { Lock::Xi } else { lock },
+    };
+    Ok((knobs, r.collision))
+}
+
+/// Every theme available, the index of the one asked for, and the messages of any that failed.
+fn themes(asked: Option<&str>, saved: Option<&str>) -> (Vec<Theme>, usize, Vec<String>) {
+    let dir = config_dir().map(|d| d.join("themes"));
+    let mut msgs = Vec::new();
+    let mut themes = Vec::new();
+    for name in Theme::available(dir.as_deref()) {
+        match Theme::load(&name, dir.as_deref()) {
+            Ok(t) => themes.push(t),
+            Err(e) => msgs.push(format!("{e}; skipped")),
+        }
+    }
+    let mut index = 0;
+    if let Some(want) = asked.or(saved) {
+        match themes.iter().position(|t| t.name == want) {
+            Some(i) => index = i,
+            None => {
+                let fallback = "; using the default theme";
+                match Theme::load(want, dir.as_deref()) {
+                    Err(e) => msgs.push(format!("{e}{fallback}")),
+                    Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
+                }
+            }
+        }
+    }
+    (themes, index, msgs)
+}
+
+/// The marker: the flag, else ASCII when the terminal or locale needs it, else the saved one.
+fn marker(args: &DashArgs, saved: &Settings) -> MarkerKind {
+    args.marker.unwrap_or_else(|| {
+        if ascii_from_env() {
+            MarkerKind::Ascii
+        } else {
+            saved.marker.unwrap_or_default()
+        }
+    })
+}
+
+/// An [`App`] for the given flags and settings, with the messages to show.
+fn build(
+    inputs: &Inputs,
+    args: &DashArgs,
+    saved: &Settings,
+    tty: bool,
+) -> Result<(App, Vec<String>), UsageError> {
+    let (knobs, collision) = starting_knobs(inputs, saved)?;
+    let (themes, index, msgs) = themes(args.theme.as_deref(), saved.theme.as_deref());
+    let mut app = App::new(knobs, collision, themes, index, marker(args, saved));
+    app.color = use_color(args.color, tty);
+    app.inverse_tau = saved.inverse_tau.unwrap_or(false);
+    Ok((app, msgs))
+}
+
+/// What is saved on exit.
+fn settings_of(app: &App) -> Settings {
+    let k = &app.knobs;
+    Settings {
+        xi: Some(k.xi),
+        h: Some(k.h),
+        alpha: k.alpha,
+        phi0: Some(k.phi0),
+        lock: Some(k.lock),
+        theme: Some(app.themes[app.theme_index].name.clone()),
+        marker: Some(app.marker),
+        inverse_tau: Some(app.inverse_tau),
+    }
+}
+
+/// `hcs snapshot` (and plain `hcs` when stdout is not a terminal): prints the frame.
+///
+/// # Errors
+/// A [`UsageError`] for parameters outside the model's domain.
+pub fn snapshot(
+    inputs: &Inputs,
+    args: &DashArgs,
+    size: Option<Size>,
+) -> Result<String, UsageError> {
+    let (saved, msg) =
+        config_path(args).map_or_else(|| (Settings::default(), None), |p| Store::peek(&p));
+    let tty = std::io::stdout().is_terminal();
+    let (app, msgs) = build(inputs, args, &saved, tty)?;
+    for m in msg.into_iter().chain(msgs) {
+        eprintln!("warning: {m}");
+    }
+    let size = size.unwrap_or(DEFAULT_SNAPSHOT);
+    let buf = crate::snapshot::frame(&app, size.width, size.height);
+    Ok(if app.color {
+        crate::snapshot::ansi(&buf)
+    } else {
+        crate::snapshot::plain(&buf)
+    })
+}
+
+/// Plain `hcs` on a terminal: runs the dashboard, then saves the settings.
+///
+/// # Errors
+/// A [`UsageError`] for bad parameters, or one carrying a terminal I/O error.
+pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), UsageError> {
+    let path = config_path(args);
+    let (saved, store, msg) = match path {
+        Some(p) => {
+            let (s, store, m) = Store::load(p);
+            (s, Some(store), m)
+        }
+        None => (
+            Settings::default(),
+            None,
+            Some("no config directory; settings are not saved".into()),
+        ),
+    };
+    let (mut app, msgs) = build(inputs, args, &saved, true)?;
+    if let Some(m) = msg.iter().chain(&msgs).next_back() {
+        app.say(m.clone(), Tone::Warning);
+    }
+    let outcome = super::terminal::run(&mut app, !args.no_mouse);
+    // The terminal is restored by now: messages go to stderr.
+    for m in msg.iter().chain(&msgs) {
+        eprintln!("warning: {m}");
+    }
+    outcome.map_err(|e| UsageError(format!("terminal: {e}")))?;
+    if !args.no_save
+        && let Some(store) = store
+        && let Err(e) = store.save(&settings_of(&app))
+    {
+        eprintln!("warning: {e}");
+    }
+    Ok(())
+}

@@ -1,0 +1,507 @@
+//! The update step: pure functions from an [`Action`] to a change of [`App`] state.
+//!
+//! The coupling of the sliders is the paper's ξ* = κ(1−α²)/(4√2 h) (2.6):
+//! - moving α re-derives ξ* (refused, old values kept, when ξ* would be infinite or > 10⁶);
+//! - moving ξ* re-derives α, which becomes "unreachable" when no α ∈ [0, 1] gives that ξ* at
+//!   this h (ξ* is kept);
+//! - moving h keeps the locked one of ξ* and α and re-derives the other.
+//!
+//! Slider scales: ξ* linear on [0, 3] (typed values up to 10⁶), steps 0.01 and 0.1; h
+//! logarithmic on [10⁻⁸, 0.99] in steps of 0.1 and 1 decade, with h = 0 as the end stop below
+//! 10⁻⁸; α linear on [0, 1], steps 0.001 and 0.01; φ0 logarithmic on [10⁻⁴, 10³], steps 0.1
+//! and 1 decade. Stepping snaps to the step grid first, so values stay round.
+
+use super::Lock;
+use super::app::{App, Control, Entry, Knobs, PRESETS, Tone};
+use hcs_model::params::{Collision, XI_MAX};
+
+/// Every change the user can ask for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Action {
+    /// Move the focus by ±1 control.
+    Focus(i8),
+    /// Focus this control.
+    Select(Control),
+    /// Step the focused control by ±1 fine or coarse step.
+    Step {
+        dir: i8,
+        coarse: bool,
+    },
+    /// Step `control` by ±1 fine step (mouse wheel).
+    StepControl(Control, i8),
+    /// Put `control` at this fraction of its slider (mouse click or drag); for h, `None` is the
+    /// h = 0 end stop.
+    Slide(Control, Option<f64>),
+    BeginEntry,
+    EntryChar(char),
+    EntryBackspace,
+    EntryCommit,
+    /// Esc: closes the entry or overlay, or quits when none is open.
+    Escape,
+    ToggleLock,
+    Reset,
+    NextPreset,
+    NextTheme,
+    ToggleHelp,
+    ToggleInverseTau,
+    NextCharts,
+    Scene(usize),
+    Quit,
+    /// The terminal changed size (redraw only).
+    Resize(u16, u16),
+}
+
+/// Largest value of the ξ* slider (typed values may go to [`XI_MAX`]).
+pub const XI_SLIDER_MAX: f64 = 3.0;
+/// Smallest nonzero h of the slider (10⁻⁸); below it is the h = 0 end stop.
+pub const H_MIN: f64 = 1e-8;
+/// Largest h of the slider.
+pub const H_MAX: f64 = 0.99;
+/// Range of the φ0 slider and of typed φ0.
+pub const PHI0_RANGE: (f64, f64) = (1e-4, 1e3);
+
+/// 10^(n/10) for an integer number `n` of tenths of a decade, exact at whole decades
+/// (`"1e-3"` parses to the double nearest 10⁻³, which `powf` need not give).
+fn tenth_decade(n: i32) -> f64 {
+    if n % 10 == 0 {
+        format!("1e{}", n / 10).parse().unwrap_or(1.0)
+    } else {
+        10f64.powf(f64::from(n) / 10.0)
+    }
+}
+
+/// One step of a logarithmic scale in tenths (`coarse`: whole decades) from `v > 0`, snapped
+/// to the grid of tenths of a decade.
+fn log_step(v: f64, dir: i8, coarse: bool) -> f64 {
+    let n = (v.log10() * 10.0).round() as i32;
+    let k = if coarse { 10 } else { 1 };
+    let snapped = if coarse {
+        (n as f64 / 10.0).round() as i32 * 10
+    } else {
+        n
+    };
+    // A value off the grid moves to the grid point on the side it steps to.
+    let next = if (tenth_decade(snapped) - v).abs() > 1e-12 * v {
+        let below = if tenth_decade(snapped) < v {
+            snapped
+        } else {
+            snapped - k
+        };
+        if dir > 0 { below + k } else { below }
+    } else {
+        snapped + i32::from(dir) * k
+    };
+    tenth_decade(next)
+}
+
+/// One step of a linear scale of `step = 1/denominator` from `v`, snapped to the grid.
+fn lin_step(v: f64, dir: i8, denominator: f64) -> f64 {
+    let n = v * denominator;
+    let next = if (n - n.round()).abs() < 1e-9 {
+        n.round() + f64::from(dir)
+    } else if dir > 0 {
+        n.ceil()
+    } else {
+        n.floor()
+    };
+    next / denominator
+}
+
+impl Control {
+    /// Where the value sits on the slider, in [0, 1] (values beyond the slider pin to its end).
+    pub fn fraction(self, k: &Knobs) -> Option<f64> {
+        let log_frac =
+            |v: f64, lo: f64, hi: f64| (v.log10() - lo.log10()) / (hi.log10() - lo.log10());
+        let f = match self {
+            Control::Xi => k.xi / XI_SLIDER_MAX,
+            Control::H if k.h == 0.0 => return None,
+            Control::H => log_frac(k.h, H_MIN, H_MAX),
+            Control::Alpha => k.alpha?,
+            Control::Phi0 => log_frac(k.phi0, PHI0_RANGE.0, PHI0_RANGE.1),
+        };
+        Some(f.clamp(0.0, 1.0))
+    }
+
+    /// The value at fraction `f` ∈ [0, 1] of the slider, rounded to the slider's fine step.
+    pub fn value_at(self, f: f64) -> f64 {
+        let f = f.clamp(0.0, 1.0);
+        let log_at = |lo: f64, hi: f64| {
+            let d = lo.log10() + f * (hi.log10() - lo.log10());
+            tenth_decade((d * 10.0).round() as i32).clamp(lo, hi)
+        };
+        match self {
+            Control::Xi => (f * XI_SLIDER_MAX * 100.0).round() / 100.0,
+            Control::H => log_at(H_MIN, H_MAX),
+            Control::Alpha => (f * 1000.0).round() / 1000.0,
+            Control::Phi0 => log_at(PHI0_RANGE.0, PHI0_RANGE.1),
+        }
+    }
+
+    /// The value one fine or coarse step from the current one, clamped to the control's range.
+    pub fn stepped(self, k: &Knobs, dir: i8, coarse: bool) -> f64 {
+        match self {
+            Control::Xi => {
+                lin_step(k.xi, dir, if coarse { 10.0 } else { 100.0 }).clamp(0.0, XI_MAX)
+            }
+            Control::H if k.h == 0.0 => {
+                if dir > 0 {
+                    H_MIN
+                } else {
+                    0.0
+                }
+            }
+            Control::H if k.h <= H_MIN && dir < 0 => 0.0,
+            Control::H => log_step(k.h, dir, coarse).clamp(H_MIN, H_MAX),
+            Control::Alpha => match k.alpha {
+                Some(a) => lin_step(a, dir, if coarse { 100.0 } else { 1000.0 }).clamp(0.0, 1.0),
+                None => 0.0,
+            },
+            Control::Phi0 => log_step(k.phi0, dir, coarse).clamp(PHI0_RANGE.0, PHI0_RANGE.1),
+        }
+    }
+
+    /// Checks a typed value: a finite number in the control's domain.
+    ///
+    /// # Errors
+    /// A message naming the control and its allowed range.
+    pub fn validate(self, text: &str) -> Result<f64, String> {
+        let v: f64 = text
+            .trim()
+            .parse()
+            .map_err(|_| format!("{text:?} is not a number"))?;
+        let (ok, range) = match self {
+            Control::Xi => ((0.0..=XI_MAX).contains(&v), "ξ* must be in [0, 1e6]"),
+            Control::H => ((0.0..1.0).contains(&v), "h must be in [0, 1)"),
+            Control::Alpha => ((0.0..=1.0).contains(&v), "α must be in [0, 1]"),
+            Control::Phi0 => (
+                (PHI0_RANGE.0..=PHI0_RANGE.1).contains(&v),
+                "φ0 must be in [1e-4, 1e3]",
+            ),
+        };
+        if v.is_finite() && ok {
+            Ok(v + 0.0)
+        } else {
+            Err(format!("{range}; got {text}"))
+        }
+    }
+}
+
+/// Sets `control` to `v`, applying the coupling (2.6). On refusal the knobs are unchanged and
+/// the reason is returned.
+///
+/// # Errors
+/// When α would give ξ* = ∞ (h = 0, α < 1) or ξ* > 10⁶, or an α-locked h move would.
+pub fn set(k: &mut Knobs, c: &Collision, control: Control, v: f64) -> Result<(), String> {
+    let derived_xi = |alpha: f64, h: f64| -> Result<f64, String> {
+        match c.xi_from_alpha(alpha, h) {
+            Some(xi) if xi <= XI_MAX => Ok(xi),
+            Some(xi) => Err(format!("α = {alpha} at h = {h} gives ξ* = {xi:.3e} > 1e6")),
+            None => Err("at h = 0 every α < 1 gives ξ* = ∞ (press l to lock ξ* instead)".into()),
+        }
+    };
+    match control {
+        Control::Xi => {
+            k.xi = v;
+            k.alpha = c.alpha_from_xi(v, k.h);
+        }
+        Control::Alpha => {
+            k.xi = derived_xi(v, k.h)?;
+            k.alpha = Some(v);
+        }
+        Control::H => match (k.lock, k.alpha) {
+            (Lock::Alpha, Some(a)) => {
+                k.xi = derived_xi(a, v)?;
+                k.h = v;
+            }
+            _ => {
+                k.h = v;
+                k.alpha = c.alpha_from_xi(k.xi, v);
+            }
+        },
+        Control::Phi0 => k.phi0 = v,
+    }
+    Ok(())
+}
+
+/// Knobs for preset `p`, keeping φ0. ξ* presets lock ξ*, α presets lock α.
+pub fn preset_knobs(p: usize, c: &Collision, phi0: f64) -> Knobs {
+    let p = PRESETS[p % PRESETS.len()];
+    let mut k = Knobs {
+        xi: 0.0,
+        h: p.h,
+        alpha: None,
+        phi0,
+        lock: Lock::Xi,
+    };
+    let applied = match (p.xi, p.alpha) {
+        (Some(xi), _) => set(&mut k, c, Control::Xi, xi),
+        (None, Some(a)) => {
+            k.lock = Lock::Alpha;
+            set(&mut k, c, Control::Alpha, a)
+        }
+        (None, None) => Ok(()),
+    };
+    debug_assert!(applied.is_ok(), "presets lie inside the domain");
+    k
+}
+
+/// Applies `action` to `app`. Returns whether anything visible changed (a redraw is needed).
+pub fn update(app: &mut App, action: Action) -> bool {
+    if let Some(entry) = app.entry.as_mut() {
+        match action {
+            Action::EntryChar(ch) => {
+                if entry.text.len() < 24 {
+                    entry.text.push(ch);
+                }
+                return true;
+            }
+            Action::EntryBackspace => {
+                entry.text.pop();
+                return true;
+            }
+            Action::EntryCommit => {
+                let Entry { control, text } = app.entry.take().expect("entry is open");
+                match control.validate(&text) {
+                    Ok(v) => apply(app, control, v),
+                    Err(e) => app.say(format!("refused: {e} (kept the old value)"), Tone::Warning),
+                }
+                return true;
+            }
+            Action::Escape => {
+                app.entry = None;
+                app.say("entry cancelled", Tone::Info);
+                return true;
+            }
+            Action::Quit | Action::Resize(..) => {}
+            // Other keys are ignored while typing.
+            _ => return false,
+        }
+    }
+    match action {
+        Action::Focus(d) => {
+            let n = Control::ALL.len() as i32;
+            let i = (app.focus.index() as i32 + i32::from(d)).rem_euclid(n);
+            app.focus = Control::ALL[i as usize];
+        }
+        Action::Select(c) => app.focus = c,
+        Action::Step { dir, coarse } => {
+            let v = app.focus.stepped(&app.knobs, dir, coarse);
+            apply(app, app.focus, v);
+        }
+        Action::StepControl(c, dir) => {
+            app.focus = c;
+            let v = c.stepped(&app.knobs, dir, false);
+            apply(app, c, v);
+        }
+        Action::Slide(c, f) => {
+            app.focus = c;
+            let v = f.map_or(0.0, |f| c.value_at(f));
+            apply(app, c, v);
+        }
+        Action::BeginEntry => {
+            app.help = false;
+            app.entry = Some(Entry {
+                control: app.focus,
+                text: String::new(),
+            });
+        }
+        Action::EntryChar(_) | Action::EntryBackspace | Action::EntryCommit => return false,
+        Action::Escape if app.help => app.help = false,
+        Action::Escape | Action::Quit => app.quit = true,
+        Action::ToggleLock => match (app.knobs.lock, app.knobs.alpha) {
+            (Lock::Xi, None) => app.say(
+                "α is unreachable at this ξ* and h: the lock stays on ξ*",
+                Tone::Warning,
+            ),
+            (Lock::Xi, Some(_)) => {
+                app.knobs.lock = Lock::Alpha;
+                app.say("lock: α (moving h re-derives ξ*)", Tone::Info);
+            }
+            (Lock::Alpha, _) => {
+                app.knobs.lock = Lock::Xi;
+                app.say("lock: ξ* (moving h re-derives α)", Tone::Info);
+            }
+        },
+        Action::Reset => {
+            app.knobs = app.start;
+            app.preset = None;
+            app.say("reset to the starting point", Tone::Info);
+        }
+        Action::NextPreset => {
+            let p = app.preset.map_or(0, |p| (p + 1) % PRESETS.len());
+            app.knobs = preset_knobs(p, &app.collision, app.knobs.phi0);
+            app.preset = Some(p);
+            app.say(
+                format!("preset {}/{}: {}", p + 1, PRESETS.len(), PRESETS[p].name),
+                Tone::Info,
+            );
+            app.refresh();
+            return true;
+        }
+        Action::NextTheme => {
+            app.theme_index = (app.theme_index + 1) % app.themes.len();
+            let name = app.themes[app.theme_index].name.clone();
+            app.say(format!("theme: {name}"), Tone::Info);
+        }
+        Action::ToggleHelp => app.help = !app.help,
+        Action::ToggleInverseTau => app.inverse_tau = !app.inverse_tau,
+        Action::NextCharts => app.chart_page = app.chart_page.wrapping_add(1),
+        Action::Scene(i) => match super::scenes::Scene::ALL.get(i) {
+            Some(&s) => app.scene = s,
+            None => {
+                app.say(format!("no scene {}", i + 1), Tone::Warning);
+            }
+        },
+        Action::Resize(w, h) => app.size = (w, h),
+    }
+    app.refresh();
+    true
+}
+
+/// Sets a control through [`set`], reporting a refusal or an unreachable α.
+fn apply(app: &mut App, control: Control, v: f64) {
+    let before = app.knobs;
+    match set(&mut app.knobs, &app.collision, control, v) {
+        Ok(()) => {
+            if app.knobs != before {
+                app.preset = None;
+                app.message = None;
+            }
+            if app.knobs.alpha.is_none() && control != Control::Phi0 {
+                app.say(
+                    "α unreachable: no α in [0, 1] gives this ξ* at this h (ξ* kept)",
+                    Tone::Warning,
+                );
+            }
+        }
+        Err(e) => app.say(format!("refused: {e}"), Tone::Warning),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn knobs(xi: f64, h: f64) -> Knobs {
+        let mut k = Knobs {
+            xi: 0.0,
+            h,
+            alpha: None,
+            phi0: 1.0,
+            lock: Lock::Xi,
+        };
+        set(&mut k, &Collision::default(), Control::Xi, xi).unwrap();
+        k
+    }
+
+    #[test]
+    fn moving_alpha_rederives_xi_and_back() {
+        let c = Collision::default();
+        let mut k = knobs(0.5, 1e-2);
+        set(&mut k, &c, Control::Alpha, 0.95).unwrap();
+        let want = (1.0 - 0.95f64 * 0.95) / (4.0 * 2f64.sqrt() * 1e-2);
+        assert!((k.xi - want).abs() < 1e-14 * want, "{}", k.xi);
+        let xi = k.xi;
+        set(&mut k, &c, Control::Xi, xi).unwrap();
+        assert!((k.alpha.unwrap() - 0.95).abs() < 1e-15);
+    }
+
+    #[test]
+    fn unreachable_alpha_keeps_xi() {
+        let c = Collision::default();
+        let mut k = knobs(0.5, 1e-2);
+        // α = 0 gives the largest ξ* at this h: 1/(4√2·0.01) ≈ 17.7.
+        set(&mut k, &c, Control::Xi, 20.0).unwrap();
+        assert_eq!((k.xi, k.alpha), (20.0, None));
+    }
+
+    #[test]
+    fn h_moves_keep_the_locked_one() {
+        let c = Collision::default();
+        let mut k = knobs(0.9, 1e-2);
+        set(&mut k, &c, Control::H, 1e-3).unwrap();
+        assert_eq!(k.xi, 0.9);
+        let a = k.alpha.unwrap();
+        k.lock = Lock::Alpha;
+        set(&mut k, &c, Control::H, 1e-2).unwrap();
+        assert_eq!(k.alpha, Some(a));
+        assert!((k.xi - 0.09).abs() < 1e-14, "ξ* scales as 1/h: {}", k.xi);
+        // With α locked below 1, h = 0 would make ξ* infinite: refused, nothing changes.
+        let before = k;
+        assert!(set(&mut k, &c, Control::H, 0.0).is_err());
+        assert_eq!(k, before);
+    }
+
+    #[test]
+    fn steps_snap_and_clamp() {
+        let mut k = knobs(0.905, 1e-2);
+        assert_eq!(Control::Xi.stepped(&k, 1, false), 0.91);
+        assert_eq!(Control::Xi.stepped(&k, -1, false), 0.9);
+        assert_eq!(Control::Xi.stepped(&k, 1, true), 1.0);
+        k.xi = 0.0;
+        assert_eq!(Control::Xi.stepped(&k, -1, false), 0.0);
+        assert_eq!(Control::H.stepped(&k, 1, true), 0.1);
+        assert_eq!(Control::H.stepped(&k, -1, true), 1e-3);
+        assert!((Control::H.stepped(&k, 1, false) - 10f64.powf(-1.9)).abs() < 1e-16);
+        k.h = 1e-8;
+        assert_eq!(
+            Control::H.stepped(&k, -1, false),
+            0.0,
+            "below 1e-8 is the h = 0 stop"
+        );
+        k.h = 0.0;
+        assert_eq!(Control::H.stepped(&k, 1, false), 1e-8);
+        k.h = 0.9;
+        assert_eq!(Control::H.stepped(&k, 1, true), H_MAX);
+        k.alpha = Some(1.0);
+        assert_eq!(Control::Alpha.stepped(&k, 1, false), 1.0);
+        assert_eq!(Control::Alpha.stepped(&k, -1, true), 0.99);
+    }
+
+    #[test]
+    fn slider_positions_round_trip() {
+        for c in [Control::Xi, Control::H, Control::Alpha, Control::Phi0] {
+            for f in [0.0, 0.25, 0.5, 1.0] {
+                let v = c.value_at(f);
+                let mut k = knobs(0.5, 1e-2);
+                k.alpha = Some(0.5);
+                match c {
+                    Control::Xi => k.xi = v,
+                    Control::H => k.h = v,
+                    Control::Alpha => k.alpha = Some(v),
+                    Control::Phi0 => k.phi0 = v,
+                }
+                let back = c.fraction(&k).unwrap();
+                assert!((back - f).abs() < 0.02, "{c:?} {f} -> {v} -> {back}");
+            }
+        }
+    }
+
+    #[test]
+    fn typed_values_are_validated() {
+        assert_eq!(Control::Xi.validate(" 1e6 "), Ok(1e6));
+        assert!(Control::Xi.validate("1e7").is_err());
+        assert!(Control::Xi.validate("abc").is_err());
+        assert!(Control::Xi.validate("NaN").is_err());
+        assert_eq!(Control::H.validate("0"), Ok(0.0));
+        assert!(Control::H.validate("1").is_err());
+        assert!(Control::Alpha.validate("-0.1").is_err());
+        assert_eq!(Control::Alpha.validate("-0"), Ok(0.0));
+        assert!(Control::Phi0.validate("0").is_err());
+    }
+
+    #[test]
+    fn presets_are_the_papers() {
+        let c = Collision::default();
+        for (i, p) in PRESETS.iter().enumerate() {
+            let k = preset_knobs(i, &c, 1.0);
+            assert_eq!(k.h, p.h);
+            if let Some(xi) = p.xi {
+                assert_eq!((k.xi, k.lock), (xi, Lock::Xi));
+            }
+            if let Some(a) = p.alpha {
+                assert_eq!((k.alpha, k.lock), (Some(a), Lock::Alpha));
+            }
+        }
+    }
+}

@@ -1,0 +1,306 @@
+//! Colour themes: TOML files naming a colour for each role of the dashboard.
+//!
+//! A theme file has an optional `name`, an optional `base` (the theme it starts from, `default`
+//! unless given) and a `[colors]` table mapping a role (see [`ROLES`]) to a colour: a name
+//! (`red`, `light-blue`, `dark-gray`, `reset`), an ANSI index (`0`–`255`) or `#rrggbb`. Roles a
+//! file does not name keep the base theme's colour, so a user theme may override any subset.
+//!
+//! The four shipped themes live in `themes/*.toml` and are embedded with `include_str!`. The
+//! default theme uses only the 16 ANSI colours, so it reads the same on any terminal palette.
+//! User themes are `<config dir>/themes/NAME.toml`. A theme that fails to parse yields a
+//! [`ThemeError`] naming the file and the line; callers report it and fall back to the default.
+
+use ratatui::style::{Color, Modifier, Style};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+/// The shipped themes, in the order `t` cycles through them: (name, TOML text).
+pub const BUILTIN: [(&str, &str); 4] = [
+    ("default", include_str!("../themes/default.toml")),
+    ("light", include_str!("../themes/light.toml")),
+    (
+        "high-contrast",
+        include_str!("../themes/high-contrast.toml"),
+    ),
+    ("monochrome", include_str!("../themes/monochrome.toml")),
+];
+
+/// Every colour role a theme may set, with what it paints.
+pub const ROLES: [(&str, &str); 15] = [
+    ("background", "the background of every panel"),
+    ("text", "ordinary text and values"),
+    ("muted", "labels, axis ticks and hints"),
+    ("border", "panel borders"),
+    ("title", "panel titles"),
+    ("focus", "the selected control and its border"),
+    ("slider", "the filled part of a slider"),
+    ("track", "the empty part of a slider"),
+    ("lock", "the lock mark"),
+    ("curve", "the main curve of a chart"),
+    ("curve2", "the second curve of a chart (1/τ*, D*)"),
+    ("asymptote", "dashed asymptotes and comparison lines"),
+    ("marker", "the marker at the current parameters"),
+    ("warning", "refusals and notices (α unreachable, bad input)"),
+    ("ok", "confirmations"),
+];
+
+/// A resolved theme: one colour per role.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Theme {
+    pub name: String,
+    colors: [Color; ROLES.len()],
+}
+
+/// Why a theme could not be loaded: the file (or builtin name), the 1-based line, and the reason.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ThemeError {
+    pub file: String,
+    pub line: Option<usize>,
+    pub reason: String,
+}
+
+impl fmt::Display for ThemeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "theme {}:{line}: {}", self.file, self.reason),
+            None => write!(f, "theme {}: {}", self.file, self.reason),
+        }
+    }
+}
+
+impl std::error::Error for ThemeError {}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ThemeFile {
+    name: Option<String>,
+    base: Option<toml::Spanned<String>>,
+    #[serde(default)]
+    colors: BTreeMap<toml::Spanned<String>, toml::Spanned<String>>,
+}
+
+/// The 1-based line of byte `offset` in `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    1 + text.as_bytes()[..offset.min(text.len())]
+        .iter()
+        .filter(|&&b| b == b'\n')
+        .count()
+}
+
+/// A role's index in [`ROLES`].
+fn role_index(role: &str) -> Option<usize> {
+    ROLES.iter().position(|(r, _)| *r == role)
+}
+
+impl Theme {
+    /// The built-in default theme (dark, 16 ANSI colours).
+    pub fn builtin_default() -> Self {
+        Self::parse("default", BUILTIN[0].1, None)
+            .expect("the embedded default theme is valid (checked by a unit test)")
+    }
+
+    /// Parses theme TOML `text` from `file` (used in messages). `base` is the theme missing roles
+    /// come from when the file names no `base`; `None` means the builtin default (and, for the
+    /// default itself, that every role must be given).
+    ///
+    /// # Errors
+    /// A [`ThemeError`] with the line of the offending key or value: TOML syntax, an unknown key
+    /// or role, a colour that does not parse, an unknown base, or (default theme only) a missing role.
+    pub fn parse(file: &str, text: &str, base: Option<&Theme>) -> Result<Self, ThemeError> {
+        let err = |span: Option<std::ops::Range<usize>>, reason: String| ThemeError {
+            file: file.to_string(),
+            line: span.map(|s| line_of(text, s.start)),
+            reason,
+        };
+        let parsed: ThemeFile =
+            toml::from_str(text).map_err(|e| err(e.span(), e.message().to_string()))?;
+        let start = match (&parsed.base, base) {
+            (Some(b), _) => match BUILTIN.iter().find(|(n, _)| *n == b.get_ref()) {
+                Some((n, t)) if *n != file => Some(Self::parse(n, t, None)?),
+                _ => {
+                    return Err(err(
+                        Some(b.span()),
+                        format!("unknown base theme {:?} (use a builtin name)", b.get_ref()),
+                    ));
+                }
+            },
+            (None, Some(b)) => Some(b.clone()),
+            (None, None) if file == "default" => None,
+            (None, None) => Some(Self::builtin_default()),
+        };
+        let mut colors: [Option<Color>; ROLES.len()] = start
+            .as_ref()
+            .map_or([None; ROLES.len()], |s| s.colors.map(Some));
+        for (role, value) in &parsed.colors {
+            let Some(i) = role_index(role.get_ref()) else {
+                return Err(err(
+                    Some(role.span()),
+                    format!("unknown colour role {:?}", role.get_ref()),
+                ));
+            };
+            let color: Color = value.get_ref().parse().map_err(|_| {
+                err(
+                    Some(value.span()),
+                    format!(
+                        "{:?} is not a colour (a name such as light-blue, 0-255, or #rrggbb)",
+                        value.get_ref()
+                    ),
+                )
+            })?;
+            colors[i] = Some(color);
+        }
+        let mut resolved = [Color::Reset; ROLES.len()];
+        for (i, c) in colors.iter().enumerate() {
+            resolved[i] = c.ok_or_else(|| err(None, format!("missing role {:?}", ROLES[i].0)))?;
+        }
+        Ok(Self {
+            name: parsed.name.unwrap_or_else(|| file.to_string()),
+            colors: resolved,
+        })
+    }
+
+    /// Loads the theme called `name`: a user file `<themes_dir>/NAME.toml` if there is one,
+    /// else the builtin of that name.
+    ///
+    /// # Errors
+    /// A [`ThemeError`] if the user file cannot be read or parsed, or no theme has that name.
+    pub fn load(name: &str, themes_dir: Option<&Path>) -> Result<Self, ThemeError> {
+        if let Some(path) = themes_dir.map(|d| d.join(format!("{name}.toml")))
+            && path.exists()
+        {
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(&path).map_err(|e| ThemeError {
+                file: shown.clone(),
+                line: None,
+                reason: e.to_string(),
+            })?;
+            let mut theme = Self::parse(&shown, &text, None)?;
+            if theme.name == shown {
+                theme.name = name.to_string();
+            }
+            return Ok(theme);
+        }
+        match BUILTIN.iter().find(|(n, _)| *n == name) {
+            Some((n, t)) => Self::parse(n, t, None),
+            None => Err(ThemeError {
+                file: name.to_string(),
+                line: None,
+                reason: format!(
+                    "no such theme (builtins: {}; user themes: {})",
+                    BUILTIN.map(|(n, _)| n).join(", "),
+                    themes_dir.map_or("none".into(), |d| d.join("*.toml").display().to_string())
+                ),
+            }),
+        }
+    }
+
+    /// Names of every theme available: the builtins, then user themes in `themes_dir` (sorted).
+    pub fn available(themes_dir: Option<&Path>) -> Vec<String> {
+        let mut names: Vec<String> = BUILTIN.iter().map(|(n, _)| n.to_string()).collect();
+        let mut user: Vec<String> = themes_dir
+            .and_then(|d| std::fs::read_dir(d).ok())
+            .into_iter()
+            .flatten()
+            .filter_map(|e| {
+                let p: PathBuf = e.ok()?.path();
+                (p.extension()? == "toml").then(|| p.file_stem()?.to_str().map(str::to_string))?
+            })
+            .filter(|n| !names.contains(n))
+            .collect();
+        user.sort();
+        names.append(&mut user);
+        names
+    }
+
+    /// The colour of `role`.
+    ///
+    /// # Panics
+    /// If `role` is not one of [`ROLES`] (a programming error, caught by the unit tests).
+    pub fn color(&self, role: &str) -> Color {
+        self.colors[role_index(role).unwrap_or_else(|| panic!("unknown theme role {role}"))]
+    }
+
+    /// The style of `role`: its colour as foreground on the theme background.
+    pub fn style(&self, role: &str) -> Style {
+        Style::new()
+            .fg(self.color(role))
+            .bg(self.color("background"))
+    }
+
+    /// This theme with every colour replaced by the terminal default (for `--color never` and
+    /// NO_COLOR): emphasis then comes from modifiers alone.
+    pub fn without_color(&self) -> Self {
+        Self {
+            name: self.name.clone(),
+            colors: [Color::Reset; ROLES.len()],
+        }
+    }
+
+    /// The emphasis modifier of the focused control, visible without colour.
+    pub fn focus_modifier(&self) -> Modifier {
+        Modifier::BOLD | Modifier::REVERSED
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_builtin_parses_and_sets_every_role() {
+        for (name, text) in BUILTIN {
+            let parsed: ThemeFile = toml::from_str(text).unwrap();
+            assert!(parsed.base.is_none(), "{name} must stand alone");
+            assert_eq!(
+                parsed.colors.len(),
+                ROLES.len(),
+                "{name} must set every role"
+            );
+            Theme::parse(name, text, None).unwrap();
+        }
+    }
+
+    #[test]
+    fn default_theme_is_16_colour_safe() {
+        let t = Theme::builtin_default();
+        for (role, _) in ROLES {
+            assert!(
+                !matches!(t.color(role), Color::Rgb(..) | Color::Indexed(16..)),
+                "{role} = {:?}",
+                t.color(role)
+            );
+        }
+    }
+
+    #[test]
+    fn partial_override_keeps_the_rest() {
+        let t = Theme::parse("mine", "[colors]\ncurve = \"#ff8800\"\n", None).unwrap();
+        let d = Theme::builtin_default();
+        assert_eq!(t.color("curve"), Color::Rgb(0xff, 0x88, 0));
+        assert_eq!(t.color("text"), d.color("text"));
+        let on_light = Theme::parse("l", "base = \"light\"\n[colors]\nlock = \"red\"\n", None);
+        assert_eq!(
+            on_light.unwrap().color("text"),
+            Theme::load("light", None).unwrap().color("text")
+        );
+    }
+
+    #[test]
+    fn errors_name_file_and_line() {
+        let e = Theme::parse(
+            "x.toml",
+            "name = \"x\"\n[colors]\ncurve = \"chartreuse\"\n",
+            None,
+        )
+        .unwrap_err();
+        assert_eq!((e.file.as_str(), e.line), ("x.toml", Some(3)));
+        let e = Theme::parse("y.toml", "[colors]\n\ncurv = \"red\"\n", None).unwrap_err();
+        assert_eq!(e.line, Some(3));
+        assert!(e.to_string().contains("y.toml:3"), "{e}");
+        let e = Theme::parse("z.toml", "[colors\n", None).unwrap_err();
+        assert_eq!(e.line, Some(1));
+        assert!(Theme::load("nonesuch", None).is_err());
+    }
+}
