@@ -265,6 +265,7 @@ pub fn update(app: &mut App, action: Action) -> bool {
                     Ok(v) => apply(app, control, v),
                     Err(e) => app.say(format!("refused: {e} (kept the old value)"), Tone::Warning),
                 }
+                app.refresh();
                 return true;
             }
             Action::Escape => {

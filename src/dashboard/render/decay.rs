@@ -3,7 +3,7 @@
 //! comparison, anchored at the latest point of the decay. The s range covers twelve decades
 //! of the linear decay, s_max ≈ 6 ln 10 · τ*·2 (a power law at the critical point, τ* = ∞).
 
-use super::plot::{Axis, Plot, Scale, Series, Stroke, nice_step};
+use super::plot::{Axis, Plot, Scale, Series, Stroke, nice_ceil};
 use super::{Ctx, num};
 use crate::dashboard::model::{Deps, Point};
 
@@ -38,8 +38,7 @@ fn s_max(tau: f64) -> f64 {
     } else {
         1e3
     };
-    let step = nice_step(target, 5);
-    (target / step).ceil() * step
+    nice_ceil(target)
 }
 
 /// Computes the decay at the current point from φ0.

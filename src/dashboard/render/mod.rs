@@ -21,6 +21,7 @@ pub mod tau;
 use super::MarkerKind;
 use super::app::{App, Knobs};
 use super::model::Point;
+use super::scenes;
 use crate::theme::Theme;
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
@@ -191,7 +192,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     match layout(area) {
         None => too_small(area, buf, &ctx),
         Some(a) => {
-            status::title(app, a.title, buf, &ctx);
+            let pages = scenes::page_hint(a.scene, app.scene_view().charts(), app.chart_page);
+            status::title(app, a.title, buf, &ctx, pages.as_deref());
             controls::render(app, a.controls, buf, &ctx);
             readouts::render(a.readouts, buf, &ctx, mass_ratio(app));
             help::hints(a.keys, buf, &ctx);

@@ -2,8 +2,8 @@
 //! log–log, with the ballistic s² and diffusive 6D*s asymptotes (4.12) dashed and the
 //! crossover s = 1/ω_D dotted. The s range is six decades centred on the crossover.
 
+use super::Ctx;
 use super::plot::{Axis, Plot, Scale, Series, Stroke, decade_bounds};
-use super::{Ctx, num};
 use crate::dashboard::model::{Deps, Point};
 use hcs_model::diffusion;
 
@@ -119,11 +119,7 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
     }
     let p = ctx.now;
     Plot {
-        title: format!(
-            "Mean square displacement, {} = {}",
-            g.omega,
-            num(p.omega, g)
-        ),
+        title: "Mean square displacement MSD(s)".into(),
         short_title: "MSD(s)".into(),
         x: Axis {
             title: "s (collisions)".into(),

@@ -69,7 +69,7 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
         (
             None,
             Some(format!(
-                "h = 0: {} = {}, off the log axis",
+                "h = 0: {} = {} (off axis)",
                 g.phi_s,
                 num(st.phi, g)
             )),

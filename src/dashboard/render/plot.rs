@@ -71,7 +71,7 @@ pub struct Series<'a> {
 }
 
 /// A chart: title, axes, curves, an optional marker at the current parameters, and an
-/// optional note (shown in the bottom border, e.g. why the marker is off the axis).
+/// optional note (shown at the foot of the plot, e.g. why the marker is off the axis).
 #[derive(Debug, Clone)]
 pub struct Plot<'a> {
     pub title: String,
@@ -111,15 +111,34 @@ fn linear_label(v: f64) -> String {
     }
 }
 
-/// A "nice" step (1, 2 or 5 × 10^k) giving at most `max_ticks` intervals over `span`.
+/// Nice numbers m·10^k, m ∈ `mantissas`, in increasing order from the decade of `x` down.
+fn nice_from(x: f64, mantissas: &'static [f64]) -> impl Iterator<Item = f64> {
+    let mag = 10f64.powf(x.log10().floor());
+    (0..3).flat_map(move |k| mantissas.iter().map(move |m| m * mag * 10f64.powi(k)))
+}
+
+/// The smallest of 1, 1.5, 2, 3, 4, 5, 6, 8 × 10^k that is ≥ `x` (an axis end that
+/// [`nice_step`] divides).
+pub fn nice_ceil(x: f64) -> f64 {
+    const M: &[f64] = &[1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0];
+    nice_from(x, M)
+        .find(|&v| v >= x * (1.0 - 1e-12))
+        .unwrap_or(x)
+}
+
+/// A tick step of 1, 2, 2.5 or 5 × 10^k giving at most `max_ticks` intervals over `span`,
+/// preferring one that divides `span` so that both ends are ticks.
 pub fn nice_step(span: f64, max_ticks: usize) -> f64 {
+    const M: &[f64] = &[1.0, 2.0, 2.5, 5.0];
     let raw = span / max_ticks.max(1) as f64;
-    let mag = 10f64.powf(raw.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * mag)
-        .find(|&s| s >= raw)
-        .unwrap_or(10.0 * mag)
+    let divides = |s: f64| ((span / s) - (span / s).round()).abs() < 1e-9;
+    let mut candidates = nice_from(raw, M).filter(|&s| s >= raw * (1.0 - 1e-12));
+    let first = candidates.next().unwrap_or(raw);
+    std::iter::once(first)
+        .chain(candidates)
+        .take(3)
+        .find(|&s| divides(s))
+        .unwrap_or(first)
 }
 
 /// Ticks of an axis: (plotted coordinate, label), with a label stride chosen so that labels of
@@ -290,7 +309,7 @@ impl Plot<'_> {
         } else {
             &self.short_title
         };
-        let mut block = Block::default()
+        let block = Block::default()
             .borders(Borders::ALL)
             .border_style(th.style("border"))
             .style(th.style("text"))
@@ -309,11 +328,6 @@ impl Plot<'_> {
                 ))
                 .right_aligned(),
             );
-        if let Some(note) = &self.note {
-            block = block.title_bottom(
-                Line::from(Span::styled(format!(" {note} "), th.style("warning"))).centered(),
-            );
-        }
         let inner = block.inner(area);
         block.render(area, buf);
         if inner.width < 12 || inner.height < 4 {
@@ -367,6 +381,17 @@ impl Plot<'_> {
             }
         }
         self.render_legend(plot, buf, ctx);
+        if let Some(note) = &self.note {
+            let w = note.chars().count() as u16 + 2;
+            let x = plot.x + plot.width.saturating_sub(w) / 2;
+            buf.set_stringn(
+                x,
+                plot.bottom() - 1,
+                format!(" {note} "),
+                usize::from(plot.width),
+                th.style("warning"),
+            );
+        }
     }
 
     fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Ctx) {
@@ -503,6 +528,16 @@ mod tests {
         assert_eq!(decade_label(12, true), "10¹²");
         assert_eq!(decade_label(0, false), "1e0");
         assert_eq!(decade_label(-3, false), "1e-3");
+    }
+
+    #[test]
+    fn linear_ticks_end_on_the_axis_end() {
+        assert_eq!(nice_ceil(24.1), 30.0);
+        assert_eq!(nice_ceil(31.0), 40.0);
+        assert_eq!(nice_ceil(100.0), 100.0);
+        assert_eq!(nice_step(30.0, 4), 10.0);
+        assert_eq!(nice_step(5.0, 4), 2.5);
+        assert_eq!(nice_step(60.0, 4), 20.0);
     }
 
     #[test]

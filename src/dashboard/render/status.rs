@@ -9,8 +9,8 @@ use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 
 /// The title bar: `hcs`, the scenes with their number keys (the current one highlighted),
-/// and the theme.
-pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+/// the chart page when the window holds only some charts, and the theme.
+pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&str>) {
     let th = ctx.theme;
     let mut spans = vec![Span::styled(
         " hcs ",
@@ -30,6 +30,12 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             th.style("muted")
         };
         spans.push(Span::styled(format!(" {} {} ", i + 1, s.title()), style));
+    }
+    if let Some(p) = pages {
+        spans.push(Span::styled(
+            p.to_string(),
+            th.style("focus").add_modifier(Modifier::REVERSED),
+        ));
     }
     buf.set_line(area.x, area.y, &Line::from(spans), area.width);
     let right = format!(" theme {}  ? help ", app.themes[app.theme_index].name);

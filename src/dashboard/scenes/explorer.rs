@@ -40,8 +40,7 @@ impl SceneView for Explorer {
     }
 
     fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
-        let shown = grid(area, 4, page);
-        for &(i, rect) in &shown {
+        for (i, rect) in grid(area, self.charts(), page) {
             match i {
                 0 => order::plot(self.order.get(), ctx).render(rect, buf, ctx),
                 1 => decay::plot(self.decay.get(), ctx).render(rect, buf, ctx),
@@ -49,7 +48,10 @@ impl SceneView for Explorer {
                 _ => msd::plot(self.msd.get(), ctx).render(rect, buf, ctx),
             }
         }
-        super::page_hint(&shown, 4, buf, ctx);
+    }
+
+    fn charts(&self) -> usize {
+        4
     }
 
     fn computes(&self) -> Vec<(&'static str, u64)> {

@@ -21,6 +21,8 @@ pub trait SceneView {
     /// Draws the scene into `area` from its caches; `page` picks which charts show first when
     /// the area holds fewer than all of them.
     fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize);
+    /// How many charts the scene has (the grid pages through them).
+    fn charts(&self) -> usize;
     /// How many times each chart's data has been computed, by chart name.
     fn computes(&self) -> Vec<(&'static str, u64)>;
 }
@@ -56,24 +58,18 @@ impl Scene {
     }
 }
 
-/// When only some of `n` charts are shown, says which and that `c` shows the next, on the
-/// top border of the last one shown.
-pub fn page_hint(shown: &[(usize, Rect)], n: usize, buf: &mut Buffer, ctx: &Ctx) {
-    let (Some(&(first, _)), Some(&(_, last))) = (shown.first(), shown.last()) else {
-        return;
-    };
-    if shown.len() >= n {
-        return;
-    }
-    let text = format!(
-        " c: next ({}/{}) ",
-        first / shown.len() + 1,
-        n.div_ceil(shown.len())
-    );
-    let w = text.chars().count() as u16;
-    if last.width > w + 4 {
-        buf.set_string(last.right() - w - 1, last.y, text, ctx.theme.style("focus"));
-    }
+/// When only some of `n` charts fit in `area`: the text saying which page shows and that `c`
+/// shows the next (for the title bar).
+pub fn page_hint(area: Rect, n: usize, page: usize) -> Option<String> {
+    let shown = grid(area, n, page);
+    let first = shown.first()?.0;
+    (shown.len() < n).then(|| {
+        format!(
+            " c: charts {}/{} ",
+            first / shown.len() + 1,
+            n.div_ceil(shown.len())
+        )
+    })
 }
 
 /// Smallest chart that stays readable, in cells.

@@ -1,0 +1,486 @@
+//! The dashboard without a terminal: rendering at several sizes, insta snapshots of the whole
+//! dashboard for every preset, per-cell theme styles, the update logic through `App`, and the
+//! input mapping.
+//!
+//! Snapshots live in tests/snapshots/. A mismatch fails the test; run with INSTA_UPDATE=no in
+//! CI so that nothing is written, and review changes locally with `cargo insta review`.
+
+use hcs::dashboard::app::{Control, PRESETS};
+use hcs::dashboard::render::ascii::ascii_of;
+use hcs::dashboard::render::layout;
+use hcs::dashboard::update::{Action, preset_knobs, update};
+use hcs::dashboard::{App, Lock, MarkerKind, input};
+use hcs::snapshot::{frame, plain};
+use hcs::theme::{BUILTIN, Theme};
+use hcs_model::params::Collision;
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{
+    Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
+};
+use ratatui::layout::Rect;
+use ratatui::style::Color;
+
+fn themes() -> Vec<Theme> {
+    BUILTIN
+        .iter()
+        .map(|(n, t)| Theme::parse(n, t, None).unwrap())
+        .collect()
+}
+
+fn app_at(preset: usize, marker: MarkerKind) -> App {
+    let knobs = preset_knobs(preset, &Collision::default(), 1.0);
+    let mut app = App::new(knobs, Collision::default(), themes(), 0, marker);
+    app.size = (120, 40);
+    app
+}
+
+fn text(app: &App, w: u16, h: u16) -> String {
+    plain(&frame(app, w, h))
+}
+
+fn key(code: KeyCode) -> Event {
+    Event::Key(KeyEvent::new(code, KeyModifiers::NONE))
+}
+
+fn press(app: &mut App, code: KeyCode) -> bool {
+    input::handle(app, &key(code))
+}
+
+#[test]
+fn every_size_from_the_minimum_up_draws_the_whole_dashboard() {
+    let app = app_at(0, MarkerKind::Braille);
+    for (w, h) in [
+        (60, 20),
+        (80, 24),
+        (120, 40),
+        (160, 48),
+        (300, 100),
+        (400, 120),
+    ] {
+        let t = text(&app, w, h);
+        assert_eq!(t.lines().count(), usize::from(h));
+        for needle in [
+            "Parameters",
+            "Readouts",
+            "ξ*",
+            "φ_s",
+            "τ*",
+            "ω_D",
+            "D*",
+            "δ",
+            "m0/m",
+            "ε0/ε",
+        ] {
+            assert!(t.contains(needle), "{w}x{h} lacks {needle}:\n{t}");
+        }
+        assert!(!t.contains("too small"), "{w}x{h}");
+    }
+    let big = text(&app, 120, 40);
+    for title in [
+        "Order parameter",
+        "Free-energy decay",
+        "Relaxation time",
+        "Mean square displacement MSD(s)",
+    ] {
+        assert!(big.contains(title), "120x40 lacks {title}:\n{big}");
+    }
+}
+
+#[test]
+fn below_the_minimum_a_message_replaces_the_dashboard() {
+    let app = app_at(0, MarkerKind::Braille);
+    for (w, h) in [(59, 20), (60, 19), (20, 5), (1, 1)] {
+        let t = text(&app, w, h);
+        if w >= 40 {
+            assert!(
+                t.contains("terminal too small (need 60×20)"),
+                "{w}x{h}:\n{t}"
+            );
+        }
+        assert!(!t.contains("Parameters"));
+    }
+    let t = text(&app, 0, 0);
+    assert!(t.is_empty());
+}
+
+#[test]
+fn snapshots_of_every_preset() {
+    for (i, p) in PRESETS.iter().enumerate() {
+        let app = app_at(i, MarkerKind::Braille);
+        insta::assert_snapshot!(format!("preset_{i}_120x40"), text(&app, 120, 40), p.name);
+    }
+}
+
+#[test]
+fn snapshots_at_the_minimum_and_large_sizes_and_in_ascii() {
+    let app = app_at(0, MarkerKind::Braille);
+    insta::assert_snapshot!("preset_0_60x20", text(&app, 60, 20));
+    insta::assert_snapshot!("preset_0_300x100", text(&app, 300, 100));
+    let ascii = app_at(2, MarkerKind::Ascii);
+    insta::assert_snapshot!("preset_2_ascii_80x24", text(&ascii, 80, 24));
+    let mut help = app_at(0, MarkerKind::Braille);
+    update(&mut help, Action::ToggleHelp);
+    insta::assert_snapshot!("help_overlay_60x20", text(&help, 60, 20));
+}
+
+#[test]
+fn ascii_mode_is_pure_7_bit() {
+    for (w, h) in [(60, 20), (120, 40), (300, 100)] {
+        for p in 0..PRESETS.len() {
+            let mut app = app_at(p, MarkerKind::Ascii);
+            let t = text(&app, w, h);
+            assert!(t.is_ascii(), "preset {p} at {w}x{h}:\n{t}");
+            update(&mut app, Action::ToggleHelp);
+            assert!(text(&app, w, h).is_ascii(), "help overlay at {w}x{h}");
+        }
+    }
+}
+
+#[test]
+fn every_symbol_the_unicode_dashboard_draws_has_an_ascii_form() {
+    for p in 0..PRESETS.len() {
+        for marker in [MarkerKind::Braille, MarkerKind::Halfblock, MarkerKind::Dot] {
+            let mut app = app_at(p, marker);
+            update(&mut app, Action::ToggleHelp);
+            for cell in frame(&app, 120, 40).content() {
+                let s = cell.symbol();
+                // Braille dots are drawn as `*`-dots in ASCII mode (Marker::Dot), not mapped.
+                let c = s.chars().next().unwrap();
+                // Labels (Greek, superscripts) have ASCII spellings of their own (Glyphs).
+                let label = c.is_alphabetic() || "⁰¹²³⁴⁵⁶⁷⁸⁹⁻×∞".contains(c);
+                if !s.is_ascii() && !label && !('\u{2800}'..='\u{28ff}').contains(&c) {
+                    assert_ne!(ascii_of(s), "?", "{s:?} has no ASCII form");
+                }
+            }
+        }
+    }
+}
+
+/// The cell where `needle` starts in `buf`.
+fn find(buf: &Buffer, needle: &str) -> (u16, u16) {
+    let area = buf.area;
+    for y in 0..area.height {
+        let row: Vec<&str> = (0..area.width).map(|x| buf[(x, y)].symbol()).collect();
+        let n: Vec<String> = needle.chars().map(String::from).collect();
+        for x in 0..row.len().saturating_sub(n.len() - 1) {
+            if (0..n.len()).all(|i| row[x + i] == n[i]) {
+                return (x as u16, y);
+            }
+        }
+    }
+    panic!("{needle:?} not drawn");
+}
+
+#[test]
+fn each_theme_paints_each_role_where_it_belongs() {
+    for (i, theme) in themes().iter().enumerate() {
+        let mut app = app_at(0, MarkerKind::Braille);
+        app.theme_index = i;
+        let buf = frame(&app, 120, 40);
+        let fg = |pos: (u16, u16)| buf[pos].fg;
+        // The focused control's name (ξ*, focused at start).
+        let (x, y) = find(&buf, "▶ξ*");
+        assert_eq!(fg((x + 1, y)), theme.color("focus"), "{} focus", theme.name);
+        assert_eq!(
+            fg((x - 1, y)),
+            theme.color("border"),
+            "{} border",
+            theme.name
+        );
+        let (x, y) = find(&buf, "Parameters");
+        assert_eq!(fg((x, y)), theme.color("title"), "{} title", theme.name);
+        // The lock mark on ξ*.
+        let (lx, ly) = (x + 32, y + 1);
+        assert_eq!(buf[(lx, ly)].symbol(), "L");
+        assert_eq!(fg((lx, ly)), theme.color("lock"), "{} lock", theme.name);
+        // The slider knob, its filled part and its track.
+        let row: Vec<(u16, &str)> = (0..36).map(|c| (c, buf[(c, ly)].symbol())).collect();
+        let knob = row.iter().find(|(_, s)| *s == "●").unwrap().0;
+        assert_eq!(fg((knob, ly)), theme.color("marker"), "{} knob", theme.name);
+        assert_eq!(
+            fg((knob - 1, ly)),
+            theme.color("slider"),
+            "{} fill",
+            theme.name
+        );
+        assert_eq!(
+            fg((knob + 1, ly)),
+            theme.color("track"),
+            "{} track",
+            theme.name
+        );
+        // Every chart cell drawn by a curve has one of the curve colours; the φ_s legend
+        // sample has the curve colour.
+        let (x, y) = find(&buf, "━━ φ_s");
+        assert_eq!(fg((x, y)), theme.color("curve"), "{} legend", theme.name);
+        let (x, y) = find(&buf, "╌╌ critical");
+        assert_eq!(
+            fg((x, y)),
+            theme.color("asymptote"),
+            "{} asymptote",
+            theme.name
+        );
+        // Background everywhere.
+        let bg = theme.color("background");
+        for y in 0..40 {
+            for x in 0..120 {
+                assert_eq!(buf[(x, y)].bg, bg, "{} background at {x},{y}", theme.name);
+            }
+        }
+    }
+}
+
+#[test]
+fn without_colour_every_cell_is_the_terminal_default() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    app.theme_index = 2;
+    app.color = false;
+    let buf = frame(&app, 120, 40);
+    for cell in buf.content() {
+        assert_eq!((cell.fg, cell.bg), (Color::Reset, Color::Reset));
+    }
+    // The focused value is still marked without colour.
+    let (x, y) = find(&buf, "▶ξ*");
+    assert_eq!(buf[(x + 8, y)].symbol(), "0");
+    assert!(
+        buf[(x + 8, y)]
+            .modifier
+            .contains(ratatui::style::Modifier::REVERSED)
+    );
+}
+
+#[test]
+fn phi0_recomputes_only_the_decay_chart_and_nothing_recomputes_when_unchanged() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let before = app.scene_view().computes();
+    let point = app.shared.point.computes;
+    update(&mut app, Action::Select(Control::Phi0));
+    update(
+        &mut app,
+        Action::Step {
+            dir: 1,
+            coarse: false,
+        },
+    );
+    let after = app.scene_view().computes();
+    for ((name, b), (_, a)) in before.iter().zip(&after) {
+        let want = if *name == "decay" { b + 1 } else { *b };
+        assert_eq!(*a, want, "{name} after a φ0 step");
+    }
+    assert_eq!(
+        app.shared.point.computes, point,
+        "φ_s is not recomputed for φ0"
+    );
+    // h moves recompute the point, decay and MSD, not the h-sweeps.
+    update(&mut app, Action::Select(Control::H));
+    update(
+        &mut app,
+        Action::Step {
+            dir: 1,
+            coarse: false,
+        },
+    );
+    let h_step = app.scene_view().computes();
+    for ((name, b), (_, a)) in after.iter().zip(&h_step) {
+        let changed = matches!(*name, "decay" | "msd");
+        assert_eq!(
+            *a,
+            if changed { b + 1 } else { *b },
+            "{name} after an h step"
+        );
+    }
+    assert_eq!(app.shared.point.computes, point + 1, "φ_s once per step");
+    // Redraw-only actions recompute nothing.
+    for a in [
+        Action::ToggleHelp,
+        Action::ToggleHelp,
+        Action::NextTheme,
+        Action::ToggleInverseTau,
+        Action::Resize(80, 24),
+    ] {
+        update(&mut app, a);
+    }
+    assert_eq!(app.scene_view().computes(), h_step);
+}
+
+#[test]
+fn typed_entry_accepts_refuses_and_cancels() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    assert!(press(&mut app, KeyCode::Char('e')));
+    for c in "1.25".chars() {
+        press(&mut app, KeyCode::Char(c));
+    }
+    // Keys that are not part of a number are ignored while typing.
+    assert!(!press(&mut app, KeyCode::Char('q')));
+    assert!(!app.quit);
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.knobs.xi, 1.25);
+    assert!(app.entry.is_none());
+    // Out of range: refused with a message, the old value kept.
+    press(&mut app, KeyCode::Enter);
+    for c in "2e6".chars() {
+        press(&mut app, KeyCode::Char(c));
+    }
+    press(&mut app, KeyCode::Enter);
+    assert_eq!(app.knobs.xi, 1.25);
+    let (msg, _) = app.message.clone().unwrap();
+    assert!(msg.contains("refused") && msg.contains("[0, 1e6]"), "{msg}");
+    // Esc closes the entry without quitting; a second Esc quits.
+    press(&mut app, KeyCode::Char('e'));
+    press(&mut app, KeyCode::Char('7'));
+    press(&mut app, KeyCode::Esc);
+    assert_eq!((app.knobs.xi, app.quit), (1.25, false));
+    press(&mut app, KeyCode::Esc);
+    assert!(app.quit);
+}
+
+#[test]
+fn typed_h_zero_is_the_end_stop_and_alpha_lock_refuses_it() {
+    let mut app = app_at(6, MarkerKind::Braille); // α = 0.95, α locked
+    assert_eq!(app.knobs.lock, Lock::Alpha);
+    update(&mut app, Action::Select(Control::H));
+    update(&mut app, Action::BeginEntry);
+    update(&mut app, Action::EntryChar('0'));
+    update(&mut app, Action::EntryCommit);
+    assert_eq!(
+        app.knobs.h, 1e-2,
+        "α < 1 locked: h = 0 would make ξ* infinite"
+    );
+    update(&mut app, Action::ToggleLock);
+    assert_eq!(app.knobs.lock, Lock::Xi);
+    update(&mut app, Action::BeginEntry);
+    update(&mut app, Action::EntryChar('0'));
+    update(&mut app, Action::EntryCommit);
+    assert_eq!((app.knobs.h, app.knobs.alpha), (0.0, Some(1.0)));
+    let t = text(&app, 120, 40);
+    assert!(
+        t.contains("h = 0: φ_s = 1.9") && t.contains("(off axis)"),
+        "{t}"
+    );
+}
+
+#[test]
+fn alpha_unreachable_is_said_and_keeps_xi() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    update(&mut app, Action::BeginEntry);
+    for c in "30".chars() {
+        update(&mut app, Action::EntryChar(c));
+    }
+    update(&mut app, Action::EntryCommit);
+    assert_eq!((app.knobs.xi, app.knobs.alpha), (30.0, None));
+    let t = text(&app, 120, 40);
+    assert!(t.contains("α unreachable") && t.contains("unreach"), "{t}");
+    // The lock cannot move to an unreachable α.
+    update(&mut app, Action::ToggleLock);
+    assert_eq!(app.knobs.lock, Lock::Xi);
+}
+
+#[test]
+fn lock_reset_presets_and_themes_cycle() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let start = app.knobs;
+    press(&mut app, KeyCode::Char('l'));
+    assert_eq!(app.knobs.lock, Lock::Alpha);
+    press(&mut app, KeyCode::Right);
+    assert_ne!(app.knobs, start);
+    press(&mut app, KeyCode::Char('r'));
+    assert_eq!(app.knobs, start);
+    for i in 0..PRESETS.len() + 1 {
+        press(&mut app, KeyCode::Char('p'));
+        assert_eq!(app.preset, Some((i) % PRESETS.len()));
+    }
+    for i in 1..=4 {
+        press(&mut app, KeyCode::Char('t'));
+        assert_eq!(app.theme_index, i % 4);
+    }
+}
+
+#[test]
+fn only_key_presses_count_and_mouse_moves_are_ignored() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let mut release = KeyEvent::new(KeyCode::Right, KeyModifiers::NONE);
+    release.kind = KeyEventKind::Release;
+    assert!(!input::handle(&mut app, &Event::Key(release)));
+    let mv = MouseEvent {
+        kind: MouseEventKind::Moved,
+        column: 20,
+        row: 2,
+        modifiers: KeyModifiers::NONE,
+    };
+    assert!(!input::handle(&mut app, &Event::Mouse(mv)));
+    assert_eq!(app.knobs, preset_knobs(0, &Collision::default(), 1.0));
+    let shift_right = KeyEvent::new(KeyCode::Right, KeyModifiers::SHIFT);
+    input::handle(&mut app, &Event::Key(shift_right));
+    assert_eq!(app.knobs.xi, 1.0);
+    press(&mut app, KeyCode::Char('['));
+    assert_eq!(app.knobs.xi, 0.9);
+}
+
+#[test]
+fn mouse_click_drag_and_wheel_move_sliders() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let a = layout(Rect::new(0, 0, 120, 40)).unwrap();
+    let row = hcs::dashboard::render::controls::row(a.controls, Control::Alpha);
+    let track = hcs::dashboard::render::controls::track(row, Control::Alpha);
+    let ev = |kind, column| {
+        Event::Mouse(MouseEvent {
+            kind,
+            column,
+            row: row.y,
+            modifiers: KeyModifiers::NONE,
+        })
+    };
+    // Click at the right end: α = 1, so ξ* = 0.
+    input::handle(
+        &mut app,
+        &ev(MouseEventKind::Down(MouseButton::Left), track.right() - 1),
+    );
+    assert_eq!(
+        (app.knobs.alpha, app.knobs.xi, app.focus),
+        (Some(1.0), 0.0, Control::Alpha)
+    );
+    // Drag to the middle.
+    input::handle(
+        &mut app,
+        &ev(
+            MouseEventKind::Drag(MouseButton::Left),
+            track.x + track.width / 2,
+        ),
+    );
+    let a_mid = app.knobs.alpha.unwrap();
+    assert!((a_mid - 0.5).abs() < 0.05, "{a_mid}");
+    input::handle(
+        &mut app,
+        &ev(MouseEventKind::Up(MouseButton::Left), track.x),
+    );
+    // The wheel steps by the fine step.
+    input::handle(&mut app, &ev(MouseEventKind::ScrollUp, track.x));
+    assert!((app.knobs.alpha.unwrap() - (a_mid + 0.001)).abs() < 1e-12);
+    // The h end stop.
+    let hrow = hcs::dashboard::render::controls::row(a.controls, Control::H);
+    let stop = hcs::dashboard::render::controls::end_stop(hrow);
+    update(&mut app, Action::Select(Control::Xi));
+    input::handle(
+        &mut app,
+        &Event::Mouse(MouseEvent {
+            kind: MouseEventKind::Down(MouseButton::Left),
+            column: stop.x,
+            row: hrow.y,
+            modifiers: KeyModifiers::NONE,
+        }),
+    );
+    assert_eq!(app.knobs.h, 0.0);
+}
+
+#[test]
+fn small_windows_page_through_the_charts() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let first = text(&app, 60, 20);
+    assert!(first.contains("c: charts 1/4"), "{first}");
+    press(&mut app, KeyCode::Char('c'));
+    let second = text(&app, 60, 20);
+    assert!(
+        second.contains("c: charts 2/4") && second.contains("ΔΦ(s)"),
+        "{second}"
+    );
+}
