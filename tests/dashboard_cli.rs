@@ -1,0 +1,158 @@
+//! `hcs snapshot` and plain `hcs` with stdout not a terminal, through the real binary: the
+//! frame, colour on request only, themes and config from $XDG_CONFIG_HOME, bad input.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("hcs-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(d.join("hcs").join("themes")).unwrap();
+    d
+}
+
+fn hcs(xdg: &PathBuf, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args(args)
+        .env("XDG_CONFIG_HOME", xdg)
+        .env("LANG", "C.UTF-8")
+        .env("TERM", "xterm-256color")
+        .env_remove("NO_COLOR")
+        .env_remove("LC_ALL")
+        .env_remove("LC_CTYPE")
+        .output()
+        .unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+#[test]
+fn snapshot_is_the_frame_and_plain_hcs_prints_it_when_piped() {
+    let x = scratch("frame");
+    let snap = hcs(
+        &x,
+        &["snapshot", "--xi", "1.1", "--h", "1e-3", "--size", "100x30"],
+    );
+    assert!(snap.status.success());
+    let text = stdout(&snap);
+    assert_eq!(text.lines().count(), 30);
+    assert!(text.lines().all(|l| l.chars().count() <= 100));
+    assert!(text.contains("Parameters") && text.contains("1.00e-3") && text.contains("1.100"));
+    assert!(!text.contains('\x1b'), "plain unless colour is asked for");
+    let piped = hcs(&x, &["--xi", "1.1", "--h", "1e-3"]);
+    assert!(piped.status.success());
+    let default = hcs(
+        &x,
+        &["snapshot", "--xi", "1.1", "--h", "1e-3", "--size", "120x40"],
+    );
+    assert_eq!(stdout(&piped), stdout(&default));
+    assert!(
+        !x.join("hcs").join("config.toml").exists(),
+        "a snapshot saves nothing"
+    );
+}
+
+#[test]
+fn colour_only_when_asked_and_never_with_ascii_bytes() {
+    let x = scratch("colour");
+    let always = stdout(&hcs(
+        &x,
+        &[
+            "snapshot", "--h", "0.01", "--xi", "0.9", "--color", "always",
+        ],
+    ));
+    assert!(always.contains("\x1b["), "ANSI with --color always");
+    let never = stdout(&hcs(
+        &x,
+        &["snapshot", "--h", "0.01", "--xi", "0.9", "--color", "never"],
+    ));
+    assert!(!never.contains('\x1b'));
+    let ascii = stdout(&hcs(
+        &x,
+        &[
+            "snapshot", "--h", "0.01", "--xi", "0.9", "--marker", "ascii",
+        ],
+    ));
+    assert!(ascii.is_ascii());
+    let dumb = Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args(["snapshot", "--h", "0.01", "--xi", "0.9"])
+        .env("XDG_CONFIG_HOME", &x)
+        .env("TERM", "dumb")
+        .env("LANG", "en_US.UTF-8")
+        .output()
+        .unwrap();
+    assert!(stdout(&dumb).is_ascii(), "TERM=dumb chooses ASCII");
+}
+
+#[test]
+fn broken_user_theme_names_file_and_line_then_falls_back() {
+    let x = scratch("theme");
+    let file = x.join("hcs").join("themes").join("mine.toml");
+    std::fs::write(&file, "name = \"mine\"\n[colors]\ncurve = \"nope\"\n").unwrap();
+    let o = hcs(
+        &x,
+        &["snapshot", "--theme", "mine", "--h", "0.01", "--xi", "0.9"],
+    );
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains(&format!("{}:3", file.display())), "{err}");
+    assert!(stdout(&o).contains("theme default"));
+    // A valid partial theme is listed and used.
+    std::fs::write(&file, "[colors]\ncurve = \"#ff8800\"\n").unwrap();
+    let o = hcs(
+        &x,
+        &["snapshot", "--theme", "mine", "--h", "0.01", "--xi", "0.9"],
+    );
+    assert!(
+        o.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(stdout(&o).contains("theme mine"));
+}
+
+#[test]
+fn saved_settings_are_the_starting_point_and_flags_override_them() {
+    let x = scratch("saved");
+    let cfg = x.join("hcs").join("config.toml");
+    std::fs::write(&cfg, "xi = 1.1\nh = 0.001\ntheme = \"light\"\n").unwrap();
+    let o = stdout(&hcs(&x, &["snapshot"]));
+    assert!(
+        o.contains("1.100") && o.contains("1.00e-3") && o.contains("theme light"),
+        "{o}"
+    );
+    let o = stdout(&hcs(&x, &["snapshot", "--xi", "0.5"]));
+    assert!(o.contains("0.5000") && o.contains("1.00e-3"), "{o}");
+    // A bad file: reported, left in place by a snapshot, defaults used.
+    std::fs::write(&cfg, "xi = \"oops\"\n").unwrap();
+    let o = hcs(&x, &["snapshot"]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("line 1"));
+    assert!(cfg.exists());
+    // --config PATH is read instead.
+    let other = x.join("other.toml");
+    std::fs::write(&other, "xi = 0.25\nh = 0.1\n").unwrap();
+    let o = stdout(&hcs(&x, &["snapshot", "--config", other.to_str().unwrap()]));
+    assert!(o.contains("0.2500") && o.contains("1.00e-1"), "{o}");
+}
+
+#[test]
+fn bad_input_is_one_line_and_exit_code_2() {
+    let x = scratch("bad");
+    for args in [
+        &["snapshot", "--size", "10"][..],
+        &["snapshot", "--xi", "-1", "--h", "0.1"],
+        &["snapshot", "--marker", "sparkles"],
+        &["--h", "1.5"],
+    ] {
+        let o = hcs(&x, args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        assert_eq!(
+            String::from_utf8_lossy(&o.stderr).lines().count(),
+            1,
+            "{args:?}"
+        );
+    }
+}

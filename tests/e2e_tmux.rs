@@ -1,0 +1,254 @@
+//! End to end: the real `hcs` binary in a tmux pane. Keys go in with send-keys, the screen
+//! comes out with capture-pane; the window is resized to below the minimum and back; after
+//! `q` and after SIGTERM the pane must be out of the alternate screen with mouse reporting off,
+//! and the settings must have been saved (atomically, to $XDG_CONFIG_HOME/hcs/config.toml).
+//!
+//! Without tmux the test says so on stderr and passes: it cannot run, but it never hides that.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+struct Tmux {
+    socket: String,
+    dir: PathBuf,
+}
+
+impl Tmux {
+    fn new(name: &str) -> Self {
+        let socket = format!("hcs-e2e-{}-{name}", std::process::id());
+        let dir = std::env::temp_dir().join(&socket);
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        Self { socket, dir }
+    }
+
+    fn run(&self, args: &[&str]) -> String {
+        let out = Command::new("tmux")
+            .arg("-L")
+            .arg(&self.socket)
+            .args(args)
+            .output()
+            .expect("tmux runs");
+        assert!(
+            out.status.success(),
+            "tmux {args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    /// A detached 100×30 session running a plain shell with a UTF-8 locale and a private
+    /// config directory.
+    fn start(&self) {
+        let xdg = format!("XDG_CONFIG_HOME={}", self.dir.display());
+        self.run(&[
+            "new-session",
+            "-d",
+            "-s",
+            "e2e",
+            "-x",
+            "100",
+            "-y",
+            "30",
+            "-e",
+            "LANG=C.UTF-8",
+            "-e",
+            &xdg,
+            "-e",
+            "NO_COLOR=",
+            "sh",
+        ]);
+    }
+
+    fn keys(&self, keys: &[&str]) {
+        let mut args = vec!["send-keys", "-t", "e2e"];
+        args.extend_from_slice(keys);
+        self.run(&args);
+    }
+
+    fn screen(&self) -> String {
+        self.run(&["capture-pane", "-p", "-t", "e2e"])
+    }
+
+    fn flag(&self, name: &str) -> String {
+        self.run(&["display", "-p", "-t", "e2e", &format!("#{{{name}}}")])
+            .trim()
+            .to_string()
+    }
+
+    /// Waits (up to 15 s) until the screen contains `needle`.
+    fn wait_for(&self, needle: &str) -> String {
+        let start = Instant::now();
+        loop {
+            let s = self.screen();
+            if s.contains(needle) {
+                return s;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(15),
+                "timed out waiting for {needle:?}; screen:\n{s}"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    fn config(&self) -> PathBuf {
+        self.dir.join("hcs").join("config.toml")
+    }
+}
+
+impl Drop for Tmux {
+    fn drop(&mut self) {
+        let _ = Command::new("tmux")
+            .args(["-L", &self.socket, "kill-server"])
+            .output();
+        let _ = std::fs::remove_dir_all(&self.dir);
+    }
+}
+
+fn tmux_available() -> bool {
+    let found = Command::new("tmux")
+        .arg("-V")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !found {
+        eprintln!("skipping: tmux not found (the end-to-end dashboard test needs it)");
+    }
+    found
+}
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_hcs")
+}
+
+/// The terminal is back to normal: the main screen and no mouse reporting.
+fn assert_restored(t: &Tmux) {
+    assert_eq!(t.flag("alternate_on"), "0", "still in the alternate screen");
+    assert_eq!(t.flag("mouse_any_flag"), "0", "mouse reporting left on");
+    assert_eq!(
+        t.flag("mouse_button_flag"),
+        "0",
+        "mouse button reporting left on"
+    );
+}
+
+#[test]
+fn keys_resize_quit_and_restore() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("keys");
+    t.start();
+    t.keys(&[
+        &format!("{} --xi 0.9 --h 0.01; echo HCS-EXIT=$?", bin()),
+        "Enter",
+    ]);
+    t.wait_for("Parameters");
+    assert_eq!(t.flag("alternate_on"), "1");
+    assert_eq!(
+        t.flag("mouse_any_flag"),
+        "1",
+        "mouse capture is on by default"
+    );
+    // A fine step of ξ*, then a typed value.
+    t.keys(&["Right"]);
+    t.wait_for("0.9100");
+    t.keys(&["e", "2", "Enter"]);
+    t.wait_for("2.000");
+    // Resize below the minimum and back.
+    t.run(&["resize-window", "-t", "e2e", "-x", "50", "-y", "12"]);
+    t.wait_for("terminal too small (need 60");
+    t.run(&["resize-window", "-t", "e2e", "-x", "100", "-y", "30"]);
+    let s = t.wait_for("Parameters");
+    assert!(s.contains("Readouts") && !s.contains("too small"), "{s}");
+    // Help overlay opens and Esc closes it without quitting.
+    t.keys(&["?"]);
+    t.wait_for("Keys (Esc");
+    t.keys(&["Escape"]);
+    let start = Instant::now();
+    while t.screen().contains("Keys (Esc") {
+        assert!(
+            start.elapsed() < Duration::from_secs(10),
+            "help did not close"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert_eq!(
+        t.flag("alternate_on"),
+        "1",
+        "Esc with an overlay open must not quit"
+    );
+    t.keys(&["q"]);
+    t.wait_for("HCS-EXIT=0");
+    assert_restored(&t);
+    let saved = std::fs::read_to_string(t.config()).expect("settings saved on quit");
+    assert!(saved.contains("xi = 2.0"), "{saved}");
+    let leftovers: Vec<_> = std::fs::read_dir(t.config().parent().unwrap())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(leftovers.len(), 1, "only config.toml: {leftovers:?}");
+}
+
+fn wait_pid(path: &Path) -> String {
+    let start = Instant::now();
+    loop {
+        if let Ok(p) = std::fs::read_to_string(path)
+            && !p.trim().is_empty()
+        {
+            return p.trim().to_string();
+        }
+        assert!(start.elapsed() < Duration::from_secs(15), "no pid file");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn sigterm_and_sighup_restore_the_terminal() {
+    if !tmux_available() {
+        return;
+    }
+    for sig in ["TERM", "HUP"] {
+        let t = Tmux::new(&format!("sig{sig}"));
+        t.start();
+        let pidfile = t.dir.join("pid");
+        // `exec` so that the pid written is the dashboard's own.
+        t.keys(&[
+            &format!(
+                "sh -c 'echo $$ > {}; exec {} --no-save'; echo HCS-EXIT=$?",
+                pidfile.display(),
+                bin()
+            ),
+            "Enter",
+        ]);
+        t.wait_for("Parameters");
+        let pid = wait_pid(&pidfile);
+        let killed = Command::new("kill")
+            .args([&format!("-{sig}"), &pid])
+            .status()
+            .unwrap();
+        assert!(killed.success());
+        t.wait_for("HCS-EXIT=0");
+        assert_restored(&t);
+        assert!(!t.config().exists(), "--no-save wrote settings");
+    }
+}
+
+#[test]
+fn no_mouse_leaves_mouse_reporting_off() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("nomouse");
+    t.start();
+    t.keys(&[
+        &format!("{} --no-mouse --no-save; echo HCS-EXIT=$?", bin()),
+        "Enter",
+    ]);
+    t.wait_for("Parameters");
+    assert_eq!(t.flag("mouse_any_flag"), "0");
+    t.keys(&["C-c"]);
+    t.wait_for("HCS-EXIT=0");
+    assert_restored(&t);
+}
