@@ -28,8 +28,26 @@ pub enum Command {
     /// The maximum-entropy theory at one point: φ_s, free energies, response functions,
     /// relaxation and diffusion, as JSON.
     Eval(commands::eval::EvalArgs),
+    /// The kinetic theory: friction and noise functions at φ, or the stationary state at (ξ*, h).
+    Kinetic(commands::kinetic::KineticArgs),
+    /// Speed against error for every computation and method, against the shipped references.
+    Bench(BenchArgs),
     /// Print the frame the dashboard would draw (plain text unless colour is asked for).
     Snapshot(crate::dashboard::SnapshotArgs),
+}
+
+/// Arguments of `hcs bench`.
+#[derive(Debug, clap::Args)]
+pub struct BenchArgs {
+    /// A shorter run (≤ 5 s) with the same cases and fewer timing passes.
+    #[arg(long)]
+    pub quick: bool,
+    /// JSON on stdout instead of the table and plots.
+    #[arg(long)]
+    pub json: bool,
+    /// 7-bit output.
+    #[arg(long)]
+    pub ascii: bool,
 }
 
 /// Entry point of the binary.
@@ -44,15 +62,23 @@ pub fn main() -> ExitCode {
             };
         }
         Err(e) => {
-            // Bad usage: clap's first line only (it names the flag and the problem).
+            // Bad usage: clap's first paragraph (it names the flag and the problem) on one line;
+            // the usage summary and the hint that follow it are left out.
             let rendered = e.render().to_string();
-            let line = rendered.lines().next().unwrap_or("error: bad usage");
-            eprintln!("{line}");
+            let first = rendered.split("\n\n").next().unwrap_or("error: bad usage");
+            let line: Vec<&str> = first
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .collect();
+            eprintln!("{}", line.join(" "));
             return ExitCode::from(2);
         }
     };
     let outcome = match &cli.command {
         Some(Command::Eval(args)) => commands::eval::evaluate(args).map(|e| json(&e)),
+        Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args).map(|k| json(&k)),
+        Some(Command::Bench(args)) => Ok(bench(args)),
         Some(Command::Snapshot(a)) => {
             crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size).map(trim_newline)
         }
@@ -80,6 +106,23 @@ fn trim_newline(mut s: String) -> String {
         s.pop();
     }
     s
+}
+
+/// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
+/// 4 s with --quick, errors included).
+fn bench(args: &BenchArgs) -> String {
+    let computations = crate::bench::computations();
+    let methods: usize = computations.iter().map(|c| c.methods.len()).sum();
+    let total = if args.quick { 3.0 } else { 24.0 };
+    let rows = crate::bench::measure(
+        &computations,
+        std::time::Duration::from_secs_f64(total / methods as f64),
+    );
+    if args.json {
+        crate::bench::render_json(&rows)
+    } else {
+        crate::bench::render_text(&rows, args.ascii)
+    }
 }
 
 /// Serializes a command's result. Non-finite numbers never reach here: the commands map them
