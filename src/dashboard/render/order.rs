@@ -14,6 +14,9 @@ pub const DEPS: Deps = Deps {
     phi0: false,
 };
 
+/// log10(1/2): the largest h whose φ_s sets the y bounds.
+const HALF_LOG10: f64 = -std::f64::consts::LOG10_2;
+
 /// The curves in plotted coordinates (log10 h, log10 φ).
 #[derive(Debug, Clone, Default)]
 pub struct Data {
@@ -36,7 +39,9 @@ pub fn compute(xi: f64, sweep: &[Stationary]) -> Data {
     if xi > 1.0 {
         asy.push(("ordered (2.9)", curve(&|h| asymptotes::ordered(xi, h))));
     }
-    let y = decade_bounds(phi.iter().map(|p| p.1), 12.0);
+    // φ_s diverges as h → 1; bound the axis by h ≤ 1/2 so that the small-h behaviour the chart
+    // is about keeps its room (the marker widens the bounds when it lies above).
+    let y = decade_bounds(phi.iter().filter(|p| p.0 <= HALF_LOG10).map(|p| p.1), 12.0);
     Data {
         phi,
         asymptotes: asy,
@@ -63,8 +68,11 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
         });
     }
     let st = &ctx.now.st;
+    let mut y = d.y;
     let (marker, note) = if st.h > 0.0 && st.phi > 0.0 {
-        (Some((st.h.log10(), st.phi.log10())), None)
+        let m = st.phi.log10();
+        y = [y[0].min(m.floor()), y[1].max(m.ceil())];
+        (Some((st.h.log10(), m)), None)
     } else {
         (
             None,
@@ -90,7 +98,7 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
         },
         y: Axis {
             title: g.phi_s.into(),
-            bounds: d.y,
+            bounds: y,
             scale: Scale::Log,
         },
         series,
