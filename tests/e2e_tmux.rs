@@ -151,9 +151,26 @@ fn keys_resize_quit_and_restore() {
         "1",
         "mouse capture is on by default"
     );
-    // A fine step of ξ*, then a typed value.
+    // A fine step of ξ* writes a frame diff, well under 16 KB (the same pipe sees it).
+    let step = t.dir.join("step.out");
+    t.run(&[
+        "pipe-pane",
+        "-t",
+        "e2e",
+        "-o",
+        &format!("cat >> {}", step.display()),
+    ]);
     t.keys(&["Right"]);
     t.wait_for("0.9100");
+    std::thread::sleep(Duration::from_millis(300));
+    t.run(&["pipe-pane", "-t", "e2e"]);
+    let bytes = std::fs::metadata(&step).map_or(0, |m| m.len());
+    assert!(
+        bytes > 0 && bytes <= 16 * 1024,
+        "one step wrote {bytes} bytes"
+    );
+    eprintln!("one xi step at 100x30 wrote {bytes} bytes to the terminal");
+    // A typed value.
     t.keys(&["e", "2", "Enter"]);
     t.wait_for("2.000");
     // Resize below the minimum and back.

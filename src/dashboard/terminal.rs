@@ -50,7 +50,7 @@ pub fn run(app: &mut App, mouse: bool) -> io::Result<()> {
     for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
         signal_hook::flag::register(sig, Arc::clone(&stop))?;
     }
-    let mut terminal = ratatui::try_init()?;
+    let mut terminal = ratatui::try_init().inspect_err(|_| ratatui::restore())?;
     let _restore = Restore { mouse };
     if mouse {
         let ratatui_hook = std::panic::take_hook();
