@@ -38,14 +38,23 @@ pub enum Stroke {
     Dashed,
     /// One dot in three (comparison lines, crossovers).
     Dotted,
+    /// A dash of 4 dots and one dot (the paper's Fig. 12, "–·–").
+    DashDot,
+    /// A dash of 4 dots and two dots (the paper's Fig. 12, "–··–").
+    DashDotDot,
 }
 
 impl Stroke {
-    fn pattern(self) -> Option<(u32, u32)> {
+    /// The on/off pattern along the curve, one flag per dot (`None`: solid).
+    fn pattern(self) -> Option<&'static [bool]> {
+        const T: bool = true;
+        const F: bool = false;
         match self {
             Stroke::Solid => None,
-            Stroke::Dashed => Some((3, 3)),
-            Stroke::Dotted => Some((1, 2)),
+            Stroke::Dashed => Some(&[T, T, T, F, F, F]),
+            Stroke::Dotted => Some(&[T, F, F]),
+            Stroke::DashDot => Some(&[T, T, T, T, F, F, T, F, F]),
+            Stroke::DashDotDot => Some(&[T, T, T, T, F, F, T, F, F, T, F, F]),
         }
     }
 
@@ -54,9 +63,13 @@ impl Stroke {
             (Stroke::Solid, true) => "━━",
             (Stroke::Dashed, true) => "╌╌",
             (Stroke::Dotted, true) => "┈┈",
+            (Stroke::DashDot, true) => "━·",
+            (Stroke::DashDotDot, true) => "━:",
             (Stroke::Solid, false) => "==",
             (Stroke::Dashed, false) => "--",
             (Stroke::Dotted, false) => "..",
+            (Stroke::DashDot, false) => "-.",
+            (Stroke::DashDotDot, false) => "-:",
         }
     }
 }
@@ -239,7 +252,7 @@ fn clip(
 struct Polyline<'a> {
     points: &'a [(f64, f64)],
     color: Color,
-    pattern: Option<(u32, u32)>,
+    pattern: Option<&'static [bool]>,
 }
 
 impl Shape for Polyline<'_> {
@@ -267,7 +280,9 @@ impl Shape for Polyline<'_> {
             let (sx, sy) = (if x0 < x1 { 1 } else { -1 }, if y0 < y1 { 1 } else { -1 });
             let (mut x, mut y, mut err) = (x0, y0, dx + dy);
             loop {
-                let on = self.pattern.is_none_or(|(on, off)| phase % (on + off) < on);
+                let on = self
+                    .pattern
+                    .is_none_or(|p| p[phase as usize % p.len()]);
                 if on {
                     painter.paint(x as usize, y as usize, self.color);
                 }
@@ -330,24 +345,9 @@ impl Plot<'_> {
             );
         let inner = block.inner(area);
         block.render(area, buf);
-        if inner.width < 12 || inner.height < 4 {
+        let Some((plot, label_w)) = self.geometry(inner, unicode) else {
             return;
-        }
-        let yt_probe = ticks(&self.y, inner.height.saturating_sub(2), unicode, false);
-        let label_w = yt_probe
-            .iter()
-            .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
-            .max()
-            .unwrap_or(1) as u16;
-        let plot = Rect {
-            x: inner.x + label_w + 1,
-            y: inner.y,
-            width: inner.width.saturating_sub(label_w + 1),
-            height: inner.height - 2,
         };
-        if plot.width < 4 || plot.height < 2 {
-            return;
-        }
         let marker = canvas_marker(ctx.marker);
         let series = &self.series;
         Canvas::default()
@@ -392,6 +392,42 @@ impl Plot<'_> {
                 th.style("warning"),
             );
         }
+    }
+
+    /// The plotting rectangle inside the border's `inner` area and the width of the y labels,
+    /// or `None` when the area is too small to plot.
+    fn geometry(&self, inner: Rect, unicode: bool) -> Option<(Rect, u16)> {
+        if inner.width < 12 || inner.height < 4 {
+            return None;
+        }
+        let yt_probe = ticks(&self.y, inner.height.saturating_sub(2), unicode, false);
+        let label_w = yt_probe
+            .iter()
+            .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
+            .max()
+            .unwrap_or(1) as u16;
+        let plot = Rect {
+            x: inner.x + label_w + 1,
+            y: inner.y,
+            width: inner.width.saturating_sub(label_w + 1),
+            height: inner.height - 2,
+        };
+        (plot.width >= 4 && plot.height >= 2).then_some((plot, label_w))
+    }
+
+    /// The cell (column, row) where [`Plot::render`] into `area` puts the plotted point
+    /// (`x`, `y`), or `None` when it lies outside the bounds or the area is too small (for
+    /// drawing extra marks over a rendered plot).
+    pub fn cell_at(&self, area: Rect, unicode: bool, x: f64, y: f64) -> Option<(u16, u16)> {
+        let inner = Block::default().borders(Borders::ALL).inner(area);
+        let (plot, _) = self.geometry(inner, unicode)?;
+        let inside = |v: f64, b: [f64; 2]| v.is_finite() && (b[0]..=b[1]).contains(&v);
+        (inside(x, self.x.bounds) && inside(y, self.y.bounds)).then(|| {
+            (
+                plot.x + cell_of(x, self.x.bounds, plot.width, false),
+                plot.y + cell_of(y, self.y.bounds, plot.height, true),
+            )
+        })
     }
 
     fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Ctx) {
