@@ -34,6 +34,10 @@ pub enum Command {
     Bench(BenchArgs),
     /// Print the frame the dashboard would draw (plain text unless colour is asked for).
     Snapshot(crate::dashboard::SnapshotArgs),
+    /// Draw the paper's Fig. N (1-12) as text, or write its plotted series as CSV or JSON.
+    Figure(commands::figure::FigureArgs),
+    /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
+    Export(commands::export::ExportArgs),
 }
 
 /// Arguments of `hcs bench`.
@@ -82,6 +86,8 @@ pub fn main() -> ExitCode {
         Some(Command::Snapshot(a)) => {
             crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size).map(trim_newline)
         }
+        Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline),
+        Some(Command::Export(args)) => commands::export::run(args).map(trim_newline),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(()) => return ExitCode::SUCCESS,

@@ -7,6 +7,7 @@ pub mod cli;
 pub mod commands;
 pub mod config;
 pub mod dashboard;
+pub mod figures;
 pub mod snapshot;
 pub mod theme;
 

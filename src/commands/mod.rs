@@ -1,4 +1,6 @@
 //! The headless commands: each prints JSON (or text) on stdout for scripts and tests.
 
 pub mod eval;
+pub mod export;
+pub mod figure;
 pub mod kinetic;

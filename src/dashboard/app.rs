@@ -121,6 +121,10 @@ pub struct App {
     pub size: (u16, u16),
     /// The control a mouse drag holds.
     pub dragging: Option<Control>,
+    /// The figure the figure scene shows (1 … 12), chosen in the gallery.
+    pub figure: u8,
+    /// The gallery or tour (`g`, `T`) when open.
+    pub gallery: Option<super::gallery::Gallery>,
     pub quit: bool,
 }
 
@@ -158,6 +162,8 @@ impl App {
             shared: Shared::default(),
             size: (0, 0),
             dragging: None,
+            figure: 1,
+            gallery: None,
             quit: false,
         };
         app.refresh();
@@ -185,6 +191,16 @@ impl App {
         self.shared.refresh(&self.knobs);
         let i = self.scene.index();
         self.scenes[i].refresh(&self.knobs, &self.shared, self.inverse_tau);
+    }
+
+    /// Switches to `scene`; for the figure scene, to Fig. `figure` when given.
+    pub fn open_scene(&mut self, scene: Scene, figure: Option<u8>) {
+        if let Some(n) = figure {
+            self.figure = n;
+            self.scenes[Scene::Figure.index()].select(n);
+        }
+        self.scene = scene;
+        self.refresh();
     }
 
     /// Sets a status message.

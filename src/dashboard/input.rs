@@ -37,6 +37,9 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
             _ => None,
         };
     }
+    if let Some(g) = app.gallery {
+        return super::gallery::key(g, k).map(Action::Gallery);
+    }
     Some(match k.code {
         KeyCode::Tab | KeyCode::Down => Action::Focus(1),
         KeyCode::BackTab | KeyCode::Up => Action::Focus(-1),
@@ -66,6 +69,9 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
         KeyCode::Char('?') => Action::ToggleHelp,
         KeyCode::Char('i') => Action::ToggleInverseTau,
         KeyCode::Char('c') => Action::NextCharts,
+        KeyCode::Char('g') => Action::OpenGallery(super::gallery::Mode::Browse),
+        KeyCode::Char('T') => Action::OpenGallery(super::gallery::Mode::Tour),
+        KeyCode::Char('s') => Action::Save,
         KeyCode::Char(d @ '1'..='9') => Action::Scene(d as usize - '1' as usize),
         _ => return None,
     })

@@ -11,9 +11,11 @@
 //! - [`terminal`]: raw mode, alternate screen, mouse capture, signals, panic hook, the event loop.
 
 pub mod app;
+pub mod gallery;
 pub mod input;
 pub mod model;
 pub mod render;
+pub mod save;
 pub mod scenes;
 pub mod start;
 pub mod terminal;

@@ -46,6 +46,12 @@ pub enum Action {
     ToggleInverseTau,
     NextCharts,
     Scene(usize),
+    /// Open the gallery of the paper's figures (`g`) or the tour (`T`).
+    OpenGallery(super::gallery::Mode),
+    /// A key in the open gallery or tour.
+    Gallery(super::gallery::Move),
+    /// Save the current scene's data and a text snapshot (`s`).
+    Save,
     Quit,
     /// The terminal changed size (redraw only).
     Resize(u16, u16),
@@ -353,10 +359,30 @@ pub fn update(app: &mut App, action: Action) -> bool {
                 app.say(format!("no scene {}", i + 1), Tone::Warning);
             }
         },
+        Action::OpenGallery(mode) => super::gallery::open(app, mode),
+        Action::Gallery(m) => super::gallery::update(app, m),
+        Action::Save => save(app),
         Action::Resize(w, h) => app.size = (w, h),
     }
     app.refresh();
     true
+}
+
+/// Saves the current scene into the working directory and says where.
+fn save(app: &mut App) {
+    let (w, h) = if app.size.0 > 0 && app.size.1 > 0 {
+        app.size
+    } else {
+        (120, 40)
+    };
+    let frame = crate::snapshot::plain(&crate::snapshot::frame(app, w, h));
+    match super::save::save(app, &frame, std::path::Path::new(".")) {
+        Ok((j, t)) => app.say(
+            format!("saved {} and {}", j.display(), t.display()),
+            Tone::Info,
+        ),
+        Err(e) => app.say(format!("could not save: {e}"), Tone::Warning),
+    }
 }
 
 /// Sets a control through [`set`], reporting a refusal or an unreachable α.

@@ -199,6 +199,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             help::hints(a.keys, buf, &ctx);
             app.scene_view().render(a.scene, buf, &ctx, app.chart_page);
             status::render(app, a.status, buf, &ctx);
+            if let Some(g) = app.gallery {
+                super::gallery::render(app, g, area, buf, &ctx);
+            }
             if app.help {
                 help::overlay(area, buf, &ctx);
             }

@@ -280,9 +280,7 @@ impl Shape for Polyline<'_> {
             let (sx, sy) = (if x0 < x1 { 1 } else { -1 }, if y0 < y1 { 1 } else { -1 });
             let (mut x, mut y, mut err) = (x0, y0, dx + dy);
             loop {
-                let on = self
-                    .pattern
-                    .is_none_or(|p| p[phase as usize % p.len()]);
+                let on = self.pattern.is_none_or(|p| p[phase as usize % p.len()]);
                 if on {
                     painter.paint(x as usize, y as usize, self.color);
                 }

@@ -54,6 +54,18 @@ impl SceneView for Explorer {
         4
     }
 
+    fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel> {
+        [
+            order::plot(self.order.get(), ctx),
+            decay::plot(self.decay.get(), ctx),
+            tau::plot(self.tau.get(), ctx),
+            msd::plot(self.msd.get(), ctx),
+        ]
+        .iter()
+        .map(crate::figures::draw::panel_of)
+        .collect()
+    }
+
     fn computes(&self) -> Vec<(&'static str, u64)> {
         vec![
             ("sweep", self.sweep.computes),

@@ -6,6 +6,7 @@
 //! scenes in the order of [`Scene::ALL`].
 
 pub mod explorer;
+pub mod figures;
 
 use super::app::Knobs;
 use super::model::Shared;
@@ -25,6 +26,10 @@ pub trait SceneView {
     fn charts(&self) -> usize;
     /// How many times each chart's data has been computed, by chart name.
     fn computes(&self) -> Vec<(&'static str, u64)>;
+    /// The data of the scene's charts (for `s` and `hcs export`), as drawn for `ctx`.
+    fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel>;
+    /// For a scene that shows one figure of the gallery: show Fig. `figure` instead.
+    fn select(&mut self, _figure: u8) {}
 }
 
 /// The scenes, selected with the number keys.
@@ -32,11 +37,28 @@ pub trait SceneView {
 pub enum Scene {
     /// The maximum-entropy theory (Sec. II) and diffusion (Sec. IV): four live charts.
     Explorer,
+    /// Friction and noise γ*, n1*, n2* and B(φ) (Figs. 8, 10).
+    Kinetic,
+    /// The deterministic limit φ_0s(ξ*) beside ξ*² − 1 (Fig. 9).
+    Deterministic,
+    /// Critical scaling η̄_s(δ), Δη_s(δ) beside δ + (δ² + 2)^½ (Fig. 11).
+    Critical,
+    /// The stationary distribution P*_s(x) at the current δ (Fig. 12).
+    Distribution,
+    /// One figure of the paper, opened from the gallery (`g`).
+    Figure,
 }
 
 impl Scene {
     /// Every scene, in number-key order.
-    pub const ALL: [Scene; 1] = [Scene::Explorer];
+    pub const ALL: [Scene; 6] = [
+        Scene::Explorer,
+        Scene::Kinetic,
+        Scene::Deterministic,
+        Scene::Critical,
+        Scene::Distribution,
+        Scene::Figure,
+    ];
 
     /// Position in [`Scene::ALL`] (its number key minus one).
     pub fn index(self) -> usize {
@@ -47,6 +69,11 @@ impl Scene {
     pub fn title(self) -> &'static str {
         match self {
             Scene::Explorer => "max-entropy",
+            Scene::Kinetic => "kinetic",
+            Scene::Deterministic => "deterministic",
+            Scene::Critical => "critical",
+            Scene::Distribution => "distribution",
+            Scene::Figure => "figure",
         }
     }
 
@@ -54,6 +81,11 @@ impl Scene {
     pub fn build(self) -> Box<dyn SceneView> {
         match self {
             Scene::Explorer => Box::new(explorer::Explorer::default()),
+            Scene::Kinetic => Box::new(figures::FigureScene::new(&[8, 10])),
+            Scene::Deterministic => Box::new(figures::FigureScene::new(&[9])),
+            Scene::Critical => Box::new(figures::FigureScene::new(&[11])),
+            Scene::Distribution => Box::new(figures::FigureScene::new(&[12])),
+            Scene::Figure => Box::new(figures::FigureScene::new(&[1])),
         }
     }
 }

@@ -1,0 +1,78 @@
+//! `hcs export --scene NAME`: the data of any dashboard scene at the given parameters, as CSV
+//! or JSON (what `s` saves from the dashboard).
+
+use super::figure::Format;
+use crate::args::{ParamArgs, UsageError};
+use crate::config::Settings;
+use crate::dashboard::save::scene_data;
+use crate::dashboard::scenes::Scene;
+use crate::dashboard::start::starting_knobs;
+use crate::dashboard::{App, MarkerKind};
+use crate::figures::{self, table};
+use crate::theme::Theme;
+use clap::Args;
+
+/// Arguments of `hcs export`.
+#[derive(Debug, Clone, Args)]
+pub struct ExportArgs {
+    /// The scene: max-entropy, kinetic, deterministic, critical, distribution, or fig1 … fig12.
+    #[arg(long, value_name = "NAME")]
+    pub scene: String,
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// csv or json.
+    #[arg(long, value_enum)]
+    pub format: Format,
+}
+
+/// Every scene name `--scene` takes.
+pub fn scene_names() -> Vec<String> {
+    Scene::ALL
+        .iter()
+        .filter(|s| **s != Scene::Figure)
+        .map(|s| s.title().to_string())
+        .chain((1..=figures::COUNT).map(|n| format!("fig{n}")))
+        .collect()
+}
+
+/// The scene and, for `figN`, the figure.
+fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
+    if let Some(n) = name.strip_prefix("fig") {
+        let n: u8 = n.parse().ok()?;
+        return (1..=figures::COUNT)
+            .contains(&n)
+            .then_some((Scene::Figure, Some(n)));
+    }
+    Scene::ALL
+        .iter()
+        .find(|s| **s != Scene::Figure && s.title() == name)
+        .map(|&s| (s, None))
+}
+
+/// Runs `hcs export`.
+///
+/// # Errors
+/// A [`UsageError`] for an unknown scene or parameters outside the model's domain.
+pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
+    let (scene, figure) = parse_scene(&args.scene).ok_or_else(|| {
+        UsageError(format!(
+            "--scene must be one of {}, got {:?}",
+            scene_names().join(", "),
+            args.scene
+        ))
+    })?;
+    let (knobs, collision) = starting_knobs(&args.params.inputs(), &Settings::default())?;
+    let mut app = App::new(
+        knobs,
+        collision,
+        vec![Theme::builtin_default()],
+        0,
+        MarkerKind::Braille,
+    );
+    app.open_scene(scene, figure);
+    let data = scene_data(&app);
+    Ok(match args.format {
+        Format::Csv => table::csv(&data.scene, &data.panels),
+        Format::Json => table::json(&data),
+    })
+}

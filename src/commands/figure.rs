@@ -1,0 +1,124 @@
+//! `hcs figure N`: the paper's Fig. N drawn as text through the dashboard's chart widget, or
+//! its plotted series as CSV or JSON.
+
+use crate::args::UsageError;
+use crate::dashboard::app::Knobs;
+use crate::dashboard::model::Point;
+use crate::dashboard::render::{Ctx, glyphs};
+use crate::dashboard::{ColorMode, Lock, MarkerKind, Size, ascii_from_env, use_color};
+use crate::figures::{self, Figure, draw, table};
+use crate::theme::Theme;
+use clap::{Args, ValueEnum};
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+
+/// Data formats of `hcs figure` and `hcs export`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    Csv,
+    Json,
+}
+
+/// Arguments of `hcs figure`.
+#[derive(Debug, Clone, Args)]
+pub struct FigureArgs {
+    /// The figure's number, 1 … 12.
+    #[arg(value_name = "N", allow_negative_numbers = true)]
+    pub number: i64,
+    /// Size of the picture, WxH (default 120x40).
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<Size>,
+    /// Chart markers (ascii: pure 7-bit; chosen automatically for a non-UTF-8 locale).
+    #[arg(long, value_enum)]
+    pub marker: Option<MarkerKind>,
+    /// Colour: auto (on a terminal, unless NO_COLOR is set), always, never.
+    #[arg(long, value_enum, default_value_t = ColorMode::Auto)]
+    pub color: ColorMode,
+    /// Write the plotted series (every curve with its label and parameters) instead.
+    #[arg(long, value_enum)]
+    pub format: Option<Format>,
+}
+
+/// The default picture size.
+pub const DEFAULT_SIZE: Size = Size {
+    width: 120,
+    height: 40,
+};
+
+/// The figure drawn at `size` as text: plain, or with ANSI colour when `color`.
+pub fn picture(f: &Figure, size: Size, marker: MarkerKind, color: bool) -> String {
+    let theme = if color {
+        Theme::builtin_default()
+    } else {
+        Theme::builtin_default().without_color()
+    };
+    // The figure is drawn without the dashboard's state; the context needs some knobs.
+    let knobs = Knobs {
+        xi: 0.0,
+        h: 0.0,
+        alpha: Some(1.0),
+        phi0: 1.0,
+        lock: Lock::Xi,
+    };
+    let now = Point::default();
+    let ctx = Ctx {
+        theme: &theme,
+        glyphs: glyphs(marker),
+        marker,
+        knobs: &knobs,
+        now: &now,
+        inverse_tau: false,
+    };
+    let area = Rect::new(0, 0, size.width, size.height);
+    let mut buf = Buffer::empty(area);
+    draw::figure(f, area, &mut buf, &ctx);
+    if color {
+        crate::snapshot::ansi(&buf)
+    } else {
+        crate::snapshot::plain(&buf)
+    }
+}
+
+/// The figure's series in `format`.
+pub fn series(f: &Figure, format: Format) -> String {
+    match format {
+        Format::Csv => table::csv(&format!("fig{}", f.number), &f.panels),
+        Format::Json => table::json(f),
+    }
+}
+
+/// Runs `hcs figure`.
+///
+/// # Errors
+/// A [`UsageError`] when N is not in 1 ..= 12.
+pub fn run(args: &FigureArgs) -> Result<String, UsageError> {
+    let f = u8::try_from(args.number)
+        .ok()
+        .and_then(figures::paper)
+        .ok_or_else(|| {
+            UsageError(format!(
+                "the paper has Figs. 1 to {}, got {}",
+                figures::COUNT,
+                args.number
+            ))
+        })?;
+    Ok(match args.format {
+        Some(format) => series(&f, format),
+        None => {
+            let marker = args.marker.unwrap_or_else(|| {
+                if ascii_from_env() {
+                    MarkerKind::Ascii
+                } else {
+                    MarkerKind::Braille
+                }
+            });
+            let tty = std::io::IsTerminal::is_terminal(&std::io::stdout());
+            picture(
+                &f,
+                args.size.unwrap_or(DEFAULT_SIZE),
+                marker,
+                use_color(args.color, tty),
+            )
+        }
+    })
+}

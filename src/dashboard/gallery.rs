@@ -1,0 +1,221 @@
+//! The gallery (`g`) of the paper's twelve figures and the tour (`T`).
+//!
+//! The gallery lists the figures with the selected one's caption; ↑↓ (or ←→) choose, Enter
+//! opens the figure as the figure scene (whose sliders move its parameters), `t` starts the
+//! tour there, Esc closes. The tour shows one figure at a time over the whole window, large
+//! and uncluttered for a projector, with a short explanation; → or Space next, ← previous, Esc
+//! leaves the tour on that figure's scene.
+
+use super::app::App;
+use super::render::Ctx;
+use super::scenes::Scene;
+use crate::figures::{self, draw::label};
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent};
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::Modifier;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget, Wrap};
+
+/// Browsing the list, or touring.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Browse,
+    Tour,
+}
+
+/// The open gallery: its mode and the selected figure (1 … 12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Gallery {
+    pub mode: Mode,
+    pub selected: u8,
+}
+
+/// What a key does in the gallery.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Move {
+    /// Select the figure ±1 (wrapping).
+    Step(i8),
+    /// Open the selected figure as the figure scene and close the gallery.
+    Open,
+    /// Start the tour at the selected figure.
+    Tour,
+    /// Close (the tour stays on its figure's scene).
+    Close,
+}
+
+/// The gallery's action for a key, if any.
+pub fn key(g: Gallery, k: &KeyEvent) -> Option<Move> {
+    Some(match (g.mode, k.code) {
+        (_, KeyCode::Esc | KeyCode::Char('q' | 'g')) => Move::Close,
+        (Mode::Browse, KeyCode::Up | KeyCode::Left | KeyCode::BackTab) => Move::Step(-1),
+        (Mode::Browse, KeyCode::Down | KeyCode::Right | KeyCode::Tab) => Move::Step(1),
+        (Mode::Browse, KeyCode::Enter) => Move::Open,
+        (Mode::Browse, KeyCode::Char('t' | 'T')) => Move::Tour,
+        (Mode::Tour, KeyCode::Left | KeyCode::Backspace) => Move::Step(-1),
+        (Mode::Tour, KeyCode::Right | KeyCode::Char(' ') | KeyCode::Enter) => Move::Step(1),
+        _ => return None,
+    })
+}
+
+/// Opens the gallery (`g`) at the current figure, or the tour (`T`) there.
+pub fn open(app: &mut App, mode: Mode) {
+    app.help = false;
+    app.gallery = Some(Gallery {
+        mode,
+        selected: app.figure,
+    });
+    if mode == Mode::Tour {
+        app.open_scene(Scene::Figure, Some(app.figure));
+    }
+}
+
+/// Applies a gallery move.
+pub fn update(app: &mut App, m: Move) {
+    let Some(mut g) = app.gallery else {
+        return;
+    };
+    match m {
+        Move::Step(d) => {
+            let n = i16::from(figures::COUNT);
+            g.selected = ((i16::from(g.selected) - 1 + i16::from(d)).rem_euclid(n) + 1) as u8;
+            app.gallery = Some(g);
+            if g.mode == Mode::Tour {
+                app.open_scene(Scene::Figure, Some(g.selected));
+            }
+        }
+        Move::Open => {
+            app.gallery = None;
+            app.open_scene(Scene::Figure, Some(g.selected));
+        }
+        Move::Tour => {
+            app.gallery = Some(Gallery {
+                mode: Mode::Tour,
+                ..g
+            });
+            app.open_scene(Scene::Figure, Some(g.selected));
+        }
+        Move::Close => app.gallery = None,
+    }
+}
+
+/// Draws the gallery or the tour over the dashboard.
+pub fn render(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    match g.mode {
+        Mode::Browse => browse(g, area, buf, ctx),
+        Mode::Tour => tour(app, g, area, buf, ctx),
+    }
+}
+
+fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let u = ctx.unicode();
+    let w = area.width.saturating_sub(4).min(90);
+    let h = area.height.saturating_sub(2).min(24);
+    let rect = Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    };
+    Clear.render(rect, buf);
+    let block = Block::default()
+        .borders(Borders::ALL)
+        .border_style(th.style("focus"))
+        .style(th.style("text"))
+        .title(Span::styled(
+            " Gallery: the paper's figures ",
+            th.style("title").add_modifier(Modifier::BOLD),
+        ))
+        .title_bottom(Line::from(Span::styled(
+            if u {
+                " ↑↓ choose  Enter open  t tour  Esc close "
+            } else {
+                " up/down choose  Enter open  t tour  Esc close "
+            },
+            th.style("muted"),
+        )));
+    let inner = block.inner(rect);
+    block.render(rect, buf);
+    let [list, caption] = Layout::vertical([
+        Constraint::Length(u16::from(figures::COUNT)),
+        Constraint::Fill(1),
+    ])
+    .areas(inner);
+    let lines: Vec<Line> = (1..=figures::COUNT)
+        .map(|n| {
+            let text = format!(" Fig. {n:>2}  {}", label(figures::text(n).title, u));
+            if n == g.selected {
+                Line::from(Span::styled(
+                    text,
+                    th.style("focus").add_modifier(Modifier::REVERSED),
+                ))
+            } else {
+                Line::from(Span::styled(text, th.style("text")))
+            }
+        })
+        .collect();
+    Paragraph::new(lines).render(list, buf);
+    Paragraph::new(label(figures::text(g.selected).caption, u))
+        .style(th.style("muted"))
+        .wrap(Wrap { trim: true })
+        .block(
+            Block::default()
+                .borders(Borders::TOP)
+                .border_style(th.style("border")),
+        )
+        .render(caption, buf);
+}
+
+fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    let th = ctx.theme;
+    let u = ctx.unicode();
+    Clear.render(area, buf);
+    buf.set_style(area, th.style("text"));
+    let margin = (area.width / 20).max(1);
+    let inner = Rect {
+        x: area.x + margin,
+        width: area.width.saturating_sub(2 * margin),
+        ..area
+    };
+    let [head, body, foot, keys] = Layout::vertical([
+        Constraint::Length(2),
+        Constraint::Fill(1),
+        Constraint::Length(5),
+        Constraint::Length(1),
+    ])
+    .areas(inner);
+    let title = format!(
+        "Fig. {} of {}:  {}",
+        g.selected,
+        figures::COUNT,
+        label(figures::text(g.selected).title, u)
+    );
+    Paragraph::new(Line::from(Span::styled(
+        title,
+        th.style("title").add_modifier(Modifier::BOLD),
+    )))
+    .centered()
+    .render(head, buf);
+    app.scene_view().render(body, buf, ctx, 0);
+    let text = figures::text(g.selected).explanation;
+    Paragraph::new(label(text, u))
+        .style(th.style("text").add_modifier(Modifier::BOLD))
+        .wrap(Wrap { trim: true })
+        .block(
+            Block::default()
+                .borders(Borders::TOP)
+                .border_style(th.style("border")),
+        )
+        .render(foot, buf);
+    Paragraph::new(Line::from(Span::styled(
+        if u {
+            "→ Space next   ← previous   Esc leave the tour"
+        } else {
+            "Right/Space next   Left previous   Esc leave the tour"
+        },
+        th.style("muted"),
+    )))
+    .centered()
+    .render(keys, buf);
+}

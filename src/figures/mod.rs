@@ -1,0 +1,328 @@
+//! The paper's twelve figures as plain data, computed from `hcs-model` with the parameters of
+//! their captions: title, caption, axes, every curve with its label, parameters, stroke and
+//! points, and the marked points (Fig. 2's intercepts).
+//!
+//! - [`maxent_figs`]: Figs. 1–7, the maximum-entropy theory (Sec. II);
+//! - [`kinetic_figs`]: Figs. 8–12, the kinetic theory (Sec. V, App. B);
+//! - [`draw`]: a [`Figure`] through the dashboard's [`Plot`](crate::dashboard::render::plot::Plot);
+//! - [`table`]: the plotted series as CSV or JSON.
+//!
+//! [`paper`] gives the figure as printed; [`live`] adds what the dashboard's parameters select
+//! (a curve at the current ξ* or h, the current point marked), for the figure scenes.
+//!
+//! Points are in data coordinates (not log10); a point with a non-finite coordinate breaks the
+//! curve (e.g. α_h at the critical point, where it jumps). Curves have [`SAMPLES`] points, so
+//! the piecewise-linear curve is within a fraction of a braille dot of the exact one on a
+//! 400-column terminal (2 dots per column, smooth curves).
+
+pub mod draw;
+pub mod kinetic_figs;
+pub mod maxent_figs;
+pub mod table;
+pub mod texts;
+
+use crate::dashboard::render::plot::{Scale, Stroke};
+use serde::{Serialize, Serializer};
+
+/// The number of figures in the paper.
+pub const COUNT: u8 = 12;
+
+/// Points per curve (an odd number, so that the middle of a symmetric range is a sample).
+pub const SAMPLES: usize = 401;
+
+/// A figure: one or more panels sharing a caption.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Figure {
+    /// 1 … 12.
+    pub number: u8,
+    pub title: String,
+    /// The paper's caption, in plain text.
+    pub caption: String,
+    /// What the figure shows, in two or three sentences (the tour).
+    pub explanation: String,
+    pub panels: Vec<Panel>,
+}
+
+/// One chart of a figure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Panel {
+    pub title: String,
+    pub x: AxisSpec,
+    pub y: AxisSpec,
+    pub curves: Vec<Curve>,
+    /// Points marked with circles (the paper's marks).
+    pub marks: Vec<Mark>,
+    /// The point at the dashboard's current parameters (figure scenes only).
+    pub now: Option<Mark>,
+}
+
+/// An axis: label, scale and bounds in data coordinates (whole decades on a log axis).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AxisSpec {
+    pub label: String,
+    #[serde(serialize_with = "scale_name")]
+    pub scale: Scale,
+    pub bounds: [f64; 2],
+}
+
+/// A curve: label, the parameters it was computed at, stroke and points.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    pub label: String,
+    #[serde(serialize_with = "param_map")]
+    pub params: Vec<(String, f64)>,
+    #[serde(serialize_with = "stroke_name")]
+    pub stroke: Stroke,
+    /// (x, y) in data coordinates; JSON null for a non-finite coordinate.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// A marked point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mark {
+    pub label: String,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// The dashboard's parameters that a figure scene follows.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Live {
+    pub xi: f64,
+    pub h: f64,
+    pub phi0: f64,
+}
+
+impl Live {
+    /// The scaled control parameter of the critical domain δ = (ξ* − 1)/h^½ (Sec. V.C); at
+    /// h = 0 its limit: −∞ below ξ* = 1, +∞ above, 0 at the critical point.
+    pub fn delta(&self) -> f64 {
+        let d = self.xi - 1.0;
+        if self.h > 0.0 {
+            d / self.h.sqrt()
+        } else if d == 0.0 {
+            0.0
+        } else {
+            d.signum() * f64::INFINITY
+        }
+    }
+}
+
+/// Fig. `n` as printed in the paper, or `None` outside 1 ..= 12.
+pub fn paper(n: u8) -> Option<Figure> {
+    match n {
+        1..=7 => Some(maxent_figs::paper(n)),
+        8..=12 => Some(kinetic_figs::paper(n)),
+        _ => None,
+    }
+}
+
+/// Fig. `n` with what the parameters `at` select added (see the module docs), or `None`
+/// outside 1 ..= 12.
+pub fn live(n: u8, at: &Live) -> Option<Figure> {
+    paper(n).map(|f| overlay(&f, at))
+}
+
+/// Adds `at`'s additions to a copy of the printed figure `f` (what [`live`] does, for a
+/// cached printed figure).
+pub fn overlay(f: &Figure, at: &Live) -> Figure {
+    let mut f = f.clone();
+    if f.number <= 7 {
+        maxent_figs::overlay(&mut f, at);
+    } else {
+        kinetic_figs::overlay(&mut f, at);
+    }
+    f
+}
+
+/// Fig. `number` with its words from [`texts::TEXTS`] and these panels.
+pub fn figure(number: u8, panels: Vec<Panel>) -> Figure {
+    let t = text(number);
+    Figure {
+        number,
+        title: t.title.into(),
+        caption: t.caption.into(),
+        explanation: t.explanation.into(),
+        panels,
+    }
+}
+
+/// The words of Fig. `n` (clamped to 1 ..= 12).
+pub fn text(n: u8) -> &'static texts::Text {
+    &texts::TEXTS[usize::from(n.clamp(1, COUNT)) - 1]
+}
+
+/// `n` values from `lo` to `hi`, equally spaced, both ends exact.
+pub fn linspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let last = (n - 1) as f64;
+    (0..n)
+        .map(|i| {
+            if i + 1 == n {
+                hi
+            } else {
+                lo + (hi - lo) * i as f64 / last
+            }
+        })
+        .collect()
+}
+
+/// `n` values from 10^`lo` to 10^`hi`, equally spaced in log10; whole decades are the nearest
+/// doubles to 10^k (parsed, not `powf`), so `1e-3` is a sample exactly.
+pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    linspace(lo, hi, n)
+        .into_iter()
+        .map(|d| {
+            if d.fract() == 0.0 {
+                format!("1e{d}").parse().unwrap_or_else(|_| 10f64.powf(d))
+            } else {
+                10f64.powf(d)
+            }
+        })
+        .collect()
+}
+
+/// A curve of `f` over the samples `xs`.
+pub fn curve(
+    label: impl Into<String>,
+    params: &[(&str, f64)],
+    stroke: Stroke,
+    xs: &[f64],
+    f: impl Fn(f64) -> f64,
+) -> Curve {
+    Curve {
+        label: label.into(),
+        params: params.iter().map(|(k, v)| ((*k).to_string(), *v)).collect(),
+        stroke,
+        points: xs.iter().map(|&x| [x, f(x)]).collect(),
+    }
+}
+
+/// A linear axis.
+pub fn linear(label: &str, bounds: [f64; 2]) -> AxisSpec {
+    AxisSpec {
+        label: label.into(),
+        scale: Scale::Linear,
+        bounds,
+    }
+}
+
+/// A log axis from 10^`lo` to 10^`hi` (whole decades).
+pub fn log(label: &str, lo: i32, hi: i32) -> AxisSpec {
+    AxisSpec {
+        label: label.into(),
+        scale: Scale::Log,
+        bounds: [10f64.powi(lo), 10f64.powi(hi)],
+    }
+}
+
+/// Linear bounds that hold every finite y of `curves`: from 0 (or the negative of a nice
+/// number) to a nice number, via the dashboard's tick rules.
+pub fn nice_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>) -> [f64; 2] {
+    use crate::dashboard::render::plot::nice_ceil;
+    let (mut lo, mut hi) = (0.0f64, 0.0f64);
+    for p in curves.into_iter().flat_map(|c| &c.points) {
+        if p[1].is_finite() {
+            lo = lo.min(p[1]);
+            hi = hi.max(p[1]);
+        }
+    }
+    let up = if hi > 0.0 { nice_ceil(hi) } else { 0.0 };
+    let down = if lo < 0.0 { -nice_ceil(-lo) } else { 0.0 };
+    if up == down { [0.0, 1.0] } else { [down, up] }
+}
+
+/// Whole-decade log bounds that hold the finite positive y of `curves` (at most `decades`
+/// decades, counted down from the top), via the dashboard's decade rule.
+pub fn log_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>, decades: f64) -> [f64; 2] {
+    use crate::dashboard::render::plot::decade_bounds;
+    let logs = curves
+        .into_iter()
+        .flat_map(|c| &c.points)
+        .filter(|p| p[1] > 0.0)
+        .map(|p| p[1].log10());
+    decade_bounds(logs, decades).map(|e| 10f64.powf(e))
+}
+
+/// A parameter value for a label: `0.9`, `1e-3`, `-inf`.
+pub fn short(x: f64) -> String {
+    if x.is_infinite() {
+        return if x > 0.0 { "∞".into() } else { "-∞".into() };
+    }
+    if x != 0.0 && (x.abs() < 1e-2 || x.abs() >= 1e4) {
+        format!("{x:e}")
+    } else {
+        let s = format!("{x:.4}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        if s == "-0" { "0".into() } else { s.into() }
+    }
+}
+
+/// The name of a stroke in the exported data.
+pub fn stroke_label(s: Stroke) -> &'static str {
+    match s {
+        Stroke::Solid => "solid",
+        Stroke::Dashed => "dashed",
+        Stroke::Dotted => "dotted",
+        Stroke::DashDot => "dash-dot",
+        Stroke::DashDotDot => "dash-dot-dot",
+    }
+}
+
+/// The name of a scale in the exported data.
+pub fn scale_label(s: Scale) -> &'static str {
+    match s {
+        Scale::Log => "log",
+        Scale::Linear => "linear",
+    }
+}
+
+fn stroke_name<S: Serializer>(s: &Stroke, ser: S) -> Result<S::Ok, S::Error> {
+    ser.serialize_str(stroke_label(*s))
+}
+
+fn scale_name<S: Serializer>(s: &Scale, ser: S) -> Result<S::Ok, S::Error> {
+    ser.serialize_str(scale_label(*s))
+}
+
+/// Parameters as a JSON object; ±∞ (Fig. 12's δ = −∞) as the strings "inf" and "-inf", since
+/// JSON has no infinities.
+fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut m = ser.serialize_map(Some(params.len()))?;
+    for (k, v) in params {
+        if v.is_finite() {
+            m.serialize_entry(k, v)?;
+        } else {
+            m.serialize_entry(k, &table::number(*v))?;
+        }
+    }
+    m.end()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grids_hit_their_ends_and_decades() {
+        let l = linspace(-5.0, 5.0, SAMPLES);
+        assert_eq!((l[0], l[200], l[400]), (-5.0, 0.0, 5.0));
+        let g = logspace(-5.0, -1.0, SAMPLES);
+        assert_eq!((g[0], g[200], g[400]), (1e-5, 1e-3, 1e-1));
+    }
+
+    #[test]
+    fn delta_at_h_zero_is_its_limit() {
+        let at = |xi, h| Live { xi, h, phi0: 1.0 }.delta();
+        assert_eq!(at(0.9, 0.0), f64::NEG_INFINITY);
+        assert_eq!(at(1.1, 0.0), f64::INFINITY);
+        assert_eq!(at(1.0, 0.0), 0.0);
+        assert!((at(1.1, 1e-2) - 1.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn only_twelve_figures() {
+        assert!(paper(0).is_none());
+        assert!(paper(13).is_none());
+    }
+}
