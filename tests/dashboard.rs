@@ -484,3 +484,41 @@ fn small_windows_page_through_the_charts() {
         "{second}"
     );
 }
+
+/// The charts draw straight segments between samples (40 per decade, see `sweep_h`). Against the exact
+/// curve at the midpoints, the error must stay below half a braille dot of the largest chart
+/// (400×120: ~55 rows × 4 dots over ≤ 13 decades, so half a dot is ≥ 0.02 decade); the bound
+/// asserted is 0.005 decade.
+#[test]
+fn sampled_curves_are_within_half_a_dot_of_the_exact_ones() {
+    use hcs::dashboard::model::{Point, sweep};
+    use hcs_model::maxent::stationary;
+    use hcs_model::params::Params;
+    let mut worst: f64 = 0.0;
+    for xi in [0.0, 0.5, 0.9, 0.99, 1.0, 1.01, 1.1, 2.0, 10.0, 1e3, 1e6] {
+        let s = sweep(xi);
+        for w in s.windows(2) {
+            let h = (w[0].h * w[1].h).sqrt();
+            let exact = stationary(Params::new(xi, h).unwrap());
+            for (a, b, e) in [
+                (w[0].phi, w[1].phi, exact.phi),
+                (w[0].tau(), w[1].tau(), exact.tau()),
+                (w[0].inv_tau(), w[1].inv_tau(), exact.inv_tau()),
+            ] {
+                let mid = 0.5 * (a.log10() + b.log10());
+                worst = worst.max((mid - e.log10()).abs());
+            }
+        }
+        for h in [1e-8, 1e-4, 1e-2, 0.5] {
+            let p = Point::at(xi, h);
+            let d = hcs::dashboard::render::msd::compute(&p);
+            for w in d.msd.windows(2) {
+                let s_mid = 10f64.powf(0.5 * (w[0].0 + w[1].0));
+                let exact = hcs_model::diffusion::msd(p.omega, s_mid).log10();
+                worst = worst.max((0.5 * (w[0].1 + w[1].1) - exact).abs());
+            }
+        }
+    }
+    eprintln!("worst interpolation error: {worst:.2e} decade");
+    assert!(worst < 5e-3, "{worst}");
+}

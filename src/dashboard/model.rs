@@ -119,20 +119,27 @@ impl Shared {
 
 /// log10 of the h range of the h-sweeps: 10⁻⁸ … 1 (the top sample is h = 0.99 < 1).
 pub const SWEEP_DECADES: (f64, f64) = (-8.0, 0.0);
-/// Samples of the h-sweeps: 40 per decade, so that the piecewise-linear curve between samples
-/// is within a small fraction of a braille dot of the exact one at any window size up to 400
-/// columns (the curves are smooth in log–log coordinates).
-pub const SWEEP_SAMPLES: usize = 321;
+/// Samples per decade of the h-sweeps: 40 in h up to h = 1/2, then 40 per decade of 1 − h down
+/// to 1 − h = 0.01, where φ_s ∝ (1−h)⁻² steepens without bound on a log-h axis. The
+/// piecewise-linear curves between samples are then within 0.005 decade of the exact ones
+/// (tests/dashboard.rs measures it), a tenth of a braille dot on the largest window.
+pub const PER_DECADE: usize = 40;
 
-/// The stationary states along h ∈ [10⁻⁸, 0.99] at fixed ξ*, log-spaced: the x values of the
-/// order-parameter and relaxation-time charts, which share them.
+/// The h values of the sweeps, increasing, from 10⁻⁸ to 0.99.
+pub fn sweep_h() -> Vec<f64> {
+    let lo = SWEEP_DECADES.0;
+    let half = 0.5f64.log10();
+    let n = ((half - lo) * PER_DECADE as f64).round() as usize;
+    let body = (0..n).map(|i| 10f64.powf(lo + (half - lo) * i as f64 / n as f64));
+    // 1 − h from 1/2 down to 10⁻²: log10 from −0.301 to −2.
+    let tail_lo = 0.01f64.log10();
+    let m = ((half - tail_lo) * PER_DECADE as f64).round() as usize;
+    let tail = (0..=m).map(|i| 1.0 - 10f64.powf(half + (tail_lo - half) * i as f64 / m as f64));
+    body.chain(tail).collect()
+}
+
+/// The stationary states along [`sweep_h`] at fixed ξ*: the x values of the order-parameter
+/// and relaxation-time charts, which share them.
 pub fn sweep(xi: f64) -> Vec<Stationary> {
-    let (lo, hi) = SWEEP_DECADES;
-    (0..SWEEP_SAMPLES)
-        .map(|i| {
-            let d = lo + (hi - lo) * i as f64 / (SWEEP_SAMPLES - 1) as f64;
-            let h = 10f64.powf(d).min(0.99);
-            Point::at(xi, h).st
-        })
-        .collect()
+    sweep_h().into_iter().map(|h| Point::at(xi, h).st).collect()
 }
