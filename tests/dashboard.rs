@@ -522,3 +522,28 @@ fn sampled_curves_are_within_half_a_dot_of_the_exact_ones() {
     eprintln!("worst interpolation error: {worst:.2e} decade");
     assert!(worst < 5e-3, "{worst}");
 }
+
+/// Resizing at any moment is safe: every size, including the odd ones just above the minimum
+/// and far beyond the largest supported, draws without a panic, in every marker mode.
+#[test]
+fn any_size_draws_without_panicking() {
+    let mut apps = vec![app_at(0, MarkerKind::Braille), app_at(8, MarkerKind::Ascii)];
+    let mut overlay = app_at(3, MarkerKind::Halfblock);
+    update(&mut overlay, Action::ToggleHelp);
+    apps.push(overlay);
+    let mut typing = app_at(5, MarkerKind::Dot);
+    update(&mut typing, Action::BeginEntry);
+    update(&mut typing, Action::EntryChar('1'));
+    apps.push(typing);
+    let widths = (0..=70)
+        .step_by(5)
+        .chain([59, 61, 99, 100, 101, 201, 401, 500]);
+    for w in widths {
+        for h in (0..=40).step_by(3).chain([19, 21, 121, 200]) {
+            for app in &apps {
+                let t = text(app, w, h);
+                assert_eq!(t.lines().count(), usize::from(h));
+            }
+        }
+    }
+}
