@@ -28,6 +28,7 @@ pub enum Control {
 }
 
 impl Control {
+    /// Every control, in Tab order.
     pub const ALL: [Control; 4] = [Control::Xi, Control::H, Control::Alpha, Control::Phi0];
 
     /// Position in [`Control::ALL`].
