@@ -8,6 +8,7 @@ pub mod commands;
 pub mod config;
 pub mod dashboard;
 pub mod figures;
+pub mod monte_carlo;
 pub mod snapshot;
 pub mod theme;
 
