@@ -22,7 +22,6 @@ pub mod deterministic;
 pub mod diffusion;
 pub mod erf;
 pub mod fokker_planck;
-pub mod fokker_planck;
 pub mod kinetic;
 pub mod maxent;
 pub mod params;
