@@ -37,6 +37,7 @@ pub fn label(s: &str, unicode: bool) -> String {
             'δ' => "delta",
             'Δ' => "Delta",
             'λ' => "lambda",
+            'σ' => "sigma",
             '∞' => "inf",
             '½' => "1/2",
             '²' => "^2",

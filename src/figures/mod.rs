@@ -181,7 +181,8 @@ pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// A curve of `f` over the samples `xs`.
+/// A curve of `f` over the samples `xs`. A value that is not finite (ξ0* = −∞ at φ = 0, the
+/// Dirac mass of P*_s at δ = +∞) is stored as NaN: a break in the curve, `null` in JSON.
 pub fn curve(
     label: impl Into<String>,
     params: &[(&str, f64)],
@@ -193,7 +194,13 @@ pub fn curve(
         label: label.into(),
         params: params.iter().map(|(k, v)| ((*k).to_string(), *v)).collect(),
         stroke,
-        points: xs.iter().map(|&x| [x, f(x)]).collect(),
+        points: xs
+            .iter()
+            .map(|&x| {
+                let y = f(x);
+                [x, if y.is_finite() { y } else { f64::NAN }]
+            })
+            .collect(),
     }
 }
 

@@ -1,0 +1,497 @@
+//! The paper's figures: each series against the model functions, the curves against the
+//! paper's statements, an insta snapshot of each at 100×30, the CSV and JSON against each other
+//! and the model, `s` never overwriting, and the exit codes of `hcs figure` and `hcs export`.
+
+use hcs::commands::figure::{Format, picture, series};
+use hcs::dashboard::scenes::Scene;
+use hcs::dashboard::{App, MarkerKind, Size, save};
+use hcs::figures::{self, Curve, Figure, Live, Panel, table};
+use hcs::theme::Theme;
+use hcs_model::params::{Collision, Params};
+use hcs_model::{critical, deterministic, kinetic, maxent};
+use serde_json::Value;
+use std::process::Command;
+
+fn fig(n: u8) -> Figure {
+    figures::paper(n).unwrap()
+}
+
+fn st(xi: f64, h: f64) -> maxent::Stationary {
+    maxent::stationary(Params::new(xi, h).unwrap())
+}
+
+fn param(c: &Curve, name: &str) -> f64 {
+    c.params.iter().find(|(k, _)| k == name).unwrap().1
+}
+
+/// Every 20th point of `c` (and the last) has y = f(x) exactly: the figure plots the model's
+/// own function, nothing re-derived. NaN (a break in the curve) must match NaN.
+fn check(c: &Curve, f: impl Fn(f64) -> f64) {
+    let n = c.points.len();
+    assert_eq!(n, figures::SAMPLES, "{}", c.label);
+    for p in c.points.iter().step_by(20).chain(c.points.last()) {
+        let want = Some(f(p[0])).filter(|y| y.is_finite()).unwrap_or(f64::NAN);
+        assert!(
+            p[1].to_bits() == want.to_bits() || (p[1].is_nan() && want.is_nan()),
+            "{} at x = {}: {} vs the model's {}",
+            c.label,
+            p[0],
+            p[1],
+            want
+        );
+    }
+}
+
+#[test]
+fn maxent_series_are_the_model_functions() {
+    for c in &fig(1).panels[0].curves {
+        let xi = param(c, "xi");
+        check(c, |h| st(xi, h).phi);
+    }
+    for c in &fig(7).panels[0].curves {
+        let xi = param(c, "xi");
+        check(c, |h| st(xi, h).inv_tau());
+    }
+    let f2 = fig(2);
+    for c in &f2.panels[0].curves[..3] {
+        let h = param(c, "h");
+        check(c, |phi| maxent::xi0(h, phi));
+    }
+    let f3 = fig(3);
+    let col = Collision::default();
+    for (i, c) in f3.panels[0].curves.iter().enumerate() {
+        let a = param(c, "alpha");
+        let xi_of = |h| col.xi_from_alpha(a, h).unwrap();
+        check(c, |h| st(xi_of(h), h).phi);
+        check(&f3.panels[1].curves[i], |h| {
+            st(xi_of(h), h).energy_ratio(col.mass_ratio_from_h(h).unwrap())
+        });
+    }
+    for c in &fig(4).panels[0].curves {
+        let h = param(c, "h");
+        check(c, |xi| st(xi, h).entropy());
+    }
+    let f5 = fig(5);
+    for i in 0..3 {
+        let h = param(&f5.panels[0].curves[i], "h");
+        check(&f5.panels[0].curves[i], |xi| 1.0 / st(xi, h).susceptibility());
+        check(&f5.panels[1].curves[i], |xi| {
+            st(xi, h).expansion_coefficient().unwrap_or(f64::NAN)
+        });
+        check(&f5.panels[2].curves[i], |xi| st(xi, h).heat_capacity());
+    }
+    for c in &fig(6).panels[0].curves {
+        let xi = param(c, "xi");
+        check(c, |phi| maxent::free_energy(xi, 0.0, phi));
+    }
+}
+
+#[test]
+fn kinetic_series_are_the_model_functions() {
+    let f8 = fig(8);
+    let cs = &f8.panels[0].curves;
+    check(&cs[0], kinetic::gamma);
+    check(&cs[1], kinetic::n1);
+    check(&cs[2], kinetic::n2);
+    check(&fig(9).panels[0].curves[0], deterministic::phi_0s);
+    check(&fig(10).panels[0].curves[0], kinetic::b);
+    let f11 = fig(11);
+    check(&f11.panels[0].curves[0], critical::eta_s);
+    check(&f11.panels[0].curves[1], critical::width);
+    check(&f11.panels[0].curves[2], |d| {
+        maxent::asymptotes::crossover(1.0 + d, 1.0)
+    });
+    for c in &fig(12).panels[0].curves {
+        let d = param(c, "delta");
+        check(c, |x| critical::p_star(d, x));
+    }
+}
+
+#[test]
+fn strokes_are_the_captions() {
+    use hcs::dashboard::render::plot::Stroke as S;
+    let strokes = |n: u8, panel: usize| -> Vec<S> {
+        fig(n).panels[panel].curves.iter().map(|c| c.stroke).collect()
+    };
+    // h = 1e-2 dotted, 1e-3 dashed, 0 solid.
+    for (n, p) in [(2, 0), (4, 0), (5, 0), (5, 1), (5, 2)] {
+        assert_eq!(strokes(n, p)[..3], [S::Dotted, S::Dashed, S::Solid], "Fig. {n}");
+    }
+    assert_eq!(strokes(3, 0)[0], S::Dotted, "α = 1 is equipartition, dotted");
+    assert_eq!(strokes(8, 0), [S::Solid, S::Dashed, S::Dotted]);
+    assert_eq!(strokes(9, 0), [S::Solid, S::Dashed]);
+    assert_eq!(strokes(11, 0), [S::Solid, S::Dotted, S::Dashed]);
+    assert_eq!(
+        strokes(12, 0),
+        [S::Dotted, S::DashDotDot, S::DashDot, S::Dashed, S::Solid]
+    );
+}
+
+#[test]
+fn log_axes_where_the_paper_has_them() {
+    use hcs::dashboard::render::plot::Scale;
+    for n in [1, 3, 7] {
+        for p in &fig(n).panels {
+            assert_eq!((p.x.scale, p.y.scale), (Scale::Log, Scale::Log), "Fig. {n}");
+        }
+    }
+    for n in [2, 4, 5, 6, 8, 9, 10, 11, 12] {
+        for p in &fig(n).panels {
+            assert_eq!(p.x.scale, Scale::Linear, "Fig. {n}");
+        }
+    }
+}
+
+#[test]
+fn fig2_intercepts_give_phi_s() {
+    let f = fig(2);
+    let marks = &f.panels[0].marks;
+    // 3 fields × 3 lines, less h = 0, ξ* = 0.9 (ξ0* ≥ 1 at h = 0: no intercept).
+    assert_eq!(marks.len(), 8);
+    for m in marks {
+        let xi = m.y;
+        let h = [1e-2, 1e-3, 0.0]
+            .into_iter()
+            .find(|&h| st(xi, h).phi == m.x)
+            .unwrap_or_else(|| panic!("{} is φ_s at one of the fields", m.label));
+        // The circle lies on the curve ξ0*(φ; h) and on the line ξ*.
+        assert!((maxent::xi0(h, m.x) - xi).abs() < 1e-12, "{}", m.label);
+    }
+}
+
+#[test]
+fn fig6_minimum_at_zero_below_one_and_at_xi2_minus_1_above() {
+    let f = fig(6);
+    let step = (figures::maxent_figs::FIG6_PHI[1] - figures::maxent_figs::FIG6_PHI[0])
+        / (figures::SAMPLES - 1) as f64;
+    for c in &f.panels[0].curves {
+        let xi = param(c, "xi");
+        let min = c
+            .points
+            .iter()
+            .min_by(|a, b| a[1].total_cmp(&b[1]))
+            .unwrap();
+        let want = (xi * xi - 1.0).max(0.0);
+        assert!(
+            (min[0] - want).abs() <= step / 2.0,
+            "ξ* = {xi}: minimum at {} instead of {want}",
+            min[0]
+        );
+        if xi > 1.0 {
+            assert!(min[1] < 0.0, "Φ is negative at its ordered minimum");
+        }
+    }
+}
+
+#[test]
+fn fig9_phi_0s_vanishes_below_one() {
+    let f = fig(9);
+    for p in &f.panels[0].curves[0].points {
+        assert_eq!(p[1] == 0.0, p[0] <= 1.0, "φ_0s({}) = {}", p[0], p[1]);
+    }
+}
+
+#[test]
+fn fig11_reaches_the_critical_values_and_heads_to_the_limits() {
+    let f = fig(11);
+    let c = &f.panels[0].curves;
+    let (eta, width) = (&c[0].points, &c[1].points);
+    let mid = figures::SAMPLES / 2;
+    assert_eq!(eta[mid][0], 0.0);
+    let rel = |a: f64, b: f64| ((a - b) / b).abs();
+    assert!(rel(eta[mid][1], critical::LAMBDA1.sqrt()) < 1e-12);
+    assert!(rel(width[mid][1], critical::LAMBDA2.sqrt()) < 1e-11);
+    // (n7), (n7.2): the scaled curves approach their limits monotonically towards the ends.
+    let n1 = kinetic::N1_0;
+    let left = |p: &[[f64; 2]], k: usize, limit: f64| (p[k][1] * p[k][0].abs() / limit - 1.0).abs();
+    assert!(left(eta, 0, n1) < left(eta, 100, n1));
+    let l2 = (2.0f64 / 3.0).sqrt() * n1;
+    assert!(left(width, 0, l2) < left(width, 100, l2));
+    let gp = kinetic::GAMMA_PRIME_0;
+    let right = |k: usize| (eta[k][1] / (eta[k][0] / gp) - 1.0).abs();
+    assert!(right(figures::SAMPLES - 1) < right(300));
+    let b0 = kinetic::B_0.sqrt();
+    assert!(rel(width[figures::SAMPLES - 1][1], b0) < rel(width[300][1], b0));
+    // The relative width falls from (2/3)^½ towards 0.
+    let ratio = |k: usize| width[k][1] / eta[k][1];
+    assert!(ratio(0) > ratio(mid) && ratio(mid) > ratio(figures::SAMPLES - 1));
+    assert!(ratio(0) < (2.0f64 / 3.0).sqrt());
+}
+
+/// ∫ f over [a, b] by composite Simpson on `n` (even) intervals in u = √(x − a), which makes
+/// the x^½ behaviour at x = 0 smooth.
+fn simpson_sqrt(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+    let ub = (b - a).sqrt();
+    let g = |u: f64| 2.0 * u * f(a + u * u);
+    let hstep = ub / n as f64;
+    let mut s = g(0.0) + g(ub);
+    for i in 1..n {
+        s += g(i as f64 * hstep) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    s * hstep / 3.0
+}
+
+#[test]
+fn fig12_curves_are_normalised_with_mean_one() {
+    let f = fig(12);
+    let x_max = figures::kinetic_figs::X_RANGE[1];
+    for c in &f.panels[0].curves {
+        let d = param(c, "delta");
+        // The plotted part by the trapezoid rule on the curve's own points, the tail beyond
+        // the axis from the model.
+        let trap = |g: &dyn Fn(&[f64; 2]) -> f64| {
+            c.points
+                .windows(2)
+                .map(|w| 0.5 * (w[1][0] - w[0][0]) * (g(&w[0]) + g(&w[1])))
+                .sum::<f64>()
+        };
+        let tail = |k: i32| {
+            simpson_sqrt(
+                |x| x.powi(k) * critical::p_star(d, x),
+                x_max,
+                x_max + 60.0,
+                4000,
+            )
+        };
+        let mass = trap(&|p| p[1]) + tail(0);
+        let mean = trap(&|p| p[0] * p[1]) + tail(1);
+        // The trapezoid rule's error at the x^½ edge is O(Δx^{3/2}) ≈ 6e-4 here.
+        assert!((mass - 1.0).abs() < 1e-3, "δ = {d}: mass {mass}");
+        assert!((mean - 1.0).abs() < 1e-3, "δ = {d}: mean {mean}");
+    }
+}
+
+#[test]
+fn every_figure_at_100x30() {
+    let size = Size {
+        width: 100,
+        height: 30,
+    };
+    for n in 1..=figures::COUNT {
+        let text = picture(&fig(n), size, MarkerKind::Braille, false);
+        assert_eq!(text.lines().count(), 30);
+        // Cells, not chars: η̄ is η and a combining macron in one cell.
+        let cells = |l: &str| l.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count();
+        assert!(text.lines().all(|l| cells(l) <= 100), "Fig. {n}");
+        insta::assert_snapshot!(format!("fig{n}_100x30"), text);
+    }
+}
+
+#[test]
+fn ascii_figures_are_seven_bit() {
+    let size = Size {
+        width: 80,
+        height: 24,
+    };
+    for n in 1..=figures::COUNT {
+        let text = picture(&fig(n), size, MarkerKind::Ascii, false);
+        assert!(text.is_ascii(), "Fig. {n}");
+        assert!(!text.contains('?'), "Fig. {n} has an untransliterated symbol");
+    }
+}
+
+/// A CSV line split into fields (RFC 4180 quoting).
+fn fields(line: &str) -> Vec<String> {
+    let mut out = vec![String::new()];
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                chars.next();
+                out.last_mut().unwrap().push('"');
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => out.push(String::new()),
+            (c, _) => out.last_mut().unwrap().push(c),
+        }
+    }
+    out
+}
+
+fn csv_num(s: &str) -> f64 {
+    match s {
+        "" => f64::NAN,
+        "inf" => f64::INFINITY,
+        "-inf" => f64::NEG_INFINITY,
+        s => s.parse().unwrap(),
+    }
+}
+
+fn json_num(v: &Value) -> f64 {
+    v.as_f64().unwrap_or(f64::NAN)
+}
+
+fn same(a: f64, b: f64) -> bool {
+    a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
+}
+
+/// The CSV rows and the JSON panels hold the same points, labels and strokes, and both hold
+/// exactly the `panels` data.
+fn csv_matches_json(csv: &str, json: &Value, panels: &[Panel]) {
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some(table::HEADER));
+    let rows: Vec<Vec<String>> = lines.map(fields).collect();
+    let jp = json["panels"].as_array().unwrap();
+    assert_eq!(jp.len(), panels.len());
+    let mut curve_rows = rows.iter().filter(|r| r[2] == "curve");
+    for (pi, (p, jp)) in panels.iter().zip(jp).enumerate() {
+        let jc = jp["curves"].as_array().unwrap();
+        assert_eq!(jc.len(), p.curves.len());
+        for (ci, (c, jc)) in p.curves.iter().zip(jc).enumerate() {
+            assert_eq!(jc["label"], c.label.as_str());
+            assert_eq!(jc["stroke"], figures::stroke_label(c.stroke));
+            let jpts = jc["points"].as_array().unwrap();
+            assert_eq!(jpts.len(), c.points.len());
+            for (pt, jpt) in c.points.iter().zip(jpts) {
+                let row = curve_rows.next().expect("a CSV row per point");
+                assert_eq!((row[1].as_str(), row[3].as_str()), (&*pi.to_string(), &*ci.to_string()));
+                assert_eq!(row[4], c.label);
+                assert_eq!(row[6], table::params_text(&c.params));
+                let (cx, cy) = (csv_num(&row[7]), csv_num(&row[8]));
+                let (jx, jy) = (json_num(&jpt[0]), json_num(&jpt[1]));
+                assert!(same(cx, pt[0]) && same(jx, pt[0]), "x {cx} {jx} {}", pt[0]);
+                assert!(same(cy, pt[1]) && same(jy, pt[1]), "y {cy} {jy} {}", pt[1]);
+            }
+        }
+        let marks: Vec<_> = rows
+            .iter()
+            .filter(|r| r[2] == "mark" && r[1] == pi.to_string())
+            .collect();
+        assert_eq!(marks.len(), p.marks.len());
+        for (m, r) in p.marks.iter().zip(marks) {
+            assert!(same(csv_num(&r[7]), m.x) && same(csv_num(&r[8]), m.y));
+        }
+    }
+    assert!(curve_rows.next().is_none());
+}
+
+#[test]
+fn csv_and_json_parse_and_match_each_other_and_the_model() {
+    for n in 1..=figures::COUNT {
+        let f = fig(n);
+        let json: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
+        assert_eq!(json["number"], n);
+        assert_eq!(json["caption"], f.caption.as_str());
+        csv_matches_json(&series(&f, Format::Csv), &json, &f.panels);
+    }
+    // δ = −∞ is a string in JSON (JSON has no infinities), "-inf" in CSV.
+    let f = fig(12);
+    let json: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
+    assert_eq!(json["panels"][0]["curves"][0]["params"]["delta"], "-inf");
+    assert!(series(&f, Format::Csv).contains(",delta=-inf,"));
+}
+
+fn app_at(xi: f64, h: f64) -> App {
+    use hcs::dashboard::update::{preset_knobs, set};
+    use hcs::dashboard::app::Control;
+    let c = Collision::default();
+    let mut k = preset_knobs(0, &c, 1.0);
+    set(&mut k, &c, Control::Xi, xi).unwrap();
+    set(&mut k, &c, Control::H, h).unwrap();
+    App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille)
+}
+
+#[test]
+fn figure_scenes_follow_the_sliders() {
+    let mut app = app_at(1.2, 1e-2);
+    app.open_scene(Scene::Critical, None);
+    let d = save::scene_data(&app);
+    assert_eq!(d.scene, "critical");
+    let delta = (1.2 - 1.0) / 0.1;
+    assert!((d.delta - delta).abs() < 1e-12);
+    let now = d.panels[0].now.as_ref().unwrap();
+    assert_eq!((now.x, now.y), (d.delta, critical::eta_s(d.delta)));
+    app.open_scene(Scene::Distribution, None);
+    let d = save::scene_data(&app);
+    let last = d.panels[0].curves.last().unwrap();
+    assert_eq!(param(last, "delta"), d.delta, "P*_s at the current δ is added");
+    app.open_scene(Scene::Figure, Some(6));
+    let d = save::scene_data(&app);
+    assert_eq!(d.scene, "fig6");
+    let now = d.panels[0].now.as_ref().unwrap();
+    assert_eq!(now.x, st(1.2, 1e-2).phi, "the minimum of Φ at the current ξ*, h");
+    let live = figures::live(6, &Live { xi: 1.2, h: 1e-2, phi0: 1.0 }).unwrap();
+    assert_eq!(d.panels, live.panels);
+}
+
+/// A fresh empty directory under the system temp dir.
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("hcs-test-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+#[test]
+fn saving_never_overwrites() {
+    let dir = temp_dir("save");
+    let mut app = app_at(0.9, 1e-2);
+    app.open_scene(Scene::Kinetic, None);
+    let taken = dir.join("hcs-kinetic-001.json");
+    std::fs::write(&taken, "mine").unwrap();
+    let (j, t) = save::save(&app, "frame", &dir).unwrap();
+    assert_eq!(j, dir.join("hcs-kinetic-002.json"));
+    assert_eq!(t, dir.join("hcs-kinetic-002.txt"));
+    assert_eq!(std::fs::read_to_string(&taken).unwrap(), "mine");
+    assert_eq!(std::fs::read_to_string(&t).unwrap(), "frame");
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
+    assert_eq!(v["scene"], "kinetic");
+    assert_eq!(v["panels"].as_array().unwrap().len(), 2);
+    // Only the .txt of 003 exists: 003 is skipped whole, and no lone 003.json is left.
+    std::fs::write(dir.join("hcs-kinetic-003.txt"), "theirs").unwrap();
+    let (j, _) = save::save(&app, "frame", &dir).unwrap();
+    assert_eq!(j, dir.join("hcs-kinetic-004.json"));
+    assert!(!dir.join("hcs-kinetic-003.json").exists());
+    assert_eq!(
+        std::fs::read_to_string(dir.join("hcs-kinetic-003.txt")).unwrap(),
+        "theirs"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn hcs(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args(args)
+        .output()
+        .expect("the hcs binary runs")
+}
+
+#[test]
+fn bad_input_exits_2_with_a_message() {
+    for args in [
+        &["figure", "0"][..],
+        &["figure", "13"],
+        &["figure", "-1"],
+        &["figure", "x"],
+        &["figure", "1", "--format", "xml"],
+        &["export", "--scene", "nope", "--format", "json"],
+        &["export", "--scene", "fig13", "--format", "csv"],
+        &["export", "--scene", "kinetic", "--format", "csv", "--xi", "-1"],
+        &["export", "--scene", "kinetic", "--format", "csv", "--h", "1"],
+        &["export", "--scene", "kinetic"],
+    ] {
+        let out = hcs(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        assert!(!out.stderr.is_empty(), "{args:?}");
+    }
+}
+
+#[test]
+fn export_writes_every_scene() {
+    let names = hcs::commands::export::scene_names();
+    assert_eq!(names.len(), 5 + 12);
+    for name in &names {
+        let out = hcs(&["export", "--scene", name, "--format", "json", "--xi", "1.1", "--h", "1e-3"]);
+        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["scene"], name.as_str());
+        assert_eq!((v["xi"].as_f64(), v["h"].as_f64()), (Some(1.1), Some(1e-3)));
+        assert!(!v["panels"].as_array().unwrap().is_empty(), "{name}");
+    }
+    let out = hcs(&["export", "--scene", "max-entropy", "--format", "csv"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.starts_with(table::HEADER));
+}
