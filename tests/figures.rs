@@ -74,7 +74,9 @@ fn maxent_series_are_the_model_functions() {
     let f5 = fig(5);
     for i in 0..3 {
         let h = param(&f5.panels[0].curves[i], "h");
-        check(&f5.panels[0].curves[i], |xi| 1.0 / st(xi, h).susceptibility());
+        check(&f5.panels[0].curves[i], |xi| {
+            1.0 / st(xi, h).susceptibility()
+        });
         check(&f5.panels[1].curves[i], |xi| {
             st(xi, h).expansion_coefficient().unwrap_or(f64::NAN)
         });
@@ -111,13 +113,25 @@ fn kinetic_series_are_the_model_functions() {
 fn strokes_are_the_captions() {
     use hcs::dashboard::render::plot::Stroke as S;
     let strokes = |n: u8, panel: usize| -> Vec<S> {
-        fig(n).panels[panel].curves.iter().map(|c| c.stroke).collect()
+        fig(n).panels[panel]
+            .curves
+            .iter()
+            .map(|c| c.stroke)
+            .collect()
     };
     // h = 1e-2 dotted, 1e-3 dashed, 0 solid.
     for (n, p) in [(2, 0), (4, 0), (5, 0), (5, 1), (5, 2)] {
-        assert_eq!(strokes(n, p)[..3], [S::Dotted, S::Dashed, S::Solid], "Fig. {n}");
+        assert_eq!(
+            strokes(n, p)[..3],
+            [S::Dotted, S::Dashed, S::Solid],
+            "Fig. {n}"
+        );
     }
-    assert_eq!(strokes(3, 0)[0], S::Dotted, "α = 1 is equipartition, dotted");
+    assert_eq!(
+        strokes(3, 0)[0],
+        S::Dotted,
+        "α = 1 is equipartition, dotted"
+    );
     assert_eq!(strokes(8, 0), [S::Solid, S::Dashed, S::Dotted]);
     assert_eq!(strokes(9, 0), [S::Solid, S::Dashed]);
     assert_eq!(strokes(11, 0), [S::Solid, S::Dotted, S::Dashed]);
@@ -271,7 +285,11 @@ fn every_figure_at_100x30() {
         let text = picture(&fig(n), size, MarkerKind::Braille, false);
         assert_eq!(text.lines().count(), 30);
         // Cells, not chars: η̄ is η and a combining macron in one cell.
-        let cells = |l: &str| l.chars().filter(|c| !('\u{300}'..='\u{36f}').contains(c)).count();
+        let cells = |l: &str| {
+            l.chars()
+                .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
+                .count()
+        };
         assert!(text.lines().all(|l| cells(l) <= 100), "Fig. {n}");
         insta::assert_snapshot!(format!("fig{n}_100x30"), text);
     }
@@ -286,7 +304,10 @@ fn ascii_figures_are_seven_bit() {
     for n in 1..=figures::COUNT {
         let text = picture(&fig(n), size, MarkerKind::Ascii, false);
         assert!(text.is_ascii(), "Fig. {n}");
-        assert!(!text.contains('?'), "Fig. {n} has an untransliterated symbol");
+        assert!(
+            !text.contains('?'),
+            "Fig. {n} has an untransliterated symbol"
+        );
     }
 }
 
@@ -345,7 +366,10 @@ fn csv_matches_json(csv: &str, json: &Value, panels: &[Panel]) {
             assert_eq!(jpts.len(), c.points.len());
             for (pt, jpt) in c.points.iter().zip(jpts) {
                 let row = curve_rows.next().expect("a CSV row per point");
-                assert_eq!((row[1].as_str(), row[3].as_str()), (&*pi.to_string(), &*ci.to_string()));
+                assert_eq!(
+                    (row[1].as_str(), row[3].as_str()),
+                    (&*pi.to_string(), &*ci.to_string())
+                );
                 assert_eq!(row[4], c.label);
                 assert_eq!(row[6], table::params_text(&c.params));
                 let (cx, cy) = (csv_num(&row[7]), csv_num(&row[8]));
@@ -383,8 +407,8 @@ fn csv_and_json_parse_and_match_each_other_and_the_model() {
 }
 
 fn app_at(xi: f64, h: f64) -> App {
-    use hcs::dashboard::update::{preset_knobs, set};
     use hcs::dashboard::app::Control;
+    use hcs::dashboard::update::{preset_knobs, set};
     let c = Collision::default();
     let mut k = preset_knobs(0, &c, 1.0);
     set(&mut k, &c, Control::Xi, xi).unwrap();
@@ -405,13 +429,29 @@ fn figure_scenes_follow_the_sliders() {
     app.open_scene(Scene::Distribution, None);
     let d = save::scene_data(&app);
     let last = d.panels[0].curves.last().unwrap();
-    assert_eq!(param(last, "delta"), d.delta, "P*_s at the current δ is added");
+    assert_eq!(
+        param(last, "delta"),
+        d.delta,
+        "P*_s at the current δ is added"
+    );
     app.open_scene(Scene::Figure, Some(6));
     let d = save::scene_data(&app);
     assert_eq!(d.scene, "fig6");
     let now = d.panels[0].now.as_ref().unwrap();
-    assert_eq!(now.x, st(1.2, 1e-2).phi, "the minimum of Φ at the current ξ*, h");
-    let live = figures::live(6, &Live { xi: 1.2, h: 1e-2, phi0: 1.0 }).unwrap();
+    assert_eq!(
+        now.x,
+        st(1.2, 1e-2).phi,
+        "the minimum of Φ at the current ξ*, h"
+    );
+    let live = figures::live(
+        6,
+        &Live {
+            xi: 1.2,
+            h: 1e-2,
+            phi0: 1.0,
+        },
+    )
+    .unwrap();
     assert_eq!(d.panels, live.panels);
 }
 
@@ -467,8 +507,12 @@ fn bad_input_exits_2_with_a_message() {
         &["figure", "1", "--format", "xml"],
         &["export", "--scene", "nope", "--format", "json"],
         &["export", "--scene", "fig13", "--format", "csv"],
-        &["export", "--scene", "kinetic", "--format", "csv", "--xi", "-1"],
-        &["export", "--scene", "kinetic", "--format", "csv", "--h", "1"],
+        &[
+            "export", "--scene", "kinetic", "--format", "csv", "--xi", "-1",
+        ],
+        &[
+            "export", "--scene", "kinetic", "--format", "csv", "--h", "1",
+        ],
         &["export", "--scene", "kinetic"],
     ] {
         let out = hcs(args);
@@ -483,8 +527,14 @@ fn export_writes_every_scene() {
     let names = hcs::commands::export::scene_names();
     assert_eq!(names.len(), 5 + 12);
     for name in &names {
-        let out = hcs(&["export", "--scene", name, "--format", "json", "--xi", "1.1", "--h", "1e-3"]);
-        assert!(out.status.success(), "{name}: {}", String::from_utf8_lossy(&out.stderr));
+        let out = hcs(&[
+            "export", "--scene", name, "--format", "json", "--xi", "1.1", "--h", "1e-3",
+        ]);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         let v: Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(v["scene"], name.as_str());
         assert_eq!((v["xi"].as_f64(), v["h"].as_f64()), (Some(1.1), Some(1e-3)));

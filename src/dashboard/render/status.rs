@@ -17,19 +17,39 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
         th.style("title")
             .add_modifier(Modifier::BOLD | Modifier::REVERSED),
     )];
-    if area.width >= 100 {
-        spans.push(Span::styled(
-            " heavy impurity in a cooling granular fluid ",
-            th.style("muted"),
-        ));
+    const SUBTITLE: &str = " heavy impurity in a cooling granular fluid ";
+    let right = format!(" theme {}  ? help ", app.themes[app.theme_index].name);
+    let list: usize = Scene::ALL
+        .iter()
+        .enumerate()
+        .map(|(i, s)| format!(" {} {} ", i + 1, s.title()).chars().count())
+        .sum();
+    // What the scene list may use: the width less " hcs ", the page hint and the right text.
+    let room = usize::from(area.width)
+        .saturating_sub(5 + pages.map_or(0, |p| p.chars().count()) + right.chars().count());
+    if area.width >= 100 && list + SUBTITLE.len() <= room {
+        spans.push(Span::styled(SUBTITLE, th.style("muted")));
     }
-    for (i, s) in Scene::ALL.iter().enumerate() {
-        let style = if *s == app.scene {
-            th.style("focus").add_modifier(Modifier::BOLD)
-        } else {
-            th.style("muted")
-        };
-        spans.push(Span::styled(format!(" {} {} ", i + 1, s.title()), style));
+    if list <= room {
+        for (i, s) in Scene::ALL.iter().enumerate() {
+            let style = if *s == app.scene {
+                th.style("focus").add_modifier(Modifier::BOLD)
+            } else {
+                th.style("muted")
+            };
+            spans.push(Span::styled(format!(" {} {} ", i + 1, s.title()), style));
+        }
+    } else {
+        // Too narrow for every scene: the current one, as "number/count name".
+        spans.push(Span::styled(
+            format!(
+                " {}/{} {} ",
+                app.scene.index() + 1,
+                Scene::ALL.len(),
+                app.scene.title()
+            ),
+            th.style("focus").add_modifier(Modifier::BOLD),
+        ));
     }
     if let Some(p) = pages {
         spans.push(Span::styled(
@@ -37,10 +57,10 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
             th.style("focus").add_modifier(Modifier::REVERSED),
         ));
     }
+    let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
     buf.set_line(area.x, area.y, &Line::from(spans), area.width);
-    let right = format!(" theme {}  ? help ", app.themes[app.theme_index].name);
     let w = right.chars().count() as u16;
-    if area.width > w + 60 {
+    if usize::from(area.width) >= used + usize::from(w) {
         buf.set_string(area.right() - w, area.y, right, th.style("muted"));
     }
 }
