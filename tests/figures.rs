@@ -545,3 +545,14 @@ fn export_writes_every_scene() {
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(text.starts_with(table::HEADER));
 }
+
+#[test]
+fn new_scenes_in_the_dashboard() {
+    for (i, scene) in Scene::ALL.iter().enumerate().skip(1) {
+        let mut app = app_at(1.1, 1e-3);
+        app.open_scene(*scene, Some(2));
+        app.poll_background(true);
+        let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+        insta::assert_snapshot!(format!("scene_{}_{}_120x40", i + 1, scene.title()), text);
+    }
+}

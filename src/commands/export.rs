@@ -70,6 +70,7 @@ pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
         MarkerKind::Braille,
     );
     app.open_scene(scene, figure);
+    app.poll_background(true);
     let data = scene_data(&app);
     Ok(match args.format {
         Format::Csv => table::csv(&data.scene, &data.panels),

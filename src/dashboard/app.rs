@@ -194,6 +194,13 @@ impl App {
         self.scenes[i].refresh(&self.knobs, &self.shared, self.inverse_tau);
     }
 
+    /// Takes in the current scene's finished background work (`wait`: blocks until done);
+    /// returns whether a redraw is needed.
+    pub fn poll_background(&mut self, wait: bool) -> bool {
+        let i = self.scene.index();
+        self.scenes[i].poll(wait)
+    }
+
     /// Switches to `scene`; for the figure scene, to Fig. `figure` when given.
     pub fn open_scene(&mut self, scene: Scene, figure: Option<u8>) {
         if let Some(n) = figure {

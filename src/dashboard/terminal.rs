@@ -95,6 +95,7 @@ fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, stop: &AtomicBool) 
                 }
             }
         }
+        dirty |= app.poll_background(false);
     }
     Ok(())
 }

@@ -38,6 +38,8 @@ pub fn keys(ctx: &Ctx) -> Vec<(&'static str, String)> {
         ("i", format!("{} or {}", g.tau, g.inv_tau)),
         ("c", "page charts".into()),
         ("1-9", "scene".into()),
+        ("g T", "gallery of the figures; tour".into()),
+        ("s", "save scene data and snapshot".into()),
         ("mouse", "click, drag, wheel".into()),
         ("?", "this help".into()),
         ("q Ctrl-C", "quit; Esc closes".into()),

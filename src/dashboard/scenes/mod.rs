@@ -5,6 +5,7 @@
 //! variant, listed in [`Scene::ALL`], built in [`Scene::build`]); the number keys select
 //! scenes in the order of [`Scene::ALL`].
 
+pub mod distribution;
 pub mod explorer;
 pub mod figures;
 
@@ -30,6 +31,11 @@ pub trait SceneView {
     fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel>;
     /// For a scene that shows one figure of the gallery: show Fig. `figure` instead.
     fn select(&mut self, _figure: u8) {}
+    /// Takes in what a background computation finished (`wait`: blocks until it has);
+    /// returns whether anything changed (a redraw is needed).
+    fn poll(&mut self, _wait: bool) -> bool {
+        false
+    }
 }
 
 /// The scenes, selected with the number keys.
@@ -84,7 +90,7 @@ impl Scene {
             Scene::Kinetic => Box::new(figures::FigureScene::new(&[8, 10])),
             Scene::Deterministic => Box::new(figures::FigureScene::new(&[9])),
             Scene::Critical => Box::new(figures::FigureScene::new(&[11])),
-            Scene::Distribution => Box::new(figures::FigureScene::new(&[12])),
+            Scene::Distribution => Box::new(distribution::Distribution::default()),
             Scene::Figure => Box::new(figures::FigureScene::new(&[1])),
         }
     }

@@ -1,0 +1,247 @@
+//! The distribution scene: P*_s(x) at the current δ beside the paper's δ (Fig. 12), and the
+//! Fokker–Planck equation (3.4) relaxing from a Maxwellian of mean φ0 towards P_s, with the
+//! impurity's velocity distribution f0(v0) (3.3).
+//!
+//! The Fokker–Planck solution is computed on a worker thread (std::thread, one per parameter
+//! change; the result comes back over a channel), so input never waits for it; a result for
+//! parameters that have since changed is dropped. Only this scene starts it, and only while it
+//! is shown (the dashboard refreshes the current scene alone).
+
+use super::SceneView;
+use super::figures::FigureScene;
+use crate::dashboard::app::Knobs;
+use crate::dashboard::model::{Deps, Shared};
+use crate::dashboard::render::Ctx;
+use crate::dashboard::render::plot::{Scale, Stroke, nice_ceil};
+use crate::figures::{AxisSpec, Curve, Panel, draw, linear, nice_bounds, short};
+use hcs_model::fokker_planck::{FokkerPlanck, Initial};
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
+
+/// Cells of the Fokker–Planck grid: λ1 within ~1e-2 relative, curves smooth at 400 columns.
+pub const CELLS: usize = 300;
+/// Output times in units of the relaxation time 1/λ1 (0: the initial Maxwellian).
+pub const TIMES: [f64; 5] = [0.0, 0.1, 0.3, 1.0, 3.0];
+/// Strokes of the output times, from the start to the latest.
+const STROKES: [Stroke; 5] = [
+    Stroke::Dotted,
+    Stroke::DashDotDot,
+    Stroke::DashDot,
+    Stroke::Dashed,
+    Stroke::Solid,
+];
+/// The relaxation depends on every knob: ξ*, h and the starting mean φ0.
+const DEPS: Deps = Deps {
+    xi: true,
+    h: true,
+    phi0: true,
+};
+
+/// The Fokker–Planck panels for one (ξ*, h, φ0), or why there are none.
+pub type Relaxation = Result<Vec<Panel>, String>;
+
+/// P(φ, s) and f0(v0) at the times [`TIMES`]/λ1 from a Maxwellian of mean `phi0`, with the
+/// stationary state.
+///
+/// # Errors
+/// A message at h = 0 (no noise: (3.4) is deterministic there, Fig. 9).
+pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
+    let start = Initial::Maxwellian(phi0);
+    let (lo, hi) = start.support();
+    let fp = FokkerPlanck::covering(xi, h, CELLS, lo, hi).map_err(|_| {
+        "h = 0: no noise, the distribution stays sharp (see the deterministic scene)".to_string()
+    })?;
+    let rate = fp.relaxation_rate();
+    let times: Vec<f64> = TIMES.iter().map(|c| c / rate).collect();
+    let snaps = fp.evolve(&start, &times);
+    let st = fp.stationary();
+    let phi = &st.phi;
+    let mut energy = Vec::new();
+    let mut velocity = Vec::new();
+    let mut add = |label: String, density: &[f64], stroke: Stroke, params: &[(&str, f64)]| {
+        let params: Vec<(String, f64)> = params.iter().map(|(k, v)| ((*k).into(), *v)).collect();
+        energy.push(Curve {
+            label: label.clone(),
+            params: params.clone(),
+            stroke,
+            points: phi.iter().zip(density).map(|(&p, &d)| [p, p * d]).collect(),
+        });
+        // (3.3) with ⟨v²⟩ = 1: f0(v0) = P(φ)/(2π φ^½) at v0 = φ^½.
+        velocity.push(Curve {
+            label,
+            params,
+            stroke,
+            points: phi
+                .iter()
+                .zip(density)
+                .map(|(&p, &d)| [p.sqrt(), d / (std::f64::consts::TAU * p.sqrt())])
+                .collect(),
+        });
+    };
+    for ((snap, &c), &stroke) in snaps.iter().zip(&TIMES).zip(&STROKES) {
+        add(
+            format!("s = {}/λ1", short(c)),
+            &snap.density,
+            stroke,
+            &[("s", snap.s)],
+        );
+    }
+    add(
+        "P_s".into(),
+        &st.density,
+        Stroke::Solid,
+        &[("s", f64::INFINITY)],
+    );
+    // The φ range that holds the mass: where φP exceeds 1e-3 of its largest value.
+    let peak = energy
+        .iter()
+        .flat_map(|c| &c.points)
+        .map(|p| p[1])
+        .fold(0.0, f64::max);
+    let held = || {
+        energy
+            .iter()
+            .flat_map(|c| &c.points)
+            .filter(|p| p[1] > 1e-3 * peak)
+    };
+    let lo = held().map(|p| p[0]).fold(f64::INFINITY, f64::min);
+    let hi = held().map(|p| p[0]).fold(0.0, f64::max);
+    let x = AxisSpec {
+        label: "φ".into(),
+        scale: Scale::Log,
+        bounds: [
+            10f64.powf(lo.log10().floor()),
+            10f64.powf(hi.log10().ceil()),
+        ],
+    };
+    let v_max = nice_ceil(hi.sqrt());
+    for c in &mut velocity {
+        c.points.retain(|p| p[0] <= v_max);
+    }
+    let title = format!("φP(φ, s) from φ0 = {}, λ1 = {}", short(phi0), short(rate));
+    Ok(vec![
+        Panel {
+            title,
+            y: linear("φP", nice_bounds(&energy)),
+            x,
+            curves: energy,
+            marks: Vec::new(),
+            now: None,
+        },
+        Panel {
+            title: "impurity velocity distribution f0(v0)".into(),
+            y: linear("f0", nice_bounds(&velocity)),
+            x: linear("v0", [0.0, v_max]),
+            curves: velocity,
+            marks: Vec::new(),
+            now: None,
+        },
+    ])
+}
+
+/// Fig. 12 at the current δ and the Fokker–Planck relaxation.
+pub struct Distribution {
+    figure: FigureScene,
+    /// The knobs of the relaxation asked for last.
+    key: Option<[u64; 3]>,
+    pending: Option<Receiver<Relaxation>>,
+    /// The last relaxation received, for the knobs `key` once `pending` is `None`.
+    result: Option<Relaxation>,
+    computes: u64,
+}
+
+impl Default for Distribution {
+    fn default() -> Self {
+        Self {
+            figure: FigureScene::new(&[12]),
+            key: None,
+            pending: None,
+            result: None,
+            computes: 0,
+        }
+    }
+}
+
+impl Distribution {
+    /// The Fokker–Planck panels: the result, or a placeholder saying why there is none yet.
+    fn fp_panels(&self) -> Vec<Panel> {
+        let placeholder = |title: String| Panel {
+            title,
+            x: linear("φ", [0.0, 1.0]),
+            y: linear("φP", [0.0, 1.0]),
+            curves: Vec::new(),
+            marks: Vec::new(),
+            now: None,
+        };
+        match (&self.result, &self.pending) {
+            (Some(Ok(p)), None) => p.clone(),
+            (Some(Err(e)), None) => vec![placeholder(e.clone())],
+            _ => vec![placeholder("Fokker-Planck: computing...".into())],
+        }
+    }
+}
+
+impl SceneView for Distribution {
+    fn refresh(&mut self, k: &Knobs, shared: &Shared, inverse_tau: bool) {
+        self.figure.refresh(k, shared, inverse_tau);
+        let key = DEPS.key(k);
+        if self.key == Some(key) {
+            return;
+        }
+        self.key = Some(key);
+        let (tx, rx) = channel();
+        let (xi, h, phi0) = (k.xi, k.h, k.phi0);
+        // A send to a receiver dropped by a newer request fails: that result is discarded.
+        std::thread::spawn(move || tx.send(relaxation(xi, h, phi0)));
+        self.pending = Some(rx);
+        self.computes += 1;
+    }
+
+    fn poll(&mut self, wait: bool) -> bool {
+        let Some(rx) = &self.pending else {
+            return false;
+        };
+        let got = if wait {
+            rx.recv().map_err(|_| TryRecvError::Disconnected)
+        } else {
+            rx.try_recv()
+        };
+        match got {
+            Ok(r) => {
+                self.result = Some(r);
+                self.pending = None;
+                true
+            }
+            Err(TryRecvError::Empty) => false,
+            Err(TryRecvError::Disconnected) => {
+                self.result = Some(Err("Fokker-Planck: the worker stopped".into()));
+                self.pending = None;
+                true
+            }
+        }
+    }
+
+    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
+        let mut panels = self.figure.data(ctx);
+        panels.extend(self.fp_panels());
+        let list: Vec<&Panel> = panels.iter().collect();
+        draw::panels(&list, area, buf, ctx, page);
+    }
+
+    fn charts(&self) -> usize {
+        3
+    }
+
+    fn computes(&self) -> Vec<(&'static str, u64)> {
+        let mut c = self.figure.computes();
+        c.push(("fokker-planck", self.computes));
+        c
+    }
+
+    fn data(&self, ctx: &Ctx) -> Vec<Panel> {
+        let mut panels = self.figure.data(ctx);
+        panels.extend(self.fp_panels());
+        panels
+    }
+}
