@@ -556,3 +556,98 @@ fn new_scenes_in_the_dashboard() {
         insta::assert_snapshot!(format!("scene_{}_{}_120x40", i + 1, scene.title()), text);
     }
 }
+
+fn press(app: &mut App, code: ratatui::crossterm::event::KeyCode) {
+    use ratatui::crossterm::event::{Event, KeyEvent, KeyModifiers};
+    let mods = match code {
+        ratatui::crossterm::event::KeyCode::Char(c) if c.is_ascii_uppercase() => {
+            KeyModifiers::SHIFT
+        }
+        _ => KeyModifiers::NONE,
+    };
+    hcs::dashboard::input::handle(app, &Event::Key(KeyEvent::new(code, mods)));
+}
+
+#[test]
+fn gallery_opens_figures_and_the_tour_steps_through_them() {
+    use hcs::dashboard::gallery::Mode;
+    use ratatui::crossterm::event::KeyCode as K;
+    let mut app = app_at(0.9, 1e-2);
+    press(&mut app, K::Char('g'));
+    assert_eq!(
+        app.gallery.map(|g| (g.mode, g.selected)),
+        Some((Mode::Browse, 1))
+    );
+    let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+    assert!(text.contains("Fig.  1  Order parameter"), "{text}");
+    insta::assert_snapshot!("gallery_120x40", text);
+    press(&mut app, K::Up);
+    assert_eq!(app.gallery.unwrap().selected, 12, "wraps");
+    press(&mut app, K::Down);
+    press(&mut app, K::Down);
+    press(&mut app, K::Enter);
+    assert!(app.gallery.is_none());
+    assert_eq!((app.scene, app.figure), (Scene::Figure, 2));
+    assert_eq!(save::scene_data(&app).scene, "fig2");
+    // The sliders move the figure: h adds its ξ0* curve and the intercept.
+    press(&mut app, K::Tab);
+    press(&mut app, K::Left);
+    let d = save::scene_data(&app);
+    assert!(
+        d.panels[0]
+            .curves
+            .iter()
+            .any(|c| c.label.starts_with("now h"))
+    );
+    assert!(d.panels[0].now.is_some());
+    // Keys of the dashboard do nothing while the gallery is open; Esc closes it.
+    press(&mut app, K::Char('g'));
+    let knobs = app.knobs;
+    press(&mut app, K::Char('r'));
+    assert_eq!(app.knobs, knobs);
+    press(&mut app, K::Esc);
+    assert!(app.gallery.is_none() && !app.quit);
+    press(&mut app, K::Char('T'));
+    assert_eq!(app.gallery.map(|g| g.mode), Some(Mode::Tour));
+    press(&mut app, K::Right);
+    assert_eq!(app.figure, 3);
+    let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+    assert!(
+        text.contains("Fig. 3 of 12") && text.contains("equipartition"),
+        "{text}"
+    );
+    insta::assert_snapshot!("tour_fig3_120x40", text);
+    press(&mut app, K::Left);
+    press(&mut app, K::Left);
+    assert_eq!(app.figure, 1);
+    press(&mut app, K::Esc);
+    assert!(app.gallery.is_none());
+    assert_eq!(
+        app.scene,
+        Scene::Figure,
+        "the tour leaves its figure on screen"
+    );
+}
+
+#[test]
+fn s_saves_into_the_working_directory() {
+    // The key, with the save directory (the working directory) pointed at a temp dir: the
+    // status line names the new files, and a second save takes the next number.
+    let dir = temp_dir("key");
+    let mut app = app_at(1.1, 1e-2);
+    app.save_dir = dir.clone();
+    app.open_scene(Scene::Critical, None);
+    press(&mut app, ratatui::crossterm::event::KeyCode::Char('s'));
+    press(&mut app, ratatui::crossterm::event::KeyCode::Char('s'));
+    let (msg, _) = app.message.clone().unwrap();
+    assert!(
+        msg.contains("hcs-critical-002.json") && msg.contains("hcs-critical-002.txt"),
+        "{msg}"
+    );
+    for f in ["001.json", "001.txt", "002.json", "002.txt"] {
+        assert!(dir.join(format!("hcs-critical-{f}")).exists(), "{f}");
+    }
+    let txt = std::fs::read_to_string(dir.join("hcs-critical-001.txt")).unwrap();
+    assert!(txt.contains("η̄_s and Δη_s versus δ"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

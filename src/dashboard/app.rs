@@ -124,6 +124,8 @@ pub struct App {
     pub dragging: Option<Control>,
     /// The figure the figure scene shows (1 … 12), chosen in the gallery.
     pub figure: u8,
+    /// Where `s` saves (the working directory unless a test says otherwise).
+    pub save_dir: std::path::PathBuf,
     /// The gallery or tour (`g`, `T`) when open.
     pub gallery: Option<super::gallery::Gallery>,
     pub quit: bool,
@@ -164,6 +166,7 @@ impl App {
             size: (0, 0),
             dragging: None,
             figure: 1,
+            save_dir: std::path::PathBuf::from("."),
             gallery: None,
             quit: false,
         };

@@ -368,7 +368,7 @@ pub fn update(app: &mut App, action: Action) -> bool {
     true
 }
 
-/// Saves the current scene into the working directory and says where.
+/// Saves the current scene into `app.save_dir` (the working directory) and says where.
 fn save(app: &mut App) {
     let (w, h) = if app.size.0 > 0 && app.size.1 > 0 {
         app.size
@@ -376,7 +376,7 @@ fn save(app: &mut App) {
         (120, 40)
     };
     let frame = crate::snapshot::plain(&crate::snapshot::frame(app, w, h));
-    match super::save::save(app, &frame, std::path::Path::new(".")) {
+    match super::save::save(app, &frame, &app.save_dir) {
         Ok((j, t)) => app.say(
             format!("saved {} and {}", j.display(), t.display()),
             Tone::Info,
