@@ -1,5 +1,6 @@
 //! The headless commands: each prints JSON (or text) on stdout for scripts and tests.
 
+pub mod critical;
 pub mod eval;
 pub mod export;
 pub mod figure;
