@@ -103,12 +103,8 @@ pub fn main() -> ExitCode {
                 .map(trim_newline)
                 .map_err(usage)
         }
-        Some(Command::Figure(args)) => commands::figure::run(args)
-            .map(trim_newline)
-            .map_err(usage),
-        Some(Command::Export(args)) => commands::export::run(args)
-            .map(trim_newline)
-            .map_err(usage),
+        Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
+        Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(()) => return ExitCode::SUCCESS,
