@@ -162,7 +162,7 @@ fn xi_line(xi: f64, label: String) -> Curve {
 }
 
 fn fig2() -> Figure {
-    let phis = linspace(FIG2_PHI[0], FIG2_PHI[1], SAMPLES);
+    let phis = phi_grid_fig2();
     let mut curves: Vec<Curve> = HS
         .iter()
         .map(|&(h, stroke)| xi0_curve(h, stroke, &phis, format!("ξ0*, h = {}", short(h))))

@@ -37,8 +37,9 @@ pub const TEXTS: [Text; 12] = [
     Text {
         title: "φ_s and ε0/ε versus h at fixed α",
         caption: "Ratio of mean square velocities, φ_s, and of mean kinetic energies, ε0/ε, \
-                  as functions of the mass ratio parameter h for α = 1, 0.95, and 0.99 \
-                  (α0 = 1, σ = σ0, g = g0 = 1; α = 1 dotted: equipartition).",
+                  as functions of the mass ratio parameter h for α = 1, 0.95, and 0.99. \
+                  [Sec. II: α0 = 1, σ = σ0, g = g0 = 1; the dotted lines for α = 1 are \
+                  equipartition.]",
         explanation: "At a fixed restitution α < 1 the control parameter ξ* grows as 1/h, so a \
                       light enough mass ratio always reaches the ordered phase: φ_s ~ h⁻² and \
                       ε0/ε ~ h⁻³, a sharp break from equipartition (α = 1: φ_s = h/(1 − h), \
