@@ -651,3 +651,36 @@ fn s_saves_into_the_working_directory() {
     assert!(txt.contains("η̄_s and Δη_s versus δ"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn only_the_distribution_scene_runs_the_fokker_planck_solver() {
+    use hcs::dashboard::update::{Action, update};
+    let mut app = app_at(0.9, 1e-2);
+    for s in 0..Scene::ALL.len() {
+        if Scene::ALL[s] != Scene::Distribution {
+            update(&mut app, Action::Scene(s));
+            update(
+                &mut app,
+                Action::Step {
+                    dir: 1,
+                    coarse: false,
+                },
+            );
+        }
+    }
+    let fp = |app: &App| {
+        app.scenes[Scene::Distribution.index()]
+            .computes()
+            .into_iter()
+            .find(|(n, _)| *n == "fokker-planck")
+            .unwrap()
+            .1
+    };
+    assert_eq!(fp(&app), 0);
+    app.open_scene(Scene::Distribution, None);
+    assert_eq!(fp(&app), 1);
+    app.refresh();
+    assert_eq!(fp(&app), 1, "unchanged knobs: no new computation");
+    assert!(app.poll_background(true));
+    assert!(!app.poll_background(false), "nothing more to take in");
+}

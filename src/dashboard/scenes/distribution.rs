@@ -19,8 +19,9 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-/// Cells of the Fokker–Planck grid: λ1 within ~1e-2 relative, curves smooth at 400 columns.
-pub const CELLS: usize = 300;
+/// Cells of the Fokker–Planck grid: the solver's default (λ1 within ~3e-3 relative of the
+/// continuum value, mean and width to 1e-13), ample for curves on a 400-column terminal.
+pub const CELLS: usize = hcs_model::fokker_planck::DEFAULT_CELLS;
 /// Output times in units of the relaxation time 1/λ1 (0: the initial Maxwellian).
 pub const TIMES: [f64; 5] = [0.0, 0.1, 0.3, 1.0, 3.0];
 /// Strokes of the output times, from the start to the latest.
@@ -243,5 +244,55 @@ impl SceneView for Distribution {
         let mut panels = self.figure.data(ctx);
         panels.extend(self.fp_panels());
         panels
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ∫ over ln φ by the trapezoid rule (the grid is uniform in ln φ).
+    fn integral_ln(points: &[[f64; 2]]) -> f64 {
+        points
+            .windows(2)
+            .map(|w| 0.5 * (w[1][0] / w[0][0]).ln() * (w[0][1] + w[1][1]))
+            .sum()
+    }
+
+    #[test]
+    fn relaxation_starts_maxwellian_and_ends_at_the_stationary_state() {
+        let panels = relaxation(0.9, 1e-2, 1.0).unwrap();
+        let energy = &panels[0].curves;
+        assert_eq!(energy.len(), TIMES.len() + 1);
+        // Every curve is a probability density in φ: φP integrates to 1 over ln φ (the grid's
+        // own normalisation is a midpoint sum; the trapezoid differs by O(Δx²)).
+        for c in energy {
+            assert!((integral_ln(&c.points) - 1.0).abs() < 1e-3, "{}", c.label);
+        }
+        // The mean moves from φ0 = 1 to the stationary mean, which the last curve has reached
+        // (3 relaxation times: within e^-3 of the way).
+        let mean = |c: &Curve| {
+            integral_ln(
+                &c.points
+                    .iter()
+                    .map(|p| [p[0], p[0] * p[1]])
+                    .collect::<Vec<_>>(),
+            )
+        };
+        let (m0, m_end, m_s) = (mean(&energy[0]), mean(&energy[4]), mean(&energy[5]));
+        assert!((m0 - 1.0).abs() < 1e-3, "{m0}");
+        assert!(
+            (m_end - m_s).abs() < 0.06 * (m0 - m_s).abs(),
+            "{m_end} {m_s}"
+        );
+        // f0 is P(φ)/(2π φ^½) at v0 = φ^½ (3.3).
+        let (e, v) = (&energy[5].points[100], &panels[1].curves[5].points[100]);
+        assert_eq!(v[0], e[0].sqrt());
+        assert!((v[1] - e[1] / e[0] / (std::f64::consts::TAU * v[0])).abs() <= 1e-14 * v[1]);
+    }
+
+    #[test]
+    fn no_relaxation_without_noise() {
+        assert!(relaxation(0.9, 0.0, 1.0).is_err());
     }
 }
