@@ -173,12 +173,17 @@ pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .into_iter()
         .map(|d| {
             if d.fract() == 0.0 {
-                format!("1e{d}").parse().unwrap_or_else(|_| 10f64.powf(d))
+                decade(d as i32)
             } else {
                 10f64.powf(d)
             }
         })
         .collect()
+}
+
+/// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off).
+pub fn decade(e: i32) -> f64 {
+    format!("1e{e}").parse().unwrap_or_else(|_| 10f64.powi(e))
 }
 
 /// A curve of `f` over the samples `xs`. A value that is not finite (ξ0* = −∞ at φ = 0, the
@@ -218,7 +223,7 @@ pub fn log(label: &str, lo: i32, hi: i32) -> AxisSpec {
     AxisSpec {
         label: label.into(),
         scale: Scale::Log,
-        bounds: [10f64.powi(lo), 10f64.powi(hi)],
+        bounds: [decade(lo), decade(hi)],
     }
 }
 
@@ -247,7 +252,7 @@ pub fn log_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>, decades: f64)
         .flat_map(|c| &c.points)
         .filter(|p| p[1] > 0.0)
         .map(|p| p[1].log10());
-    decade_bounds(logs, decades).map(|e| 10f64.powf(e))
+    decade_bounds(logs, decades).map(|e| decade(e as i32))
 }
 
 /// A parameter value for a label: `0.9`, `1e-3`, `-inf`.

@@ -13,7 +13,7 @@ use crate::dashboard::app::Knobs;
 use crate::dashboard::model::{Deps, Shared};
 use crate::dashboard::render::Ctx;
 use crate::dashboard::render::plot::{Scale, Stroke, nice_ceil};
-use crate::figures::{AxisSpec, Curve, Panel, draw, linear, nice_bounds, short};
+use crate::figures::{self, AxisSpec, Curve, Panel, draw, linear, nice_bounds, short};
 use hcs_model::fokker_planck::{FokkerPlanck, Initial};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -112,8 +112,8 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
         label: "φ".into(),
         scale: Scale::Log,
         bounds: [
-            10f64.powf(lo.log10().floor()),
-            10f64.powf(hi.log10().ceil()),
+            figures::decade(lo.log10().floor() as i32),
+            figures::decade(hi.log10().ceil() as i32),
         ],
     };
     let v_max = nice_ceil(hi.sqrt());
