@@ -161,8 +161,9 @@ pub fn snapshot(
 /// Plain `hcs` on a terminal: runs the dashboard, then saves the settings.
 ///
 /// # Errors
-/// A [`UsageError`] for bad parameters, or one carrying a terminal I/O error.
-pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), UsageError> {
+/// (exit code, message): 2 for bad parameters, 1 for a terminal I/O error (the terminal is
+/// restored before either is returned).
+pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)> {
     let path = config_path(args);
     let (saved, store, msg) = match path {
         Some(p) => {
@@ -175,7 +176,7 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), UsageError> {
             Some("no config directory; settings are not saved".into()),
         ),
     };
-    let (mut app, msgs) = build(inputs, args, &saved, true)?;
+    let (mut app, msgs) = build(inputs, args, &saved, true).map_err(|e| (2, e.0))?;
     if let Some(m) = msg.iter().chain(&msgs).next_back() {
         app.say(m.clone(), Tone::Warning);
     }
@@ -184,7 +185,7 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), UsageError> {
     for m in msg.iter().chain(&msgs) {
         eprintln!("warning: {m}");
     }
-    outcome.map_err(|e| UsageError(format!("terminal: {e}")))?;
+    outcome.map_err(|e| (1, format!("terminal: {e}")))?;
     if !args.no_save
         && let Some(store) = store
         && let Err(e) = store.save(&settings_of(&app))
