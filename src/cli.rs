@@ -108,7 +108,7 @@ pub fn main() -> ExitCode {
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(()) => return ExitCode::SUCCESS,
-                Err(e) => Err(usage(e)),
+                Err(e) => Err(e),
             }
         }
         None => crate::dashboard::start::snapshot(&cli.params.inputs(), &cli.dash, None)
