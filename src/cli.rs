@@ -18,6 +18,8 @@ pub struct Cli {
     pub command: Option<Command>,
     #[command(flatten)]
     pub params: ParamArgs,
+    #[command(flatten)]
+    pub dash: crate::dashboard::DashArgs,
 }
 
 /// The commands.
@@ -34,6 +36,12 @@ pub enum Command {
     Mc(crate::monte_carlo::cli::McArgs),
     /// Speed against error for every computation and method, against the shipped references.
     Bench(BenchArgs),
+    /// Print the frame the dashboard would draw (plain text unless colour is asked for).
+    Snapshot(crate::dashboard::SnapshotArgs),
+    /// Draw the paper's Fig. N (1-12) as text, or write its plotted series as CSV or JSON.
+    Figure(commands::figure::FigureArgs),
+    /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
+    Export(commands::export::ExportArgs),
 }
 
 /// Arguments of `hcs bench`.
@@ -90,10 +98,22 @@ pub fn main() -> ExitCode {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
         }
         Some(Command::Bench(args)) => Ok(bench(args)),
-        None => Err((
-            2,
-            "the dashboard is not built yet; try `hcs eval --help`".into(),
-        )),
+        Some(Command::Snapshot(a)) => {
+            crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size)
+                .map(trim_newline)
+                .map_err(usage)
+        }
+        Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
+        Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
+        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
+            match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
+                Ok(()) => return ExitCode::SUCCESS,
+                Err(e) => Err(e),
+            }
+        }
+        None => crate::dashboard::start::snapshot(&cli.params.inputs(), &cli.dash, None)
+            .map(trim_newline)
+            .map_err(usage),
     };
     match outcome {
         Ok(text) => print(&text),
@@ -102,6 +122,14 @@ pub fn main() -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+/// A snapshot without its final newline (`print` adds one).
+fn trim_newline(mut s: String) -> String {
+    if s.ends_with('\n') {
+        s.pop();
+    }
+    s
 }
 
 /// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,

@@ -5,7 +5,12 @@ pub mod args;
 pub mod bench;
 pub mod cli;
 pub mod commands;
+pub mod config;
+pub mod dashboard;
+pub mod figures;
 pub mod monte_carlo;
+pub mod snapshot;
+pub mod theme;
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> std::process::ExitCode {

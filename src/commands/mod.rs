@@ -2,4 +2,6 @@
 
 pub mod critical;
 pub mod eval;
+pub mod export;
+pub mod figure;
 pub mod kinetic;
