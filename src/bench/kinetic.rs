@@ -28,14 +28,18 @@ fn n2_closed_form(phi: f64) -> f64 {
             / (96.0 * phi.powf(2.5))
 }
 
-/// Bisection on γ*(φ) = ξ* over [0, 2ξ*²] to a relative width of 1e-16: what one writes first.
+/// Bisection on γ*(φ) = ξ* over [0, 2ξ*²] down to adjacent doubles: what one writes first.
 fn phi_0s_bisection(xi: f64) -> f64 {
     if xi <= 1.0 {
         return 0.0;
     }
     let (mut lo, mut hi) = (0.0, 2.0 * xi * xi + 1.0);
-    while hi - lo > 1e-16 * hi {
+    loop {
         let mid = 0.5 * (lo + hi);
+        // A relative-width test alone never ends: adjacent doubles are 2.2e-16 apart.
+        if mid <= lo || mid >= hi {
+            break;
+        }
         if kinetic::gamma(mid) < xi {
             lo = mid;
         } else {
@@ -53,7 +57,10 @@ pub fn computations() -> Vec<Computation> {
     vec![
         Computation {
             name: "erf",
-            target: 2e-16,
+            // "A few ulp" (issue 4), as 2 ulp: the bench compares with the double nearest the
+            // 30-digit reference, which is itself up to ½ ulp off (the model's test compares with
+            // all 30 digits and finds ≤ 1.2e-16).
+            target: 2.0 * f64::EPSILON,
             cases: cases(&erf_rows, &["x"], "erf"),
             methods: vec![
                 Method::new(

@@ -7,6 +7,7 @@
 //! corners, and the median time per call. The report is a table and a log–log plot of error
 //! against time, one letter per method, so the fastest method meeting each target is obvious.
 
+mod critical;
 mod kinetic;
 mod maxent;
 mod plot;
@@ -98,6 +99,7 @@ impl Measurement {
 pub fn computations() -> Vec<Computation> {
     let mut all = maxent::computations();
     all.extend(kinetic::computations());
+    all.extend(critical::computations());
     all
 }
 

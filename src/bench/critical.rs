@@ -1,0 +1,137 @@
+//! The bench's entries for the critical domain and the Fokker–Planck solver (issue 4's targets),
+//! with the cases of assets/reference/{critical,fokker_planck}.json.
+
+use super::{Cases, Computation, Method, num, rows};
+use hcs_model::critical::{self, Method as Form};
+use hcs_model::fokker_planck::FokkerPlanck;
+use serde_json::Value;
+
+const CRITICAL: &str = include_str!("../../assets/reference/critical.json");
+const FOKKER_PLANCK: &str = include_str!("../../assets/reference/fokker_planck.json");
+
+/// The rows of one kind ("moments" or "pstar") with finite δ: the methods are compared where
+/// all of them apply (the ±∞ limits are closed forms).
+fn of_kind<'a>(rows: &'a [Value], kind: &'a str) -> impl Iterator<Item = &'a Value> {
+    rows.iter()
+        .filter(move |r| r["kind"] == kind && num(&r["delta"]).is_finite())
+}
+
+fn by_delta(rows: &[Value], output: &str) -> Cases {
+    let mut cases = Cases::default();
+    for r in of_kind(rows, "moments") {
+        cases.push(vec![num(&r["delta"])], num(&r[output]));
+    }
+    cases
+}
+
+/// The critical-domain and Fokker–Planck computations and their methods.
+pub fn computations() -> Vec<Computation> {
+    let rows = rows(CRITICAL);
+    let mut pstar = Cases::default();
+    for r in of_kind(&rows, "pstar") {
+        pstar.push(vec![num(&r["delta"]), num(&r["x"])], num(&r["p"]));
+    }
+    let fp_rows = super::rows(FOKKER_PLANCK);
+    let fp_mean = super::cases(&fp_rows, &["xi", "h"], "mean");
+    let grid = |cells: usize, used: bool, name: &'static str| {
+        Method::new(
+            name,
+            "finite volumes, Scharfetter–Gummel flux",
+            used,
+            move |x| {
+                FokkerPlanck::new(x[0], x[1], cells).map_or(f64::NAN, |fp| fp.stationary_mean())
+            },
+        )
+    };
+    vec![
+        Computation {
+            name: "η̄_s(δ)",
+            target: 1e-12,
+            cases: by_delta(&rows, "eta_s"),
+            methods: vec![
+                Method::new(
+                    "default",
+                    "series, continued fraction or quadrature by region",
+                    true,
+                    |x| critical::eta_s(x[0]),
+                ),
+                Method::new(
+                    "Bessel forms",
+                    "(n2–n4), scaled I_ν, K_ν; expansions",
+                    false,
+                    |x| critical::eta_s_with(Form::Bessel, x[0]),
+                ),
+                Method::new(
+                    "quadrature",
+                    "Gauss–Legendre moments of (n1)",
+                    false,
+                    |x| critical::eta_s_with(Form::Moments, x[0]),
+                ),
+            ],
+        },
+        Computation {
+            name: "Δη_s(δ)",
+            target: 1e-11,
+            cases: by_delta(&rows, "width"),
+            methods: vec![
+                Method::new("default", "never a difference of moments", true, |x| {
+                    critical::width(x[0])
+                }),
+                Method::new(
+                    "Bessel forms",
+                    "(n6) from the Bessel-form moments",
+                    false,
+                    |x| critical::width_with(Form::Bessel, x[0]),
+                ),
+                Method::new("quadrature", "centred second moment", false, |x| {
+                    critical::width_with(Form::Moments, x[0])
+                }),
+                Method::new(
+                    "(n6) by subtraction",
+                    "[(n1 + δη̄)/γ′ − η̄²]^½",
+                    false,
+                    |x| {
+                        let eta = critical::eta_s(x[0]);
+                        let gp = hcs_model::kinetic::GAMMA_PRIME_0;
+                        ((hcs_model::kinetic::N1_0 + x[0] * eta) / gp - eta * eta).sqrt()
+                    },
+                ),
+            ],
+        },
+        Computation {
+            name: "P*_s(x)",
+            target: 1e-10,
+            cases: pstar,
+            methods: vec![
+                Method::new("default", "normalised by the region's method", true, |x| {
+                    critical::p_star(x[0], x[1])
+                }),
+                Method::new(
+                    "Bessel forms",
+                    "normalisation from K_ν / I_ν",
+                    false,
+                    |x| critical::p_star_with(Form::Bessel, x[0], x[1]),
+                ),
+                Method::new(
+                    "quadrature",
+                    "normalisation by Gauss–Legendre",
+                    false,
+                    |x| critical::p_star_with(Form::Moments, x[0], x[1]),
+                ),
+            ],
+        },
+        Computation {
+            name: "Fokker–Planck mean φ̄_s",
+            target: 1e-6,
+            cases: fp_mean,
+            methods: vec![
+                grid(50, false, "50 cells"),
+                grid(100, false, "100 cells"),
+                grid(200, false, "200 cells"),
+                grid(hcs_model::fokker_planck::DEFAULT_CELLS, true, "400 cells"),
+                grid(800, false, "800 cells"),
+                grid(3200, false, "3200 cells"),
+            ],
+        },
+    ]
+}
