@@ -9,6 +9,8 @@
 //! - [`params`]: validated ξ*, h and the physical inputs that map onto them (2.3, 2.6).
 //! - [`quadrature`]: the shared Gauss–Legendre rule.
 //! - [`maxent`]: the maximum-entropy theory: φ_s, free energies, response functions (Sec. II).
+//! - [`relaxation`]: φ(s) from any φ0, Δφ(s) and the Lyapunov decay ΔΦ(s) (2.7, 2.24, 2.24b).
+//! - [`ode`]: the scalar Dormand–Prince 5(4) integrator with exact output times.
 //! - [`diffusion`]: ω_D, D*, D*(s) and the mean square displacement (Sec. IV).
 //! - [`kinetic`]: friction and noise of the maximum-entropy fluid (App. B).
 #![forbid(unsafe_code)]
@@ -16,7 +18,9 @@
 pub mod diffusion;
 pub mod kinetic;
 pub mod maxent;
+pub mod ode;
 pub mod params;
 pub mod quadrature;
+pub mod relaxation;
 
 pub use params::{Collision, Inputs, ParamError, Params, Resolved};

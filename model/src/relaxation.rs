@@ -1,0 +1,265 @@
+//! Relaxation to the homogeneous cooling state (paper Sec. II.C): the trajectory φ(s) of (2.7)
+//! from any φ0 ≥ 0, its distance Δφ(s) = φ(s) − φ_s from the stationary state, and the Lyapunov
+//! decay ΔΦ(s) = Φ(ξ*, h; φ(s)) − Φ(ξ*, h; φ_s) ≥ 0 (2.24b), exact down to the underflow limit.
+//!
+//! # The factored rate
+//!
+//! (2.7) is the Ginzburg–Landau flow (2.24) dφ/ds = −n̄(φ)(H(φ) − h), with H the equation of state
+//! (2.10), H(x) = x(√(1+x) − ξ*)/(1+x)^{3/2}, n̄ = (1+φ)^{3/2} and h = H(φ_s). With
+//! a = √(1+φ), b = √(1+φ_s) and the gap g = b − ξ* = h b³/φ_s ≥ 0, the difference factors exactly:
+//!
+//! ```text
+//! H(φ) − H(φ_s) = Δφ · N/((a+b) a³ b³),   N = (1−h) b³ φ + g (1 + ab),
+//! dΔφ/ds = −R(φ) Δφ,   R(φ) = N/((a+b) b³) = [(1−h) φ + (g/b³)(1 + ab)]/(a + b) ≥ 0.
+//! ```
+//!
+//! N is a sum of non-negative terms (no cancellation anywhere, the critical point and h → 1
+//! included), so R is accurate to a few ulp. R(φ_s) = 1/τ* (2.26); at h = 0, ξ* = 1 (g = 0,
+//! φ_s = 0) R = φ/(a+1) ≈ Δφ/2, hence the power law Δφ ≈ 2/s.
+//!
+//! # Integration variables
+//!
+//! Δφ never changes sign (R is finite), so ln|Δφ| obeys d ln|Δφ|/ds = −R. Its right-hand side
+//! tends to the constant 1/τ* as Δφ → 0, so the late relaxation is non-stiff and the steps grow
+//! without bound; an absolute tolerance on ln|Δφ| is a relative tolerance on Δφ, at every scale.
+//! When the impurity starts well below φ_s (φ0 < φ_s/2, e.g. at rest, φ0 = 0) φ itself is
+//! integrated first, dφ/ds = (φ_s − φ) R(φ), with a relative tolerance: φ may be many decades
+//! below φ_s (at h = 10⁻³⁰⁰ the escape from φ ≈ 0 is driven by h alone), where φ_s + Δφ would
+//! lose it. The switch to ln|Δφ| happens at the first step that reaches φ ≥ φ_s/2.
+//!
+//! Both use the scalar Dormand–Prince 5(4) integrator of [`crate::ode`], which ends a step on
+//! every requested time.
+//!
+//! # The Lyapunov decay
+//!
+//! ΔΦ = ∫_{φ_s}^{φ} (H(x) − h) dx = ∫ (x − φ_s) R(x)/a³ dx: a non-negative integrand, no
+//! subtraction. In w = ln((1+x)/(1+φ_s)), x − φ_s = b² expm1(w), dx = (1+x) dw and a = b e^{w/2}:
+//!
+//! ```text
+//! ΔΦ = ∫_0^W b² expm1(w) R(x(w)) / (b e^{w/2}) dw,   W = ln(1 + Δφ/b²).
+//! ```
+//!
+//! The integrand is analytic in the strip |Im w| < 2π (its only singularities are the zeros of
+//! a + b) whatever ξ*, h and Δφ, so 8-point Gauss–Legendre on panels of width ≤ 2 is accurate to
+//! ~1e-15 (Bernstein ellipse ρ ≈ 12.6), for Δφ of 10⁻¹⁵⁰ as for 10⁶; narrower panels need
+//! fewer nodes (3 once |W| ≤ 0.02).
+
+use std::sync::OnceLock;
+
+use serde::Serialize;
+
+use crate::maxent::Stationary;
+use crate::ode::{Dopri5, Outcome, Tolerance};
+use crate::quadrature::GaussLegendre;
+
+/// One point of a relaxation trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Point {
+    /// Time s (in collisions, 2.5).
+    pub s: f64,
+    /// φ(s) (2.7).
+    pub phi: f64,
+    /// Δφ(s) = φ(s) − φ_s, computed directly (not as a difference).
+    pub delta_phi: f64,
+    /// ΔΦ(s) = Φ(ξ*, h; φ(s)) − Φ(ξ*, h; φ_s) ≥ 0 (2.12, 2.24b).
+    pub delta_free_energy: f64,
+}
+
+/// Local tolerance on ln|Δφ| (absolute) and on φ (relative) per step. The global error after
+/// relaxing from Δφ ~ 1 to underflow stays below ~1e-10 relative (measured against the
+/// reference table); the accuracy target is 1e-8.
+const TOL_LOG: Tolerance = Tolerance {
+    atol: 1e-13,
+    rtol: 0.0,
+};
+const TOL_PHI: Tolerance = Tolerance {
+    atol: 0.0,
+    rtol: 1e-13,
+};
+
+/// The widest panel (in w) of the ΔΦ quadrature.
+const PANEL: f64 = 2.0;
+
+/// The ΔΦ quadrature rule for a panel of width `width` ≤ 2 in w, built once per size: the
+/// integrand is analytic for |Im w| < 2π, so an n-point rule errs by ~ρ^(−2n) with
+/// ρ ≈ (2π + √(4π² + width²/4))/(width/2); n = 8 at width 2 (ρ ≈ 12.6), 4 below 0.25 (ρ ≈ 100),
+/// 3 below 0.02 (ρ ≈ 1250): ≤ 1e-16 relative in each case.
+fn gauss_legendre(width: f64) -> &'static GaussLegendre {
+    static RULES: [OnceLock<GaussLegendre>; 3] =
+        [OnceLock::new(), OnceLock::new(), OnceLock::new()];
+    let (slot, n) = if width <= 0.02 {
+        (0, 3)
+    } else if width <= 0.25 {
+        (1, 4)
+    } else {
+        (2, 8)
+    };
+    RULES[slot].get_or_init(|| GaussLegendre::new(n))
+}
+
+/// The stationary quantities that enter the factored rate R(φ).
+#[derive(Debug, Clone, Copy)]
+struct Rate {
+    phi_s: f64,
+    /// b = √(1+φ_s).
+    b: f64,
+    /// 1 − h.
+    one_minus_h: f64,
+    /// g/b³ = h/φ_s (0 at h = 0).
+    g_over_b3: f64,
+}
+
+impl Rate {
+    fn new(st: &Stationary) -> Self {
+        let b = 1.0 + st.eps;
+        Self {
+            phi_s: st.phi,
+            b,
+            one_minus_h: 1.0 - st.h,
+            g_over_b3: st.gap / (b * b * b),
+        }
+    }
+
+    /// R(φ) = [(1−h)φ + (g/b³)(1 + ab)]/(a + b), a = √(1+φ): −d ln|Δφ|/ds at φ.
+    fn at(&self, phi: f64) -> f64 {
+        self.at_with(phi, (1.0 + phi).sqrt())
+    }
+
+    /// R(φ) given a = √(1+φ).
+    fn at_with(&self, phi: f64, a: f64) -> f64 {
+        (self.one_minus_h * phi + self.g_over_b3 * (1.0 + a * self.b)) / (a + self.b)
+    }
+
+    /// ΔΦ for Δφ = `delta` (see the module docs).
+    fn lyapunov(&self, delta: f64) -> f64 {
+        if delta == 0.0 {
+            return 0.0;
+        }
+        let b2 = self.b * self.b;
+        let big_w = (delta / b2).ln_1p();
+        let panels = (big_w.abs() / PANEL).ceil().max(1.0);
+        let width = big_w / panels;
+        let rule = gauss_legendre(width.abs());
+        // With u = expm1(w/2): e^{w/2} = 1 + u, expm1(w) = u(2 + u), a = b(1 + u).
+        let integrand = |w: f64| {
+            let u = (0.5 * w).exp_m1();
+            let e = u * (2.0 + u);
+            // x = φ_s + b² expm1(w), or b² e^w − 1 once x < φ_s/2, where that loses less.
+            let x = if e < -0.5 {
+                b2 * (1.0 + u) * (1.0 + u) - 1.0
+            } else {
+                self.phi_s + b2 * e
+            };
+            self.b * e * self.at_with(x.max(0.0), self.b * (1.0 + u)) / (1.0 + u)
+        };
+        let mut sum = 0.0;
+        for k in 0..panels as usize {
+            let w0 = width * k as f64;
+            sum += rule.integrate(w0, w0 + width, integrand);
+        }
+        sum.max(0.0)
+    }
+}
+
+/// ΔΦ = Φ(ξ*, h; φ) − Φ(ξ*, h; φ_s) ≥ 0 (2.12, 2.24b): the Lyapunov function of the relaxation,
+/// as the integral ∫_{φ_s}^{φ} (H(x) − h) dx of a non-negative integrand (module docs), never as a
+/// difference of free energies, so it has no noise floor.
+///
+/// Domain: finite φ ≥ 0 (the caller validates). Accuracy: ~1e-14 relative, given φ; for φ close
+/// to φ_s the difference φ − φ_s itself carries the rounding of φ (use [`trajectory`], which keeps
+/// Δφ separately, for late times).
+pub fn delta_free_energy(st: &Stationary, phi: f64) -> f64 {
+    Rate::new(st).lyapunov(phi - st.phi)
+}
+
+/// The relaxation (2.7) from φ(0) = `phi0` at each of `times`, in the order given (any order,
+/// duplicates allowed): φ(s), Δφ(s) = φ(s) − φ_s and ΔΦ(s) (2.24b).
+///
+/// Precondition (the caller validates): `phi0` finite and ≥ 0, every s finite and ≥ 0. Outside it
+/// nothing panics: a negative or NaN s is taken as 0, s = +∞ as the limit s → ∞.
+///
+/// Special trajectories: φ0 = φ_s gives Δφ ≡ 0 and ΔΦ ≡ 0. At h = 0 with ξ* > 1, φ = 0 is an
+/// unstable fixed point of (2.7) (dφ/ds = (ξ* − 1)φ + O(φ²)): from φ0 = 0 the impurity stays at
+/// rest forever, φ(s) = 0, Δφ = −φ_s, and any φ0 > 0 relaxes to φ_s.
+///
+/// Accuracy: Δφ(s) and ΔΦ(s) within 1e-10 relative for ξ* ∈ [0, 10⁶], h ∈ {0} ∪ [10⁻³⁰⁰, 1),
+/// φ0 ∈ [0, 10⁶], as long as ΔΦ(s) > 10⁻²⁸⁰ (below, Δφ is still relative-accurate until it
+/// underflows), including the power law Δφ ≈ 2/s at h = 0, ξ* = 1 (measured against
+/// assets/reference/relaxation.json). If φ0 is within a relative 1e-8 of φ_s, Δφ(0) = φ0 − φ_s
+/// inherits the rounding of φ_s (~1e-16 relative) amplified by φ_s/|Δφ(0)|.
+///
+/// Cost: one Dormand–Prince step per requested time at least, plus ~10 steps per e-fold of the
+/// transient; ΔΦ costs 8 evaluations of R per point for |ln(1 + Δφ/(1+φ_s))| ≤ 2.
+pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
+    let rate = Rate::new(st);
+    let phi_s = st.phi;
+    let clean = |s: f64| if s > 0.0 { s } else { 0.0 };
+    let mut order: Vec<usize> = (0..times.len()).collect();
+    order.sort_by(|&i, &j| clean(times[i]).total_cmp(&clean(times[j])));
+    let mut points = vec![
+        Point {
+            s: 0.0,
+            phi: 0.0,
+            delta_phi: 0.0,
+            delta_free_energy: 0.0
+        };
+        times.len()
+    ];
+    let mut emit = |i: usize, phi: f64, delta: f64| {
+        points[i] = Point {
+            s: times[i],
+            phi,
+            delta_phi: delta,
+            delta_free_energy: rate.lyapunov(delta),
+        };
+    };
+
+    let delta0 = phi0 - phi_s;
+    if delta0 == 0.0 || (phi0 == 0.0 && st.h == 0.0) {
+        // At rest in the stationary state, or on the unstable fixed point φ = 0 (h = 0, ξ* > 1).
+        for &i in &order {
+            emit(i, phi0, delta0);
+        }
+        return points;
+    }
+
+    let mut k = 0; // next entry of `order`
+    let mut t0 = 0.0;
+    let mut log0 = delta0.abs().ln();
+    if delta0 < 0.0 && phi0 < 0.5 * phi_s {
+        // Phase 1: φ itself, relative tolerance, until φ ≥ φ_s/2.
+        let mut ode = Dopri5::new(|_, phi| (phi_s - phi) * rate.at(phi), 0.0, phi0, TOL_PHI);
+        let far = |phi: f64| phi >= 0.5 * phi_s;
+        while k < order.len() {
+            let i = order[k];
+            let s = clean(times[i]);
+            if ode.advance(s.min(f64::MAX), far) == Outcome::Stopped || far(ode.y()) {
+                break;
+            }
+            emit(i, ode.y(), ode.y() - phi_s);
+            k += 1;
+        }
+        t0 = ode.t();
+        // The flow never crosses φ_s; the floor only guards against an impossible overshoot.
+        log0 = (phi_s - ode.y()).max(f64::MIN_POSITIVE * phi_s).ln();
+    }
+    // Phase 2: ln|Δφ|, absolute tolerance.
+    let sign = delta0.signum();
+    let mut ode = Dopri5::new(
+        |_, log_delta: f64| -rate.at(phi_s + sign * log_delta.exp()),
+        t0,
+        log0,
+        TOL_LOG,
+    );
+    for &i in &order[k..] {
+        let s = clean(times[i]);
+        let delta = if s == f64::INFINITY {
+            0.0
+        } else {
+            ode.advance(s, |_| false);
+            sign * ode.y().exp()
+        };
+        emit(i, phi_s + delta, delta);
+    }
+    points
+}

@@ -1,0 +1,222 @@
+//! The relaxation φ(s) (2.7) and its Lyapunov decay ΔΦ(s) (2.24b): against the mpmath table
+//! assets/reference/relaxation.json, and by identities (Lyapunov property, constant sign of Δφ,
+//! the late-time rate 1/τ* (2.26), the critical power law Δφ ≈ 2/s).
+mod common;
+
+use common::{cases, num, rel_err};
+use hcs_model::Params;
+use hcs_model::maxent::{Stationary, free_energy, stationary};
+use hcs_model::relaxation::{Point, delta_free_energy, trajectory};
+use proptest::prelude::*;
+
+/// The accuracy target of issue 2, item 7, for Δφ(s) and ΔΦ(s) while ΔΦ(s) > 1e-280.
+const TARGET: f64 = 1e-8;
+const COUNTED: f64 = 1e-280;
+
+fn st(xi: f64, h: f64) -> Stationary {
+    stationary(Params::new(xi, h).unwrap())
+}
+
+#[test]
+fn matches_the_reference_table() {
+    let mut worst = (0.0, String::new());
+    let mut counted = 0;
+    for case in cases("relaxation") {
+        let (xi, h, phi0) = (num(&case["xi"]), num(&case["h"]), num(&case["phi0"]));
+        let rows = case["points"].as_array().unwrap();
+        let times: Vec<f64> = rows.iter().map(|r| num(&r["s"])).collect();
+        let got = trajectory(&st(xi, h), phi0, &times);
+        for (row, p) in rows.iter().zip(&got) {
+            let (d, f) = (num(&row["delta_phi"]), num(&row["delta_free_energy"]));
+            assert!(p.delta_free_energy >= 0.0 && p.delta_phi.is_finite());
+            if f <= COUNTED {
+                continue;
+            }
+            counted += 1;
+            for (what, got, want) in [
+                ("delta_phi", p.delta_phi, d),
+                ("delta_free_energy", p.delta_free_energy, f),
+            ] {
+                let e = rel_err(got, want);
+                if e > worst.0 {
+                    worst = (e, format!("xi={xi} h={h} phi0={phi0} s={}: {what}", p.s));
+                }
+                assert!(
+                    e <= TARGET,
+                    "xi={xi} h={h} phi0={phi0} s={}: {what} {got:e} vs {want:e} ({e:.1e})",
+                    p.s
+                );
+            }
+        }
+    }
+    assert!(counted > 200, "only {counted} points counted");
+    println!("max relative error {:.2e} at {}", worst.0, worst.1);
+}
+
+#[test]
+fn at_the_stationary_state_nothing_moves() {
+    for (xi, h) in [(0.5, 0.1), (0.0, 0.5), (2.0, 0.0), (0.5, 0.0), (1e6, 0.5)] {
+        let s = st(xi, h);
+        for p in trajectory(&s, s.phi, &[0.0, 1.0, 1e15]) {
+            assert_eq!((p.phi, p.delta_phi, p.delta_free_energy), (s.phi, 0.0, 0.0));
+        }
+    }
+}
+
+#[test]
+fn at_rest_on_the_unstable_fixed_point_it_stays() {
+    // h = 0, ξ* > 1: φ = 0 is a fixed point of (2.7); from φ0 = 0 the impurity stays at rest.
+    let s = st(2.0, 0.0);
+    let want = free_energy(2.0, 0.0, 0.0) - free_energy(2.0, 0.0, s.phi);
+    for p in trajectory(&s, 0.0, &[0.0, 1.0, 1e15, f64::INFINITY]) {
+        assert_eq!((p.phi, p.delta_phi), (0.0, -s.phi));
+        assert!(rel_err(p.delta_free_energy, want) < 1e-14);
+    }
+    // Any φ0 > 0 escapes and relaxes to φ_s.
+    let p = trajectory(&s, 1e-300, &[1e4])[0];
+    assert!(p.delta_phi < 0.0 && p.delta_phi.abs() < 1e-100, "{p:?}");
+}
+
+#[test]
+fn times_in_any_order_with_duplicates() {
+    let s = st(2.0, 0.1);
+    let sorted = [0.0, 0.5, 1.0, 3.0, 10.0, 40.0, 200.0];
+    let shuffled = [40.0, 0.0, 3.0, 200.0, 1.0, 3.0, 0.5, 10.0, 40.0];
+    let a = trajectory(&s, 0.0, &sorted);
+    let b = trajectory(&s, 0.0, &shuffled);
+    for p in &b {
+        let q = a.iter().find(|q| q.s == p.s).unwrap();
+        assert_eq!(p, q);
+    }
+    assert!(trajectory(&s, 0.0, &[]).is_empty());
+}
+
+#[test]
+fn bad_times_do_not_panic() {
+    let s = st(0.5, 0.1);
+    let pts = trajectory(&s, 1.0, &[f64::NAN, -1.0, f64::INFINITY, 0.0]);
+    assert_eq!(pts[0].delta_phi, pts[3].delta_phi);
+    assert_eq!(pts[1].delta_phi, pts[3].delta_phi);
+    assert_eq!((pts[2].delta_phi, pts[2].delta_free_energy), (0.0, 0.0));
+}
+
+#[test]
+fn delta_free_energy_is_the_difference_of_free_energies_where_that_is_accurate() {
+    // Far from φ_s the subtraction loses nothing: ΔΦ must agree with Φ(φ) − Φ(φ_s) (2.12).
+    for (xi, h) in [
+        (0.5, 0.1),
+        (2.0, 0.1),
+        (1.0, 0.0),
+        (0.0, 0.5),
+        (1e6, 0.5),
+        (0.5, 0.999),
+    ] {
+        let s = st(xi, h);
+        for phi in [
+            0.0,
+            0.1 * s.phi,
+            3.0 * s.phi + 1.0,
+            1e3 * (1.0 + s.phi),
+            1e6,
+        ] {
+            let want = free_energy(xi, h, phi) - free_energy(xi, h, s.phi);
+            if want < 1e-3 * free_energy(xi, h, phi).abs() {
+                continue;
+            }
+            let got = delta_free_energy(&s, phi);
+            assert!(
+                rel_err(got, want) < 1e-11,
+                "xi={xi} h={h} phi={phi}: {got} vs {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn late_decay_rate_is_one_over_tau() {
+    // −d ln|Δφ|/ds → 1/τ* (2.26) once Δφ is small.
+    for (xi, h, phi0) in [
+        (0.5, 0.1, 1.0),
+        (2.0, 0.1, 0.0),
+        (0.0, 0.5, 1e3),
+        (0.5, 0.0, 1.0),
+    ] {
+        let s = st(xi, h);
+        let tau = s.tau();
+        let (s1, s2) = (200.0 * tau, 300.0 * tau);
+        let p = trajectory(&s, phi0, &[s1, s2]);
+        let slope = -(p[1].delta_phi.abs().ln() - p[0].delta_phi.abs().ln()) / (s2 - s1);
+        assert!(
+            rel_err(slope, s.inv_tau()) < 1e-9,
+            "xi={xi} h={h}: {slope} vs {}",
+            s.inv_tau()
+        );
+    }
+}
+
+#[test]
+fn critical_power_law() {
+    // h = 0, ξ* = 1: dφ/ds = −φ²/(1 + √(1+φ)), so 1/φ = s/2 + (1/4) ln s + O(1): φ s → 2.
+    let s = st(1.0, 0.0);
+    let times = [1e4, 1e8, 1e12, 1e15, 1e30];
+    for p in trajectory(&s, 1.0, &times) {
+        let bound = (p.s.ln() + 10.0) / p.s;
+        assert!((p.delta_phi * p.s / 2.0 - 1.0).abs() < bound, "{p:?}");
+        assert!(rel_err(p.delta_phi, p.phi) == 0.0);
+    }
+}
+
+fn check_lyapunov(points: &[Point]) -> Result<(), TestCaseError> {
+    let sign = points[0].delta_phi.signum();
+    for w in points.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        prop_assert!(
+            b.delta_free_energy >= 0.0 && b.delta_free_energy.is_finite(),
+            "{b:?}"
+        );
+        prop_assert!(
+            b.delta_free_energy <= a.delta_free_energy,
+            "ΔΦ rose: {a:?} → {b:?}"
+        );
+        prop_assert!(
+            b.delta_phi.abs() <= a.delta_phi.abs(),
+            "|Δφ| rose: {a:?} → {b:?}"
+        );
+        prop_assert!(
+            b.delta_phi == 0.0 || b.delta_phi.signum() == sign,
+            "sign: {b:?}"
+        );
+        prop_assert!(b.phi.is_finite() && b.phi >= 0.0, "{b:?}");
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// ΔΦ ≥ 0, non-increasing; Δφ of one sign and shrinking; over the whole domain.
+    #[test]
+    fn lyapunov_property(
+        log_xi in -3.0f64..6.0,
+        xi_zero in proptest::bool::weighted(0.1),
+        h_kind in 0u8..4,
+        log_h in -300.0f64..-1e-9,
+        log_phi0 in -5.0f64..6.0,
+        phi0_zero in proptest::bool::weighted(0.2),
+        log_span in -2.0f64..15.0,
+    ) {
+        let xi = if xi_zero { 0.0 } else { 10f64.powf(log_xi) };
+        let h = match h_kind {
+            0 => 0.0,
+            1 => 1.0 - 10f64.powf(-9.0 * (-log_h / 300.0)) ,
+            _ => 10f64.powf(log_h),
+        };
+        let h = h.min(1.0 - 1e-9);
+        let phi0 = if phi0_zero { 0.0 } else { 10f64.powf(log_phi0) };
+        let s = st(xi, h);
+        let span = 10f64.powf(log_span);
+        let times: Vec<f64> = (0..40).map(|k| span * (k as f64 / 39.0).powi(2)).collect();
+        let pts = trajectory(&s, phi0, &times);
+        check_lyapunov(&pts)?;
+    }
+}
