@@ -154,13 +154,20 @@ impl<F: FnMut(f64, f64) -> f64> Dopri5<F> {
             let natural = self.step;
             let last = self.t + natural >= t_end;
             let h = if last { t_end - self.t } else { natural };
-            if !(h > 0.0) || self.t + h == self.t {
+            // NaN or zero steps, or steps below the resolution of t.
+            if h.is_nan() || h <= 0.0 || self.t + h == self.t {
                 return Outcome::Failed;
             }
             let (y_new, dy_new, err) = self.trial(h);
-            let ratio = err / self.scale(y_new);
-            let ratio = if err == 0.0 { 0.0 } else { ratio };
-            if !(ratio <= 1.0) || !y_new.is_finite() {
+            // An estimate below the rounding of the increment itself is noise: without this floor
+            // a long linear stretch (y′ constant, |Δy| huge) would cap the step at tol/ε.
+            let noise = 16.0 * f64::EPSILON * (y_new - self.y).abs();
+            let ratio = if err <= noise {
+                0.0
+            } else {
+                err / self.scale(y_new)
+            };
+            if ratio.is_nan() || ratio > 1.0 || !y_new.is_finite() {
                 // Rejected (or NaN): shrink without the PI memory, at most by 10.
                 let shrink = if ratio.is_finite() {
                     (0.9 * ratio.powf(-0.2)).clamp(0.1, 0.9)

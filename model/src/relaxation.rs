@@ -103,6 +103,8 @@ struct Rate {
     phi_s: f64,
     /// b = √(1+φ_s).
     b: f64,
+    /// ln b² = ln(1+φ_s).
+    ln_b2: f64,
     /// 1 − h.
     one_minus_h: f64,
     /// g/b³ = h/φ_s (0 at h = 0).
@@ -115,6 +117,7 @@ impl Rate {
         Self {
             phi_s: st.phi,
             b,
+            ln_b2: 2.0 * st.eps.ln_1p(),
             one_minus_h: 1.0 - st.h,
             g_over_b3: st.gap / (b * b * b),
         }
@@ -130,13 +133,25 @@ impl Rate {
         (self.one_minus_h * phi + self.g_over_b3 * (1.0 + a * self.b)) / (a + self.b)
     }
 
-    /// ΔΦ for Δφ = `delta` (see the module docs).
-    fn lyapunov(&self, delta: f64) -> f64 {
+    /// ΔΦ at φ = φ_s + Δφ (see the module docs). Both are passed: the caller knows each one
+    /// accurately (φ − φ_s would cancel when φ → φ_s, φ_s + Δφ when φ ≪ φ_s).
+    fn lyapunov(&self, phi: f64, delta: f64) -> f64 {
         if delta == 0.0 {
             return 0.0;
         }
         let b2 = self.b * self.b;
-        let big_w = (delta / b2).ln_1p();
+        let r = delta / b2;
+        // W = ln((1+φ)/(1+φ_s)); far below φ_s as the difference of logarithms, which keeps
+        // the small φ exactly (ln1p(r) would see r → −1).
+        let big_w = if r < -0.5 {
+            phi.ln_1p() - self.ln_b2
+        } else {
+            r.ln_1p()
+        };
+        if !big_w.is_finite() {
+            // Only outside the domain: φ = +∞ (ΔΦ = +∞) or NaN.
+            return if delta > 0.0 { f64::INFINITY } else { f64::NAN };
+        }
         let panels = (big_w.abs() / PANEL).ceil().max(1.0);
         let width = big_w / panels;
         let rule = gauss_legendre(width.abs());
@@ -169,7 +184,7 @@ impl Rate {
 /// to φ_s the difference φ − φ_s itself carries the rounding of φ (use [`trajectory`], which keeps
 /// Δφ separately, for late times).
 pub fn delta_free_energy(st: &Stationary, phi: f64) -> f64 {
-    Rate::new(st).lyapunov(phi - st.phi)
+    Rate::new(st).lyapunov(phi, phi - st.phi)
 }
 
 /// The relaxation (2.7) from φ(0) = `phi0` at each of `times`, in the order given (any order,
@@ -210,7 +225,7 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
             s: times[i],
             phi,
             delta_phi: delta,
-            delta_free_energy: rate.lyapunov(delta),
+            delta_free_energy: rate.lyapunov(phi, delta),
         };
     };
 
@@ -251,12 +266,17 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
         log0,
         TOL_LOG,
     );
+    let mut underflowed = false;
     for &i in &order[k..] {
         let s = clean(times[i]);
-        let delta = if s == f64::INFINITY {
-            0.0
-        } else {
+        // |Δφ| only shrinks: once it underflows (or at s = ∞) it is ±0 at every later time.
+        if !underflowed && s < f64::INFINITY {
             ode.advance(s, |_| false);
+            underflowed = ode.y().exp() == 0.0;
+        }
+        let delta = if underflowed || s == f64::INFINITY {
+            sign * 0.0
+        } else {
             sign * ode.y().exp()
         };
         emit(i, phi_s + delta, delta);
