@@ -65,9 +65,9 @@ pub struct Point {
     pub delta_free_energy: f64,
 }
 
-/// Local tolerance on ln|Δφ| (absolute) and on φ (relative) per step. The global error after
-/// relaxing from Δφ ~ 1 to underflow stays below ~1e-10 relative (measured against the
-/// reference table); the accuracy target is 1e-8.
+/// Local tolerance on ln|Δφ| (absolute) and on φ (relative) per step: a relative 1e-13 on Δφ per
+/// step, far inside the 1e-8 target after the few thousand steps of the longest trajectories
+/// (the critical power law to s = 10³⁰ keeps Δφ·s/2 − 1 at 4e-15).
 const TOL_LOG: Tolerance = Tolerance {
     atol: 1e-13,
     rtol: 0.0,
@@ -197,10 +197,11 @@ pub fn delta_free_energy(st: &Stationary, phi: f64) -> f64 {
 /// unstable fixed point of (2.7) (dφ/ds = (ξ* − 1)φ + O(φ²)): from φ0 = 0 the impurity stays at
 /// rest forever, φ(s) = 0, Δφ = −φ_s, and any φ0 > 0 relaxes to φ_s.
 ///
-/// Accuracy: Δφ(s) and ΔΦ(s) within 1e-10 relative for ξ* ∈ [0, 10⁶], h ∈ {0} ∪ [10⁻³⁰⁰, 1),
-/// φ0 ∈ [0, 10⁶], as long as ΔΦ(s) > 10⁻²⁸⁰ (below, Δφ is still relative-accurate until it
-/// underflows), including the power law Δφ ≈ 2/s at h = 0, ξ* = 1 (measured against
-/// assets/reference/relaxation.json). If φ0 is within a relative 1e-8 of φ_s, Δφ(0) = φ0 − φ_s
+/// Accuracy target: Δφ(s) and ΔΦ(s) within 1e-8 relative for ξ* ∈ [0, 10⁶],
+/// h ∈ {0} ∪ [10⁻³⁰⁰, 1 − 10⁻⁹], φ0 ≥ 0, as long as ΔΦ(s) > 10⁻²⁸⁰ (below, Δφ stays
+/// relative-accurate until it underflows to ±0), the power law Δφ ≈ 2/s at h = 0, ξ* = 1
+/// included; checked against assets/reference/relaxation.json (mpmath) by
+/// model/tests/relaxation.rs. If φ0 is within a relative 1e-8 of φ_s, Δφ(0) = φ0 − φ_s
 /// inherits the rounding of φ_s (~1e-16 relative) amplified by φ_s/|Δφ(0)|.
 ///
 /// Cost: one Dormand–Prince step per requested time at least, plus ~10 steps per e-fold of the

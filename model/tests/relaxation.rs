@@ -18,6 +18,7 @@ fn st(xi: f64, h: f64) -> Stationary {
 }
 
 #[test]
+#[ignore = "needs assets/reference/relaxation.json: run python3 assets/reference/relaxation.py"]
 fn matches_the_reference_table() {
     let mut worst = (0.0, String::new());
     let mut counted = 0;
