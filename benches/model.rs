@@ -1,9 +1,10 @@
 //! Criterion benchmarks of the model's hot paths, against issue 2's speed targets:
-//! φ_s ≤ 200 ns per evaluation; the data of the dashboard's charts ≤ 1 ms at 200 points each.
+//! φ_s ≤ 200 ns per evaluation; a 200-point trajectory with ΔΦ ≤ 200 µs; the data of the
+//! dashboard's charts ≤ 1 ms at 200 points each.
 //! Run: `cargo bench --bench model`. Medians are quoted in the README with the machine.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hcs_model::{Params, diffusion, maxent};
+use hcs_model::{Params, diffusion, maxent, relaxation};
 use std::hint::black_box;
 
 /// The parameter points the benchmarks cycle through: each phase, the critical point, and the
@@ -63,6 +64,33 @@ fn bench(c: &mut Criterion) {
                 .sum::<f64>()
         })
     });
+    for (name, xi, h, phi0) in [
+        (
+            "trajectory: 200 points with ΔΦ, normal (0.5, 1e-3) from 1",
+            0.5,
+            1e-3,
+            1.0,
+        ),
+        (
+            "trajectory: 200 points with ΔΦ, ordered (1.5, 1e-3) from 0.01",
+            1.5,
+            1e-3,
+            0.01,
+        ),
+        (
+            "trajectory: 200 points with ΔΦ, critical (1, 1e-4) from 1",
+            1.0,
+            1e-4,
+            1.0,
+        ),
+    ] {
+        let st = maxent::stationary(Params::new(xi, h).unwrap());
+        let span = 40.0 * st.tau();
+        let times: Vec<f64> = (0..200).map(|i| span * i as f64 / 199.0).collect();
+        c.bench_function(name, |b| {
+            b.iter(|| relaxation::trajectory(&st, black_box(phi0), &times))
+        });
+    }
     let times = log_grid(1e-3, 1e6, 200);
     c.bench_function("MSD chart: MSD on 200 s", |b| {
         let omega = diffusion::omega_d(&maxent::stationary(Params::new(1.1, 1e-3).unwrap()));

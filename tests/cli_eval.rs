@@ -113,3 +113,45 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         );
     }
 }
+
+#[test]
+fn trajectory_is_in_the_order_given_and_is_the_models() {
+    let v = eval_json(&[
+        "--xi",
+        "0.9",
+        "--h",
+        "1e-2",
+        "--phi0",
+        "2",
+        "--s",
+        "10,0,1e3,10",
+    ]);
+    let traj = v["trajectory"].as_array().unwrap();
+    let times: Vec<f64> = traj.iter().map(|p| p["s"].as_f64().unwrap()).collect();
+    assert_eq!(times, [10.0, 0.0, 1e3, 10.0]);
+    let st = hcs_model::maxent::stationary(hcs_model::Params::new(0.9, 1e-2).unwrap());
+    let model = hcs_model::relaxation::trajectory(&st, 2.0, &times);
+    let omega = hcs_model::diffusion::omega_d(&st);
+    for (p, m) in traj.iter().zip(&model) {
+        for (key, want) in [
+            ("phi", m.phi),
+            ("delta_phi", m.delta_phi),
+            ("delta_free_energy", m.delta_free_energy),
+            ("msd", hcs_model::diffusion::msd(omega, m.s)),
+            ("diffusion_s", hcs_model::diffusion::diffusion_s(omega, m.s)),
+        ] {
+            assert_eq!(
+                p[key].as_f64().unwrap().to_bits(),
+                want.to_bits(),
+                "{key} at s={}",
+                m.s
+            );
+        }
+    }
+    assert_eq!(traj[1]["phi"], 2.0, "s = 0 is the start");
+    assert!(
+        eval_json(&["--xi", "0.9", "--h", "1e-2"])
+            .get("trajectory")
+            .is_none()
+    );
+}

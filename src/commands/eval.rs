@@ -3,7 +3,7 @@
 
 use crate::args::{ParamArgs, UsageError, check, finite};
 use clap::Args;
-use hcs_model::{diffusion, maxent};
+use hcs_model::{diffusion, maxent, relaxation};
 use serde::Serialize;
 
 /// Arguments of `hcs eval`.
@@ -51,6 +51,20 @@ pub struct Evaluation {
     pub mass_ratio: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub energy_ratio: Option<f64>,
+    /// With `--s`: the relaxation and the diffusion at each time, in the order given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub trajectory: Option<Vec<TrajectoryPoint>>,
+}
+
+/// One time of the trajectory: φ(s), Δφ = φ − φ_s, ΔΦ (2.24b), MSD(s) (4.11), D*(s) (4.6).
+#[derive(Debug, Serialize)]
+pub struct TrajectoryPoint {
+    pub s: f64,
+    pub phi: f64,
+    pub delta_phi: f64,
+    pub delta_free_energy: f64,
+    pub msd: f64,
+    pub diffusion_s: f64,
 }
 
 /// Evaluates the model at the given arguments.
@@ -81,5 +95,18 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
         alpha: resolved.alpha,
         mass_ratio: resolved.mass_ratio,
         energy_ratio: resolved.mass_ratio.map(|m| st.energy_ratio(m)),
+        trajectory: (!args.s.is_empty()).then(|| {
+            relaxation::trajectory(&st, args.phi0, &args.s)
+                .into_iter()
+                .map(|p| TrajectoryPoint {
+                    s: p.s,
+                    phi: p.phi,
+                    delta_phi: p.delta_phi,
+                    delta_free_energy: p.delta_free_energy,
+                    msd: diffusion::msd(omega, p.s),
+                    diffusion_s: diffusion::diffusion_s(omega, p.s),
+                })
+                .collect()
+        }),
     })
 }
