@@ -1,6 +1,6 @@
 //! Chart: the Lyapunov free-energy decay ΔΦ(s) = Φ(φ(s)) − Φ(φ_s) ≥ 0 (2.24b) from φ(0) = φ0,
 //! log y against linear s, with the linear-relaxation slope ∝ e^{−2s/τ*} (2.26) dotted for
-//! comparison, anchored at the latest point of the decay. The s range covers twelve decades
+//! comparison, from the same ΔΦ(0). The s range covers twelve decades
 //! of the linear decay, s_max ≈ 6 ln 10 · τ*·2 (a power law at the critical point, τ* = ∞).
 
 use super::plot::{Axis, Plot, Scale, Series, Stroke, nice_ceil};
@@ -58,15 +58,12 @@ pub fn compute(p: &Point, phi0: f64) -> Data {
     } else {
         [-DECADES, 0.0]
     };
-    let anchor = decay
-        .iter()
-        .rev()
-        .find(|d| d.1.is_finite() && d.1 > y[0] + 1.0)
-        .copied();
-    let linear = match anchor {
-        Some((sa, la)) if tau.is_finite() => {
+    // The linear relaxation from the same start: ΔΦ(0) e^{−2s/τ*}; late in the decay the two
+    // are parallel, the offset is what the nonlinear early stage did.
+    let linear = match decay.first() {
+        Some(&(_, l0)) if l0.is_finite() && tau.is_finite() => {
             let slope = -2.0 / tau / std::f64::consts::LN_10;
-            s.iter().map(|&s| (s, la + slope * (s - sa))).collect()
+            s.iter().map(|&s| (s, l0 + slope * s)).collect()
         }
         _ => Vec::new(),
     };
