@@ -547,3 +547,35 @@ fn any_size_draws_without_panicking() {
         }
     }
 }
+
+/// The decay chart shows the true decay over all 20 decades of its axis: late in the decay
+/// log10 ΔΦ falls with the linear-relaxation slope −2/(τ* ln 10) (2.26), with no noise floor.
+#[test]
+fn the_decay_has_no_noise_floor() {
+    use hcs::dashboard::model::Point;
+    use hcs::dashboard::render::decay;
+    for (xi, h, phi0) in [
+        (1.1, 1e-2, 1.0),
+        (0.5, 1e-3, 3.0),
+        (0.9, 1e-2, 1e-3),
+        (2.0, 0.5, 10.0),
+    ] {
+        let p = Point::at(xi, h);
+        let d = decay::compute(&p, phi0);
+        assert_eq!(d.y[1] - d.y[0], 20.0);
+        let last = d.decay.last().unwrap();
+        assert!(
+            last.1.is_finite() && last.1 < d.y[0] + 1.5,
+            "{xi} {h}: ends at {}",
+            last.1
+        );
+        let want = -2.0 / (p.st.tau() * std::f64::consts::LN_10);
+        let n = d.decay.len();
+        let (a, b) = (d.decay[n - 21], d.decay[n - 1]);
+        let slope = (b.1 - a.1) / (b.0 - a.0);
+        assert!(
+            (slope / want - 1.0).abs() < 1e-3,
+            "{xi} {h}: slope {slope} vs {want}"
+        );
+    }
+}

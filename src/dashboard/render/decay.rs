@@ -1,11 +1,14 @@
 //! Chart: the Lyapunov free-energy decay ΔΦ(s) = Φ(φ(s)) − Φ(φ_s) ≥ 0 (2.24b) from φ(0) = φ0,
 //! log y against linear s, with the linear-relaxation slope ∝ e^{−2s/τ*} (2.26) dotted for
-//! comparison, from the same ΔΦ(0). The s range covers twelve decades
-//! of the linear decay, s_max ≈ 6 ln 10 · τ*·2 (a power law at the critical point, τ* = ∞).
+//! comparison, from the same ΔΦ(0). ΔΦ comes from `hcs_model::relaxation`, exact down to the
+//! underflow limit (no subtraction, so no noise floor), and the y axis shows 20 decades below
+//! ΔΦ(0): s_max = 20 ln 10 · τ*/2 rounded up (10³ at the critical point h = 0, ξ* = 1, where
+//! τ* = ∞ and the decay is a power law).
 
 use super::plot::{Axis, Plot, Scale, Series, Stroke, nice_ceil};
 use super::{Ctx, num};
 use crate::dashboard::model::{Deps, Point};
+use hcs_model::relaxation;
 
 /// The decay depends on all three knobs.
 pub const DEPS: Deps = Deps {
@@ -15,7 +18,7 @@ pub const DEPS: Deps = Deps {
 };
 
 /// Decades of ΔΦ the y axis shows below its top.
-const DECADES: f64 = 12.0;
+const DECADES: f64 = 20.0;
 /// Samples of s.
 const SAMPLES: usize = 241;
 
@@ -48,9 +51,11 @@ pub fn compute(p: &Point, phi0: f64) -> Data {
     let s: Vec<f64> = (0..SAMPLES)
         .map(|i| x[1] * i as f64 / (SAMPLES - 1) as f64)
         .collect();
-    let dphi = temporary_relaxation::delta_free_energy(&p.st, phi0, &s);
+    let dphi = relaxation::trajectory(&p.st, phi0, &s)
+        .into_iter()
+        .map(|q| q.delta_free_energy);
     let log = |v: f64| if v > 0.0 { v.log10() } else { f64::NAN };
-    let decay: Vec<(f64, f64)> = s.iter().zip(&dphi).map(|(&s, &d)| (s, log(d))).collect();
+    let decay: Vec<(f64, f64)> = s.iter().zip(dphi).map(|(&s, d)| (s, log(d))).collect();
     let top = decay.first().map_or(0.0, |d| d.1);
     let y = if top.is_finite() {
         let t = (top - 1e-9).ceil();
@@ -117,39 +122,5 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
             .start
             .is_none()
             .then(|| format!("{} = {}: nothing to relax", g.phi0, g.phi_s)),
-    }
-}
-
-/// TEMPORARY(relaxation): stands in for `hcs_model::relaxation::trajectory` until it lands on
-/// main, and is removed then. Classical RK4 on (2.7) with ΔΦ by subtraction, so it shows the
-/// ~1e-16·|Φ| noise floor the real module avoids (DESIGN, hard case 3).
-mod temporary_relaxation {
-    use hcs_model::maxent::{Stationary, free_energy};
-
-    fn rate(xi: f64, h: f64, phi: f64) -> f64 {
-        let u = (1.0 + phi).sqrt();
-        h * u * u * u - (u - xi) * phi
-    }
-
-    pub fn delta_free_energy(st: &Stationary, phi0: f64, s: &[f64]) -> Vec<f64> {
-        let (xi, h) = (st.xi, st.h);
-        let floor = free_energy(xi, h, st.phi);
-        let mut phi = phi0;
-        let mut t = 0.0;
-        s.iter()
-            .map(|&target| {
-                let n = 20;
-                let dt = (target - t) / f64::from(n);
-                for _ in 0..n {
-                    let k1 = rate(xi, h, phi);
-                    let k2 = rate(xi, h, phi + 0.5 * dt * k1);
-                    let k3 = rate(xi, h, phi + 0.5 * dt * k2);
-                    let k4 = rate(xi, h, phi + dt * k3);
-                    phi = (phi + dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4)).max(0.0);
-                }
-                t = target;
-                free_energy(xi, h, phi) - floor
-            })
-            .collect()
     }
 }
