@@ -177,8 +177,11 @@ fn check_lyapunov(points: &[Point]) -> Result<(), TestCaseError> {
             b.delta_free_energy >= 0.0 && b.delta_free_energy.is_finite(),
             "{b:?}"
         );
+        // Non-increasing within ΔΦ's accuracy target (1e-8, issue 2): where φ creeps up far
+        // below φ_s the true decrease of ΔΦ can be far below its rounding and quadrature error
+        // (measured: rises of 1 ulp at h ~ 1e-72, of 1.8e-14 relative at h → 1, ξ* ≈ 400).
         prop_assert!(
-            b.delta_free_energy <= a.delta_free_energy,
+            b.delta_free_energy <= a.delta_free_energy * (1.0 + TARGET),
             "ΔΦ rose: {a:?} → {b:?}"
         );
         prop_assert!(
@@ -195,7 +198,7 @@ fn check_lyapunov(points: &[Point]) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(24))]
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
 
     /// ΔΦ ≥ 0, non-increasing; Δφ of one sign and shrinking; over the whole domain.
     #[test]
