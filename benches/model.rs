@@ -1,10 +1,11 @@
 //! Criterion benchmarks of the model's hot paths, against issue 2's speed targets:
 //! φ_s ≤ 200 ns per evaluation; a 200-point trajectory with ΔΦ ≤ 200 µs; the data of the
-//! dashboard's charts ≤ 1 ms at 200 points each.
+//! dashboard's charts ≤ 1 ms at 200 points each; and issue 4's: the kinetic functions, η̄_s,
+//! P*_s, and a Fokker–Planck stationary mean to 1e-6 in ≤ 5 ms.
 //! Run: `cargo bench --bench model`. Medians are quoted in the README with the machine.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use hcs_model::{Params, diffusion, maxent, relaxation};
+use hcs_model::{Params, critical, diffusion, fokker_planck, kinetic, maxent, relaxation};
 use std::hint::black_box;
 
 /// The parameter points the benchmarks cycle through: each phase, the critical point, and the
@@ -89,6 +90,52 @@ fn bench(c: &mut Criterion) {
         let times: Vec<f64> = (0..200).map(|i| span * i as f64 / 199.0).collect();
         c.bench_function(name, |b| {
             b.iter(|| relaxation::trajectory(&st, black_box(phi0), &times))
+        });
+    }
+    let phis = log_grid(1e-6, 1e3, 64);
+    c.bench_function(
+        "kinetic functions: γ*, γ*′, n1*, n2*, B at one φ (mean over 64 φ)",
+        |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % phis.len();
+                black_box(kinetic::KineticPoint::at(black_box(phis[i])))
+            })
+        },
+    );
+    let deltas: Vec<f64> = (0..64).map(|i| -30.0 + 60.0 * i as f64 / 63.0).collect();
+    c.bench_function(
+        "critical: η̄_s(δ) (mean over 64 δ in [−30, 30])",
+        |b| {
+            let mut i = 0;
+            b.iter(|| {
+                i = (i + 1) % deltas.len();
+                black_box(critical::eta_s(black_box(deltas[i])))
+            })
+        },
+    );
+    c.bench_function("critical: P*_s(x) at δ = 2 (one x)", |b| {
+        b.iter(|| black_box(critical::p_star(black_box(2.0), black_box(1.1))))
+    });
+    for (name, xi, h) in [
+        (
+            "Fokker–Planck stationary mean, normal (0.5, 1e-3)",
+            0.5,
+            1e-3,
+        ),
+        (
+            "Fokker–Planck stationary mean, critical (1, 1e-4)",
+            1.0,
+            1e-4,
+        ),
+        (
+            "Fokker–Planck stationary mean, ordered (1.5, 1e-3)",
+            1.5,
+            1e-3,
+        ),
+    ] {
+        c.bench_function(name, |b| {
+            b.iter(|| fokker_planck::stationary_mean(black_box(xi), black_box(h)).unwrap())
         });
     }
     let times = log_grid(1e-3, 1e6, 200);
