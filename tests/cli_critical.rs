@@ -2,15 +2,10 @@
 //! given, ±inf accepted as δ and written "inf"/"-inf" where a number is infinite; bad input →
 //! exit code 2, one line on stderr, nothing on stdout.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
-fn hcs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hcs"))
-        .args(args)
-        .output()
-        .expect("the hcs binary runs")
-}
+use common::{assert_usage_error, hcs};
+use serde_json::Value;
 
 #[test]
 fn values_are_the_model_values_in_the_order_given() {
@@ -57,11 +52,6 @@ fn bad_input_exits_2_with_one_line() {
         (&["critical", "--delta", "1", "--x", "-1"], "--x"),
         (&["critical", "--delta", "1", "--x", "inf"], "--x"),
     ] {
-        let out = hcs(args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
-        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-        assert!(stderr.contains(flag), "{args:?}: {stderr}");
+        assert_usage_error(args, flag);
     }
 }

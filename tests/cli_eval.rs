@@ -1,15 +1,10 @@
 //! The `hcs eval` contract (README, "hcs eval"): the keys, round-trip numbers, nulls for
 //! infinities, and bad input → exit code 2, one line on stderr, nothing on stdout.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
-fn hcs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hcs"))
-        .args(args)
-        .output()
-        .expect("the hcs binary runs")
-}
+use common::{assert_usage_error, hcs};
+use serde_json::Value;
 
 fn eval_json(args: &[&str]) -> Value {
     let out = hcs(&[&["eval"], args].concat());
@@ -102,15 +97,7 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         (&["--xi", "1", "--h", "0.1", "--s", "1,nan"], "--s"),
         (&["--xi", "1", "--h", "0.1", "--bogus"], "--bogus"),
     ] {
-        let out = hcs(&[&["eval"], args].concat());
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
-        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-        assert!(
-            stderr.contains(flag),
-            "{args:?}: {stderr} does not name {flag}"
-        );
+        assert_usage_error(&[&["eval"], args].concat(), flag);
     }
 }
 

@@ -1,15 +1,10 @@
 //! The `hcs kinetic` contract: `--phi LIST` → an array of {phi, gamma, gamma_prime, n1, n2, b};
 //! `--xi X [--h H]` → {xi, phi_0s, …}; bad input → exit code 2, one line on stderr, no stdout.
 
-use serde_json::Value;
-use std::process::{Command, Output};
+mod common;
 
-fn hcs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hcs"))
-        .args(args)
-        .output()
-        .expect("the hcs binary runs")
-}
+use common::{assert_usage_error, hcs};
+use serde_json::Value;
 
 fn json(args: &[&str]) -> Value {
     let out = hcs(args);
@@ -68,12 +63,7 @@ fn bad_input_exits_2_with_one_line() {
         (&["kinetic", "--phi", "1", "--xi", "1"], "--xi"),
         (&["kinetic"], "--phi"),
     ] {
-        let out = hcs(args);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
-        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
-        assert!(stderr.contains(flag), "{args:?}: {stderr}");
+        assert_usage_error(args, flag);
     }
 }
 

@@ -1,0 +1,26 @@
+//! Helpers shared by the command-line contract tests: run the real binary, and check the
+//! bad-input contract (exit code 2, one line on stderr naming the parameter, nothing on stdout).
+#![allow(dead_code)]
+
+use std::process::{Command, Output};
+
+/// Runs `hcs` with `args`.
+pub fn hcs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args(args)
+        .output()
+        .expect("the hcs binary runs")
+}
+
+/// Asserts the bad-input contract for `args`, with a message that names `flag`.
+pub fn assert_usage_error(args: &[&str], flag: &str) {
+    let out = hcs(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    assert!(
+        stderr.contains(flag),
+        "{args:?}: {stderr} does not name {flag}"
+    );
+}
