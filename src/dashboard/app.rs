@@ -190,10 +190,16 @@ impl App {
     }
 
     /// Recomputes what the current parameters changed: the shared quantities, then the
-    /// current scene's charts (each checks its own inputs). Cheap when nothing changed.
+    /// current scene's charts (each checks its own inputs); the other scenes stop their
+    /// background work ([`SceneView::hide`]). Cheap when nothing changed.
     pub fn refresh(&mut self) {
         self.shared.refresh(&self.knobs);
         let i = self.scene.index();
+        for (j, scene) in self.scenes.iter_mut().enumerate() {
+            if j != i {
+                scene.hide();
+            }
+        }
         self.scenes[i].refresh(&self.knobs, &self.shared, self.inverse_tau);
     }
 

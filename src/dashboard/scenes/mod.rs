@@ -8,6 +8,7 @@
 pub mod distribution;
 pub mod explorer;
 pub mod figures;
+pub mod simulation;
 
 use super::app::Knobs;
 use super::model::Shared;
@@ -31,6 +32,9 @@ pub trait SceneView {
     fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel>;
     /// For a scene that shows one figure of the gallery: show Fig. `figure` instead.
     fn select(&mut self, _figure: u8) {}
+    /// Called on every refresh while another scene is shown: stop background work (a scene
+    /// with none has nothing to do).
+    fn hide(&mut self) {}
     /// Takes in what a background computation finished (`wait`: blocks until it has);
     /// returns whether anything changed (a redraw is needed).
     fn poll(&mut self, _wait: bool) -> bool {
@@ -53,17 +57,20 @@ pub enum Scene {
     Distribution,
     /// One figure of the paper, opened from the gallery (`g`).
     Figure,
+    /// Monte Carlo against the theories at the current h.
+    Simulation,
 }
 
 impl Scene {
     /// Every scene, in number-key order.
-    pub const ALL: [Scene; 6] = [
+    pub const ALL: [Scene; 7] = [
         Scene::Explorer,
         Scene::Kinetic,
         Scene::Deterministic,
         Scene::Critical,
         Scene::Distribution,
         Scene::Figure,
+        Scene::Simulation,
     ];
 
     /// Position in [`Scene::ALL`] (its number key minus one).
@@ -80,6 +87,7 @@ impl Scene {
             Scene::Critical => "critical",
             Scene::Distribution => "distribution",
             Scene::Figure => "figure",
+            Scene::Simulation => "simulation",
         }
     }
 
@@ -92,6 +100,7 @@ impl Scene {
             Scene::Critical => Box::new(figures::FigureScene::new(&[11])),
             Scene::Distribution => Box::new(distribution::Distribution::default()),
             Scene::Figure => Box::new(figures::FigureScene::new(&[1])),
+            Scene::Simulation => Box::new(simulation::Simulation::default()),
         }
     }
 }

@@ -1,0 +1,446 @@
+//! The simulation scene: Monte Carlo against the theories at the current h. On the left φ̄_s
+//! against ξ* from the maximum-entropy theory (2.8), the Fokker–Planck equation (3.4) and the
+//! deterministic limit φ_0s (h = 0, Fig. 9), with Monte Carlo points at [`XI`] whose error bars
+//! shrink as blocks arrive; on the right the Monte Carlo P(φ) at the current ξ* over the
+//! Fokker–Planck P_s(φ).
+//!
+//! The Monte Carlo ([`crate::monte_carlo`]) runs on worker threads (std::thread, one per
+//! parameter change): block b of every ξ* in turn, each sent back over a channel as a
+//! [`Tally`] and merged with [`Tally::merge`], so all points get error bars after two rounds
+//! and the merged result is that of `hcs mc` with the same [`spec`]. A run is cancelled
+//! through its [`Control`] when its parameters change, when the scene is hidden
+//! ([`SceneView::hide`]) and when it is dropped; only this scene starts it, and only while it
+//! is shown.
+
+use super::SceneView;
+use crate::dashboard::app::Knobs;
+use crate::dashboard::model::Shared;
+use crate::dashboard::render::Ctx;
+use crate::dashboard::render::plot::{Scale, Stroke};
+use crate::figures::{self, AxisSpec, Curve, Mark, Panel, draw, linear, nice_bounds, short};
+use crate::monte_carlo::{self, Cancelled, Control, Spec, Summary, Tally};
+use hcs_model::fokker_planck::{self, DEFAULT_CELLS, FokkerPlanck};
+use hcs_model::params::Params;
+use hcs_model::{deterministic, maxent};
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use std::sync::Arc;
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
+
+/// The ξ* of the Monte Carlo points: both phases and the critical region.
+pub const XI: [f64; 6] = [0.5, 0.9, 1.0, 1.1, 1.5, 2.0];
+/// Blocks per run (the jackknife's error bars need two; 8 give them to ~25 %).
+pub const BLOCKS: usize = 8;
+/// Length of a run in s: several relaxation times away from ξ* = 1 (1/|ξ* − 1| ≲ 10 at
+/// the points [`XI`] but ξ* = 1, where the relaxation is slowest and s_max/2 is what there is).
+pub const S_MAX: f64 = 40.0;
+/// Grid intervals of a run (a cancel takes effect within one, ds = 1).
+const POINTS: usize = 40;
+/// Histogram bins.
+pub const HIST_BINS: usize = 40;
+/// Hard-sphere collisions per particle per unit s are ≥ 3/(8h) (the rate at c0 = 0, growing
+/// with |c0|, module docs of [`crate::monte_carlo`]); a block is given about this many
+/// collisions, so that the run's cost does not grow as h → 0.
+const BLOCK_COLLISIONS: f64 = 2e5;
+/// Fewest and most particles in a block.
+const BLOCK_PARTICLES: (u64, u64) = (8, 250);
+/// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16.
+const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
+
+/// The Monte Carlo run of the scene at (ξ*, h): [`BLOCKS`] blocks of particles chosen so a
+/// block costs about [`BLOCK_COLLISIONS`] collisions, s_max = [`S_MAX`], a Maxwellian start
+/// with φ0 = 1, seed 1, [`HIST_BINS`] bins up to the default histogram end.
+pub fn spec(xi: f64, h: f64) -> Spec {
+    let per_block = (BLOCK_COLLISIONS * 8.0 * h / (3.0 * S_MAX))
+        .clamp(BLOCK_PARTICLES.0 as f64, BLOCK_PARTICLES.1 as f64) as u64;
+    Spec {
+        particles: per_block * BLOCKS as u64,
+        s_max: S_MAX,
+        points: POINTS,
+        blocks: BLOCKS,
+        hist_bins: HIST_BINS,
+        ..Spec::new(xi, h)
+    }
+}
+
+/// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far.
+struct Run {
+    control: Arc<Control>,
+    rx: Option<Receiver<(usize, Tally)>>,
+    /// Per ξ*: the merged blocks and their summary (from two blocks on).
+    tallies: Vec<Option<(Tally, Option<Summary>)>>,
+    xis: Vec<f64>,
+}
+
+impl Run {
+    /// Starts the worker: rounds b = 0 … [`BLOCKS`] − 1, block b of each ξ* in order.
+    ///
+    /// # Errors
+    /// A message when the runs are invalid (h = 0: the Monte Carlo needs h > 0).
+    fn start(xis: &[f64], h: f64) -> Result<Self, String> {
+        let configs = xis
+            .iter()
+            .map(|&xi| spec(xi, h).validate())
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|_| {
+                format!(
+                    "h = {}: the Monte Carlo needs h > 0 (no noise at h = 0)",
+                    short(h)
+                )
+            })?;
+        let control = Arc::new(Control::new());
+        let (tx, rx) = channel();
+        let worker = Arc::clone(&control);
+        std::thread::spawn(move || -> Result<(), Cancelled> {
+            for b in 0..BLOCKS {
+                for (i, c) in configs.iter().enumerate() {
+                    let tally = monte_carlo::run_tally_block(c, b, &worker)?;
+                    // A send to a dropped receiver fails: the run is no longer wanted.
+                    tx.send((i, tally)).map_err(|_| Cancelled)?;
+                }
+            }
+            Ok(())
+        });
+        Ok(Self {
+            control,
+            rx: Some(rx),
+            tallies: vec![None; xis.len()],
+            xis: xis.to_vec(),
+        })
+    }
+
+    /// Merges what arrived (`wait`: until the worker is done); returns whether anything did.
+    fn poll(&mut self, wait: bool) -> bool {
+        let mut changed = false;
+        while let Some(rx) = &self.rx {
+            let got = if wait {
+                rx.recv().map_err(|_| TryRecvError::Disconnected)
+            } else {
+                rx.try_recv()
+            };
+            match got {
+                Ok((i, block)) => {
+                    let merged = match self.tallies[i].take() {
+                        // The worker sends each block of a config once, so merging succeeds.
+                        Some((old, s)) => match Tally::merge(vec![old.clone(), block]) {
+                            Ok(t) => t,
+                            Err(_) => {
+                                self.tallies[i] = Some((old, s));
+                                continue;
+                            }
+                        },
+                        None => block,
+                    };
+                    let summary = merged.summary();
+                    self.tallies[i] = Some((merged, summary));
+                    changed = true;
+                }
+                Err(TryRecvError::Empty) => break,
+                Err(TryRecvError::Disconnected) => {
+                    self.rx = None;
+                    changed = true;
+                }
+            }
+        }
+        changed
+    }
+
+    /// True while the worker may still send blocks.
+    fn running(&self) -> bool {
+        self.rx.is_some()
+    }
+
+    /// Blocks received over blocks asked for.
+    fn progress(&self) -> (usize, usize) {
+        let got = self
+            .tallies
+            .iter()
+            .flatten()
+            .map(|(t, _)| t.blocks().len())
+            .sum();
+        (got, BLOCKS * self.xis.len())
+    }
+
+    /// (ξ*, summary) of the points with error bars so far.
+    fn points(&self) -> impl Iterator<Item = (f64, &Summary)> {
+        self.xis
+            .iter()
+            .zip(&self.tallies)
+            .filter_map(|(&xi, t)| Some((xi, t.as_ref()?.1.as_ref()?)))
+    }
+}
+
+impl Drop for Run {
+    fn drop(&mut self) {
+        self.control.cancel();
+    }
+}
+
+/// The theory curves at one h: φ̄_s(ξ*) from the maximum-entropy theory, the Fokker–Planck
+/// equation and the deterministic limit, on the grid [`THEORY_XI`].
+pub fn theory(h: f64) -> Vec<Curve> {
+    let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
+    let p = [("h", h)];
+    vec![
+        figures::curve("max-entropy", &p, Stroke::Solid, &xs, |xi| {
+            Params::new(xi, h).map_or(f64::NAN, |p| maxent::stationary(p).phi)
+        }),
+        figures::curve("Fokker-Planck", &p, Stroke::Dashed, &xs, |xi| {
+            fokker_planck::stationary_mean(xi, h).unwrap_or(f64::NAN)
+        }),
+        // 0 below ξ* = 1: off a log axis, so a break.
+        figures::curve("φ_0s (h = 0)", &[("h", 0.0)], Stroke::Dotted, &xs, |xi| {
+            let phi = deterministic::phi_0s(xi);
+            if phi > 0.0 { phi } else { f64::NAN }
+        }),
+    ]
+}
+
+/// Vertical segments (x, y − σ) – (x, y + σ), separated by NaN points (breaks); a lower end
+/// below `floor` is drawn from `floor` (the axis bottom of a log axis).
+fn error_bars(points: impl Iterator<Item = (f64, f64, f64)>, floor: f64) -> Vec<[f64; 2]> {
+    points
+        .flat_map(|(x, y, e)| [[x, (y - e).max(floor)], [x, y + e], [x, f64::NAN]])
+        .collect()
+}
+
+/// Simulation against theory at the current (ξ*, h).
+#[derive(Default)]
+pub struct Simulation {
+    /// h of the theory curves and of the sweep.
+    h_key: Option<u64>,
+    theory: Vec<Curve>,
+    /// The Monte Carlo at [`XI`], or why there is none.
+    sweep: Option<Result<Run, String>>,
+    /// (ξ*, h) of the histogram run and of P_s.
+    xi_h_key: Option<[u64; 2]>,
+    /// The Monte Carlo at the current ξ* (its histogram).
+    hist: Option<Result<Run, String>>,
+    stationary: Option<fokker_planck::Stationary>,
+    /// Computations of the theory curves, of P_s and Monte Carlo runs started.
+    computes: [u64; 3],
+}
+
+impl Simulation {
+    /// φ̄_s against ξ*: the theories and the Monte Carlo points.
+    fn sweep_panel(&self, h: f64) -> Panel {
+        let mut curves = self.theory.clone();
+        let run = self.sweep.as_ref().and_then(|r| r.as_ref().ok());
+        let points: Vec<(f64, &Summary)> = run.map(|r| r.points().collect()).unwrap_or_default();
+        let marks: Vec<Mark> = points
+            .iter()
+            .map(|(xi, s)| Mark {
+                label: format!("Monte Carlo ξ* = {}", short(*xi)),
+                x: *xi,
+                y: s.phi_mean,
+            })
+            .collect();
+        let mut bounds = figures::log_bounds(&curves, 6.0);
+        for m in &marks {
+            if m.y > 0.0 {
+                bounds[0] = bounds[0].min(figures::decade(m.y.log10().floor() as i32));
+                bounds[1] = bounds[1].max(figures::decade(m.y.log10().ceil() as i32));
+            }
+        }
+        curves.push(Curve {
+            label: "Monte Carlo ± σ".into(),
+            params: vec![("h".into(), h)],
+            stroke: Stroke::Solid,
+            points: error_bars(
+                points.iter().map(|(x, s)| (*x, s.phi_mean, s.phi_mean_err)),
+                bounds[0],
+            ),
+        });
+        let status = match &self.sweep {
+            None => String::new(),
+            Some(Err(e)) => format!("; {e}"),
+            Some(Ok(r)) => {
+                let (got, all) = r.progress();
+                if r.running() {
+                    format!("; Monte Carlo {got}/{all} blocks")
+                } else {
+                    format!("; Monte Carlo {got} blocks")
+                }
+            }
+        };
+        Panel {
+            title: format!("φ̄_s(ξ*) at h = {}{status}", short(h)),
+            x: linear("ξ*", [THEORY_XI.0, THEORY_XI.1]),
+            y: AxisSpec {
+                label: "φ̄_s".into(),
+                scale: Scale::Log,
+                bounds,
+            },
+            curves,
+            marks,
+            now: None,
+        }
+    }
+
+    /// P(φ) at the current ξ*: the Monte Carlo histogram over the Fokker–Planck P_s.
+    fn hist_panel(&self, xi: f64, h: f64) -> Panel {
+        let run = self.hist.as_ref().and_then(|r| r.as_ref().ok());
+        let summary = run.and_then(|r| r.points().next().map(|(_, s)| s));
+        let top = monte_carlo::default_hist_max(xi, h);
+        let p = vec![("xi".to_string(), xi), ("h".to_string(), h)];
+        let mut curves = Vec::new();
+        if let Some(st) = &self.stationary {
+            curves.push(Curve {
+                label: "Fokker-Planck P_s".into(),
+                params: p.clone(),
+                stroke: Stroke::Solid,
+                points: st
+                    .phi
+                    .iter()
+                    .zip(&st.density)
+                    .filter(|(phi, _)| **phi <= top)
+                    .map(|(&phi, &d)| [phi, d])
+                    .collect(),
+            });
+        }
+        if let Some(s) = summary {
+            let w = s.hist_bin_width;
+            let bins = || s.hist_density.iter().zip(&s.hist_density_err).enumerate();
+            curves.push(Curve {
+                label: "Monte Carlo".into(),
+                params: p.clone(),
+                stroke: Stroke::Solid,
+                points: bins()
+                    .flat_map(|(j, (&d, _))| [[j as f64 * w, d], [(j + 1) as f64 * w, d]])
+                    .collect(),
+            });
+            curves.push(Curve {
+                label: String::new(),
+                params: p,
+                stroke: Stroke::Solid,
+                points: error_bars(
+                    bins().map(|(j, (&d, &e))| ((j as f64 + 0.5) * w, d, e)),
+                    0.0,
+                ),
+            });
+        }
+        let title = match &self.hist {
+            Some(Err(e)) => e.clone(),
+            Some(Ok(r)) if r.running() => {
+                let (got, all) = r.progress();
+                format!("P(φ) at ξ* = {}: Monte Carlo {got}/{all} blocks", short(xi))
+            }
+            _ => format!("P(φ) at ξ* = {}, h = {}", short(xi), short(h)),
+        };
+        Panel {
+            title,
+            y: linear("P", nice_bounds(&curves)),
+            x: linear("φ", [0.0, top]),
+            curves,
+            marks: Vec::new(),
+            now: None,
+        }
+    }
+}
+
+impl SceneView for Simulation {
+    fn refresh(&mut self, k: &Knobs, _shared: &Shared, _inverse_tau: bool) {
+        if self.h_key != Some(k.h.to_bits()) {
+            self.h_key = Some(k.h.to_bits());
+            self.theory = theory(k.h);
+            self.computes[0] += 1;
+            // The old run (if any) is cancelled as it is dropped.
+            self.sweep = Some(Run::start(&XI, k.h));
+            self.computes[2] += 1;
+        }
+        let key = [k.xi.to_bits(), k.h.to_bits()];
+        if self.xi_h_key != Some(key) {
+            self.xi_h_key = Some(key);
+            self.stationary = FokkerPlanck::new(k.xi, k.h, DEFAULT_CELLS)
+                .ok()
+                .map(|fp| fp.stationary());
+            self.computes[1] += 1;
+            self.hist = Some(Run::start(&[k.xi], k.h));
+            self.computes[2] += 1;
+        }
+    }
+
+    fn hide(&mut self) {
+        if self.sweep.is_some() || self.hist.is_some() {
+            *self = Self {
+                computes: self.computes,
+                ..Self::default()
+            };
+        }
+    }
+
+    fn poll(&mut self, wait: bool) -> bool {
+        let mut changed = false;
+        for run in [&mut self.sweep, &mut self.hist]
+            .into_iter()
+            .flatten()
+            .flatten()
+        {
+            changed |= run.poll(wait);
+        }
+        changed
+    }
+
+    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
+        let panels = self.data(ctx);
+        let list: Vec<&Panel> = panels.iter().collect();
+        draw::panels(&list, area, buf, ctx, page);
+    }
+
+    fn charts(&self) -> usize {
+        2
+    }
+
+    fn computes(&self) -> Vec<(&'static str, u64)> {
+        vec![
+            ("theory", self.computes[0]),
+            ("stationary", self.computes[1]),
+            ("monte-carlo", self.computes[2]),
+        ]
+    }
+
+    fn data(&self, ctx: &Ctx) -> Vec<Panel> {
+        let (xi, h) = (ctx.knobs.xi, ctx.knobs.h);
+        vec![self.sweep_panel(h), self.hist_panel(xi, h)]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::time::{Duration, Instant};
+
+    #[test]
+    fn dropping_a_run_cancels_its_worker() {
+        let mut run = Run::start(&XI, 1e-3).unwrap();
+        let control = Arc::clone(&run.control);
+        let rx = run.rx.take().unwrap();
+        drop(run);
+        assert!(control.is_cancelled());
+        // The worker stops within one grid step of its particle (ds = 1, some 400
+        // collisions): its sender is dropped and the channel disconnects.
+        let t = Instant::now();
+        while rx.recv().is_ok() {}
+        assert!(t.elapsed() < Duration::from_secs(2), "{:?}", t.elapsed());
+        let done = control.particles_done();
+        std::thread::sleep(Duration::from_millis(50));
+        assert_eq!(
+            control.particles_done(),
+            done,
+            "no particle runs after the cancel"
+        );
+    }
+
+    #[test]
+    fn blocks_cost_about_the_same_at_every_h() {
+        for h in [1e-3, 1e-2, 0.1, 0.5] {
+            let n = spec(0.5, h).particles / BLOCKS as u64;
+            assert!(
+                (BLOCK_PARTICLES.0..=BLOCK_PARTICLES.1).contains(&n),
+                "{h}: {n}"
+            );
+        }
+        assert!(spec(0.5, 0.0).validate().is_err());
+        assert!(Run::start(&XI, 0.0).is_err());
+    }
+}

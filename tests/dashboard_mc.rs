@@ -1,0 +1,150 @@
+//! The simulation scene: it draws at small and large sizes, its theory curves are the model's
+//! functions, its Monte Carlo points are `hcs mc`'s results for the same runs, and hiding the
+//! scene or changing h cancels the worker.
+
+use hcs::dashboard::app::Control as Knob;
+use hcs::dashboard::save::scene_data;
+use hcs::dashboard::scenes::Scene;
+use hcs::dashboard::scenes::simulation::{XI, spec, theory};
+use hcs::dashboard::update::{preset_knobs, set};
+use hcs::dashboard::{App, MarkerKind};
+use hcs::figures::Panel;
+use hcs::monte_carlo::{self, Control, Shard};
+use hcs::snapshot::{frame, plain};
+use hcs::theme::Theme;
+use hcs_model::params::{Collision, Params};
+use hcs_model::{deterministic, fokker_planck, maxent};
+use std::time::{Duration, Instant};
+
+/// The dashboard at (ξ*, h) showing the simulation scene.
+fn app_at(xi: f64, h: f64) -> App {
+    let c = Collision::default();
+    let mut k = preset_knobs(0, &c, 1.0);
+    set(&mut k, &c, Knob::Xi, xi).unwrap();
+    set(&mut k, &c, Knob::H, h).unwrap();
+    let mut app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
+    app.open_scene(Scene::Simulation, None);
+    app
+}
+
+fn panels(app: &App) -> Vec<Panel> {
+    scene_data(app).panels
+}
+
+#[test]
+fn draws_at_small_and_large_sizes_while_running_and_when_done() {
+    let mut app = app_at(1.1, 0.3);
+    for (w, h) in [(60, 20), (120, 40)] {
+        let text = plain(&frame(&app, w, h));
+        assert!(text.contains("simulation"), "{text}");
+    }
+    app.poll_background(true);
+    for (w, h) in [(60, 20), (120, 40)] {
+        let text = plain(&frame(&app, w, h));
+        assert!(text.contains("Monte Carlo"), "{text}");
+    }
+}
+
+#[test]
+fn theory_curves_are_the_model_functions() {
+    let h = 0.01;
+    let curves = theory(h);
+    assert_eq!(curves.len(), 3);
+    for p in &curves[0].points {
+        let want = maxent::stationary(Params::new(p[0], h).unwrap()).phi;
+        assert_eq!(p[1], want, "max-entropy at {}", p[0]);
+    }
+    for p in &curves[1].points {
+        assert_eq!(p[1], fokker_planck::stationary_mean(p[0], h).unwrap());
+    }
+    for p in &curves[2].points {
+        let want = deterministic::phi_0s(p[0]);
+        if want > 0.0 {
+            assert_eq!(p[1], want);
+        } else {
+            assert!(p[1].is_nan(), "φ_0s = 0 is a break on the log axis");
+        }
+    }
+}
+
+#[test]
+fn monte_carlo_points_are_those_of_hcs_mc() {
+    let h = 0.3;
+    let mut app = app_at(0.0, h);
+    app.poll_background(true);
+    let p = panels(&app);
+    let (marks, bars) = (&p[0].marks, &p[0].curves[3].points);
+    assert_eq!(marks.len(), XI.len());
+    for (i, &xi) in XI.iter().enumerate() {
+        let config = spec(xi, h).validate().unwrap();
+        let s = monte_carlo::run(&config, Shard::ALL, &Control::new())
+            .unwrap()
+            .summary()
+            .unwrap();
+        assert_eq!((marks[i].x, marks[i].y), (xi, s.phi_mean));
+        assert!(s.phi_mean_err > 0.0 && s.phi_mean_err.is_finite());
+        // The bar is φ̄ ± σ (its lower end may be clamped at the axis bottom).
+        assert_eq!(bars[3 * i + 1], [xi, s.phi_mean + s.phi_mean_err]);
+        assert!(bars[3 * i][1] >= s.phi_mean - s.phi_mean_err);
+    }
+    // The histogram run at the current ξ* = 0 agrees with equipartition φ_s = h/(1 − h)
+    // (2.8a, exact at ξ* = 0 for every theory) within 4σ.
+    let config = spec(0.0, h).validate().unwrap();
+    let s = monte_carlo::run(&config, Shard::ALL, &Control::new())
+        .unwrap()
+        .summary()
+        .unwrap();
+    let want = maxent::stationary(Params::new(0.0, h).unwrap()).phi;
+    assert!(
+        (s.phi_mean - want).abs() < 4.0 * s.phi_mean_err,
+        "{} ± {} vs {want}",
+        s.phi_mean,
+        s.phi_mean_err
+    );
+    let hist = &p[1].curves;
+    assert_eq!(hist[0].label, "Fokker-Planck P_s");
+    assert_eq!(hist[1].label, "Monte Carlo");
+    let w = s.hist_bin_width;
+    for (j, &d) in s.hist_density.iter().enumerate() {
+        assert_eq!(hist[1].points[2 * j], [j as f64 * w, d]);
+    }
+}
+
+#[test]
+fn at_h_zero_a_message_replaces_the_monte_carlo() {
+    let app = app_at(1.1, 0.0);
+    let p = panels(&app);
+    assert!(p[0].title.contains("needs h > 0"), "{}", p[0].title);
+    assert!(p[0].marks.is_empty());
+    let text = plain(&frame(&app, 120, 40));
+    assert!(text.contains("h > 0"), "{text}");
+}
+
+/// Changing h restarts the sweep, and hiding the scene drops its runs (the worker's own
+/// cancellation is a unit test of the scene's module).
+#[test]
+fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
+    let mut app = app_at(1.1, 1e-3);
+    let progress = |app: &App| panels(app)[0].title.clone();
+    assert!(
+        progress(&app).contains("Monte Carlo 0/"),
+        "{}",
+        progress(&app)
+    );
+    let c = Collision::default();
+    set(&mut app.knobs, &c, Knob::H, 2e-3).unwrap();
+    app.refresh();
+    assert!(progress(&app).contains("h = 2e-3; Monte Carlo 0/"));
+    app.open_scene(Scene::Explorer, None);
+    let t = Instant::now();
+    assert!(
+        !app.scenes[Scene::Simulation.index()].poll(true),
+        "nothing runs when hidden"
+    );
+    assert!(t.elapsed() < Duration::from_secs(1));
+    app.open_scene(Scene::Simulation, None);
+    assert!(
+        progress(&app).contains("Monte Carlo 0/"),
+        "restarts from scratch"
+    );
+}
