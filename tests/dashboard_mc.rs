@@ -126,15 +126,11 @@ fn at_h_zero_a_message_replaces_the_monte_carlo() {
 fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
     let mut app = app_at(1.1, 1e-3);
     let progress = |app: &App| panels(app)[0].title.clone();
-    assert!(
-        progress(&app).contains("Monte Carlo 0/"),
-        "{}",
-        progress(&app)
-    );
+    assert!(progress(&app).contains("MC 0/"), "{}", progress(&app));
     let c = Collision::default();
     set(&mut app.knobs, &c, Knob::H, 2e-3).unwrap();
     app.refresh();
-    assert!(progress(&app).contains("h = 2e-3; Monte Carlo 0/"));
+    assert!(progress(&app).contains("h = 2e-3, MC 0/"));
     app.open_scene(Scene::Explorer, None);
     let t = Instant::now();
     assert!(
@@ -143,8 +139,5 @@ fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
     );
     assert!(t.elapsed() < Duration::from_secs(1));
     app.open_scene(Scene::Simulation, None);
-    assert!(
-        progress(&app).contains("Monte Carlo 0/"),
-        "restarts from scratch"
-    );
+    assert!(progress(&app).contains("MC 0/"), "restarts from scratch");
 }

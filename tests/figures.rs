@@ -525,7 +525,7 @@ fn bad_input_exits_2_with_a_message() {
 #[test]
 fn export_writes_every_scene() {
     let names = hcs::commands::export::scene_names();
-    assert_eq!(names.len(), 5 + 12);
+    assert_eq!(names.len(), 6 + 12);
     for name in &names {
         let out = hcs(&[
             "export", "--scene", name, "--format", "json", "--xi", "1.1", "--h", "1e-3",

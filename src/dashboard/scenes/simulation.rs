@@ -257,14 +257,14 @@ impl Simulation {
             Some(Ok(r)) => {
                 let (got, all) = r.progress();
                 if r.running() {
-                    format!("; Monte Carlo {got}/{all} blocks")
+                    format!(", MC {got}/{all}")
                 } else {
-                    format!("; Monte Carlo {got} blocks")
+                    format!(", MC {got} blocks")
                 }
             }
         };
         Panel {
-            title: format!("φ̄_s(ξ*) at h = {}{status}", short(h)),
+            title: format!("φ̄_s(ξ*), h = {}{status}", short(h)),
             x: linear("ξ*", [THEORY_XI.0, THEORY_XI.1]),
             y: AxisSpec {
                 label: "φ̄_s".into(),
@@ -323,7 +323,7 @@ impl Simulation {
             Some(Err(e)) => e.clone(),
             Some(Ok(r)) if r.running() => {
                 let (got, all) = r.progress();
-                format!("P(φ) at ξ* = {}: Monte Carlo {got}/{all} blocks", short(xi))
+                format!("P(φ) at ξ* = {}, MC {got}/{all}", short(xi))
             }
             _ => format!("P(φ) at ξ* = {}, h = {}", short(xi), short(h)),
         };
