@@ -310,7 +310,7 @@ impl Simulation {
                     .collect(),
             });
             curves.push(Curve {
-                label: String::new(),
+                label: "Monte Carlo ± σ".into(),
                 params: p,
                 stroke: Stroke::Solid,
                 points: error_bars(
