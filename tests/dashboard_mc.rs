@@ -141,3 +141,29 @@ fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
     app.open_scene(Scene::Simulation, None);
     assert!(progress(&app).contains("MC 0/"), "restarts from scratch");
 }
+
+/// Only the shown scene runs the Monte Carlo: other scenes' refreshes start nothing.
+#[test]
+fn other_scenes_never_start_the_monte_carlo() {
+    let c = Collision::default();
+    let k = preset_knobs(0, &c, 1.0);
+    let mut app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
+    let runs = |app: &App| {
+        app.scenes[Scene::Simulation.index()]
+            .computes()
+            .into_iter()
+            .find(|(n, _)| *n == "monte-carlo")
+            .unwrap()
+            .1
+    };
+    for scene in Scene::ALL.iter().filter(|s| **s != Scene::Simulation) {
+        app.open_scene(*scene, None);
+        set(&mut app.knobs, &c, Knob::H, 0.2).unwrap();
+        app.refresh();
+    }
+    assert_eq!(runs(&app), 0);
+    app.open_scene(Scene::Simulation, None);
+    assert_eq!(runs(&app), 2, "the sweep and the histogram run");
+    app.refresh();
+    assert_eq!(runs(&app), 2, "unchanged knobs: nothing restarts");
+}
