@@ -256,11 +256,7 @@ impl Simulation {
             Some(Err(e)) => format!("; {e}"),
             Some(Ok(r)) => {
                 let (got, all) = r.progress();
-                if r.running() {
-                    format!(", MC {got}/{all}")
-                } else {
-                    format!(", MC {got} blocks")
-                }
+                format!(", MC {got}/{all}")
             }
         };
         Panel {
