@@ -176,8 +176,12 @@ impl Drop for Run {
     }
 }
 
-/// The theory curves at one h: φ̄_s(ξ*) from the maximum-entropy theory, the Fokker–Planck
-/// equation and the deterministic limit, on the grid [`THEORY_XI`].
+/// The theory curves at one h: φ̄_s(ξ*) from the maximum-entropy theory (2.8)
+/// ([`maxent::stationary`], a few ulp), the Fokker–Planck equation (3.4)
+/// ([`fokker_planck::stationary_mean`] on [`DEFAULT_CELLS`] cells, ~0.2 ms a point) and the
+/// deterministic limit φ_0s ([`deterministic::phi_0s`], ≤ 1e−12), on the grid [`THEORY_XI`]
+/// (41 points: a few ms on the UI thread when h changes). Values are the functions' own; NaN
+/// (a break) where one has none (Fokker–Planck at h = 0, φ_0s = 0 below ξ* = 1).
 pub fn theory(h: f64) -> Vec<Curve> {
     let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
     let p = [("h", h)];
