@@ -432,15 +432,19 @@ mod tests {
     }
 
     #[test]
-    fn blocks_cost_about_the_same_at_every_h() {
-        for h in [1e-3, 1e-2, 0.1, 0.5] {
-            let n = spec(0.5, h).particles / BLOCKS as u64;
-            assert!(
-                (BLOCK_PARTICLES.0..=BLOCK_PARTICLES.1).contains(&n),
-                "{h}: {n}"
-            );
-        }
-        assert!(spec(0.5, 0.0).validate().is_err());
+    fn a_block_costs_about_block_collisions() {
+        // Unclamped: N_b · s_max · 3/(8h) = BLOCK_COLLISIONS to rounding, and a real block
+        // (the rate grows with |c0| above 3/(8h)) costs between that and a few times it.
+        let h = 1e-2;
+        let config = spec(0.5, h).validate().unwrap();
+        let n = config.particles() / BLOCKS as u64;
+        let bound = n as f64 * S_MAX * 3.0 / (8.0 * h);
+        assert!((bound / BLOCK_COLLISIONS - 1.0).abs() < 0.01, "{bound}");
+        let block = monte_carlo::run_tally_block(&config, 0, &Control::new()).unwrap();
+        let got = block.blocks()[0].collisions as f64;
+        assert!((bound..3.0 * bound).contains(&got), "{got} vs {bound}");
+        // Small h: the fewest particles; h = 0: no run.
+        assert_eq!(spec(0.5, 1e-4).particles, BLOCK_PARTICLES.0 * BLOCKS as u64);
         assert!(Run::start(&XI, 0.0).is_err());
     }
 }
