@@ -112,12 +112,7 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let u = ctx.unicode();
     let w = area.width.saturating_sub(4).min(90);
     let h = area.height.saturating_sub(2).min(24);
-    let rect = Rect {
-        x: area.x + (area.width - w) / 2,
-        y: area.y + (area.height - h) / 2,
-        width: w,
-        height: h,
-    };
+    let rect = super::render::centered(area, w, h);
     Clear.render(rect, buf);
     let block = Block::default()
         .borders(Borders::ALL)

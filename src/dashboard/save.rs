@@ -2,7 +2,7 @@
 //! `hcs export`.
 
 use super::app::App;
-use super::render::{Ctx, glyphs};
+use super::render::Ctx;
 use super::scenes::Scene;
 use crate::figures::{Live, Panel, table};
 use serde::Serialize;
@@ -43,14 +43,7 @@ pub fn scene_name(app: &App) -> String {
 /// The current scene's data, as drawn.
 pub fn scene_data(app: &App) -> SceneData {
     let theme = app.theme();
-    let ctx = Ctx {
-        theme: &theme,
-        glyphs: glyphs(app.marker),
-        marker: app.marker,
-        knobs: &app.knobs,
-        now: app.shared.now(),
-        inverse_tau: app.inverse_tau,
-    };
+    let ctx = Ctx::of(app, &theme);
     let k = &app.knobs;
     SceneData {
         scene: scene_name(app),

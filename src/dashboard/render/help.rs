@@ -80,12 +80,7 @@ pub fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         .collect();
     let w = (lines.iter().map(Line::width).max().unwrap_or(0) as u16 + 3).min(area.width);
     let h = (lines.len() as u16 + 2).min(area.height);
-    let rect = Rect {
-        x: area.x + (area.width - w) / 2,
-        y: area.y + (area.height - h) / 2,
-        width: w,
-        height: h,
-    };
+    let rect = super::centered(area, w, h);
     Clear.render(rect, buf);
     Paragraph::new(lines)
         .style(th.style("text"))

@@ -89,7 +89,19 @@ pub struct Ctx<'a> {
     pub inverse_tau: bool,
 }
 
-impl Ctx<'_> {
+impl<'a> Ctx<'a> {
+    /// The context of the dashboard's current state, drawn with `theme`.
+    pub fn of(app: &'a App, theme: &'a Theme) -> Self {
+        Ctx {
+            theme,
+            glyphs: glyphs(app.marker),
+            marker: app.marker,
+            knobs: &app.knobs,
+            now: app.shared.now(),
+            inverse_tau: app.inverse_tau,
+        }
+    }
+
     /// False in ASCII mode.
     pub fn unicode(&self) -> bool {
         self.marker != MarkerKind::Ascii
@@ -177,17 +189,20 @@ pub fn draw(frame: &mut Frame, app: &App) {
     render(app, area, frame.buffer_mut());
 }
 
+/// A `w` × `h` rectangle centred in `area` (overlays: help, gallery); `w`, `h` ≤ the area's.
+pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
+    Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    }
+}
+
 /// Draws the whole dashboard into `buf` over `area` (what [`draw`] does, without a terminal).
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let theme = app.theme();
-    let ctx = Ctx {
-        theme: &theme,
-        glyphs: glyphs(app.marker),
-        marker: app.marker,
-        knobs: &app.knobs,
-        now: app.shared.now(),
-        inverse_tau: app.inverse_tau,
-    };
+    let ctx = Ctx::of(app, &theme);
     buf.set_style(area, theme.style("text"));
     match layout(area) {
         None => too_small(area, buf, &ctx),
