@@ -16,18 +16,10 @@ import mpmath
 from mpmath import mp, mpf
 
 import refcommon
+from refcommon import around
 
 DPS = 50
 
-
-def around(x, k):
-    out = [x]
-    lo = hi = x
-    for _ in range(k):
-        lo = math.nextafter(lo, -math.inf)
-        hi = math.nextafter(hi, math.inf)
-        out += [lo, hi]
-    return out
 
 
 def inputs():

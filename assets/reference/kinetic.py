@@ -28,6 +28,7 @@ import sympy
 from mpmath import mp, mpf
 
 import refcommon
+from refcommon import around
 
 P = sympy.symbols("phi", positive=True)
 SQ = sympy.sqrt
@@ -77,16 +78,6 @@ def kummer(phi):
         v["b"] = (mpf(2) / 3 * v["n1"] + mpf(4) / 5 * mpf(phi) * v["n2"]) / v["gamma_prime"]
         return v
 
-
-def around(x, k=2):
-    """x and its k nearest doubles on each side."""
-    out = [x]
-    lo = hi = x
-    for _ in range(k):
-        lo = math.nextafter(lo, -math.inf)
-        hi = math.nextafter(hi, math.inf)
-        out += [lo, hi]
-    return out
 
 
 def inputs():

@@ -35,6 +35,18 @@ def s(x):
     return mpmath.nstr(x, DIGITS)
 
 
+def around(x, k=2):
+    """x and its k nearest doubles on each side (inputs that straddle a branch switch)."""
+    import math
+    out = [x]
+    lo = hi = x
+    for _ in range(k):
+        lo = math.nextafter(lo, -math.inf)
+        hi = math.nextafter(hi, math.inf)
+        out += [lo, hi]
+    return out
+
+
 def write_table(name, description, cases, dps):
     path = os.path.join(HERE, name + ".json")
     doc = {
