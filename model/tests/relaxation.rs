@@ -18,7 +18,6 @@ fn st(xi: f64, h: f64) -> Stationary {
 }
 
 #[test]
-#[ignore = "needs assets/reference/relaxation.json: run python3 assets/reference/relaxation.py"]
 fn matches_the_reference_table() {
     let mut worst = (0.0, String::new());
     let mut counted = 0;
@@ -40,7 +39,10 @@ fn matches_the_reference_table() {
             ] {
                 let e = rel_err(got, want);
                 if e > worst.0 {
-                    worst = (e, format!("xi={xi} h={h} phi0={phi0} s={}: {what}", p.s));
+                    worst = (
+                        e,
+                        format!("xi={xi:e} h={h:e} phi0={phi0:e} s={:e}: {what}", p.s),
+                    );
                 }
                 assert!(
                     e <= TARGET,
@@ -51,7 +53,10 @@ fn matches_the_reference_table() {
         }
     }
     assert!(counted > 200, "only {counted} points counted");
-    println!("max relative error {:.2e} at {}", worst.0, worst.1);
+    println!(
+        "max relative error {:.2e} over {counted} points, at {}",
+        worst.0, worst.1
+    );
 }
 
 #[test]
