@@ -19,16 +19,25 @@
 //!
 //! # Integration variables
 //!
-//! Δφ never changes sign (R is finite), so ln|Δφ| obeys d ln|Δφ|/ds = −R. Its right-hand side
-//! tends to the constant 1/τ* as Δφ → 0, so the late relaxation is non-stiff and the steps grow
-//! without bound; an absolute tolerance on ln|Δφ| is a relative tolerance on Δφ, at every scale.
-//! When the impurity starts well below φ_s (φ0 < φ_s/2, e.g. at rest, φ0 = 0) φ itself is
-//! integrated first, dφ/ds = (φ_s − φ) R(φ), with a relative tolerance: φ may be many decades
-//! below φ_s (at h = 10⁻³⁰⁰ the escape from φ ≈ 0 is driven by h alone), where φ_s + Δφ would
-//! lose it. The switch to ln|Δφ| happens at the first step that reaches φ ≥ φ_s/2.
+//! Each stretch of the trajectory is integrated in the variables in which its solution is
+//! nearly linear, so that the steps are set by the requested times rather than by the solution:
 //!
-//! Both use the scalar Dormand–Prince 5(4) integrator of [`crate::ode`], which ends a step on
-//! every requested time.
+//! 1. **The escape from below** (φ0 < φ_s/2, e.g. at rest, φ0 = 0), until φ ≥ φ_s/2:
+//!    z = ln(1 + φ/c) with dz/ds = (φ_s − φ) R(φ)/(φ + c). Near φ = 0 the flow is
+//!    dφ/ds ≈ h + λφ, λ = ξ* − 1 + 3h/2 (the slope of (2.7) at 0), so with c = h/λ the escape
+//!    is z ≈ λs exactly, however many decades it climbs (at h = 10⁻³⁰⁰ it climbs 300, driven by h
+//!    alone). c = max(min(h/λ, φ_s), φ0) (φ_s when λ ≤ 0); φ = c expm1(z) keeps φ relative-exact
+//!    where φ_s + Δφ would lose it, and a relative tolerance on z is one on φ where z is small.
+//! 2. **The decay**, ln|Δφ|: Δφ never changes sign (R is finite), so d ln|Δφ|/ds = −R. Its
+//!    right-hand side tends to the constant 1/τ* as Δφ → 0, so the late relaxation is non-stiff
+//!    and the steps grow without bound; an absolute tolerance on ln|Δφ| is a relative tolerance
+//!    on Δφ, at every scale. While R > 2/τ* (the nonlinear stretch; at the critical point
+//!    h = 0, ξ* = 1 all of it, R ≈ Δφ/2 and Δφ ≈ 2/s) the time is σ = ln(1 + R0 (s − s0)),
+//!    R0 = R at the stretch's start s0: the power law Δφ = Δφ0/(1 + R0 (s − s0)) is then
+//!    ln|Δφ| = ln|Δφ0| − σ, a straight line, instead of a curve that costs ~200 steps a decade.
+//!
+//! All use the scalar Dormand–Prince 5(4) integrator of [`crate::ode`], which ends a step on
+//! every requested time (in σ: σ(s), and the state there is the state at s).
 //!
 //! # The Lyapunov decay
 //!
@@ -40,9 +49,20 @@
 //! ```
 //!
 //! The integrand is analytic in the strip |Im w| < 2π (its only singularities are the zeros of
-//! a + b) whatever ξ*, h and Δφ, so 8-point Gauss–Legendre on panels of width ≤ 2 is accurate to
-//! ~1e-15 (Bernstein ellipse ρ ≈ 12.6), for Δφ of 10⁻¹⁵⁰ as for 10⁶; narrower panels need
-//! fewer nodes (3 once |W| ≤ 0.02).
+//! a + b) whatever ξ*, h and Δφ, so 8-point Gauss–Legendre over |W| ≤ 2 is accurate to ~1e-15
+//! (Bernstein ellipse ρ ≈ 12.6), for Δφ of 10⁻¹⁵⁰ as for 10⁶; narrower ranges need fewer nodes
+//! (3 once |W| ≤ 0.02).
+//!
+//! Farther out (|W| > 2: φ more than e² times away from φ_s in 1 + φ) ΔΦ is of the order of its
+//! terms and the free energy (2.12) is subtracted in closed form. With d = a − b = Δφ/(a + b),
+//!
+//! ```text
+//! ΔΦ = (1−h) Δφ − W − 2ξ* d (1 − 1/(ab)),
+//! ```
+//!
+//! whose terms cancel by a factor of at most ~5 there (checked against the quadrature by
+//! model/tests/relaxation.rs across the switch and out to |W| = 60); this keeps the cost of a
+//! point at ≤ 8 evaluations of R however far φ is from φ_s (φ0 = 1 at ξ* = 10⁶ has W ≈ −29).
 
 use std::sync::OnceLock;
 
@@ -65,22 +85,23 @@ pub struct Point {
     pub delta_free_energy: f64,
 }
 
-/// Local tolerance on ln|Δφ| (absolute) and on φ (relative) per step: a relative 1e-13 on Δφ per
-/// step, far inside the 1e-8 target after the few thousand steps of the longest trajectories
-/// (the critical power law to s = 10³⁰ keeps Δφ·s/2 − 1 at 4e-15).
+/// Local tolerance on ln|Δφ| (absolute) per step: a relative 1e-13 on Δφ per step, far inside
+/// the 1e-8 target after the few hundred steps of a trajectory.
 const TOL_LOG: Tolerance = Tolerance {
     atol: 1e-13,
     rtol: 0.0,
 };
-const TOL_PHI: Tolerance = Tolerance {
+/// Local tolerance on z = ln(1 + φ/c) (relative) per step: relative on φ while z ≪ 1, and at
+/// most 1e-14 · 700 < 1e-11 on ln(φ + c) at the end of the longest escape (h = 10⁻³⁰⁰).
+const TOL_ESCAPE: Tolerance = Tolerance {
     atol: 0.0,
-    rtol: 1e-13,
+    rtol: 1e-14,
 };
 
-/// The widest panel (in w) of the ΔΦ quadrature.
-const PANEL: f64 = 2.0;
+/// The widest |W| of the ΔΦ quadrature; beyond it the closed form (module docs).
+const QUADRATURE_RANGE: f64 = 2.0;
 
-/// The ΔΦ quadrature rule for a panel of width `width` ≤ 2 in w, built once per size: the
+/// The ΔΦ quadrature rule for a range of width `width` ≤ 2 in w, built once per size: the
 /// integrand is analytic for |Im w| < 2π, so an n-point rule errs by ~ρ^(−2n) with
 /// ρ ≈ (2π + √(4π² + width²/4))/(width/2); n = 8 at width 2 (ρ ≈ 12.6), 4 below 0.25 (ρ ≈ 100),
 /// 3 below 0.02 (ρ ≈ 1250): ≤ 1e-16 relative in each case.
@@ -100,6 +121,7 @@ fn gauss_legendre(width: f64) -> &'static GaussLegendre {
 /// The stationary quantities that enter the factored rate R(φ).
 #[derive(Debug, Clone, Copy)]
 struct Rate {
+    xi: f64,
     phi_s: f64,
     /// b = √(1+φ_s).
     b: f64,
@@ -115,6 +137,7 @@ impl Rate {
     fn new(st: &Stationary) -> Self {
         let b = 1.0 + st.eps;
         Self {
+            xi: st.xi,
             phi_s: st.phi,
             b,
             ln_b2: 2.0 * st.eps.ln_1p(),
@@ -152,9 +175,13 @@ impl Rate {
             // Only outside the domain: φ = +∞ (ΔΦ = +∞) or NaN.
             return if delta > 0.0 { f64::INFINITY } else { f64::NAN };
         }
-        let panels = (big_w.abs() / PANEL).ceil().max(1.0);
-        let width = big_w / panels;
-        let rule = gauss_legendre(width.abs());
+        if big_w.abs() > QUADRATURE_RANGE {
+            let a = (1.0 + phi).sqrt();
+            let d = delta / (a + self.b);
+            let closed =
+                self.one_minus_h * delta - big_w - 2.0 * self.xi * d * (1.0 - 1.0 / (a * self.b));
+            return closed.max(0.0);
+        }
         // With u = expm1(w/2): e^{w/2} = 1 + u, expm1(w) = u(2 + u), a = b(1 + u).
         let integrand = |w: f64| {
             let u = (0.5 * w).exp_m1();
@@ -167,12 +194,9 @@ impl Rate {
             };
             self.b * e * self.at_with(x.max(0.0), self.b * (1.0 + u)) / (1.0 + u)
         };
-        let mut sum = 0.0;
-        for k in 0..panels as usize {
-            let w0 = width * k as f64;
-            sum += rule.integrate(w0, w0 + width, integrand);
-        }
-        sum.max(0.0)
+        gauss_legendre(big_w.abs())
+            .integrate(0.0, big_w, integrand)
+            .max(0.0)
     }
 }
 
@@ -204,8 +228,8 @@ pub fn delta_free_energy(st: &Stationary, phi: f64) -> f64 {
 /// model/tests/relaxation.rs. If φ0 is within a relative 1e-8 of φ_s, Δφ(0) = φ0 − φ_s
 /// inherits the rounding of φ_s (~1e-16 relative) amplified by φ_s/|Δφ(0)|.
 ///
-/// Cost: one Dormand–Prince step per requested time at least, plus ~10 steps per e-fold of the
-/// transient; ΔΦ costs 8 evaluations of R per point for |ln(1 + Δφ/(1+φ_s))| ≤ 2.
+/// Cost: one Dormand–Prince step (6 evaluations of R) per requested time at least, plus a few
+/// per e-fold of the nonlinear stretches; ΔΦ costs ≤ 8 evaluations of R per point.
 pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
     let rate = Rate::new(st);
     let phi_s = st.phi;
@@ -243,30 +267,82 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
     let mut t0 = 0.0;
     let mut log0 = delta0.abs().ln();
     if delta0 < 0.0 && phi0 < 0.5 * phi_s {
-        // Phase 1: φ itself, relative tolerance, until φ ≥ φ_s/2.
-        let mut ode = Dopri5::new(|_, phi| (phi_s - phi) * rate.at(phi), 0.0, phi0, TOL_PHI);
-        let far = |phi: f64| phi >= 0.5 * phi_s;
+        // Stretch 1: the escape in z = ln(1 + φ/c), until φ ≥ φ_s/2.
+        let lambda = st.xi - 1.0 + 1.5 * st.h;
+        let c = if lambda > 0.0 {
+            (st.h / lambda).min(phi_s)
+        } else {
+            phi_s
+        }
+        .max(phi0);
+        // φ = c expm1(z); past z = 1 as e^{z + ln c} − c, which cannot overflow for φ ≤ φ_s
+        // (c e^z alone does, at c = 10⁻³⁰⁶).
+        let ln_c = c.ln();
+        let phi_of = |z: f64| {
+            if z <= 1.0 {
+                c * z.exp_m1()
+            } else {
+                (z + ln_c).exp() - c
+            }
+        };
+        let mut ode = Dopri5::new(
+            |_, z: f64| {
+                let phi = phi_of(z);
+                (phi_s - phi) * rate.at(phi) / (phi + c)
+            },
+            0.0,
+            (phi0 / c).ln_1p(),
+            TOL_ESCAPE,
+        );
+        let far = |z: f64| phi_of(z) >= 0.5 * phi_s;
         while k < order.len() {
             let i = order[k];
             let s = clean(times[i]);
             if ode.advance(s.min(f64::MAX), far) == Outcome::Stopped || far(ode.y()) {
                 break;
             }
-            emit(i, ode.y(), ode.y() - phi_s);
+            let phi = phi_of(ode.y());
+            emit(i, phi, phi - phi_s);
             k += 1;
         }
         t0 = ode.t();
         // The flow never crosses φ_s; the floor only guards against an impossible overshoot.
-        log0 = (phi_s - ode.y()).max(f64::MIN_POSITIVE * phi_s).ln();
+        log0 = (phi_s - phi_of(ode.y()))
+            .max(f64::MIN_POSITIVE * phi_s)
+            .ln();
     }
-    // Phase 2: ln|Δφ|, absolute tolerance.
+
+    // Stretch 2: ln|Δφ|, in σ = ln(1 + R0 (s − t0)) while R > 2/τ*, then in s.
     let sign = delta0.signum();
-    let mut ode = Dopri5::new(
-        |_, log_delta: f64| -rate.at(phi_s + sign * log_delta.exp()),
-        t0,
-        log0,
-        TOL_LOG,
-    );
+    let rate_at = |log_delta: f64| rate.at(phi_s + sign * log_delta.exp());
+    let late = 2.0 * rate.at(phi_s);
+    let r0 = rate_at(log0);
+    if r0 > late {
+        let mut ode = Dopri5::new(
+            |sigma: f64, log_delta: f64| -rate_at(log_delta) * sigma.exp() / r0,
+            0.0,
+            log0,
+            TOL_LOG,
+        );
+        let linear = |log_delta: f64| rate_at(log_delta) <= late;
+        while k < order.len() {
+            let i = order[k];
+            let s = clean(times[i]);
+            if s == f64::INFINITY {
+                break;
+            }
+            let sigma = ((s - t0) * r0).ln_1p();
+            if ode.advance(sigma, linear) == Outcome::Stopped || linear(ode.y()) {
+                break;
+            }
+            let delta = sign * ode.y().exp();
+            emit(i, phi_s + delta, delta);
+            k += 1;
+        }
+        t0 += ode.t().exp_m1() / r0;
+        log0 = ode.y();
+    }
+    let mut ode = Dopri5::new(|_, log_delta: f64| -rate_at(log_delta), t0, log0, TOL_LOG);
     let mut underflowed = false;
     for &i in &order[k..] {
         let s = clean(times[i]);

@@ -231,3 +231,32 @@ proptest! {
         check_lyapunov(&pts)?;
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
+    /// ΔΦ is continuous where it switches from the quadrature to the closed form, at
+    /// |W| = |ln((1+φ)/(1+φ_s))| = 2 on either side of φ_s: across a few ulp of φ it may change
+    /// by its accuracy (~1e-14) only.
+    #[test]
+    fn delta_free_energy_is_continuous_at_the_closed_form_switch(
+        log_xi in -3.0f64..6.0,
+        h_kind in 0u8..3,
+        log_h in -300.0f64..-1e-9,
+        above in proptest::bool::ANY,
+    ) {
+        let xi = 10f64.powf(log_xi);
+        let h = match h_kind {
+            0 => 0.0,
+            1 => (1.0 - 10f64.powf(-9.0 * (-log_h / 300.0))).min(1.0 - 1e-9),
+            _ => 10f64.powf(log_h),
+        };
+        let s = st(xi, h);
+        // Below φ_s only where 1 + φ_s > e².
+        let below = (1.0 + s.phi) * (-2f64).exp() - 1.0;
+        let phi = if above || below <= 0.0 { (1.0 + s.phi) * 2f64.exp() - 1.0 } else { below };
+        let (lo, hi) = (phi * (1.0 - 8.0 * f64::EPSILON), phi * (1.0 + 8.0 * f64::EPSILON));
+        let (a, b) = (delta_free_energy(&s, lo), delta_free_energy(&s, hi));
+        prop_assert!(rel_err(a, b) <= 1e-13, "xi={xi} h={h} phi={phi}: {a:e} vs {b:e}");
+    }
+}
