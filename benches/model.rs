@@ -65,30 +65,25 @@ fn bench(c: &mut Criterion) {
                 .sum::<f64>()
         })
     });
+    // 200 times over 40 τ* (linear), or 1e-3 … 1e15 (logarithmic) where τ* = ∞; the last four
+    // are the corners: the power law, ξ* = 10⁶, h → 1, and the escape from rest at h = 10⁻³⁰⁰.
     for (name, xi, h, phi0) in [
-        (
-            "trajectory: 200 points with ΔΦ, normal (0.5, 1e-3) from 1",
-            0.5,
-            1e-3,
-            1.0,
-        ),
-        (
-            "trajectory: 200 points with ΔΦ, ordered (1.5, 1e-3) from 0.01",
-            1.5,
-            1e-3,
-            0.01,
-        ),
-        (
-            "trajectory: 200 points with ΔΦ, critical (1, 1e-4) from 1",
-            1.0,
-            1e-4,
-            1.0,
-        ),
+        ("normal (0.5, 1e-3) from 1", 0.5, 1e-3, 1.0),
+        ("ordered (1.5, 1e-3) from 0.01", 1.5, 1e-3, 0.01),
+        ("critical (1, 1e-4) from 1", 1.0, 1e-4, 1.0),
+        ("power law (1, 0) from 1 to s = 1e15", 1.0, 0.0, 1.0),
+        ("xi = 1e6 (1e6, 0.5) from 1", 1e6, 0.5, 1.0),
+        ("h -> 1 (0.5, 1 - 1e-9) from 1", 0.5, 1.0 - 1e-9, 1.0),
+        ("escape (1.5, 1e-300) from 0", 1.5, 1e-300, 0.0),
     ] {
         let st = maxent::stationary(Params::new(xi, h).unwrap());
         let span = 40.0 * st.tau();
-        let times: Vec<f64> = (0..200).map(|i| span * i as f64 / 199.0).collect();
-        c.bench_function(name, |b| {
+        let times: Vec<f64> = if span.is_finite() {
+            (0..200).map(|i| span * i as f64 / 199.0).collect()
+        } else {
+            log_grid(1e-3, 1e15, 200)
+        };
+        c.bench_function(&format!("trajectory: 200 points with ΔΦ, {name}"), |b| {
             b.iter(|| relaxation::trajectory(&st, black_box(phi0), &times))
         });
     }

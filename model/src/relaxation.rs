@@ -26,8 +26,10 @@
 //!    z = ln(1 + φ/c) with dz/ds = (φ_s − φ) R(φ)/(φ + c). Near φ = 0 the flow is
 //!    dφ/ds ≈ h + λφ, λ = ξ* − 1 + 3h/2 (the slope of (2.7) at 0), so with c = h/λ the escape
 //!    is z ≈ λs exactly, however many decades it climbs (at h = 10⁻³⁰⁰ it climbs 300, driven by h
-//!    alone). c = max(min(h/λ, φ_s), φ0) (φ_s when λ ≤ 0); φ = c expm1(z) keeps φ relative-exact
-//!    where φ_s + Δφ would lose it, and a relative tolerance on z is one on φ where z is small.
+//!    alone); from φ0 > 0, c ≤ φ0/1024 makes it z ≈ z0 + λs from the start (an exponential in the
+//!    integrated variable would cost ~50 steps per e-fold). So c = min(h/λ, φ_s, φ0/1024), each
+//!    term where it is positive. φ = c expm1(z) keeps φ relative-exact where φ_s + Δφ would lose
+//!    it, and a relative tolerance on z is one on φ where z is small.
 //! 2. **The decay**, ln|Δφ|: Δφ never changes sign (R is finite), so d ln|Δφ|/ds = −R. Its
 //!    right-hand side tends to the constant 1/τ* as Δφ → 0, so the late relaxation is non-stiff
 //!    and the steps grow without bound; an absolute tolerance on ln|Δφ| is a relative tolerance
@@ -85,17 +87,19 @@ pub struct Point {
     pub delta_free_energy: f64,
 }
 
-/// Local tolerance on ln|Δφ| (absolute) per step: a relative 1e-13 on Δφ per step, far inside
-/// the 1e-8 target after the few hundred steps of a trajectory.
+/// Local tolerance on ln|Δφ| (absolute) per step: a relative 1e-12 on Δφ per step. The
+/// trajectories of assets/reference/relaxation.json then err by ≤ 2.3e-11 (model/tests), 400
+/// times inside the 1e-8 target; 1e-13 costs a third more steps for a tenth of the error.
 const TOL_LOG: Tolerance = Tolerance {
-    atol: 1e-13,
+    atol: 1e-12,
     rtol: 0.0,
 };
 /// Local tolerance on z = ln(1 + φ/c) (relative) per step: relative on φ while z ≪ 1, and at
-/// most 1e-14 · 700 < 1e-11 on ln(φ + c) at the end of the longest escape (h = 10⁻³⁰⁰).
+/// most 1e-13 · 730 < 1e-10 on ln(φ + c) per step at the end of the longest escape
+/// (h = 10⁻³⁰⁰, ξ* = 10⁶); 1e-12 there would leave 4e-10 in the table.
 const TOL_ESCAPE: Tolerance = Tolerance {
     atol: 0.0,
-    rtol: 1e-14,
+    rtol: 1e-13,
 };
 
 /// The widest |W| of the ΔΦ quadrature; beyond it the closed form (module docs).
@@ -269,12 +273,13 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
     if delta0 < 0.0 && phi0 < 0.5 * phi_s {
         // Stretch 1: the escape in z = ln(1 + φ/c), until φ ≥ φ_s/2.
         let lambda = st.xi - 1.0 + 1.5 * st.h;
-        let c = if lambda > 0.0 {
-            (st.h / lambda).min(phi_s)
-        } else {
-            phi_s
+        let mut c = phi_s;
+        if lambda > 0.0 && st.h > 0.0 {
+            c = c.min(st.h / lambda);
         }
-        .max(phi0);
+        if phi0 > 0.0 {
+            c = c.min(phi0 / 1024.0);
+        }
         // φ = c expm1(z); past z = 1 as e^{z + ln c} − c, which cannot overflow for φ ≤ φ_s
         // (c e^z alone does, at c = 10⁻³⁰⁶).
         let ln_c = c.ln();
