@@ -11,6 +11,7 @@ mod critical;
 mod kinetic;
 mod maxent;
 mod plot;
+mod relaxation;
 mod report;
 
 use serde::Serialize;
@@ -98,6 +99,7 @@ impl Measurement {
 /// All computations the bench knows.
 pub fn computations() -> Vec<Computation> {
     let mut all = maxent::computations();
+    all.extend(relaxation::computations());
     all.extend(kinetic::computations());
     all.extend(critical::computations());
     all
@@ -148,26 +150,32 @@ pub fn measure(computations: &[Computation], budget: Duration) -> Vec<Measuremen
     let mut out = Vec::new();
     for c in computations {
         for m in &c.methods {
-            let mut worst = Some(0.0f64);
-            for (input, &want) in c.cases.inputs.iter().zip(&c.cases.expected) {
-                worst = match (worst, rel_err((m.eval)(input), want)) {
-                    (Some(w), Some(e)) => Some(w.max(e)),
-                    _ => None,
-                };
-            }
             out.push(Measurement {
                 computation: c.name,
                 method: m.name,
                 note: m.note,
                 used: m.used,
                 target: c.target,
-                max_rel_err: worst,
+                max_rel_err: max_rel_err(&c.cases, m),
                 median_ns: median_ns_per_call(&c.cases, &m.eval, budget),
                 cases: c.cases.inputs.len(),
             });
         }
     }
     out
+}
+
+/// A method's maximum relative error over the cases; `None` if it failed on one (see
+/// [`Measurement::max_rel_err`]).
+pub fn max_rel_err(cases: &Cases, method: &Method) -> Option<f64> {
+    let mut worst = Some(0.0f64);
+    for (input, &want) in cases.inputs.iter().zip(&cases.expected) {
+        worst = match (worst, rel_err((method.eval)(input), want)) {
+            (Some(w), Some(e)) => Some(w.max(e)),
+            _ => None,
+        };
+    }
+    worst
 }
 
 /// Median over repeated passes of the time of one pass over all cases, divided by the number of
