@@ -10,6 +10,7 @@
 mod critical;
 mod kinetic;
 mod maxent;
+mod monte_carlo;
 mod plot;
 mod relaxation;
 mod report;
@@ -102,6 +103,7 @@ pub fn computations() -> Vec<Computation> {
     all.extend(relaxation::computations());
     all.extend(kinetic::computations());
     all.extend(critical::computations());
+    all.extend(monte_carlo::computations());
     all
 }
 
@@ -179,12 +181,12 @@ pub fn max_rel_err(cases: &Cases, method: &Method) -> Option<f64> {
 }
 
 /// Median over repeated passes of the time of one pass over all cases, divided by the number of
-/// cases. Passes run until the budget is spent (at least 5).
+/// cases. Passes run until the budget is spent (at least 3: a Monte Carlo pass takes 0.3 s).
 fn median_ns_per_call(cases: &Cases, eval: &dyn Fn(&[f64]) -> f64, budget: Duration) -> f64 {
     let n = cases.inputs.len().max(1);
     let start = Instant::now();
     let mut samples = Vec::new();
-    while samples.len() < 5 || (start.elapsed() < budget && samples.len() < 10_000) {
+    while samples.len() < 3 || (start.elapsed() < budget && samples.len() < 10_000) {
         let t = Instant::now();
         let mut sink = 0.0;
         for input in &cases.inputs {
