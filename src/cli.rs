@@ -3,6 +3,7 @@
 
 use crate::args::{ParamArgs, UsageError};
 use crate::commands;
+use crate::dashboard::scenes::Scene;
 use clap::{Parser, Subcommand};
 use std::io::Write;
 use std::process::ExitCode;
@@ -98,11 +99,12 @@ pub fn main() -> ExitCode {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
         }
         Some(Command::Bench(args)) => Ok(bench(args)),
-        Some(Command::Snapshot(a)) => {
-            crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size)
-                .map(trim_newline)
-                .map_err(usage)
-        }
+        Some(Command::Snapshot(a)) => snapshot_scene(a)
+            .and_then(|scene| {
+                crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size, scene)
+            })
+            .map(trim_newline)
+            .map_err(usage),
         Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
         Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
         None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
@@ -111,7 +113,7 @@ pub fn main() -> ExitCode {
                 Err(e) => Err(e),
             }
         }
-        None => crate::dashboard::start::snapshot(&cli.params.inputs(), &cli.dash, None)
+        None => crate::dashboard::start::snapshot(&cli.params.inputs(), &cli.dash, None, None)
             .map(trim_newline)
             .map_err(usage),
     };
@@ -121,6 +123,22 @@ pub fn main() -> ExitCode {
             eprintln!("error: {message}");
             ExitCode::from(code)
         }
+    }
+}
+
+/// The scene `hcs snapshot` draws: `--scene N` (1-7), and `--figure N` for the figure scene
+/// (alone it implies `--scene 6`); `None` for the dashboard's first scene.
+fn snapshot_scene(
+    a: &crate::dashboard::SnapshotArgs,
+) -> Result<Option<(Scene, Option<u8>)>, UsageError> {
+    match (a.scene, a.figure) {
+        (None, None) => Ok(None),
+        (None, figure) => Ok(Some((Scene::Figure, figure))),
+        (Some(n), None) => Ok(Some((Scene::ALL[usize::from(n) - 1], None))),
+        (Some(6), figure) => Ok(Some((Scene::Figure, figure))),
+        (Some(n), Some(_)) => Err(UsageError(format!(
+            "--figure: applies to --scene 6 (the figure scene), not --scene {n}"
+        ))),
     }
 }
 

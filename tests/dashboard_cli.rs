@@ -138,12 +138,33 @@ fn saved_settings_are_the_starting_point_and_flags_override_them() {
 }
 
 #[test]
+fn snapshot_draws_the_scene_asked_for() {
+    let x = scratch("scene");
+    let snap = |args: &[&str]| {
+        let o = hcs(&x, &[&["snapshot", "--size", "100x30"][..], args].concat());
+        assert!(o.status.success(), "{args:?}");
+        stdout(&o)
+    };
+    assert!(snap(&[]).contains("1/7"));
+    assert!(snap(&["--scene", "4"]).contains("4/7 critical"));
+    let fig = snap(&["--figure", "9"]);
+    assert!(
+        fig.contains("6/7 figure") && fig.contains("φ_0s versus ξ*"),
+        "{fig}"
+    );
+    assert_eq!(fig, snap(&["--scene", "6", "--figure", "9"]));
+}
+
+#[test]
 fn bad_input_is_one_line_and_exit_code_2() {
     let x = scratch("bad");
     for args in [
         &["snapshot", "--size", "10"][..],
         &["snapshot", "--xi", "-1", "--h", "0.1"],
         &["snapshot", "--marker", "sparkles"],
+        &["snapshot", "--scene", "8"],
+        &["snapshot", "--figure", "13"],
+        &["snapshot", "--scene", "2", "--figure", "3"],
         &["--h", "1.5"],
     ] {
         let o = hcs(&x, args);

@@ -118,6 +118,14 @@ pub struct SnapshotArgs {
     /// Size of the frame, WxH (default 120x40).
     #[arg(long, value_name = "WxH")]
     pub size: Option<Size>,
+    /// The scene to draw, by its number key: 1 maximum entropy (default), 2 kinetic functions,
+    /// 3 deterministic limit, 4 critical scaling, 5 distributions, 6 a figure, 7 Monte Carlo
+    /// (waits for the simulation to finish, a few seconds).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=7))]
+    pub scene: Option<u8>,
+    /// With --scene 6: the paper's figure to draw, 1-12 (default 1).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=12))]
+    pub figure: Option<u8>,
 }
 
 /// True when the environment cannot show Unicode: TERM is `linux` or `dumb`, or the locale

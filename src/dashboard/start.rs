@@ -2,6 +2,7 @@
 //! parameter flags and the saved settings, the themes, the marker, colour; saving on exit.
 
 use super::app::{App, Knobs, Tone};
+use super::scenes::Scene;
 use super::{DashArgs, Lock, MarkerKind, Size, ascii_from_env, use_color};
 use crate::args::{UsageError, describe};
 use crate::config::{Settings, Store, config_dir};
@@ -141,13 +142,19 @@ pub fn snapshot(
     inputs: &Inputs,
     args: &DashArgs,
     size: Option<Size>,
+    scene: Option<(Scene, Option<u8>)>,
 ) -> Result<String, UsageError> {
     let (saved, msg) =
         config_path(args).map_or_else(|| (Settings::default(), None), |p| Store::peek(&p));
     let tty = std::io::stdout().is_terminal();
-    let (app, msgs) = build(inputs, args, &saved, tty)?;
+    let (mut app, msgs) = build(inputs, args, &saved, tty)?;
     for m in msg.into_iter().chain(msgs) {
         eprintln!("warning: {m}");
+    }
+    if let Some((scene, figure)) = scene {
+        app.open_scene(scene, figure);
+        // A frame, not a moment: background work (the Monte Carlo) is waited for.
+        app.poll_background(true);
     }
     let size = size.unwrap_or(DEFAULT_SNAPSHOT);
     let buf = crate::snapshot::frame(&app, size.width, size.height);
