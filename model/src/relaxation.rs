@@ -62,9 +62,11 @@
 //! ΔΦ = (1−h) Δφ − W − 2ξ* d (1 − 1/(ab)),
 //! ```
 //!
-//! whose terms cancel by a factor of at most ~5 there (checked against the quadrature by
-//! model/tests/relaxation.rs across the switch and out to |W| = 60); this keeps the cost of a
-//! point at ≤ 8 evaluations of R however far φ is from φ_s (φ0 = 1 at ξ* = 10⁶ has W ≈ −29).
+//! whose terms cancel there by a small factor only (≤ 5 in the limits worked out: large ξ*,
+//! h → 1, near the critical point). model/tests/relaxation.rs checks it: continuous with the
+//! quadrature across the switch (10⁴ random ξ*, h), equal to Φ(φ) − Φ(φ_s) far out, and against
+//! the mpmath table (φ0 = 10³; φ0 = 0 and 1 at ξ* = 10⁶, where W ≈ −29). So a point costs ≤ 8
+//! evaluations of R however far φ is from φ_s.
 
 use std::sync::OnceLock;
 
