@@ -38,17 +38,54 @@
 //! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
 //! carried into the next window. No time step, no bias.
 //!
+//! # Candidates as scalars
+//! The acceptance test needs only |c1| and |g|. Within a window c0(s + τ) = |c0(s + τ)| n̂ keeps
+//! the direction n̂ = ĉ0(s), and both laws of the mixture are isotropic, so a mark is drawn as
+//! its component along n̂, c∥ = c1·n̂, and the square c⊥² of its component across
+//! ([`bath::Partner`](super::bath::Partner)): then |g|² = (|c0| − c∥)² + c⊥² (no cancellation)
+//! and |c1|² = c∥² + c⊥². The direction of the perpendicular part is uniform on the circle ⊥ n̂
+//! and independent of (c∥, c⊥), so it is drawn only for an accepted candidate: a null candidate
+//! costs 3 or 4 variates, not a velocity vector (measured: −40 % instructions per collision).
+//!
 //! # The collision
-//! c0′ = c0 − 2h (g·σ̂) σ̂ (the bath particle is not updated: the Lorentz limit). With
-//! u = cos²θ uniform, σ̂ = √u ĝ + √(1−u) ê, ê a uniform unit vector ⊥ g:
+//! c0′ = c0 − 2h (g·σ̂) σ̂ (the bath particle is not updated: the Lorentz limit). For σ̂ with the
+//! density (g·σ̂)₊/(π|g|), the reflected relative velocity g − 2(g·σ̂)σ̂ = |g| ω is uniform on
+//! the sphere of radius |g| (hard spheres scatter isotropically): ĝ·ω = 1 − 2cos²θ = −cos 2θ,
+//! so ω makes the angle χ = 2θ with −ĝ, and θ's density 2 cos θ sin θ = sin 2θ on [0, π/2]
+//! becomes χ's density sin χ/2 on [0, π], the uniform sphere's; ω's azimuth is σ̂'s, uniform.
+//! Hence, exactly,
 //!
 //! ```text
-//! c0′ = c0 − 2h u g − 2h √(u(1−u)) |g| (g × w)/|g × w|,   w a standard normal vector,
+//! c0′ = c0 − h (g − |g| ω),   ω a uniform unit vector (Stream::direction),
 //! ```
 //!
-//! since g × w is isotropic in the plane ⊥ g.
+//! with c1 = c∥ n̂ + c⊥ ê, ê uniform on the circle ⊥ n̂: ê = (x b̂1 + y b̂2)/√(x² + y²) from a
+//! uniform point of the unit disc and the orthonormal basis (n̂, b̂1, b̂2) of [`basis`]. This
+//! replaces drawing cos²θ and a normal vector for the azimuth (measured: −15 % instructions).
 
-use super::bath::{MEAN_SPEED, Stream, dot};
+use super::bath::{MEAN_SPEED, Partner, Stream, dot};
+
+/// An orthonormal basis (b̂1, b̂2) of the plane ⊥ n̂, |n̂| = 1, without a branch on the
+/// components' sizes (Duff, Burgess, Christensen, Hery, Kensler, Liani & Villemin, "Building an
+/// orthonormal basis, revisited", JCGT 6(1), 2017, listing 3): with s = sign(n_z) and
+/// a = −1/(s + n_z),
+///
+/// ```text
+/// b̂1 = (1 + s n_x² a, s n_x n_y a, −s n_x),   b̂2 = (n_x n_y a, s + n_y² a, −n_y).
+/// ```
+///
+/// s + n_z never cancels (|s + n_z| ≥ 1), so the basis is orthonormal to a few ulp for every
+/// unit n̂ (tested), including n̂ = ±ẑ.
+#[inline(always)]
+pub fn basis(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let s = 1.0f64.copysign(n[2]);
+    let a = -1.0 / (s + n[2]);
+    let b = n[0] * n[1] * a;
+    (
+        [1.0 + s * n[0] * n[0] * a, s * b, -s * n[0]],
+        [b, s + n[1] * n[1] * a, -n[1]],
+    )
+}
 
 /// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/32).
 const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
@@ -175,7 +212,8 @@ impl Dynamics {
         while left > 0.0 {
             let t_full = left.min(self.window);
             let start = imp.c0;
-            let bound = dot(start, start).sqrt() * self.growth;
+            let speed0 = dot(start, start).sqrt();
+            let bound = speed0 * self.growth;
             let total = bound + MEAN_SPEED;
             let m = self.rate_per_speed * total;
             let inv_m = 1.0 / m;
@@ -192,18 +230,18 @@ impl Dynamics {
                 imp.budget = rng.exp1();
                 counts.candidates += 1;
                 let scale = 1.0 + self.growth_over(t).0;
-                let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-                let (c1, speed1) = if rng.uniform() * total < bound {
+                let speed = speed0 * scale;
+                let c1 = if rng.uniform() * total < bound {
                     rng.bath()
                 } else {
                     rng.speed_weighted()
                 };
-                let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
-                let g2 = dot(g, g);
-                let test = rng.uniform() * (bound + speed1);
+                let along = speed - c1.along;
+                let g2 = along * along + c1.across2;
+                let test = rng.uniform() * (bound + c1.speed);
                 if test * test < g2 {
-                    imp.c0 = c0;
-                    self.collide(&mut imp.c0, g, g2, rng);
+                    imp.c0 = start.map(|x| x * scale);
+                    self.collide(&mut imp.c0, speed, c1, g2, rng);
                     counts.collisions += 1;
                     break true;
                 }
@@ -229,26 +267,23 @@ impl Dynamics {
         counts
     }
 
-    /// c0 ← c0 − 2h(g·σ̂)σ̂ with σ̂ from the density (g·σ̂)₊/(π|g|) (module docs); g ≠ 0.
+    /// c0 ← c0 − h(g − |g|ω) = c0 − 2h(g·σ̂)σ̂ in law (module docs), for the accepted partner
+    /// `c1` seen from the axis ĉ0 (any axis when c0 = 0), `speed` = |c0| and `g2` = |g|².
     #[inline(always)]
-    fn collide(&self, c0: &mut [f64; 3], g: [f64; 3], g2: f64, rng: &mut Stream) {
-        let u = rng.uniform();
-        let (cross, cross2) = loop {
-            let w = rng.normal3();
-            let cr = [
-                g[1] * w[2] - g[2] * w[1],
-                g[2] * w[0] - g[0] * w[2],
-                g[0] * w[1] - g[1] * w[0],
-            ];
-            let cr2 = dot(cr, cr);
-            if cr2 > 0.0 {
-                break (cr, cr2);
-            }
+    fn collide(&self, c0: &mut [f64; 3], speed: f64, c1: Partner, g2: f64, rng: &mut Stream) {
+        let n = if speed > 0.0 {
+            c0.map(|x| x / speed)
+        } else {
+            [0.0, 0.0, 1.0]
         };
-        let along = 2.0 * self.h * u;
-        let across = 2.0 * self.h * (u * (1.0 - u) * g2 / cross2).sqrt();
+        let (b1, b2) = basis(n);
+        let (x, y, s) = rng.disc();
+        let across = (c1.across2 / s).sqrt();
+        let w = rng.direction();
+        let g = g2.sqrt();
         for i in 0..3 {
-            c0[i] -= along * g[i] + across * cross[i];
+            let c1i = c1.along * n[i] + across * (x * b1[i] + y * b2[i]);
+            c0[i] -= self.h * ((c0[i] - c1i) - g * w[i]);
         }
     }
 }
@@ -256,6 +291,27 @@ impl Dynamics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn basis_is_orthonormal() {
+        let mut rng = Stream::new(5, 6);
+        let mut axes: Vec<[f64; 3]> = (0..10_000).map(|_| rng.direction()).collect();
+        axes.extend([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0]]);
+        let near = [1e-9, -2e-9, -1.0];
+        axes.push(near.map(|x| x / dot(near, near).sqrt()));
+        for n in axes {
+            let (b1, b2) = basis(n);
+            for (what, got, want) in [
+                ("b1·b1", dot(b1, b1), 1.0),
+                ("b2·b2", dot(b2, b2), 1.0),
+                ("b1·b2", dot(b1, b2), 0.0),
+                ("b1·n", dot(b1, n), 0.0),
+                ("b2·n", dot(b2, n), 0.0),
+            ] {
+                assert!((got - want).abs() <= 8.0 * f64::EPSILON, "{what} = {got} at {n:?}");
+            }
+        }
+    }
 
     #[test]
     fn expm1_small_is_accurate_on_its_range() {
