@@ -54,10 +54,17 @@ impl Stream {
         Exp1.sample(&mut self.0)
     }
 
+    /// A vector of three independent standard normals.
+    #[inline]
+    pub fn normal3(&mut self) -> [f64; 3] {
+        [self.normal(), self.normal(), self.normal()]
+    }
+
     /// A Maxwellian vector with ⟨|c|²⟩ = `phi` ≥ 0 (per-component variance φ/3).
     pub fn maxwellian(&mut self, phi: f64) -> [f64; 3] {
         let s = (phi / 3.0).sqrt();
-        [s * self.normal(), s * self.normal(), s * self.normal()]
+        let [x, y, z] = self.normal3();
+        [s * x, s * y, s * z]
     }
 
     /// A uniform point (x, y) of the open unit disc and s = x² + y² ∈ (0, 1), by rejection
@@ -85,52 +92,33 @@ impl Stream {
         [k * x, k * y, 1.0 - 2.0 * s]
     }
 
-    /// A bath velocity from f (⟨c²⟩ = 1), seen from a unit axis n̂ (module docs of
-    /// `collision`): c1·n̂ = σx and |c1 − (c1·n̂)n̂|² = σ²(y² + z²) = 2σ²E with x ~ N(0, 1) and
-    /// E ~ Exp(1) (y² + z² ~ χ²₂ = 2 Exp(1)); the perpendicular direction is uniform and
-    /// independent, drawn only when needed.
+    /// A bath velocity from f (⟨c²⟩ = 1), and its length.
     #[inline(always)]
-    pub fn bath(&mut self) -> Partner {
-        let along = SIGMA * self.normal();
-        let across2 = 2.0 * SIGMA * SIGMA * self.exp1();
-        Partner {
-            along,
-            across2,
-            speed: (along * along + across2).sqrt(),
-        }
+    pub fn bath(&mut self) -> ([f64; 3], f64) {
+        let [x, y, z] = self.normal3();
+        let c = [SIGMA * x, SIGMA * y, SIGMA * z];
+        (c, dot(c, c).sqrt())
     }
 
-    /// A bath velocity from the speed-weighted Maxwellian |c| f(c)/⟨c⟩, seen from a unit
-    /// axis n̂ like [`Stream::bath`].
+    /// A bath velocity from the speed-weighted Maxwellian |c| f(c)/⟨c⟩, and its length.
     ///
-    /// Its speed density ∝ c³ e^{−3c²/2} is that of σ·χ₄ (σ = 1/√3), and χ²₄ = 2(E₁ + E₂)
-    /// with E₁, E₂ ~ Exp(1) (a χ²₄ is a Gamma(2, 2)). Its direction is uniform and independent,
-    /// so μ = c1·n̂/|c1| is uniform on [−1, 1) (Archimedes), μ = 2U − 1, and the perpendicular
-    /// part has |c1|²(1 − μ²) = 4|c1|²U(1 − U) (written so, without cancellation).
+    /// Its speed density ∝ c³ e^{−3c²/2} is that of σ·χ₄ (σ = 1/√3): the length of a 4-D
+    /// standard normal (x, y, z, w) times σ. The direction of (x, y, z) is uniform and
+    /// independent of that length (a 4-D normal is its length times a uniform point of S³), so
+    /// c = σ |(x, y, z, w)| (x, y, z)/|(x, y, z)| is exact.
     #[inline(always)]
-    pub fn speed_weighted(&mut self) -> Partner {
-        let speed2 = 2.0 * SIGMA * SIGMA * (self.exp1() + self.exp1());
-        let speed = speed2.sqrt();
-        let u = self.uniform();
-        Partner {
-            along: speed * (2.0 * u - 1.0),
-            across2: 4.0 * speed2 * u * (1.0 - u),
-            speed,
+    pub fn speed_weighted(&mut self) -> ([f64; 3], f64) {
+        loop {
+            let [x, y, z] = self.normal3();
+            let w = self.normal();
+            let r3 = x * x + y * y + z * z;
+            if r3 > 0.0 {
+                let speed = SIGMA * (r3 + w * w).sqrt();
+                let k = speed / r3.sqrt();
+                return ([k * x, k * y, k * z], speed);
+            }
         }
     }
-}
-
-/// A bath velocity c1 relative to a unit axis n̂: its component along n̂, the square of its
-/// component across, and its length. The direction across n̂ is uniform and independent of
-/// these (both bath laws are isotropic), so it is left to be drawn on acceptance.
-#[derive(Debug, Clone, Copy)]
-pub struct Partner {
-    /// c1·n̂.
-    pub along: f64,
-    /// |c1 − (c1·n̂)n̂|².
-    pub across2: f64,
-    /// |c1|.
-    pub speed: f64,
 }
 
 /// a · b.
@@ -159,6 +147,27 @@ mod tests {
         assert_eq!(a, Stream::new(7, 0).uniform());
     }
 
+    /// ⟨|c|⟩ and ⟨|c|²⟩ of the speed-weighted law are ⟨c²⟩/⟨c⟩ = 1/⟨c⟩ and ⟨c³⟩/⟨c⟩ = 4/3
+    /// (Maxwellian moments), within 5 standard errors.
+    #[test]
+    fn speed_weighted_moments() {
+        let mut rng = Stream::new(1, 2);
+        let n = 200_000;
+        let (mut s1, mut s2, mut s4) = (0.0, 0.0, 0.0);
+        for _ in 0..n {
+            let (c, speed) = rng.speed_weighted();
+            assert!((dot(c, c).sqrt() - speed).abs() <= 1e-12 * speed);
+            s1 += speed;
+            s2 += speed * speed;
+            s4 += speed.powi(4);
+        }
+        let (m1, m2, m4) = (s1 / n as f64, s2 / n as f64, s4 / n as f64);
+        let se1 = ((m2 - m1 * m1) / n as f64).sqrt();
+        let se2 = ((m4 - m2 * m2) / n as f64).sqrt();
+        assert!((m1 - 1.0 / MEAN_SPEED).abs() < 5.0 * se1, "{m1}");
+        assert!((m2 - 4.0 / 3.0).abs() < 5.0 * se2, "{m2}");
+    }
+
     /// Mean and standard error of the values.
     fn mean_err(xs: impl Iterator<Item = f64>) -> (f64, f64) {
         let (mut n, mut s1, mut s2) = (0.0, 0.0, 0.0);
@@ -169,40 +178,6 @@ mod tests {
         }
         let m = s1 / n;
         (m, ((s2 / n - m * m) / n).sqrt())
-    }
-
-    /// The moments of a law seen from an axis: ⟨along⟩ = 0, ⟨along²⟩ and ⟨across²⟩ = 2⟨along²⟩
-    /// (isotropy), ⟨speed⟩ (and speed² = along² + across²), within 5 standard errors.
-    fn check_partner(mut draw: impl FnMut() -> Partner, c2: f64, c1: f64) {
-        let parts: Vec<Partner> = (0..200_000).map(|_| draw()).collect();
-        for p in &parts {
-            let speed2 = p.along * p.along + p.across2;
-            assert!((p.speed * p.speed - speed2).abs() <= 1e-12 * speed2);
-        }
-        let moments: [(&str, fn(&Partner) -> f64, f64); 4] = [
-            ("along", |p| p.along, 0.0),
-            ("along²", |p| p.along * p.along, c2 / 3.0),
-            ("across²", |p| p.across2, 2.0 * c2 / 3.0),
-            ("speed", |p| p.speed, c1),
-        ];
-        for (what, f, want) in moments {
-            let (m, se) = mean_err(parts.iter().map(f));
-            assert!((m - want).abs() < 5.0 * se, "{what}: {m} ± {se} vs {want}");
-        }
-    }
-
-    /// f: ⟨|c|²⟩ = 1, ⟨|c|⟩ = ⟨c⟩.
-    #[test]
-    fn bath_moments() {
-        let mut rng = Stream::new(1, 1);
-        check_partner(|| rng.bath(), 1.0, MEAN_SPEED);
-    }
-
-    /// |c| f/⟨c⟩: ⟨|c|²⟩ = ⟨c³⟩/⟨c⟩ = 4/3 and ⟨|c|⟩ = ⟨c²⟩/⟨c⟩ = 1/⟨c⟩ (Maxwellian moments).
-    #[test]
-    fn speed_weighted_moments() {
-        let mut rng = Stream::new(1, 2);
-        check_partner(|| rng.speed_weighted(), 4.0 / 3.0, 1.0 / MEAN_SPEED);
     }
 
     /// Unit length, ⟨ω⟩ = 0 and ⟨ω ωᵀ⟩ = I/3 within 5 standard errors.

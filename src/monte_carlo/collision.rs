@@ -38,15 +38,6 @@
 //! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
 //! carried into the next window. No time step, no bias.
 //!
-//! # Candidates as scalars
-//! The acceptance test needs only |c1| and |g|. Within a window c0(s + τ) = |c0(s + τ)| n̂ keeps
-//! the direction n̂ = ĉ0(s), and both laws of the mixture are isotropic, so a mark is drawn as
-//! its component along n̂, c∥ = c1·n̂, and the square c⊥² of its component across
-//! ([`bath::Partner`](super::bath::Partner)): then |g|² = (|c0| − c∥)² + c⊥² (no cancellation)
-//! and |c1|² = c∥² + c⊥². The direction of the perpendicular part is uniform on the circle ⊥ n̂
-//! and independent of (c∥, c⊥), so it is drawn only for an accepted candidate: a null candidate
-//! costs 3 or 4 variates, not a velocity vector (measured: −40 % instructions per collision).
-//!
 //! # The collision
 //! c0′ = c0 − 2h (g·σ̂) σ̂ (the bath particle is not updated: the Lorentz limit). For σ̂ with the
 //! density (g·σ̂)₊/(π|g|), the reflected relative velocity g − 2(g·σ̂)σ̂ = |g| ω is uniform on
@@ -56,36 +47,16 @@
 //! Hence, exactly,
 //!
 //! ```text
-//! c0′ = c0 − h (g − |g| ω),   ω a uniform unit vector (Stream::direction),
+//! c0′ = c0 − h (g − |g| ω),   ω a uniform unit vector (Stream::direction).
 //! ```
 //!
-//! with c1 = c∥ n̂ + c⊥ ê, ê uniform on the circle ⊥ n̂: ê = (x b̂1 + y b̂2)/√(x² + y²) from a
-//! uniform point of the unit disc and the orthonormal basis (n̂, b̂1, b̂2) of [`basis`]. This
-//! replaces drawing cos²θ and a normal vector for the azimuth (measured: −15 % instructions).
+//! This replaces drawing cos²θ and a normal vector for the azimuth about ĝ (one uniform, three
+//! normals, a cross product and a division). Measured (callgrind, `benches/monte_carlo.rs`):
+//! 516 instead of 613 instructions per collision, 1.76 instead of 1.52 mispredicted branches
+//! (the disc's rejection), 8–15 % more collisions per CPU-second. ω from three normals,
+//! normalised, has no rejection but costs 558 instructions: slower.
 
-use super::bath::{MEAN_SPEED, Partner, Stream, dot};
-
-/// An orthonormal basis (b̂1, b̂2) of the plane ⊥ n̂, |n̂| = 1, without a branch on the
-/// components' sizes (Duff, Burgess, Christensen, Hery, Kensler, Liani & Villemin, "Building an
-/// orthonormal basis, revisited", JCGT 6(1), 2017, listing 3): with s = sign(n_z) and
-/// a = −1/(s + n_z),
-///
-/// ```text
-/// b̂1 = (1 + s n_x² a, s n_x n_y a, −s n_x),   b̂2 = (n_x n_y a, s + n_y² a, −n_y).
-/// ```
-///
-/// s + n_z never cancels (|s + n_z| ≥ 1), so the basis is orthonormal to a few ulp for every
-/// unit n̂ (tested), including n̂ = ±ẑ.
-#[inline(always)]
-pub fn basis(n: [f64; 3]) -> ([f64; 3], [f64; 3]) {
-    let s = 1.0f64.copysign(n[2]);
-    let a = -1.0 / (s + n[2]);
-    let b = n[0] * n[1] * a;
-    (
-        [1.0 + s * n[0] * n[0] * a, s * b, -s * n[0]],
-        [b, s + n[1] * n[1] * a, -n[1]],
-    )
-}
+use super::bath::{MEAN_SPEED, Stream, dot};
 
 /// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/32).
 const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
@@ -212,8 +183,7 @@ impl Dynamics {
         while left > 0.0 {
             let t_full = left.min(self.window);
             let start = imp.c0;
-            let speed0 = dot(start, start).sqrt();
-            let bound = speed0 * self.growth;
+            let bound = dot(start, start).sqrt() * self.growth;
             let total = bound + MEAN_SPEED;
             let m = self.rate_per_speed * total;
             let inv_m = 1.0 / m;
@@ -230,18 +200,18 @@ impl Dynamics {
                 imp.budget = rng.exp1();
                 counts.candidates += 1;
                 let scale = 1.0 + self.growth_over(t).0;
-                let speed = speed0 * scale;
-                let c1 = if rng.uniform() * total < bound {
+                let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
+                let (c1, speed1) = if rng.uniform() * total < bound {
                     rng.bath()
                 } else {
                     rng.speed_weighted()
                 };
-                let along = speed - c1.along;
-                let g2 = along * along + c1.across2;
-                let test = rng.uniform() * (bound + c1.speed);
+                let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
+                let g2 = dot(g, g);
+                let test = rng.uniform() * (bound + speed1);
                 if test * test < g2 {
-                    imp.c0 = start.map(|x| x * scale);
-                    self.collide(&mut imp.c0, speed, c1, g2, rng);
+                    imp.c0 = c0;
+                    self.collide(&mut imp.c0, g, g2, rng);
                     counts.collisions += 1;
                     break true;
                 }
@@ -267,23 +237,14 @@ impl Dynamics {
         counts
     }
 
-    /// c0 ← c0 − h(g − |g|ω) = c0 − 2h(g·σ̂)σ̂ in law (module docs), for the accepted partner
-    /// `c1` seen from the axis ĉ0 (any axis when c0 = 0), `speed` = |c0| and `g2` = |g|².
+    /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
+    /// (g·σ̂)₊/(π|g|) (module docs); `g2` = |g|².
     #[inline(always)]
-    fn collide(&self, c0: &mut [f64; 3], speed: f64, c1: Partner, g2: f64, rng: &mut Stream) {
-        let n = if speed > 0.0 {
-            c0.map(|x| x / speed)
-        } else {
-            [0.0, 0.0, 1.0]
-        };
-        let (b1, b2) = basis(n);
-        let (x, y, s) = rng.disc();
-        let across = (c1.across2 / s).sqrt();
+    fn collide(&self, c0: &mut [f64; 3], g: [f64; 3], g2: f64, rng: &mut Stream) {
         let w = rng.direction();
-        let g = g2.sqrt();
+        let len = g2.sqrt();
         for i in 0..3 {
-            let c1i = c1.along * n[i] + across * (x * b1[i] + y * b2[i]);
-            c0[i] -= self.h * ((c0[i] - c1i) - g * w[i]);
+            c0[i] -= self.h * (g[i] - len * w[i]);
         }
     }
 }
@@ -292,23 +253,42 @@ impl Dynamics {
 mod tests {
     use super::*;
 
+    /// The jump Δ = c0′ − c0 has the moments of the σ̂ law, Δ = −2h(g·σ̂)σ̂ with cos²θ = ĝ·σ̂²
+    /// uniform and the azimuth uniform: ⟨Δ⟩ = −h g and ⟨ΔΔᵀ⟩ = 4h²|g|²(⟨u²⟩ĝĝᵀ +
+    /// ⟨u(1−u)⟩(I − ĝĝᵀ)/2) = h²|g|²(ĝĝᵀ + I/3), within 5 standard errors.
     #[test]
-    fn basis_is_orthonormal() {
-        let mut rng = Stream::new(5, 6);
-        let mut axes: Vec<[f64; 3]> = (0..10_000).map(|_| rng.direction()).collect();
-        axes.extend([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0]]);
-        let near = [1e-9, -2e-9, -1.0];
-        axes.push(near.map(|x| x / dot(near, near).sqrt()));
-        for n in axes {
-            let (b1, b2) = basis(n);
-            for (what, got, want) in [
-                ("b1·b1", dot(b1, b1), 1.0),
-                ("b2·b2", dot(b2, b2), 1.0),
-                ("b1·b2", dot(b1, b2), 0.0),
-                ("b1·n", dot(b1, n), 0.0),
-                ("b2·n", dot(b2, n), 0.0),
-            ] {
-                assert!((got - want).abs() <= 8.0 * f64::EPSILON, "{what} = {got} at {n:?}");
+    fn collision_has_the_moments_of_the_hard_sphere_law() {
+        let (h, c0, g) = (0.3, [0.3, -0.2, 0.5], [0.7, 0.1, -0.4]);
+        let dynamics = Dynamics::new(0.0, h);
+        let mut rng = Stream::new(9, 9);
+        let g2 = dot(g, g);
+        let n = 200_000;
+        let (mut s1, mut s2) = ([0.0; 3], [[0.0; 3]; 3]);
+        let (mut q1, mut q2) = ([0.0; 3], [[0.0; 3]; 3]);
+        for _ in 0..n {
+            let mut c = c0;
+            dynamics.collide(&mut c, g, g2, &mut rng);
+            let d: [f64; 3] = std::array::from_fn(|i| (c[i] - c0[i]) / (h * g2.sqrt()));
+            for i in 0..3 {
+                s1[i] += d[i];
+                q1[i] += d[i] * d[i];
+                for j in 0..3 {
+                    s2[i][j] += d[i] * d[j];
+                    q2[i][j] += (d[i] * d[j]).powi(2);
+                }
+            }
+        }
+        let unit = g.map(|x| x / g2.sqrt());
+        let check = |what: String, sum: f64, sq: f64, want: f64| {
+            let (m, nf) = (sum / n as f64, n as f64);
+            let se = ((sq / nf - m * m) / nf).sqrt();
+            assert!((m - want).abs() < 5.0 * se, "{what}: {m} ± {se} vs {want}");
+        };
+        for i in 0..3 {
+            check(format!("⟨Δ{i}⟩"), s1[i], q1[i], -unit[i]);
+            for j in 0..3 {
+                let want = unit[i] * unit[j] + if i == j { 1.0 / 3.0 } else { 0.0 };
+                check(format!("⟨Δ{i}Δ{j}⟩"), s2[i][j], q2[i][j], want);
             }
         }
     }
