@@ -31,11 +31,10 @@ use std::sync::mpsc::{Receiver, TryRecvError, channel};
 pub const XI: [f64; 6] = [0.5, 0.9, 1.0, 1.1, 1.5, 2.0];
 /// Blocks per run (the jackknife's error bars need two; 8 give them to ~25 %).
 pub const BLOCKS: usize = 8;
-/// Length of a run in s: several relaxation times away from ξ* = 1 (1/|ξ* − 1| ≲ 10 at
-/// the points [`XI`] but ξ* = 1, where the relaxation is slowest and s_max/2 is what there is).
-pub const S_MAX: f64 = 40.0;
-/// Grid intervals of a run (a cancel takes effect within one, ds = 1).
-const POINTS: usize = 40;
+/// Shortest and longest run in s (see [`s_max`]).
+pub const S_MAX: (f64, f64) = (40.0, 250.0);
+/// Relaxation times τ* per run: the stationary window starts at s_max/2 = 5τ*.
+const RELAX_TIMES: f64 = 10.0;
 /// Histogram bins.
 pub const HIST_BINS: usize = 40;
 /// Hard-sphere collisions per particle per unit s are ≥ 3/(8h) (the rate at c0 = 0, growing
@@ -47,16 +46,32 @@ const BLOCK_PARTICLES: (u64, u64) = (8, 250);
 /// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16.
 const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 
+/// The length of a run at (ξ*, h): 10 τ*, τ* the maximum-entropy relaxation time (2.26),
+/// within [`S_MAX`] = [40, 250].
+///
+/// The estimates average from s_max/2 = 5τ* on, where the start's excess over φ_s has
+/// decayed by e^{−5}; its share in the average is then ≲ e^{−5}τ*/(s_max/2) ≈ 10⁻³ of the
+/// initial excess. A fixed s_max = 40 was too short near ξ* = 1 (critical slowing down: τ* =
+/// 7.3 at h = 10⁻², 22.6 at h = 10⁻³): at h = 10⁻² it gave φ̄_s = 0.185 against the
+/// Fokker–Planck 0.168. The cap keeps a run responsive as h → 0 (τ* ∝ h^{−½} at ξ* = 1).
+pub fn s_max(xi: f64, h: f64) -> f64 {
+    let tau = Params::new(xi, h).map_or(f64::NAN, |p| maxent::stationary(p).tau());
+    // max/min, not clamp: a NaN τ* (invalid parameters) gives the shortest run.
+    (RELAX_TIMES * tau).max(S_MAX.0).min(S_MAX.1)
+}
+
 /// The Monte Carlo run of the scene at (ξ*, h): [`BLOCKS`] blocks of particles chosen so a
-/// block costs about [`BLOCK_COLLISIONS`] collisions, s_max = [`S_MAX`], a Maxwellian start
-/// with φ0 = 1, seed 1, [`HIST_BINS`] bins up to the default histogram end.
+/// block costs about [`BLOCK_COLLISIONS`] collisions, the run length [`s_max`] on a grid of
+/// ds ≤ 1 (a cancel takes effect within one step), a Maxwellian start with φ0 = 1, seed 1,
+/// [`HIST_BINS`] bins up to the default histogram end.
 pub fn spec(xi: f64, h: f64) -> Spec {
-    let per_block = (BLOCK_COLLISIONS * 8.0 * h / (3.0 * S_MAX))
+    let s_max = s_max(xi, h);
+    let per_block = (BLOCK_COLLISIONS * 8.0 * h / (3.0 * s_max))
         .clamp(BLOCK_PARTICLES.0 as f64, BLOCK_PARTICLES.1 as f64) as u64;
     Spec {
         particles: per_block * BLOCKS as u64,
-        s_max: S_MAX,
-        points: POINTS,
+        s_max,
+        points: s_max.ceil() as usize,
         blocks: BLOCKS,
         hist_bins: HIST_BINS,
         ..Spec::new(xi, h)
@@ -432,13 +447,25 @@ mod tests {
     }
 
     #[test]
+    fn runs_last_ten_relaxation_times_within_bounds() {
+        let tau = |xi, h| maxent::stationary(Params::new(xi, h).unwrap()).tau();
+        // Far from ξ* = 1 the floor; at the critical point 10 τ*, and the cap as h → 0.
+        assert_eq!(s_max(0.5, 1e-2), S_MAX.0);
+        assert_eq!(s_max(1.0, 1e-2), 10.0 * tau(1.0, 1e-2));
+        assert!(s_max(1.0, 1e-2) > S_MAX.0);
+        assert_eq!(s_max(1.0, 1e-5), S_MAX.1);
+        let spec = spec(1.0, 1e-3);
+        assert!(spec.s_max / spec.points as f64 <= 1.0);
+    }
+
+    #[test]
     fn a_block_costs_about_block_collisions() {
         // Unclamped: N_b · s_max · 3/(8h) = BLOCK_COLLISIONS to rounding, and a real block
         // (the rate grows with |c0| above 3/(8h)) costs between that and a few times it.
         let h = 1e-2;
         let config = spec(0.5, h).validate().unwrap();
         let n = config.particles() / BLOCKS as u64;
-        let bound = n as f64 * S_MAX * 3.0 / (8.0 * h);
+        let bound = n as f64 * s_max(0.5, h) * 3.0 / (8.0 * h);
         assert!((bound / BLOCK_COLLISIONS - 1.0).abs() < 0.01, "{bound}");
         let block = monte_carlo::run_tally_block(&config, 0, &Control::new()).unwrap();
         let got = block.blocks()[0].collisions as f64;
