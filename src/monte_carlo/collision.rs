@@ -53,8 +53,9 @@
 //! This replaces drawing cos²θ and a normal vector for the azimuth about ĝ (one uniform, three
 //! normals, a cross product and a division). Measured (callgrind, `benches/monte_carlo.rs`):
 //! 516 instead of 613 instructions per collision, 1.76 instead of 1.52 mispredicted branches
-//! (the disc's rejection), 8–15 % more collisions per CPU-second. ω from three normals,
-//! normalised, has no rejection but costs 558 instructions: slower.
+//! (the disc's rejection), 4–16 % more collisions per CPU-second (medians of alternated runs
+//! on a shared VM). ω from three normals, normalised, has no rejection but costs 558
+//! instructions: slower.
 
 use super::bath::{MEAN_SPEED, Stream, dot};
 
