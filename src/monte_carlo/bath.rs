@@ -5,6 +5,8 @@
 //! The Maxwellian f(c) = (3/2π)^{3/2} e^{−3c²/2} (a28) has per-component variance 1/3 and mean
 //! speed ⟨c⟩ = (8/3π)^½ = 0.921317731923561… (the mpmath table `monte_carlo.json` checks it).
 
+use std::hint::select_unpredictable;
+
 use rand_core::{Rng, SeedableRng};
 use rand_distr::{Distribution, Exp1, StandardNormal};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -54,17 +56,10 @@ impl Stream {
         Exp1.sample(&mut self.0)
     }
 
-    /// A vector of three independent standard normals.
-    #[inline]
-    pub fn normal3(&mut self) -> [f64; 3] {
-        [self.normal(), self.normal(), self.normal()]
-    }
-
     /// A Maxwellian vector with ⟨|c|²⟩ = `phi` ≥ 0 (per-component variance φ/3).
     pub fn maxwellian(&mut self, phi: f64) -> [f64; 3] {
         let s = (phi / 3.0).sqrt();
-        let [x, y, z] = self.normal3();
-        [s * x, s * y, s * z]
+        [s * self.normal(), s * self.normal(), s * self.normal()]
     }
 
     /// A uniform point (x, y) of the open unit disc and s = x² + y² ∈ (0, 1), by rejection
@@ -92,29 +87,32 @@ impl Stream {
         [k * x, k * y, 1.0 - 2.0 * s]
     }
 
-    /// A bath velocity from f (⟨c²⟩ = 1), and its length.
-    #[inline(always)]
-    pub fn bath(&mut self) -> ([f64; 3], f64) {
-        let [x, y, z] = self.normal3();
-        let c = [SIGMA * x, SIGMA * y, SIGMA * z];
-        (c, dot(c, c).sqrt())
-    }
-
-    /// A bath velocity from the speed-weighted Maxwellian |c| f(c)/⟨c⟩, and its length.
+    /// A bath velocity and its length: from f (⟨c²⟩ = 1) when `weighted` is false, from the
+    /// speed-weighted Maxwellian |c| f(c)/⟨c⟩ when it is true.
     ///
-    /// Its speed density ∝ c³ e^{−3c²/2} is that of σ·χ₄ (σ = 1/√3): the length of a 4-D
-    /// standard normal (x, y, z, w) times σ. The direction of (x, y, z) is uniform and
-    /// independent of that length (a 4-D normal is its length times a uniform point of S³), so
-    /// c = σ |(x, y, z, w)| (x, y, z)/|(x, y, z)| is exact.
+    /// With (x, y, z, w) four standard normals and r² = x² + y² + z², the law f is that of
+    /// σ(x, y, z) (σ = 1/√3). The speed-weighted law has the speed density ∝ c³ e^{−3c²/2},
+    /// that of σ·χ₄: the length of (x, y, z, w) times σ; the direction of (x, y, z) is uniform
+    /// and independent of that length (a 4-D normal is its length times a uniform point of
+    /// S³). So both are, exactly,
+    ///
+    /// ```text
+    /// c = σ (r² + [weighted] w²)^½ (x, y, z)/r,
+    /// ```
+    ///
+    /// (for f, σ r (x, y, z)/r = σ(x, y, z) to rounding). w is drawn for both laws and the
+    /// choice is a select, not a branch: the mixture of the two laws picks them at random, and
+    /// a mispredicted branch cost more than the unused normal (measured with callgrind and
+    /// `benches/monte_carlo.rs`: 1.76 → 1.19 mispredicted branches and 516 → 566 instructions
+    /// per collision, 5–14 % more collisions per CPU-second).
     #[inline(always)]
-    pub fn speed_weighted(&mut self) -> ([f64; 3], f64) {
+    pub fn partner(&mut self, weighted: bool) -> ([f64; 3], f64) {
         loop {
-            let [x, y, z] = self.normal3();
-            let w = self.normal();
-            let r3 = x * x + y * y + z * z;
-            if r3 > 0.0 {
-                let speed = SIGMA * (r3 + w * w).sqrt();
-                let k = speed / r3.sqrt();
+            let (x, y, z, w) = (self.normal(), self.normal(), self.normal(), self.normal());
+            let r2 = x * x + y * y + z * z;
+            if r2 > 0.0 {
+                let speed = SIGMA * (r2 + select_unpredictable(weighted, w * w, 0.0)).sqrt();
+                let k = speed / r2.sqrt();
                 return ([k * x, k * y, k * z], speed);
             }
         }
@@ -147,25 +145,33 @@ mod tests {
         assert_eq!(a, Stream::new(7, 0).uniform());
     }
 
-    /// ⟨|c|⟩ and ⟨|c|²⟩ of the speed-weighted law are ⟨c²⟩/⟨c⟩ = 1/⟨c⟩ and ⟨c³⟩/⟨c⟩ = 4/3
-    /// (Maxwellian moments), within 5 standard errors.
+    /// ⟨|c|⟩ and ⟨|c|²⟩ of both laws, within 5 standard errors: ⟨c⟩ and 1 for f, and
+    /// ⟨c²⟩/⟨c⟩ = 1/⟨c⟩ and ⟨c³⟩/⟨c⟩ = 4/3 for the speed-weighted law (Maxwellian moments);
+    /// ⟨c_x²⟩ = ⟨|c|²⟩/3 (isotropy).
     #[test]
-    fn speed_weighted_moments() {
+    fn partner_moments() {
         let mut rng = Stream::new(1, 2);
-        let n = 200_000;
-        let (mut s1, mut s2, mut s4) = (0.0, 0.0, 0.0);
-        for _ in 0..n {
-            let (c, speed) = rng.speed_weighted();
-            assert!((dot(c, c).sqrt() - speed).abs() <= 1e-12 * speed);
-            s1 += speed;
-            s2 += speed * speed;
-            s4 += speed.powi(4);
+        for (weighted, m1, m2) in [
+            (false, MEAN_SPEED, 1.0),
+            (true, 1.0 / MEAN_SPEED, 4.0 / 3.0),
+        ] {
+            let draws: Vec<([f64; 3], f64)> = (0..200_000).map(|_| rng.partner(weighted)).collect();
+            for (c, speed) in &draws {
+                assert!((dot(*c, *c).sqrt() - speed).abs() <= 1e-12 * speed);
+            }
+            let moments: [(&str, fn(&([f64; 3], f64)) -> f64, f64); 3] = [
+                ("|c|", |d| d.1, m1),
+                ("|c|²", |d| d.1 * d.1, m2),
+                ("c_x²", |d| d.0[0] * d.0[0], m2 / 3.0),
+            ];
+            for (what, f, want) in moments {
+                let (m, se) = mean_err(draws.iter().map(f));
+                assert!(
+                    (m - want).abs() < 5.0 * se,
+                    "{what} (weighted {weighted}): {m} ± {se} vs {want}"
+                );
+            }
         }
-        let (m1, m2, m4) = (s1 / n as f64, s2 / n as f64, s4 / n as f64);
-        let se1 = ((m2 - m1 * m1) / n as f64).sqrt();
-        let se2 = ((m4 - m2 * m2) / n as f64).sqrt();
-        assert!((m1 - 1.0 / MEAN_SPEED).abs() < 5.0 * se1, "{m1}");
-        assert!((m2 - 4.0 / 3.0).abs() < 5.0 * se2, "{m2}");
     }
 
     /// Mean and standard error of the values.

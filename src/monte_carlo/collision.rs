@@ -202,11 +202,8 @@ impl Dynamics {
                 counts.candidates += 1;
                 let scale = 1.0 + self.growth_over(t).0;
                 let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-                let (c1, speed1) = if rng.uniform() * total < bound {
-                    rng.bath()
-                } else {
-                    rng.speed_weighted()
-                };
+                let weighted = rng.uniform() * total >= bound;
+                let (c1, speed1) = rng.partner(weighted);
                 let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
                 let g2 = dot(g, g);
                 let test = rng.uniform() * (bound + speed1);
