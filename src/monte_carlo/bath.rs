@@ -150,6 +150,7 @@ mod tests {
     /// ⟨c_x²⟩ = ⟨|c|²⟩/3 (isotropy).
     #[test]
     fn partner_moments() {
+        type Draw = ([f64; 3], f64);
         let mut rng = Stream::new(1, 2);
         for (weighted, m1, m2) in [
             (false, MEAN_SPEED, 1.0),
@@ -159,7 +160,7 @@ mod tests {
             for (c, speed) in &draws {
                 assert!((dot(*c, *c).sqrt() - speed).abs() <= 1e-12 * speed);
             }
-            let moments: [(&str, fn(&([f64; 3], f64)) -> f64, f64); 3] = [
+            let moments: [(&str, fn(&Draw) -> f64, f64); 3] = [
                 ("|c|", |d| d.1, m1),
                 ("|c|²", |d| d.1 * d.1, m2),
                 ("c_x²", |d| d.0[0] * d.0[0], m2 / 3.0),
