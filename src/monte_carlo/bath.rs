@@ -156,22 +156,20 @@ mod tests {
             (false, MEAN_SPEED, 1.0),
             (true, 1.0 / MEAN_SPEED, 4.0 / 3.0),
         ] {
-            let draws: Vec<([f64; 3], f64)> = (0..200_000).map(|_| rng.partner(weighted)).collect();
+            let draws: Vec<Draw> = (0..200_000).map(|_| rng.partner(weighted)).collect();
             for (c, speed) in &draws {
                 assert!((dot(*c, *c).sqrt() - speed).abs() <= 1e-12 * speed);
             }
-            let moments: [(&str, fn(&Draw) -> f64, f64); 3] = [
-                ("|c|", |d| d.1, m1),
-                ("|c|²", |d| d.1 * d.1, m2),
-                ("c_x²", |d| d.0[0] * d.0[0], m2 / 3.0),
-            ];
-            for (what, f, want) in moments {
+            let check = |what: &str, f: &dyn Fn(&Draw) -> f64, want: f64| {
                 let (m, se) = mean_err(draws.iter().map(f));
                 assert!(
                     (m - want).abs() < 5.0 * se,
                     "{what} (weighted {weighted}): {m} ± {se} vs {want}"
                 );
-            }
+            };
+            check("|c|", &|d| d.1, m1);
+            check("|c|²", &|d| d.1 * d.1, m2);
+            check("c_x²", &|d| d.0[0] * d.0[0], m2 / 3.0);
         }
     }
 
