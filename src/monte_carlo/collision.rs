@@ -39,14 +39,23 @@
 //! carried into the next window. No time step, no bias.
 //!
 //! # The collision
-//! c0′ = c0 − 2h (g·σ̂) σ̂ (the bath particle is not updated: the Lorentz limit). With
-//! u = cos²θ uniform, σ̂ = √u ĝ + √(1−u) ê, ê a uniform unit vector ⊥ g:
+//! c0′ = c0 − 2h (g·σ̂) σ̂ (the bath particle is not updated: the Lorentz limit). For σ̂ with the
+//! density (g·σ̂)₊/(π|g|), the reflected relative velocity g − 2(g·σ̂)σ̂ = |g| ω is uniform on
+//! the sphere of radius |g| (hard spheres scatter isotropically): ĝ·ω = 1 − 2cos²θ = −cos 2θ,
+//! so ω makes the angle χ = 2θ with −ĝ, and θ's density 2 cos θ sin θ = sin 2θ on [0, π/2]
+//! becomes χ's density sin χ/2 on [0, π], the uniform sphere's; ω's azimuth is σ̂'s, uniform.
+//! Hence, exactly,
 //!
 //! ```text
-//! c0′ = c0 − 2h u g − 2h √(u(1−u)) |g| (g × w)/|g × w|,   w a standard normal vector,
+//! c0′ = c0 − h (g − |g| ω),   ω a uniform unit vector (Stream::direction).
 //! ```
 //!
-//! since g × w is isotropic in the plane ⊥ g.
+//! This replaces drawing cos²θ and a normal vector for the azimuth about ĝ (one uniform, three
+//! normals, a cross product and a division). Measured (callgrind, `benches/monte_carlo.rs`):
+//! 516 instead of 613 instructions per collision, 1.76 instead of 1.52 mispredicted branches
+//! (the disc's rejection), 4–16 % more collisions per CPU-second (medians of alternated runs
+//! on a shared VM). ω from three normals, normalised, has no rejection but costs 558
+//! instructions: slower.
 
 use super::bath::{MEAN_SPEED, Stream, dot};
 
@@ -193,11 +202,8 @@ impl Dynamics {
                 counts.candidates += 1;
                 let scale = 1.0 + self.growth_over(t).0;
                 let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-                let (c1, speed1) = if rng.uniform() * total < bound {
-                    rng.bath()
-                } else {
-                    rng.speed_weighted()
-                };
+                let weighted = rng.uniform() * total >= bound;
+                let (c1, speed1) = rng.partner(weighted);
                 let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
                 let g2 = dot(g, g);
                 let test = rng.uniform() * (bound + speed1);
@@ -229,26 +235,14 @@ impl Dynamics {
         counts
     }
 
-    /// c0 ← c0 − 2h(g·σ̂)σ̂ with σ̂ from the density (g·σ̂)₊/(π|g|) (module docs); g ≠ 0.
+    /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
+    /// (g·σ̂)₊/(π|g|) (module docs); `g2` = |g|².
     #[inline(always)]
     fn collide(&self, c0: &mut [f64; 3], g: [f64; 3], g2: f64, rng: &mut Stream) {
-        let u = rng.uniform();
-        let (cross, cross2) = loop {
-            let w = rng.normal3();
-            let cr = [
-                g[1] * w[2] - g[2] * w[1],
-                g[2] * w[0] - g[0] * w[2],
-                g[0] * w[1] - g[1] * w[0],
-            ];
-            let cr2 = dot(cr, cr);
-            if cr2 > 0.0 {
-                break (cr, cr2);
-            }
-        };
-        let along = 2.0 * self.h * u;
-        let across = 2.0 * self.h * (u * (1.0 - u) * g2 / cross2).sqrt();
+        let w = rng.direction();
+        let len = g2.sqrt();
         for i in 0..3 {
-            c0[i] -= along * g[i] + across * cross[i];
+            c0[i] -= self.h * (g[i] - len * w[i]);
         }
     }
 }
@@ -256,6 +250,46 @@ impl Dynamics {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The jump Δ = c0′ − c0 has the moments of the σ̂ law, Δ = −2h(g·σ̂)σ̂ with cos²θ = ĝ·σ̂²
+    /// uniform and the azimuth uniform: ⟨Δ⟩ = −h g and ⟨ΔΔᵀ⟩ = 4h²|g|²(⟨u²⟩ĝĝᵀ +
+    /// ⟨u(1−u)⟩(I − ĝĝᵀ)/2) = h²|g|²(ĝĝᵀ + I/3), within 5 standard errors.
+    #[test]
+    fn collision_has_the_moments_of_the_hard_sphere_law() {
+        let (h, c0, g) = (0.3, [0.3, -0.2, 0.5], [0.7, 0.1, -0.4]);
+        let dynamics = Dynamics::new(0.0, h);
+        let mut rng = Stream::new(9, 9);
+        let g2 = dot(g, g);
+        let n = 200_000;
+        let (mut s1, mut s2) = ([0.0; 3], [[0.0; 3]; 3]);
+        let (mut q1, mut q2) = ([0.0; 3], [[0.0; 3]; 3]);
+        for _ in 0..n {
+            let mut c = c0;
+            dynamics.collide(&mut c, g, g2, &mut rng);
+            let d: [f64; 3] = std::array::from_fn(|i| (c[i] - c0[i]) / (h * g2.sqrt()));
+            for i in 0..3 {
+                s1[i] += d[i];
+                q1[i] += d[i] * d[i];
+                for j in 0..3 {
+                    s2[i][j] += d[i] * d[j];
+                    q2[i][j] += (d[i] * d[j]).powi(2);
+                }
+            }
+        }
+        let unit = g.map(|x| x / g2.sqrt());
+        let check = |what: String, sum: f64, sq: f64, want: f64| {
+            let (m, nf) = (sum / n as f64, n as f64);
+            let se = ((sq / nf - m * m) / nf).sqrt();
+            assert!((m - want).abs() < 5.0 * se, "{what}: {m} ± {se} vs {want}");
+        };
+        for i in 0..3 {
+            check(format!("⟨Δ{i}⟩"), s1[i], q1[i], -unit[i]);
+            for j in 0..3 {
+                let want = unit[i] * unit[j] + if i == j { 1.0 / 3.0 } else { 0.0 };
+                check(format!("⟨Δ{i}Δ{j}⟩"), s2[i][j], q2[i][j], want);
+            }
+        }
+    }
 
     #[test]
     fn expm1_small_is_accurate_on_its_range() {
