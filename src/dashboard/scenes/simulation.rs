@@ -432,7 +432,7 @@ mod tests {
         let rx = run.rx.take().unwrap();
         drop(run);
         assert!(control.is_cancelled());
-        // The worker stops within one grid step of its particle (ds = 1, some 400
+        // The worker stops within one grid step of its particle (ds ≤ 1, at most some 400
         // collisions): its sender is dropped and the channel disconnects.
         let t = Instant::now();
         while rx.recv().is_ok() {}
