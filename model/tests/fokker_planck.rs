@@ -142,6 +142,40 @@ fn relaxation_rate_converges_at_second_order() {
     }
 }
 
+/// The relaxation rate against the mpmath table (the continuum λ1 of (3.4), normal, critical
+/// and ordered phases): [`fokker_planck::relaxation_rate`] within its stated accuracy
+/// [`fokker_planck::RATE_ACCURACY`], and the discrete λ1 converging to the table value at
+/// second order (the error falls by 4 per doubling of the cells).
+#[test]
+fn relaxation_rate_matches_the_table() {
+    let mut worst: f64 = 0.0;
+    for case in cases("fokker_planck_rate") {
+        let (xi, h, want) = (num(&case["xi"]), num(&case["h"]), num(&case["rate"]));
+        let got = fokker_planck::relaxation_rate(xi, h).unwrap();
+        let err = rel_err(got, want);
+        let discrete = |n: usize| {
+            let lam = FokkerPlanck::new(xi, h, n).unwrap().relaxation_rate();
+            (lam - want) / want
+        };
+        let (a, b, c) = (discrete(200), discrete(400), discrete(800));
+        let orders = [(a / b).log2(), (b / c).log2()];
+        eprintln!(
+            "xi={xi} h={h}: relaxation_rate rel err {err:.1e}; discrete λ1 rel err {a:.2e} \
+             {b:.2e} {c:.2e} (200, 400, 800 cells), orders {:.3} {:.3}",
+            orders[0], orders[1]
+        );
+        assert!(
+            err <= fokker_planck::RATE_ACCURACY,
+            "xi={xi} h={h}: {err:e}"
+        );
+        for order in orders {
+            assert!((order - 2.0).abs() < 0.05, "xi={xi} h={h}: order {order}");
+        }
+        worst = worst.max(err);
+    }
+    eprintln!("worst relative error of relaxation_rate {worst:.1e}");
+}
+
 /// The stationary mean converges faster than any power of the cell count: the error falls by
 /// more than 2⁸ per doubling until it reaches rounding (~1e−15).
 #[test]
@@ -364,16 +398,6 @@ impl Coefficients for Critical {
     }
 }
 
-/// λ1 of a solver family, Richardson-extrapolated from 800 and 1600 cells.
-fn extrapolated_rate<C: Coefficients>(c: &C) -> f64 {
-    let lam = |n| {
-        FokkerPlanck::from_coefficients(c, n, None)
-            .unwrap()
-            .relaxation_rate()
-    };
-    (4.0 * lam(1600) - lam(800)) / 3.0
-}
-
 /// Near the critical point (3.4) reduces to (3.16) as h → 0 with δ = (ξ* − 1)/√h fixed: the
 /// scaled rate λ1/√h and mean φ̄_s/√h approach the (3.16) rate and η̄_s(δ) (n1–n4, from
 /// `critical::eta_s`) with corrections of order √h (a factor ~10 smaller from h = 1e−4 to 1e−6).
@@ -384,7 +408,7 @@ fn extrapolated_rate<C: Coefficients>(c: &C) -> f64 {
 fn critical_domain_rate_and_mean_scale_as_3_16() {
     use hcs_model::{Params, critical, kinetic::N1_0, maxent};
     for delta in [-1.0, 0.0, 2.0] {
-        let limit = extrapolated_rate(&Critical { delta });
+        let limit = fokker_planck::converged_rate(&Critical { delta }).unwrap();
         let eta = critical::eta_s(delta);
         let n19 = delta + 2.0 * N1_0 / eta;
         let mut errs = vec![];

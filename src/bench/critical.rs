@@ -1,13 +1,14 @@
 //! The bench's entries for the critical domain and the Fokker–Planck solver (issue 4's targets),
-//! with the cases of assets/reference/{critical,fokker_planck}.json.
+//! with the cases of assets/reference/{critical,fokker_planck,fokker_planck_rate}.json.
 
 use super::{Cases, Computation, Method, num, rows};
 use hcs_model::critical::{self, Method as Form};
-use hcs_model::fokker_planck::FokkerPlanck;
+use hcs_model::fokker_planck::{self, FokkerPlanck};
 use serde_json::Value;
 
 const CRITICAL: &str = include_str!("../../assets/reference/critical.json");
 const FOKKER_PLANCK: &str = include_str!("../../assets/reference/fokker_planck.json");
+const FOKKER_PLANCK_RATE: &str = include_str!("../../assets/reference/fokker_planck_rate.json");
 
 /// The rows of one kind ("moments" or "pstar") with finite δ: the methods are compared where
 /// all of them apply (the ±∞ limits are closed forms).
@@ -33,6 +34,17 @@ pub fn computations() -> Vec<Computation> {
     }
     let fp_rows = super::rows(FOKKER_PLANCK);
     let fp_mean = super::cases(&fp_rows, &["xi", "h"], "mean");
+    let fp_rate = super::cases(&super::rows(FOKKER_PLANCK_RATE), &["xi", "h"], "rate");
+    let discrete_rate = |cells: usize, name: &'static str| {
+        Method::new(
+            name,
+            "discrete λ1, second order in the grid",
+            false,
+            move |x| {
+                FokkerPlanck::new(x[0], x[1], cells).map_or(f64::NAN, |fp| fp.relaxation_rate())
+            },
+        )
+    };
     let grid = |cells: usize, used: bool, name: &'static str| {
         Method::new(
             name,
@@ -131,6 +143,22 @@ pub fn computations() -> Vec<Computation> {
                 grid(hcs_model::fokker_planck::DEFAULT_CELLS, true, "400 cells"),
                 grid(800, false, "800 cells"),
                 grid(3200, false, "3200 cells"),
+            ],
+        },
+        Computation {
+            name: "Fokker–Planck relaxation rate λ1",
+            target: fokker_planck::RATE_ACCURACY,
+            cases: fp_rate,
+            methods: vec![
+                Method::new(
+                    "Romberg 400/800/1600",
+                    "discrete λ1 extrapolated to O(Δx⁶)",
+                    true,
+                    |x| fokker_planck::relaxation_rate(x[0], x[1]).unwrap_or(f64::NAN),
+                ),
+                discrete_rate(100, "100 cells"),
+                discrete_rate(400, "400 cells"),
+                discrete_rate(1600, "1600 cells"),
             ],
         },
     ]

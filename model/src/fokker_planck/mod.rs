@@ -29,7 +29,8 @@
 //! - Stationary mean and width: sums over the sampled P_s (the midpoint rule in x, which
 //!   converges faster than any power of 1/N for this smooth, decaying integrand); U between
 //!   centres by 4-point Gauss–Legendre (order Δx⁸).
-//! - Relaxation rate: λ1 of the discrete operator, second order in Δx (measured order 2.00).
+//! - Relaxation rate: λ1 of the discrete operator, second order in Δx (measured order 2.00);
+//!   [`relaxation_rate`] extrapolates three grids (Romberg) to within 1e−9 of the continuum λ1.
 //!
 //! Written by hand (no crate does Scharfetter–Gummel finite volumes with a relatively accurate
 //! tridiagonal eigenvalue): the whole solver is a few hundred lines.
@@ -46,8 +47,9 @@ use crate::params::{ParamError, Params};
 use serde::Serialize;
 
 /// Default number of cells: the stationary mean and width to ≤ 1e−13 relative (measured against
-/// the mpmath table, every regime); the discrete λ1 is then within ~3e−3 of its continuum value
-/// (second order: use [`relaxation_rate`] for the converged rate).
+/// the mpmath table, every regime); the discrete λ1 is then within 4.3e−3 of its continuum value
+/// (measured against the mpmath table; second order: use [`relaxation_rate`] for the converged
+/// rate).
 pub const DEFAULT_CELLS: usize = 400;
 /// Fewest cells accepted.
 pub const MIN_CELLS: usize = 8;
@@ -288,28 +290,55 @@ impl FokkerPlanck {
     /// The relaxation rate: the smallest nonzero eigenvalue λ1 of the discrete operator, the
     /// slowest rate at which P(φ, s) approaches P_s (F\[y\] decays at least like e^{−2λ1 s}).
     /// Second order in the grid (measured order 2.00 ± 0.01): at [`DEFAULT_CELLS`] within
-    /// ~3e−3 relative of the continuum value, at 1600 cells ~2e−4; [`relaxation_rate`] gives
-    /// the extrapolated, converged value.
+    /// 4.3e−3 relative of the continuum value, at 1600 cells 2.7e−4 (measured against the
+    /// mpmath table assets/reference/fokker_planck_rate.json); [`relaxation_rate`] gives the
+    /// extrapolated, converged value.
     pub fn relaxation_rate(&self) -> f64 {
         self.eigenvalue(1).expect("the grid has at least two cells")
     }
 }
 
-/// Cells of the coarser of the two grids of [`relaxation_rate`].
-pub const RATE_CELLS: usize = 800;
+/// Cells of the coarsest of the three grids of [`relaxation_rate`].
+pub const RATE_CELLS: usize = 400;
 
-/// The relaxation rate of (3.4) for the maximum-entropy fluid, converged in the grid: the
-/// Richardson extrapolation (4λ1(2N) − λ1(N))/3 of the discrete λ1 on N = [`RATE_CELLS`] and 2N
-/// cells (the discrete value is second order in Δx; measured: within 3e−8 relative of the
-/// extrapolation from 1600 and 3200 cells at (0.5, 1e−3), (1, 1e−4), (1.5, 1e−3)). 3–10 ms
-/// (release; most of it the 2400 evaluations of the kinetic functions and the bisection).
+/// The stated relative accuracy of [`relaxation_rate`] (its bench and test target).
+pub const RATE_ACCURACY: f64 = 1e-9;
+
+/// λ1 of the operator for any [`Coefficients`], converged in the grid: Romberg extrapolation
+/// of the discrete λ1 on N = [`RATE_CELLS`], 2N and 4N cells. The discrete error is an even
+/// series c₂Δx² + c₄Δx⁴ + … (measured: successive error ratios 4.000 and, after one Richardson
+/// step, 16), so the two steps (4λ(2N) − λ(N))/3, (4λ(4N) − λ(2N))/3, combined as
+/// (16 R(2N, 4N) − R(N, 2N))/15 = (64λ(4N) − 20λ(2N) + λ(N))/45, leave O(Δx⁶). `None` if the
+/// drift is not confining (as [`FokkerPlanck::from_coefficients`]).
+pub fn converged_rate<C: Coefficients + ?Sized>(c: &C) -> Option<f64> {
+    let lambda =
+        |cells| FokkerPlanck::from_coefficients(c, cells, None).map(|fp| fp.relaxation_rate());
+    let (coarse, mid, fine) = (
+        lambda(RATE_CELLS)?,
+        lambda(2 * RATE_CELLS)?,
+        lambda(4 * RATE_CELLS)?,
+    );
+    Some((64.0 * fine - 20.0 * mid + coarse) / 45.0)
+}
+
+/// The relaxation rate of (3.4) for the maximum-entropy fluid, converged in the grid
+/// ([`converged_rate`]: Romberg from 400, 800 and 1600 cells).
+///
+/// Accuracy: within [`RATE_ACCURACY`] = 1e−9 relative. Measured against the mpmath table
+/// assets/reference/fokker_planck_rate.json (9 cases: normal, critical and ordered phases, h
+/// from 1e−4 to 0.5): at most 4.7e−10, at (ξ*, h) = (0, 0.5); at most 7e−11 for h ≤ 1e−2. Against
+/// the same Romberg step from 800, 1600 and 3200 cells at h = 0.7, 0.9 and 0.99: at most
+/// 4.2e−10. (One Richardson step from 800 and 1600 cells, used before, was
+/// off by up to 1.4e−7, at h = 0.5, where the span is ~90 in ln φ and Δx⁴ is not negligible.)
+/// 2.9 ms per call (release, `hcs bench`; most of it the ~14000 evaluations of the kinetic
+/// functions and the bisections).
 ///
 /// # Errors
 /// As [`FokkerPlanck::new`].
 pub fn relaxation_rate(xi: f64, h: f64) -> Result<f64, ParamError> {
-    let coarse = FokkerPlanck::new(xi, h, RATE_CELLS)?.relaxation_rate();
-    let fine = FokkerPlanck::new(xi, h, 2 * RATE_CELLS)?.relaxation_rate();
-    Ok((4.0 * fine - coarse) / 3.0)
+    let c = params(xi, h, RATE_CELLS)?;
+    Ok(converged_rate(&c)
+        .expect("(3.4) is confining for 0 < h < 1: φA/D → −3/2 at 0, → 3(1−h)/(4h) at ∞"))
 }
 
 /// The stationary mean φ̄_s(ξ*, h) of (3.4) for the maximum-entropy fluid, at
