@@ -239,7 +239,6 @@ pub fn delta_free_energy(st: &Stationary, phi: f64) -> f64 {
 pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
     let rate = Rate::new(st);
     let phi_s = st.phi;
-    let clean = |s: f64| if s > 0.0 { s } else { 0.0 };
     let mut order: Vec<usize> = (0..times.len()).collect();
     order.sort_by(|&i, &j| clean(times[i]).total_cmp(&clean(times[j])));
     let mut points = vec![
@@ -302,16 +301,18 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
             TOL_ESCAPE,
         );
         let far = |z: f64| phi_of(z) >= 0.5 * phi_s;
-        while k < order.len() {
-            let i = order[k];
-            let s = clean(times[i]);
-            if ode.advance(s.min(f64::MAX), far) == Outcome::Stopped || far(ode.y()) {
-                break;
-            }
-            let phi = phi_of(ode.y());
-            emit(i, phi, phi - phi_s);
-            k += 1;
-        }
+        follow(
+            &mut ode,
+            times,
+            &order,
+            &mut k,
+            |s| s,
+            far,
+            |i, z| {
+                let phi = phi_of(z);
+                emit(i, phi, phi - phi_s);
+            },
+        );
         t0 = ode.t();
         // The flow never crosses φ_s; the floor only guards against an impossible overshoot.
         log0 = (phi_s - phi_of(ode.y()))
@@ -332,20 +333,19 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
             TOL_LOG,
         );
         let linear = |log_delta: f64| rate_at(log_delta) <= late;
-        while k < order.len() {
-            let i = order[k];
-            let s = clean(times[i]);
-            if s == f64::INFINITY {
-                break;
-            }
-            let sigma = ((s - t0) * r0).ln_1p();
-            if ode.advance(sigma, linear) == Outcome::Stopped || linear(ode.y()) {
-                break;
-            }
-            let delta = sign * ode.y().exp();
-            emit(i, phi_s + delta, delta);
-            k += 1;
-        }
+        let sigma = |s: f64| ((s - t0) * r0).ln_1p();
+        follow(
+            &mut ode,
+            times,
+            &order,
+            &mut k,
+            sigma,
+            linear,
+            |i, log_delta| {
+                let delta = sign * log_delta.exp();
+                emit(i, phi_s + delta, delta);
+            },
+        );
         t0 += ode.t().exp_m1() / r0;
         log0 = ode.y();
     }
@@ -366,4 +366,32 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
         emit(i, phi_s + delta, delta);
     }
     points
+}
+
+/// A requested time as the integrators take it: NaN and negative times are 0.
+fn clean(s: f64) -> f64 {
+    if s > 0.0 { s } else { 0.0 }
+}
+
+/// One stretch of a trajectory: for the sorted times from `order[*k]` on, advances `ode` to
+/// `clock(s)` (its own time at s) and hands each state to `emit`, until the stretch ends: a step
+/// makes `done` true, or s = ∞ (left to the last stretch). `*k` is left at the first time not
+/// emitted.
+fn follow<F: FnMut(f64, f64) -> f64>(
+    ode: &mut Dopri5<F>,
+    times: &[f64],
+    order: &[usize],
+    k: &mut usize,
+    clock: impl Fn(f64) -> f64,
+    done: impl Fn(f64) -> bool,
+    mut emit: impl FnMut(usize, f64),
+) {
+    while let Some(&i) = order.get(*k) {
+        let s = clean(times[i]);
+        if s == f64::INFINITY || ode.advance(clock(s), &done) == Outcome::Stopped || done(ode.y()) {
+            break;
+        }
+        emit(i, ode.y());
+        *k += 1;
+    }
 }
