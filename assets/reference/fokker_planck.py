@@ -84,6 +84,20 @@ def gauss_legendre(n):
     return t, w, S
 
 
+def peak(du, lo, hi, tol):
+    """The minimum x_m of U in x = ln(phi) (the root of A, i.e. of dU/dx = du(x)[0], by bisection
+    in [lo, hi] to tol) and the width of the peak of e^-U there, 1/sqrt(U''(x_m)), with U'' by a
+    central difference of step tol."""
+    while hi - lo > tol:
+        mid = (lo + hi) / 2
+        if du(mid)[0] < 0:
+            lo = mid
+        else:
+            hi = mid
+    xm = (lo + hi) / 2
+    return xm, 1 / mpmath.sqrt((du(xm + tol)[0] - du(xm - tol)[0]) / (2 * tol))
+
+
 class Stationary:
     def __init__(self, xi, h, nodes, step):
         self.xi, self.h = mpf(xi), mpf(h)
@@ -109,18 +123,7 @@ class Stationary:
         return ub, m
 
     def solve(self, tail):
-        # The minimum of U: the root of A, by bisection in x.
-        lo, hi = mpf(-60), mpf(40)
-        while hi - lo > mpf(10) ** (-10):
-            mid = (lo + hi) / 2
-            if self.du(mid)[0] < 0:
-                lo = mid
-            else:
-                hi = mid
-        xm = (lo + hi) / 2
-        # Width of the peak in x from the curvature of U there.
-        eps = mpf(10) ** (-10)
-        w = 1 / mpmath.sqrt((self.du(xm + eps)[0] - self.du(xm - eps)[0]) / (2 * eps))
+        xm, w = peak(self.du, mpf(-60), mpf(40), mpf(10) ** (-10))
         m = [mpf(0)] * 3
         for sign in (1, -1):
             # March until the integrand of every moment (the second one decays slowest on the

@@ -38,7 +38,7 @@ import time
 import mpmath
 from mpmath import mp, mpf
 
-from fokker_planck import Stationary, gauss_legendre
+from fokker_planck import Stationary, gauss_legendre, peak
 from refcommon import s, write_table
 
 # (xi, h): normal, critical and ordered phases at small h, and a large h (power-law tail).
@@ -112,16 +112,7 @@ def panel_nodes(c, rule, a, b, ua):
 def panels(c, rule, step0, wmax, tail):
     """The panels covering the weights down to e^-tail (module docstring), left to right, each as
     (a, b, p at the nodes, w at the nodes)."""
-    lo, hi = mpf(-80), mpf(40)
-    while hi - lo > mpf(10) ** (-12):
-        mid = (lo + hi) / 2
-        if c.du(mid)[0] < 0:
-            lo = mid
-        else:
-            hi = mid
-    xm = (lo + hi) / 2
-    eps = mpf(10) ** (-12)
-    width = 1 / mpmath.sqrt((c.du(xm + eps)[0] - c.du(xm - eps)[0]) / (2 * eps))
+    xm, width = peak(c.du, mpf(-80), mpf(40), mpf(10) ** (-12))
     lw0 = mpmath.log(c.du(xm)[1])
     out = {1: [], -1: []}
     for sign in (1, -1):
