@@ -37,12 +37,16 @@ fn bench(c: &mut Criterion) {
             .expect("not cancelled")
             .blocks()[0]
             .collisions;
+        // At least a CPU-second, so the clock's granularity and the first runs' noise fade.
         if let Some(t0) = cpu_seconds() {
-            let reps = 20;
-            for _ in 0..reps {
+            let mut reps = 0u64;
+            let mut t1 = t0;
+            while t1 - t0 < 1.0 {
                 black_box(run_tally_block(&config, 0, &Control::new()).is_ok());
+                reps += 1;
+                t1 = cpu_seconds().unwrap_or(f64::INFINITY);
             }
-            if let Some(t1) = cpu_seconds() {
+            if t1.is_finite() {
                 let rate = (reps * collisions) as f64 / (t1 - t0);
                 println!("{name}: {rate:.3e} collisions per CPU-second ({collisions} per run)");
             }

@@ -5,11 +5,9 @@
 //! The Maxwellian f(c) = (3/2π)^{3/2} e^{−3c²/2} (a28) has per-component variance 1/3 and mean
 //! speed ⟨c⟩ = (8/3π)^½ = 0.921317731923561… (the mpmath table `monte_carlo.json` checks it).
 
-use std::hint::select_unpredictable;
-
 use rand_core::{Rng, SeedableRng};
 use rand_distr::{Distribution, Exp1, StandardNormal};
-use rand_xoshiro::Xoshiro256PlusPlus;
+use rand_xoshiro::Xoroshiro128PlusPlus;
 
 /// Per-component standard deviation of the bath, 1/√3 (⟨c²⟩ = 1).
 pub const SIGMA: f64 = 0.577_350_269_189_625_8;
@@ -24,18 +22,24 @@ fn mix(mut z: u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The random stream of one impurity: Xoshiro256++ seeded from (seed, particle index) only.
+/// The random stream of one impurity: xoroshiro128++ (Blackman & Vigna 2021) seeded from (seed,
+/// particle index) only.
 ///
 /// The 64-bit key is mix(mix(seed) ⊕ index); for a fixed seed it is injective in the index (mix
-/// is a bijection), and `seed_from_u64` expands it to the 256-bit state with SplitMix64. A
+/// is a bijection), and `seed_from_u64` expands it to the 128-bit state with SplitMix64. A
 /// particle's trajectory therefore depends on nothing but (seed, index): not on the thread that
-/// runs it, the shard, or the order of the other particles.
-pub struct Stream(Xoshiro256PlusPlus);
+/// runs it, the shard, or the order of the other particles. The streams start at effectively
+/// random points of one cycle of length 2¹²⁸ − 1: N streams of L draws overlap with
+/// probability ≲ N²L/2¹²⁸ (10⁻²² for 10⁶ particles of 10⁹ draws). xoroshiro128++ passes
+/// BigCrush and PractRand; with two impurities interleaved ([`super::collision`]) its two
+/// words of state per stream spill fewer registers than xoshiro256++'s four (measured:
+/// 568 → 544 instructions per collision, 5–15 % more collisions per CPU-second).
+pub struct Stream(Xoroshiro128PlusPlus);
 
 impl Stream {
     /// The stream of particle `index` for the run seeded by `seed`.
     pub fn new(seed: u64, index: u64) -> Self {
-        Self(Xoshiro256PlusPlus::seed_from_u64(mix(mix(seed) ^ index)))
+        Self(Xoroshiro128PlusPlus::seed_from_u64(mix(mix(seed) ^ index)))
     }
 
     /// A uniform variate on [0, 1) with 53 random bits (the top bits of one output).
@@ -87,36 +91,45 @@ impl Stream {
         [k * x, k * y, 1.0 - 2.0 * s]
     }
 
-    /// A bath velocity and its length: from f (⟨c²⟩ = 1) when `weighted` is false, from the
-    /// speed-weighted Maxwellian |c| f(c)/⟨c⟩ when it is true.
+    /// A bath velocity c and ρ² = |c|²: from f (⟨c²⟩ = 1) when `weighted` is false, from the
+    /// ρ²-weighted Maxwellian ρ² f(c) (⟨ρ²⟩_f = 1) when it is true (the majorant's two laws,
+    /// [`super::collision`]).
     ///
-    /// With (x, y, z, w) four standard normals and r² = x² + y² + z², the law f is that of
-    /// σ(x, y, z) (σ = 1/√3). The speed-weighted law has the speed density ∝ c³ e^{−3c²/2},
-    /// that of σ·χ₄: the length of (x, y, z, w) times σ; the direction of (x, y, z) is uniform
-    /// and independent of that length (a 4-D normal is its length times a uniform point of
-    /// S³). So both are, exactly,
+    /// With (x, y, z) three standard normals, r² = x² + y² + z² and E a standard exponential,
+    /// the law f is that of σ(x, y, z) (σ = 1/√3). The weighted law has the speed density
+    /// ∝ ρ⁴ e^{−3ρ²/2}, that of σχ₅ with χ₅² = r² + 2E (a χ₃² plus an independent χ₂² = 2E),
+    /// and a uniform direction, independent of r. So both are, exactly,
     ///
     /// ```text
-    /// c = σ (r² + [weighted] w²)^½ (x, y, z)/r,
+    /// c = σ (1 + [weighted] 2E/r²)^½ (x, y, z),
     /// ```
     ///
-    /// (for f, σ r (x, y, z)/r = σ(x, y, z) to rounding). w is drawn for both laws and the
-    /// choice is a select, not a branch: the mixture of the two laws picks them at random, and
-    /// a mispredicted branch cost more than the unused normal (measured with callgrind and
-    /// `benches/monte_carlo.rs`: 1.76 → 1.19 mispredicted branches and 516 → 566 instructions
-    /// per collision, 5–14 % more collisions per CPU-second).
+    /// E is drawn for both laws and the choice is a select, not a branch: the mixture picks the
+    /// laws at random, and a mispredicted branch costs more than the unused variate (measured
+    /// with callgrind and `benches/monte_carlo.rs` on the speed-weighted law of an earlier
+    /// majorant: 1.76 → 1.19 mispredicted branches per collision, 5–14 % more collisions per
+    /// CPU-second).
     #[inline(always)]
     pub fn partner(&mut self, weighted: bool) -> ([f64; 3], f64) {
         loop {
-            let (x, y, z, w) = (self.normal(), self.normal(), self.normal(), self.normal());
+            let (x, y, z, e) = (self.normal(), self.normal(), self.normal(), self.exp1());
             let r2 = x * x + y * y + z * z;
             if r2 > 0.0 {
-                let speed = SIGMA * (r2 + select_unpredictable(weighted, w * w, 0.0)).sqrt();
-                let k = speed / r2.sqrt();
-                return ([k * x, k * y, k * z], speed);
+                let stretch = 1.0 + flag(weighted) * (2.0 * e / r2);
+                let k = SIGMA * stretch.sqrt();
+                return ([k * x, k * y, k * z], SIGMA * SIGMA * stretch * r2);
             }
         }
     }
+}
+
+/// 1.0 if `cond`, else 0.0: a coin flip's outcome as a factor, so that `x * flag(c)` is x or
+/// exactly 0 without a branch. A mispredicted branch costs ~20 cycles; LLVM turns both
+/// `std::hint::select_unpredictable` and bit-mask selects on f64 back into branches here
+/// (callgrind: 0.7 mispredicted branches per collision at their call sites).
+#[inline(always)]
+pub fn flag(cond: bool) -> f64 {
+    f64::from(u8::from(cond))
 }
 
 /// a · b.
@@ -146,7 +159,7 @@ mod tests {
     }
 
     /// ⟨|c|⟩ and ⟨|c|²⟩ of both laws, within 5 standard errors: ⟨c⟩ and 1 for f, and
-    /// ⟨c²⟩/⟨c⟩ = 1/⟨c⟩ and ⟨c³⟩/⟨c⟩ = 4/3 for the speed-weighted law (Maxwellian moments);
+    /// ⟨c³⟩ = (4/3)⟨c⟩ and ⟨c⁴⟩ = 5/3 for the ρ²-weighted law (Maxwellian moments, ⟨c²⟩ = 1);
     /// ⟨c_x²⟩ = ⟨|c|²⟩/3 (isotropy).
     #[test]
     fn partner_moments() {
@@ -154,11 +167,11 @@ mod tests {
         let mut rng = Stream::new(1, 2);
         for (weighted, m1, m2) in [
             (false, MEAN_SPEED, 1.0),
-            (true, 1.0 / MEAN_SPEED, 4.0 / 3.0),
+            (true, 4.0 / 3.0 * MEAN_SPEED, 5.0 / 3.0),
         ] {
             let draws: Vec<Draw> = (0..200_000).map(|_| rng.partner(weighted)).collect();
-            for (c, speed) in &draws {
-                assert!((dot(*c, *c).sqrt() - speed).abs() <= 1e-12 * speed);
+            for (c, rho2) in &draws {
+                assert!((dot(*c, *c) - rho2).abs() <= 1e-12 * rho2);
             }
             let check = |what: &str, f: &dyn Fn(&Draw) -> f64, want: f64| {
                 let (m, se) = mean_err(draws.iter().map(f));
@@ -167,8 +180,8 @@ mod tests {
                     "{what} (weighted {weighted}): {m} ± {se} vs {want}"
                 );
             };
-            check("|c|", &|d| d.1, m1);
-            check("|c|²", &|d| d.1 * d.1, m2);
+            check("|c|", &|d| d.1.sqrt(), m1);
+            check("|c|²", &|d| d.1, m2);
             check("c_x²", &|d| d.0[0] * d.0[0], m2 / 3.0);
         }
     }

@@ -14,25 +14,43 @@
 //! (so cos²θ is uniform) and the azimuth about ĝ is uniform.
 //!
 //! # The majorant and why it is a bound
-//! Over a window [s, s + T] without collision, c0(s + τ) = c0(s) e^{aτ}, a = ξ*/2 ≥ 0, so
-//! |c0(s + τ)| ≤ B := |c0(s)| e^{aT}. For every c1 and every τ in the window the triangle
-//! inequality gives
+//! Over a window [s, s + T] without collision, c0(s + τ) = c0(s) e^{aτ}, a = ξ*/2 ≥ 0: the
+//! direction ĉ0 is fixed and |c0(s + τ)| ≤ B := |c0(s)| e^{aT}. Write ρ = |c1| and let R be
+//! the reflection c1 ↦ c1 − 2(c1·ĉ0)ĉ0, with g′ = c0 − Rc1 (at ĉ0 = 0, R is the identity).
+//! Since |g|² + |g′|² = 2(|c0|² + ρ²), for every τ in the window
 //!
 //! ```text
-//! |g| = |c0(s + τ) − c1| ≤ |c0(s + τ)| + |c1| ≤ B + |c1|,
+//! (|g| + |g′|)/2 ≤ ((|g|² + |g′|²)/2)^½ = (|c0|² + ρ²)^½ ≤ (B² + ρ²)^½ ≤ (B² + ρ² + S)/(2√S) =: m(ρ)
 //! ```
 //!
-//! hence r̄(c1) := (3/(8h⟨c⟩)) f(c1)(B + |c1|) ≥ ∫dΩ r(c1, σ̂) everywhere in the window. Its total
-//! M = (3/(8h⟨c⟩))(B + ⟨c⟩) is finite and constant, so candidates are a homogeneous Poisson
-//! process of rate M, with marks c1 from r̄/M: the mixture of f (weight B/(B + ⟨c⟩)) and the
-//! speed-weighted Maxwellian |c1| f/⟨c⟩ (weight ⟨c⟩/(B + ⟨c⟩)). A candidate at s + τ is
-//! accepted with probability |g(s + τ)|/(B + |c1|) ≤ 1; by the thinning theorem the accepted
-//! candidates are exactly the hard-sphere collisions, with c1 distributed as f(c1)|g| and σ̂ then
-//! drawn from its conditional density: the joint density f(c1)Θ(g·σ̂)(g·σ̂) is sampled exactly.
+//! (the mean of two numbers is at most their quadratic mean; then √x ≤ (x + S)/(2√S), the
+//! arithmetic–geometric mean inequality, for any S > 0; S = B² + 1 = B² + ⟨ρ²⟩ minimises the
+//! total below). The majorant has the marks' density r̄(c1) = (3/(8h⟨c⟩)) f(c1) m(ρ), of total
+//! M = (3/(8h⟨c⟩)) √S: a homogeneous Poisson process of candidates, with marks c1 from the
+//! mixture of f (weight 1 − 1/(2S)) and the ρ²-weighted Maxwellian ρ² f (weight 1/(2S);
+//! ⟨ρ²⟩ = 1). f and R commute, so R preserves the marks' law. A candidate at s + τ with
+//! threshold T = 2m(ρ) U, U uniform on [0, 1), is a collision with partner c1 if T < |g|,
+//! with partner Rc1 if |g| ≤ T < |g| + |g′| (≤ 2m by the chain above), and null otherwise.
+//! With q(c1) = f(c1) m(ρ)/√S the marks' law, a partner x arises from the mark x (the first
+//! branch) or from the mark Rx (the second, since g′ of the mark Rx is g(x)), so its density is
+//! q(x)|g(x)|/(2m) + q(Rx)|g(x)|/(2m) = f(x)|g(x)|/√S, as R is an involution that preserves f
+//! and ρ. At the candidate rate M this is (3/(8h⟨c⟩)) f(x)|g(x)|, the true collision rate of
+//! partner x: by the thinning theorem the accepted candidates are exactly the hard-sphere
+//! collisions. σ̂ is then drawn from its conditional density, so the joint density
+//! f(c1)Θ(g·σ̂)(g·σ̂) is sampled exactly.
+//!
+//! The acceptance rate is ⟨|g|⟩/√S: 0.92 for |c0| → 0 (where |g| = ρ), 0.92 at |c0| = 1,
+//! 0.96 at |c0| = 3 and → 1 as |c0| → ∞. The triangle bound |g| ≤ B + ρ, with marks from f and
+//! the speed-weighted ρ f, accepts ⟨|g|⟩/(B + ⟨c⟩): 0.68 at |c0| = 1 (1.1–1.4 candidates per
+//! collision in the runs measured before this majorant; now 1.05–1.09).
+//!
+//! The mixture's choice U < 1/(2S) and the threshold share one uniform: given the choice,
+//! 2S·U (chosen) or (2S·U − 1)/(2S − 1) (not chosen) is again uniform on [0, 1). The shared
+//! uniform loses log₂(2S) bits in the branch of probability 1/(2S), so the expected error of
+//! the threshold's resolution is 2 × 2⁻⁵³ per candidate, as with two fresh uniforms.
+//!
 //! A window ends at a collision (c0 jumps, B is recomputed), at a grid time, or after
-//! T = ln(1 + 1/32)/a, so B exceeds |c0| by at most a factor 1 + 1/32. The acceptance rate is
-//! ⟨|g|⟩/(B + ⟨c⟩): near 1 when |c0| ≪ ⟨c⟩ or |c0| ≫ ⟨c⟩, lowest for |c0| ~ ⟨c⟩ (measured:
-//! 1.11 candidates per collision at ξ* = 0, h = 0.01; 1.43 at ξ* = 1.5, h = 0.01).
+//! T = ln(1 + 1/32)/a, so B exceeds |c0| by at most a factor 1 + 1/32.
 //!
 //! Candidate times use one Exp(1) budget E: the next candidate is E/M after the present time;
 //! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
@@ -51,29 +69,30 @@
 //! ```
 //!
 //! This replaces drawing cos²θ and a normal vector for the azimuth about ĝ (one uniform, three
-//! normals, a cross product and a division). Measured (callgrind, `benches/monte_carlo.rs`):
+//! normals, a cross product and a division). Measured when it was introduced (callgrind,
+//! `benches/monte_carlo.rs`):
 //! 516 instead of 613 instructions per collision, 1.76 instead of 1.52 mispredicted branches
 //! (the disc's rejection), 4–16 % more collisions per CPU-second (medians of alternated runs
 //! on a shared VM). ω from three normals, normalised, has no rejection but costs 558
 //! instructions: slower.
 
-use super::bath::{MEAN_SPEED, Stream, dot};
+use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
 /// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/32).
 const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
 
 /// e^x − 1 for 0 ≤ x ≤ ln(1 + 1/32) (a free flight never exceeds a window, so aτ is in this
-/// range): x·p(x) with p the degree-8 Taylor polynomial of (e^x − 1)/x, evaluated by Estrin's
+/// range): x·p(x) with p the degree-7 Taylor polynomial of (e^x − 1)/x, evaluated by Estrin's
 /// scheme (a short dependency chain: this sits on the critical path of every candidate).
 ///
-/// Truncation error ≤ x¹⁰/10! ≤ 2.2e-22, i.e. < 1e-20 relative to e^x − 1 ≥ x; with the
-/// rounding the result is within 2 ulp of e^x − 1 (tested against `f64::exp_m1` over the
+/// Truncation error ≤ x⁸/9! ≤ 2.3e-18 relative to (e^x − 1)/x ≥ 1, a fiftieth of an ulp; with
+/// the rounding the result is within 2 ulp of e^x − 1 (tested against `f64::exp_m1` over the
 /// range). Written by hand because libm's exp and expm1 took a fifth of the run time (perf) and no
 /// crate offers a range-restricted exponential.
 #[inline(always)]
 pub fn expm1_small(x: f64) -> f64 {
     // c_k = 1/(k+1)!
-    const C: [f64; 9] = [
+    const C: [f64; 8] = [
         1.0,
         0.5,
         1.0 / 6.0,
@@ -82,13 +101,12 @@ pub fn expm1_small(x: f64) -> f64 {
         1.0 / 720.0,
         1.0 / 5_040.0,
         1.0 / 40_320.0,
-        1.0 / 362_880.0,
     ];
     let x2 = x * x;
     let x4 = x2 * x2;
     let q0 = (C[0] + C[1] * x) + (C[2] + C[3] * x) * x2;
     let q1 = (C[4] + C[5] * x) + (C[6] + C[7] * x) * x2;
-    x * (q0 + x4 * (q1 + C[8] * x4))
+    x * (q0 + x4 * q1)
 }
 
 /// The constants of the dynamics at (ξ*, h).
@@ -101,8 +119,72 @@ pub struct Dynamics {
     window: f64,
     /// The speed bound's growth factor over one window: 1 + 1/32 (1 at ξ* = 0).
     growth: f64,
-    /// 3/(8h⟨c⟩): the collision rate per unit s and per unit |g| (module docs).
+    /// 3/(8h⟨c⟩): the collision rate per unit s and per unit |g| (module docs), and its
+    /// inverse.
     rate_per_speed: f64,
+    inv_rate_per_speed: f64,
+}
+
+/// The majorant of one window (module docs), from the window's start velocity c_w: with
+/// B = |c_w|(1 + 1/32) and S = B² + 1, the marks' bound is m(ρ) = (B² + S + ρ²)/(2√S) and the
+/// candidate rate M = (3/(8h⟨c⟩))√S.
+#[derive(Debug, Clone, Copy)]
+struct Majorant {
+    /// c_w and 2/|c_w|²: Rc1 = c1 − (2 c1·c_w/|c_w|²) c_w (R is the identity at c_w = 0,
+    /// where `reflect` is 0).
+    start: [f64; 3],
+    reflect: f64,
+    /// B² + S.
+    offset: f64,
+    /// 1/√S.
+    inv_root: f64,
+    /// 2S: the ρ²-weighted law is chosen when 2S·U < 1.
+    two_s: f64,
+    /// 1/(2S − 1) and 1 − 1/(2S − 1): the threshold's uniform from the shared one.
+    inv_rest: f64,
+    rest_gap: f64,
+    /// M and 1/M.
+    rate: f64,
+    inv_rate: f64,
+}
+
+impl Majorant {
+    /// One candidate's mark and verdict at the velocity `c0` (a multiple of `self.start`) of the
+    /// window:
+    /// `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a null event.
+    #[inline(always)]
+    fn trial(&self, c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
+        // One uniform for the mixture's choice and the threshold (module docs).
+        let u = rng.uniform() * self.two_s;
+        let weighted = u < 1.0;
+        let w = flag(weighted);
+        let v = (u - (1.0 - w)) * (self.inv_rest + w * self.rest_gap);
+        let (c1, rho2) = rng.partner(weighted);
+        // g = c0 − c1 and g′ = c0 − Rc1 = g + 2(c1·ĉ0)ĉ0, the reflected partner's.
+        let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
+        let k = dot(c1, self.start) * self.reflect;
+        let g_reflected = [
+            g[0] + k * self.start[0],
+            g[1] + k * self.start[1],
+            g[2] + k * self.start[2],
+        ];
+        let (g2, g2_reflected) = (dot(g, g), dot(g_reflected, g_reflected));
+        let threshold = v * (self.offset + rho2) * self.inv_root;
+        let (len, len_reflected) = (g2.sqrt(), g2_reflected.sqrt());
+        if threshold < len + len_reflected {
+            // Which partner is a fair coin given the pair: a flag, not a branch. g + 1·k ĉ0 is
+            // g′ to the bit, and one of the two terms of the length is exactly 0.
+            let r = flag(threshold >= len);
+            let k = r * k;
+            let g = [
+                g[0] + k * self.start[0],
+                g[1] + k * self.start[1],
+                g[2] + k * self.start[2],
+            ];
+            return Some((g, (1.0 - r) * len + r * len_reflected));
+        }
+        None
+    }
 }
 
 /// Counts of one stretch of the dynamics.
@@ -114,22 +196,42 @@ pub struct Counts {
     pub candidates: u64,
 }
 
-/// The state of one impurity: its scaled velocity and the Exp(1) budget to the next candidate.
-#[derive(Debug, Clone, Copy)]
+/// The state of one impurity: its scaled velocity, displacement, random stream and the Exp(1)
+/// budget to the next candidate.
 pub struct Impurity {
     /// Scaled velocity c0 = v0/v_f.
     pub c0: [f64; 3],
+    /// Displacement ∫c0 ds over the stretches run with tracking ([`Dynamics::advance`]).
+    pub r: [f64; 3],
+    rng: Stream,
     budget: f64,
 }
 
 impl Impurity {
-    /// An impurity with velocity `c0`; the first candidate's budget is drawn from `rng`.
-    pub fn new(c0: [f64; 3], rng: &mut Stream) -> Self {
+    /// An impurity at rest position with velocity `c0`, drawing from `rng` from now on (the
+    /// first candidate's budget first).
+    pub fn new(c0: [f64; 3], mut rng: Stream) -> Self {
+        let budget = rng.exp1();
         Self {
             c0,
-            budget: rng.exp1(),
+            r: [0.0; 3],
+            rng,
+            budget,
         }
     }
+}
+
+/// A stretch of the dynamics in progress: the time it has left and its current window.
+#[derive(Debug, Clone, Copy)]
+struct Leg {
+    /// Time left in the stretch, from the window's start.
+    left: f64,
+    /// The window's start velocity c_w, its majorant and its length.
+    start: [f64; 3],
+    majorant: Majorant,
+    end: f64,
+    /// Time of the window's last candidate (0 before the first).
+    t: f64,
 }
 
 impl Dynamics {
@@ -151,96 +253,162 @@ impl Dynamics {
             window,
             growth,
             rate_per_speed: 3.0 / (8.0 * h * MEAN_SPEED),
+            inv_rate_per_speed: 8.0 * h * MEAN_SPEED / 3.0,
         }
     }
 
-    /// e^{at} − 1 and ∫₀^t e^{au} du = (e^{at} − 1)/a for 0 ≤ t ≤ the window (1 − 1 = 0 and t
-    /// at a = 0).
+    /// e^{at} − 1 for 0 ≤ t ≤ the window (0 at a = 0).
     #[inline(always)]
-    fn growth_over(&self, t: f64) -> (f64, f64) {
+    fn growth(&self, t: f64) -> f64 {
         if self.a == 0.0 {
-            (0.0, t)
+            0.0
         } else {
-            let e = expm1_small(self.a * t);
-            (e, e / self.a)
+            expm1_small(self.a * t)
         }
     }
 
-    /// Runs the impurity for a time `duration` ≥ 0 of s exactly (module docs); with `TRACK`
-    /// adds its displacement ∫c0 ds to `r`. Returns the candidates and collisions.
+    /// Adds the displacement of a flight of length t from velocity `start` to `r`:
+    /// start ∫₀^t e^{au} du = start (e^{at} − 1)/a, from `e` = e^{at} − 1 (start t at a = 0).
+    #[inline(always)]
+    fn track(&self, r: &mut [f64; 3], start: [f64; 3], e: f64, t: f64) {
+        let reach = if self.a == 0.0 { t } else { e / self.a };
+        for (ri, si) in r.iter_mut().zip(start) {
+            *ri += si * reach;
+        }
+    }
+
+    /// The majorant of a window that starts at velocity `start` (module docs).
+    #[inline(always)]
+    fn majorant(&self, start: [f64; 3]) -> Majorant {
+        let start2 = dot(start, start);
+        let b2 = start2 * self.growth * self.growth;
+        let s = b2 + 1.0;
+        let root = s.sqrt();
+        let inv_root = 1.0 / root;
+        let inv_rest = 1.0 / (2.0 * s - 1.0);
+        Majorant {
+            start,
+            reflect: if start2 > 0.0 { 2.0 / start2 } else { 0.0 },
+            offset: b2 + s,
+            inv_root,
+            two_s: 2.0 * s,
+            inv_rest,
+            rest_gap: 1.0 - inv_rest,
+            inv_rate: inv_root * self.inv_rate_per_speed,
+            rate: root * self.rate_per_speed,
+        }
+    }
+
+    /// Runs each impurity of `imps` for a time `duration` ≥ 0 of s exactly (module docs); with
+    /// `TRACK` adds their displacements ∫c0 ds to their `r`. Returns the candidates and
+    /// collisions of all.
     ///
-    /// Within a window the velocity is c0(t) = c_w e^{at} from the window's start c_w, so a
-    /// null candidate changes no state but the Exp(1) budget (the flight is applied once, at
-    /// the window's end or at the collision).
-    pub fn advance<const TRACK: bool>(
-        &self,
-        imp: &mut Impurity,
-        rng: &mut Stream,
-        duration: f64,
-        r: &mut [f64; 3],
-    ) -> Counts {
+    /// The impurities are independent and each draws from its own stream in the order it would
+    /// alone, so the result does not depend on how they are grouped. They run in pairs whose
+    /// events are interleaved one by one: a collision starts a long chain of dependent
+    /// operations (the new velocity, its majorant, the next candidate's time and verdict), and
+    /// the core runs two such chains side by side (`benches/monte_carlo.rs`: … more collisions
+    /// per CPU-second than one impurity at a time).
+    pub fn advance<const TRACK: bool>(&self, imps: &mut [Impurity], duration: f64) -> Counts {
         let mut counts = Counts::default();
-        let mut left = duration;
-        while left > 0.0 {
-            let t_full = left.min(self.window);
-            let start = imp.c0;
-            let bound = dot(start, start).sqrt() * self.growth;
-            let total = bound + MEAN_SPEED;
-            let m = self.rate_per_speed * total;
-            let inv_m = 1.0 / m;
-            // Time of the last candidate in this window (0 before the first).
-            let mut t = 0.0;
-            let collided = loop {
-                let next = t + imp.budget * inv_m;
-                if next >= t_full {
-                    imp.budget = (imp.budget - m * (t_full - t)).max(0.0);
-                    t = t_full;
-                    break false;
+        for group in imps.chunks_mut(2) {
+            if let [a, b] = group {
+                let (mut leg_a, mut leg_b) = (self.leg(duration, a.c0), self.leg(duration, b.c0));
+                loop {
+                    let more_a = self.step::<TRACK>(&mut leg_a, a, &mut counts);
+                    let more_b = self.step::<TRACK>(&mut leg_b, b, &mut counts);
+                    match (more_a, more_b) {
+                        (true, true) => {}
+                        (true, false) => {
+                            while self.step::<TRACK>(&mut leg_a, a, &mut counts) {}
+                            break;
+                        }
+                        (false, true) => {
+                            while self.step::<TRACK>(&mut leg_b, b, &mut counts) {}
+                            break;
+                        }
+                        (false, false) => break,
+                    }
                 }
-                t = next;
-                imp.budget = rng.exp1();
-                counts.candidates += 1;
-                let scale = 1.0 + self.growth_over(t).0;
-                let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-                let weighted = rng.uniform() * total >= bound;
-                let (c1, speed1) = rng.partner(weighted);
-                let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
-                let g2 = dot(g, g);
-                let test = rng.uniform() * (bound + speed1);
-                if test * test < g2 {
-                    imp.c0 = c0;
-                    self.collide(&mut imp.c0, g, g2, rng);
-                    counts.collisions += 1;
-                    break true;
-                }
-            };
-            let (e, reach) = self.growth_over(t);
-            if TRACK {
-                for i in 0..3 {
-                    r[i] += start[i] * reach;
+            } else {
+                for imp in group {
+                    let mut leg = self.leg(duration, imp.c0);
+                    while self.step::<TRACK>(&mut leg, imp, &mut counts) {}
                 }
             }
-            left = if collided {
-                // The rest restarts from the new velocity with a new bound.
-                left - t
-            } else {
-                imp.c0 = [
-                    start[0] + start[0] * e,
-                    start[1] + start[1] * e,
-                    start[2] + start[2] * e,
-                ];
-                if t_full == left { 0.0 } else { left - t_full }
-            };
         }
         counts
     }
 
-    /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
-    /// (g·σ̂)₊/(π|g|) (module docs); `g2` = |g|².
+    /// A stretch of `left` ≥ 0 whose first window starts at velocity `start`.
     #[inline(always)]
-    fn collide(&self, c0: &mut [f64; 3], g: [f64; 3], g2: f64, rng: &mut Stream) {
+    fn leg(&self, left: f64, start: [f64; 3]) -> Leg {
+        Leg {
+            left,
+            start,
+            majorant: self.majorant(start),
+            end: left.min(self.window),
+            t: 0.0,
+        }
+    }
+
+    /// One event of a stretch: a candidate of the majorant, or the end of a window. Returns
+    /// false when the stretch is done.
+    ///
+    /// Within a window the velocity is c0(t) = c_w e^{at}, so a null candidate changes no state
+    /// but the Exp(1) budget (the flight is applied once, at the window's end or at the
+    /// collision).
+    #[inline(always)]
+    fn step<const TRACK: bool>(
+        &self,
+        leg: &mut Leg,
+        imp: &mut Impurity,
+        counts: &mut Counts,
+    ) -> bool {
+        let start = leg.start;
+        let next = leg.t + imp.budget * leg.majorant.inv_rate;
+        if next >= leg.end {
+            // No candidate left in the window: carry the budget over and fly to its end.
+            imp.budget = (imp.budget - leg.majorant.rate * (leg.end - leg.t)).max(0.0);
+            let e = self.growth(leg.end);
+            if TRACK {
+                self.track(&mut imp.r, start, e, leg.end);
+            }
+            imp.c0 = [
+                start[0] + start[0] * e,
+                start[1] + start[1] * e,
+                start[2] + start[2] * e,
+            ];
+            if leg.end == leg.left {
+                return false;
+            }
+            *leg = self.leg(leg.left - leg.end, imp.c0);
+            return true;
+        }
+        leg.t = next;
+        imp.budget = imp.rng.exp1();
+        counts.candidates += 1;
+        let e = self.growth(next);
+        let scale = 1.0 + e;
+        let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
+        if let Some((g, len)) = leg.majorant.trial(c0, &mut imp.rng) {
+            if TRACK {
+                self.track(&mut imp.r, start, e, next);
+            }
+            imp.c0 = c0;
+            self.collide(&mut imp.c0, g, len, &mut imp.rng);
+            counts.collisions += 1;
+            // The rest restarts from the new velocity with a new majorant.
+            *leg = self.leg(leg.left - next, imp.c0);
+        }
+        true
+    }
+
+    /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
+    /// (g·σ̂)₊/(π|g|) (module docs); `len` = |g|.
+    #[inline(always)]
+    fn collide(&self, c0: &mut [f64; 3], g: [f64; 3], len: f64, rng: &mut Stream) {
         let w = rng.direction();
-        let len = g2.sqrt();
         for i in 0..3 {
             c0[i] -= self.h * (g[i] - len * w[i]);
         }
@@ -265,7 +433,7 @@ mod tests {
         let (mut q1, mut q2) = ([0.0; 3], [[0.0; 3]; 3]);
         for _ in 0..n {
             let mut c = c0;
-            dynamics.collide(&mut c, g, g2, &mut rng);
+            dynamics.collide(&mut c, g, g2.sqrt(), &mut rng);
             let d: [f64; 3] = std::array::from_fn(|i| (c[i] - c0[i]) / (h * g2.sqrt()));
             for i in 0..3 {
                 s1[i] += d[i];
@@ -287,6 +455,99 @@ mod tests {
             for j in 0..3 {
                 let want = unit[i] * unit[j] + if i == j { 1.0 / 3.0 } else { 0.0 };
                 check(format!("⟨Δ{i}Δ{j}⟩"), s2[i][j], q2[i][j], want);
+            }
+        }
+    }
+
+    /// Mean and standard error of the ratio Σa/Σb of paired samples (delta method).
+    fn ratio(pairs: &[(f64, f64)]) -> (f64, f64) {
+        let n = pairs.len() as f64;
+        let (ma, mb) = pairs
+            .iter()
+            .fold((0.0, 0.0), |(sa, sb), (a, b)| (sa + a / n, sb + b / n));
+        let q = ma / mb;
+        let var = pairs.iter().map(|(a, b)| (a - q * b).powi(2)).sum::<f64>() / n;
+        (q, (var / n).sqrt() / mb)
+    }
+
+    /// The thinning draws partners from the hard-sphere law f(c1)|g| at the hard-sphere rate:
+    /// at fixed c0 (ξ* = 0), the fraction of accepted candidates is ⟨|g|⟩_f/√S, and the
+    /// accepted relative velocities have the |g|-weighted means of |g|², g·ĉ0 and (g·ĉ0)²
+    /// (the reflected branch must give g, not −g, to pass), checked against plain draws
+    /// c1 ~ f weighted by |g|; all within 5 standard errors. ⟨|g|⟩_f is the closed form
+    /// (c + σ²/c) erf(c/(σ√2)) + σ(2/π)^½ e^{−c²/(2σ²)}, σ² = 1/3.
+    #[test]
+    fn thinning_samples_the_hard_sphere_law() {
+        use crate::monte_carlo::bath::SIGMA;
+        let dynamics = Dynamics::new(0.0, 0.1);
+        for (case, c0) in [
+            [0.0, 0.0, 0.0],
+            [0.2, -0.1, 0.2],
+            [0.6, 0.0, -0.8],
+            [1.5, 2.0, 1.8],
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let mut rng = Stream::new(11, case as u64);
+            let majorant = dynamics.majorant(c0);
+            let c = dot(c0, c0).sqrt();
+            let axis = if c > 0.0 {
+                c0.map(|x| x / c)
+            } else {
+                [0.0, 0.0, 1.0]
+            };
+            let n = 300_000;
+            let mut accepted = Vec::new();
+            for _ in 0..n {
+                if let Some((g, len)) = majorant.trial(c0, &mut rng) {
+                    assert!((len - dot(g, g).sqrt()).abs() <= 1e-12 * (1.0 + len));
+                    accepted.push(g);
+                }
+            }
+            let mean_g = if c > 0.0 {
+                let s2 = SIGMA * SIGMA;
+                (c + s2 / c) * hcs_model::erf::erf(c / (SIGMA * 2f64.sqrt()))
+                    + SIGMA * (2.0 / std::f64::consts::PI).sqrt() * (-c * c / (2.0 * s2)).exp()
+            } else {
+                MEAN_SPEED
+            };
+            let p = mean_g / (c * c + 1.0).sqrt();
+            let got = accepted.len() as f64 / f64::from(n);
+            let se = (p * (1.0 - p) / f64::from(n)).sqrt();
+            assert!(
+                (got - p).abs() < 5.0 * se,
+                "case {case}: acceptance {got} vs {p}"
+            );
+            let plain: Vec<[f64; 3]> = (0..n)
+                .map(|_| {
+                    let c1 = rng.maxwellian(1.0);
+                    [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]]
+                })
+                .collect();
+            let along = |g: &[f64; 3]| dot(*g, axis);
+            type Moment<'a> = (&'a str, &'a dyn Fn(&[f64; 3]) -> f64);
+            let moments: [Moment; 3] = [
+                ("|g|²", &|g| dot(*g, *g)),
+                ("g·ĉ0", &along),
+                ("(g·ĉ0)²", &|g| along(g).powi(2)),
+            ];
+            for (what, q) in moments {
+                let pairs: Vec<(f64, f64)> = accepted.iter().map(|g| (q(g), 1.0)).collect();
+                let (m, se_m) = ratio(&pairs);
+                let weighted: Vec<(f64, f64)> = plain
+                    .iter()
+                    .map(|g| {
+                        let len = dot(*g, *g).sqrt();
+                        (q(g) * len, len)
+                    })
+                    .collect();
+                let (want, se_w) = ratio(&weighted);
+                let se = se_m.hypot(se_w);
+                assert!(
+                    (m - want).abs() < 5.0 * se,
+                    "case {case}, {what}: {m} ± {se_m} vs {want} ± {se_w}"
+                );
             }
         }
     }

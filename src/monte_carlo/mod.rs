@@ -448,10 +448,26 @@ fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTa
     let layout = config.layout();
     let mut tally = BlockTally::new(block, config.points, layout.lags(), config.hist_bins);
     let dynamics = Dynamics::new(config.xi, config.h);
-    for index in config.block_particles(block) {
+    // Pairs of particles side by side (faster: [`Dynamics::advance`]), then the odd one.
+    let particles = config.block_particles(block);
+    let mut next = particles.start;
+    while next < particles.end {
         let before = tally.collisions;
-        simulate(config, &dynamics, &layout, index, &mut tally, control)?;
-        control.particles.fetch_add(1, Ordering::Relaxed);
+        if next + 1 < particles.end {
+            simulate(
+                config,
+                &dynamics,
+                &layout,
+                [next, next + 1],
+                &mut tally,
+                control,
+            )?;
+        } else {
+            simulate(config, &dynamics, &layout, [next], &mut tally, control)?;
+        }
+        let done = (particles.end - next).min(2);
+        next += done;
+        control.particles.fetch_add(done, Ordering::Relaxed);
         control
             .collisions
             .fetch_add(tally.collisions - before, Ordering::Relaxed);
@@ -459,47 +475,61 @@ fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTa
     Ok(tally)
 }
 
-/// One impurity from s = 0 to s_max, added to `tally`.
-fn simulate(
+/// The impurities `indices` from s = 0 to s_max, run side by side ([`Dynamics::advance`]) and
+/// added to `tally` grid time by grid time.
+fn simulate<const N: usize>(
     config: &Config,
     dynamics: &Dynamics,
     layout: &Layout,
-    index: u64,
+    indices: [u64; N],
     tally: &mut BlockTally,
     control: &Control,
 ) -> Result<(), Cancelled> {
-    let mut rng = Stream::new(config.seed, index);
-    let c0 = match config.start {
-        Start::Maxwellian => rng.maxwellian(config.phi0),
-        Start::Sharp => rng.direction().map(|x| x * config.phi0.sqrt()),
-    };
-    let mut imp = Impurity::new(c0, &mut rng);
-    let mut r = [0.0; 3];
-    let mut c_ref = imp.c0;
-    tally.particles += 1;
-    tally.record(0, imp.c0);
-    if layout.relax == 0 {
-        tally.record_stationary(0, imp.c0, c_ref, r, layout.bin_width);
+    let mut imps = indices.map(|index| {
+        let mut rng = Stream::new(config.seed, index);
+        let c0 = match config.start {
+            Start::Maxwellian => rng.maxwellian(config.phi0),
+            Start::Sharp => rng.direction().map(|x| x * config.phi0.sqrt()),
+        };
+        Impurity::new(c0, rng)
+    });
+    let mut c_ref = imps.each_ref().map(|imp| imp.c0);
+    tally.particles += N as u64;
+    for imp in &imps {
+        tally.record(0, imp.c0);
+        if layout.relax == 0 {
+            tally.record_stationary(0, imp.c0, imp.c0, imp.r, layout.bin_width);
+        }
     }
     for k in 1..=layout.points {
         if control.is_cancelled() {
             return Err(Cancelled);
         }
-        let counts = if k > layout.relax {
-            let c = dynamics.advance::<true>(&mut imp, &mut rng, layout.ds, &mut r);
-            tally.stationary_collisions += c.collisions;
-            c
+        let stationary = k > layout.relax;
+        let counts = if stationary {
+            dynamics.advance::<true>(&mut imps, layout.ds)
         } else {
-            dynamics.advance::<false>(&mut imp, &mut rng, layout.ds, &mut r)
+            dynamics.advance::<false>(&mut imps, layout.ds)
         };
         tally.collisions += counts.collisions;
         tally.candidates += counts.candidates;
-        tally.record(k, imp.c0);
-        if k == layout.relax {
-            c_ref = imp.c0;
+        if stationary {
+            tally.stationary_collisions += counts.collisions;
         }
-        if k >= layout.relax {
-            tally.record_stationary(k - layout.relax, imp.c0, c_ref, r, layout.bin_width);
+        for (i, imp) in imps.iter().enumerate() {
+            tally.record(k, imp.c0);
+            if k == layout.relax {
+                c_ref[i] = imp.c0;
+            }
+            if k >= layout.relax {
+                tally.record_stationary(
+                    k - layout.relax,
+                    imp.c0,
+                    c_ref[i],
+                    imp.r,
+                    layout.bin_width,
+                );
+            }
         }
     }
     Ok(())
