@@ -201,7 +201,7 @@ pub struct Counts {
 pub struct Impurity {
     /// Scaled velocity c0 = v0/v_f.
     pub c0: [f64; 3],
-    /// Displacement ∫c0 ds over the stretches run with tracking ([`Dynamics::advance`]).
+    /// Displacement ∫c0 ds over the stretches run with tracking ([`Dynamics::run`]).
     pub r: [f64; 3],
     rng: Stream,
     budget: f64,
@@ -219,6 +219,16 @@ impl Impurity {
             budget,
         }
     }
+}
+
+/// An impurity's way through its stretches: which one it is in, and the counts so far.
+struct Course {
+    /// The impurity's index in the group.
+    index: usize,
+    /// The stretch in progress, from 1.
+    stretch: usize,
+    leg: Leg,
+    counts: Counts,
 }
 
 /// A stretch of the dynamics in progress: the time it has left and its current window.
@@ -299,45 +309,86 @@ impl Dynamics {
         }
     }
 
-    /// Runs each impurity of `imps` for a time `duration` ≥ 0 of s exactly (module docs); with
-    /// `TRACK` adds their displacements ∫c0 ds to their `r`. Returns the candidates and
-    /// collisions of all.
+    /// Runs each impurity of `imps` through `stretches` consecutive stretches of length `ds`
+    /// ≥ 0 of s, exactly (module docs), tracking the displacement `r` in the stretches
+    /// k > `track_after` (numbered from 1). After its stretch k, impurity i is shown to
+    /// `observe(i, k, impurity, counts of the stretch)`; a `false` return stops that impurity's
+    /// run.
     ///
     /// The impurities are independent and each draws from its own stream in the order it would
-    /// alone, so the result does not depend on how they are grouped. They run in pairs whose
+    /// alone, so what each does is the same however they are grouped. They run in pairs whose
     /// events are interleaved one by one: a collision starts a long chain of dependent
     /// operations (the new velocity, its majorant, the next candidate's time and verdict), and
     /// the core runs two such chains side by side (`benches/monte_carlo.rs`: … more collisions
-    /// per CPU-second than one impurity at a time).
-    pub fn advance<const TRACK: bool>(&self, imps: &mut [Impurity], duration: f64) -> Counts {
-        let mut counts = Counts::default();
-        for group in imps.chunks_mut(2) {
-            if let [a, b] = group {
-                let (mut leg_a, mut leg_b) = (self.leg(duration, a.c0), self.leg(duration, b.c0));
-                loop {
-                    let more_a = self.step::<TRACK>(&mut leg_a, a, &mut counts);
-                    let more_b = self.step::<TRACK>(&mut leg_b, b, &mut counts);
-                    match (more_a, more_b) {
-                        (true, true) => {}
-                        (true, false) => {
-                            while self.step::<TRACK>(&mut leg_a, a, &mut counts) {}
-                            break;
-                        }
-                        (false, true) => {
-                            while self.step::<TRACK>(&mut leg_b, b, &mut counts) {}
-                            break;
-                        }
-                        (false, false) => break,
+    /// per CPU-second than one impurity at a time). Each impurity of a pair goes through all its
+    /// stretches before the pair waits for the slower one, so they rarely run alone.
+    pub fn run(
+        &self,
+        imps: &mut [Impurity],
+        ds: f64,
+        stretches: usize,
+        track_after: usize,
+        mut observe: impl FnMut(usize, usize, &Impurity, Counts) -> bool,
+    ) {
+        let course = |i: usize, imp: &Impurity| Course {
+            index: i,
+            stretch: 1,
+            leg: self.leg(ds, imp.c0),
+            counts: Counts::default(),
+        };
+        for (pair, group) in imps.chunks_mut(2).enumerate() {
+            let first = 2 * pair;
+            match group {
+                [a, b] => {
+                    let (mut ca, mut cb) = (course(first, a), course(first + 1, b));
+                    let (mut on_a, mut on_b) = (stretches > 0, stretches > 0);
+                    while on_a && on_b {
+                        on_a = self.event(&mut ca, a, ds, stretches, track_after, &mut observe);
+                        on_b = self.event(&mut cb, b, ds, stretches, track_after, &mut observe);
+                    }
+                    while on_a {
+                        on_a = self.event(&mut ca, a, ds, stretches, track_after, &mut observe);
+                    }
+                    while on_b {
+                        on_b = self.event(&mut cb, b, ds, stretches, track_after, &mut observe);
                     }
                 }
-            } else {
-                for imp in group {
-                    let mut leg = self.leg(duration, imp.c0);
-                    while self.step::<TRACK>(&mut leg, imp, &mut counts) {}
+                _ => {
+                    for (j, imp) in group.iter_mut().enumerate() {
+                        let mut c = course(first + j, imp);
+                        let mut on = stretches > 0;
+                        while on {
+                            on = self.event(&mut c, imp, ds, stretches, track_after, &mut observe);
+                        }
+                    }
                 }
             }
         }
-        counts
+    }
+
+    /// One event of an impurity's course; at a stretch's end, shows it to `observe` and starts
+    /// the next stretch. Returns false when the course is over.
+    #[inline(always)]
+    fn event(
+        &self,
+        course: &mut Course,
+        imp: &mut Impurity,
+        ds: f64,
+        stretches: usize,
+        track_after: usize,
+        observe: &mut impl FnMut(usize, usize, &Impurity, Counts) -> bool,
+    ) -> bool {
+        let track = course.stretch > track_after;
+        if self.step(&mut course.leg, imp, &mut course.counts, track) {
+            return true;
+        }
+        let counts = std::mem::take(&mut course.counts);
+        if !observe(course.index, course.stretch, imp, counts) || course.stretch == stretches {
+            return false;
+        }
+        course.stretch += 1;
+        course.leg = self.leg(ds, imp.c0);
+        true
     }
 
     /// A stretch of `left` ≥ 0 whose first window starts at velocity `start`.
@@ -359,19 +410,14 @@ impl Dynamics {
     /// but the Exp(1) budget (the flight is applied once, at the window's end or at the
     /// collision).
     #[inline(always)]
-    fn step<const TRACK: bool>(
-        &self,
-        leg: &mut Leg,
-        imp: &mut Impurity,
-        counts: &mut Counts,
-    ) -> bool {
+    fn step(&self, leg: &mut Leg, imp: &mut Impurity, counts: &mut Counts, track: bool) -> bool {
         let start = leg.start;
         let next = leg.t + imp.budget * leg.majorant.inv_rate;
         if next >= leg.end {
             // No candidate left in the window: carry the budget over and fly to its end.
             imp.budget = (imp.budget - leg.majorant.rate * (leg.end - leg.t)).max(0.0);
             let e = self.growth(leg.end);
-            if TRACK {
+            if track {
                 self.track(&mut imp.r, start, e, leg.end);
             }
             imp.c0 = [
@@ -392,7 +438,7 @@ impl Dynamics {
         let scale = 1.0 + e;
         let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
         if let Some((g, len)) = leg.majorant.trial(c0, &mut imp.rng) {
-            if TRACK {
+            if track {
                 self.track(&mut imp.r, start, e, next);
             }
             imp.c0 = c0;

@@ -448,87 +448,80 @@ fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTa
     let layout = config.layout();
     let mut tally = BlockTally::new(block, config.points, layout.lags(), config.hist_bins);
     let dynamics = Dynamics::new(config.xi, config.h);
-    // Pairs of particles side by side (faster: [`Dynamics::advance`]), then the odd one.
+    // Two particles at a time, side by side ([`Dynamics::run`]).
     let particles = config.block_particles(block);
     let mut next = particles.start;
     while next < particles.end {
         let before = tally.collisions;
-        if next + 1 < particles.end {
-            simulate(
-                config,
-                &dynamics,
-                &layout,
-                [next, next + 1],
-                &mut tally,
-                control,
-            )?;
-        } else {
-            simulate(config, &dynamics, &layout, [next], &mut tally, control)?;
-        }
-        let done = (particles.end - next).min(2);
-        next += done;
-        control.particles.fetch_add(done, Ordering::Relaxed);
+        let end = (next + 2).min(particles.end);
+        simulate(config, &dynamics, &layout, next..end, &mut tally, control)?;
+        control.particles.fetch_add(end - next, Ordering::Relaxed);
         control
             .collisions
             .fetch_add(tally.collisions - before, Ordering::Relaxed);
+        next = end;
     }
     Ok(tally)
 }
 
-/// The impurities `indices` from s = 0 to s_max, run side by side ([`Dynamics::advance`]) and
-/// added to `tally` grid time by grid time.
-fn simulate<const N: usize>(
+/// The impurities `indices` from s = 0 to s_max, run side by side ([`Dynamics::run`]), then
+/// added to `tally` one after the other, each in grid order (so the sums do not depend on the
+/// grouping).
+fn simulate(
     config: &Config,
     dynamics: &Dynamics,
     layout: &Layout,
-    indices: [u64; N],
+    indices: std::ops::Range<u64>,
     tally: &mut BlockTally,
     control: &Control,
 ) -> Result<(), Cancelled> {
-    let mut imps = indices.map(|index| {
-        let mut rng = Stream::new(config.seed, index);
-        let c0 = match config.start {
-            Start::Maxwellian => rng.maxwellian(config.phi0),
-            Start::Sharp => rng.direction().map(|x| x * config.phi0.sqrt()),
-        };
-        Impurity::new(c0, rng)
-    });
-    let mut c_ref = imps.each_ref().map(|imp| imp.c0);
-    tally.particles += N as u64;
-    for imp in &imps {
-        tally.record(0, imp.c0);
-        if layout.relax == 0 {
-            tally.record_stationary(0, imp.c0, imp.c0, imp.r, layout.bin_width);
-        }
+    let mut imps: Vec<Impurity> = indices
+        .map(|index| {
+            let mut rng = Stream::new(config.seed, index);
+            let c0 = match config.start {
+                Start::Maxwellian => rng.maxwellian(config.phi0),
+                Start::Sharp => rng.direction().map(|x| x * config.phi0.sqrt()),
+            };
+            Impurity::new(c0, rng)
+        })
+        .collect();
+    let starts: Vec<[f64; 3]> = imps.iter().map(|imp| imp.c0).collect();
+    // (c0, r) after each grid step, per impurity.
+    let mut samples = vec![Vec::with_capacity(layout.points); imps.len()];
+    let mut cancelled = false;
+    dynamics.run(
+        &mut imps,
+        layout.ds,
+        layout.points,
+        layout.relax,
+        |i, k, imp, counts| {
+            samples[i].push((imp.c0, imp.r));
+            tally.collisions += counts.collisions;
+            tally.candidates += counts.candidates;
+            if k > layout.relax {
+                tally.stationary_collisions += counts.collisions;
+            }
+            cancelled |= control.is_cancelled();
+            !cancelled
+        },
+    );
+    if cancelled {
+        return Err(Cancelled);
     }
-    for k in 1..=layout.points {
-        if control.is_cancelled() {
-            return Err(Cancelled);
+    for (start, path) in starts.into_iter().zip(&samples) {
+        tally.particles += 1;
+        tally.record(0, start);
+        let mut c_ref = start;
+        if layout.relax == 0 {
+            tally.record_stationary(0, start, c_ref, [0.0; 3], layout.bin_width);
         }
-        let stationary = k > layout.relax;
-        let counts = if stationary {
-            dynamics.advance::<true>(&mut imps, layout.ds)
-        } else {
-            dynamics.advance::<false>(&mut imps, layout.ds)
-        };
-        tally.collisions += counts.collisions;
-        tally.candidates += counts.candidates;
-        if stationary {
-            tally.stationary_collisions += counts.collisions;
-        }
-        for (i, imp) in imps.iter().enumerate() {
-            tally.record(k, imp.c0);
+        for (k, &(c0, r)) in (1..).zip(path) {
+            tally.record(k, c0);
             if k == layout.relax {
-                c_ref[i] = imp.c0;
+                c_ref = c0;
             }
             if k >= layout.relax {
-                tally.record_stationary(
-                    k - layout.relax,
-                    imp.c0,
-                    c_ref[i],
-                    imp.r,
-                    layout.bin_width,
-                );
+                tally.record_stationary(k - layout.relax, c0, c_ref, r, layout.bin_width);
             }
         }
     }
