@@ -119,9 +119,7 @@ pub struct Dynamics {
     window: f64,
     /// The speed bound's growth factor over one window: 1 + 1/32 (1 at ξ* = 0).
     growth: f64,
-    /// 3/(8h⟨c⟩): the collision rate per unit s and per unit |g| (module docs), and its
-    /// inverse.
-    rate_per_speed: f64,
+    /// 8h⟨c⟩/3: the inverse of the collision rate per unit s and per unit |g| (module docs).
     inv_rate_per_speed: f64,
 }
 
@@ -134,17 +132,13 @@ struct Majorant {
     /// where `reflect` is 0).
     start: [f64; 3],
     reflect: f64,
-    /// B² + S.
-    offset: f64,
     /// 1/√S.
     inv_root: f64,
-    /// 2S: the ρ²-weighted law is chosen when 2S·U < 1.
+    /// 2S: the ρ²-weighted law is chosen when 2S·U < 1; 2S − 1 = B² + S.
     two_s: f64,
-    /// 1/(2S − 1) and 1 − 1/(2S − 1): the threshold's uniform from the shared one.
+    /// 1/(2S − 1): the threshold's uniform from the shared one.
     inv_rest: f64,
-    rest_gap: f64,
-    /// M and 1/M.
-    rate: f64,
+    /// 1/M.
     inv_rate: f64,
 }
 
@@ -158,7 +152,7 @@ impl Majorant {
         let u = rng.uniform() * self.two_s;
         let weighted = u < 1.0;
         let w = flag(weighted);
-        let v = (u - (1.0 - w)) * (self.inv_rest + w * self.rest_gap);
+        let v = (u - (1.0 - w)) * (self.inv_rest + w * (1.0 - self.inv_rest));
         let (c1, rho2) = rng.partner(weighted);
         // g = c0 − c1 and g′ = c0 − Rc1 = g + 2(c1·ĉ0)ĉ0, the reflected partner's.
         let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
@@ -169,7 +163,7 @@ impl Majorant {
             g[2] + k * self.start[2],
         ];
         let (g2, g2_reflected) = (dot(g, g), dot(g_reflected, g_reflected));
-        let threshold = v * (self.offset + rho2) * self.inv_root;
+        let threshold = v * (self.two_s - 1.0 + rho2) * self.inv_root;
         let (len, len_reflected) = (g2.sqrt(), g2_reflected.sqrt());
         if threshold < len + len_reflected {
             // Which partner is a fair coin given the pair: a flag, not a branch. g + 1·k ĉ0 is
@@ -236,8 +230,7 @@ struct Course {
 struct Leg {
     /// Time left in the stretch, from the window's start.
     left: f64,
-    /// The window's start velocity c_w, its majorant and its length.
-    start: [f64; 3],
+    /// The window's majorant (with its start velocity c_w) and its length.
     majorant: Majorant,
     end: f64,
     /// Time of the window's last candidate (0 before the first).
@@ -262,7 +255,6 @@ impl Dynamics {
             a,
             window,
             growth,
-            rate_per_speed: 3.0 / (8.0 * h * MEAN_SPEED),
             inv_rate_per_speed: 8.0 * h * MEAN_SPEED / 3.0,
         }
     }
@@ -293,19 +285,15 @@ impl Dynamics {
         let start2 = dot(start, start);
         let b2 = start2 * self.growth * self.growth;
         let s = b2 + 1.0;
-        let root = s.sqrt();
-        let inv_root = 1.0 / root;
+        let inv_root = 1.0 / s.sqrt();
         let inv_rest = 1.0 / (2.0 * s - 1.0);
         Majorant {
             start,
             reflect: if start2 > 0.0 { 2.0 / start2 } else { 0.0 },
-            offset: b2 + s,
             inv_root,
             two_s: 2.0 * s,
             inv_rest,
-            rest_gap: 1.0 - inv_rest,
             inv_rate: inv_root * self.inv_rate_per_speed,
-            rate: root * self.rate_per_speed,
         }
     }
 
@@ -396,7 +384,6 @@ impl Dynamics {
     fn leg(&self, left: f64, start: [f64; 3]) -> Leg {
         Leg {
             left,
-            start,
             majorant: self.majorant(start),
             end: left.min(self.window),
             t: 0.0,
@@ -411,11 +398,11 @@ impl Dynamics {
     /// collision).
     #[inline(always)]
     fn step(&self, leg: &mut Leg, imp: &mut Impurity, counts: &mut Counts, track: bool) -> bool {
-        let start = leg.start;
+        let start = leg.majorant.start;
         let next = leg.t + imp.budget * leg.majorant.inv_rate;
         if next >= leg.end {
             // No candidate left in the window: carry the budget over and fly to its end.
-            imp.budget = (imp.budget - leg.majorant.rate * (leg.end - leg.t)).max(0.0);
+            imp.budget = (imp.budget - (leg.end - leg.t) / leg.majorant.inv_rate).max(0.0);
             let e = self.growth(leg.end);
             if track {
                 self.track(&mut imp.r, start, e, leg.end);
