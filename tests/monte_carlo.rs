@@ -145,6 +145,32 @@ fn msd_is_ballistic_at_short_times() {
     assert_eq!(s.d_star, None);
 }
 
+/// Extreme starts stay finite and end near the stationary state: a subnormal φ0 (where the
+/// majorant's reflection 2/|c0|² would overflow) and the largest φ0, from both kinds of start. The
+/// end point is loose (a few particles, ±50 %): the test is about no NaN, no hang.
+#[test]
+fn extreme_starts_stay_finite() {
+    for phi0 in [5e-324, 1e-310, hcs::monte_carlo::PHI0_MAX] {
+        for start in [Start::Sharp, Start::Maxwellian] {
+            let mut spec = Spec::new(0.0, 0.5);
+            (spec.phi0, spec.start, spec.particles, spec.blocks) = (phi0, start, 40, 4);
+            spec.s_max = 20.0;
+            let s = summary(&spec.validate().expect("a valid spec"));
+            let all = s.phi.iter().chain(&s.phi_err).chain(&s.msd).chain(&s.vacf);
+            assert!(
+                all.clone().all(|x| x.is_finite()),
+                "φ0 = {phi0:e} {start:?}"
+            );
+            // The elastic bath's equipartition, h/(1 − h) = 1.
+            assert!(
+                (s.phi_mean - 1.0).abs() < 0.5,
+                "φ0 = {phi0:e}: {}",
+                s.phi_mean
+            );
+        }
+    }
+}
+
 /// The maximum-entropy theory misses the ordered phase: at ξ* = 1.5 and small h the Monte
 /// Carlo sits near the kinetic φ_0s ≈ 1.985, far from ξ*² − 1 = 1.25.
 #[test]
@@ -284,6 +310,7 @@ fn cli_bad_input() {
         (vec!["--xi", "-1", "--h", "0.1"], "xi"),
         (vec!["--xi", "1", "--h", "1"], "h"),
         (vec!["--xi", "1", "--h", "0.1", "--phi0", "0"], "phi0"),
+        (vec!["--xi", "1", "--h", "0.1", "--phi0", "1e101"], "phi0"),
         (
             vec!["--xi", "1", "--h", "0.1", "--particles", "3"],
             "particles",

@@ -33,7 +33,7 @@ pub struct McArgs {
     /// Field h ∈ (0, 1).
     #[arg(long, required = true, allow_negative_numbers = true)]
     pub h: Option<f64>,
-    /// Initial ⟨c0²⟩ of the Maxwellian start (> 0).
+    /// Initial ⟨c0²⟩ of the start, in (0, 1e100].
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub phi0: f64,
     /// Initial distribution: maxwellian (⟨c0²⟩ = phi0) or sharp (|c0|² = phi0).

@@ -103,6 +103,10 @@ pub enum Start {
     Sharp,
 }
 
+/// The largest φ0: the error bars square sums of φ, so φ0 ≤ 10¹⁰⁰ keeps them finite (far above
+/// any physical start: φ_s ≤ 1.6 ξ*² ≤ 1.6 × 10¹²).
+pub const PHI0_MAX: f64 = 1e100;
+
 /// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Spec {
@@ -110,7 +114,7 @@ pub struct Spec {
     pub xi: f64,
     /// h ∈ (0, 1).
     pub h: f64,
-    /// Initial ⟨c0²⟩ > 0.
+    /// Initial ⟨c0²⟩ ∈ (0, [`PHI0_MAX`]].
     pub phi0: f64,
     /// Initial distribution (with mean φ0).
     pub start: Start,
@@ -181,7 +185,12 @@ impl Spec {
             self.h,
             self.h > 0.0,
         )?;
-        need("phi0", "a finite number > 0", self.phi0, self.phi0 > 0.0)?;
+        need(
+            "phi0",
+            "a number in (0, 1e100]",
+            self.phi0,
+            self.phi0 > 0.0 && self.phi0 <= PHI0_MAX,
+        )?;
         need("s-max", "a finite number > 0", self.s_max, self.s_max > 0.0)?;
         let s_relax = self.s_relax.unwrap_or(0.5 * self.s_max);
         need(
