@@ -320,7 +320,7 @@ impl Dynamics {
     /// stretches before the pair waits for the slower one, so they rarely run alone.
     pub fn run(
         &self,
-        imps: &mut [Impurity],
+        imps: Vec<Impurity>,
         ds: f64,
         stretches: usize,
         track_after: usize,
@@ -332,32 +332,24 @@ impl Dynamics {
             leg: self.leg(ds, imp.c0),
             counts: Counts::default(),
         };
-        for (pair, group) in imps.chunks_mut(2).enumerate() {
-            let first = 2 * pair;
-            match group {
-                [a, b] => {
-                    let (mut ca, mut cb) = (course(first, a), course(first + 1, b));
-                    let (mut on_a, mut on_b) = (stretches > 0, stretches > 0);
-                    while on_a && on_b {
-                        on_a = self.event(&mut ca, a, ds, stretches, track_after, &mut observe);
-                        on_b = self.event(&mut cb, b, ds, stretches, track_after, &mut observe);
-                    }
-                    while on_a {
-                        on_a = self.event(&mut ca, a, ds, stretches, track_after, &mut observe);
-                    }
-                    while on_b {
-                        on_b = self.event(&mut cb, b, ds, stretches, track_after, &mut observe);
-                    }
+        // Owned, so the pair's state can live in registers rather than behind a reference.
+        let mut imps = imps.into_iter().enumerate();
+        while let Some((i, mut a)) = imps.next() {
+            let mut ca = course(i, &a);
+            let mut on_a = stretches > 0;
+            if let Some((j, mut b)) = imps.next() {
+                let mut cb = course(j, &b);
+                let mut on_b = stretches > 0;
+                while on_a && on_b {
+                    on_a = self.event(&mut ca, &mut a, ds, stretches, track_after, &mut observe);
+                    on_b = self.event(&mut cb, &mut b, ds, stretches, track_after, &mut observe);
                 }
-                _ => {
-                    for (j, imp) in group.iter_mut().enumerate() {
-                        let mut c = course(first + j, imp);
-                        let mut on = stretches > 0;
-                        while on {
-                            on = self.event(&mut c, imp, ds, stretches, track_after, &mut observe);
-                        }
-                    }
+                while on_b {
+                    on_b = self.event(&mut cb, &mut b, ds, stretches, track_after, &mut observe);
                 }
+            }
+            while on_a {
+                on_a = self.event(&mut ca, &mut a, ds, stretches, track_after, &mut observe);
             }
         }
     }

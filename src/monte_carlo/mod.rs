@@ -484,7 +484,7 @@ fn simulate(
     tally: &mut BlockTally,
     control: &Control,
 ) -> Result<(), Cancelled> {
-    let mut imps: Vec<Impurity> = indices
+    let imps: Vec<Impurity> = indices
         .map(|index| {
             let mut rng = Stream::new(config.seed, index);
             let c0 = match config.start {
@@ -499,7 +499,7 @@ fn simulate(
     let mut samples = vec![Vec::with_capacity(layout.points); imps.len()];
     let mut cancelled = false;
     dynamics.run(
-        &mut imps,
+        imps,
         layout.ds,
         layout.points,
         layout.relax,
