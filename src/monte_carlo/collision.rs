@@ -42,10 +42,12 @@
 //! The acceptance rate is ⟨|g|⟩/√S: 0.92 for |c0| → 0 (where |g| = ρ), 0.92 at |c0| = 1,
 //! 0.96 at |c0| = 3 and → 1 as |c0| → ∞. The triangle bound |g| ≤ B + ρ, with marks from f and
 //! the speed-weighted ρ f, accepts ⟨|g|⟩/(B + ⟨c⟩): 0.68 at |c0| = 1 (1.1–1.4 candidates per
-//! collision in the runs measured before this majorant; now 1.05–1.09).
+//! collision in the runs measured before this majorant; now 1.066 at ξ* = 1.5 and at ξ* = 0,
+//! 1.087 at ξ* = 1, h = 0.01).
 //!
 //! The mixture's choice U < 1/(2S) and the threshold share one uniform: given the choice,
-//! 2S·U (chosen) or (2S·U − 1)/(2S − 1) (not chosen) is again uniform on [0, 1). The shared
+//! 2S·U (chosen) or (2S·U − 1)/(2S − 1) (not chosen) is again uniform on [0, 1) (to rounding,
+//! without a branch: the choice is a coin flip a predictor cannot learn). The shared
 //! uniform loses log₂(2S) bits in the branch of probability 1/(2S), so the expected error of
 //! the threshold's resolution is 2 × 2⁻⁵³ per candidate, as with two fresh uniforms.
 //!
@@ -75,6 +77,23 @@
 //! (the disc's rejection), 4–16 % more collisions per CPU-second (medians of alternated runs
 //! on a shared VM). ω from three normals, normalised, has no rejection but costs 558
 //! instructions: slower.
+//!
+//! # Cost
+//! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
+//! 1.07 candidates, 518 instructions and 0.8 mispredicted branches per collision (the disc's
+//! rejection 0.33, window and grid ends 0.13, the verdict 0.07, the ziggurats' slow paths 0.1).
+//! Of the instructions, 37 % make the random numbers (6.4 variates a collision: xoroshiro128++
+//! and rand_distr's ziggurats), 27 % are register copies and spills (two impurities' states
+//! in the sixteen registers of SSE2, the portable x86-64 baseline: no AVX's three-operand
+//! forms, no FMA), the rest is the arithmetic above. Things tried and dropped, measured the same way:
+//! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
+//!   partner's interval): one variate less, but a division on the chain from verdict to new
+//!   velocity: 15 % slower;
+//! - ω from two normals and a uniform, no rejection: 0.27 fewer mispredicted branches, 40 more
+//!   instructions: no faster;
+//! - one division for the majorant's three reciprocals: no faster, and it overflows for
+//!   |c0|² > 10¹²³;
+//! - three impurities interleaved instead of two: no faster.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
