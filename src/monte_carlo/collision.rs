@@ -147,9 +147,8 @@ pub struct Dynamics {
 /// candidate rate M = (3/(8h⟨c⟩))√S.
 #[derive(Debug, Clone, Copy)]
 struct Majorant {
-    /// c_w and 2/|c_w|²: Rc1 = c1 − (2 c1·c_w/|c_w|²) c_w (R is the identity, `reflect` 0,
-    /// for |c_w|² below the normal range).
-    start: [f64; 3],
+    /// 2/|c_w|²: Rc1 = c1 − (2 c1·c_w/|c_w|²) c_w (R is the identity, `reflect` 0, for |c_w|²
+    /// below the normal range).
     reflect: f64,
     /// 1/√S.
     inv_root: f64,
@@ -162,11 +161,12 @@ struct Majorant {
 }
 
 impl Majorant {
-    /// One candidate's mark and verdict at the velocity `c0` (a multiple of `self.start`) of the
+    /// One candidate's mark and verdict at the velocity `c0` (a multiple of the window's start
+    /// velocity `start`) of the
     /// window:
     /// `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a null event.
     #[inline(always)]
-    fn trial(&self, c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
+    fn trial(&self, start: [f64; 3], c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
         // One uniform for the mixture's choice and the threshold (module docs).
         let u = rng.uniform() * self.two_s;
         let weighted = u < 1.0;
@@ -175,11 +175,11 @@ impl Majorant {
         let (c1, rho2) = rng.partner(weighted);
         // g = c0 − c1 and g′ = c0 − Rc1 = g + 2(c1·ĉ0)ĉ0, the reflected partner's.
         let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
-        let k = dot(c1, self.start) * self.reflect;
+        let k = dot(c1, start) * self.reflect;
         let g_reflected = [
-            g[0] + k * self.start[0],
-            g[1] + k * self.start[1],
-            g[2] + k * self.start[2],
+            g[0] + k * start[0],
+            g[1] + k * start[1],
+            g[2] + k * start[2],
         ];
         let (g2, g2_reflected) = (dot(g, g), dot(g_reflected, g_reflected));
         let threshold = v * (self.two_s - 1.0 + rho2) * self.inv_root;
@@ -190,9 +190,9 @@ impl Majorant {
             let r = flag(threshold >= len);
             let k = r * k;
             let g = [
-                g[0] + k * self.start[0],
-                g[1] + k * self.start[1],
-                g[2] + k * self.start[2],
+                g[0] + k * start[0],
+                g[1] + k * start[1],
+                g[2] + k * start[2],
             ];
             return Some((g, (1.0 - r) * len + r * len_reflected));
         }
@@ -249,7 +249,7 @@ struct Course {
 struct Leg {
     /// Time left in the stretch, from the window's start.
     left: f64,
-    /// The window's majorant (with its start velocity c_w) and its length.
+    /// The window's majorant and length (the window starts at the impurity's c0).
     majorant: Majorant,
     end: f64,
     /// Time of the window's last candidate (0 before the first).
@@ -307,7 +307,6 @@ impl Dynamics {
         let inv_root = 1.0 / s.sqrt();
         let inv_rest = 1.0 / (2.0 * s - 1.0);
         Majorant {
-            start,
             // R is the identity where 2/|c_w|² overflows (|c_w|² < 2⁻¹⁰²², a subnormal φ0):
             // an inf there would turn g′ into NaN. The pairing with the identity bounds |g| by
             // m(ρ) to within |c_w| < 10⁻¹⁵⁴, far below rounding.
@@ -417,7 +416,8 @@ impl Dynamics {
     /// collision).
     #[inline(always)]
     fn step(&self, leg: &mut Leg, imp: &mut Impurity, counts: &mut Counts, track: bool) -> bool {
-        let start = leg.majorant.start;
+        // The window starts at the impurity's velocity, which changes only when it ends.
+        let start = imp.c0;
         let next = leg.t + imp.budget * leg.majorant.inv_rate;
         if next >= leg.end {
             // No candidate left in the window: carry the budget over and fly to its end.
@@ -443,7 +443,7 @@ impl Dynamics {
         let e = self.growth(next);
         let scale = 1.0 + e;
         let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-        if let Some((g, len)) = leg.majorant.trial(c0, &mut imp.rng) {
+        if let Some((g, len)) = leg.majorant.trial(start, c0, &mut imp.rng) {
             if track {
                 self.track(&mut imp.r, start, e, next);
             }
@@ -552,7 +552,7 @@ mod tests {
             let n = 300_000;
             let mut accepted = Vec::new();
             for _ in 0..n {
-                if let Some((g, len)) = majorant.trial(c0, &mut rng) {
+                if let Some((g, len)) = majorant.trial(c0, c0, &mut rng) {
                     assert!((len - dot(g, g).sqrt()).abs() <= 1e-12 * (1.0 + len));
                     accepted.push(g);
                 }
