@@ -85,7 +85,8 @@
 //! Of the instructions, 37 % make the random numbers (6.4 variates a collision: xoroshiro128++
 //! and rand_distr's ziggurats), 27 % are register copies and spills (two impurities' states
 //! in the sixteen registers of SSE2, the portable x86-64 baseline: no AVX's three-operand
-//! forms, no FMA), the rest is the arithmetic above. Things tried and dropped, measured the same way:
+//! forms, no FMA), the rest is the arithmetic above. Tried and dropped, measured the same way
+//! and by alternated runs of `benches/monte_carlo.rs`:
 //! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
 //!   partner's interval): one variate less, but a division on the chain from verdict to new
 //!   velocity: 15 % slower;
@@ -93,7 +94,9 @@
 //!   instructions: no faster;
 //! - one division for the majorant's three reciprocals: no faster, and it overflows for
 //!   |c0|² > 10¹²³;
-//! - three impurities interleaved instead of two: no faster.
+//! - three impurities interleaved instead of two: no faster;
+//! - the new velocity for both partners, blended by the choice's flag (a shorter chain, more
+//!   instructions): no faster.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
