@@ -96,7 +96,14 @@
 //!   |c0|² > 10¹²³;
 //! - three impurities interleaved instead of two: no faster;
 //! - the new velocity for both partners, blended by the choice's flag (a shorter chain, more
-//!   instructions): no faster.
+//!   instructions): no faster;
+//! - keeping a window's majorant after a collision while it still bounds the new velocity
+//!   (no square root or division then): keep-or-renew is a coin flip to the branch predictor,
+//!   0.6 more mispredicted branches per collision, 20 % slower;
+//! - grid times as observations inside a window rather than window ends: no fewer
+//!   instructions;
+//! - the χ₅ exponential drawn only when the mixture picks it: 20 fewer instructions, 0.2–0.5
+//!   more mispredicted branches, no faster.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
