@@ -147,7 +147,7 @@ pub struct Dynamics {
     /// Longest window over which |c0| grows by at most [`WINDOW_GROWTH`]: ln(1 + 1/32)/a (∞ at a = 0).
     window: f64,
     /// The speed bound's growth factor over one window: 1 + 1/32 (1 at ξ* = 0).
-    growth: f64,
+    bound_growth: f64,
     /// 8h⟨c⟩/3: the inverse of the collision rate per unit s and per unit |g| (module docs).
     inv_rate_per_speed: f64,
 }
@@ -171,10 +171,9 @@ struct Majorant {
 }
 
 impl Majorant {
-    /// One candidate's mark and verdict at the velocity `c0` (a multiple of the window's start
-    /// velocity `start`) of the
-    /// window:
-    /// `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a null event.
+    /// One candidate's mark and verdict at the velocity `c0`, a multiple of the window's start
+    /// velocity `start`: `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a
+    /// null event.
     #[inline(always)]
     fn trial(&self, start: [f64; 3], c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
         // One uniform for the mixture's choice and the threshold (module docs).
@@ -183,7 +182,7 @@ impl Majorant {
         let w = flag(weighted);
         let v = (u - (1.0 - w)) * (self.inv_rest + w * (1.0 - self.inv_rest));
         let (c1, rho2) = rng.partner(weighted);
-        // g = c0 − c1 and g′ = c0 − Rc1 = g + 2(c1·ĉ0)ĉ0, the reflected partner's.
+        // g = c0 − c1 and g′ = c0 − Rc1 = g + (2 c1·c_w/|c_w|²) c_w, the reflected partner's.
         let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
         let k = dot(c1, start) * self.reflect;
         let g_reflected = [
@@ -195,7 +194,7 @@ impl Majorant {
         let threshold = v * (self.two_s - 1.0 + rho2) * self.inv_root;
         let (len, len_reflected) = (g2.sqrt(), g2_reflected.sqrt());
         if threshold < len + len_reflected {
-            // Which partner is a fair coin given the pair: a flag, not a branch. g + 1·k ĉ0 is
+            // Which partner is a fair coin given the pair: a flag, not a branch. g + 1·k c_w is
             // g′ to the bit, and one of the two terms of the length is exactly 0.
             let r = flag(threshold >= len);
             let k = r * k;
@@ -231,8 +230,8 @@ pub struct Impurity {
 }
 
 impl Impurity {
-    /// An impurity at rest position with velocity `c0`, drawing from `rng` from now on (the
-    /// first candidate's budget first).
+    /// An impurity at the origin with velocity `c0`, drawing from `rng` from now on (the first
+    /// candidate's budget first).
     pub fn new(c0: [f64; 3], mut rng: Stream) -> Self {
         let budget = rng.exp1();
         Self {
@@ -270,7 +269,7 @@ impl Dynamics {
     /// The dynamics at ξ* = `xi` ≥ 0 and h = `h` ∈ (0, 1) (validated by the caller).
     pub fn new(xi: f64, h: f64) -> Self {
         let a = 0.5 * xi;
-        let (window, growth) = if a > 0.0 {
+        let (window, bound_growth) = if a > 0.0 {
             // Shortened by 4 ulp so that e^{aT} < 1 + 1/32 also after rounding.
             (
                 WINDOW_GROWTH.ln() / a * (1.0 - 4.0 * f64::EPSILON),
@@ -283,7 +282,7 @@ impl Dynamics {
             h,
             a,
             window,
-            growth,
+            bound_growth,
             inv_rate_per_speed: 8.0 * h * MEAN_SPEED / 3.0,
         }
     }
@@ -312,7 +311,7 @@ impl Dynamics {
     #[inline(always)]
     fn majorant(&self, start: [f64; 3]) -> Majorant {
         let start2 = dot(start, start);
-        let b2 = start2 * self.growth * self.growth;
+        let b2 = start2 * self.bound_growth * self.bound_growth;
         let s = b2 + 1.0;
         let inv_root = 1.0 / s.sqrt();
         let inv_rest = 1.0 / (2.0 * s - 1.0);
