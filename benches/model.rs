@@ -34,6 +34,18 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
+/// Benchmarks `f` on one input per iteration, taking `inputs` in turn (so the median is the
+/// mean over them).
+fn round_robin<R>(c: &mut Criterion, name: &str, inputs: &[f64], f: impl Fn(f64) -> R) {
+    c.bench_function(name, |b| {
+        let mut i = 0;
+        b.iter(|| {
+            i = (i + 1) % inputs.len();
+            black_box(f(black_box(inputs[i])))
+        })
+    });
+}
+
 fn bench(c: &mut Criterion) {
     let points = points();
     c.bench_function("phi_s (mean over 10 points incl. hard corners)", |b| {
@@ -87,27 +99,18 @@ fn bench(c: &mut Criterion) {
             b.iter(|| relaxation::trajectory(&st, black_box(phi0), &times))
         });
     }
-    let phis = log_grid(1e-6, 1e3, 64);
-    c.bench_function(
+    round_robin(
+        c,
         "kinetic functions: γ*, γ*′, n1*, n2*, B at one φ (mean over 64 φ)",
-        |b| {
-            let mut i = 0;
-            b.iter(|| {
-                i = (i + 1) % phis.len();
-                black_box(kinetic::KineticPoint::at(black_box(phis[i])))
-            })
-        },
+        &log_grid(1e-6, 1e3, 64),
+        kinetic::KineticPoint::at,
     );
     let deltas: Vec<f64> = (0..64).map(|i| -30.0 + 60.0 * i as f64 / 63.0).collect();
-    c.bench_function(
+    round_robin(
+        c,
         "critical: η̄_s(δ) (mean over 64 δ in [−30, 30])",
-        |b| {
-            let mut i = 0;
-            b.iter(|| {
-                i = (i + 1) % deltas.len();
-                black_box(critical::eta_s(black_box(deltas[i])))
-            })
-        },
+        &deltas,
+        critical::eta_s,
     );
     c.bench_function("critical: P*_s(x) at δ = 2 (one x)", |b| {
         b.iter(|| black_box(critical::p_star(black_box(2.0), black_box(1.1))))
