@@ -48,6 +48,13 @@ impl Stream {
         (self.0.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 
+    /// A uniform variate on [−1, 1) with 52 random bits: the float in [2, 4) with those bits
+    /// as its fraction, minus 3 (one operation fewer than 2u − 1, and exact).
+    #[inline]
+    pub fn symmetric(&mut self) -> f64 {
+        f64::from_bits((self.0.next_u64() >> 12) | 0x4000_0000_0000_0000) - 3.0
+    }
+
     /// A standard normal variate (ziggurat, rand_distr).
     #[inline]
     pub fn normal(&mut self) -> f64 {
@@ -72,8 +79,7 @@ impl Stream {
     #[inline(always)]
     pub fn disc(&mut self) -> (f64, f64, f64) {
         loop {
-            let x = 2.0 * self.uniform() - 1.0;
-            let y = 2.0 * self.uniform() - 1.0;
+            let (x, y) = (self.symmetric(), self.symmetric());
             let s = x * x + y * y;
             if s < 1.0 && s > 0.0 {
                 return (x, y, s);
