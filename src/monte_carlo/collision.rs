@@ -80,7 +80,7 @@
 //!
 //! # Cost
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
-//! 1.07 candidates, 518 instructions and 0.8 mispredicted branches per collision (the disc's
+//! 1.07 candidates, 505 instructions and 0.8 mispredicted branches per collision (the disc's
 //! rejection 0.33, window and grid ends 0.13, the verdict 0.07, the ziggurats' slow paths 0.1).
 //! Of the instructions, 37 % make the random numbers (6.4 variates a collision: xoroshiro128++
 //! and rand_distr's ziggurats), 27 % are register copies and spills (two impurities' states
