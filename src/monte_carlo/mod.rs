@@ -39,9 +39,11 @@
 //! random direction ([`Start`]), runs to s_max, and is observed on
 //! the grid s_k = k s_max/K; samples from s_r (the relaxation time, default s_max/2, rounded to
 //! the grid) on are stationary ([`observables`] lists the estimates and their errors). Each
-//! particle has its own random stream from (seed, index) ([`bath::Stream`]); blocks of
-//! particles run in parallel (rayon) and are summed in block order, so the output is bit for
-//! bit the same for any thread count and for any sharding merged back ([`shard`]).
+//! particle has its own random stream from (seed, index) ([`bath::Stream`]); within a block
+//! particles run two at a time, interleaved for speed ([`collision::Dynamics::run`]), and are
+//! summed in index order; blocks run in parallel (rayon) and are summed in block order, so the
+//! output is bit for bit the same for any thread count and for any sharding merged back
+//! ([`shard`]).
 //!
 //! # Live use (the dashboard)
 //! Run off the UI thread with a shared [`Control`]: [`Control::cancel`] stops the run within
