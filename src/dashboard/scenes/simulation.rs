@@ -61,9 +61,9 @@ pub fn s_max(xi: f64, h: f64) -> f64 {
 }
 
 /// The Monte Carlo run of the scene at (ξ*, h): [`BLOCKS`] blocks of particles chosen so a
-/// block costs about [`BLOCK_COLLISIONS`] collisions, the run length [`s_max`] on a grid of
-/// ds ≤ 1 (a cancel takes effect within one step), a Maxwellian start with φ0 = 1, seed 1,
-/// [`HIST_BINS`] bins up to the default histogram end.
+/// block costs about `BLOCK_COLLISIONS` (2×10⁵) collisions, the run length [`s_max`] on a
+/// grid of ds ≤ 1 (a cancel takes effect within one step), a Maxwellian start with φ0 = 1,
+/// seed 1, [`HIST_BINS`] bins up to the default histogram end.
 pub fn spec(xi: f64, h: f64) -> Spec {
     let s_max = s_max(xi, h);
     let per_block = (BLOCK_COLLISIONS * 8.0 * h / (3.0 * s_max))
@@ -194,7 +194,7 @@ impl Drop for Run {
 /// The theory curves at one h: φ̄_s(ξ*) from the maximum-entropy theory (2.8)
 /// ([`maxent::stationary`], a few ulp), the Fokker–Planck equation (3.4)
 /// ([`fokker_planck::stationary_mean`] on [`DEFAULT_CELLS`] cells, ~0.2 ms a point) and the
-/// deterministic limit φ_0s ([`deterministic::phi_0s`], ≤ 1e−12), on the grid [`THEORY_XI`]
+/// deterministic limit φ_0s ([`deterministic::phi_0s`], ≤ 1e−12), on the grid `THEORY_XI`
 /// (41 points: a few ms on the UI thread when h changes). Values are the functions' own; NaN
 /// (a break) where one has none (Fokker–Planck at h = 0, φ_0s = 0 below ξ* = 1).
 pub fn theory(h: f64) -> Vec<Curve> {
