@@ -51,7 +51,7 @@ impl Stream {
     /// A uniform variate on [−1, 1) with 52 random bits: the float in [2, 4) with those bits
     /// as its fraction, minus 3 (one operation fewer than 2u − 1, and exact).
     #[inline]
-    pub fn symmetric(&mut self) -> f64 {
+    fn symmetric(&mut self) -> f64 {
         f64::from_bits((self.0.next_u64() >> 12) | 0x4000_0000_0000_0000) - 3.0
     }
 
@@ -77,7 +77,7 @@ impl Stream {
     /// from the square [−1, 1)² (Marsaglia 1972; accepts π/4 of the pairs, 2.55 uniforms on
     /// average). s is uniform on (0, 1) and independent of the angle, which is uniform.
     #[inline(always)]
-    pub fn disc(&mut self) -> (f64, f64, f64) {
+    fn disc(&mut self) -> (f64, f64, f64) {
         loop {
             let (x, y) = (self.symmetric(), self.symmetric());
             let s = x * x + y * y;
@@ -87,7 +87,7 @@ impl Stream {
         }
     }
 
-    /// A uniform random unit vector: (2x√(1−s), 2y√(1−s), 1 − 2s) from a [`Stream::disc`]
+    /// A uniform random unit vector: (2x√(1−s), 2y√(1−s), 1 − 2s) from a `disc`
     /// point (Marsaglia 1972: 1 − 2s is uniform on (−1, 1), Archimedes' theorem, and the
     /// azimuth is uniform and independent). Its length is 1 within a few ulp.
     #[inline(always)]
@@ -110,11 +110,12 @@ impl Stream {
     /// c = σ (1 + [weighted] 2E/r²)^½ (x, y, z),
     /// ```
     ///
-    /// E is drawn for both laws and the choice is a select, not a branch: the mixture picks the
-    /// laws at random, and a mispredicted branch costs more than the unused variate (measured
-    /// with callgrind and `benches/monte_carlo.rs` on the speed-weighted law of an earlier
-    /// majorant: 1.76 → 1.19 mispredicted branches per collision, 5–14 % more collisions per
-    /// CPU-second).
+    /// E is drawn for both laws and the choice is a factor ([`flag`]), not a branch: the
+    /// mixture picks the laws at random, and a mispredicted branch costs more than the unused
+    /// variate (measured with callgrind and `benches/monte_carlo.rs`: on the speed-weighted law
+    /// of an earlier majorant, 1.76 → 1.19 mispredicted branches per collision and 5–14 % more
+    /// collisions per CPU-second; on this law, drawing E only when weighted saved 20
+    /// instructions but cost 0.2–0.5 mispredicted branches, and was no faster).
     #[inline(always)]
     pub fn partner(&mut self, weighted: bool) -> ([f64; 3], f64) {
         loop {
