@@ -103,7 +103,18 @@
 //! - grid times as observations inside a window rather than window ends: no fewer
 //!   instructions;
 //! - the χ₅ exponential drawn only when the mixture picks it: 20 fewer instructions, 0.2–0.5
-//!   more mispredicted branches, no faster.
+//!   more mispredicted branches, no faster;
+//! - this loop compiled also for x86-64-v3 (AVX2's three-operand forms) and picked at run time
+//!   (the `pulp` crate): the same results to the bit and 431 instructions instead of 505, but
+//!   within −8 % to +4 % of the baseline in the best of 16 alternated runs; x86-64-v4
+//!   (AVX-512's 32 registers) no better, and three impurities interleaved there 25 % slower;
+//! - the variates drawn ahead, 32 candidates' and 32 directions' at a time: 590 instructions,
+//!   0.93 mispredicted branches, 15–25 % slower;
+//! - two disc points per attempt, the first inside chosen without a branch: 0.25 fewer
+//!   mispredicted branches, 50 more instructions, no faster;
+//! - a shorter chain from collision to verdict (the budget scaled before the majorant's
+//!   reciprocal, g = (c_w − c1) + c_w(e^{aτ} − 1), c0′ = (c0 − hg) + |g|(hω)): 15 more
+//!   instructions, −4 % to +10 % in alternated runs, not clearly faster.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
