@@ -1,7 +1,7 @@
 //! Command-line arguments shared by several commands, and how their errors read.
 
 use clap::Args;
-use hcs_model::params::{Inputs, ParamError, Resolved};
+use hcs_model::params::{Inputs, ParamError, Resolved, show};
 
 /// The model parameters, in any of the ways the paper allows: ξ* or α; h or m0/m.
 #[derive(Debug, Clone, Default, Args)]
@@ -75,6 +75,11 @@ pub fn describe(e: &ParamError) -> String {
             name,
             allowed,
             value,
+        } => format!("--{name} must be {allowed}, got {}", show(*value)),
+        ParamError::CountOutOfRange {
+            name,
+            allowed,
+            value,
         } => format!("--{name} must be {allowed}, got {value}"),
         ParamError::Overdetermined { a, b } => {
             format!("--{a} and --{b} both determine the same quantity: give only one")
@@ -87,7 +92,8 @@ pub fn describe(e: &ParamError) -> String {
 /// Checks a named value against a range, for the command-specific numbers (times, φ0, …).
 ///
 /// # Errors
-/// A [`UsageError`] "--{name} must be {allowed}, got {value}".
+/// A [`UsageError`] "--{name} must be {allowed}, got {value}" (the value in the form of
+/// [`show`]).
 pub fn check(
     name: &str,
     allowed: &str,
@@ -98,7 +104,8 @@ pub fn check(
         Ok(value)
     } else {
         Err(UsageError(format!(
-            "--{name} must be {allowed}, got {value}"
+            "--{name} must be {allowed}, got {}",
+            show(value)
         )))
     }
 }

@@ -5,6 +5,7 @@ use crate::args::{ParamArgs, UsageError};
 use crate::commands;
 use crate::dashboard::scenes::Scene;
 use clap::{Parser, Subcommand};
+use std::ffi::OsString;
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -61,7 +62,7 @@ pub struct BenchArgs {
 
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match Cli::try_parse_from(join_negative_values(std::env::args_os())) {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
             // --help and --version: print them as clap would, on stdout.
@@ -124,6 +125,33 @@ pub fn main() -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+/// The arguments with `--name -X` written `--name=-X` where X is a number or a comma-separated
+/// list of numbers that starts with '-'.
+///
+/// clap's `allow_negative_numbers` reads only its simple forms (`-1`, `-2.5e3`) as numbers and
+/// takes `-5e-324`, `-1e+3`, `-inf` or `-1,2` for flags; `allow_hyphen_values` would take any
+/// next flag (`--xi --h 0.1`) for the value and then blame `0.1`. Joined with `=`, the value
+/// goes to its option whatever its form, and a missing value is still reported as missing.
+fn join_negative_values(args: impl IntoIterator<Item = OsString>) -> Vec<OsString> {
+    let numbers = |v: &str| v.starts_with('-') && v.split(',').all(|x| x.parse::<f64>().is_ok());
+    let mut joined: Vec<OsString> = Vec::new();
+    for arg in args {
+        let value = arg.to_str().filter(|v| numbers(v));
+        match (joined.last_mut(), value) {
+            (Some(last), Some(value))
+                if last
+                    .to_str()
+                    .is_some_and(|l| l.starts_with("--") && l.len() > 2 && !l.contains('=')) =>
+            {
+                last.push("=");
+                last.push(value);
+            }
+            _ => joined.push(arg),
+        }
+    }
+    joined
 }
 
 /// The scene `hcs snapshot` draws: `--scene N` (1-7), and `--figure N` for the figure scene

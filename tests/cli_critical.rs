@@ -51,6 +51,11 @@ fn bad_input_exits_2_with_one_line() {
         (&["critical"], "--delta"),
         (&["critical", "--delta", "1", "--x", "-1"], "--x"),
         (&["critical", "--delta", "1", "--x", "inf"], "--x"),
+        // A missing δ list is reported as missing, not the next flag taken for it.
+        (
+            &["critical", "--delta", "--x", "1"],
+            "a value is required for '--delta",
+        ),
     ] {
         assert_usage_error(args, flag);
     }

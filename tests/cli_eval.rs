@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{assert_usage_error, hcs};
+use common::{assert_usage_error, hcs, usage_error};
 use serde_json::Value;
 
 fn eval_json(args: &[&str]) -> Value {
@@ -98,6 +98,57 @@ fn bad_input_exits_2_with_one_line_naming_the_parameter() {
         (&["--xi", "1", "--h", "0.1", "--bogus"], "--bogus"),
     ] {
         assert_usage_error(&[&["eval"], args].concat(), flag);
+    }
+}
+
+/// The message names the parameter the user gave, with the range that applies, and shows the
+/// number in its short form.
+#[test]
+fn bad_input_messages_name_what_the_user_gave() {
+    for (args, says) in [
+        // h derived from the mass ratio rounds to 1: the user gave --mass-ratio, not --h.
+        (
+            &["--xi", "1", "--mass-ratio", "5e-324"][..],
+            "--mass-ratio must be a finite number > 1.1102230246251565e-16",
+        ),
+        // ξ*(α) overflows at h ≠ 0: not "infinite at h = 0".
+        (
+            &["--alpha", "0.9", "--h", "0.01", "--g", "1e308"],
+            "--alpha: ξ* = κ(1−α²)/(4√2 h) overflows (κ = (g/g0)(σ/σ̄)² = 1e308, h = 0.01)",
+        ),
+        (
+            &["--alpha", "0.9", "--h", "5e-324"],
+            "overflows (κ = (g/g0)(σ/σ̄)² = 1, h = 5e-324)",
+        ),
+        (
+            &["--alpha", "0.9", "--h", "0.01", "--g0", "5e-324"],
+            "overflows",
+        ),
+        (&["--alpha", "0.9", "--h", "0"], "is infinite at h = 0"),
+        // Negative numbers in every form reach the range check.
+        (
+            &["--xi", "-5e-324", "--h", "0.01"],
+            "--xi must be a finite number in [0, 1e6], got -5e-324",
+        ),
+        (&["--xi", "-inf", "--h", "0.01"], "got -inf"),
+        (&["--xi", "1", "--h", "0.01", "--s", "-1,2"], "--s must be"),
+        // A missing value is still reported as missing, not the next flag taken for it.
+        (
+            &["--xi", "--h", "0.01"],
+            "a value is required for '--xi <X>'",
+        ),
+        // Huge and tiny numbers in exponent form, not 309 digits.
+        (
+            &["--xi", "1e308", "--h", "0.01"],
+            "--xi must be a finite number in [0, 1e6], got 1e308",
+        ),
+        (
+            &["--xi", "1", "--h", "1.7976931348623157e308"],
+            "got 1.7976931348623157e308",
+        ),
+    ] {
+        let stderr = usage_error(&[&["eval"], args].concat());
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
     }
 }
 

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{assert_usage_error, hcs};
+use common::{assert_usage_error, hcs, usage_error};
 use serde_json::Value;
 
 fn json(args: &[&str]) -> Value {
@@ -65,6 +65,16 @@ fn bad_input_exits_2_with_one_line() {
     ] {
         assert_usage_error(args, flag);
     }
+}
+
+/// With no arguments the message gives both ways to call it, --phi or --xi.
+#[test]
+fn no_arguments_names_both_alternatives() {
+    let stderr = usage_error(&["kinetic"]);
+    assert!(
+        stderr.contains("--phi") && stderr.contains("--xi"),
+        "{stderr}"
+    );
 }
 
 /// With h > 0 the Fokker–Planck stationary state joins: its mean near φ̄_0s in the ordered phase

@@ -341,6 +341,65 @@ fn cli_bad_input() {
     assert!(missing.message.starts_with("files"));
 }
 
+/// The Monte Carlo's messages give its own range of h, (0, 1), and counts as the user wrote them.
+#[test]
+fn cli_bad_input_messages() {
+    for (args, says) in [
+        (
+            vec!["--xi", "1.5", "--h", "1"],
+            "--h must be a finite number in (0, 1) for the Monte Carlo, got 1",
+        ),
+        (
+            vec!["--xi", "1.5", "--h", "-1"],
+            "(0, 1) for the Monte Carlo",
+        ),
+        (
+            vec!["--xi", "1.5", "--h", "NaN"],
+            "(0, 1) for the Monte Carlo",
+        ),
+        (
+            vec![
+                "--xi",
+                "1.5",
+                "--h",
+                "0.1",
+                "--points",
+                "18446744073709551615",
+            ],
+            "--points must be an integer in [2, 100000], got 18446744073709551615",
+        ),
+        (
+            vec![
+                "--xi",
+                "1.5",
+                "--h",
+                "0.1",
+                "--hist-bins",
+                "18446744073709551615",
+            ],
+            "--hist-bins must be an integer in [1, 100000], got 18446744073709551615",
+        ),
+        (
+            vec![
+                "--xi",
+                "1.5",
+                "--h",
+                "0.1",
+                "--particles",
+                "18446744073709551615",
+                "--blocks",
+                "0",
+            ],
+            "--blocks must be an integer in [2, 10000], got 0",
+        ),
+    ] {
+        let err = mc(&parse(&args).expect("parses")).unwrap_err();
+        assert_eq!(err.code, 2, "{args:?}");
+        assert_eq!(err.message.lines().count(), 1);
+        assert!(err.message.contains(says), "{args:?}: {}", err.message);
+    }
+}
+
 /// Merge refuses parts of different runs.
 #[test]
 fn merge_refuses_other_runs() {

@@ -27,6 +27,13 @@ pub enum ParamError {
         allowed: &'static str,
         value: f64,
     },
+    /// The count `name` is outside `allowed` (a count is shown as the integer given, which an
+    /// `f64` could round).
+    CountOutOfRange {
+        name: &'static str,
+        allowed: &'static str,
+        value: u64,
+    },
     /// Both `a` and `b` were given, but they determine the same quantity.
     Overdetermined { a: &'static str, b: &'static str },
     /// Neither of the two ways to give a quantity was used.
@@ -47,8 +54,13 @@ impl fmt::Display for ParamError {
                 allowed,
                 value,
             } => {
-                write!(f, "{name} must be {allowed}, got {value}")
+                write!(f, "{name} must be {allowed}, got {}", show(*value))
             }
+            Self::CountOutOfRange {
+                name,
+                allowed,
+                value,
+            } => write!(f, "{name} must be {allowed}, got {value}"),
             Self::Overdetermined { a, b } => {
                 write!(
                     f,
@@ -69,9 +81,22 @@ impl ParamError {
     /// The parameter the error is about (the first one for a conflict).
     pub fn param(&self) -> &'static str {
         match self {
-            Self::OutOfRange { name, .. } | Self::Derived { from: name, .. } => name,
+            Self::OutOfRange { name, .. }
+            | Self::CountOutOfRange { name, .. }
+            | Self::Derived { from: name, .. } => name,
             Self::Overdetermined { a, .. } | Self::Missing { a, .. } => a,
         }
+    }
+}
+
+/// `x` as an error message shows it: the shortest digits that read back as `x`, in exponent form
+/// (`1e308`, `-5e-324`) where the plain decimal would run to more than 16 digits.
+pub fn show(x: f64) -> String {
+    let magnitude = x.abs();
+    if magnitude == 0.0 || !magnitude.is_finite() || (1e-4..1e16).contains(&magnitude) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 
@@ -190,7 +215,7 @@ impl Collision {
     }
 
     /// ξ* = κ(1 − α²)/(4√2 h) (2.6), with ξ* = 0 for α = 1 at any h (no fluid cooling).
-    /// `None` when α < 1 and h = 0 (ξ* infinite).
+    /// `None` when α < 1 and ξ* is infinite (h = 0) or overflows (a huge κ or a tiny h).
     pub fn xi_from_alpha(self, alpha: f64, h: f64) -> Option<f64> {
         // 1 − α² = (1 − α)(1 + α) is exact for α near 1, where the subtraction would round.
         let cooling = (1.0 - alpha) * (1.0 + alpha);
@@ -274,6 +299,14 @@ impl Inputs {
             (Some(h), None) => check("h", "a finite number in [0, 1)", h, (0.0..1.0).contains(&h))?,
             (None, Some(m)) => {
                 let m = check("mass-ratio", "a finite number > 0", m, m > 0.0)?;
+                // h < 1 needs 1 + m0/m > 1 in floating point at α0 = 1: m0/m > 2⁻⁵³.
+                check(
+                    "mass-ratio",
+                    "a finite number > 1.1102230246251565e-16 (2^-53) at alpha0 = 1, \
+                     where h = (1+α0)/2 · 1/(1+m0/m) would round to 1",
+                    m,
+                    collision.h_from_mass_ratio(m) < 1.0,
+                )?;
                 collision.h_from_mass_ratio(m)
             }
         };
@@ -297,13 +330,25 @@ impl Inputs {
                     .ok_or_else(|| ParamError::Derived {
                         name: "xi",
                         from: "alpha",
-                        reason: "ξ* = κ(1−α²)/(4√2 h) is infinite at h = 0 unless α = 1".into(),
+                        reason: if h == 0.0 {
+                            "ξ* = κ(1−α²)/(4√2 h) is infinite at h = 0 unless α = 1".into()
+                        } else {
+                            format!(
+                                "ξ* = κ(1−α²)/(4√2 h) overflows (κ = (g/g0)(σ/σ̄)² = {}, \
+                                 h = {}), beyond the model's domain [0, 1e6]",
+                                show(collision.kappa()),
+                                show(h)
+                            )
+                        },
                     })?;
                 if derived > XI_MAX {
                     return Err(ParamError::Derived {
                         name: "xi",
                         from: "alpha",
-                        reason: format!("ξ* = {derived} exceeds the model's domain [0, 1e6]"),
+                        reason: format!(
+                            "ξ* = {} exceeds the model's domain [0, 1e6]",
+                            show(derived)
+                        ),
                     });
                 }
                 derived
@@ -343,6 +388,37 @@ mod tests {
                 "xi={xi} h={h}"
             );
         }
+    }
+
+    #[test]
+    fn numbers_are_shown_short() {
+        for (x, shown) in [
+            (0.5, "0.5"),
+            (1e6, "1000000"),
+            (-0.0, "-0"),
+            (1e308, "1e308"),
+            (-5e-324, "-5e-324"),
+            (1.2e-5, "1.2e-5"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(show(x), shown);
+        }
+    }
+
+    #[test]
+    fn a_mass_ratio_that_rounds_h_to_one_is_named() {
+        let tiny = Inputs {
+            xi: Some(1.0),
+            mass_ratio: Some(5e-324),
+            ..Default::default()
+        };
+        assert_eq!(tiny.resolve().unwrap_err().param(), "mass-ratio");
+        let small = Inputs {
+            mass_ratio: Some(1.2e-16),
+            ..tiny
+        };
+        assert!(small.resolve().unwrap().params.h() < 1.0);
     }
 
     #[test]

@@ -19,7 +19,7 @@ pub struct CriticalArgs {
         long,
         value_name = "D1,D2,...",
         value_delimiter = ',',
-        allow_hyphen_values = true,
+        allow_negative_numbers = true,
         required = true
     )]
     pub delta: Vec<f64>,

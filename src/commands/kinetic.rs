@@ -18,7 +18,6 @@ pub struct KineticArgs {
         value_name = "P1,P2,...",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        required_unless_present = "xi",
         conflicts_with = "xi"
     )]
     pub phi: Vec<f64>,
@@ -67,6 +66,12 @@ pub enum KineticOutput {
 /// # Errors
 /// A [`UsageError`] naming the first bad value.
 pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
+    if args.xi.is_none() && args.phi.is_empty() {
+        return Err(UsageError(
+            "give --phi P1,P2,... (the functions at φ) or --xi X [--h H] (the stationary state)"
+                .into(),
+        ));
+    }
     if let Some(xi) = args.xi {
         let xi = check("xi", "a finite number in [0, 1e6]", xi, |x| {
             (0.0..=1e6).contains(&x)

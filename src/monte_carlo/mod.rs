@@ -161,8 +161,9 @@ impl Spec {
     /// Validates every field (ranges in the field docs).
     ///
     /// # Errors
-    /// [`ParamError::OutOfRange`] naming the first bad field by its CLI name (`xi`, `h`,
-    /// `phi0`, `particles`, `s-max`, `s-relax`, `points`, `blocks`, `hist-bins`, `hist-max`).
+    /// [`ParamError::OutOfRange`] (or [`ParamError::CountOutOfRange`] for the integers) naming
+    /// the first bad field by its CLI name (`h`, `xi`, `phi0`, `particles`, `s-max`, `s-relax`,
+    /// `points`, `blocks`, `hist-bins`, `hist-max`).
     pub fn validate(&self) -> Result<Config, ParamError> {
         fn need(
             name: &'static str,
@@ -180,13 +181,30 @@ impl Spec {
                 })
             }
         }
-        let params = Params::new(self.xi, self.h)?;
+        fn count(
+            name: &'static str,
+            allowed: &'static str,
+            v: u64,
+            ok: bool,
+        ) -> Result<(), ParamError> {
+            if ok {
+                Ok(())
+            } else {
+                Err(ParamError::CountOutOfRange {
+                    name,
+                    allowed,
+                    value: v,
+                })
+            }
+        }
+        // h first: the model's own range for h, [0, 1), is wider than the Monte Carlo's.
         need(
             "h",
             "a finite number in (0, 1) for the Monte Carlo",
             self.h,
-            self.h > 0.0,
+            self.h > 0.0 && self.h < 1.0,
         )?;
+        let params = Params::new(self.xi, self.h)?;
         need(
             "phi0",
             "a number in (0, 1e100]",
@@ -201,28 +219,28 @@ impl Spec {
             s_relax,
             (0.0..self.s_max).contains(&s_relax),
         )?;
-        need(
+        count(
             "points",
             "an integer in [2, 100000]",
-            self.points as f64,
+            self.points as u64,
             (2..=100_000).contains(&self.points),
         )?;
-        need(
+        count(
             "blocks",
             "an integer in [2, 10000]",
-            self.blocks as f64,
+            self.blocks as u64,
             (2..=10_000).contains(&self.blocks),
         )?;
-        need(
+        count(
             "particles",
             "an integer >= blocks",
-            self.particles as f64,
+            self.particles,
             self.particles >= self.blocks as u64,
         )?;
-        need(
+        count(
             "hist-bins",
             "an integer in [1, 100000]",
-            self.hist_bins as f64,
+            self.hist_bins as u64,
             (1..=100_000).contains(&self.hist_bins),
         )?;
         let hist_max = self

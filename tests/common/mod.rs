@@ -14,13 +14,20 @@ pub fn hcs(args: &[&str]) -> Output {
 
 /// Asserts the bad-input contract for `args`, with a message that names `flag`.
 pub fn assert_usage_error(args: &[&str], flag: &str) {
-    let out = hcs(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-    assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+    let stderr = usage_error(args);
     assert!(
         stderr.contains(flag),
         "{args:?}: {stderr} does not name {flag}"
     );
+}
+
+/// Asserts the bad-input contract for `args` (exit code 2, nothing on stdout, one line on
+/// stderr) and returns that line.
+pub fn usage_error(args: &[&str]) -> String {
+    let out = hcs(args);
+    let stderr = String::from_utf8_lossy(&out.stderr).trim_end().to_owned();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "{args:?} printed on stdout");
+    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+    stderr
 }
