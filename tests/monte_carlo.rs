@@ -6,6 +6,8 @@
 //! to mean something. The small-h sweeps are `#[ignore]`: run them with
 //! `cargo test --release --test monte_carlo -- --ignored`.
 
+mod common;
+
 use clap::Parser;
 use hcs::monte_carlo::cli::{McArgs, run as mc};
 use hcs::monte_carlo::{Config, Control, Shard, Spec, Start, Summary, Tally, run, run_tally_block};
@@ -398,6 +400,49 @@ fn cli_bad_input_messages() {
         assert_eq!(err.message.lines().count(), 1);
         assert!(err.message.contains(says), "{args:?}: {}", err.message);
     }
+}
+
+/// A merge that lacks shards still prints the object (`"complete": false`, exit code 0) but
+/// warns on stderr which shards are missing; a complete merge is silent.
+#[test]
+fn partial_merge_warns_naming_the_missing_shards() {
+    let dir = std::env::temp_dir().join(format!("hcs-mc-partial-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut files = Vec::new();
+    for i in 0..3 {
+        let shard = format!("{i}/3");
+        let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", &shard]).collect();
+        let path = dir.join(format!("part-{i}.json"));
+        std::fs::write(&path, mc(&parse(&args).expect("parses")).expect("runs")).expect("write");
+        files.push(path.display().to_string());
+    }
+    let merge = |parts: &[&String]| {
+        let out = common::hcs(
+            &[
+                &["mc", "merge"][..],
+                &parts.iter().map(|f| f.as_str()).collect::<Vec<_>>(),
+            ]
+            .concat(),
+        );
+        assert_eq!(out.status.code(), Some(0));
+        let v: Value = serde_json::from_slice(&out.stdout).expect("json");
+        (
+            v["complete"].clone(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let (complete, stderr) = merge(&[&files[0]]);
+    assert_eq!(complete, false);
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.starts_with("warning: partial merge: shards 1/3, 2/3 are missing"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("2 of 6 blocks"), "{stderr}");
+    let (complete, stderr) = merge(&[&files[2], &files[0], &files[1]]);
+    assert_eq!(complete, true);
+    assert!(stderr.is_empty(), "{stderr}");
+    std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 
 /// Merge refuses parts of different runs.

@@ -6,7 +6,8 @@
 //! `collisions`, the series `s`/`phi`/`phi_err`, `lag`/`vacf`/`msd` with errors, the
 //! histogram), then `config`, `shard`, `complete` and `tally` (every block's sums, which
 //! `merge` needs). `hcs mc merge FILES…` prints the same object for the union of the parts; with
-//! all parts present it is identical to the unsharded run's output. Bad input: exit code 2, one
+//! all parts present it is identical to the unsharded run's output; with parts missing it still
+//! prints the object (`"complete": false`) and warns on stderr which shards are missing. Bad input: exit code 2, one
 //! line on stderr naming the parameter, nothing on stdout. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
@@ -165,8 +166,12 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
     render(&tally, (shard != Shard::ALL).then(|| shard.to_string()))
 }
 
+/// Merges the parts in `files`. When blocks are missing the merge still succeeds (a deliberate
+/// partial merge is allowed, with `"complete": false`), and a warning on stderr names the
+/// missing shards.
 fn merge(files: &[PathBuf]) -> Result<String, McError> {
     let mut parts = Vec::with_capacity(files.len());
+    let mut shards = Vec::with_capacity(files.len());
     for path in files {
         let name = path.display();
         let text = std::fs::read_to_string(path).map_err(|e| bad(format!("files: {name}: {e}")))?;
@@ -177,12 +182,65 @@ fn merge(files: &[PathBuf]) -> Result<String, McError> {
             return Err(bad(format!("files: {name}: invalid config")));
         }
         parts.push(tally);
+        shards.push(out.shard.and_then(|s| s.parse::<Shard>().ok()));
     }
     let tally = Tally::merge(parts).map_err(|e| bad(format!("files: {e}")))?;
     if tally.blocks().len() < 2 {
         return Err(bad("files: the parts hold fewer than 2 blocks".into()));
     }
-    render(&tally, None)
+    let out = render(&tally, None)?;
+    if let Some(warning) = partial_warning(&tally, &shards) {
+        eprintln!("warning: {warning}");
+    }
+    Ok(out)
+}
+
+/// For a merge that lacks blocks: which shards i/n are missing (when every part is a shard of
+/// the same n), else which blocks; `None` for a complete merge.
+fn partial_warning(tally: &Tally, shards: &[Option<Shard>]) -> Option<String> {
+    let total = tally.config().blocks();
+    let present = tally.blocks().len();
+    if present == total {
+        return None;
+    }
+    let count = shards.first().copied().flatten().map(Shard::count);
+    let same_count = count.filter(|&n| shards.iter().all(|s| s.map(Shard::count) == Some(n)));
+    let missing_shards: Vec<String> = same_count
+        .map(|n| {
+            (0..n)
+                .filter(|&i| !shards.iter().any(|s| s.map(Shard::index) == Some(i)))
+                .map(|i| format!("{i}/{n}"))
+                .collect()
+        })
+        .unwrap_or_default();
+    let what = if missing_shards.is_empty() {
+        // The merged blocks are in index order.
+        let missing_blocks: Vec<String> = (0..total)
+            .filter(|&b| {
+                tally
+                    .blocks()
+                    .binary_search_by_key(&b, |x| x.index)
+                    .is_err()
+            })
+            .map(|b| b.to_string())
+            .collect();
+        format!("blocks {} are missing", listed(&missing_blocks))
+    } else {
+        format!("shards {} are missing", listed(&missing_shards))
+    };
+    Some(format!(
+        "partial merge: {what}; the output holds {present} of {total} blocks (\"complete\": false)"
+    ))
+}
+
+/// Up to ten items, comma-separated, then "… (N in all)".
+fn listed(items: &[String]) -> String {
+    const SHOWN: usize = 10;
+    if items.len() <= SHOWN {
+        items.join(", ")
+    } else {
+        format!("{}, … ({} in all)", items[..SHOWN].join(", "), items.len())
+    }
 }
 
 fn render(tally: &Tally, shard: Option<String>) -> Result<String, McError> {
