@@ -394,11 +394,57 @@ fn cli_bad_input_messages() {
             ],
             "--blocks must be an integer in [2, 10000], got 0",
         ),
+        // Outputs that would be null (a zero window, zero-width bins) or lose the histogram's
+        // mass (densities underflowing to 0) are refused.
+        (
+            vec!["--xi", "1.5", "--h", "0.1", "--s-max", "5e-324"],
+            "--s-max must be a finite number ≥ 1e-6, got 5e-324",
+        ),
+        (
+            vec!["--xi", "1.5", "--h", "0.1", "--hist-max", "5e-324"],
+            "--hist-max must be a finite number in [1e-100, 1e100], got 5e-324",
+        ),
+        (
+            vec!["--xi", "1.5", "--h", "0.1", "--hist-max", "1e308"],
+            "--hist-max must be a finite number in [1e-100, 1e100], got 1e308",
+        ),
     ] {
         let err = mc(&parse(&args).expect("parses")).unwrap_err();
         assert_eq!(err.code, 2, "{args:?}");
         assert_eq!(err.message.lines().count(), 1);
         assert!(err.message.contains(says), "{args:?}: {}", err.message);
+    }
+}
+
+/// At the ends of the accepted ranges of --s-max and --hist-max every number is finite and the
+/// histogram keeps all the mass: Σ density · width + overflow = 1.
+#[test]
+fn extreme_run_length_and_histogram_stay_finite() {
+    for extra in [
+        ["--s-max", "1e-6"],
+        ["--hist-max", "1e-100"],
+        ["--hist-max", "1e100"],
+    ] {
+        let small = [
+            "--xi",
+            "1.2",
+            "--h",
+            "0.1",
+            "--particles",
+            "120",
+            "--blocks",
+            "6",
+        ];
+        let args: Vec<&str> = small.into_iter().chain(extra).collect();
+        let v: Value =
+            serde_json::from_str(&mc(&parse(&args).expect("parses")).expect("runs")).expect("json");
+        assert!(v["collision_rate"].is_f64(), "{extra:?}");
+        let density = v["hist_density"].as_array().expect("histogram");
+        assert!(density.iter().all(Value::is_f64), "{extra:?}");
+        let width = v["hist_bin_width"].as_f64().unwrap();
+        let mass = density.iter().map(|d| d.as_f64().unwrap()).sum::<f64>() * width
+            + v["hist_overflow"].as_f64().unwrap();
+        assert!((mass - 1.0).abs() < 1e-12, "{extra:?}: mass {mass}");
     }
 }
 

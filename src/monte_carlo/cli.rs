@@ -43,7 +43,7 @@ pub struct McArgs {
     /// Number of impurities.
     #[arg(long, default_value_t = 10_000)]
     pub particles: u64,
-    /// Length of the run in the paper's s.
+    /// Length of the run in the paper's s, ≥ 1e-6.
     #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
     pub s_max: f64,
     /// Start of the stationary window [default: s-max/2].
@@ -64,7 +64,7 @@ pub struct McArgs {
     /// Histogram bins of P(φ).
     #[arg(long, default_value_t = 200)]
     pub hist_bins: usize,
-    /// Upper end of the histogram [default: from ξ* and h].
+    /// Upper end of the histogram, in [1e-100, 1e100] [default: from ξ* and h].
     #[arg(long, allow_negative_numbers = true)]
     pub hist_max: Option<f64>,
 }

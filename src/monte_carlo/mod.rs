@@ -109,6 +109,15 @@ pub enum Start {
 /// any physical start: φ_s ≤ 1.6 ξ*² ≤ 1.6 × 10¹²).
 pub const PHI0_MAX: f64 = 1e100;
 
+/// The shortest run, in s: it keeps the grid step s_max/K ≥ 10⁻¹¹, far from underflow, so the
+/// collision rate and D* (divided by the window's length) are finite.
+pub const S_MAX_MIN: f64 = 1e-6;
+
+/// The range of the histogram's upper end: with bins of width hist_max/bins the densities
+/// count/(samples · width) stay finite and nonzero for any accepted run, so no sample's mass is
+/// lost to underflow or overflow (φ above hist_max goes to the overflow count).
+pub const HIST_MAX_RANGE: (f64, f64) = (1e-100, 1e100);
+
 /// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Spec {
@@ -122,7 +131,7 @@ pub struct Spec {
     pub start: Start,
     /// Number of impurities N ≥ blocks.
     pub particles: u64,
-    /// Length of the run in s, > 0.
+    /// Length of the run in s, ≥ [`S_MAX_MIN`].
     pub s_max: f64,
     /// Start of the stationary window, in [0, s_max); `None`: s_max/2.
     pub s_relax: Option<f64>,
@@ -134,7 +143,7 @@ pub struct Spec {
     pub seed: u64,
     /// Histogram bins ∈ [1, 10⁵].
     pub hist_bins: usize,
-    /// Upper end of the histogram, > 0; `None`: [`default_hist_max`].
+    /// Upper end of the histogram, in [`HIST_MAX_RANGE`]; `None`: [`default_hist_max`].
     pub hist_max: Option<f64>,
 }
 
@@ -211,7 +220,12 @@ impl Spec {
             self.phi0,
             self.phi0 > 0.0 && self.phi0 <= PHI0_MAX,
         )?;
-        need("s-max", "a finite number > 0", self.s_max, self.s_max > 0.0)?;
+        need(
+            "s-max",
+            "a finite number ≥ 1e-6",
+            self.s_max,
+            self.s_max >= S_MAX_MIN,
+        )?;
         let s_relax = self.s_relax.unwrap_or(0.5 * self.s_max);
         need(
             "s-relax",
@@ -246,7 +260,12 @@ impl Spec {
         let hist_max = self
             .hist_max
             .unwrap_or_else(|| default_hist_max(params.xi(), params.h()));
-        need("hist-max", "a finite number > 0", hist_max, hist_max > 0.0)?;
+        need(
+            "hist-max",
+            "a finite number in [1e-100, 1e100]",
+            hist_max,
+            (HIST_MAX_RANGE.0..=HIST_MAX_RANGE.1).contains(&hist_max),
+        )?;
         let ds = self.s_max / self.points as f64;
         let relax = ((s_relax / ds).round() as usize).min(self.points - 1);
         Ok(Config {
@@ -269,11 +288,12 @@ impl Spec {
 /// The default upper end of the histogram: 5 × a scale of φ_s that needs no solver,
 /// max(h/(1−h), h/max(1−ξ*, √h), 1.6(ξ*² − 1)) (equipartition (2.8a) at ξ* = 0; the normal
 /// phase h/(1−ξ*) (2.8b) capped by the critical √h; the ordered phase φ_0s ≤ 1.6(ξ*² − 1),
-/// since γ*(φ) ≥ 1 and grows like 0.81 φ^½). The run keeps the overflow count.
+/// since γ*(φ) ≥ 1 and grows like 0.81 φ^½), within [`HIST_MAX_RANGE`] (the clamp acts only at
+/// h < 2·10⁻¹⁰¹). The run keeps the overflow count.
 pub fn default_hist_max(xi: f64, h: f64) -> f64 {
     let normal = h / (1.0 - xi).max(h.sqrt());
     let ordered = 1.6 * (xi * xi - 1.0);
-    5.0 * (h / (1.0 - h)).max(normal).max(ordered)
+    (5.0 * (h / (1.0 - h)).max(normal).max(ordered)).clamp(HIST_MAX_RANGE.0, HIST_MAX_RANGE.1)
 }
 
 /// A validated run (see [`Spec`]); serialised into every output so parts can be merged.
