@@ -54,6 +54,30 @@ fn snapshot_is_the_frame_and_plain_hcs_prints_it_when_piped() {
     );
 }
 
+/// The h and ξ* value fields keep their exponents at any size (the mantissa gives up digits).
+#[test]
+fn slider_values_keep_their_exponent() {
+    let x = scratch("exponent");
+    for (args, shown) in [
+        (&["--xi", "0.5", "--h", "1e-10"][..], "h     1.0e-10"),
+        (&["--xi", "0.5", "--h", "1e-305"], "h      1e-305"),
+        (&["--xi", "1e-300", "--h", "0.01"], "1e-300"),
+    ] {
+        for size in ["60x20", "120x40", "300x100"] {
+            let o = hcs(
+                &x,
+                &[&["snapshot", "--color", "never", "--size", size][..], args].concat(),
+            );
+            assert!(o.status.success(), "{args:?}");
+            assert!(
+                stdout(&o).contains(shown),
+                "{args:?} at {size}: {}",
+                stdout(&o)
+            );
+        }
+    }
+}
+
 #[test]
 fn colour_only_when_asked_and_never_with_ascii_bytes() {
     let x = scratch("colour");

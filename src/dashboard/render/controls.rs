@@ -58,20 +58,33 @@ pub fn fraction_at(track: Rect, x: u16) -> f64 {
     f64::from(x.saturating_sub(track.x).min(track.width - 1)) / f64::from(track.width - 1)
 }
 
+/// Cells of the value field.
+const VALUE_CELLS: usize = 7;
+
 /// A value in at most 7 cells: 4 significant digits in [10⁻³, 10⁵), else `1.0e-4`.
 fn short(x: f64, ctx: &Ctx) -> String {
     if x == 0.0 || (1e-3..1e5).contains(&x.abs()) {
         num(x, &ctx.glyphs)
     } else {
-        format!("{x:.1e}")
+        exponent_form(x, 1)
     }
+}
+
+/// `x` in exponent form with up to `decimals` mantissa decimals, fewer where the exponent needs
+/// the room, so that the exponent is never cut: `1.00e-5`, `1.0e-10`, `1e-305`.
+fn exponent_form(x: f64, decimals: usize) -> String {
+    (0..=decimals)
+        .rev()
+        .map(|d| format!("{x:.d$e}"))
+        .find(|t| t.chars().count() <= VALUE_CELLS)
+        .unwrap_or_else(|| format!("{x:.0e}"))
 }
 
 fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
     match control {
         Control::Xi => short(k.xi, ctx),
         Control::H if k.h == 0.0 => "0".into(),
-        Control::H => format!("{:.2e}", k.h),
+        Control::H => exponent_form(k.h, 2),
         Control::Alpha => k.alpha.map_or("unreach".into(), |a| format!("{a:.4}")),
         Control::Phi0 => short(k.phi0, ctx),
     }
@@ -120,7 +133,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             Some(e) => {
                 let cursor = if ctx.unicode() { "▏" } else { "_" };
                 let t = format!("{}{cursor}", e.text);
-                let skip = t.chars().count().saturating_sub(7);
+                let skip = t.chars().count().saturating_sub(VALUE_CELLS);
                 (
                     t.chars().skip(skip).collect::<String>(),
                     th.style("focus").add_modifier(Modifier::REVERSED),
@@ -138,7 +151,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 (value_text(control, k, ctx), style)
             }
         };
-        buf.set_stringn(r.x + 7, r.y, format!("{value:>7}"), 7, style);
+        buf.set_stringn(
+            r.x + 7,
+            r.y,
+            format!("{value:>VALUE_CELLS$}"),
+            VALUE_CELLS,
+            style,
+        );
         slider(control, k, r, buf, ctx);
         let locked = matches!(
             (control, k.lock),
@@ -200,5 +219,26 @@ fn slider(control: Control, k: &Knobs, r: Rect, buf: &mut Buffer, ctx: &Ctx) {
         buf[(t.right() - 1, t.y)]
             .set_symbol("▶")
             .set_style(th.style("marker").add_modifier(Modifier::BOLD));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The exponent is never cut: the mantissa gives up decimals instead.
+    #[test]
+    fn exponent_form_fits_the_value_cells() {
+        for (x, decimals, shown) in [
+            (1e-2, 2, "1.00e-2"),
+            (1e-10, 2, "1.0e-10"),
+            (1e-305, 2, "1e-305"),
+            (5e-324, 2, "5e-324"),
+            (2.5e-7, 1, "2.5e-7"),
+            (4.9e-300, 1, "5e-300"),
+            (1e6, 1, "1.0e6"),
+        ] {
+            assert_eq!(exponent_form(x, decimals), shown, "{x:e}");
+        }
     }
 }
