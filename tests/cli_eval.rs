@@ -152,6 +152,38 @@ fn bad_input_messages_name_what_the_user_gave() {
     }
 }
 
+/// No number is null on accepted input: MSD at huge s is computed without s², and where a
+/// value truly exceeds the largest double the input is refused by name.
+#[test]
+fn no_number_overflows_on_accepted_input() {
+    let v = eval_json(&["--xi", "0.5", "--h", "0.3", "--s", "1e154,1.5e154,1e300"]);
+    let d = v["diffusion"].as_f64().unwrap();
+    for p in v["trajectory"].as_array().unwrap() {
+        let (s, msd) = (p["s"].as_f64().unwrap(), p["msd"].as_f64().unwrap());
+        assert!(
+            (msd / (6.0 * d * s) - 1.0).abs() < 1e-15,
+            "MSD({s:e}) = {msd}"
+        );
+    }
+    let v = eval_json(&["--xi", "1e6", "--h", "1e-290"]);
+    for key in ["diffusion", "mass_ratio", "energy_ratio"] {
+        assert!(v[key].is_f64(), "{key} = {}", v[key]);
+    }
+    for (args, flag) in [
+        (&["--xi", "1.5", "--h", "1e-309"][..], "--h: m0/m"),
+        (&["--xi", "1", "--h", "5e-324"], "--h: m0/m"),
+        (&["--xi", "1e6", "--h", "1e-300"], "--h: ε0/ε"),
+        (
+            &["--xi", "1e6", "--mass-ratio", "1e300"],
+            "--mass-ratio: ε0/ε",
+        ),
+        (&["--xi", "1", "--h", "0", "--s", "1e200"], "--s: MSD(s)"),
+    ] {
+        let stderr = usage_error(&[&["eval"], args].concat());
+        assert!(stderr.contains(flag), "{args:?}: {stderr}");
+    }
+}
+
 #[test]
 fn trajectory_is_in_the_order_given_and_is_the_models() {
     let v = eval_json(&[

@@ -34,33 +34,35 @@ pub fn diffusion_s(omega: f64, s: f64) -> f64 {
 }
 
 /// The mean square displacement MSD(s) = 6∫₀^s D*(s′) ds′ = (2/ω_D²)(ω_D s − 1 + e^{−ω_D s})
-/// (4.11), written 2s²·E2(ω_D s) with E2(x) = (x − 1 + e^{−x})/x²: ballistic s² for
-/// ω_D s ≪ 1 and diffusive 6D*s for ω_D s ≫ 1 (4.12). Domain: ω_D ≥ 0, s ≥ 0 (to 1e15 and
-/// beyond while s² is finite). Accuracy: ≤ 4 ulp.
+/// (4.11): ballistic s² for ω_D s ≪ 1 and diffusive 6D*s for ω_D s ≫ 1 (4.12). Below
+/// x = ω_D s = 1 it is written 2s·(s·E2(x)) with E2(x) = (x − 1 + e^{−x})/x² by its Taylor
+/// series Σ_{k≥0} (−x)^k/(k+2)! (alternating, terms falling at least as 1/(k+3)); above,
+/// (2s/ω_D)(1 + expm1(−x)/x), where the sum loses at most a factor e of relative accuracy and
+/// no s² is formed, so MSD is finite wherever its value is (it is ≤ s², finite for
+/// s ≤ 1.3e154 at any ω_D). Domain: ω_D ≥ 0, s ≥ 0. Accuracy: ≤ 4 ulp.
 pub fn msd(omega: f64, s: f64) -> f64 {
-    2.0 * s * s * ballistic_fraction(omega * s)
+    let x = omega * s;
+    if x < 1.0 {
+        2.0 * s * (s * ballistic_fraction(x))
+    } else {
+        2.0 * s / omega * (1.0 + (-x).exp_m1() / x)
+    }
 }
 
-/// E2(x) = (x − 1 + e^{−x})/x² for x ≥ 0: its Taylor series Σ_{k≥0} (−x)^k/(k+2)! below x = 1
-/// (alternating, terms falling at least as 1/(k+3)), the closed form x + expm1(−x) above, where
-/// the sum of the two terms loses at most a factor e of relative accuracy.
+/// E2(x) = (x − 1 + e^{−x})/x² for 0 ≤ x < 1 by its Taylor series (see [`msd`]).
 fn ballistic_fraction(x: f64) -> f64 {
-    if x < 1.0 {
-        let mut term: f64 = 0.5;
-        let mut sum: f64 = 0.0;
-        let mut k = 0.0;
-        while term.abs() > 1e-17 * sum.abs() || sum == 0.0 {
-            sum += term;
-            k += 1.0;
-            term *= -x / (k + 2.0);
-            if term == 0.0 {
-                break;
-            }
+    let mut term: f64 = 0.5;
+    let mut sum: f64 = 0.0;
+    let mut k = 0.0;
+    while term.abs() > 1e-17 * sum.abs() || sum == 0.0 {
+        sum += term;
+        k += 1.0;
+        term *= -x / (k + 2.0);
+        if term == 0.0 {
+            break;
         }
-        sum
-    } else {
-        (x + (-x).exp_m1()) / (x * x)
     }
+    sum
 }
 
 #[cfg(test)]
@@ -82,9 +84,24 @@ mod tests {
     }
 
     #[test]
-    fn ballistic_fraction_is_continuous_at_its_switch() {
-        let below = ballistic_fraction(1.0f64.next_down());
-        let above = ballistic_fraction(1.0);
+    fn msd_is_continuous_at_its_switch() {
+        let omega = 0.25;
+        let below = msd(omega, 4.0f64.next_down());
+        let above = msd(omega, 4.0);
         assert!((above - below).abs() <= 4.0 * f64::EPSILON * above);
+    }
+
+    /// No s² is formed in the diffusive branch: MSD ≈ 6D*s is finite far beyond s = 1.3e154.
+    #[test]
+    fn msd_is_finite_wherever_its_value_is() {
+        let omega = 0.2;
+        for s in [1e154, 1.5e154, 1e300, 5e306] {
+            let m = msd(omega, s);
+            let diffusive = 6.0 * diffusion(omega).unwrap() * s;
+            assert!(
+                ((m - diffusive) / diffusive).abs() <= 4.0 * f64::EPSILON,
+                "s = {s:e}"
+            );
+        }
     }
 }

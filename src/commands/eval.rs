@@ -3,6 +3,7 @@
 
 use crate::args::{ParamArgs, UsageError, check, finite};
 use clap::Args;
+use hcs_model::params::{Resolved, show};
 use hcs_model::{diffusion, maxent, relaxation};
 use serde::Serialize;
 
@@ -79,6 +80,18 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
     }
     let st = maxent::stationary(resolved.params);
     let omega = diffusion::omega_d(&st);
+    let energy_ratio = resolved.mass_ratio.map(|m| st.energy_ratio(m));
+    overflow_check(args, &resolved, &st, omega, energy_ratio)?;
+    for &s in &args.s {
+        if !diffusion::msd(omega, s).is_finite() {
+            return Err(UsageError(format!(
+                "--s: MSD(s) exceeds the largest double at s = {} (ω_D = {}); s ≤ 1e154 always \
+                 keeps it finite (MSD ≤ s²)",
+                show(s),
+                show(omega)
+            )));
+        }
+    }
     Ok(Evaluation {
         xi: st.xi,
         h: st.h,
@@ -94,7 +107,7 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
         diffusion: diffusion::diffusion(omega),
         alpha: resolved.alpha,
         mass_ratio: resolved.mass_ratio,
-        energy_ratio: resolved.mass_ratio.map(|m| st.energy_ratio(m)),
+        energy_ratio,
         trajectory: (!args.s.is_empty()).then(|| {
             relaxation::trajectory(&st, args.phi0, &args.s)
                 .into_iter()
@@ -109,4 +122,46 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
                 .collect()
         }),
     })
+}
+
+/// Refuses a tiny h > 0 (or a huge m0/m) at which a number that is finite in exact arithmetic
+/// exceeds the largest double: m0/m = (1+α0)/(2h) − 1, ε0/ε = (m0/m) φ_s or D* = 1/(3ω_D)
+/// (ω_D = ½h(1+φ_s)^{3/2}/φ_s ≥ h/2, 4.8). h ≥ 1e-290 keeps all three finite at every ξ*
+/// (m0/m < 1e290, φ_s ≤ 1.6·10¹², D* ≤ 2/(3h)); h = 0 is the limit, where they are absent or
+/// infinite (null).
+///
+/// # Errors
+/// A [`UsageError`] naming `--mass-ratio` when it was given, else `--h`.
+fn overflow_check(
+    args: &EvalArgs,
+    resolved: &Resolved,
+    st: &maxent::Stationary,
+    omega: f64,
+    energy_ratio: Option<f64>,
+) -> Result<(), UsageError> {
+    let h = st.h;
+    let half = 0.5 * (1.0 + resolved.collision.alpha0);
+    let overflow = if h > 0.0 && h < half && resolved.mass_ratio.is_none() {
+        Some("m0/m = (1+α0)/(2h) − 1")
+    } else if energy_ratio.is_some_and(|e| !e.is_finite()) {
+        Some("ε0/ε = (m0/m) φ_s")
+    } else if omega > 0.0 && diffusion::diffusion(omega).is_some_and(|d| !d.is_finite()) {
+        Some("D* = 1/(3ω_D)")
+    } else {
+        None
+    };
+    let Some(what) = overflow else {
+        return Ok(());
+    };
+    let (flag, safe) = if args.params.mass_ratio.is_some() {
+        ("mass-ratio", "m0/m ≤ 1e290")
+    } else {
+        ("h", "h ≥ 1e-290, or h = 0 for the limit,")
+    };
+    Err(UsageError(format!(
+        "--{flag}: {what} exceeds the largest double at h = {}, ξ* = {}; {safe} keeps every \
+         output finite",
+        show(h),
+        show(st.xi)
+    )))
 }
