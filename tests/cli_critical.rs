@@ -56,6 +56,11 @@ fn bad_input_exits_2_with_one_line() {
             &["critical", "--delta", "--x", "1"],
             "a value is required for '--delta",
         ),
+        // η̄_s ≈ δ/0.3 exceeds the largest double from δ ≈ 5.4e307: not written as "inf".
+        (
+            &["critical", "--delta", "1e308", "--x", "1"],
+            "--delta must be a list of numbers ≤ 1e307",
+        ),
     ] {
         assert_usage_error(args, flag);
     }

@@ -41,6 +41,15 @@ fn functions_at_a_list_of_phi_are_the_model_values() {
     assert_eq!(rows[0]["gamma"], 1.0);
 }
 
+/// At the top of the accepted range every function is a number.
+#[test]
+fn functions_are_finite_up_to_phi_max() {
+    let v = json(&["kinetic", "--phi", "1e153"]);
+    for key in ["gamma", "gamma_prime", "n1", "n2", "b"] {
+        assert!(v[0][key].is_f64(), "{key} = {}", v[0][key]);
+    }
+}
+
 #[test]
 fn the_deterministic_limit_at_xi() {
     let v = json(&["kinetic", "--xi", "1.5"]);
@@ -62,6 +71,12 @@ fn bad_input_exits_2_with_one_line() {
         (&["kinetic", "--h", "0.1"], "--phi"),
         (&["kinetic", "--phi", "1", "--xi", "1"], "--xi"),
         (&["kinetic"], "--phi"),
+        // B(φ) exceeds the largest double from φ ≈ 8.2e153, n1* from 3.6e205.
+        (
+            &["kinetic", "--phi", "1e154"],
+            "--phi must be a list of numbers in [0, 1e153]",
+        ),
+        (&["kinetic", "--phi", "1,1e250"], "--phi"),
     ] {
         assert_usage_error(args, flag);
     }

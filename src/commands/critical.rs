@@ -9,12 +9,17 @@
 use crate::args::{UsageError, check};
 use clap::Args;
 use hcs_model::critical;
+use hcs_model::params::show;
 use serde::{Serialize, Serializer};
+
+/// The largest finite δ: η̄_s ≈ δ/γ*′(0) = δ/0.3 (n7) and P*_s(1) ≈ 0.89 δ stay finite up to
+/// here; +∞ itself is the limit (n7, n13), written "inf".
+const DELTA_MAX: f64 = 1e307;
 
 /// Arguments of `hcs critical`.
 #[derive(Debug, Clone, Args)]
 pub struct CriticalArgs {
-    /// Scaled control parameters δ = (ξ*−1)/√h, comma-separated; inf and -inf allowed.
+    /// Scaled control parameters δ = (ξ*−1)/√h ≤ 1e307, comma-separated; inf and -inf allowed.
     #[arg(
         long,
         value_name = "D1,D2,...",
@@ -67,11 +72,18 @@ pub struct CriticalPoint {
 /// Evaluates `hcs critical`.
 ///
 /// # Errors
-/// A [`UsageError`] naming `--delta` (NaN) or `--x` (negative, NaN or infinite).
+/// A [`UsageError`] naming `--delta` (NaN, or finite above 1e307) or `--x` (negative, NaN or
+/// infinite).
 pub fn evaluate(args: &CriticalArgs) -> Result<Vec<CriticalPoint>, UsageError> {
-    if let Some(bad) = args.delta.iter().find(|d| d.is_nan()) {
+    if let Some(&bad) = args
+        .delta
+        .iter()
+        .find(|&&d| d.is_nan() || (d.is_finite() && d > DELTA_MAX))
+    {
         return Err(UsageError(format!(
-            "--delta must be a list of numbers or ±inf, got {bad}"
+            "--delta must be a list of numbers ≤ 1e307 or ±inf (η̄_s ≈ δ/γ*′(0) = δ/0.3 exceeds the \
+             largest double from δ ≈ 5.4e307), got {}",
+            show(bad)
         )));
     }
     for &x in &args.x {

@@ -9,10 +9,15 @@ use hcs_model::params::ParamError;
 use hcs_model::{deterministic, kinetic};
 use serde::Serialize;
 
+/// The largest `--phi`: γ*, γ*′, n1*, n2* and B are all finite up to here (B, which grows like
+/// φ², is the first to exceed the largest double, from φ ≈ 8.2e153).
+const PHI_MAX: f64 = 1e153;
+
 /// Arguments of `hcs kinetic`: either `--phi LIST`, or `--xi X [--h H]`.
 #[derive(Debug, Clone, Args)]
 pub struct KineticArgs {
-    /// Values φ ≥ 0 at which to evaluate γ*, γ*′, n1*, n2* and B (b6a–b6c, 3.15), comma-separated.
+    /// Values φ ∈ [0, 1e153] at which to evaluate γ*, γ*′, n1*, n2* and B (b6a–b6c, 3.15),
+    /// comma-separated.
     #[arg(
         long,
         value_name = "P1,P2,...",
@@ -111,7 +116,12 @@ pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
         .phi
         .iter()
         .map(|&phi| {
-            check("phi", "a list of finite numbers ≥ 0", phi, |p| p >= 0.0)
+            check(
+                "phi",
+                "a list of numbers in [0, 1e153] (B(φ) exceeds the largest double from φ ≈ 8.2e153)",
+                phi,
+                |p| (0.0..=PHI_MAX).contains(&p),
+            )
                 .map(kinetic::KineticPoint::at)
         })
         .collect::<Result<_, _>>()?;
