@@ -78,6 +78,57 @@ fn slider_values_keep_their_exponent() {
     }
 }
 
+/// The Monte Carlo scene's snapshot and export bound the work they wait for: at parameters
+/// where the runs would take hours they finish in seconds and the titles say "MC capped".
+#[test]
+fn monte_carlo_snapshot_and_export_finish_in_seconds() {
+    let x = scratch("capped");
+    for args in [
+        &[
+            "snapshot", "--scene", "7", "--color", "never", "--xi", "0.5", "--h", "1e-10",
+        ][..],
+        &[
+            "snapshot", "--scene", "7", "--color", "never", "--xi", "1", "--h", "0.999999",
+        ],
+        &[
+            "snapshot", "--scene", "7", "--color", "never", "--xi", "1e6", "--h", "0.3",
+        ],
+        &[
+            "export",
+            "--scene",
+            "simulation",
+            "--xi",
+            "1.5",
+            "--h",
+            "1e-10",
+            "--format",
+            "json",
+        ],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_hcs"))
+            .args(args)
+            .env("XDG_CONFIG_HOME", &x)
+            .stdout(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let start = std::time::Instant::now();
+        while child.try_wait().unwrap().is_none() {
+            if start.elapsed() > std::time::Duration::from_secs(30) {
+                child.kill().unwrap();
+                panic!("{args:?} ran past 30 s");
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        let out = child.wait_with_output().unwrap();
+        assert!(out.status.success(), "{args:?}");
+        assert!(
+            stdout(&out).contains("MC capped"),
+            "{args:?}: {}",
+            stdout(&out)
+        );
+    }
+}
+
 #[test]
 fn colour_only_when_asked_and_never_with_ascii_bytes() {
     let x = scratch("colour");

@@ -69,6 +69,7 @@ pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
         0,
         MarkerKind::Braille,
     );
+    app.headless();
     app.open_scene(scene, figure);
     app.poll_background(true);
     let data = scene_data(&app);

@@ -210,6 +210,14 @@ impl App {
         self.scenes[i].poll(wait)
     }
 
+    /// Bounds every scene's background work for a headless frame, which waits for it (see
+    /// [`SceneView::headless`]); call before opening the scene to draw.
+    pub fn headless(&mut self) {
+        for scene in &mut self.scenes {
+            scene.headless();
+        }
+    }
+
     /// Switches to `scene`; for the figure scene, to Fig. `figure` when given.
     pub fn open_scene(&mut self, scene: Scene, figure: Option<u8>) {
         if let Some(n) = figure {

@@ -152,6 +152,7 @@ pub fn snapshot(
         eprintln!("warning: {m}");
     }
     if let Some((scene, figure)) = scene {
+        app.headless();
         app.open_scene(scene, figure);
         // A frame, not a moment: background work (the Monte Carlo) is waited for.
         app.poll_background(true);

@@ -35,6 +35,10 @@ pub trait SceneView {
     /// Called on every refresh while another scene is shown: stop background work (a scene
     /// with none has nothing to do).
     fn hide(&mut self) {}
+    /// Bounds the background work for a headless frame (`hcs snapshot`, `hcs export`), which
+    /// waits for it; called before the scene is first refreshed. A scene with no background
+    /// work has nothing to do.
+    fn headless(&mut self) {}
     /// Takes in what a background computation finished (`wait`: blocks until it has);
     /// returns whether anything changed (a redraw is needed).
     fn poll(&mut self, _wait: bool) -> bool {

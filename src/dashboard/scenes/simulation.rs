@@ -43,6 +43,13 @@ pub const HIST_BINS: usize = 40;
 const BLOCK_COLLISIONS: f64 = 2e5;
 /// Fewest and most particles in a block.
 const BLOCK_PARTICLES: (u64, u64) = (8, 250);
+/// The work a headless frame (`hcs snapshot`, `hcs export`) waits for, per run, in estimated
+/// events ([`events`]): 10⁷, about half a CPU-second at the measured 2×10⁷ collisions per
+/// second, so that the scene's seven runs finish in seconds at any (ξ*, h). A run above it is
+/// not started there (the panel titles say "capped"); the live dashboard runs it (cancellable).
+pub const HEADLESS_EVENTS: f64 = 1e7;
+/// ⟨c⟩ = (8/3π)^½, the bath's mean speed in scaled velocities.
+const MEAN_SPEED: f64 = 0.921_317_731_923_561_3;
 /// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16.
 const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 
@@ -78,6 +85,22 @@ pub fn spec(xi: f64, h: f64) -> Spec {
     }
 }
 
+/// The estimated work of a run, in events (collision candidates, ends of the majorant's windows
+/// and grid times): particles · s_max · (rate + windows + 1). The candidate rate per unit s is
+/// 3(1 + φ)^½/(8h⟨c⟩), from ν(c0)/ν_c = 3⟨|c0 − c1|⟩/(8h⟨c⟩) ≤ 3(|c0|² + 1)^½/(8h⟨c⟩) at
+/// ⟨c0²⟩ = φ = max(φ_s, φ0) (module docs of [`crate::monte_carlo`]); a window lasts
+/// ln(1 + 1/32)/(ξ*/2) ([`crate::monte_carlo::collision`]); the grid has one time per unit s.
+/// +∞ for parameters outside the model's domain.
+pub fn events(spec: &Spec) -> f64 {
+    let Ok(params) = Params::new(spec.xi, spec.h) else {
+        return f64::INFINITY;
+    };
+    let phi = maxent::stationary(params).phi.max(spec.phi0);
+    let rate = 3.0 * (1.0 + phi).sqrt() / (8.0 * spec.h * MEAN_SPEED);
+    let windows = 0.5 * spec.xi / (1.0f64 / 32.0).ln_1p();
+    spec.particles as f64 * spec.s_max * (rate + windows + 1.0)
+}
+
 /// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far.
 struct Run {
     control: Arc<Control>,
@@ -85,14 +108,17 @@ struct Run {
     /// Per ξ*: the merged blocks and their summary (from two blocks on).
     tallies: Vec<Option<(Tally, Option<Summary>)>>,
     xis: Vec<f64>,
+    /// Per ξ*: whether its run was left out, over the work cap.
+    capped: Vec<bool>,
 }
 
 impl Run {
-    /// Starts the worker: rounds b = 0 … [`BLOCKS`] − 1, block b of each ξ* in order.
+    /// Starts the worker: rounds b = 0 … [`BLOCKS`] − 1, block b of each ξ* in order, leaving
+    /// out the runs whose [`events`] exceed `cap`.
     ///
     /// # Errors
     /// A message when the runs are invalid (h = 0: the Monte Carlo needs h > 0).
-    fn start(xis: &[f64], h: f64) -> Result<Self, String> {
+    fn start(xis: &[f64], h: f64, cap: Option<f64>) -> Result<Self, String> {
         let configs = xis
             .iter()
             .map(|&xi| spec(xi, h).validate())
@@ -103,12 +129,22 @@ impl Run {
                     short(h)
                 )
             })?;
+        let capped: Vec<bool> = xis
+            .iter()
+            .map(|&xi| cap.is_some_and(|cap| events(&spec(xi, h)) > cap))
+            .collect();
+        let configs: Vec<_> = configs
+            .into_iter()
+            .zip(&capped)
+            .map(|(c, &capped)| (!capped).then_some(c))
+            .collect();
         let control = Arc::new(Control::new());
         let (tx, rx) = channel();
         let worker = Arc::clone(&control);
         std::thread::spawn(move || -> Result<(), Cancelled> {
             for b in 0..BLOCKS {
                 for (i, c) in configs.iter().enumerate() {
+                    let Some(c) = c else { continue };
                     let tally = monte_carlo::run_tally_block(c, b, &worker)?;
                     // A send to a dropped receiver fails: the run is no longer wanted.
                     tx.send((i, tally)).map_err(|_| Cancelled)?;
@@ -121,6 +157,7 @@ impl Run {
             rx: Some(rx),
             tallies: vec![None; xis.len()],
             xis: xis.to_vec(),
+            capped,
         })
     }
 
@@ -173,7 +210,12 @@ impl Run {
             .flatten()
             .map(|(t, _)| t.blocks().len())
             .sum();
-        (got, BLOCKS * self.xis.len())
+        (got, BLOCKS * (self.xis.len() - self.capped()))
+    }
+
+    /// How many ξ* were left out, over the work cap.
+    fn capped(&self) -> usize {
+        self.capped.iter().filter(|&&c| c).count()
     }
 
     /// (ξ*, summary) of the points with error bars so far.
@@ -238,6 +280,8 @@ pub struct Simulation {
     stationary: Option<fokker_planck::Stationary>,
     /// Computations of the theory curves, of P_s and Monte Carlo runs started.
     computes: [u64; 3],
+    /// The work cap of each run ([`HEADLESS_EVENTS`] in a headless frame), none live.
+    cap: Option<f64>,
 }
 
 impl Simulation {
@@ -275,7 +319,11 @@ impl Simulation {
             Some(Err(e)) => format!("; {e}"),
             Some(Ok(r)) => {
                 let (got, all) = r.progress();
-                format!(", MC {got}/{all}")
+                match r.capped() {
+                    0 => format!(", MC {got}/{all}"),
+                    n if n == r.xis.len() => ", MC capped".into(),
+                    n => format!(", MC {got}/{all}, {n} capped"),
+                }
             }
         };
         Panel {
@@ -336,6 +384,9 @@ impl Simulation {
         }
         let title = match &self.hist {
             Some(Err(e)) => e.clone(),
+            Some(Ok(r)) if r.capped() > 0 => {
+                format!("P(φ) at ξ* = {}, h = {}: MC capped", short(xi), short(h))
+            }
             Some(Ok(r)) if r.running() => {
                 let (got, all) = r.progress();
                 format!("P(φ) at ξ* = {}, MC {got}/{all}", short(xi))
@@ -360,7 +411,7 @@ impl SceneView for Simulation {
             self.theory = theory(k.h);
             self.computes[0] += 1;
             // The old run (if any) is cancelled as it is dropped.
-            self.sweep = Some(Run::start(&XI, k.h));
+            self.sweep = Some(Run::start(&XI, k.h, self.cap));
             self.computes[2] += 1;
         }
         let key = [k.xi.to_bits(), k.h.to_bits()];
@@ -370,7 +421,7 @@ impl SceneView for Simulation {
                 .ok()
                 .map(|fp| fp.stationary());
             self.computes[1] += 1;
-            self.hist = Some(Run::start(&[k.xi], k.h));
+            self.hist = Some(Run::start(&[k.xi], k.h, self.cap));
             self.computes[2] += 1;
         }
     }
@@ -379,9 +430,14 @@ impl SceneView for Simulation {
         if self.sweep.is_some() || self.hist.is_some() {
             *self = Self {
                 computes: self.computes,
+                cap: self.cap,
                 ..Self::default()
             };
         }
+    }
+
+    fn headless(&mut self) {
+        self.cap = Some(HEADLESS_EVENTS);
     }
 
     fn poll(&mut self, wait: bool) -> bool {
@@ -427,7 +483,7 @@ mod tests {
 
     #[test]
     fn dropping_a_run_cancels_its_worker() {
-        let mut run = Run::start(&XI, 1e-3).unwrap();
+        let mut run = Run::start(&XI, 1e-3, None).unwrap();
         let control = Arc::clone(&run.control);
         let rx = run.rx.take().unwrap();
         drop(run);
@@ -472,6 +528,31 @@ mod tests {
         assert!((bound..3.0 * bound).contains(&got), "{got} vs {bound}");
         // Small h: the fewest particles; h = 0: no run.
         assert_eq!(spec(0.5, 1e-4).particles, BLOCK_PARTICLES.0 * BLOCKS as u64);
-        assert!(Run::start(&XI, 0.0).is_err());
+        assert!(Run::start(&XI, 0.0, None).is_err());
+    }
+
+    /// The estimate bounds a real run's candidates (plus the window and grid ends) without
+    /// overstating them much, at cheap points in each phase; a capped run leaves the expensive ξ* out (h = 1e-10 ran for hours).
+    #[test]
+    fn events_estimate_the_work_and_the_cap_leaves_costly_runs_out() {
+        for (xi, h) in [(0.5, 0.3), (1.5, 0.3), (1.5, 0.05)] {
+            let sp = spec(xi, h);
+            let config = sp.validate().unwrap();
+            let block = monte_carlo::run_tally_block(&config, 0, &Control::new()).unwrap();
+            let candidates = block.blocks()[0].candidates as f64 * BLOCKS as f64;
+            // The window and grid ends, which the tally does not count.
+            let ends = sp.particles as f64 * sp.s_max * (0.5 * xi / (1.0f64 / 32.0).ln_1p() + 1.0);
+            let estimate = events(&sp);
+            assert!(
+                (candidates..3.0 * candidates + ends).contains(&estimate),
+                "ξ* = {xi}, h = {h}: {estimate:e} for {candidates:e} candidates, {ends:e} ends"
+            );
+        }
+        let run = Run::start(&XI, 1e-10, Some(HEADLESS_EVENTS)).unwrap();
+        assert_eq!(run.capped(), XI.len());
+        assert_eq!(run.progress(), (0, 0));
+        let run = Run::start(&XI, 0.3, Some(HEADLESS_EVENTS)).unwrap();
+        assert_eq!(run.capped(), 0);
+        assert!(events(&spec(1e6, 0.01)) > HEADLESS_EVENTS);
     }
 }
