@@ -142,3 +142,45 @@ fn trajectory_is_in_the_order_given_and_is_the_models() {
             .is_none()
     );
 }
+
+/// Every number of the object and its trajectory, recursively: none may be null (a NaN or an
+/// infinity that is not one of the documented infinite quantities).
+fn assert_no_null(v: &Value, keys: &[&str], what: &str) {
+    for key in keys {
+        assert!(!v[key].is_null(), "{what}: {key} is null in {v}");
+    }
+}
+
+const POINT_KEYS: [&str; 6] = [
+    "s",
+    "phi",
+    "delta_phi",
+    "delta_free_energy",
+    "msd",
+    "diffusion_s",
+];
+
+/// The escape from far below φ_s at the smallest h the model accepts (ξ* = 10⁶, h = 10⁻³⁰⁰:
+/// φ0/c overflowed and every point was φ_s, ΔΦ = 0), and from a subnormal φ0 (NaN → null): the
+/// trajectory starts at φ0 exactly and leaves it.
+#[test]
+fn the_trajectory_starts_at_phi0_at_the_edges_of_the_domain() {
+    for phi0 in ["1e4", "1e6", "4e11"] {
+        let args = [
+            "--xi", "1e6", "--h", "1e-300", "--phi0", phi0, "--s", "0,1e-6",
+        ];
+        let traj = eval_json(&args)["trajectory"].clone();
+        let want: f64 = phi0.parse().unwrap();
+        assert_eq!(traj[0]["phi"].as_f64(), Some(want), "{args:?}");
+        assert!(traj[0]["delta_free_energy"].as_f64().unwrap() > 0.0);
+        assert!(traj[1]["phi"].as_f64().unwrap() > want, "{args:?}: {traj}");
+    }
+    let v = eval_json(&[
+        "--xi", "1.5", "--h", "0.01", "--phi0", "5e-324", "--s", "0,1",
+    ]);
+    assert_no_null(&v, &KEYS, "φ0 = 5e-324");
+    for p in v["trajectory"].as_array().unwrap() {
+        assert_no_null(p, &POINT_KEYS, "φ0 = 5e-324");
+    }
+    assert_eq!(v["trajectory"][0]["phi"].as_f64(), Some(5e-324));
+}

@@ -28,8 +28,11 @@
 //!    is z ≈ λs exactly, however many decades it climbs (at h = 10⁻³⁰⁰ it climbs 300, driven by h
 //!    alone); from φ0 > 0, c ≤ φ0/1024 makes it z ≈ z0 + λs from the start (an exponential in the
 //!    integrated variable would cost ~50 steps per e-fold). So c = min(h/λ, φ_s, φ0/1024), each
-//!    term where it is positive. φ = c expm1(z) keeps φ relative-exact where φ_s + Δφ would lose
-//!    it, and a relative tolerance on z is one on φ where z is small.
+//!    term where it is positive, but never below the smallest normal double (a subnormal φ0);
+//!    z(0) = ln(1 + φ0/c) is formed as ln φ0 − ln c where φ0/c overflows (φ0 ≥ 10⁴ at
+//!    ξ* = 10⁶, h = 10⁻³⁰⁰, c = 10⁻³⁰⁶). φ = c expm1(z) keeps φ relative-exact where φ_s + Δφ
+//!    would lose it, and a relative tolerance on z is one on φ where z is small. The point s = 0
+//!    is φ0 itself, exactly.
 //! 2. **The decay**, ln|Δφ|: Δφ never changes sign (R is finite), so d ln|Δφ|/ds = −R. Its
 //!    right-hand side tends to the constant 1/τ* as Δφ → 0, so the late relaxation is non-stiff
 //!    and the steps grow without bound; an absolute tolerance on ln|Δφ| is a relative tolerance
@@ -104,6 +107,13 @@ const TOL_ESCAPE: Tolerance = Tolerance {
     rtol: 1e-13,
 };
 
+/// The smallest scale c of the escape variable z = ln(1 + φ/c): the smallest normal double, so
+/// that φ + c and (φ_s − φ)R(φ)/(φ + c) never lose precision to subnormal rounding. (Only a
+/// subnormal φ0 or, outside the model's domain, h < ~10⁻³⁰² with large ξ* reach it; the
+/// escape from a c above h/λ or φ0/1024 then climbs exponentially in z for a few dozen e-folds,
+/// ~50 steps each.)
+const ESCAPE_SCALE_MIN: f64 = f64::MIN_POSITIVE;
+
 /// The widest |W| of the ΔΦ quadrature; beyond it the closed form (module docs).
 const QUADRATURE_RANGE: f64 = 2.0;
 
@@ -160,6 +170,12 @@ impl Rate {
     /// R(φ) given a = √(1+φ).
     fn at_with(&self, phi: f64, a: f64) -> f64 {
         (self.one_minus_h * phi + self.g_over_b3 * (1.0 + a * self.b)) / (a + self.b)
+    }
+
+    /// R(φ)/p for p = φ + c > 0, given φ/p: [(1−h)(φ/p) + (g/b³)(1 + ab)/p]/(a + b).
+    fn over(&self, phi: f64, fraction: f64, p: f64) -> f64 {
+        let a = (1.0 + phi).sqrt();
+        (self.one_minus_h * fraction + self.g_over_b3 * (1.0 + a * self.b) / p) / (a + self.b)
     }
 
     /// ΔΦ at φ = φ_s + Δφ (see the module docs). Both are passed: the caller knows each one
@@ -269,6 +285,14 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
     }
 
     let mut k = 0; // next entry of `order`
+    // s = 0 is the initial state itself, exactly (no round trip through an integration variable).
+    while let Some(&i) = order.get(k) {
+        if clean(times[i]) > 0.0 {
+            break;
+        }
+        emit(i, phi0, delta0);
+        k += 1;
+    }
     let mut t0 = 0.0;
     let mut log0 = delta0.abs().ln();
     if delta0 < 0.0 && phi0 < 0.5 * phi_s {
@@ -281,9 +305,20 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
         if phi0 > 0.0 {
             c = c.min(phi0 / 1024.0);
         }
+        // Never below the normal range: φ + c and the right-hand side stay relative-exact
+        // (a subnormal φ0 made φ0/1024 underflow to 0, hence ln c = −∞ and NaN).
+        let c = c.max(ESCAPE_SCALE_MIN);
         // φ = c expm1(z); past z = 1 as e^{z + ln c} − c, which cannot overflow for φ ≤ φ_s
         // (c e^z alone does, at c = 10⁻³⁰⁶).
         let ln_c = c.ln();
+        // z0 = ln(1 + φ0/c); φ0/c overflows for φ0 ≥ 1.8e308·c (e.g. φ0 = 10⁶, c = 10⁻³⁰⁶ at
+        // ξ* = 10⁶, h = 10⁻³⁰⁰), where ln(1 + φ0/c) = ln φ0 − ln c to within c/φ0 < 10⁻³⁰⁸.
+        let ratio = phi0 / c;
+        let z0 = if ratio.is_finite() {
+            ratio.ln_1p()
+        } else {
+            phi0.ln() - ln_c
+        };
         let phi_of = |z: f64| {
             if z <= 1.0 {
                 c * z.exp_m1()
@@ -294,10 +329,17 @@ pub fn trajectory(st: &Stationary, phi0: f64, times: &[f64]) -> Vec<Point> {
         let mut ode = Dopri5::new(
             |_, z: f64| {
                 let phi = phi_of(z);
-                (phi_s - phi) * rate.at(phi) / (phi + c)
+                // φ + c = c e^z, and φ/(φ + c) = −expm1(−z) exactly: R(φ)/(φ + c) without
+                // forming (1−h)φ, which is subnormal (and rounds to nothing) for a subnormal φ0.
+                let scale = if z <= 1.0 {
+                    c * z.exp()
+                } else {
+                    (z + ln_c).exp()
+                };
+                (phi_s - phi) * rate.over(phi, -(-z).exp_m1(), scale)
             },
             0.0,
-            (phi0 / c).ln_1p(),
+            z0,
             TOL_ESCAPE,
         );
         let far = |z: f64| phi_of(z) >= 0.5 * phi_s;

@@ -84,6 +84,65 @@ fn at_rest_on_the_unstable_fixed_point_it_stays() {
     assert!(p.delta_phi < 0.0 && p.delta_phi.abs() < 1e-50, "{p:?}");
 }
 
+/// The escape from far below φ_s at the smallest h (ξ* = 10⁶, h = 10⁻³⁰⁰: the scale
+/// c = h/λ = 10⁻³⁰⁶ made φ0/c overflow for φ0 ≥ 10⁴, and every point came out as φ_s): φ(0) is φ0
+/// exactly, and later points agree with h = 0 (the same flow but for h n̄ ≤ 10⁻²⁷⁶ against
+/// (ξ* − γ̄)φ ≥ 10⁹; a different escape scale c) and with h = 10⁻²⁹⁵.
+#[test]
+fn escape_from_far_below_at_the_smallest_h() {
+    let times = [0.0, 1e-6, 3e-6, 1e-5, 1e-4];
+    for phi0 in [1e4, 1e6, 1e9, 4e11] {
+        let (tiny, none, small) = (st(1e6, 1e-300), st(1e6, 0.0), st(1e6, 1e-295));
+        let got = trajectory(&tiny, phi0, &times);
+        assert_eq!((got[0].phi, got[0].delta_phi), (phi0, phi0 - tiny.phi));
+        assert!(got[0].delta_free_energy > 0.0);
+        for other in [
+            trajectory(&none, phi0, &times),
+            trajectory(&small, phi0, &times),
+        ] {
+            for (p, q) in got.iter().zip(&other) {
+                assert!(
+                    rel_err(p.phi, q.phi) <= TARGET && rel_err(p.delta_phi, q.delta_phi) <= TARGET,
+                    "φ0 = {phi0:e}, s = {:e}: {p:?} vs {q:?}",
+                    p.s
+                );
+            }
+        }
+    }
+}
+
+/// A subnormal φ0 (φ0/1024 underflowed to 0, and every point was NaN): φ(0) = φ0 exactly; at
+/// h > 0 the trajectory is that from rest, to rounding (they differ by ≤ φ0 e^{λs}); at h = 0,
+/// ξ* = 1.5 it grows as φ0 e^{(ξ*−1)s} (the linearised flow, exact while φ ≪ 1), leaves 0 after
+/// s ≈ 2 ln(φ_s/φ0) ≈ 1490 and has relaxed by s = 3000.
+#[test]
+fn subnormal_initial_state() {
+    let phi0 = f64::from_bits(1); // 2^−1074
+    let times = [0.0, 0.5, 1.0, 10.0, 100.0];
+    let s = st(1.5, 0.01);
+    let got = trajectory(&s, phi0, &times);
+    let rest = trajectory(&s, 0.0, &times);
+    assert_eq!(got[0].phi, phi0);
+    for (p, q) in got.iter().zip(&rest).skip(1) {
+        assert!(p.delta_free_energy.is_finite());
+        assert!(rel_err(p.phi, q.phi) <= 1e-10, "{p:?} vs {q:?}");
+    }
+    let s = st(1.5, 0.0);
+    let got = trajectory(&s, phi0, &[0.0, 100.0, 3000.0]);
+    assert_eq!(got[0].phi, phi0);
+    let want = phi0 * 50f64.exp();
+    assert!(
+        rel_err(got[1].phi, want) <= TARGET,
+        "{:?} vs {want:e}",
+        got[1]
+    );
+    assert!(
+        got[2].delta_phi < 0.0 && got[2].delta_phi.abs() < 1e-50,
+        "{:?}",
+        got[2]
+    );
+}
+
 #[test]
 fn times_in_any_order_with_duplicates() {
     let s = st(2.0, 0.1);
