@@ -87,3 +87,21 @@ fn the_fokker_planck_state_at_finite_h() {
     assert!(v["fp_relaxation_rate"].as_f64().unwrap() > 0.0);
     assert!(json(&["kinetic", "--xi", "0.5", "--h", "0.7"])["fp_phi_width"].is_null());
 }
+
+/// Below h = 1e-7 the Fokker–Planck outputs are refused, never a panic (h = 1e-305 panicked in
+/// the span search) nor a wrong number (λ1 ∝ h below ~1e-28, at h = 1e-40 2.4e-8 for 0.4278).
+#[test]
+fn the_fokker_planck_state_below_its_domain_is_a_usage_error() {
+    for (xi, h) in [
+        ("0", "1e-305"),
+        ("0.5", "5e-324"),
+        ("0.99", "1e-307"),
+        ("1.5", "1e-40"),
+        ("1.5", "1e-8"),
+    ] {
+        assert_usage_error(&["kinetic", "--xi", xi, "--h", h], "--h");
+    }
+    let v = json(&["kinetic", "--xi", "1.5", "--h", "1e-7"]);
+    let rate = v["fp_relaxation_rate"].as_f64().unwrap();
+    assert!((rate / 0.427765 - 1.0).abs() < 1e-5, "{rate}");
+}

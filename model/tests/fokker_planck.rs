@@ -451,9 +451,9 @@ fn timing() {
 #[test]
 fn extreme_parameters_give_finite_results() {
     for &(xi, h) in &[
-        (0.5, 1e-12),
-        (1.0, 1e-12),
-        (1.5, 1e-12),
+        (0.5, fokker_planck::H_MIN),
+        (1.0, fokker_planck::H_MIN),
+        (1.5, fokker_planck::H_MIN),
         (1e6, 1e-3),
         (0.0, 0.9),
         (3.0, 0.999),
@@ -518,5 +518,60 @@ fn bisection_matches_dense_eigensolver() {
             );
             assert!(diff <= 1e-12 * want, "k={k}: {bis} vs {want}");
         }
+    }
+}
+
+/// Below [`fokker_planck::H_MIN`] every entry point is an error naming h, never a panic (at
+/// h = 1e−305 the span search left the grid's range and `covering` panicked) nor a silently
+/// wrong number (λ1 ∝ h below ~1e−28).
+#[test]
+fn below_the_smallest_h_is_an_error() {
+    for h in [1e-8, 1e-40, 1e-305, 1e-307, 5e-324] {
+        for xi in [0.0, 0.5, 0.99, 1.0, 1.5, 1e6] {
+            let named_h = |e: hcs_model::ParamError| assert_eq!(e.param(), "h", "{e}");
+            named_h(FokkerPlanck::new(xi, h, DEFAULT_CELLS).unwrap_err());
+            named_h(FokkerPlanck::covering(xi, h, DEFAULT_CELLS, 1e-3, 10.0).unwrap_err());
+            named_h(fokker_planck::relaxation_rate(xi, h).unwrap_err());
+            named_h(fokker_planck::stationary_mean(xi, h).unwrap_err());
+        }
+    }
+    assert!(FokkerPlanck::new(1.5, fokker_planck::H_MIN, DEFAULT_CELLS).is_ok());
+}
+
+/// At [`fokker_planck::H_MIN`] the ordered phase still meets the rate's target: λ1 against its
+/// small-h limit φ_0s γ*′(φ_0s) with the O(h) term fitted at h = 1e−5 and 1e−6 (Richardson), and
+/// the width against √(B(φ_0s) h) likewise (the mean target, 1e−6, is far looser).
+#[test]
+fn ordered_phase_at_the_smallest_h_matches_the_small_h_limits() {
+    for xi in [1.5, 10.0, 1e6] {
+        let phi0 = hcs_model::deterministic::phi_0s(xi);
+        let k = hcs_model::kinetic::KineticPoint::at(phi0);
+        let (lambda0, b) = (phi0 * k.gamma_prime, k.b);
+        let rate = |h: f64| fokker_planck::relaxation_rate(xi, h).unwrap();
+        let width = |h: f64| {
+            FokkerPlanck::new(xi, h, DEFAULT_CELLS)
+                .unwrap()
+                .stationary()
+                .width
+        };
+        let slope = |f: &dyn Fn(f64) -> f64| {
+            let (c5, c6) = (f(1e-5), f(1e-6));
+            c6 + (c6 - c5) / 9.0
+        };
+        let h = fokker_planck::H_MIN;
+        let c_rate = slope(&|h| (rate(h) / lambda0 - 1.0) / h);
+        let want = lambda0 * (1.0 + c_rate * h);
+        assert!(
+            rel_err(rate(h), want) <= fokker_planck::RATE_ACCURACY,
+            "xi={xi}: {} vs {want}",
+            rate(h)
+        );
+        let c_width = slope(&|h| (width(h).powi(2) / (b * h) - 1.0) / h);
+        let want = (b * h * (1.0 + c_width * h)).sqrt();
+        assert!(
+            rel_err(width(h), want) <= 1e-9,
+            "xi={xi}: {} vs {want}",
+            width(h)
+        );
     }
 }

@@ -136,12 +136,29 @@ pub struct Stationary {
     pub width: f64,
 }
 
+/// The smallest h the solver accepts. Below it the ordered phase's peak, of relative width
+/// √(B(φ_0s) h)/φ_0s ~ 2√h, spans too few ulps of x = ln φ: rounding in the cell centres and in
+/// γ* − ξ* then dominates. Measured against the small-h limits (λ1 → φ_0s γ*′(φ_0s),
+/// width² → B(φ_0s) h, each with its O(h) term fitted at h = 1e−5, 1e−6), ξ* from 1.2 to 10⁶:
+/// at h = 1e−7 λ1 within 3.5e−10 and the width within 4e−11; at h = 1e−8 λ1 is off by 1.3e−9
+/// for ξ* ≥ 1e5 (above [`RATE_ACCURACY`]), at 1e−12 by 1e−7, and below ~1e−28 λ1 collapses ∝ h
+/// and the width freezes at ~1e−14 φ_0s; below ~1e−304 the grid leaves [1e−304, 1e304].
+pub const H_MIN: f64 = 1e-7;
+
 fn params(xi: f64, h: f64, cells: usize) -> Result<MaxEntropy, ParamError> {
     let p = Params::new(xi, h)?;
     if p.h() == 0.0 {
         return Err(ParamError::OutOfRange {
             name: "h",
             allowed: "in (0, 1) for the Fokker-Planck equation (at h = 0 it has no noise)",
+            value: h,
+        });
+    }
+    if p.h() < H_MIN {
+        return Err(ParamError::OutOfRange {
+            name: "h",
+            allowed: "in [1e-7, 1) for the Fokker-Planck solver (below, its log grid cannot \
+                      resolve the ordered peak of width ~√h: λ1 and the width lose accuracy)",
             value: h,
         });
     }
@@ -163,8 +180,8 @@ impl FokkerPlanck {
     /// stationary state (module docs).
     ///
     /// # Errors
-    /// [`ParamError::OutOfRange`] for ξ* outside [0, 1e6], h outside (0, 1), or fewer than
-    /// [`MIN_CELLS`] cells.
+    /// [`ParamError::OutOfRange`] for ξ* outside [0, 1e6], h outside [[`H_MIN`], 1) = [1e−7, 1),
+    /// or fewer than [`MIN_CELLS`] cells.
     pub fn new(xi: f64, h: f64, cells: usize) -> Result<Self, ParamError> {
         Self::covering(xi, h, cells, f64::NAN, f64::NAN)
     }

@@ -46,12 +46,18 @@ pub type Relaxation = Result<Vec<Panel>, String>;
 /// stationary state.
 ///
 /// # Errors
-/// A message at h = 0 (no noise: (3.4) is deterministic there, Fig. 9).
+/// A message at h = 0 (no noise: (3.4) is deterministic there, Fig. 9), and the solver's own
+/// below [`hcs_model::fokker_planck::H_MIN`].
 pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
     let start = Initial::Maxwellian(phi0);
     let (lo, hi) = start.support();
-    let fp = FokkerPlanck::covering(xi, h, CELLS, lo, hi).map_err(|_| {
-        "h = 0: no noise, the distribution stays sharp (see the deterministic scene)".to_string()
+    let fp = FokkerPlanck::covering(xi, h, CELLS, lo, hi).map_err(|e| {
+        if h == 0.0 {
+            "h = 0: no noise, the distribution stays sharp (see the deterministic scene)"
+                .to_string()
+        } else {
+            e.to_string()
+        }
     })?;
     let rate = fp.relaxation_rate();
     let times: Vec<f64> = TIMES.iter().map(|c| c / rate).collect();
