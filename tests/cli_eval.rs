@@ -243,14 +243,15 @@ const POINT_KEYS: [&str; 6] = [
     "diffusion_s",
 ];
 
-/// The escape from far below φ_s at the smallest h the model accepts (ξ* = 10⁶, h = 10⁻³⁰⁰:
+/// The escape from far below φ_s at the smallest h the command accepts at ξ* = 10⁶ (h = 10⁻²⁹⁰;
+/// below, ε0/ε overflows and `--h` is refused; the model's own test goes to h = 10⁻³⁰⁰, where
 /// φ0/c overflowed and every point was φ_s, ΔΦ = 0), and from a subnormal φ0 (NaN → null): the
 /// trajectory starts at φ0 exactly and leaves it.
 #[test]
 fn the_trajectory_starts_at_phi0_at_the_edges_of_the_domain() {
     for phi0 in ["1e4", "1e6", "4e11"] {
         let args = [
-            "--xi", "1e6", "--h", "1e-300", "--phi0", phi0, "--s", "0,1e-6",
+            "--xi", "1e6", "--h", "1e-290", "--phi0", phi0, "--s", "0,1e-6",
         ];
         let traj = eval_json(&args)["trajectory"].clone();
         let want: f64 = phi0.parse().unwrap();
