@@ -119,7 +119,7 @@
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
 /// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/32).
-const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
+pub const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
 
 /// e^x − 1 for 0 ≤ x ≤ ln(1 + 1/32) (a free flight never exceeds a window, so aτ is in this
 /// range): x·p(x) with p the degree-7 Taylor polynomial of (e^x − 1)/x, evaluated by Estrin's

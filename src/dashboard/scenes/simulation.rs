@@ -44,12 +44,15 @@ const BLOCK_COLLISIONS: f64 = 2e5;
 /// Fewest and most particles in a block.
 const BLOCK_PARTICLES: (u64, u64) = (8, 250);
 /// The work a headless frame (`hcs snapshot`, `hcs export`) waits for, per run, in estimated
-/// events ([`events`]): 10⁷, about half a CPU-second at the measured 2×10⁷ collisions per
+/// events ([`Spec::events`]): 10⁷, about half a CPU-second at the measured 2×10⁷ collisions per
 /// second, so that the scene's seven runs finish in seconds at any (ξ*, h). A run above it is
-/// not started there (the panel titles say "capped"); the live dashboard runs it (cancellable).
+/// not started there (the panel titles say "capped").
 pub const HEADLESS_EVENTS: f64 = 1e7;
-/// ⟨c⟩ = (8/3π)^½, the bath's mean speed in scaled velocities.
-const MEAN_SPEED: f64 = 0.921_317_731_923_561_3;
+/// The work of one run in the live dashboard: 10⁹ events, under a minute per ξ*; a cancel then
+/// takes effect within ~10⁹/(pairs · grid times) ≲ 10⁶ events (a grid step of a pair). Below
+/// h ≈ 10⁻⁵ (where the blocks' particles hit their floor) or for ξ* ≳ 10⁵ the runs are capped:
+/// those are for `hcs mc`.
+pub const LIVE_EVENTS: f64 = 1e9;
 /// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16.
 const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 
@@ -85,22 +88,6 @@ pub fn spec(xi: f64, h: f64) -> Spec {
     }
 }
 
-/// The estimated work of a run, in events (collision candidates, ends of the majorant's windows
-/// and grid times): particles · s_max · (rate + windows + 1). The candidate rate per unit s is
-/// 3(1 + φ)^½/(8h⟨c⟩), from ν(c0)/ν_c = 3⟨|c0 − c1|⟩/(8h⟨c⟩) ≤ 3(|c0|² + 1)^½/(8h⟨c⟩) at
-/// ⟨c0²⟩ = φ = max(φ_s, φ0) (module docs of [`crate::monte_carlo`]); a window lasts
-/// ln(1 + 1/32)/(ξ*/2) ([`crate::monte_carlo::collision`]); the grid has one time per unit s.
-/// +∞ for parameters outside the model's domain.
-pub fn events(spec: &Spec) -> f64 {
-    let Ok(params) = Params::new(spec.xi, spec.h) else {
-        return f64::INFINITY;
-    };
-    let phi = maxent::stationary(params).phi.max(spec.phi0);
-    let rate = 3.0 * (1.0 + phi).sqrt() / (8.0 * spec.h * MEAN_SPEED);
-    let windows = 0.5 * spec.xi / (1.0f64 / 32.0).ln_1p();
-    spec.particles as f64 * spec.s_max * (rate + windows + 1.0)
-}
-
 /// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far.
 struct Run {
     control: Arc<Control>,
@@ -114,11 +101,11 @@ struct Run {
 
 impl Run {
     /// Starts the worker: rounds b = 0 … [`BLOCKS`] − 1, block b of each ξ* in order, leaving
-    /// out the runs whose [`events`] exceed `cap`.
+    /// out the runs whose [`Spec::events`] exceed `cap`.
     ///
     /// # Errors
     /// A message when the runs are invalid (h = 0: the Monte Carlo needs h > 0).
-    fn start(xis: &[f64], h: f64, cap: Option<f64>) -> Result<Self, String> {
+    fn start(xis: &[f64], h: f64, cap: f64) -> Result<Self, String> {
         let configs = xis
             .iter()
             .map(|&xi| spec(xi, h).validate())
@@ -129,10 +116,7 @@ impl Run {
                     short(h)
                 )
             })?;
-        let capped: Vec<bool> = xis
-            .iter()
-            .map(|&xi| cap.is_some_and(|cap| events(&spec(xi, h)) > cap))
-            .collect();
+        let capped: Vec<bool> = xis.iter().map(|&xi| spec(xi, h).events() > cap).collect();
         let configs: Vec<_> = configs
             .into_iter()
             .zip(&capped)
@@ -280,11 +264,20 @@ pub struct Simulation {
     stationary: Option<fokker_planck::Stationary>,
     /// Computations of the theory curves, of P_s and Monte Carlo runs started.
     computes: [u64; 3],
-    /// The work cap of each run ([`HEADLESS_EVENTS`] in a headless frame), none live.
-    cap: Option<f64>,
+    /// A headless frame: runs are capped at [`HEADLESS_EVENTS`], not [`LIVE_EVENTS`].
+    headless: bool,
 }
 
 impl Simulation {
+    /// The work cap of each run: [`HEADLESS_EVENTS`] or [`LIVE_EVENTS`].
+    fn cap(&self) -> f64 {
+        if self.headless {
+            HEADLESS_EVENTS
+        } else {
+            LIVE_EVENTS
+        }
+    }
+
     /// φ̄_s against ξ*: the theories and the Monte Carlo points.
     fn sweep_panel(&self, h: f64) -> Panel {
         let mut curves = self.theory.clone();
@@ -411,7 +404,7 @@ impl SceneView for Simulation {
             self.theory = theory(k.h);
             self.computes[0] += 1;
             // The old run (if any) is cancelled as it is dropped.
-            self.sweep = Some(Run::start(&XI, k.h, self.cap));
+            self.sweep = Some(Run::start(&XI, k.h, self.cap()));
             self.computes[2] += 1;
         }
         let key = [k.xi.to_bits(), k.h.to_bits()];
@@ -421,7 +414,7 @@ impl SceneView for Simulation {
                 .ok()
                 .map(|fp| fp.stationary());
             self.computes[1] += 1;
-            self.hist = Some(Run::start(&[k.xi], k.h, self.cap));
+            self.hist = Some(Run::start(&[k.xi], k.h, self.cap()));
             self.computes[2] += 1;
         }
     }
@@ -430,14 +423,14 @@ impl SceneView for Simulation {
         if self.sweep.is_some() || self.hist.is_some() {
             *self = Self {
                 computes: self.computes,
-                cap: self.cap,
+                headless: self.headless,
                 ..Self::default()
             };
         }
     }
 
     fn headless(&mut self) {
-        self.cap = Some(HEADLESS_EVENTS);
+        self.headless = true;
     }
 
     fn poll(&mut self, wait: bool) -> bool {
@@ -483,7 +476,7 @@ mod tests {
 
     #[test]
     fn dropping_a_run_cancels_its_worker() {
-        let mut run = Run::start(&XI, 1e-3, None).unwrap();
+        let mut run = Run::start(&XI, 1e-3, LIVE_EVENTS).unwrap();
         let control = Arc::clone(&run.control);
         let rx = run.rx.take().unwrap();
         drop(run);
@@ -528,7 +521,7 @@ mod tests {
         assert!((bound..3.0 * bound).contains(&got), "{got} vs {bound}");
         // Small h: the fewest particles; h = 0: no run.
         assert_eq!(spec(0.5, 1e-4).particles, BLOCK_PARTICLES.0 * BLOCKS as u64);
-        assert!(Run::start(&XI, 0.0, None).is_err());
+        assert!(Run::start(&XI, 0.0, LIVE_EVENTS).is_err());
     }
 
     /// The estimate bounds a real run's candidates (plus the window and grid ends) without
@@ -542,17 +535,19 @@ mod tests {
             let candidates = block.blocks()[0].candidates as f64 * BLOCKS as f64;
             // The window and grid ends, which the tally does not count.
             let ends = sp.particles as f64 * sp.s_max * (0.5 * xi / (1.0f64 / 32.0).ln_1p() + 1.0);
-            let estimate = events(&sp);
+            let estimate = sp.events();
             assert!(
                 (candidates..3.0 * candidates + ends).contains(&estimate),
                 "ξ* = {xi}, h = {h}: {estimate:e} for {candidates:e} candidates, {ends:e} ends"
             );
         }
-        let run = Run::start(&XI, 1e-10, Some(HEADLESS_EVENTS)).unwrap();
+        let run = Run::start(&XI, 1e-10, HEADLESS_EVENTS).unwrap();
         assert_eq!(run.capped(), XI.len());
         assert_eq!(run.progress(), (0, 0));
-        let run = Run::start(&XI, 0.3, Some(HEADLESS_EVENTS)).unwrap();
+        let run = Run::start(&XI, 0.3, HEADLESS_EVENTS).unwrap();
         assert_eq!(run.capped(), 0);
-        assert!(events(&spec(1e6, 0.01)) > HEADLESS_EVENTS);
+        assert!(spec(1e6, 0.01).events() > HEADLESS_EVENTS);
+        assert!(spec(1.0, 1e-6).events() > LIVE_EVENTS);
+        assert!(spec(1.0, 1e-4).events() < LIVE_EVENTS);
     }
 }
