@@ -320,6 +320,36 @@ fn cli_bad_input() {
         (vec!["--xi", "1", "--h", "0.1", "--s-max", "nan"], "s-max"),
         (vec!["--xi", "1", "--h", "0.1", "--shard", "3/2"], "shard"),
         (vec!["--xi", "1", "--h", "0.1", "--shard", "0/20"], "shard"),
+        // Work estimates above --max-events (1e12 by default): tiny h, a huge N, a long run;
+        // each would run for years.
+        (vec!["--xi", "1.5", "--h", "1e-300"], "max-events"),
+        (
+            vec![
+                "--xi",
+                "1.5",
+                "--h",
+                "0.1",
+                "--particles",
+                "18446744073709551615",
+            ],
+            "max-events",
+        ),
+        (
+            vec!["--xi", "1.5", "--h", "0.1", "--s-max", "1e308"],
+            "max-events",
+        ),
+        (
+            vec!["--xi", "1.5", "--h", "0.01", "--max-events", "1e3"],
+            "max-events",
+        ),
+        (
+            vec!["--xi", "1", "--h", "0.1", "--max-events", "0"],
+            "max-events",
+        ),
+        (
+            vec!["--xi", "1", "--h", "0.1", "--max-events", "nan"],
+            "max-events",
+        ),
     ] {
         let err = mc(&parse(&args).expect("parses")).unwrap_err();
         assert_eq!(err.code, 2, "{args:?}");

@@ -8,8 +8,8 @@
 //! `merge` needs). `hcs mc merge FILES…` prints the same object for the union of the parts; with
 //! all parts present it is identical to the unsharded run's output; with parts missing it still
 //! prints the object (`"complete": false`) and warns on stderr which shards are missing. Bad input: exit code 2, one
-//! line on stderr naming the parameter, nothing on stdout. A progress bar is drawn on stderr
-//! only when stderr is a terminal.
+//! line on stderr naming the parameter, nothing on stdout; that includes a run estimated above
+//! `--max-events`. A progress bar is drawn on stderr only when stderr is a terminal.
 
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -67,7 +67,16 @@ pub struct McArgs {
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from ξ* and h].
     #[arg(long, allow_negative_numbers = true)]
     pub hist_max: Option<f64>,
+    /// Refuse a run (or shard) estimated above this many events, > 0 (1e12: about 14 core-hours;
+    /// inf for no limit).
+    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true)]
+    pub max_events: f64,
 }
+
+/// The default of `--max-events`: 10¹² events, about 14 core-hours at 2×10⁷ a second. A run
+/// costs ∝ particles · s_max · (1/h + ξ*) ([`Spec::events`]); without a limit a typo such as
+/// `--h 1e-10` would run silently for years when stderr is not a terminal.
+const MAX_EVENTS: f64 = 1e12;
 
 /// Subcommands of `hcs mc`.
 #[derive(Debug, Clone, Subcommand)]
@@ -155,8 +164,24 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
             config.blocks()
         )));
     }
-    let control = Control::new();
     let total = config.shard_particles(shard);
+    if args.max_events.is_nan() || args.max_events <= 0.0 {
+        return Err(bad(format!(
+            "--max-events must be > 0 (inf for no limit), got {}",
+            args.max_events
+        )));
+    }
+    let events = spec.events() * total as f64 / spec.particles as f64;
+    if events > args.max_events {
+        return Err(bad(format!(
+            "--max-events: this run is estimated at {events:.1e} events (~{:.1e} core-hours), \
+             above --max-events {:e}; lower --particles or --s-max, raise --h, split it with \
+             --shard, or raise --max-events",
+            events / 2e7 / 3600.0,
+            args.max_events
+        )));
+    }
+    let control = Control::new();
     let tally = with_progress(&control, total, || simulate(&config, shard, &control)).map_err(
         |Cancelled| McError {
             code: 130,
