@@ -141,6 +141,8 @@ fn overflow_check(
 ) -> Result<(), UsageError> {
     let h = st.h;
     let half = 0.5 * (1.0 + resolved.collision.alpha0);
+    // m0/m is derivable for 0 < h < (1+α0)/2, and `Resolved` leaves it out only where it is
+    // not finite.
     let overflow = if h > 0.0 && h < half && resolved.mass_ratio.is_none() {
         Some("m0/m = (1+α0)/(2h) − 1")
     } else if energy_ratio.is_some_and(|e| !e.is_finite()) {
