@@ -478,20 +478,29 @@ fn extreme_run_length_and_histogram_stay_finite() {
     }
 }
 
+/// The `n` shards of the `SMALL` run written to part-i.json in a fresh temporary directory
+/// (named by `tag`): the directory and the files' paths.
+fn shard_files(tag: &str, n: usize) -> (std::path::PathBuf, Vec<String>) {
+    let dir = std::env::temp_dir().join(format!("hcs-mc-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let files = (0..n)
+        .map(|i| {
+            let shard = format!("{i}/{n}");
+            let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", &shard]).collect();
+            let path = dir.join(format!("part-{i}.json"));
+            std::fs::write(&path, mc(&parse(&args).expect("parses")).expect("runs"))
+                .expect("write");
+            path.display().to_string()
+        })
+        .collect();
+    (dir, files)
+}
+
 /// A merge that lacks shards still prints the object (`"complete": false`, exit code 0) but
 /// warns on stderr which shards are missing; a complete merge is silent.
 #[test]
 fn partial_merge_warns_naming_the_missing_shards() {
-    let dir = std::env::temp_dir().join(format!("hcs-mc-partial-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let mut files = Vec::new();
-    for i in 0..3 {
-        let shard = format!("{i}/3");
-        let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", &shard]).collect();
-        let path = dir.join(format!("part-{i}.json"));
-        std::fs::write(&path, mc(&parse(&args).expect("parses")).expect("runs")).expect("write");
-        files.push(path.display().to_string());
-    }
+    let (dir, files) = shard_files("partial", 3);
     let merge = |parts: &[&String]| {
         let out = common::hcs(
             &[
@@ -518,6 +527,23 @@ fn partial_merge_warns_naming_the_missing_shards() {
     let (complete, stderr) = merge(&[&files[2], &files[0], &files[1]]);
     assert_eq!(complete, true);
     assert!(stderr.is_empty(), "{stderr}");
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+/// Merge refuses a part whose sums give non-finite estimates (edited by hand: a block's φ sum
+/// of 1e308 squared overflows), naming the file, rather than printing null.
+#[test]
+fn merge_refuses_a_part_with_non_finite_estimates() {
+    let (dir, files) = shard_files("edited", 2);
+    let text = std::fs::read_to_string(&files[1]).expect("read");
+    let mut v: Value = serde_json::from_str(&text).expect("json");
+    v["tally"]["blocks"][0]["phi"][3] = Value::from(1e308);
+    std::fs::write(&files[1], v.to_string()).expect("write");
+    let stderr = common::usage_error(&["mc", "merge", &files[0], &files[1]]);
+    assert!(
+        stderr.contains("part-1.json") && stderr.contains("non-finite"),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 

@@ -206,6 +206,12 @@ fn merge(files: &[PathBuf]) -> Result<String, McError> {
         if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
             return Err(bad(format!("files: {name}: invalid config")));
         }
+        if tally.summary().is_some_and(|s| !s.is_finite()) {
+            return Err(bad(format!(
+                "files: {name}: its sums give non-finite estimates, which no run writes \
+                 (an edited or corrupt part?)"
+            )));
+        }
         parts.push(tally);
         shards.push(out.shard.and_then(|s| s.parse::<Shard>().ok()));
     }

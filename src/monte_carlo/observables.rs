@@ -265,6 +265,40 @@ pub struct Summary {
 }
 
 impl Summary {
+    /// Whether every estimate is finite (D* and its error where present). A run's always are,
+    /// within the parameters' ranges; a part edited by hand may not be.
+    pub fn is_finite(&self) -> bool {
+        let scalars = [
+            self.phi_mean,
+            self.phi_mean_err,
+            self.phi_width,
+            self.phi_width_err,
+            self.collision_rate,
+            self.collision_rate_err,
+            self.s_relax,
+            self.hist_bin_width,
+            self.hist_overflow,
+        ];
+        let series = [
+            &self.s,
+            &self.phi,
+            &self.phi_err,
+            &self.lag,
+            &self.vacf,
+            &self.vacf_err,
+            &self.msd,
+            &self.msd_err,
+            &self.hist_density,
+            &self.hist_density_err,
+        ];
+        scalars
+            .iter()
+            .chain(self.d_star.iter())
+            .chain(self.d_star_err.iter())
+            .chain(series.into_iter().flatten())
+            .all(|x| x.is_finite())
+    }
+
     /// The estimates over `blocks` (at least two, all of the same shape) on `layout`.
     ///
     /// # Panics
