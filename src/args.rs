@@ -71,16 +71,8 @@ impl std::fmt::Display for UsageError {
 /// A [`ParamError`] in the words of the command line (flags with their dashes).
 pub fn describe(e: &ParamError) -> String {
     match e {
-        ParamError::OutOfRange {
-            name,
-            allowed,
-            value,
-        } => format!("--{name} must be {allowed}, got {}", show(*value)),
-        ParamError::CountOutOfRange {
-            name,
-            allowed,
-            value,
-        } => format!("--{name} must be {allowed}, got {value}"),
+        // "{name} must be {allowed}, got {value}", the model's own words.
+        ParamError::OutOfRange { .. } | ParamError::CountOutOfRange { .. } => format!("--{e}"),
         ParamError::Overdetermined { a, b } => {
             format!("--{a} and --{b} both determine the same quantity: give only one")
         }
