@@ -115,6 +115,18 @@
 //! - a shorter chain from collision to verdict (the budget scaled before the majorant's
 //!   reciprocal, g = (c_w − c1) + c_w(e^{aτ} − 1), c0′ = (c0 − hg) + |g|(hω)): 15 more
 //!   instructions, −4 % to +10 % in alternated runs, not clearly faster.
+//! - the pair in lockstep in the two lanes of SSE2 (the `wide` crate), both lanes'
+//!   xoroshiro128++ and the ziggurats' fast paths vectorized, every event branch-free: 469
+//!   instead of 505 instructions and 0.52 instead of 0.80 mispredicted branches per collision
+//!   (1.5 events a collision, each doing a candidate's, a collision's and a window end's work
+//!   in both lanes), but 4–9 % fewer collisions per CPU-second in 40 alternated runs on an idle
+//!   machine, before the ziggurats' slow paths were even written;
+//! - windows sized to the impurity, B² = |c_w|²(1 + x) with x = clamp(ε/|c_w|², 1/16, 1)
+//!   and aT = x(2 − x)/4 ≤ ln(1 + x)/2, so that a slow impurity's window is long (with a
+//!   degree-11 e^x − 1 on [0, 1/4]): the impurities of these runs are not slow (|c0|² ≈ φ ≈
+//!   0.2–2), so the window ends stayed and the instructions rose from 505 to 527. Counting a
+//!   window end as a fifth of a candidate, the growth 1 + 1/32 costs 1.2 % more events than
+//!   the best one (about 1 + 1/16) at |c0|² = 2.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
