@@ -87,7 +87,8 @@ impl std::str::FromStr for Size {
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct DashArgs {
     /// Colour theme: default, light, high-contrast, monochrome, or a user theme in
-    /// <config dir>/themes/NAME.toml.
+    /// CONFIG_DIR/themes/NAME.toml (CONFIG_DIR: $XDG_CONFIG_HOME/hcs if set, else the
+    /// platform's, ~/.config/hcs on Linux).
     #[arg(long, value_name = "NAME")]
     pub theme: Option<String>,
     /// Chart markers; ascii (pure 7-bit) is chosen automatically when the locale is not UTF-8
@@ -103,7 +104,7 @@ pub struct DashArgs {
     /// Do not save the settings on exit.
     #[arg(long)]
     pub no_save: bool,
-    /// Settings file to read and write instead of <config dir>/config.toml.
+    /// Settings file to read and write instead of CONFIG_DIR/config.toml.
     #[arg(long, value_name = "PATH")]
     pub config: Option<PathBuf>,
 }
