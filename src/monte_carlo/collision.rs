@@ -42,8 +42,8 @@
 //! The acceptance rate is ⟨|g|⟩/√S: 0.92 for |c0| → 0 (where |g| = ρ), 0.92 at |c0| = 1,
 //! 0.96 at |c0| = 3 and → 1 as |c0| → ∞. The triangle bound |g| ≤ B + ρ, with marks from f and
 //! the speed-weighted ρ f, accepts ⟨|g|⟩/(B + ⟨c⟩): 0.68 at |c0| = 1 (1.1–1.4 candidates per
-//! collision in the runs measured before this majorant; now 1.066 at ξ* = 1.5 and at ξ* = 0,
-//! 1.087 at ξ* = 1, h = 0.01).
+//! collision in the runs measured before this majorant; now 1.075 at ξ* = 1.5, 1.066 at
+//! ξ* = 0 and 1.090 at ξ* = 1, h = 0.01).
 //!
 //! The mixture's choice U < 1/(2S) and the threshold share one uniform: given the choice,
 //! 2S·U (chosen) or (2S·U − 1)/(2S − 1) (not chosen) is again uniform on [0, 1) (to rounding,
@@ -52,7 +52,14 @@
 //! the threshold's resolution is 2 × 2⁻⁵³ per candidate, as with two fresh uniforms.
 //!
 //! A window ends at a collision (c0 jumps, B is recomputed), at a grid time, or after
-//! T = ln(1 + 1/32)/a, so B exceeds |c0| by at most a factor 1 + 1/32.
+//! T = ln(1 + 1/22)/a, so B exceeds |c0| by at most a factor 1 + 1/22. A longer window means
+//! fewer window ends, a larger B more candidates; what decides is that the test for a window's
+//! end waits for the majorant of the new velocity, so its mispredictions are the costly kind.
+//! Going from 1 + 1/32 to 1 + 1/22 (where the degree-7 [`expm1_small`] still truncates
+//! below a fifth of an ulp) cut the window ends by 30 % and the mispredicted branches per
+//! collision from 0.80 to 0.70 (0.95 to 0.81 at ξ* = 1) for 0.8 % more candidates: 1.5–4 %
+//! more collisions per CPU-second in the top quartile of 30 alternated runs at ξ* = 1.5 and
+//! 1, against ±1.5 % at ξ* = 0, where windows are unbounded and nothing changed.
 //!
 //! Candidate times use one Exp(1) budget E: the next candidate is E/M after the present time;
 //! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
@@ -80,8 +87,8 @@
 //!
 //! # Cost
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
-//! 1.07 candidates, 505 instructions and 0.8 mispredicted branches per collision (the disc's
-//! rejection 0.33, window and grid ends 0.13, the verdict 0.07, the ziggurats' slow paths 0.1).
+//! 1.075 candidates, 503 instructions and 0.70 mispredicted branches per collision (the disc's
+//! rejection 0.32, window and grid ends 0.08, the verdict 0.08, the ziggurats' tests 0.15).
 //! Of the instructions, 37 % make the random numbers (6.4 variates a collision: xoroshiro128++
 //! and rand_distr's ziggurats), 27 % are register copies and spills (two impurities' states
 //! in the sixteen registers of SSE2, the portable x86-64 baseline: no AVX's three-operand
@@ -118,26 +125,27 @@
 //! - the pair in lockstep in the two lanes of SSE2 (the `wide` crate), both lanes'
 //!   xoroshiro128++ and the ziggurats' fast paths vectorized, every event branch-free: 469
 //!   instead of 505 instructions and 0.52 instead of 0.80 mispredicted branches per collision
+//!   (windows of growth 1 + 1/32 then)
 //!   (1.5 events a collision, each doing a candidate's, a collision's and a window end's work
 //!   in both lanes), but 4–9 % fewer collisions per CPU-second in 40 alternated runs on an idle
 //!   machine, before the ziggurats' slow paths were even written;
 //! - windows sized to the impurity, B² = |c_w|²(1 + x) with x = clamp(ε/|c_w|², 1/16, 1)
 //!   and aT = x(2 − x)/4 ≤ ln(1 + x)/2, so that a slow impurity's window is long (with a
 //!   degree-11 e^x − 1 on [0, 1/4]): the impurities of these runs are not slow (|c0|² ≈ φ ≈
-//!   0.2–2), so the window ends stayed and the instructions rose from 505 to 527. Counting a
-//!   window end as a fifth of a candidate, the growth 1 + 1/32 costs 1.2 % more events than
-//!   the best one (about 1 + 1/16) at |c0|² = 2.
+//!   0.2–2), so the window ends stayed and the instructions rose from 505 to 527 (growth
+//!   1 + 1/32 then); a degree-8 exponential with the growth 1 + 1/16 was no better than
+//!   1 + 1/22.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
 
-/// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/32).
-pub const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 32.0;
+/// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/22).
+pub const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 22.0;
 
-/// e^x − 1 for 0 ≤ x ≤ ln(1 + 1/32) (a free flight never exceeds a window, so aτ is in this
+/// e^x − 1 for 0 ≤ x ≤ ln(1 + 1/22) (a free flight never exceeds a window, so aτ is in this
 /// range): x·p(x) with p the degree-7 Taylor polynomial of (e^x − 1)/x, evaluated by Estrin's
 /// scheme (a short dependency chain: this sits on the critical path of every candidate).
 ///
-/// Truncation error ≤ x⁸/9! ≤ 2.3e-18 relative to (e^x − 1)/x ≥ 1, a fiftieth of an ulp; with
+/// Truncation error ≤ x⁸/9! ≤ 4.2e-17 relative to (e^x − 1)/x ≥ 1, a fifth of an ulp; with
 /// the rounding the result is within 2 ulp of e^x − 1 (tested against `f64::exp_m1` over the
 /// range). Written by hand because libm's exp and expm1 took a fifth of the run time (perf) and no
 /// crate offers a range-restricted exponential.
@@ -167,16 +175,16 @@ pub struct Dynamics {
     h: f64,
     /// a = ξ*/2: the growth rate of c0 between collisions.
     a: f64,
-    /// Longest window over which |c0| grows by at most [`WINDOW_GROWTH`]: ln(1 + 1/32)/a (∞ at a = 0).
+    /// Longest window over which |c0| grows by at most [`WINDOW_GROWTH`]: ln(1 + 1/22)/a (∞ at a = 0).
     window: f64,
-    /// The speed bound's growth factor over one window: 1 + 1/32 (1 at ξ* = 0).
+    /// The speed bound's growth factor over one window: 1 + 1/22 (1 at ξ* = 0).
     bound_growth: f64,
     /// 8h⟨c⟩/3: the inverse of the collision rate per unit s and per unit |g| (module docs).
     inv_rate_per_speed: f64,
 }
 
 /// The majorant of one window (module docs), from the window's start velocity c_w: with
-/// B = |c_w|(1 + 1/32) and S = B² + 1, the marks' bound is m(ρ) = (B² + S + ρ²)/(2√S) and the
+/// B = |c_w|(1 + 1/22) and S = B² + 1, the marks' bound is m(ρ) = (B² + S + ρ²)/(2√S) and the
 /// candidate rate M = (3/(8h⟨c⟩))√S.
 #[derive(Debug, Clone, Copy)]
 struct Majorant {
@@ -293,7 +301,7 @@ impl Dynamics {
     pub fn new(xi: f64, h: f64) -> Self {
         let a = 0.5 * xi;
         let (window, bound_growth) = if a > 0.0 {
-            // Shortened by 4 ulp so that e^{aT} < 1 + 1/32 also after rounding.
+            // Shortened by 4 ulp so that e^{aT} < 1 + 1/22 also after rounding.
             (
                 WINDOW_GROWTH.ln() / a * (1.0 - 4.0 * f64::EPSILON),
                 WINDOW_GROWTH,

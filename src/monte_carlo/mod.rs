@@ -171,7 +171,7 @@ impl Spec {
     /// windows and grid times): particles · s_max · (rate + windows + 1). The candidate rate per
     /// unit s is at most 3(1 + φ)^½/(8h⟨c⟩) (ν(c0)/ν_c = 3⟨|c0 − c1|⟩/(8h⟨c⟩) ≤ 3(|c0|² +
     /// 1)^½/(8h⟨c⟩), module docs), taken at ⟨c0²⟩ = φ = max(φ_s, φ0) with the maximum-entropy
-    /// φ_s; a window lasts ln(1 + 1/32)/(ξ*/2) ([`collision`]); the grid has about one time per
+    /// φ_s; a window lasts ln(1 + 1/22)/(ξ*/2) ([`collision`]); the grid has about one time per
     /// unit s. +∞ outside the model's domain.
     pub fn events(&self) -> f64 {
         let Ok(params) = Params::new(self.xi, self.h) else {
