@@ -16,8 +16,11 @@ leaving a radial integral done by mpmath.quad. The moments of the Maxwellian (n1
 gamma*'(0) = 3/10, B(0) = 20/9) are checked numerically from that integral (gamma*(0) = 1 and the
 slope at small phi), which validates the quadrature.
 
+It also holds cos and sin of 2 pi k/256, k = 0..255, the azimuth table of the random unit
+vectors (src/monte_carlo/bath.rs), from mpmath's cospi and sinpi (exact at multiples of pi/2).
+
 Accuracy: every value is computed at dps = 50 and again at dps = 70; the script asserts that the
-two agree to 1e-40, so all 30 written digits are correct.
+two agree to 1e-40 (relative, absolute for the azimuths), so all 30 written digits are correct.
 """
 import mpmath as mp
 
@@ -88,6 +91,9 @@ def table(dps):
     for xi in (1.5,):
         rows.append(("phi_0s", xi, phi_0s(xi)))
     rows.append(("mean_speed", None, mean_speed()))
+    for k in range(256):
+        rows.append(("azimuth_cos", k, mp.cospi(mp.mpf(k) / 128)))
+        rows.append(("azimuth_sin", k, mp.sinpi(mp.mpf(k) / 128)))
     return rows
 
 
@@ -97,16 +103,18 @@ def main():
     cases = []
     for (q, xi, v), (_, _, w) in zip(lo, hi):
         mp.mp.dps = 70
-        assert abs(v - w) <= mp.mpf("1e-40") * abs(w), (q, xi, v, w)
+        azimuth = q.startswith("azimuth")
+        assert abs(v - w) <= mp.mpf("1e-40") * (1 if azimuth else abs(w)), (q, xi, v, w)
         case = {"quantity": q, "value": refcommon.s(w)}
         if xi is not None:
-            case["xi"] = xi
+            case["k" if azimuth else "xi"] = xi
         cases.append(case)
     refcommon.write_table(
         "monte_carlo",
         "h -> 0 limits the Monte Carlo must approach (Maxwellian bath, <c^2> = 1): "
         "phi_s/h in the normal phase (3.12), phi_s/sqrt(h) at xi* = 1 (n7), phi_0s with "
-        "gamma*(phi_0s) = xi* in the ordered phase (3.10); and the bath's mean speed <c>.",
+        "gamma*(phi_0s) = xi* in the ordered phase (3.10); the bath's mean speed <c>; and "
+        "cos, sin of 2 pi k/256 (the azimuths of the random unit vectors).",
         cases,
         50,
     )

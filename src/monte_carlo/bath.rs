@@ -73,28 +73,32 @@ impl Stream {
         [s * self.normal(), s * self.normal(), s * self.normal()]
     }
 
-    /// A uniform point (x, y) of the open unit disc and s = x² + y² ∈ (0, 1), by rejection
-    /// from the square [−1, 1)² (Marsaglia 1972; accepts π/4 of the pairs, 2.55 uniforms on
-    /// average). s is uniform on (0, 1) and independent of the angle, which is uniform.
-    #[inline(always)]
-    fn disc(&mut self) -> (f64, f64, f64) {
-        loop {
-            let (x, y) = (self.symmetric(), self.symmetric());
-            let s = x * x + y * y;
-            if s < 1.0 && s > 0.0 {
-                return (x, y, s);
-            }
-        }
-    }
-
-    /// A uniform random unit vector: (2x√(1−s), 2y√(1−s), 1 − 2s) from a `disc`
-    /// point (Marsaglia 1972: 1 − 2s is uniform on (−1, 1), Archimedes' theorem, and the
-    /// azimuth is uniform and independent). Its length is 1 within a few ulp.
+    /// A uniform random unit vector ω = (r cos θ, r sin θ, z), r = (1 − z²)^½, with z uniform
+    /// on [−1, 1) (Archimedes' theorem: the height of a uniform point of the sphere is
+    /// uniform) and θ uniform on [0, 2π) and independent.
+    ///
+    /// θ = 2π(k + f)/256 with k the top 8 bits of one output and f ∈ [0, 1) its next 53, so
+    /// (cos θ, sin θ) is the table's (cos, sin)(2πk/256) ([`AZIMUTHS`]) turned by δ = 2πf/256
+    /// ≤ π/128, whose sine and cosine are Taylor polynomials to δ⁷ and δ⁶ (truncation ≤ δ⁹/9!
+    /// = 9e-21 and δ⁸/8! = 3e-18). The length of ω is 1 within a few ulp.
+    ///
+    /// No rejection, so no branch: Marsaglia's disc (1972), which this replaced, rejects 21 %
+    /// of its pairs, and its loop was 0.32 of the 0.70 mispredicted branches per collision.
+    /// Measured (`hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2`, callgrind): 0.41 instead of
+    /// 0.70 mispredicted branches per collision and 503 instructions either way; 3–14 % more
+    /// collisions per CPU-second in the top quartile of 40 alternated runs (1–4 % in another 40).
     #[inline(always)]
     pub fn direction(&mut self) -> [f64; 3] {
-        let (x, y, s) = self.disc();
-        let k = 2.0 * (1.0 - s).sqrt();
-        [k * x, k * y, 1.0 - 2.0 * s]
+        const STEP: f64 = std::f64::consts::PI / 128.0;
+        let bits = self.0.next_u64();
+        let [c, s] = AZIMUTHS[(bits >> 56) as usize];
+        let d = ((bits << 8) >> 11) as f64 * (STEP / (1u64 << 53) as f64);
+        let d2 = d * d;
+        let sin_d = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 - d2 * (1.0 / 5_040.0))));
+        let cos_d = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+        let z = self.symmetric();
+        let r = ((1.0 - z) * (1.0 + z)).sqrt();
+        [r * (c * cos_d - s * sin_d), r * (s * cos_d + c * sin_d), z]
     }
 
     /// A bath velocity c and ρ² = |c|²: from f (⟨c²⟩ = 1) when `weighted` is false, from the
@@ -128,6 +132,52 @@ impl Stream {
             }
         }
     }
+}
+
+/// (cos θ_k, sin θ_k) at θ_k = 2πk/256, k = 0, …, 255: the azimuths of [`Stream::direction`],
+/// each within 1 ulp of the exact values (tested against the mpmath table
+/// `monte_carlo.json`). Evaluated by the compiler, from the first octant by symmetry.
+static AZIMUTHS: [[f64; 2]; 256] = azimuths();
+
+const fn azimuths() -> [[f64; 2]; 256] {
+    const STEP: f64 = std::f64::consts::PI / 128.0;
+    let mut table = [[0.0; 2]; 256];
+    let mut k = 0;
+    while k < 256 {
+        // θ_k = (quadrant)·π/2 + jπ/128; for j > 32, cos and sin of jπ/128 are the sine and
+        // cosine of (64 − j)π/128 ≤ π/4.
+        let (quadrant, j) = (k / 64, k % 64);
+        let (c, s) = if j <= 32 {
+            cos_sin_octant(j as f64 * STEP)
+        } else {
+            let (c, s) = cos_sin_octant((64 - j) as f64 * STEP);
+            (s, c)
+        };
+        table[k] = match quadrant {
+            0 => [c, s],
+            1 => [-s, c],
+            2 => [-c, -s],
+            _ => [s, -c],
+        };
+        k += 1;
+    }
+    table
+}
+
+/// (cos x, sin x) for 0 ≤ x ≤ π/4: the Taylor series to x²⁶ and x²⁷ by Horner's rule
+/// (truncation ≤ (π/4)²⁸/28! = 1e-32).
+const fn cos_sin_octant(x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    let (mut c, mut s) = (0.0, 0.0);
+    let mut n = 13;
+    while n > 0 {
+        // cos x = 1 − x²/(1·2) (1 − x²/(3·4) (1 − …)), sin x/x = 1 − x²/(2·3) (1 − …).
+        let m = 2.0 * n as f64;
+        c = 1.0 - x2 / ((m - 1.0) * m) * c;
+        s = 1.0 - x2 / (m * (m + 1.0)) * s;
+        n -= 1;
+    }
+    (c, x * s)
 }
 
 /// 1.0 if `cond`, else 0.0: a coin flip's outcome as a factor, so that `x * flag(c)` is x or
@@ -203,6 +253,68 @@ mod tests {
         }
         let m = s1 / n;
         (m, ((s2 / n - m * m) / n).sqrt())
+    }
+
+    /// Every entry of the azimuth table within 1 ulp (|value| ε) of mpmath's cos and sin of
+    /// 2πk/256 (assets/reference/monte_carlo.json).
+    #[test]
+    fn azimuths_match_the_table() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/assets/reference/monte_carlo.json"
+        );
+        let table: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).expect(path)).expect(path);
+        let mut checked = 0;
+        for case in table["cases"].as_array().expect("cases") {
+            let column = match case["quantity"].as_str() {
+                Some("azimuth_cos") => 0,
+                Some("azimuth_sin") => 1,
+                _ => continue,
+            };
+            let k = case["k"].as_u64().expect("k") as usize;
+            let want: f64 = case["value"]
+                .as_str()
+                .expect("value")
+                .parse()
+                .expect("number");
+            let got = AZIMUTHS[k][column];
+            assert!(
+                (got - want).abs() <= want.abs() * f64::EPSILON,
+                "k = {k}, column {column}: {got:e} vs {want:e}"
+            );
+            checked += 1;
+        }
+        assert_eq!(checked, 512);
+    }
+
+    /// The height z and the azimuth θ of ω are uniform: Pearson's χ² over 1024 bins each,
+    /// finer than the table's 256 azimuths (a wrong turn within a table cell shows here),
+    /// below its mean plus 5 standard deviations, 1023 + 5·(2·1023)^½ = 1249.
+    #[test]
+    fn directions_are_uniform_in_height_and_azimuth() {
+        const BINS: usize = 1024;
+        let n = 1_000_000;
+        let mut rng = Stream::new(5, 6);
+        let (mut height, mut azimuth) = (vec![0u32; BINS], vec![0u32; BINS]);
+        let bin = |u: f64| ((u * BINS as f64) as usize).min(BINS - 1);
+        for _ in 0..n {
+            let [x, y, z] = rng.direction();
+            height[bin(0.5 * (z + 1.0))] += 1;
+            azimuth[bin(y.atan2(x).rem_euclid(std::f64::consts::TAU) / std::f64::consts::TAU)] += 1;
+        }
+        let expected = f64::from(n) / BINS as f64;
+        let chi2 = |counts: &[u32]| -> f64 {
+            counts
+                .iter()
+                .map(|&c| (f64::from(c) - expected).powi(2) / expected)
+                .sum()
+        };
+        let limit = (BINS - 1) as f64 + 5.0 * (2.0 * (BINS - 1) as f64).sqrt();
+        for (what, counts) in [("height", &height), ("azimuth", &azimuth)] {
+            let x2 = chi2(counts);
+            assert!(x2 < limit, "{what}: χ² = {x2} over {BINS} bins");
+        }
     }
 
     /// Unit length, ⟨ω⟩ = 0 and ⟨ω ωᵀ⟩ = I/3 within 5 standard errors.

@@ -87,12 +87,12 @@
 //!
 //! # Cost
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
-//! 1.075 candidates, 503 instructions and 0.70 mispredicted branches per collision (the disc's
-//! rejection 0.32, window and grid ends 0.08, the verdict 0.08, the ziggurats' tests 0.15).
-//! Of the instructions, 37 % make the random numbers (6.4 variates a collision: xoroshiro128++
-//! and rand_distr's ziggurats), 27 % are register copies and spills (two impurities' states
-//! in the sixteen registers of SSE2, the portable x86-64 baseline: no AVX's three-operand
-//! forms, no FMA), the rest is the arithmetic above. Tried and dropped, measured the same way
+//! 1.075 candidates, 503 instructions and 0.41 mispredicted branches per collision (the
+//! ziggurats' tests 0.16, window ends 0.08, the verdict 0.08, grid ends 0.02).
+//! Of the instructions, 37 % make the random numbers (6.5 variates and a direction a
+//! collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are register copies and spills
+//! (two impurities' states in the sixteen registers of SSE2, the portable x86-64 baseline: no
+//! AVX's three-operand forms, no FMA), the rest is the arithmetic above. Tried and dropped, measured the same way
 //! and by alternated runs of `benches/monte_carlo.rs`:
 //! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
 //!   partner's interval): one variate less, but a division on the chain from verdict to new
