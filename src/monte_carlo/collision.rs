@@ -129,6 +129,9 @@
 //!   (1.5 events a collision, each doing a candidate's, a collision's and a window end's work
 //!   in both lanes), but 4–9 % fewer collisions per CPU-second in 40 alternated runs on an idle
 //!   machine, before the ziggurats' slow paths were even written;
+//! - the verdict as a factor, not a branch (a null candidate restarts the window from the
+//!   flown velocity, and the collision's jump is scaled by 0 or 1): 0.10 fewer mispredicted
+//!   branches (0.31), 38 more instructions per collision, 0–6 % slower;
 //! - windows sized to the impurity, B² = |c_w|²(1 + x) with x = clamp(ε/|c_w|², 1/16, 1)
 //!   and aT = x(2 − x)/4 ≤ ln(1 + x)/2, so that a slow impurity's window is long (with a
 //!   degree-11 e^x − 1 on [0, 1/4]): the impurities of these runs are not slow (|c0|² ≈ φ ≈
