@@ -132,6 +132,9 @@
 //! - the verdict as a factor, not a branch (a null candidate restarts the window from the
 //!   flown velocity, and the collision's jump is scaled by 0 or 1): 0.10 fewer mispredicted
 //!   branches (0.31), 38 more instructions per collision, 0–6 % slower;
+//! - the threshold's division by 2S − 1 moved to the other side of the verdict (one division
+//!   less per window, 11 fewer instructions per collision, but a multiplication after the
+//!   square roots, on the chain to the verdict): 1–5 % slower in 40 alternated runs;
 //! - windows sized to the impurity, B² = |c_w|²(1 + x) with x = clamp(ε/|c_w|², 1/16, 1)
 //!   and aT = x(2 − x)/4 ≤ ln(1 + x)/2, so that a slow impurity's window is long (with a
 //!   degree-11 e^x − 1 on [0, 1/4]): the impurities of these runs are not slow (|c0|² ≈ φ ≈
