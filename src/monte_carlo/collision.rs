@@ -56,10 +56,13 @@
 //! fewer window ends, a larger B more candidates; what decides is that the test for a window's
 //! end waits for the majorant of the new velocity, so its mispredictions are the costly kind.
 //! Going from 1 + 1/32 to 1 + 1/22 (where the degree-7 [`expm1_small`] still truncates
-//! below a fifth of an ulp) cut the window ends by 30 % and the mispredicted branches per
-//! collision from 0.80 to 0.70 (0.95 to 0.81 at ξ* = 1) for 0.8 % more candidates: 1.5–4 %
-//! more collisions per CPU-second in the top quartile of 30 alternated runs at ξ* = 1.5 and
-//! 1, against ±1.5 % at ξ* = 0, where windows are unbounded and nothing changed.
+//! below a fifth of an ulp) cut the window ends from 0.061 to 0.016 per collision (0.077 to
+//! 0.021 at ξ* = 1: a window outlives its collisions with probability e^{−λT}, so a longer T
+//! counts twice) and the mispredicted branches from 0.80 to 0.70 (0.95 to 0.81), for 0.8 %
+//! more candidates: 1.5–4 % more collisions per CPU-second in the top quartile of 30
+//! alternated runs at ξ* = 1.5 and 1, against ±1.5 % at ξ* = 0, where windows are unbounded
+//! and nothing changed. The grid's 200 times are now most of the ends (0.06 and 0.10 per
+//! collision).
 //!
 //! Candidate times use one Exp(1) budget E: the next candidate is E/M after the present time;
 //! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
