@@ -91,7 +91,8 @@
 //! # Cost
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
 //! 1.075 candidates, 503 instructions and 0.41 mispredicted branches per collision (the
-//! ziggurats' tests 0.16, window ends 0.08, the verdict 0.08, grid ends 0.02).
+//! ziggurats' tests 0.16, the test for the end of a window or grid step 0.08, the verdict
+//! 0.08, which of the two ends 0.02).
 //! Of the instructions, 37 % make the random numbers (6.5 variates and a direction a
 //! collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are register copies and spills
 //! (two impurities' states in the sixteen registers of SSE2, the portable x86-64 baseline: no
