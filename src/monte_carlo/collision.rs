@@ -57,8 +57,8 @@
 //! end waits for the majorant of the new velocity, so its mispredictions are the costly kind.
 //! Going from 1 + 1/32 to 1 + 1/22 (where the degree-7 [`expm1_small`] still truncates
 //! below a fifth of an ulp) cut the window ends from 0.061 to 0.016 per collision (0.077 to
-//! 0.021 at ξ* = 1: a window outlives its collisions with probability e^{−λT}, so a longer T
-//! counts twice) and the mispredicted branches from 0.80 to 0.70 (0.95 to 0.81), for 0.8 %
+//! 0.021 at ξ* = 1: a window outlives its collisions with probability e^{−λT}, which falls
+//! much faster than T grows) and the mispredicted branches from 0.80 to 0.70 (0.95 to 0.81), for 0.8 %
 //! more candidates: 1.5–4 % more collisions per CPU-second in the top quartile of 30
 //! alternated runs at ξ* = 1.5 and 1, against ±1.5 % at ξ* = 0, where windows are unbounded
 //! and nothing changed. The grid's 200 times are now most of the ends (0.06 and 0.10 per
@@ -96,8 +96,8 @@
 //! Of the instructions, 37 % make the random numbers (6.5 variates and a direction a
 //! collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are register copies and spills
 //! (two impurities' states in the sixteen registers of SSE2, the portable x86-64 baseline: no
-//! AVX's three-operand forms, no FMA), the rest is the arithmetic above. Tried and dropped, measured the same way
-//! and by alternated runs of `benches/monte_carlo.rs`:
+//! AVX's three-operand forms, no FMA), the rest is the arithmetic above. Tried and dropped,
+//! measured the same way and by alternated runs of `benches/monte_carlo.rs`:
 //! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
 //!   partner's interval): one variate less, but a division on the chain from verdict to new
 //!   velocity: 15 % slower;
@@ -125,14 +125,13 @@
 //!   mispredicted branches, 50 more instructions, no faster;
 //! - a shorter chain from collision to verdict (the budget scaled before the majorant's
 //!   reciprocal, g = (c_w − c1) + c_w(e^{aτ} − 1), c0′ = (c0 − hg) + |g|(hω)): 15 more
-//!   instructions, −4 % to +10 % in alternated runs, not clearly faster.
+//!   instructions, −4 % to +10 % in alternated runs, not clearly faster;
 //! - the pair in lockstep in the two lanes of SSE2 (the `wide` crate), both lanes'
-//!   xoroshiro128++ and the ziggurats' fast paths vectorized, every event branch-free: 469
-//!   instead of 505 instructions and 0.52 instead of 0.80 mispredicted branches per collision
-//!   (windows of growth 1 + 1/32 then)
-//!   (1.5 events a collision, each doing a candidate's, a collision's and a window end's work
-//!   in both lanes), but 4–9 % fewer collisions per CPU-second in 40 alternated runs on an idle
-//!   machine, before the ziggurats' slow paths were even written;
+//!   xoroshiro128++ and the ziggurats' fast paths vectorized, every event branch-free (each
+//!   doing a candidate's, a collision's and a window end's work in both lanes): 469 instead
+//!   of 505 instructions and 0.52 instead of 0.80 mispredicted branches per collision (with
+//!   the growth 1 + 1/32 then), but 4–9 % fewer collisions per CPU-second in 40 alternated
+//!   runs on an idle machine, before the ziggurats' slow paths were even written;
 //! - the verdict as a factor, not a branch (a null candidate restarts the window from the
 //!   flown velocity, and the collision's jump is scaled by 0 or 1): 0.10 fewer mispredicted
 //!   branches (0.31), 38 more instructions per collision, 0–6 % slower;
