@@ -78,7 +78,7 @@ impl Stream {
     /// uniform) and θ uniform on [0, 2π) and independent.
     ///
     /// θ = 2π(k + f)/256 with k the top 8 bits of one output and f ∈ [0, 1) its next 53, so
-    /// (cos θ, sin θ) is the table's (cos, sin)(2πk/256) ([`AZIMUTHS`]) turned by δ = 2πf/256
+    /// (cos θ, sin θ) is the table's (cos, sin)(2πk/256) (`AZIMUTHS`) turned by δ = 2πf/256
     /// ≤ π/128, whose sine and cosine are Taylor polynomials to δ⁷ and δ⁶ (truncation ≤ δ⁹/9!
     /// = 9e-21 and δ⁸/8! = 3e-18). The length of ω is 1 within a few ulp.
     ///
