@@ -252,6 +252,18 @@ fn parse(args: &[&str]) -> Result<McArgs, clap::Error> {
     Ok(a)
 }
 
+/// The message of `hcs mc ARGS`, which must be refused with exit code 2 and one line.
+fn refusal(args: &[&str]) -> String {
+    let err = mc(&parse(args).expect("parses")).unwrap_err();
+    assert_eq!(err.code, 2, "{args:?}");
+    assert!(
+        !err.message.is_empty() && !err.message.contains('\n'),
+        "{args:?}: {}",
+        err.message
+    );
+    err.message
+}
+
 const SMALL: [&str; 10] = [
     "--xi",
     "1.2",
@@ -351,14 +363,11 @@ fn cli_bad_input() {
             "max-events",
         ),
     ] {
-        let err = mc(&parse(&args).expect("parses")).unwrap_err();
-        assert_eq!(err.code, 2, "{args:?}");
+        let message = refusal(&args);
         assert!(
-            err.message.starts_with(&format!("--{name}")),
-            "{args:?}: {}",
-            err.message
+            message.starts_with(&format!("--{name}")),
+            "{args:?}: {message}"
         );
-        assert!(!err.message.contains('\n'));
     }
     // Missing or unparsable values are clap's usage errors, also exit code 2.
     for args in [vec!["--xi", "1"], vec!["--xi", "x", "--h", "0.1"]] {
@@ -439,10 +448,8 @@ fn cli_bad_input_messages() {
             "--hist-max must be a finite number in [1e-100, 1e100], got 1e308",
         ),
     ] {
-        let err = mc(&parse(&args).expect("parses")).unwrap_err();
-        assert_eq!(err.code, 2, "{args:?}");
-        assert_eq!(err.message.lines().count(), 1);
-        assert!(err.message.contains(says), "{args:?}: {}", err.message);
+        let message = refusal(&args);
+        assert!(message.contains(says), "{args:?}: {message}");
     }
 }
 
