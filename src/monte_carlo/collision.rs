@@ -15,9 +15,9 @@
 //!
 //! # The majorant and why it is a bound
 //! Over a window [s, s + T] without collision, c0(s + τ) = c0(s) e^{aτ}, a = ξ*/2 ≥ 0: the
-//! direction ĉ0 is fixed and |c0(s + τ)| ≤ B := |c0(s)| e^{aT}. Write ρ = |c1| and let R be
-//! the reflection c1 ↦ c1 − 2(c1·ĉ0)ĉ0, with g′ = c0 − Rc1 (at ĉ0 = 0, R is the identity).
-//! Since |g|² + |g′|² = 2(|c0|² + ρ²), for every τ in the window
+//! direction ĉ0 is fixed and |c0(s + τ)| ≤ B := |c0(s)| e^{aT}. Write ρ = |c1| and pair the
+//! partner c1 with its mirror image −c1, whose relative velocity is g′ = c0 + c1. By the
+//! parallelogram law |g|² + |g′|² = 2(|c0|² + ρ²), so for every τ in the window
 //!
 //! ```text
 //! (|g| + |g′|)/2 ≤ ((|g|² + |g′|²)/2)^½ = (|c0|² + ρ²)^½ ≤ (B² + ρ²)^½ ≤ (B² + ρ² + S)/(2√S) =: m(ρ)
@@ -28,16 +28,21 @@
 //! total below). The majorant has the marks' density r̄(c1) = (3/(8h⟨c⟩)) f(c1) m(ρ), of total
 //! M = (3/(8h⟨c⟩)) √S: a homogeneous Poisson process of candidates, with marks c1 from the
 //! mixture of f (weight 1 − 1/(2S)) and the ρ²-weighted Maxwellian ρ² f (weight 1/(2S);
-//! ⟨ρ²⟩ = 1). f and R commute, so R preserves the marks' law. A candidate at s + τ with
-//! threshold T = 2m(ρ) U, U uniform on [0, 1), is a collision with partner c1 if T < |g|,
-//! with partner Rc1 if |g| ≤ T < |g| + |g′| (≤ 2m by the chain above), and null otherwise.
-//! With q(c1) = f(c1) m(ρ)/√S the marks' law, a partner x arises from the mark x (the first
-//! branch) or from the mark Rx (the second, since g′ of the mark Rx is g(x)), so its density is
-//! q(x)|g(x)|/(2m) + q(Rx)|g(x)|/(2m) = f(x)|g(x)|/√S, as R is an involution that preserves f
-//! and ρ. At the candidate rate M this is (3/(8h⟨c⟩)) f(x)|g(x)|, the true collision rate of
-//! partner x: by the thinning theorem the accepted candidates are exactly the hard-sphere
-//! collisions. σ̂ is then drawn from its conditional density, so the joint density
-//! f(c1)Θ(g·σ̂)(g·σ̂) is sampled exactly.
+//! ⟨ρ²⟩ = 1), both even in c1. A candidate at s + τ with threshold T = 2m(ρ) U, U uniform
+//! on [0, 1), is a collision with partner c1 if T < |g|, with partner −c1 if
+//! |g| ≤ T < |g| + |g′| (≤ 2m by the chain above), and null otherwise. With
+//! q(c1) = f(c1) m(ρ)/√S the marks' law, a partner x arises from the mark x (the first branch)
+//! or from the mark −x (the second, since g′ of the mark −x is g(x)), so its density is
+//! q(x)|g(x)|/(2m) + q(−x)|g(x)|/(2m) = f(x)|g(x)|/√S, as f and ρ are even. At the candidate
+//! rate M this is (3/(8h⟨c⟩)) f(x)|g(x)|, the true collision rate of partner x: by the
+//! thinning theorem the accepted candidates are exactly the hard-sphere collisions. σ̂ is then
+//! drawn from its conditional density, so the joint density f(c1)Θ(g·σ̂)(g·σ̂) is sampled
+//! exactly.
+//!
+//! Any orthogonal involution that maps c0 to −c0 pairs the same way, with the same m(ρ).
+//! The mirror needs nothing of the window: the reflection in the plane normal to ĉ0, used
+//! before, needed c1·ĉ0 and a division by |c_w|² per window (503 → 487 instructions and
+//! 0.41 → 0.37 mispredicted branches per collision, the measurements of the Cost section).
 //!
 //! The acceptance rate is ⟨|g|⟩/√S: 0.92 for |c0| → 0 (where |g| = ρ), 0.92 at |c0| = 1,
 //! 0.96 at |c0| = 3 and → 1 as |c0| → ∞. The triangle bound |g| ≤ B + ρ, with marks from f and
@@ -90,14 +95,15 @@
 //!
 //! # Cost
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
-//! 1.075 candidates, 503 instructions and 0.41 mispredicted branches per collision (the
-//! ziggurats' tests 0.16, the test for the end of a window or grid step 0.08, the verdict
+//! 1.075 candidates, 487 instructions and 0.37 mispredicted branches per collision (the
+//! ziggurats' tests 0.15, the test for the end of a window or grid step 0.08, the verdict
 //! 0.08, which of the two ends 0.02).
-//! Of the instructions, 37 % make the random numbers (6.5 variates and a direction a
-//! collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are register copies and spills
-//! (two impurities' states in the sixteen registers of SSE2, the portable x86-64 baseline: no
-//! AVX's three-operand forms, no FMA), the rest is the arithmetic above. Tried and dropped,
-//! measured the same way and by alternated runs of `benches/monte_carlo.rs`:
+//! Of the instructions (counted at 503, before the mirror), 37 % make the random numbers (6.5
+//! variates and a direction a collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are
+//! register copies and spills (two impurities' states in the sixteen registers of SSE2, the
+//! portable x86-64 baseline: no AVX's three-operand forms, no FMA), the rest is the arithmetic
+//! above. Tried and dropped, measured the same way and by alternated runs of
+//! `benches/monte_carlo.rs`:
 //! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
 //!   partner's interval): one variate less, but a division on the chain from verdict to new
 //!   velocity: 15 % slower;
@@ -197,9 +203,6 @@ pub struct Dynamics {
 /// candidate rate M = (3/(8h⟨c⟩))√S.
 #[derive(Debug, Clone, Copy)]
 struct Majorant {
-    /// 2/|c_w|²: Rc1 = c1 − (2 c1·c_w/|c_w|²) c_w (R is the identity, `reflect` 0, for |c_w|²
-    /// below the normal range).
-    reflect: f64,
     /// 1/√S.
     inv_root: f64,
     /// 2S: the ρ²-weighted law is chosen when 2S·U < 1; 2S − 1 = B² + S.
@@ -211,39 +214,33 @@ struct Majorant {
 }
 
 impl Majorant {
-    /// One candidate's mark and verdict at the velocity `c0`, a multiple of the window's start
-    /// velocity `start`: `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a
-    /// null event.
+    /// One candidate's mark and verdict at the velocity `c0`: `Some((g, |g|))` with
+    /// g = c0 − partner for a collision, `None` for a null event.
     #[inline(always)]
-    fn trial(&self, start: [f64; 3], c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
+    fn trial(&self, c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
         // One uniform for the mixture's choice and the threshold (module docs).
         let u = rng.uniform() * self.two_s;
         let weighted = u < 1.0;
         let w = flag(weighted);
         let v = (u - (1.0 - w)) * (self.inv_rest + w * (1.0 - self.inv_rest));
         let (c1, rho2) = rng.partner(weighted);
-        // g = c0 − c1 and g′ = c0 − Rc1 = g + (2 c1·c_w/|c_w|²) c_w, the reflected partner's.
+        // g = c0 − c1 and g′ = c0 + c1, the mirrored partner −c1's.
         let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
-        let k = dot(c1, start) * self.reflect;
-        let g_reflected = [
-            g[0] + k * start[0],
-            g[1] + k * start[1],
-            g[2] + k * start[2],
-        ];
-        let (g2, g2_reflected) = (dot(g, g), dot(g_reflected, g_reflected));
+        let g_mirrored = [c0[0] + c1[0], c0[1] + c1[1], c0[2] + c1[2]];
+        let (g2, g2_mirrored) = (dot(g, g), dot(g_mirrored, g_mirrored));
         let threshold = v * (self.two_s - 1.0 + rho2) * self.inv_root;
-        let (len, len_reflected) = (g2.sqrt(), g2_reflected.sqrt());
-        if threshold < len + len_reflected {
-            // Which partner is a fair coin given the pair: a flag, not a branch. g + 1·k c_w is
-            // g′ to the bit, and one of the two terms of the length is exactly 0.
+        let (len, len_mirrored) = (g2.sqrt(), g2_mirrored.sqrt());
+        if threshold < len + len_mirrored {
+            // Which partner is a fair coin given the pair: a flag, not a branch. The partner
+            // is ±c1 exactly, and one of the two terms of the length is exactly 0.
             let r = flag(threshold >= len);
-            let k = r * k;
+            let sign = 1.0 - 2.0 * r;
             let g = [
-                g[0] + k * start[0],
-                g[1] + k * start[1],
-                g[2] + k * start[2],
+                c0[0] - sign * c1[0],
+                c0[1] - sign * c1[1],
+                c0[2] - sign * c1[2],
             ];
-            return Some((g, (1.0 - r) * len + r * len_reflected));
+            return Some((g, (1.0 - r) * len + r * len_mirrored));
         }
         None
     }
@@ -356,14 +353,6 @@ impl Dynamics {
         let inv_root = 1.0 / s.sqrt();
         let inv_rest = 1.0 / (2.0 * s - 1.0);
         Majorant {
-            // R is the identity where 2/|c_w|² overflows (|c_w|² < 2⁻¹⁰²², a subnormal φ0):
-            // an inf there would turn g′ into NaN. The pairing with the identity bounds |g| by
-            // m(ρ) to within |c_w| < 10⁻¹⁵⁴, far below rounding.
-            reflect: if start2 >= f64::MIN_POSITIVE {
-                2.0 / start2
-            } else {
-                0.0
-            },
             inv_root,
             two_s: 2.0 * s,
             inv_rest,
@@ -492,7 +481,7 @@ impl Dynamics {
         let e = self.growth(next);
         let scale = 1.0 + e;
         let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-        if let Some((g, len)) = leg.majorant.trial(start, c0, &mut imp.rng) {
+        if let Some((g, len)) = leg.majorant.trial(c0, &mut imp.rng) {
             if track {
                 self.track(&mut imp.r, start, e, next);
             }
@@ -601,7 +590,7 @@ mod tests {
             let n = 300_000;
             let mut accepted = Vec::new();
             for _ in 0..n {
-                if let Some((g, len)) = majorant.trial(c0, c0, &mut rng) {
+                if let Some((g, len)) = majorant.trial(c0, &mut rng) {
                     assert!((len - dot(g, g).sqrt()).abs() <= 1e-12 * (1.0 + len));
                     accepted.push(g);
                 }
