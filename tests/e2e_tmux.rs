@@ -177,8 +177,9 @@ fn keys_resize_quit_and_restore() {
     t.run(&["resize-window", "-t", "e2e", "-x", "50", "-y", "12"]);
     t.wait_for("terminal too small (need 60");
     t.run(&["resize-window", "-t", "e2e", "-x", "100", "-y", "30"]);
-    let s = t.wait_for("Parameters");
-    assert!(s.contains("Readouts") && !s.contains("too small"), "{s}");
+    // Readouts is drawn below Parameters: waiting for it does not catch a frame half drawn.
+    let s = t.wait_for("Readouts");
+    assert!(s.contains("Parameters") && !s.contains("too small"), "{s}");
     // Help overlay opens and Esc closes it without quitting.
     t.keys(&["?"]);
     t.wait_for("Keys (Esc");

@@ -14,64 +14,80 @@
 //! (so cos²θ is uniform) and the azimuth about ĝ is uniform.
 //!
 //! # The majorant and why it is a bound
-//! Over a window [s, s + T] without collision, c0(s + τ) = c0(s) e^{aτ}, a = ξ*/2 ≥ 0: the
-//! direction ĉ0 is fixed and |c0(s + τ)| ≤ B := |c0(s)| e^{aT}. Write ρ = |c1| and pair the
-//! partner c1 with its mirror image −c1, whose relative velocity is g′ = c0 + c1. By the
-//! parallelogram law |g|² + |g′|² = 2(|c0|² + ρ²), so for every τ in the window
+//! A window starts at a collision or at the start of a part (below), with the velocity c_w, and
+//! lasts until the next of either. Inside it c0(s_w + τ) = λ c_w with λ = e^{aτ} ≥ 1, a = ξ*/2
+//! ≥ 0: the direction ĉ0 is fixed and the speed grows. Write ρ = |c1| and pair the partner c1
+//! with its mirror image −c1, whose relative velocity is g′ = c0 + c1. By the parallelogram
+//! law |g|² + |g′|² = 2(|c0|² + ρ²), so at every τ of the window
 //!
 //! ```text
-//! (|g| + |g′|)/2 ≤ ((|g|² + |g′|²)/2)^½ = (|c0|² + ρ²)^½ ≤ (B² + ρ²)^½ ≤ (B² + ρ² + S)/(2√S) =: m(ρ)
+//! (|g| + |g′|)/2 ≤ ((|g|² + |g′|²)/2)^½ = (λ²|c_w|² + ρ²)^½ ≤ λ (|c_w|² + ρ²)^½ ≤ λ m(ρ),
+//! m(ρ) := (|c_w|² + ρ² + S)/(2√S)
 //! ```
 //!
-//! (the mean of two numbers is at most their quadratic mean; then √x ≤ (x + S)/(2√S), the
-//! arithmetic–geometric mean inequality, for any S > 0; S = B² + 1 = B² + ⟨ρ²⟩ minimises the
-//! total below). The majorant has the marks' density r̄(c1) = (3/(8h⟨c⟩)) f(c1) m(ρ), of total
-//! M = (3/(8h⟨c⟩)) √S: a homogeneous Poisson process of candidates, with marks c1 from the
+//! (the mean of two numbers is at most their quadratic mean; λ ≥ 1; then √x ≤ (x + S)/(2√S),
+//! the arithmetic–geometric mean inequality, for any S > 0; S = |c_w|² + 1 = |c_w|² + ⟨ρ²⟩
+//! minimises the total below). The majorant has at s_w + τ the marks' density
+//! λ (3/(8h⟨c⟩)) f(c1) m(ρ), of total λM with M = (3/(8h⟨c⟩)) √S; the marks c1 come from the
 //! mixture of f (weight 1 − 1/(2S)) and the ρ²-weighted Maxwellian ρ² f (weight 1/(2S);
-//! ⟨ρ²⟩ = 1), both even in c1. A candidate at s + τ with threshold T = 2m(ρ) U, U uniform
-//! on [0, 1), is a collision with partner c1 if T < |g|, with partner −c1 if
-//! |g| ≤ T < |g| + |g′| (≤ 2m by the chain above), and null otherwise. With
-//! q(c1) = f(c1) m(ρ)/√S the marks' law, a partner x arises from the mark x (the first branch)
-//! or from the mark −x (the second, since g′ of the mark −x is g(x)), so its density is
-//! q(x)|g(x)|/(2m) + q(−x)|g(x)|/(2m) = f(x)|g(x)|/√S, as f and ρ are even. At the candidate
-//! rate M this is (3/(8h⟨c⟩)) f(x)|g(x)|, the true collision rate of partner x: by the
-//! thinning theorem the accepted candidates are exactly the hard-sphere collisions. σ̂ is then
-//! drawn from its conditional density, so the joint density f(c1)Θ(g·σ̂)(g·σ̂) is sampled
-//! exactly.
+//! ⟨ρ²⟩ = 1), both even in c1. A candidate with threshold T = 2λ m(ρ) U, U uniform on [0, 1),
+//! is a collision with partner c1 if T < |g|, with partner −c1 if |g| ≤ T < |g| + |g′|
+//! (≤ 2λm by the chain above), and null otherwise. With q(c1) = f(c1) m(ρ)/√S the marks'
+//! law, a partner x arises from the mark x (the first branch) or from the mark −x (the second,
+//! since g′ of the mark −x is g(x)), so its density is q(x)|g(x)|/(2λm) + q(−x)|g(x)|/(2λm) =
+//! f(x)|g(x)|/(λ√S), as f and ρ are even. At the candidate rate λM this is
+//! (3/(8h⟨c⟩)) f(x)|g(x)|, the true collision rate of partner x: by the thinning theorem the
+//! accepted candidates are exactly the hard-sphere collisions. σ̂ is then drawn from its
+//! conditional density, so the joint density f(c1)Θ(g·σ̂)(g·σ̂) is sampled exactly.
 //!
-//! Any orthogonal involution that maps c0 to −c0 pairs the same way, with the same m(ρ).
-//! The mirror needs nothing of the window: the reflection in the plane normal to ĉ0, used
-//! before, needed c1·ĉ0 and a division by |c_w|² per window (503 → 487 instructions and
-//! 0.41 → 0.37 mispredicted branches per collision, the measurements of the Cost section).
+//! # The window's clock
+//! The candidates' rate λM = e^{aτ} M grows with the bound. On the window's clock
 //!
-//! The acceptance rate is ⟨|g|⟩/√S: 0.92 for |c0| → 0 (where |g| = ρ), 0.92 at |c0| = 1,
-//! 0.96 at |c0| = 3 and → 1 as |c0| → ∞. The triangle bound |g| ≤ B + ρ, with marks from f and
-//! the speed-weighted ρ f, accepts ⟨|g|⟩/(B + ⟨c⟩): 0.68 at |c0| = 1 (1.1–1.4 candidates per
-//! collision in the runs measured before this majorant; now 1.075 at ξ* = 1.5, 1.066 at
-//! ξ* = 0 and 1.090 at ξ* = 1, h = 0.01).
+//! ```text
+//! ψ = ∫₀^τ e^{au} du = (e^{aτ} − 1)/a   (ψ = τ at a = 0),   dψ = λ dτ,
+//! ```
+//!
+//! they are a homogeneous Poisson process of rate M (a time change), and all of the window is
+//! linear in ψ: λ = 1 + aψ, c0 = (1 + aψ) c_w, and the displacement ∫c0 ds = ψ c_w. So the loop
+//! needs no exponential: with one Exp(1) budget E the next candidate is at ψ + E/M. A window
+//! ends at a collision or at its part's end. After a collision at ψ (bound λ) the clock left in
+//! the part, `left`, is (left − ψ)/λ on the new window's clock, as ψ_old(τ_c + u) =
+//! ψ_old(τ_c) + λ ψ_new(u) for the collision's time τ_c. At a part's end E − M·(clock left) is
+//! again Exp(1) (memorylessness) and is carried into the next window. No time step, no bias.
+//!
+//! A stretch Δs between two grid times runs in n = ⌈aΔs⌉ equal parts, each of clock
+//! (e^{aΔs/n} − 1)/a (`f64::exp_m1`, once per run): λ ≤ e in any window, and the clock is
+//! finite for any ξ* and Δs (one part of (e^{aΔs} − 1)/a would overflow past aΔs ≈ 709). Parts
+//! end at most a + 1/Δs times per unit s, little beside the collisions' ≈ 1/h.
+//!
+//! A window lasts about one mean free time, so λ stays near 1 and the growing bound costs few
+//! null candidates: the acceptance at λ = 1 is ⟨|g|⟩/√S, 0.92 for |c0| → 0 (where |g| = ρ),
+//! 0.92 at |c0| = 1, 0.96 at |c0| = 3 and → 1 as |c0| → ∞, and the runs of the Cost section
+//! draw 1.055 candidates per collision at ξ* = 1.5, 1.094 at ξ* = 1 and 1.067 at ξ* = 0. The
+//! triangle bound |g| ≤ |c0| + ρ, with marks from f and the speed-weighted ρ f, accepts
+//! ⟨|g|⟩/(|c0| + ⟨c⟩): 0.68 at |c0| = 1 (1.1–1.4 candidates per collision in the runs
+//! measured before the pairing).
+//!
+//! Any orthogonal involution that maps c0 to −c0 pairs the same way, with the same m(ρ). The
+//! mirror needs nothing of the window: the reflection in the plane normal to ĉ0, used before,
+//! needed c1·ĉ0 and a division by |c_w|² per window (503 → 487 instructions and 0.41 → 0.37
+//! mispredicted branches per collision at ξ* = 1.5 when it was dropped).
+//!
+//! The growing bound replaced a fixed one, B = |c_w|(1 + 1/22) over windows of at most
+//! ln(1 + 1/22)/a, which needed e^{aτ} − 1 at every candidate (a hand-written degree-7
+//! polynomial, libm's exp_m1 having taken a fifth of the run time) and ended windows without a
+//! collision, the more the rarer collisions are: in the runs of the Cost section 493 → 451
+//! instructions and 0.38 → 0.34 mispredicted branches per collision at ξ* = 1.5, 512 → 476 at
+//! ξ* = 1, and 1306 → 478 at ξ* = 1.5, h = 0.5 (1.5 → 0.8 mispredicted branches); 13–23 % more
+//! collisions per CPU-second in `benches/monte_carlo.rs`. Capping the growth instead (ending a
+//! window at λ = 1 + 1/8, 1 + 1/4, 1 + 1/2 or 2) trades window ends for null candidates: more
+//! instructions per collision at every cap measured.
 //!
 //! The mixture's choice U < 1/(2S) and the threshold share one uniform: given the choice,
 //! 2S·U (chosen) or (2S·U − 1)/(2S − 1) (not chosen) is again uniform on [0, 1) (to rounding,
 //! without a branch: the choice is a coin flip a predictor cannot learn). The shared
 //! uniform loses log₂(2S) bits in the branch of probability 1/(2S), so the expected error of
 //! the threshold's resolution is 2 × 2⁻⁵³ per candidate, as with two fresh uniforms.
-//!
-//! A window ends at a collision (c0 jumps, B is recomputed), at a grid time, or after
-//! T = ln(1 + 1/22)/a, so B exceeds |c0| by at most a factor 1 + 1/22. A longer window means
-//! fewer window ends, a larger B more candidates; what decides is that the test for a window's
-//! end waits for the majorant of the new velocity, so its mispredictions are the costly kind.
-//! Going from 1 + 1/32 to 1 + 1/22 (where the degree-7 [`expm1_small`] still truncates
-//! below a fifth of an ulp) cut the window ends from 0.061 to 0.016 per collision (0.077 to
-//! 0.021 at ξ* = 1: a window outlives its collisions with probability e^{−λT}, which falls
-//! much faster than T grows) and the mispredicted branches from 0.80 to 0.70 (0.95 to 0.81), for 0.8 %
-//! more candidates: 1.5–4 % more collisions per CPU-second in the top quartile of 30
-//! alternated runs at ξ* = 1.5 and 1, against ±1.5 % at ξ* = 0, where windows are unbounded
-//! and nothing changed. The grid's 200 times are now most of the ends (0.06 and 0.10 per
-//! collision).
-//!
-//! Candidate times use one Exp(1) budget E: the next candidate is E/M after the present time;
-//! when that passes the window's end, E − M·(time left) is again Exp(1) (memorylessness) and is
-//! carried into the next window. No time step, no bias.
 //!
 //! # The collision
 //! c0′ = c0 − 2h (g·σ̂) σ̂ (the bath particle is not updated: the Lorentz limit). For σ̂ with the
@@ -94,16 +110,16 @@
 //! instructions: slower.
 //!
 //! # Cost
-//! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2` (one thread):
-//! 1.075 candidates, 487 instructions and 0.37 mispredicted branches per collision (the
-//! ziggurats' tests 0.15, the test for the end of a window or grid step 0.08, the verdict
-//! 0.08, which of the two ends 0.02).
+//! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2 --particles 200`
+//! (one thread; the whole run over its collisions): 1.055 candidates, 451 instructions and 0.34
+//! mispredicted branches per collision; 476 and 0.47 at `--xi 1 --phi0 0.1`, 467 and 0.43 at
+//! `--xi 0 --h 0.5 --s-max 2000 --phi0 0.1`.
 //! Of the instructions (counted at 503, before the mirror), 37 % make the random numbers (6.5
 //! variates and a direction a collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are
 //! register copies and spills (two impurities' states in the sixteen registers of SSE2, the
 //! portable x86-64 baseline: no AVX's three-operand forms, no FMA), the rest is the arithmetic
-//! above. Tried and dropped, measured the same way and by alternated runs of
-//! `benches/monte_carlo.rs`:
+//! above. Tried and dropped (most with the fixed bound of the previous section), measured the
+//! same way and by alternated runs of `benches/monte_carlo.rs`:
 //! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
 //!   partner's interval): one variate less, but a division on the chain from verdict to new
 //!   velocity: 15 % slower;
@@ -130,7 +146,7 @@
 //! - two disc points per attempt, the first inside chosen without a branch: 0.25 fewer
 //!   mispredicted branches, 50 more instructions, no faster;
 //! - a shorter chain from collision to verdict (the budget scaled before the majorant's
-//!   reciprocal, g = (c_w − c1) + c_w(e^{aτ} − 1), c0′ = (c0 − hg) + |g|(hω)): 15 more
+//!   reciprocal, g = (c_w − c1) + c_w(λ − 1), c0′ = (c0 − hg) + |g|(hω)): 15 more
 //!   instructions, −4 % to +10 % in alternated runs, not clearly faster;
 //! - the pair in lockstep in the two lanes of SSE2 (the `wide` crate), both lanes'
 //!   xoroshiro128++ and the ziggurats' fast paths vectorized, every event branch-free (each
@@ -143,46 +159,9 @@
 //!   branches (0.31), 38 more instructions per collision, 0–6 % slower;
 //! - the threshold's division by 2S − 1 moved to the other side of the verdict (one division
 //!   less per window, 11 fewer instructions per collision, but a multiplication after the
-//!   square roots, on the chain to the verdict): 1–5 % slower in 40 alternated runs;
-//! - windows sized to the impurity, B² = |c_w|²(1 + x) with x = clamp(ε/|c_w|², 1/16, 1)
-//!   and aT = x(2 − x)/4 ≤ ln(1 + x)/2, so that a slow impurity's window is long (with a
-//!   degree-11 e^x − 1 on [0, 1/4]): the impurities of these runs are not slow (|c0|² ≈ φ ≈
-//!   0.2–2), so the window ends stayed and the instructions rose from 505 to 527 (growth
-//!   1 + 1/32 then); a degree-8 exponential with the growth 1 + 1/16 was no better than
-//!   1 + 1/22.
+//!   square roots, on the chain to the verdict): 1–5 % slower in 40 alternated runs.
 
 use super::bath::{MEAN_SPEED, Stream, dot, flag};
-
-/// The growth of the majorant's speed bound over one window: B = |c0| (1 + 1/22).
-pub const WINDOW_GROWTH: f64 = 1.0 + 1.0 / 22.0;
-
-/// e^x − 1 for 0 ≤ x ≤ ln(1 + 1/22) (a free flight never exceeds a window, so aτ is in this
-/// range): x·p(x) with p the degree-7 Taylor polynomial of (e^x − 1)/x, evaluated by Estrin's
-/// scheme (a short dependency chain: this sits on the critical path of every candidate).
-///
-/// Truncation error ≤ x⁸/9! ≤ 4.2e-17 relative to (e^x − 1)/x ≥ 1, a fifth of an ulp; with
-/// the rounding the result is within 2 ulp of e^x − 1 (tested against `f64::exp_m1` over the
-/// range). Written by hand because libm's exp and expm1 took a fifth of the run time (perf) and no
-/// crate offers a range-restricted exponential.
-#[inline(always)]
-pub fn expm1_small(x: f64) -> f64 {
-    // c_k = 1/(k+1)!
-    const C: [f64; 8] = [
-        1.0,
-        0.5,
-        1.0 / 6.0,
-        1.0 / 24.0,
-        1.0 / 120.0,
-        1.0 / 720.0,
-        1.0 / 5_040.0,
-        1.0 / 40_320.0,
-    ];
-    let x2 = x * x;
-    let x4 = x2 * x2;
-    let q0 = (C[0] + C[1] * x) + (C[2] + C[3] * x) * x2;
-    let q1 = (C[4] + C[5] * x) + (C[6] + C[7] * x) * x2;
-    x * (q0 + x4 * q1)
-}
 
 /// The constants of the dynamics at (ξ*, h).
 #[derive(Debug, Clone, Copy)]
@@ -190,22 +169,18 @@ pub struct Dynamics {
     h: f64,
     /// a = ξ*/2: the growth rate of c0 between collisions.
     a: f64,
-    /// Longest window over which |c0| grows by at most [`WINDOW_GROWTH`]: ln(1 + 1/22)/a (∞ at a = 0).
-    window: f64,
-    /// The speed bound's growth factor over one window: 1 + 1/22 (1 at ξ* = 0).
-    bound_growth: f64,
     /// 8h⟨c⟩/3: the inverse of the collision rate per unit s and per unit |g| (module docs).
     inv_rate_per_speed: f64,
 }
 
 /// The majorant of one window (module docs), from the window's start velocity c_w: with
-/// B = |c_w|(1 + 1/22) and S = B² + 1, the marks' bound is m(ρ) = (B² + S + ρ²)/(2√S) and the
-/// candidate rate M = (3/(8h⟨c⟩))√S.
+/// S = |c_w|² + 1, the marks' bound is λ m(ρ), m(ρ) = (|c_w|² + S + ρ²)/(2√S), and the
+/// candidate rate per unit of the window's clock ψ is M = (3/(8h⟨c⟩))√S.
 #[derive(Debug, Clone, Copy)]
 struct Majorant {
     /// 1/√S.
     inv_root: f64,
-    /// 2S: the ρ²-weighted law is chosen when 2S·U < 1; 2S − 1 = B² + S.
+    /// 2S: the ρ²-weighted law is chosen when 2S·U < 1; 2S − 1 = |c_w|² + S.
     two_s: f64,
     /// 1/(2S − 1): the threshold's uniform from the shared one.
     inv_rest: f64,
@@ -214,10 +189,10 @@ struct Majorant {
 }
 
 impl Majorant {
-    /// One candidate's mark and verdict at the velocity `c0`: `Some((g, |g|))` with
-    /// g = c0 − partner for a collision, `None` for a null event.
+    /// One candidate's mark and verdict at the velocity `c0` = λ c_w, `growth` = λ ≥ 1:
+    /// `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a null event.
     #[inline(always)]
-    fn trial(&self, c0: [f64; 3], rng: &mut Stream) -> Option<([f64; 3], f64)> {
+    fn trial(&self, c0: [f64; 3], growth: f64, rng: &mut Stream) -> Option<([f64; 3], f64)> {
         // One uniform for the mixture's choice and the threshold (module docs).
         let u = rng.uniform() * self.two_s;
         let weighted = u < 1.0;
@@ -228,7 +203,7 @@ impl Majorant {
         let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
         let g_mirrored = [c0[0] + c1[0], c0[1] + c1[1], c0[2] + c1[2]];
         let (g2, g2_mirrored) = (dot(g, g), dot(g_mirrored, g_mirrored));
-        let threshold = v * (self.two_s - 1.0 + rho2) * self.inv_root;
+        let threshold = v * (self.two_s - 1.0 + rho2) * (self.inv_root * growth);
         let (len, len_mirrored) = (g2.sqrt(), g2_mirrored.sqrt());
         if threshold < len + len_mirrored {
             // Which partner is a fair coin given the pair: a flag, not a branch. The partner
@@ -249,9 +224,9 @@ impl Majorant {
 /// Counts of one stretch of the dynamics.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Counts {
-    /// Accepted candidates: hard-sphere collisions.
+    /// Collisions.
     pub collisions: u64,
-    /// All candidates of the majorant process (collisions + null events).
+    /// Candidates of the majorant (collisions and null events).
     pub candidates: u64,
 }
 
@@ -280,83 +255,78 @@ impl Impurity {
     }
 }
 
+/// The stretches of a run: each of length Δs of s, run in `parts` equal parts of clock
+/// length `clock` (module docs).
+#[derive(Debug, Clone, Copy)]
+struct Schedule {
+    stretches: usize,
+    track_after: usize,
+    parts: u64,
+    clock: f64,
+}
+
 /// An impurity's way through its stretches: which one it is in, and the counts so far.
 struct Course {
     /// The impurity's index in the group.
     index: usize,
-    /// The stretch in progress, from 1.
+    /// The stretch in progress, from 1, and its part in progress, from 1.
     stretch: usize,
+    part: u64,
     leg: Leg,
     counts: Counts,
 }
 
-/// A stretch of the dynamics in progress: the time it has left and its current window.
+/// A part of a stretch in progress: its current window and what is left of it, both on the
+/// window's clock ψ (module docs).
 #[derive(Debug, Clone, Copy)]
 struct Leg {
-    /// Time left in the stretch, from the window's start.
+    /// The part's clock left, from the window's start.
     left: f64,
-    /// The window's majorant and length (the window starts at the impurity's c0).
+    /// The window's majorant (the window starts at the impurity's c0).
     majorant: Majorant,
-    end: f64,
-    /// Time of the window's last candidate (0 before the first).
-    t: f64,
+    /// The clock at the window's last candidate (0 before the first).
+    psi: f64,
 }
 
 impl Dynamics {
     /// The dynamics at ξ* = `xi` ≥ 0 and h = `h` ∈ (0, 1) (validated by the caller).
     pub fn new(xi: f64, h: f64) -> Self {
         let a = 0.5 * xi;
-        let (window, bound_growth) = if a > 0.0 {
-            // Shortened by 4 ulp so that e^{aT} < 1 + 1/22 also after rounding.
-            (
-                WINDOW_GROWTH.ln() / a * (1.0 - 4.0 * f64::EPSILON),
-                WINDOW_GROWTH,
-            )
-        } else {
-            (f64::INFINITY, 1.0)
-        };
         Self {
             h,
             a,
-            window,
-            bound_growth,
             inv_rate_per_speed: 8.0 * h * MEAN_SPEED / 3.0,
-        }
-    }
-
-    /// e^{at} − 1 for 0 ≤ t ≤ the window (0 at a = 0).
-    #[inline(always)]
-    fn growth(&self, t: f64) -> f64 {
-        if self.a == 0.0 {
-            0.0
-        } else {
-            expm1_small(self.a * t)
-        }
-    }
-
-    /// Adds the displacement of a flight of length t from velocity `start` to `r`:
-    /// start ∫₀^t e^{au} du = start (e^{at} − 1)/a, from `e` = e^{at} − 1 (start t at a = 0).
-    #[inline(always)]
-    fn track(&self, r: &mut [f64; 3], start: [f64; 3], e: f64, t: f64) {
-        let reach = if self.a == 0.0 { t } else { e / self.a };
-        for (ri, si) in r.iter_mut().zip(start) {
-            *ri += si * reach;
         }
     }
 
     /// The majorant of a window that starts at velocity `start` (module docs).
     #[inline(always)]
     fn majorant(&self, start: [f64; 3]) -> Majorant {
-        let start2 = dot(start, start);
-        let b2 = start2 * self.bound_growth * self.bound_growth;
-        let s = b2 + 1.0;
+        let s = dot(start, start) + 1.0;
         let inv_root = 1.0 / s.sqrt();
-        let inv_rest = 1.0 / (2.0 * s - 1.0);
         Majorant {
             inv_root,
             two_s: 2.0 * s,
-            inv_rest,
+            inv_rest: 1.0 / (2.0 * s - 1.0),
             inv_rate: inv_root * self.inv_rate_per_speed,
+        }
+    }
+
+    /// The schedule of `stretches` stretches of length `ds` of s: n = ⌈a·Δs⌉ parts each, so
+    /// that a part's clock (e^{aΔs/n} − 1)/a ≤ (e − 1)/a is finite for any ξ* and Δs.
+    fn schedule(&self, ds: f64, stretches: usize, track_after: usize) -> Schedule {
+        let parts = (self.a * ds).ceil().max(1.0);
+        let part = ds / parts;
+        Schedule {
+            stretches,
+            track_after,
+            // Saturates only where the run could never end anyway.
+            parts: parts as u64,
+            clock: if self.a > 0.0 {
+                (self.a * part).exp_m1() / self.a
+            } else {
+                part
+            },
         }
     }
 
@@ -382,10 +352,12 @@ impl Dynamics {
         track_after: usize,
         mut observe: impl FnMut(usize, usize, &Impurity, Counts) -> bool,
     ) {
+        let plan = self.schedule(ds, stretches, track_after);
         let course = |i: usize, imp: &Impurity| Course {
             index: i,
             stretch: 1,
-            leg: self.leg(ds, imp.c0),
+            part: 1,
+            leg: self.leg(plan.clock, imp.c0),
             counts: Counts::default(),
         };
         // Owned, so the pair's state can live in registers rather than behind a reference.
@@ -397,15 +369,15 @@ impl Dynamics {
                 let mut cb = course(j, &b);
                 let mut on_b = stretches > 0;
                 while on_a && on_b {
-                    on_a = self.event(&mut ca, &mut a, ds, stretches, track_after, &mut observe);
-                    on_b = self.event(&mut cb, &mut b, ds, stretches, track_after, &mut observe);
+                    on_a = self.event(&mut ca, &mut a, &plan, &mut observe);
+                    on_b = self.event(&mut cb, &mut b, &plan, &mut observe);
                 }
                 while on_b {
-                    on_b = self.event(&mut cb, &mut b, ds, stretches, track_after, &mut observe);
+                    on_b = self.event(&mut cb, &mut b, &plan, &mut observe);
                 }
             }
             while on_a {
-                on_a = self.event(&mut ca, &mut a, ds, stretches, track_after, &mut observe);
+                on_a = self.event(&mut ca, &mut a, &plan, &mut observe);
             }
         }
     }
@@ -417,81 +389,82 @@ impl Dynamics {
         &self,
         course: &mut Course,
         imp: &mut Impurity,
-        ds: f64,
-        stretches: usize,
-        track_after: usize,
+        plan: &Schedule,
         observe: &mut impl FnMut(usize, usize, &Impurity, Counts) -> bool,
     ) -> bool {
-        let track = course.stretch > track_after;
+        let track = course.stretch > plan.track_after;
         if self.step(&mut course.leg, imp, &mut course.counts, track) {
             return true;
         }
-        let counts = std::mem::take(&mut course.counts);
-        if !observe(course.index, course.stretch, imp, counts) || course.stretch == stretches {
-            return false;
+        if course.part < plan.parts {
+            course.part += 1;
+        } else {
+            let counts = std::mem::take(&mut course.counts);
+            if !observe(course.index, course.stretch, imp, counts)
+                || course.stretch == plan.stretches
+            {
+                return false;
+            }
+            course.stretch += 1;
+            course.part = 1;
         }
-        course.stretch += 1;
-        course.leg = self.leg(ds, imp.c0);
+        course.leg = self.leg(plan.clock, imp.c0);
         true
     }
 
-    /// A stretch of `left` ≥ 0 whose first window starts at velocity `start`.
+    /// A part with clock `left` ≥ 0 whose first window starts at velocity `start`.
     #[inline(always)]
     fn leg(&self, left: f64, start: [f64; 3]) -> Leg {
         Leg {
             left,
             majorant: self.majorant(start),
-            end: left.min(self.window),
-            t: 0.0,
+            psi: 0.0,
         }
     }
 
-    /// One event of a stretch: a candidate of the majorant, or the end of a window. Returns
-    /// false when the stretch is done.
+    /// One event of a part: a candidate of the majorant, or the part's end. Returns false at
+    /// the part's end.
     ///
-    /// Within a window the velocity is c0(t) = c_w e^{at}, so a null candidate changes no state
-    /// but the Exp(1) budget (the flight is applied once, at the window's end or at the
-    /// collision).
+    /// Within a window the velocity is c0 = λ c_w with λ = 1 + aψ on the window's clock ψ, so
+    /// a null candidate changes no state but the Exp(1) budget (the flight is applied once, at
+    /// the window's end or at the collision).
     #[inline(always)]
     fn step(&self, leg: &mut Leg, imp: &mut Impurity, counts: &mut Counts, track: bool) -> bool {
         // The window starts at the impurity's velocity, which changes only when it ends.
         let start = imp.c0;
-        let next = leg.t + imp.budget * leg.majorant.inv_rate;
-        if next >= leg.end {
-            // No candidate left in the window: carry the budget over and fly to its end.
-            imp.budget = (imp.budget - (leg.end - leg.t) / leg.majorant.inv_rate).max(0.0);
-            let e = self.growth(leg.end);
-            if track {
-                self.track(&mut imp.r, start, e, leg.end);
-            }
-            imp.c0 = [
-                start[0] + start[0] * e,
-                start[1] + start[1] * e,
-                start[2] + start[2] * e,
-            ];
-            if leg.end == leg.left {
-                return false;
-            }
-            *leg = self.leg(leg.left - leg.end, imp.c0);
-            return true;
+        let next = leg.psi + imp.budget * leg.majorant.inv_rate;
+        if next >= leg.left {
+            // No candidate left in the part: carry the budget over and fly to its end.
+            imp.budget = (imp.budget - (leg.left - leg.psi) / leg.majorant.inv_rate).max(0.0);
+            self.fly(imp, start, leg.left, track);
+            return false;
         }
-        leg.t = next;
+        leg.psi = next;
         imp.budget = imp.rng.exp1();
         counts.candidates += 1;
-        let e = self.growth(next);
-        let scale = 1.0 + e;
-        let c0 = [start[0] * scale, start[1] * scale, start[2] * scale];
-        if let Some((g, len)) = leg.majorant.trial(c0, &mut imp.rng) {
-            if track {
-                self.track(&mut imp.r, start, e, next);
-            }
-            imp.c0 = c0;
+        let growth = 1.0 + self.a * next;
+        let c0 = [start[0] * growth, start[1] * growth, start[2] * growth];
+        if let Some((g, len)) = leg.majorant.trial(c0, growth, &mut imp.rng) {
+            self.fly(imp, start, next, track);
             self.collide(&mut imp.c0, g, len, &mut imp.rng);
             counts.collisions += 1;
-            // The rest restarts from the new velocity with a new majorant.
-            *leg = self.leg(leg.left - next, imp.c0);
+            // The rest restarts from the new velocity with a new majorant and clock.
+            *leg = self.leg((leg.left - next) / growth, imp.c0);
         }
         true
+    }
+
+    /// The flight of the window that starts at `start` to its clock `psi`: c0 = (1 + aψ) c_w,
+    /// and (with `track`) r += ψ c_w, the displacement ∫c0 ds (module docs).
+    #[inline(always)]
+    fn fly(&self, imp: &mut Impurity, start: [f64; 3], psi: f64, track: bool) {
+        if track {
+            for (r, c) in imp.r.iter_mut().zip(start) {
+                *r += c * psi;
+            }
+        }
+        let growth = 1.0 + self.a * psi;
+        imp.c0 = start.map(|c| c * growth);
     }
 
     /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
@@ -561,26 +534,28 @@ mod tests {
     }
 
     /// The thinning draws partners from the hard-sphere law f(c1)|g| at the hard-sphere rate:
-    /// at fixed c0 (ξ* = 0), the fraction of accepted candidates is ⟨|g|⟩_f/√S, and the
-    /// accepted relative velocities have the |g|-weighted means of |g|², g·ĉ0 and (g·ĉ0)²
-    /// (the reflected branch must give g, not −g, to pass), checked against plain draws
-    /// c1 ~ f weighted by |g|; all within 5 standard errors. ⟨|g|⟩_f is the closed form
-    /// (c + σ²/c) erf(c/(σ√2)) + σ(2/π)^½ e^{−c²/(2σ²)}, σ² = 1/3.
+    /// at c0 = λ c_w, a window's start velocity c_w grown by λ, the fraction of accepted
+    /// candidates is ⟨|g|⟩_f/(λ√S), S = |c_w|² + 1, and the accepted relative velocities have
+    /// the |g|-weighted means of |g|², g·ĉ0 and (g·ĉ0)² (the mirrored branch must give g, not
+    /// −g, to pass), checked against plain draws c1 ~ f weighted by |g|; all within 5 standard
+    /// errors. ⟨|g|⟩_f is the closed form (c + σ²/c) erf(c/(σ√2)) + σ(2/π)^½ e^{−c²/(2σ²)},
+    /// σ² = 1/3, c = |c0|.
     #[test]
     fn thinning_samples_the_hard_sphere_law() {
         use crate::monte_carlo::bath::SIGMA;
         let dynamics = Dynamics::new(0.0, 0.1);
-        for (case, c0) in [
-            [0.0, 0.0, 0.0],
-            [0.2, -0.1, 0.2],
-            [0.6, 0.0, -0.8],
-            [1.5, 2.0, 1.8],
+        for (case, (start, growth)) in [
+            ([0.0, 0.0, 0.0], 1.0),
+            ([0.2, -0.1, 0.2], 1.0),
+            ([0.6, 0.0, -0.8], std::f64::consts::E),
+            ([1.5, 2.0, 1.8], 1.05),
         ]
         .into_iter()
         .enumerate()
         {
             let mut rng = Stream::new(11, case as u64);
-            let majorant = dynamics.majorant(c0);
+            let majorant = dynamics.majorant(start);
+            let c0 = start.map(|x| x * growth);
             let c = dot(c0, c0).sqrt();
             let axis = if c > 0.0 {
                 c0.map(|x| x / c)
@@ -590,7 +565,7 @@ mod tests {
             let n = 300_000;
             let mut accepted = Vec::new();
             for _ in 0..n {
-                if let Some((g, len)) = majorant.trial(c0, &mut rng) {
+                if let Some((g, len)) = majorant.trial(c0, growth, &mut rng) {
                     assert!((len - dot(g, g).sqrt()).abs() <= 1e-12 * (1.0 + len));
                     accepted.push(g);
                 }
@@ -602,7 +577,7 @@ mod tests {
             } else {
                 MEAN_SPEED
             };
-            let p = mean_g / (c * c + 1.0).sqrt();
+            let p = mean_g / (growth * (dot(start, start) + 1.0).sqrt());
             let got = accepted.len() as f64 / f64::from(n);
             let se = (p * (1.0 - p) / f64::from(n)).sqrt();
             assert!(
@@ -640,23 +615,5 @@ mod tests {
                 );
             }
         }
-    }
-
-    #[test]
-    fn expm1_small_is_accurate_on_its_range() {
-        let top = WINDOW_GROWTH.ln();
-        let mut worst: f64 = 0.0;
-        for i in 0..=10_000 {
-            let x = top * f64::from(i) / 10_000.0 * (1.0 - 1e-16);
-            let (got, want) = (expm1_small(x), x.exp_m1());
-            if want != 0.0 {
-                worst = worst.max(((got - want) / want).abs());
-            }
-            assert_eq!(expm1_small(0.0), 0.0);
-        }
-        assert!(
-            worst <= 2.0 * f64::EPSILON,
-            "worst relative error {worst:e}"
-        );
     }
 }

@@ -167,20 +167,19 @@ impl Spec {
         }
     }
 
-    /// The estimated work of the run, in events (collision candidates, ends of the majorant's
-    /// windows and grid times): particles · s_max · (rate + windows + 1). The candidate rate per
-    /// unit s is at most 3(1 + φ)^½/(8h⟨c⟩) (ν(c0)/ν_c = 3⟨|c0 − c1|⟩/(8h⟨c⟩) ≤ 3(|c0|² +
-    /// 1)^½/(8h⟨c⟩), module docs), taken at ⟨c0²⟩ = φ = max(φ_s, φ0) with the maximum-entropy
-    /// φ_s; a window lasts ln(1 + 1/22)/(ξ*/2) ([`collision`]); the grid has about one time per
-    /// unit s. +∞ outside the model's domain.
+    /// The estimated work of the run, in events (collision candidates and the ends of the
+    /// parts of the grid's stretches): particles · (s_max · (rate + ξ*/2) + points). The
+    /// candidate rate per unit s is about 3(1 + φ)^½/(8h⟨c⟩) (ν(c0)/ν_c = 3⟨|c0 − c1|⟩/(8h⟨c⟩) ≤
+    /// 3(|c0|² + 1)^½/(8h⟨c⟩), [`collision`]), taken at ⟨c0²⟩ = φ = max(φ_s, φ0) with the
+    /// maximum-entropy φ_s; a stretch Δs = s_max/points has ⌈Δs ξ*/2⌉ ≤ Δs ξ*/2 + 1 parts
+    /// ([`collision`]). +∞ outside the model's domain.
     pub fn events(&self) -> f64 {
         let Ok(params) = Params::new(self.xi, self.h) else {
             return f64::INFINITY;
         };
         let phi = hcs_model::maxent::stationary(params).phi.max(self.phi0);
         let rate = 3.0 * (1.0 + phi).sqrt() / (8.0 * self.h * bath::MEAN_SPEED);
-        let windows = 0.5 * self.xi / collision::WINDOW_GROWTH.ln();
-        self.particles as f64 * self.s_max * (rate + windows + 1.0)
+        self.particles as f64 * (self.s_max * (rate + 0.5 * self.xi) + self.points as f64)
     }
 
     /// Validates every field (ranges in the field docs).

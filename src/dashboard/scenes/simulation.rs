@@ -524,8 +524,9 @@ mod tests {
         assert!(Run::start(&XI, 0.0, LIVE_EVENTS).is_err());
     }
 
-    /// The estimate bounds a real run's candidates (plus the window and grid ends) without
-    /// overstating them much, at cheap points in each phase; a capped run leaves the expensive ξ* out (h = 1e-10 ran for hours).
+    /// The estimate bounds a real run's candidates (plus the part ends) without overstating them
+    /// much, at cheap points in each phase; a capped run leaves the expensive ξ* out (h = 1e-10
+    /// ran for hours).
     #[test]
     fn events_estimate_the_work_and_the_cap_leaves_costly_runs_out() {
         for (xi, h) in [(0.5, 0.3), (1.5, 0.3), (1.5, 0.05)] {
@@ -533,8 +534,8 @@ mod tests {
             let config = sp.validate().unwrap();
             let block = monte_carlo::run_tally_block(&config, 0, &Control::new()).unwrap();
             let candidates = block.blocks()[0].candidates as f64 * BLOCKS as f64;
-            // The window and grid ends, which the tally does not count.
-            let ends = sp.particles as f64 * sp.s_max * (0.5 * xi / (1.0f64 / 32.0).ln_1p() + 1.0);
+            // At most this many part ends, which the tally does not count.
+            let ends = sp.particles as f64 * (sp.s_max * 0.5 * xi + sp.points as f64);
             let estimate = sp.events();
             assert!(
                 (candidates..3.0 * candidates + ends).contains(&estimate),
