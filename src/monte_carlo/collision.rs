@@ -141,6 +141,13 @@
 //!   (the `pulp` crate): the same results to the bit and 431 instructions instead of 505, but
 //!   within −8 % to +4 % of the baseline in the best of 16 alternated runs; x86-64-v4
 //!   (AVX-512's 32 registers) no better, and three impurities interleaved there 25 % slower;
+//!   with the growing bound, on an AMD EPYC (Zen 2) VM, the whole build for x86-64-v3 was
+//!   +4 to +6 % at ξ* = 1.5 and 1 and −8 % at ξ* = 0 (medians of 8 alternated runs);
+//! - the verdict without square roots, T < |g| + |g′| as T² − 2Q < 0 or
+//!   (T² − 2Q)² < 4|g|²|g′|² = 4(Q² − 4(c0·c1)²), Q = |c0|² + ρ², with the partner c1 = k(x, y, z)
+//!   and k = (ρ²/r²)^½ taken only for a collision (two square roots and a division fewer per
+//!   candidate): 486 instead of 451 instructions and 0.72 instead of 0.34 mispredicted branches
+//!   (the two cases of the test became two branches), 9–11 % slower;
 //! - the variates drawn ahead, 32 candidates' and 32 directions' at a time: 590 instructions,
 //!   0.93 mispredicted branches, 15–25 % slower;
 //! - two disc points per attempt, the first inside chosen without a branch: 0.25 fewer
