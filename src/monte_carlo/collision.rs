@@ -58,7 +58,7 @@
 //! A stretch Δs between two grid times runs in n = ⌈aΔs⌉ equal parts, each of clock
 //! (e^{aΔs/n} − 1)/a (`f64::exp_m1`, once per run): λ ≤ e in any window, and the clock is
 //! finite for any ξ* and Δs (one part of (e^{aΔs} − 1)/a would overflow past aΔs ≈ 709). Parts
-//! end at most a + 1/Δs times per unit s, little beside the collisions' ≈ 1/h.
+//! end at most a + 1/Δs times per unit s, little beside the collisions, of order 1/h.
 //!
 //! A window lasts about one mean free time, so λ stays near 1 and the growing bound costs few
 //! null candidates: the acceptance at λ = 1 is ⟨|g|⟩/√S, 0.92 for |c0| → 0 (where |g| = ρ),
@@ -78,8 +78,8 @@
 //! polynomial, libm's exp_m1 having taken a fifth of the run time) and ended windows without a
 //! collision, the more the rarer collisions are: in the runs of the Cost section 493 → 451
 //! instructions and 0.38 → 0.34 mispredicted branches per collision at ξ* = 1.5, 512 → 476 at
-//! ξ* = 1, and 1306 → 478 at ξ* = 1.5, h = 0.5 (1.5 → 0.8 mispredicted branches); 13–23 % more
-//! collisions per CPU-second in `benches/monte_carlo.rs`. Capping the growth instead (ending a
+//! ξ* = 1, and 1306 → 478 at ξ* = 1.5, h = 0.5 (1.5 → 0.8 mispredicted branches); 17–23 % more
+//! collisions per CPU-second in `benches/monte_carlo.rs` (medians of 5 alternated runs). Capping the growth instead (ending a
 //! window at λ = 1 + 1/8, 1 + 1/4, 1 + 1/2 or 2) trades window ends for null candidates: more
 //! instructions per collision at every cap measured.
 //!
