@@ -349,8 +349,9 @@ impl Dynamics {
     /// operations (the new velocity, its majorant, the next candidate's time and verdict), and
     /// the core runs two such chains side by side (`benches/monte_carlo.rs`, best of alternated
     /// runs: 16–27 % more collisions per CPU-second than one impurity at a time; three at a
-    /// time spill more registers and gained nothing). Each impurity of a pair goes through all its
-    /// stretches before the pair waits for the slower one, so they rarely run alone.
+    /// time spill more registers and gained nothing, and were 9 % slower on an AMD EPYC, Zen 2).
+    /// Each impurity of a pair goes through all its stretches before the pair waits for the
+    /// slower one, so they rarely run alone.
     pub fn run(
         &self,
         imps: Vec<Impurity>,
