@@ -450,8 +450,7 @@ impl Dynamics {
         leg.psi = next;
         imp.budget = imp.rng.exp1();
         counts.candidates += 1;
-        let growth = 1.0 + self.a * next;
-        let c0 = [start[0] * growth, start[1] * growth, start[2] * growth];
+        let (c0, growth) = self.flown(start, next);
         if let Some((g, len)) = leg.majorant.trial(c0, growth, &mut imp.rng) {
             self.fly(imp, start, next, track);
             self.collide(&mut imp.c0, g, len, &mut imp.rng);
@@ -471,8 +470,15 @@ impl Dynamics {
                 *r += c * psi;
             }
         }
+        imp.c0 = self.flown(start, psi).0;
+    }
+
+    /// The velocity at the clock `psi` of the window that starts at `start`, (1 + aψ) c_w, and
+    /// its growth λ = 1 + aψ (module docs).
+    #[inline(always)]
+    fn flown(&self, start: [f64; 3], psi: f64) -> ([f64; 3], f64) {
         let growth = 1.0 + self.a * psi;
-        imp.c0 = start.map(|c| c * growth);
+        (start.map(|c| c * growth), growth)
     }
 
     /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
