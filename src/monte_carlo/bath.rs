@@ -8,6 +8,7 @@
 use rand_core::{Rng, SeedableRng};
 use rand_distr::{Distribution, Exp1, StandardNormal};
 use rand_xoshiro::Xoroshiro128PlusPlus;
+use wide::f64x2;
 
 /// Per-component standard deviation of the bath, 1/√3 (⟨c²⟩ = 1).
 pub const SIGMA: f64 = 0.577_350_269_189_625_8;
@@ -31,13 +32,15 @@ fn mix(mut z: u64) -> u64 {
 /// runs it, the shard, or the order of the other particles. The streams start at effectively
 /// random points of one cycle of length 2¹²⁸ − 1: N streams of L draws overlap with
 /// probability ≲ N²L/2¹²⁸ (10⁻²² for 10⁶ particles of 10⁹ draws). xoroshiro128++ passes
-/// BigCrush and PractRand; with two impurities interleaved ([`super::collision`]) its two
-/// words of state per stream spill fewer registers than xoshiro256++'s four (measured:
-/// 568 → 544 instructions per collision, 5–15 % more collisions per CPU-second). A lag-1
+/// BigCrush and PractRand; with two impurities side by side ([`super::collision`]) its two
+/// words of state per stream spill fewer registers than xoshiro256++'s four (measured with
+/// the scalar loop of before: 568 → 544 instructions per collision, 5–15 % more collisions per
+/// CPU-second). A lag-1
 /// multiply-with-carry generator scrambled by a xor (Vigna's MWC128X design: one 64 × 64 → 128
 /// multiplication per output, no crate offers it) cut 451 → 427 instructions per collision and
 /// was 3–4 % faster (medians of 8 alternated runs, AMD EPYC Zen 2): too little to replace a
 /// crate's generator with a hand-written one.
+#[derive(Clone)]
 pub struct Stream(Xoroshiro128PlusPlus);
 
 impl Stream {
@@ -47,26 +50,26 @@ impl Stream {
     }
 
     /// A uniform variate on [0, 1) with 53 random bits (the top bits of one output).
-    #[inline]
+    #[inline(always)]
     pub fn uniform(&mut self) -> f64 {
         (self.0.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
     }
 
     /// A uniform variate on [−1, 1) with 52 random bits: the float in [2, 4) with those bits
     /// as its fraction, minus 3 (one operation fewer than 2u − 1, and exact).
-    #[inline]
+    #[inline(always)]
     fn symmetric(&mut self) -> f64 {
         f64::from_bits((self.0.next_u64() >> 12) | 0x4000_0000_0000_0000) - 3.0
     }
 
     /// A standard normal variate (ziggurat, rand_distr).
-    #[inline]
+    #[inline(always)]
     pub fn normal(&mut self) -> f64 {
         StandardNormal.sample(&mut self.0)
     }
 
     /// A standard exponential variate, density e^{−x} on x > 0 (ziggurat, rand_distr).
-    #[inline]
+    #[inline(always)]
     pub fn exp1(&mut self) -> f64 {
         Exp1.sample(&mut self.0)
     }
@@ -104,38 +107,40 @@ impl Stream {
         let r = ((1.0 - z) * (1.0 + z)).sqrt();
         [r * (c * cos_d - s * sin_d), r * (s * cos_d + c * sin_d), z]
     }
+}
 
-    /// A bath velocity c and ρ² = |c|²: from f (⟨c²⟩ = 1) when `weighted` is false, from the
-    /// ρ²-weighted Maxwellian ρ² f(c) (⟨ρ²⟩_f = 1) when it is true (the majorant's two laws,
-    /// [`super::collision`]).
-    ///
-    /// With (x, y, z) three standard normals, r² = x² + y² + z² and E a standard exponential,
-    /// the law f is that of σ(x, y, z) (σ = 1/√3). The weighted law has the speed density
-    /// ∝ ρ⁴ e^{−3ρ²/2}, that of σχ₅ with χ₅² = r² + 2E (a χ₃² plus an independent χ₂² = 2E),
-    /// and a uniform direction, independent of r. So both are, exactly,
-    ///
-    /// ```text
-    /// c = σ (1 + [weighted] 2E/r²)^½ (x, y, z),
-    /// ```
-    ///
-    /// E is drawn for both laws and the choice is a factor ([`flag`]), not a branch: the
-    /// mixture picks the laws at random, and a mispredicted branch costs more than the unused
-    /// variate (measured with callgrind and `benches/monte_carlo.rs`: on the speed-weighted law
-    /// of an earlier majorant, 1.76 → 1.19 mispredicted branches per collision and 5–14 % more
-    /// collisions per CPU-second; on this law, drawing E only when weighted saved 20
-    /// instructions but cost 0.2–0.5 mispredicted branches, and was no faster).
-    #[inline(always)]
-    pub fn partner(&mut self, weighted: bool) -> ([f64; 3], f64) {
-        loop {
-            let (x, y, z, e) = (self.normal(), self.normal(), self.normal(), self.exp1());
-            let r2 = x * x + y * y + z * z;
-            if r2 > 0.0 {
-                let stretch = 1.0 + flag(weighted) * (2.0 * e / r2);
-                let k = SIGMA * stretch.sqrt();
-                return ([k * x, k * y, k * z], SIGMA * SIGMA * stretch * r2);
-            }
-        }
-    }
+/// Bath velocities c and ρ² = |c|² in both lanes, from three standard normals (x, y, z) and a
+/// standard exponential E: from f (⟨c²⟩ = 1) in the lanes where `weighted` is 0, from the
+/// ρ²-weighted Maxwellian ρ² f(c) (⟨ρ²⟩_f = 1) where it is 1 (the majorant's two laws,
+/// [`super::collision`]).
+///
+/// With r² = x² + y² + z², the law f is that of σ(x, y, z) (σ = 1/√3). The weighted law has
+/// the speed density ∝ ρ⁴ e^{−3ρ²/2}, that of σχ₅ with χ₅² = r² + 2E (a χ₃² plus an
+/// independent χ₂² = 2E), and a uniform direction, independent of r. So both are, exactly,
+///
+/// ```text
+/// c = σ (1 + [weighted] 2E/r²)^½ (x, y, z),
+/// ```
+///
+/// except at r² = 0 (three zeros of the ziggurat, probability 2⁻¹⁵⁶ per draw, far below its
+/// resolution of 2⁻⁵² per variate), where c = 0 for both laws. E is drawn for both laws and
+/// the choice is a factor, not a branch: the mixture picks the laws at random, and a
+/// mispredicted branch costs more than the unused variate (measured with callgrind and
+/// `benches/monte_carlo.rs`: on the speed-weighted law of an earlier majorant, 1.76 → 1.19
+/// mispredicted branches per collision and 5–14 % more collisions per CPU-second; on this law,
+/// drawing E only when weighted saved 20 instructions but cost 0.2–0.5 mispredicted branches,
+/// and was no faster).
+#[inline(always)]
+pub fn partner(normals: [f64x2; 3], e: f64x2, weighted: f64x2) -> ([f64x2; 3], f64x2) {
+    let [x, y, z] = normals;
+    let r2 = x * x + y * y + z * z;
+    let q = r2.simd_gt(f64x2::ZERO) & (f64x2::splat(2.0) * e / r2);
+    let stretch = f64x2::ONE + weighted * q;
+    let scale = f64x2::splat(SIGMA) * stretch.sqrt();
+    (
+        normals.map(|n| scale * n),
+        f64x2::splat(SIGMA * SIGMA) * stretch * r2,
+    )
 }
 
 /// (cos θ_k, sin θ_k) at θ_k = 2πk/256, k = 0, …, 255: the azimuths of [`Stream::direction`],
@@ -184,15 +189,6 @@ const fn cos_sin_octant(x: f64) -> (f64, f64) {
     (c, x * s)
 }
 
-/// 1.0 if `cond`, else 0.0: a coin flip's outcome as a factor, so that `x * flag(c)` is x or
-/// exactly 0 without a branch. A mispredicted branch costs ~20 cycles; LLVM turns both
-/// `std::hint::select_unpredictable` and bit-mask selects on f64 back into branches here
-/// (callgrind: 0.7 mispredicted branches per collision at their call sites).
-#[inline(always)]
-pub fn flag(cond: bool) -> f64 {
-    f64::from(u8::from(cond))
-}
-
 /// a · b.
 #[inline]
 pub fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -219,6 +215,18 @@ mod tests {
         assert_eq!(a, Stream::new(7, 0).uniform());
     }
 
+    /// Three zeros give c = 0 and ρ² = 0 in both laws, not NaN.
+    #[test]
+    fn partner_of_three_zeros_is_at_rest() {
+        for weighted in [0.0, 1.0] {
+            for e in [0.0, 1.5] {
+                let (c, rho2) = partner([f64x2::ZERO; 3], f64x2::splat(e), f64x2::splat(weighted));
+                assert_eq!(c.map(|c| c.to_array()), [[0.0; 2]; 3]);
+                assert_eq!(rho2.to_array(), [0.0; 2]);
+            }
+        }
+    }
+
     /// ⟨|c|⟩ and ⟨|c|²⟩ of both laws, within 5 standard errors: ⟨c⟩ and 1 for f, and
     /// ⟨c³⟩ = (4/3)⟨c⟩ and ⟨c⁴⟩ = 5/3 for the ρ²-weighted law (Maxwellian moments, ⟨c²⟩ = 1);
     /// ⟨c_x²⟩ = ⟨|c|²⟩/3 (isotropy).
@@ -230,7 +238,15 @@ mod tests {
             (false, MEAN_SPEED, 1.0),
             (true, 4.0 / 3.0 * MEAN_SPEED, 5.0 / 3.0),
         ] {
-            let draws: Vec<Draw> = (0..200_000).map(|_| rng.partner(weighted)).collect();
+            let draws: Vec<Draw> = (0..200_000)
+                .map(|_| {
+                    let normals = [(); 3].map(|_| f64x2::splat(rng.normal()));
+                    let e = f64x2::splat(rng.exp1());
+                    let (c, rho2) =
+                        partner(normals, e, f64x2::splat(f64::from(u8::from(weighted))));
+                    (c.map(|c| c.to_array()[0]), rho2.to_array()[0])
+                })
+                .collect();
             for (c, rho2) in &draws {
                 assert!((dot(*c, *c) - rho2).abs() <= 1e-12 * rho2);
             }

@@ -49,19 +49,28 @@
 //!
 //! they are a homogeneous Poisson process of rate M (a time change), and all of the window is
 //! linear in ψ: λ = 1 + aψ, c0 = (1 + aψ) c_w, and the displacement ∫c0 ds = ψ c_w. So the loop
-//! needs no exponential: with one Exp(1) budget E the next candidate is at ψ + E/M. A window
-//! ends at a collision or at its part's end. After a collision at ψ (bound λ) the clock left in
-//! the part, `left`, is (left − ψ)/λ on the new window's clock, as ψ_old(τ_c + u) =
-//! ψ_old(τ_c) + λ ψ_new(u) for the collision's time τ_c. At a part's end E − M·(clock left) is
-//! again Exp(1) (memorylessness) and is carried into the next window. No time step, no bias.
+//! needs no exponential: with an Exp(1) budget E the candidate is at ψ = E/M.
+//!
+//! A window ends at its candidate, a collision or a null event, or at its part's end, and the
+//! next starts there from the velocity of that moment with its own majorant and a fresh Exp(1)
+//! budget. This is exact: a candidate's time is a stopping time of the process, and the
+//! majorant may depend on everything up to it (thinning with an intensity adapted to the
+//! past, Ogata 1981); at a null event the velocity is the flown one and the window simply
+//! restarts (its bound, from the grown velocity, is at least as tight). Every candidate thus
+//! does the same work, which is what lets two impurities run in lockstep (Cost, below). The
+//! part's clock left, `left`, is kept on the part's own clock ψ_p, which runs `gain` = the
+//! growth since the part's start times as fast as the window's (ψ_p(τ_c + u) = ψ_p(τ_c) + λ_c
+//! ψ_new(u) at a candidate τ_c): a candidate at ψ is inside the part if gain·ψ < left, and then
+//! left −= gain·ψ and gain *= λ, with no division. At a part's end E − M·(left/gain) is again
+//! Exp(1) (memorylessness) and is carried into the next part. No time step, no bias.
 //!
 //! A stretch Δs between two grid times runs in n = ⌈aΔs⌉ equal parts, each of clock
 //! (e^{aΔs/n} − 1)/a (`f64::exp_m1`, once per run): λ ≤ e in any window, and the clock is
 //! finite for any ξ* and Δs (one part of (e^{aΔs} − 1)/a would overflow past aΔs ≈ 709). Parts
 //! end at most a + 1/Δs times per unit s, little beside the collisions, of order 1/h.
 //!
-//! A window lasts about one mean free time, so λ stays near 1 and the growing bound costs few
-//! null candidates: the acceptance at λ = 1 is ⟨|g|⟩/√S, 0.92 for |c0| → 0 (where |g| = ρ),
+//! A window lasts at most one mean free time, so λ stays near 1 and the growing bound costs
+//! few null candidates: the acceptance at λ = 1 is ⟨|g|⟩/√S, 0.92 for |c0| → 0 (where |g| = ρ),
 //! 0.92 at |c0| = 1, 0.96 at |c0| = 3 and → 1 as |c0| → ∞, and the runs of the Cost section
 //! draw 1.055 candidates per collision at ξ* = 1.5, 1.094 at ξ* = 1 and 1.067 at ξ* = 0. The
 //! triangle bound |g| ≤ |c0| + ρ, with marks from f and the speed-weighted ρ f, accepts
@@ -107,19 +116,41 @@
 //! 516 instead of 613 instructions per collision, 1.76 instead of 1.52 mispredicted branches
 //! (the disc's rejection), 4–16 % more collisions per CPU-second (medians of alternated runs
 //! on a shared VM). ω from three normals, normalised, has no rejection but costs 558
-//! instructions: slower.
+//! instructions: slower. ω is drawn at every candidate and the jump scaled by 1 or 0 (a null
+//! event's c0 is unchanged to the bit), so the verdict is a factor, not a branch.
 //!
 //! # Cost
+//! The impurities run in pairs, and a pair's arithmetic runs in the two lanes of SSE2
+//! registers (`wide::f64x2`, the portable x86-64 baseline): one instruction stream, every
+//! candidate the same work in both lanes, the two streams taking turns variate by variate.
+//! That halves the square roots and divisions (on Zen 2 a `sqrtpd` of two lanes costs what a
+//! `sqrtsd` of one does: 8.3 and 8.4 cycles of throughput, measured), halves the registers the
+//! state needs, and lets the core overlap the two impurities' dependency chains, which two
+//! impurities' events interleaved one by one, each a long scalar chain of some 200
+//! instructions, did not (a scalar model of the loop, every candidate a collision, ran 190
+//! cycles per candidate with the impurities one after the other and 126 written lane by lane).
+//! A finished impurity's lane goes to the next of its group, so a lone impurity (its ghost lane
+//! computed and dropped) runs only at the end of a group.
+//!
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2 --particles 200`
-//! (one thread; the whole run over its collisions): 1.055 candidates, 451 instructions and 0.34
-//! mispredicted branches per collision; 476 and 0.47 at `--xi 1 --phi0 0.1`, 467 and 0.43 at
-//! `--xi 0 --h 0.5 --s-max 2000 --phi0 0.1`.
-//! Of the instructions (counted at 503, before the mirror), 37 % make the random numbers (6.5
-//! variates and a direction a collision: xoroshiro128++ and rand_distr's ziggurats), 27 % are
-//! register copies and spills (two impurities' states in the sixteen registers of SSE2, the
-//! portable x86-64 baseline: no AVX's three-operand forms, no FMA), the rest is the arithmetic
-//! above. Tried and dropped (most with the fixed bound of the previous section), measured the
-//! same way and by alternated runs of `benches/monte_carlo.rs`:
+//! (one thread; the whole run over its collisions): 1.054 candidates, 422 instructions and 0.32
+//! mispredicted branches per collision; 453 and 0.43 at `--xi 1 --phi0 0.1`, 441 and 0.42 at
+//! `--xi 0 --h 0.5 --s-max 2000 --phi0 0.1`. The scalar loop before (one window per collision,
+//! the verdict a branch, two impurities' events interleaved) took 451, 476 and 467
+//! instructions; `benches/monte_carlo.rs` runs 16–23 % more collisions per CPU-second now
+//! (medians of 5 alternated runs, AMD EPYC Zen 2 VM). Writing the loop so that LLVM's own
+//! vectorizer found the lanes did not work: arrays of per-lane structs kept the streams'
+//! states on the stack (550–584 instructions, 15–20 % slower than the scalar loop).
+//! The code's layout moves the speed by ±10 % with the instruction count going the other
+//! way: keeping the displacement's tracking flag or the counts as packed fields, or the
+//! part's end out of line, each took 8–10 % off in alternated runs with 20–27 fewer
+//! instructions per collision; measure any change to this loop.
+//!
+//! Of the instructions (counted at 503, before the mirror and the lanes), 37 % made the random
+//! numbers (6.5 variates and a direction a collision: xoroshiro128++ and rand_distr's
+//! ziggurats), 27 % register copies and spills, the rest the arithmetic above. Tried and
+//! dropped, most with the scalar loop and the fixed bound of the previous sections, measured
+//! the same way and by alternated runs of `benches/monte_carlo.rs`:
 //! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
 //!   partner's interval): one variate less, but a division on the chain from verdict to new
 //!   velocity: 15 % slower;
@@ -160,15 +191,24 @@
 //!   doing a candidate's, a collision's and a window end's work in both lanes): 469 instead
 //!   of 505 instructions and 0.52 instead of 0.80 mispredicted branches per collision (with
 //!   the growth 1 + 1/32 then), but 4–9 % fewer collisions per CPU-second in 40 alternated
-//!   runs on an idle machine, before the ziggurats' slow paths were even written;
-//! - the verdict as a factor, not a branch (a null candidate restarts the window from the
-//!   flown velocity, and the collision's jump is scaled by 0 or 1): 0.10 fewer mispredicted
-//!   branches (0.31), 38 more instructions per collision, 0–6 % slower;
+//!   runs on an idle machine, before the ziggurats' slow paths were even written (the lanes
+//!   now keep the streams and ziggurats scalar, and a part's end is a branch);
+//! - in the scalar loop, the verdict as a factor, not a branch (a null candidate restarts the
+//!   window from the flown velocity, and the collision's jump is scaled by 0 or 1): 0.10
+//!   fewer mispredicted branches (0.31), 38 more instructions per collision, 0–6 % slower
+//!   (the lanes need it, and there it pays);
 //! - the threshold's division by 2S − 1 moved to the other side of the verdict (one division
 //!   less per window, 11 fewer instructions per collision, but a multiplication after the
-//!   square roots, on the chain to the verdict): 1–5 % slower in 40 alternated runs.
+//!   square roots, on the chain to the verdict): 1–5 % slower in 40 alternated runs;
+//! - √S rounded to a power of two, 2^k (any S > 0 bounds; no square root and one division
+//!   fewer in the majorant, on the chain from a collision to the next verdict): 1.5–2.5 %
+//!   more candidates, 451 → 476 instructions per collision, 1–5 % slower in the scalar loop;
+//! - the scalar pair's events in lockstep (both candidates' marks and verdicts before either
+//!   collision, the same realization): 451 → 464 instructions, 7 % slower.
 
-use super::bath::{MEAN_SPEED, Stream, dot, flag};
+use wide::f64x2;
+
+use super::bath::{MEAN_SPEED, Stream, partner};
 
 /// The constants of the dynamics at (ξ*, h).
 #[derive(Debug, Clone, Copy)]
@@ -180,52 +220,37 @@ pub struct Dynamics {
     inv_rate_per_speed: f64,
 }
 
-/// The majorant of one window (module docs), from the window's start velocity c_w: with
+/// The majorants of a pair's windows (module docs), from their start velocities c_w: with
 /// S = |c_w|² + 1, the marks' bound is λ m(ρ), m(ρ) = (|c_w|² + S + ρ²)/(2√S), and the
 /// candidate rate per unit of the window's clock ψ is M = (3/(8h⟨c⟩))√S.
 #[derive(Debug, Clone, Copy)]
 struct Majorant {
     /// 1/√S.
-    inv_root: f64,
+    inv_root: f64x2,
     /// 2S: the ρ²-weighted law is chosen when 2S·U < 1; 2S − 1 = |c_w|² + S.
-    two_s: f64,
+    two_s: f64x2,
     /// 1/(2S − 1): the threshold's uniform from the shared one.
-    inv_rest: f64,
+    inv_rest: f64x2,
     /// 1/M.
-    inv_rate: f64,
+    inv_rate: f64x2,
 }
 
-impl Majorant {
-    /// One candidate's mark and verdict at the velocity `c0` = λ c_w, `growth` = λ ≥ 1:
-    /// `Some((g, |g|))` with g = c0 − partner for a collision, `None` for a null event.
-    #[inline(always)]
-    fn trial(&self, c0: [f64; 3], growth: f64, rng: &mut Stream) -> Option<([f64; 3], f64)> {
-        // One uniform for the mixture's choice and the threshold (module docs).
-        let u = rng.uniform() * self.two_s;
-        let weighted = u < 1.0;
-        let w = flag(weighted);
-        let v = (u - (1.0 - w)) * (self.inv_rest + w * (1.0 - self.inv_rest));
-        let (c1, rho2) = rng.partner(weighted);
-        // g = c0 − c1 and g′ = c0 + c1, the mirrored partner −c1's.
-        let g = [c0[0] - c1[0], c0[1] - c1[1], c0[2] - c1[2]];
-        let g_mirrored = [c0[0] + c1[0], c0[1] + c1[1], c0[2] + c1[2]];
-        let (g2, g2_mirrored) = (dot(g, g), dot(g_mirrored, g_mirrored));
-        let threshold = v * (self.two_s - 1.0 + rho2) * (self.inv_root * growth);
-        let (len, len_mirrored) = (g2.sqrt(), g2_mirrored.sqrt());
-        if threshold < len + len_mirrored {
-            // Which partner is a fair coin given the pair: a flag, not a branch. The partner
-            // is ±c1 exactly, and one of the two terms of the length is exactly 0.
-            let r = flag(threshold >= len);
-            let sign = 1.0 - 2.0 * r;
-            let g = [
-                c0[0] - sign * c1[0],
-                c0[1] - sign * c1[1],
-                c0[2] - sign * c1[2],
-            ];
-            return Some((g, (1.0 - r) * len + r * len_mirrored));
-        }
-        None
-    }
+/// A candidate's variates: the uniform U of the mixture's choice and the threshold, and its
+/// partner's three normals and exponential ([`partner`]).
+#[derive(Debug, Clone, Copy)]
+struct Mark {
+    u: f64x2,
+    normals: [f64x2; 3],
+    e: f64x2,
+}
+
+/// A candidate's verdict: `hit` is 1 for a collision and 0 for a null event; g = c0 − partner
+/// and `len` = |g| (for a null event, of either partner).
+#[derive(Debug, Clone, Copy)]
+struct Verdict {
+    hit: f64x2,
+    g: [f64x2; 3],
+    len: f64x2,
 }
 
 /// Counts of one stretch of the dynamics.
@@ -237,13 +262,11 @@ pub struct Counts {
     pub candidates: u64,
 }
 
-/// The state of one impurity: its scaled velocity, displacement, random stream and the Exp(1)
-/// budget to the next candidate.
+/// An impurity at the start of its run: its scaled velocity, its random stream and the Exp(1)
+/// budget to its first candidate.
 pub struct Impurity {
     /// Scaled velocity c0 = v0/v_f.
     pub c0: [f64; 3],
-    /// Displacement ∫c0 ds over the stretches run with tracking ([`Dynamics::run`]).
-    pub r: [f64; 3],
     rng: Stream,
     budget: f64,
 }
@@ -253,12 +276,7 @@ impl Impurity {
     /// candidate's budget first).
     pub fn new(c0: [f64; 3], mut rng: Stream) -> Self {
         let budget = rng.exp1();
-        Self {
-            c0,
-            r: [0.0; 3],
-            rng,
-            budget,
-        }
+        Self { c0, rng, budget }
     }
 }
 
@@ -272,27 +290,175 @@ struct Schedule {
     clock: f64,
 }
 
-/// An impurity's way through its stretches: which one it is in, and the counts so far.
+/// An impurity's way through its stretches.
+#[derive(Debug, Clone, Copy)]
 struct Course {
     /// The impurity's index in the group.
     index: usize,
     /// The stretch in progress, from 1, and its part in progress, from 1.
     stretch: usize,
     part: u64,
-    leg: Leg,
     counts: Counts,
 }
 
-/// A part of a stretch in progress: its current window and what is left of it, both on the
-/// window's clock ψ (module docs).
-#[derive(Debug, Clone, Copy)]
-struct Leg {
-    /// The part's clock left, from the window's start.
-    left: f64,
-    /// The window's majorant (the window starts at the impurity's c0).
+impl Course {
+    /// Impurity `index` at the start of its first stretch.
+    fn new(index: usize) -> Self {
+        Self {
+            index,
+            stretch: 1,
+            part: 1,
+            counts: Counts::default(),
+        }
+    }
+}
+
+/// Two impurities side by side, or one and its ghost (a copy that draws nothing and follows
+/// it): the state that arithmetic touches in the two lanes of SSE2 registers, lane k
+/// impurity k's, and beside it their streams and courses.
+struct Pair {
+    /// The velocity at the window's start.
+    c0: [f64x2; 3],
+    /// The displacement ∫c0 ds over the stretches run with tracking.
+    r: [f64x2; 3],
+    /// The Exp(1) budget to the next candidate.
+    budget: f64x2,
+    /// The part's clock left, on the part's own clock.
+    left: f64x2,
+    /// The growth λ since the part's start: the part's clock runs `gain` times as fast as
+    /// the window's.
+    gain: f64x2,
     majorant: Majorant,
-    /// The clock at the window's last candidate (0 before the first).
-    psi: f64,
+    rng: [Stream; 2],
+    course: [Course; 2],
+}
+
+/// Both lanes of `v`.
+#[inline(always)]
+fn lanes(v: f64x2) -> [f64; 2] {
+    v.to_array()
+}
+
+/// Lane k of a vector.
+#[inline(always)]
+fn lane(v: [f64x2; 3], k: usize) -> [f64; 3] {
+    v.map(|c| lanes(c)[k])
+}
+
+/// 1 where `mask` is set, else 0.
+#[inline(always)]
+fn ones(mask: f64x2) -> f64x2 {
+    mask & f64x2::ONE
+}
+
+/// The mask of the lanes in the bit set `bits` (bit k for lane k).
+#[inline(always)]
+fn mask(bits: u32) -> f64x2 {
+    let on = |k: u32| f64::from_bits(if bits >> k & 1 == 1 { u64::MAX } else { 0 });
+    f64x2::new([on(0), on(1)])
+}
+
+/// |v|².
+#[inline(always)]
+fn norm2(v: [f64x2; 3]) -> f64x2 {
+    v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+}
+
+/// The variates of a candidate.
+#[derive(Debug, Clone, Copy)]
+enum Variate {
+    Uniform,
+    Normal,
+    Exp,
+}
+
+impl Variate {
+    #[inline(always)]
+    fn draw(self, rng: &mut Stream) -> f64 {
+        match self {
+            Variate::Uniform => rng.uniform(),
+            Variate::Normal => rng.normal(),
+            Variate::Exp => rng.exp1(),
+        }
+    }
+}
+
+/// One variate per impurity, N = 2, or one for lane 0 and its ghost, N = 1. (An enum rather
+/// than a function argument: LLVM stopped inlining the functions' call shims as
+/// `Dynamics::run` grew, 417 → 489 instructions per collision.)
+#[inline(always)]
+fn draw<const N: usize>(rng: &mut [Stream; 2], variate: Variate) -> f64x2 {
+    if N == 2 {
+        let a = variate.draw(&mut rng[0]);
+        f64x2::new([a, variate.draw(&mut rng[1])])
+    } else {
+        f64x2::splat(variate.draw(&mut rng[0]))
+    }
+}
+
+impl Pair {
+    /// Impurity `first` at the start of its course, and its ghost.
+    fn new(dynamics: &Dynamics, plan: &Schedule, first: (usize, Impurity)) -> Self {
+        let (index, imp) = first;
+        let c0 = imp.c0.map(f64x2::splat);
+        Self {
+            c0,
+            r: [f64x2::ZERO; 3],
+            budget: f64x2::splat(imp.budget),
+            left: f64x2::splat(plan.clock),
+            gain: f64x2::ONE,
+            majorant: dynamics.majorant(c0),
+            rng: [imp.rng.clone(), imp.rng],
+            course: [Course::new(index); 2],
+        }
+    }
+
+    /// Impurity `imp` at the start of its course, in lane k.
+    fn enter(&mut self, dynamics: &Dynamics, plan: &Schedule, k: usize, imp: (usize, Impurity)) {
+        let (index, imp) = imp;
+        let set = |v: &mut f64x2, x: f64| {
+            let mut both = v.to_array();
+            both[k] = x;
+            *v = f64x2::new(both);
+        };
+        for i in 0..3 {
+            set(&mut self.c0[i], imp.c0[i]);
+            set(&mut self.r[i], 0.0);
+        }
+        set(&mut self.budget, imp.budget);
+        set(&mut self.left, plan.clock);
+        set(&mut self.gain, 1.0);
+        // The other lane's window is the same: its majorant comes out the same to the bit.
+        self.majorant = dynamics.majorant(self.c0);
+        self.rng[k] = imp.rng;
+        self.course[k] = Course::new(index);
+    }
+
+    /// Lane k alone, in lane 0 and its ghost.
+    fn alone(&mut self, k: usize) {
+        let keep = |v: f64x2| f64x2::splat(lanes(v)[k]);
+        self.c0 = self.c0.map(keep);
+        self.r = self.r.map(keep);
+        self.budget = keep(self.budget);
+        self.left = keep(self.left);
+        self.gain = keep(self.gain);
+        self.majorant = Majorant {
+            inv_root: keep(self.majorant.inv_root),
+            two_s: keep(self.majorant.two_s),
+            inv_rest: keep(self.majorant.inv_rest),
+            inv_rate: keep(self.majorant.inv_rate),
+        };
+        self.rng.swap(0, k);
+        self.course.swap(0, k);
+    }
+
+    /// The window's clock at the next candidate, and the lanes (bit k for lane k) whose next
+    /// candidate is inside their part.
+    #[inline(always)]
+    fn next(&self) -> (f64x2, u32) {
+        let next = self.budget * self.majorant.inv_rate;
+        (next, (next * self.gain).simd_lt(self.left).to_bitmask())
+    }
 }
 
 impl Dynamics {
@@ -306,16 +472,17 @@ impl Dynamics {
         }
     }
 
-    /// The majorant of a window that starts at velocity `start` (module docs).
+    /// The majorants of windows that start at velocities `start` (module docs).
     #[inline(always)]
-    fn majorant(&self, start: [f64; 3]) -> Majorant {
-        let s = dot(start, start) + 1.0;
-        let inv_root = 1.0 / s.sqrt();
+    fn majorant(&self, start: [f64x2; 3]) -> Majorant {
+        let s = norm2(start) + f64x2::ONE;
+        let inv_root = f64x2::ONE / s.sqrt();
+        let two_s = f64x2::splat(2.0) * s;
         Majorant {
             inv_root,
-            two_s: 2.0 * s,
-            inv_rest: 1.0 / (2.0 * s - 1.0),
-            inv_rate: inv_root * self.inv_rate_per_speed,
+            two_s,
+            inv_rest: f64x2::ONE / (two_s - f64x2::ONE),
+            inv_rate: inv_root * f64x2::splat(self.inv_rate_per_speed),
         }
     }
 
@@ -338,163 +505,243 @@ impl Dynamics {
     }
 
     /// Runs each impurity of `imps` through `stretches` consecutive stretches of length `ds`
-    /// ≥ 0 of s, exactly (module docs), tracking the displacement `r` in the stretches
+    /// ≥ 0 of s, exactly (module docs), tracking the displacement r = ∫c0 ds in the stretches
     /// k > `track_after` (numbered from 1). After its stretch k, impurity i is shown to
-    /// `observe(i, k, impurity, counts of the stretch)`; a `false` return stops that impurity's
+    /// `observe(i, k, c0, r, counts of the stretch)`; a `false` return stops that impurity's
     /// run.
     ///
     /// The impurities are independent and each draws from its own stream in the order it would
-    /// alone, so what each does is the same however they are grouped. They run in pairs whose
-    /// events are interleaved one by one: a collision starts a long chain of dependent
-    /// operations (the new velocity, its majorant, the next candidate's time and verdict), and
-    /// the core runs two such chains side by side (`benches/monte_carlo.rs`, best of alternated
-    /// runs: 16–27 % more collisions per CPU-second than one impurity at a time; three at a
-    /// time spill more registers and gained nothing, and were 9 % slower on an AMD EPYC, Zen 2).
-    /// Each impurity of a pair goes through all its stretches before the pair waits for the
-    /// slower one, so they rarely run alone.
+    /// alone, so what each does is the same to the bit however they are grouped. They run in
+    /// pairs, side by side in the lanes of SSE2 registers (module docs, Cost).
     pub fn run(
         &self,
         imps: Vec<Impurity>,
         ds: f64,
         stretches: usize,
         track_after: usize,
-        mut observe: impl FnMut(usize, usize, &Impurity, Counts) -> bool,
+        mut observe: impl FnMut(usize, usize, [f64; 3], [f64; 3], Counts) -> bool,
     ) {
+        if stretches == 0 {
+            return;
+        }
         let plan = self.schedule(ds, stretches, track_after);
-        let course = |i: usize, imp: &Impurity| Course {
-            index: i,
-            stretch: 1,
-            part: 1,
-            leg: self.leg(plan.clock, imp.c0),
-            counts: Counts::default(),
+        let mut queue = imps.into_iter().enumerate();
+        let Some(first) = queue.next() else {
+            return;
         };
-        // Owned, so the pair's state can live in registers rather than behind a reference.
-        let mut imps = imps.into_iter().enumerate();
-        while let Some((i, mut a)) = imps.next() {
-            let mut ca = course(i, &a);
-            let mut on_a = stretches > 0;
-            if let Some((j, mut b)) = imps.next() {
-                let mut cb = course(j, &b);
-                let mut on_b = stretches > 0;
-                while on_a && on_b {
-                    on_a = self.event(&mut ca, &mut a, &plan, &mut observe);
-                    on_b = self.event(&mut cb, &mut b, &plan, &mut observe);
-                }
-                while on_b {
-                    on_b = self.event(&mut cb, &mut b, &plan, &mut observe);
+        let mut pair = Pair::new(self, &plan, first);
+        let mut on = [true, false];
+        let mut refill = |pair: &mut Pair, on: &mut [bool; 2]| {
+            for (k, on) in on.iter_mut().enumerate() {
+                if !*on && let Some(imp) = queue.next() {
+                    pair.enter(self, &plan, k, imp);
+                    *on = true;
                 }
             }
-            while on_a {
-                on_a = self.event(&mut ca, &mut a, &plan, &mut observe);
+        };
+        refill(&mut pair, &mut on);
+        while on == [true; 2] {
+            while on == [true; 2] {
+                let (next, inside) = pair.next();
+                if inside == 0b11 {
+                    self.candidates::<2>(&mut pair, next, &plan);
+                } else {
+                    // A part's end draws nothing: the other's candidate waits a turn.
+                    for (k, on) in on.iter_mut().enumerate() {
+                        if inside >> k & 1 == 0 {
+                            *on = self.part_end(&mut pair, k, 1 << k, &plan, &mut observe);
+                        }
+                    }
+                }
+            }
+            // A finished impurity's lane goes to the next in the queue.
+            refill(&mut pair, &mut on);
+        }
+        match on {
+            [true, false] => pair.alone(0),
+            [false, true] => pair.alone(1),
+            _ => return,
+        }
+        loop {
+            let (next, inside) = pair.next();
+            if inside & 1 == 1 {
+                self.candidates::<1>(&mut pair, next, &plan);
+            } else if !self.part_end(&mut pair, 0, 0b11, &plan, &mut observe) {
+                return;
             }
         }
     }
 
-    /// One event of an impurity's course; at a stretch's end, shows it to `observe` and starts
-    /// the next stretch. Returns false when the course is over.
+    /// The end of impurity k's part, when its next candidate is beyond it, in the lanes `bits`
+    /// (k's, and its ghost's when alone): the flight to the end (the other lane flies by 0, to
+    /// the bit unchanged); at a stretch's end, shows the impurity to `observe` and starts the
+    /// next stretch. Returns false when the course is over.
     #[inline(always)]
-    fn event(
+    fn part_end(
         &self,
-        course: &mut Course,
-        imp: &mut Impurity,
+        p: &mut Pair,
+        k: usize,
+        bits: u32,
         plan: &Schedule,
-        observe: &mut impl FnMut(usize, usize, &Impurity, Counts) -> bool,
+        observe: &mut impl FnMut(usize, usize, [f64; 3], [f64; 3], Counts) -> bool,
     ) -> bool {
-        let track = course.stretch > plan.track_after;
-        if self.step(&mut course.leg, imp, &mut course.counts, track) {
-            return true;
-        }
+        let lanes_k = mask(bits);
+        // The window's clock to the part's end; the budget left over carries into the next
+        // part (memorylessness, module docs).
+        let rest = lanes_k & (p.left / p.gain);
+        p.budget = (p.budget - rest / p.majorant.inv_rate).max(f64x2::ZERO);
+        let course = &mut p.course[k];
+        let track = if course.stretch > plan.track_after {
+            1.0
+        } else {
+            0.0
+        };
+        let (c0, _) = self.flown(p.c0, rest);
+        p.r = std::array::from_fn(|i| p.r[i] + p.c0[i] * (rest * f64x2::splat(track)));
+        p.c0 = c0;
         if course.part < plan.parts {
             course.part += 1;
         } else {
             let counts = std::mem::take(&mut course.counts);
-            if !observe(course.index, course.stretch, imp, counts)
-                || course.stretch == plan.stretches
+            if !observe(
+                course.index,
+                course.stretch,
+                lane(p.c0, k),
+                lane(p.r, k),
+                counts,
+            ) || course.stretch == plan.stretches
             {
                 return false;
             }
             course.stretch += 1;
             course.part = 1;
         }
-        course.leg = self.leg(plan.clock, imp.c0);
+        p.left = lanes_k.select(f64x2::splat(plan.clock), p.left);
+        p.gain = lanes_k.select(f64x2::ONE, p.gain);
+        // The other lane's window is the same: its majorant comes out the same to the bit.
+        p.majorant = self.majorant(p.c0);
         true
     }
 
-    /// A part with clock `left` ≥ 0 whose first window starts at velocity `start`.
+    /// One candidate of each of the pair's impurities (N = 2), or of lane 0 and its ghost
+    /// (N = 1), at the windows' clocks `next` inside their parts, both lanes at once and no
+    /// branch on the verdicts: the flight to the candidate, its mark and verdict, the jump
+    /// (scaled by 0 for a null event), and a new window from the velocity after it (module
+    /// docs). Each stream draws in the order it would alone, the two taking turns variate by
+    /// variate.
     #[inline(always)]
-    fn leg(&self, left: f64, start: [f64; 3]) -> Leg {
-        Leg {
-            left,
-            majorant: self.majorant(start),
-            psi: 0.0,
-        }
-    }
-
-    /// One event of a part: a candidate of the majorant, or the part's end. Returns false at
-    /// the part's end.
-    ///
-    /// Within a window the velocity is c0 = λ c_w with λ = 1 + aψ on the window's clock ψ, so
-    /// a null candidate changes no state but the Exp(1) budget (the flight is applied once, at
-    /// the window's end or at the collision).
-    #[inline(always)]
-    fn step(&self, leg: &mut Leg, imp: &mut Impurity, counts: &mut Counts, track: bool) -> bool {
-        // The window starts at the impurity's velocity, which changes only when it ends.
-        let start = imp.c0;
-        let next = leg.psi + imp.budget * leg.majorant.inv_rate;
-        if next >= leg.left {
-            // No candidate left in the part: carry the budget over and fly to its end.
-            imp.budget = (imp.budget - (leg.left - leg.psi) / leg.majorant.inv_rate).max(0.0);
-            self.fly(imp, start, leg.left, track);
-            return false;
-        }
-        leg.psi = next;
-        imp.budget = imp.rng.exp1();
-        counts.candidates += 1;
+    fn candidates<const N: usize>(&self, p: &mut Pair, next: f64x2, plan: &Schedule) {
+        let start = p.c0;
         let (c0, growth) = self.flown(start, next);
-        if let Some((g, len)) = leg.majorant.trial(c0, growth, &mut imp.rng) {
-            self.fly(imp, start, next, track);
-            self.collide(&mut imp.c0, g, len, &mut imp.rng);
-            counts.collisions += 1;
-            // The rest restarts from the new velocity with a new majorant and clock.
-            *leg = self.leg((leg.left - next) / growth, imp.c0);
+        p.budget = draw::<N>(&mut p.rng, Variate::Exp);
+        let mark = Mark {
+            u: draw::<N>(&mut p.rng, Variate::Uniform),
+            normals: [
+                draw::<N>(&mut p.rng, Variate::Normal),
+                draw::<N>(&mut p.rng, Variate::Normal),
+                draw::<N>(&mut p.rng, Variate::Normal),
+            ],
+            e: draw::<N>(&mut p.rng, Variate::Exp),
+        };
+        let Verdict { hit, g, len } = self.trial(&p.majorant, c0, growth, mark);
+        let turn = {
+            let w = [
+                p.rng[0].direction(),
+                if N == 2 {
+                    p.rng[1].direction()
+                } else {
+                    [0.0; 3]
+                },
+            ];
+            std::array::from_fn(|i| f64x2::new([w[0][i], w[N - 1][i]]))
+        };
+        p.c0 = self.collide(c0, hit, g, len, turn);
+        let track = p.course.map(|c| {
+            if c.stretch > plan.track_after {
+                1.0
+            } else {
+                0.0
+            }
+        });
+        let track = f64x2::new([track[0], track[N - 1]]);
+        let dt = next * track;
+        p.r = std::array::from_fn(|i| p.r[i] + start[i] * dt);
+        // The rest of the part, on the new window's clock.
+        p.left -= next * p.gain;
+        p.gain *= growth;
+        p.majorant = self.majorant(p.c0);
+        let hits = hit.simd_gt(f64x2::ZERO).to_bitmask();
+        for (k, course) in p.course.iter_mut().take(N).enumerate() {
+            course.counts.candidates += 1;
+            course.counts.collisions += u64::from(hits >> k & 1);
         }
-        true
     }
 
-    /// The flight of the window that starts at `start` to its clock `psi`: c0 = (1 + aψ) c_w,
-    /// and (with `track`) r += ψ c_w, the displacement ∫c0 ds (module docs).
+    /// The verdicts on candidates with marks `mark` at the velocities `c0` = λ c_w, `growth`
+    /// = λ ≥ 1, of windows with majorants `majorant` (module docs).
     #[inline(always)]
-    fn fly(&self, imp: &mut Impurity, start: [f64; 3], psi: f64, track: bool) {
-        if track {
-            for (r, c) in imp.r.iter_mut().zip(start) {
-                *r += c * psi;
-            }
+    fn trial(&self, majorant: &Majorant, c0: [f64x2; 3], growth: f64x2, mark: Mark) -> Verdict {
+        let Majorant {
+            inv_root,
+            two_s,
+            inv_rest,
+            ..
+        } = *majorant;
+        let Mark { u, normals, e } = mark;
+        // One uniform for the mixture's choice and the threshold (module docs).
+        let u = u * two_s;
+        let weighted = ones(u.simd_lt(f64x2::ONE));
+        let v = (u - (f64x2::ONE - weighted)) * (inv_rest + weighted * (f64x2::ONE - inv_rest));
+        let (c1, rho2) = partner(normals, e, weighted);
+        // g = c0 − c1 and g′ = c0 + c1, the mirrored partner −c1's.
+        let len = norm2(std::array::from_fn(|i| c0[i] - c1[i])).sqrt();
+        let len_mirrored = norm2(std::array::from_fn(|i| c0[i] + c1[i])).sqrt();
+        let threshold = v * (two_s - f64x2::ONE + rho2) * (inv_root * growth);
+        // Which partner is a fair coin given the pair: a flag, not a branch. The partner is
+        // ±c1 exactly, and one of the two terms of the length is exactly 0.
+        let r = ones(threshold.simd_ge(len));
+        let sign = f64x2::ONE - f64x2::splat(2.0) * r;
+        Verdict {
+            hit: ones(threshold.simd_lt(len + len_mirrored)),
+            g: std::array::from_fn(|i| c0[i] - sign * c1[i]),
+            len: (f64x2::ONE - r) * len + r * len_mirrored,
         }
-        imp.c0 = self.flown(start, psi).0;
+    }
+
+    /// c0 − h(g − |g|ω) for a collision (`hit` = 1), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂
+    /// from the density (g·σ̂)₊/(π|g|) when ω is a uniform unit vector (module docs); c0
+    /// exactly for a null event (`hit` = 0). `len` = |g|.
+    #[inline(always)]
+    fn collide(
+        &self,
+        c0: [f64x2; 3],
+        hit: f64x2,
+        g: [f64x2; 3],
+        len: f64x2,
+        w: [f64x2; 3],
+    ) -> [f64x2; 3] {
+        let jump = f64x2::splat(self.h) * hit;
+        std::array::from_fn(|i| c0[i] - jump * (g[i] - len * w[i]))
     }
 
     /// The velocity at the clock `psi` of the window that starts at `start`, (1 + aψ) c_w, and
     /// its growth λ = 1 + aψ (module docs).
     #[inline(always)]
-    fn flown(&self, start: [f64; 3], psi: f64) -> ([f64; 3], f64) {
-        let growth = 1.0 + self.a * psi;
+    fn flown(&self, start: [f64x2; 3], psi: f64x2) -> ([f64x2; 3], f64x2) {
+        let growth = f64x2::ONE + f64x2::splat(self.a) * psi;
         (start.map(|c| c * growth), growth)
-    }
-
-    /// c0 ← c0 − h(g − |g|ω), equal in law to c0 − 2h(g·σ̂)σ̂ with σ̂ from the density
-    /// (g·σ̂)₊/(π|g|) (module docs); `len` = |g|.
-    #[inline(always)]
-    fn collide(&self, c0: &mut [f64; 3], g: [f64; 3], len: f64, rng: &mut Stream) {
-        let w = rng.direction();
-        for i in 0..3 {
-            c0[i] -= self.h * (g[i] - len * w[i]);
-        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::monte_carlo::bath::dot;
+
+    /// Both lanes x.
+    fn splat3(v: [f64; 3]) -> [f64x2; 3] {
+        v.map(f64x2::splat)
+    }
 
     /// The jump Δ = c0′ − c0 has the moments of the σ̂ law, Δ = −2h(g·σ̂)σ̂ with cos²θ = ĝ·σ̂²
     /// uniform and the azimuth uniform: ⟨Δ⟩ = −h g and ⟨ΔΔᵀ⟩ = 4h²|g|²(⟨u²⟩ĝĝᵀ +
@@ -509,8 +756,14 @@ mod tests {
         let (mut s1, mut s2) = ([0.0; 3], [[0.0; 3]; 3]);
         let (mut q1, mut q2) = ([0.0; 3], [[0.0; 3]; 3]);
         for _ in 0..n {
-            let mut c = c0;
-            dynamics.collide(&mut c, g, g2.sqrt(), &mut rng);
+            let c = dynamics.collide(
+                splat3(c0),
+                f64x2::ONE,
+                splat3(g),
+                f64x2::splat(g2.sqrt()),
+                splat3(rng.direction()),
+            );
+            let c = lane(c, 0);
             let d: [f64; 3] = std::array::from_fn(|i| (c[i] - c0[i]) / (h * g2.sqrt()));
             for i in 0..3 {
                 s1[i] += d[i];
@@ -568,7 +821,7 @@ mod tests {
         .enumerate()
         {
             let mut rng = Stream::new(11, case as u64);
-            let majorant = dynamics.majorant(start);
+            let majorant = dynamics.majorant(splat3(start));
             let c0 = start.map(|x| x * growth);
             let c = dot(c0, c0).sqrt();
             let axis = if c > 0.0 {
@@ -579,7 +832,18 @@ mod tests {
             let n = 300_000;
             let mut accepted = Vec::new();
             for _ in 0..n {
-                if let Some((g, len)) = majorant.trial(c0, growth, &mut rng) {
+                let mark = Mark {
+                    u: f64x2::splat(rng.uniform()),
+                    normals: [(); 3].map(|_| f64x2::splat(rng.normal())),
+                    e: f64x2::splat(rng.exp1()),
+                };
+                let verdict = dynamics.trial(&majorant, splat3(c0), f64x2::splat(growth), mark);
+                let (hit, g, len) = (
+                    lanes(verdict.hit)[0],
+                    lane(verdict.g, 0),
+                    lanes(verdict.len)[0],
+                );
+                if hit == 1.0 {
                     assert!((len - dot(g, g).sqrt()).abs() <= 1e-12 * (1.0 + len));
                     accepted.push(g);
                 }

@@ -40,7 +40,8 @@
 //! the grid s_k = k s_max/K; samples from s_r (the relaxation time, default s_max/2, rounded to
 //! the grid) on are stationary ([`observables`] lists the estimates and their errors). Each
 //! particle has its own random stream from (seed, index) ([`bath::Stream`]); within a block
-//! particles run two at a time, interleaved for speed ([`collision::Dynamics::run`]), and are
+//! particles run two at a time, side by side in the lanes of SSE2 registers for speed
+//! ([`collision::Dynamics::run`]), and are
 //! summed in index order; blocks run in parallel (rayon) and are summed in block order, so the
 //! output is bit for bit the same for any thread count and for any sharding merged back
 //! ([`shard`]).
@@ -512,12 +513,16 @@ fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTa
     let layout = config.layout();
     let mut tally = BlockTally::new(block, config.points, layout.lags(), config.hist_bins);
     let dynamics = Dynamics::new(config.xi, config.h);
-    // Two particles at a time, side by side ([`Dynamics::run`]).
+    // Groups of particles, run two at a time side by side ([`Dynamics::run`]); a group's grid
+    // samples are kept until it ends, so groups are smaller on finer grids (at most 2²⁰
+    // samples, 48 MiB).
+    let group = (1 << 20) / config.points.max(1) as u64;
+    let group = group.clamp(2, 64);
     let particles = config.block_particles(block);
     let mut next = particles.start;
     while next < particles.end {
         let before = tally.collisions;
-        let end = (next + 2).min(particles.end);
+        let end = (next + group).min(particles.end);
         simulate(config, &dynamics, &layout, next..end, &mut tally, control)?;
         control.particles.fetch_add(end - next, Ordering::Relaxed);
         control
@@ -558,8 +563,8 @@ fn simulate(
         layout.ds,
         layout.points,
         layout.relax,
-        |i, k, imp, counts| {
-            samples[i].push((imp.c0, imp.r));
+        |i, k, c0, r, counts| {
+            samples[i].push((c0, r));
             tally.collisions += counts.collisions;
             tally.candidates += counts.candidates;
             if k > layout.relax {
