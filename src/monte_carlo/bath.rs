@@ -94,19 +94,37 @@ impl Stream {
     /// Measured (`hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2`, callgrind): 0.41 instead of
     /// 0.70 mispredicted branches per collision and 503 instructions either way; 3–14 % more
     /// collisions per CPU-second in the top quartile of 40 alternated runs (1–4 % in another 40).
+    /// The pair's loop draws the variates ([`Stream::direction_variates`]) lane by lane and
+    /// does the arithmetic ([`direction`]) in both lanes at once: 422 → 396 instructions per
+    /// collision, 5 % more collisions per CPU-second (medians of 6 alternated runs).
     #[inline(always)]
     pub fn direction(&mut self) -> [f64; 3] {
+        direction(self.direction_variates().map(f64x2::splat)).map(|c| c.to_array()[0])
+    }
+
+    /// The variates of [`Stream::direction`]: the table's (cos, sin)(2πk/256), the turn δ
+    /// and the height z.
+    #[inline(always)]
+    pub fn direction_variates(&mut self) -> [f64; 4] {
         const STEP: f64 = std::f64::consts::PI / 128.0;
         let bits = self.0.next_u64();
         let [c, s] = AZIMUTHS[(bits >> 56) as usize];
         let d = ((bits << 8) >> 11) as f64 * (STEP / (1u64 << 53) as f64);
-        let d2 = d * d;
-        let sin_d = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 - d2 * (1.0 / 5_040.0))));
-        let cos_d = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
-        let z = self.symmetric();
-        let r = ((1.0 - z) * (1.0 + z)).sqrt();
-        [r * (c * cos_d - s * sin_d), r * (s * cos_d + c * sin_d), z]
+        [c, s, d, self.symmetric()]
     }
+}
+
+/// The unit vectors of [`Stream::direction`] in both lanes, from its variates (cos, sin) of
+/// the table's azimuth, the turn δ and the height z.
+#[inline(always)]
+pub fn direction(variates: [f64x2; 4]) -> [f64x2; 3] {
+    let [c, s, d, z] = variates;
+    let d2 = d * d;
+    let k = |x: f64| f64x2::splat(x);
+    let sin_d = d * (k(1.0) + d2 * (k(-1.0 / 6.0) + d2 * (k(1.0 / 120.0) - d2 * k(1.0 / 5_040.0))));
+    let cos_d = k(1.0) + d2 * (k(-0.5) + d2 * (k(1.0 / 24.0) - d2 * k(1.0 / 720.0)));
+    let r = ((k(1.0) - z) * (k(1.0) + z)).sqrt();
+    [r * (c * cos_d - s * sin_d), r * (s * cos_d + c * sin_d), z]
 }
 
 /// Bath velocities c and ρ² = |c|² in both lanes, from three standard normals (x, y, z) and a

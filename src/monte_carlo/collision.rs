@@ -133,12 +133,13 @@
 //! computed and dropped) runs only at the end of a group.
 //!
 //! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2 --particles 200`
-//! (one thread; the whole run over its collisions): 1.054 candidates, 422 instructions and 0.32
-//! mispredicted branches per collision; 453 and 0.43 at `--xi 1 --phi0 0.1`, 441 and 0.42 at
+//! (one thread; the whole run over its collisions): 1.054 candidates, 396 instructions and 0.33
+//! mispredicted branches per collision; 427 and 0.45 at `--xi 1 --phi0 0.1`, 415 and 0.44 at
 //! `--xi 0 --h 0.5 --s-max 2000 --phi0 0.1`. The scalar loop before (one window per collision,
 //! the verdict a branch, two impurities' events interleaved) took 451, 476 and 467
-//! instructions; `benches/monte_carlo.rs` runs 16–23 % more collisions per CPU-second now
-//! (medians of 5 alternated runs, AMD EPYC Zen 2 VM). Writing the loop so that LLVM's own
+//! instructions; `benches/monte_carlo.rs` ran 16–23 % more collisions per CPU-second (medians
+//! of 5 alternated runs, AMD EPYC Zen 2 VM) before the direction's arithmetic went into the
+//! lanes too, and another 5 % after. Writing the loop so that LLVM's own
 //! vectorizer found the lanes did not work: arrays of per-lane structs kept the streams'
 //! states on the stack (550–584 instructions, 15–20 % slower than the scalar loop).
 //! The code's layout moves the speed by ±10 % with the instruction count going the other
@@ -208,7 +209,7 @@
 
 use wide::f64x2;
 
-use super::bath::{MEAN_SPEED, Stream, partner};
+use super::bath::{MEAN_SPEED, Stream, direction, partner};
 
 /// The constants of the dynamics at (ξ*, h).
 #[derive(Debug, Clone, Copy)]
@@ -645,15 +646,15 @@ impl Dynamics {
         };
         let Verdict { hit, g, len } = self.trial(&p.majorant, c0, growth, mark);
         let turn = {
-            let w = [
-                p.rng[0].direction(),
+            let v = [
+                p.rng[0].direction_variates(),
                 if N == 2 {
-                    p.rng[1].direction()
+                    p.rng[1].direction_variates()
                 } else {
-                    [0.0; 3]
+                    [0.0; 4]
                 },
             ];
-            std::array::from_fn(|i| f64x2::new([w[0][i], w[N - 1][i]]))
+            direction(std::array::from_fn(|i| f64x2::new([v[0][i], v[N - 1][i]])))
         };
         p.c0 = self.collide(c0, hit, g, len, turn);
         let track = p.course.map(|c| {
