@@ -35,11 +35,10 @@ fn mix(mut z: u64) -> u64 {
 /// BigCrush and PractRand; with two impurities side by side ([`super::collision`]) its two
 /// words of state per stream spill fewer registers than xoshiro256++'s four (measured with
 /// the scalar loop of before: 568 → 544 instructions per collision, 5–15 % more collisions per
-/// CPU-second). A lag-1
-/// multiply-with-carry generator scrambled by a xor (Vigna's MWC128X design: one 64 × 64 → 128
-/// multiplication per output, no crate offers it) cut 451 → 427 instructions per collision and
-/// was 3–4 % faster (medians of 8 alternated runs, AMD EPYC Zen 2): too little to replace a
-/// crate's generator with a hand-written one.
+/// CPU-second). A lag-1 multiply-with-carry generator scrambled by a xor (Vigna's MWC128X
+/// design: one 64 × 64 → 128 multiplication per output, no crate offers it) cut 451 → 427
+/// instructions per collision and was 3–4 % faster (medians of 8 alternated runs, AMD EPYC
+/// Zen 2): too little to replace a crate's generator with a hand-written one.
 #[derive(Clone)]
 pub struct Stream(Xoroshiro128PlusPlus);
 

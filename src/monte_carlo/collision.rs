@@ -334,16 +334,10 @@ struct Pair {
     course: [Course; 2],
 }
 
-/// Both lanes of `v`.
-#[inline(always)]
-fn lanes(v: f64x2) -> [f64; 2] {
-    v.to_array()
-}
-
 /// Lane k of a vector.
 #[inline(always)]
 fn lane(v: [f64x2; 3], k: usize) -> [f64; 3] {
-    v.map(|c| lanes(c)[k])
+    v.map(|c| c.to_array()[k])
 }
 
 /// 1 where `mask` is set, else 0.
@@ -437,7 +431,7 @@ impl Pair {
 
     /// Lane k alone, in lane 0 and its ghost.
     fn alone(&mut self, k: usize) {
-        let keep = |v: f64x2| f64x2::splat(lanes(v)[k]);
+        let keep = |v: f64x2| f64x2::splat(v.to_array()[k]);
         self.c0 = self.c0.map(keep);
         self.r = self.r.map(keep);
         self.budget = keep(self.budget);
@@ -840,9 +834,9 @@ mod tests {
                 };
                 let verdict = dynamics.trial(&majorant, splat3(c0), f64x2::splat(growth), mark);
                 let (hit, g, len) = (
-                    lanes(verdict.hit)[0],
+                    verdict.hit.to_array()[0],
                     lane(verdict.g, 0),
-                    lanes(verdict.len)[0],
+                    verdict.len.to_array()[0],
                 );
                 if hit == 1.0 {
                     assert!((len - dot(g, g).sqrt()).abs() <= 1e-12 * (1.0 + len));
