@@ -291,6 +291,14 @@ struct Schedule {
     clock: f64,
 }
 
+impl Schedule {
+    /// 1 if the displacement is tracked in stretch `stretch` (numbered from 1), else 0.
+    #[inline(always)]
+    fn track(&self, stretch: usize) -> f64 {
+        if stretch > self.track_after { 1.0 } else { 0.0 }
+    }
+}
+
 /// An impurity's way through its stretches.
 #[derive(Debug, Clone, Copy)]
 struct Course {
@@ -586,11 +594,7 @@ impl Dynamics {
         let rest = lanes_k & (p.left / p.gain);
         p.budget = (p.budget - rest / p.majorant.inv_rate).max(f64x2::ZERO);
         let course = &mut p.course[k];
-        let track = if course.stretch > plan.track_after {
-            1.0
-        } else {
-            0.0
-        };
+        let track = plan.track(course.stretch);
         let (c0, _) = self.flown(p.c0, rest);
         p.r = std::array::from_fn(|i| p.r[i] + p.c0[i] * (rest * f64x2::splat(track)));
         p.c0 = c0;
@@ -651,13 +655,7 @@ impl Dynamics {
             direction(std::array::from_fn(|i| f64x2::new([v[0][i], v[N - 1][i]])))
         };
         p.c0 = self.collide(c0, hit, g, len, turn);
-        let track = p.course.map(|c| {
-            if c.stretch > plan.track_after {
-                1.0
-            } else {
-                0.0
-            }
-        });
+        let track = p.course.map(|c| plan.track(c.stretch));
         let track = f64x2::new([track[0], track[N - 1]]);
         let dt = next * track;
         p.r = std::array::from_fn(|i| p.r[i] + start[i] * dt);
