@@ -139,13 +139,13 @@
 //! the verdict a branch, two impurities' events interleaved) took 451, 476 and 467
 //! instructions; `benches/monte_carlo.rs` ran 16–23 % more collisions per CPU-second (medians
 //! of 5 alternated runs, AMD EPYC Zen 2 VM) before the direction's arithmetic went into the
-//! lanes too, and another 5 % after. Writing the loop so that LLVM's own
-//! vectorizer found the lanes did not work: arrays of per-lane structs kept the streams'
-//! states on the stack (550–584 instructions, 15–20 % slower than the scalar loop).
-//! The code's layout moves the speed by ±10 % with the instruction count going the other
-//! way: keeping the displacement's tracking flag or the counts as packed fields, or the
-//! part's end out of line, each took 8–10 % off in alternated runs with 20–27 fewer
-//! instructions per collision; measure any change to this loop.
+//! lanes too, and another 5 % after. Writing the loop so that LLVM's own vectorizer found the
+//! lanes did not work: arrays of per-lane structs kept the streams' states on the stack
+//! (550–584 instructions, 15–20 % slower than the scalar loop). The code's layout moves the
+//! speed by ±10 % with the instruction count going the other way: keeping the displacement's
+//! tracking flag or the counts as packed fields, or the part's end out of line, each took
+//! 8–10 % off in alternated runs with 20–27 fewer instructions per collision; measure any
+//! change to this loop.
 //!
 //! Of the instructions (counted at 503, before the mirror and the lanes), 37 % made the random
 //! numbers (6.5 variates and a direction a collision: xoroshiro128++ and rand_distr's
