@@ -41,10 +41,9 @@
 //! the grid) on are stationary ([`observables`] lists the estimates and their errors). Each
 //! particle has its own random stream from (seed, index) ([`bath::Stream`]); within a block
 //! particles run two at a time, side by side in the lanes of SSE2 registers for speed
-//! ([`collision::Dynamics::run`]), and are
-//! summed in index order; blocks run in parallel (rayon) and are summed in block order, so the
-//! output is bit for bit the same for any thread count and for any sharding merged back
-//! ([`shard`]).
+//! ([`collision::Dynamics::run`]), and are summed in index order; blocks run in parallel
+//! (rayon) and are summed in block order, so the output is bit for bit the same for any thread
+//! count and for any sharding merged back ([`shard`]).
 //!
 //! # Live use (the dashboard)
 //! Run off the UI thread with a shared [`Control`]: [`Control::cancel`] stops the run within
