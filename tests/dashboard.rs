@@ -325,13 +325,43 @@ fn typed_entry_accepts_refuses_and_cancels() {
     assert_eq!(app.knobs.xi, 1.25);
     let (msg, _) = app.message.clone().unwrap();
     assert!(msg.contains("refused") && msg.contains("[0, 1e6]"), "{msg}");
-    // Esc closes the entry without quitting; a second Esc quits.
+    // Esc closes the entry without quitting, and a second Esc (nothing open) does not quit
+    // either: only q and Ctrl-C do.
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Char('7'));
     press(&mut app, KeyCode::Esc);
     assert_eq!((app.knobs.xi, app.quit), (1.25, false));
     press(&mut app, KeyCode::Esc);
+    assert!(!app.quit, "a lone Esc must not quit");
+    press(&mut app, KeyCode::Char('?'));
+    press(&mut app, KeyCode::Esc);
+    press(&mut app, KeyCode::Esc);
+    assert!(
+        !app.help && !app.quit,
+        "Esc twice closes the help, then nothing"
+    );
+    press(&mut app, KeyCode::Char('q'));
     assert!(app.quit);
+}
+
+#[test]
+fn the_terminals_signal_keys_quit_or_suspend_in_raw_mode() {
+    let ctrl = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL));
+    let app = app_at(0, MarkerKind::Braille);
+    // Ctrl-\\ arrives as itself or, from some terminals, as Ctrl-4 (both are byte 0x1c).
+    for c in ['c', '\\', '4'] {
+        assert_eq!(
+            input::action(&app, &ctrl(c)),
+            Some(Action::Quit),
+            "Ctrl-{c}"
+        );
+    }
+    let mut app = app_at(0, MarkerKind::Braille);
+    assert!(
+        !input::handle(&mut app, &ctrl('z')),
+        "a suspend draws nothing itself"
+    );
+    assert!(app.suspend && !app.quit);
 }
 
 #[test]

@@ -1,7 +1,9 @@
 //! End to end: the real `hcs` binary in a tmux pane. Keys go in with send-keys, the screen
 //! comes out with capture-pane; the window is resized to below the minimum and back; after
-//! `q` and after SIGTERM the pane must be out of the alternate screen with mouse reporting off,
-//! and the settings must have been saved (atomically, to $XDG_CONFIG_HOME/hcs/config.toml).
+//! `q`, after every signal that ends it and across a stop (SIGTSTP, Ctrl-Z) the pane must be out
+//! of the alternate screen with mouse reporting off and `stty -a` as before; a killed session or
+//! server must end the process within 2 s with the settings saved (to
+//! $XDG_CONFIG_HOME/hcs/config.toml); a lone Esc never quits.
 //!
 //! Without tmux the test says so on stderr and passes: it cannot run, but it never hides that.
 
@@ -222,35 +224,183 @@ fn wait_pid(path: &Path) -> String {
     }
 }
 
+/// Starts `hcs ARGS` from the pane's shell through `sh -c 'echo $$ > pid; exec …'` (so the pid
+/// written is the dashboard's own), with the terminal's modes written to `stty.before` first
+/// and to `stty.after` once it has exited; returns the pid when the first frame is up.
+fn start_dashboard(t: &Tmux, args: &str) -> String {
+    let pidfile = t.dir.join("pid");
+    let stty = |name: &str| format!("stty -a > {}", t.dir.join(name).display());
+    t.keys(&[
+        &format!(
+            "{}; sh -c 'echo $$ > {}; exec {} {args}'; echo HCS-EXIT=$?; {}",
+            stty("stty.before"),
+            pidfile.display(),
+            bin(),
+            stty("stty.after")
+        ),
+        "Enter",
+    ]);
+    t.wait_for("Parameters");
+    wait_pid(&pidfile)
+}
+
+/// After the dashboard has exited: the terminal's modes are those it had before.
+fn assert_modes_restored(t: &Tmux) {
+    let read = |name: &str| {
+        let path = t.dir.join(name);
+        let start = Instant::now();
+        loop {
+            if let Ok(s) = std::fs::read_to_string(&path)
+                && !s.is_empty()
+            {
+                return s;
+            }
+            assert!(start.elapsed() < Duration::from_secs(15), "no {name}");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    };
+    assert_eq!(read("stty.before"), read("stty.after"), "stty -a differs");
+}
+
+/// The state letter of process `pid` (`R`, `S`, `T` stopped, `Z` exited but not yet reaped),
+/// or `None` when there is no such process.
+fn process_state(pid: &str) -> Option<char> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // pid (comm) STATE …: the comm may hold spaces, the state follows the last ')'.
+    stat.rsplit_once(')')?.1.trim_start().chars().next()
+}
+
+/// Waits up to `limit` for process `pid` to be in one of `states` (`None` in the list: gone).
+fn wait_state(pid: &str, states: &[Option<char>], limit: Duration) -> Duration {
+    let start = Instant::now();
+    loop {
+        let now = process_state(pid);
+        if states.contains(&now) {
+            return start.elapsed();
+        }
+        assert!(
+            start.elapsed() < limit,
+            "process {pid} is in state {now:?} after {limit:?}, not one of {states:?}"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn send_signal(sig: &str, pid: &str) {
+    let sent = Command::new("kill")
+        .args([&format!("-{sig}"), pid])
+        .status()
+        .unwrap();
+    assert!(sent.success(), "kill -{sig} {pid}");
+}
+
 #[test]
-fn sigterm_and_sighup_restore_the_terminal() {
+fn every_ending_signal_restores_the_terminal() {
     if !tmux_available() {
         return;
     }
-    for sig in ["TERM", "HUP"] {
+    for sig in ["TERM", "HUP", "INT", "QUIT"] {
         let t = Tmux::new(&format!("sig{sig}"));
         t.start();
-        let pidfile = t.dir.join("pid");
-        // `exec` so that the pid written is the dashboard's own.
-        t.keys(&[
-            &format!(
-                "sh -c 'echo $$ > {}; exec {} --no-save'; echo HCS-EXIT=$?",
-                pidfile.display(),
-                bin()
-            ),
-            "Enter",
-        ]);
-        t.wait_for("Parameters");
-        let pid = wait_pid(&pidfile);
-        let killed = Command::new("kill")
-            .args([&format!("-{sig}"), &pid])
-            .status()
-            .unwrap();
-        assert!(killed.success());
+        let pid = start_dashboard(&t, "--no-save");
+        send_signal(sig, &pid);
         t.wait_for("HCS-EXIT=0");
         assert_restored(&t);
+        assert_modes_restored(&t);
         assert!(!t.config().exists(), "--no-save wrote settings");
     }
+}
+
+#[test]
+fn a_lost_terminal_ends_the_dashboard_and_saves() {
+    if !tmux_available() {
+        return;
+    }
+    // The session killed (its pane closed), then the whole tmux server: either way the
+    // terminal is gone under the dashboard.
+    for kill in ["kill-session", "kill-server"] {
+        let t = Tmux::new(kill);
+        t.start();
+        let pid = start_dashboard(&t, "--xi 1.5 --h 0.02");
+        if kill == "kill-session" {
+            t.run(&["kill-session", "-t", "e2e"]);
+        } else {
+            t.run(&["kill-server"]);
+        }
+        let took = wait_state(&pid, &[None, Some('Z')], Duration::from_secs(2));
+        eprintln!("{kill}: the dashboard was gone {took:?} after the terminal");
+        let saved = std::fs::read_to_string(t.config()).expect("settings saved on terminal loss");
+        assert!(
+            saved.contains("xi = 1.5") && saved.contains("h = 0.02"),
+            "{saved}"
+        );
+    }
+}
+
+#[test]
+fn stop_and_continue_give_the_terminal_back_and_take_it_again() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("tstp");
+    t.start();
+    let pid = start_dashboard(&t, "--no-save");
+    // A stop from outside (kill -TSTP), then Ctrl-Z typed in the dashboard: each time the
+    // process stops with the terminal as the shell had it, and `fg` brings the dashboard back
+    // whole.
+    for stop in ["signal", "key"] {
+        if stop == "signal" {
+            send_signal("TSTP", &pid);
+        } else {
+            t.keys(&["C-z"]);
+        }
+        wait_state(&pid, &[Some('T')], Duration::from_secs(5));
+        assert_restored(&t);
+        t.keys(&["fg", "Enter"]);
+        wait_state(&pid, &[Some('S'), Some('R')], Duration::from_secs(5));
+        let s = t.wait_for("Readouts");
+        assert!(s.contains("Parameters"), "{s}");
+        assert_eq!(t.flag("alternate_on"), "1", "after fg ({stop})");
+        assert_eq!(t.flag("mouse_any_flag"), "1", "after fg ({stop})");
+    }
+    t.keys(&["q"]);
+    wait_state(&pid, &[None, Some('Z')], Duration::from_secs(5));
+    assert_restored(&t);
+    // The shell ran the rest of the command line at the first stop: write the modes again now.
+    let _ = std::fs::remove_file(t.dir.join("stty.after"));
+    t.keys(&[
+        &format!("stty -a > {}", t.dir.join("stty.after").display()),
+        "Enter",
+    ]);
+    assert_modes_restored(&t);
+}
+
+#[test]
+fn an_arrow_key_split_over_a_slow_link_does_not_quit() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("esc");
+    t.start();
+    let pid = start_dashboard(&t, "--no-save");
+    // ESC alone, then the rest of an up-arrow 50 ms later, as an SSH link may deliver it;
+    // then Esc twice, as a user closing the help might.
+    t.keys(&["Escape"]);
+    std::thread::sleep(Duration::from_millis(50));
+    t.keys(&["-l", "[A"]);
+    t.keys(&["?"]);
+    t.wait_for("Keys (Esc");
+    t.keys(&["Escape"]);
+    t.keys(&["Escape"]);
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(
+        process_state(&pid).is_some_and(|c| c != 'Z'),
+        "Esc ended the dashboard"
+    );
+    assert_eq!(t.flag("alternate_on"), "1", "Esc quit the dashboard");
+    t.keys(&["q"]);
+    t.wait_for("HCS-EXIT=0");
+    assert_restored(&t);
 }
 
 #[test]

@@ -128,6 +128,8 @@ pub struct App {
     pub save_dir: std::path::PathBuf,
     /// The gallery or tour (`g`, `T`) when open.
     pub gallery: Option<super::gallery::Gallery>,
+    /// Ctrl-Z was pressed: the loop gives the terminal back and stops the process.
+    pub suspend: bool,
     pub quit: bool,
 }
 
@@ -168,6 +170,7 @@ impl App {
             figure: 1,
             save_dir: std::path::PathBuf::from("."),
             gallery: None,
+            suspend: false,
             quit: false,
         };
         app.refresh();

@@ -23,8 +23,12 @@ pub fn action(app: &App, event: &Event) -> Option<Action> {
 fn key(app: &App, k: &KeyEvent) -> Option<Action> {
     let ctrl = k.modifiers.contains(KeyModifiers::CONTROL);
     let shift = k.modifiers.contains(KeyModifiers::SHIFT);
-    if ctrl && matches!(k.code, KeyCode::Char('c')) {
-        return Some(Action::Quit);
+    // Raw mode turns the terminal's signal keys into keys: Ctrl-C and Ctrl-\ quit (SIGINT and
+    // SIGQUIT would), Ctrl-Z suspends (SIGTSTP would).
+    match k.code {
+        KeyCode::Char('c' | '\\' | '4') if ctrl => return Some(Action::Quit),
+        KeyCode::Char('z') if ctrl => return Some(Action::Suspend),
+        _ => {}
     }
     if app.entry.is_some() {
         return match k.code {

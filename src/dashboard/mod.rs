@@ -8,11 +8,13 @@
 //! - [`model`]: what each chart needs from `hcs-model`, recomputed only when its inputs change;
 //! - [`render`]: pure functions of the state and the cached data into a frame, one file per panel;
 //! - [`scenes`]: the [`scenes::Scene`] enum; a scene owns its charts and their caches;
-//! - [`terminal`]: raw mode, alternate screen, mouse capture, signals, panic hook, the event loop.
+//! - [`terminal`]: raw mode, alternate screen, mouse capture, panic hook, the event loop;
+//! - [`lifeline`]: signals and the loss of the terminal, which end or pause the loop from outside.
 
 pub mod app;
 pub mod gallery;
 pub mod input;
+pub mod lifeline;
 pub mod model;
 pub mod render;
 pub mod save;

@@ -8,8 +8,9 @@ use crate::args::{UsageError, describe};
 use crate::config::{Settings, Store, config_dir};
 use crate::theme::Theme;
 use hcs_model::params::Inputs;
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
+use std::sync::{Arc, Mutex, PoisonError};
 
 /// Where no flag or saved setting says otherwise: the paper's ξ* = 0.9 at h = 10⁻² (Fig. 1).
 const DEFAULT_XI: f64 = 0.9;
@@ -188,17 +189,33 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)>
     if let Some(m) = msg.iter().chain(&msgs).next_back() {
         app.say(m.clone(), Tone::Warning);
     }
-    let outcome = super::terminal::run(&mut app, !args.no_mouse);
-    // The terminal is restored by now: messages go to stderr.
-    for m in msg.iter().chain(&msgs) {
-        eprintln!("warning: {m}");
-    }
-    outcome.map_err(|e| (1, format!("terminal: {e}")))?;
-    if !args.no_save
-        && let Some(store) = store
-        && let Err(e) = store.save(&settings_of(&app))
-    {
-        eprintln!("warning: {e}");
-    }
-    Ok(())
+    // What ending saves: the settings as of the last change. Ending runs once, after the
+    // terminal is restored, on this thread or, when the terminal is lost and the event loop
+    // stuck, on the lifeline's (see `terminal::run`).
+    let latest = Arc::new(Mutex::new(settings_of(&app)));
+    let store = store.filter(|_| !args.no_save);
+    let finish = {
+        let latest = Arc::clone(&latest);
+        Box::new(move || {
+            for m in msg.iter().chain(&msgs) {
+                warn(m);
+            }
+            let settings = latest.lock().unwrap_or_else(PoisonError::into_inner);
+            if let Some(store) = &store
+                && let Err(e) = store.save(&settings)
+            {
+                warn(&e);
+            }
+        })
+    };
+    let changed = |app: &App| {
+        *latest.lock().unwrap_or_else(PoisonError::into_inner) = settings_of(app);
+    };
+    super::terminal::run(&mut app, !args.no_mouse, changed, finish)
+        .map_err(|e| (1, format!("terminal: {e}")))
+}
+
+/// A warning on stderr, whatever stderr is (after a lost terminal it is gone too).
+fn warn(message: &str) {
+    let _ = writeln!(std::io::stderr(), "warning: {message}");
 }

@@ -1,30 +1,61 @@
-//! The terminal: setup and restore (raw mode, alternate screen, mouse capture), signals, the
-//! panic hook, and the event loop.
+//! The terminal: setup and restore (raw mode, alternate screen, hidden cursor, mouse capture),
+//! the panic hook, and the event loop.
 //!
 //! Restoration happens on every way out: a normal quit and an error return (a guard's `Drop`),
-//! a panic (the hook `ratatui::init` installs restores raw mode and the screen; ours, wrapped
-//! around it, first turns mouse capture off, which ratatui does not), and SIGTERM/SIGHUP (a
-//! flag the loop checks, so the loop ends as if the user quit and the guard restores).
+//! a panic (our hook restores, then runs the previous one), and every signal that ends or
+//! stops the process ([`super::lifeline`]: TERM, HUP, INT and QUIT end the loop; TSTP and
+//! Ctrl-Z restore and stop, CONT takes the terminal back and redraws everything). When the
+//! terminal itself goes away the lifeline ends the process within a second, saving the
+//! settings, even though crossterm's reader never returns then.
 //!
 //! The loop is event driven: it blocks in `poll`, drains every pending event, and draws once
 //! if something changed; an idle dashboard draws nothing (the poll wakes four times a second
-//! only to look at the signal flag). Each draw is wrapped in a synchronized update, so
+//! only to look at the lifeline's flags). Each draw is wrapped in a synchronized update, so
 //! terminals that support it show whole frames.
 
 use super::app::App;
 use super::input;
+use super::lifeline::Lifeline;
 use super::render;
-use ratatui::DefaultTerminal;
+use ratatui::crossterm::cursor::{Hide, Show};
 use ratatui::crossterm::event::{self, DisableMouseCapture, EnableMouseCapture};
 use ratatui::crossterm::execute;
-use ratatui::crossterm::terminal::{BeginSynchronizedUpdate, EndSynchronizedUpdate};
+use ratatui::crossterm::terminal::{
+    BeginSynchronizedUpdate, EndSynchronizedUpdate, EnterAlternateScreen, LeaveAlternateScreen,
+    disable_raw_mode, enable_raw_mode,
+};
+use ratatui::{DefaultTerminal, Terminal, backend::CrosstermBackend};
 use std::io;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
-/// How long a poll waits before looking at the signal flag again.
-const SIGNAL_CHECK: Duration = Duration::from_millis(250);
+/// How long a poll waits before looking at the lifeline's flags again.
+const FLAG_CHECK: Duration = Duration::from_millis(250);
+
+/// Takes the terminal: raw mode, the alternate screen, the cursor hidden, and mouse capture
+/// when `mouse`. Safe to repeat (after a stop, the shell may have reset the modes).
+pub(super) fn enter(mouse: bool) -> io::Result<()> {
+    // Raw mode is dropped first so that crossterm takes the current modes as the ones to
+    // restore, then set again: after SIGCONT the shell may have put the terminal back to
+    // cooked mode behind crossterm's back.
+    disable_raw_mode()?;
+    enable_raw_mode()?;
+    execute!(io::stdout(), EnterAlternateScreen, Hide)?;
+    if mouse {
+        execute!(io::stdout(), EnableMouseCapture)?;
+    }
+    Ok(())
+}
+
+/// Gives the terminal back: mouse capture off, the main screen, the cursor shown, cooked mode.
+/// Every step is tried even when an earlier one fails (a terminal half gone).
+pub(super) fn leave(mouse: bool) {
+    if mouse {
+        let _ = execute!(io::stdout(), DisableMouseCapture);
+    }
+    let _ = execute!(io::stdout(), LeaveAlternateScreen, Show);
+    let _ = disable_raw_mode();
+}
 
 /// Undoes the terminal setup when dropped.
 struct Restore {
@@ -33,37 +64,42 @@ struct Restore {
 
 impl Drop for Restore {
     fn drop(&mut self) {
-        if self.mouse {
-            let _ = execute!(io::stdout(), DisableMouseCapture);
-        }
-        ratatui::restore();
+        leave(self.mouse);
     }
 }
 
-/// Sets the terminal up, runs the dashboard until the user quits or a signal arrives, and
-/// restores the terminal.
+/// Sets the terminal up, runs the dashboard until the user quits, a signal ends it or the
+/// terminal goes away, restores the terminal, and runs `finish` (once, whichever thread gets
+/// there first: see [`Lifeline`]). `changed` sees the state after every change, so that what
+/// `finish` saves is current even when the lifeline has to finish for a stuck loop.
 ///
 /// # Errors
-/// Terminal I/O errors (the terminal is restored first).
-pub fn run(app: &mut App, mouse: bool) -> io::Result<()> {
-    let stop = Arc::new(AtomicBool::new(false));
-    for sig in [signal_hook::consts::SIGTERM, signal_hook::consts::SIGHUP] {
-        signal_hook::flag::register(sig, Arc::clone(&stop))?;
-    }
-    let mut terminal = ratatui::try_init().inspect_err(|_| ratatui::restore())?;
-    let _restore = Restore { mouse };
-    if mouse {
-        let ratatui_hook = std::panic::take_hook();
+/// Terminal I/O errors (the terminal is restored and `finish` run first).
+pub fn run(
+    app: &mut App,
+    mouse: bool,
+    mut changed: impl FnMut(&App),
+    finish: Box<dyn Fn() + Send + Sync>,
+) -> io::Result<()> {
+    let lifeline = Lifeline::start(mouse, finish)?;
+    let outcome = (|| {
+        let previous = std::panic::take_hook();
         std::panic::set_hook(Box::new(move |info| {
-            let _ = execute!(io::stdout(), DisableMouseCapture);
-            ratatui_hook(info);
+            leave(mouse);
+            previous(info);
         }));
-        execute!(io::stdout(), EnableMouseCapture)?;
-    }
-    event_loop(&mut terminal, app, &stop)
+        enter(mouse).inspect_err(|_| leave(mouse))?;
+        let _restore = Restore { mouse };
+        let mut terminal = Terminal::new(CrosstermBackend::new(io::stdout()))?;
+        event_loop(&mut terminal, app, &lifeline, &mut changed)
+    })();
+    lifeline.left_loop();
+    lifeline.finish();
+    outcome
 }
 
-fn draw(terminal: &mut DefaultTerminal, app: &mut App) -> io::Result<()> {
+fn draw(terminal: &mut DefaultTerminal, app: &mut App, lifeline: &Lifeline) -> io::Result<()> {
+    let _screen = lifeline.screen();
     execute!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
     let completed = terminal
         .draw(|frame| {
@@ -76,24 +112,38 @@ fn draw(terminal: &mut DefaultTerminal, app: &mut App) -> io::Result<()> {
     completed
 }
 
-fn event_loop(terminal: &mut DefaultTerminal, app: &mut App, stop: &AtomicBool) -> io::Result<()> {
+fn event_loop(
+    terminal: &mut DefaultTerminal,
+    app: &mut App,
+    lifeline: &Arc<Lifeline>,
+    changed: &mut impl FnMut(&App),
+) -> io::Result<()> {
     let size = terminal.size()?;
     app.size = (size.width, size.height);
     let mut dirty = true;
-    while !app.quit && !stop.load(Ordering::Relaxed) {
+    while !app.quit && !lifeline.stopping() {
+        if lifeline.take_redraw() {
+            // Back from a stop: the screen is the shell's; draw every cell again.
+            terminal.clear()?;
+            dirty = true;
+        }
         if dirty {
-            draw(terminal, app)?;
+            draw(terminal, app, lifeline)?;
+            changed(app);
             dirty = false;
         }
-        if event::poll(SIGNAL_CHECK)? {
+        if event::poll(FLAG_CHECK)? {
             // Drain everything pending, then draw once.
             loop {
                 let ev = event::read()?;
                 dirty |= input::handle(app, &ev);
-                if app.quit || !event::poll(Duration::ZERO)? {
+                if app.quit || app.suspend || !event::poll(Duration::ZERO)? {
                     break;
                 }
             }
+        }
+        if std::mem::take(&mut app.suspend) {
+            lifeline.suspend();
         }
         dirty |= app.poll_background(false);
     }

@@ -36,7 +36,8 @@ pub enum Action {
     EntryChar(char),
     EntryBackspace,
     EntryCommit,
-    /// Esc: closes the entry or overlay, or quits when none is open.
+    /// Esc: closes the entry or the help overlay; never quits (over a slow link an arrow key's
+    /// ESC can arrive alone, ahead of its `[A`).
     Escape,
     ToggleLock,
     Reset,
@@ -53,6 +54,8 @@ pub enum Action {
     /// Save the current scene's data and a text snapshot (`s`).
     Save,
     Quit,
+    /// Give the terminal back and stop the process until it is continued (Ctrl-Z).
+    Suspend,
     /// The terminal changed size (redraw only).
     Resize(u16, u16),
 }
@@ -279,7 +282,7 @@ pub fn update(app: &mut App, action: Action) -> bool {
                 app.say("entry cancelled", Tone::Info);
                 return true;
             }
-            Action::Quit | Action::Resize(..) => {}
+            Action::Quit | Action::Suspend | Action::Resize(..) => {}
             // Other keys are ignored while typing.
             _ => return false,
         }
@@ -314,7 +317,12 @@ pub fn update(app: &mut App, action: Action) -> bool {
         }
         Action::EntryChar(_) | Action::EntryBackspace | Action::EntryCommit => return false,
         Action::Escape if app.help => app.help = false,
-        Action::Escape | Action::Quit => app.quit = true,
+        Action::Escape => return false,
+        Action::Quit => app.quit = true,
+        Action::Suspend => {
+            app.suspend = true;
+            return false;
+        }
         Action::ToggleLock => match (app.knobs.lock, app.knobs.alpha) {
             (Lock::Xi, None) => app.say(
                 "α is unreachable at this ξ* and h: the lock stays on ξ*",

@@ -42,7 +42,7 @@ pub fn keys(ctx: &Ctx) -> Vec<(&'static str, String)> {
         ("s", "save scene data and snapshot".into()),
         ("mouse", "click, drag, wheel".into()),
         ("?", "this help".into()),
-        ("q Ctrl-C", "quit; Esc closes".into()),
+        ("q Ctrl-C", "quit (Esc closes)".into()),
     ]
 }
 
