@@ -17,10 +17,12 @@ fn eval_json(args: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).expect("one JSON object on stdout")
 }
 
-const KEYS: [&str; 12] = [
+const KEYS: [&str; 14] = [
     "xi",
     "h",
     "phase",
+    "delta",
+    "critical_domain",
     "phi_s",
     "free_energy",
     "entropy",
@@ -44,6 +46,38 @@ fn prints_every_key_with_round_trip_numbers() {
     assert_eq!(v["phi_s"].as_f64().unwrap().to_bits(), st.phi.to_bits());
     assert_eq!(v["mass_ratio"].as_f64().unwrap(), 999.0);
     assert!(v.get("alpha").is_none(), "alpha is not known from --xi");
+}
+
+/// The phase is the paper's, by ξ* alone; the critical domain is |δ| ≤ 1 at h ≤ 10⁻², and the
+/// decimal points on its boundary (the paper's ξ* = 0.9, 1.1 at h = 10⁻², Fig. 1) are inside
+/// whichever way δ rounds.
+#[test]
+fn phase_by_xi_and_the_critical_domain_by_delta_at_small_h() {
+    let cases = [
+        // (ξ*, h, phase, critical domain)
+        ("0.1", "0.9", "normal", false),
+        ("0.9", "1e-2", "normal", true),
+        ("1", "1e-2", "critical", true),
+        ("1.1", "1e-2", "ordered", true),
+        ("0.9", "1e-3", "normal", false),
+        ("1", "1e-3", "critical", true),
+        ("1.1", "1e-3", "ordered", false),
+        ("1.02", "1e-3", "ordered", true),
+        ("1", "0", "critical", true),
+        ("0.99", "0", "normal", false),
+        ("1.05", "0.02", "ordered", false),
+    ];
+    for (xi, h, phase, domain) in cases {
+        let v = eval_json(&["--xi", xi, "--h", h]);
+        assert_eq!(v["phase"], phase, "phase at ξ* = {xi}, h = {h}");
+        assert_eq!(
+            v["critical_domain"], domain,
+            "critical domain at ξ* = {xi}, h = {h}"
+        );
+    }
+    let v = eval_json(&["--xi", "0.9", "--h", "1e-2"]);
+    assert!((v["delta"].as_f64().unwrap() + 1.0).abs() < 1e-15);
+    assert!(eval_json(&["--xi", "1.2", "--h", "0"])["delta"].is_null());
 }
 
 #[test]

@@ -609,3 +609,97 @@ fn the_decay_has_no_noise_floor() {
         );
     }
 }
+
+/// The readout's phase is the paper's (by ξ*), with the critical domain named where |δ| ≤ 1 at
+/// small h: the paper's Fig. 1 points at h = 10⁻² are in it, those at h = 10⁻³ (δ = ±3.2) not.
+#[test]
+fn the_phase_readout_names_the_phase_and_the_critical_domain() {
+    let row = |preset: usize| {
+        let s = text(&app_at(preset, MarkerKind::Braille), 120, 40);
+        let line = s
+            .lines()
+            .find(|l| l.contains(" phase "))
+            .unwrap()
+            .to_string();
+        line.split('│').nth(1).unwrap().trim().to_string()
+    };
+    let cases = [
+        (0, "normal, critical domain"),
+        (1, "critical"),
+        (2, "ordered, critical domain"),
+        (3, "normal"),
+        (4, "critical"),
+        (5, "ordered"),
+    ];
+    for (preset, phase) in cases {
+        let r = row(preset);
+        let value = r.strip_prefix("phase").map(str::trim);
+        assert_eq!(value, Some(phase), "preset {}", PRESETS[preset].name);
+    }
+}
+
+/// At h = 0 the mass ratio is ∞ and ε0/ε shows its limit h → 0: (1+α0)/[2(1−ξ*)] below
+/// ξ* = 1 (the paper's T0/T, 3.13), ∞ from ξ* = 1 on; never "-".
+#[test]
+fn readouts_at_zero_h_show_the_limits() {
+    let readout = |xi: f64, alpha0: f64, name: &str| {
+        let collision = Collision {
+            alpha0,
+            ..Collision::default()
+        };
+        let knobs = hcs::dashboard::app::Knobs {
+            xi,
+            h: 0.0,
+            alpha: None,
+            phi0: 1.0,
+            lock: Lock::Xi,
+        };
+        let app = App::new(knobs, collision, themes(), 0, MarkerKind::Braille);
+        let s = text(&app, 120, 40);
+        let line = s
+            .lines()
+            .find(|l| l.contains(&format!(" {name} ")))
+            .unwrap()
+            .to_string();
+        let cell = line.split('│').nth(1).unwrap().trim().to_string();
+        cell.strip_prefix(name).unwrap().trim().to_string()
+    };
+    for (xi, alpha0) in [(0.5, 1.0), (0.8, 0.6), (0.0, 1.0)] {
+        let limit = 0.5 * (1.0 + alpha0) / (1.0 - xi);
+        let shown: f64 = readout(xi, alpha0, "ε0/ε").parse().unwrap();
+        assert!(
+            (shown - limit).abs() <= 5e-4 * limit,
+            "ξ* = {xi}, α0 = {alpha0}: {shown}"
+        );
+        assert_eq!(readout(xi, alpha0, "m0/m"), "∞");
+    }
+    for xi in [1.0, 1.5] {
+        assert_eq!(readout(xi, 1.0, "ε0/ε"), "∞", "ξ* = {xi}");
+    }
+}
+
+/// The order-parameter chart draws the asymptote of (2.9) that holds at this ξ* (normal below 1,
+/// critical at 1, ordered above) and, off ξ* = 1 where the chart has a critical domain (ξ* = 0.9
+/// and 1.1 included), its form (2.9b); never the critical √(2h) away from ξ* = 1.
+#[test]
+fn the_order_chart_draws_each_asymptote_in_its_regime() {
+    use hcs::dashboard::render::order;
+    let sweep: Vec<_> = [1e-6, 1e-4, 1e-2, 0.1]
+        .iter()
+        .map(|&h| hcs_model::maxent::stationary(hcs_model::Params::new(1.0, h).unwrap()))
+        .collect();
+    let cases: [(f64, &[&str]); 7] = [
+        (0.2, &["normal (2.9)"]),
+        (0.85, &["normal (2.9)"]),
+        (0.9, &["normal (2.9)", "critical domain (2.9b)"]),
+        (1.0, &["critical (2.9)"]),
+        (1.1, &["ordered (2.9)", "critical domain (2.9b)"]),
+        (1.15, &["ordered (2.9)"]),
+        (1.5, &["ordered (2.9)"]),
+    ];
+    for (xi, names) in cases {
+        let d = order::compute(xi, &sweep);
+        let drawn: Vec<&str> = d.asymptotes.iter().map(|(n, _)| *n).collect();
+        assert_eq!(drawn, names, "ξ* = {xi}");
+    }
+}

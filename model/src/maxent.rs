@@ -16,33 +16,30 @@
 use crate::params::Params;
 use serde::{Deserialize, Serialize};
 
-/// Where the parameters lie relative to the transition at ξ* = 1 (Sec. II.B).
+/// The phase, as the paper defines it (Sec. II.B): by the control parameter ξ* alone.
 ///
-/// At h = 0 the phase is sharp: normal for ξ* < 1, critical at ξ* = 1, ordered above. At h > 0
-/// the transition is a crossover whose width is set by δ = (ξ*−1)/√h (Sec. V.C, n8): the
-/// critical domain is |δ| ≤ 1, normal below, ordered above.
+/// The transition is sharp only at h = 0: normal for ξ* < 1, ordered for ξ* > 1, the critical
+/// point at ξ* = 1. At h > 0 the same names say on which side of ξ* = 1 the parameters lie
+/// (`Critical` is then the critical isotherm ξ* = 1 itself); how close they are is measured by
+/// δ = (ξ*−1)/√h and [`in_critical_domain`], not by a third phase.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Phase {
-    /// φ_s ∝ h as h → 0 (2.9, first line).
+    /// ξ* < 1: φ_s ∝ h as h → 0 (2.9, first line).
     Normal,
-    /// The critical domain |ξ* − 1| ≤ √h, where φ_s ≈ √h η̄_s(δ).
+    /// ξ* = 1: the critical point at h = 0, φ_s ≈ (2h)^½ as h → 0 (2.9, second line).
     Critical,
-    /// φ_s → ξ*² − 1 as h → 0 (2.9, third line).
+    /// ξ* > 1: φ_s → ξ*² − 1 as h → 0 (2.9, third line).
     Ordered,
 }
 
 impl Phase {
-    /// The phase at (ξ*, h): by the sign of ξ* − 1 at h = 0, by δ = (ξ*−1)/√h otherwise.
-    pub fn of(xi: f64, h: f64) -> Self {
-        let offset = xi - 1.0;
-        let width = h.sqrt();
-        if offset.abs() <= width {
-            Self::Critical
-        } else if offset < 0.0 {
-            Self::Normal
-        } else {
-            Self::Ordered
+    /// The phase at ξ*.
+    pub fn of(xi: f64) -> Self {
+        match xi.partial_cmp(&1.0) {
+            Some(std::cmp::Ordering::Less) => Self::Normal,
+            Some(std::cmp::Ordering::Equal) => Self::Critical,
+            _ => Self::Ordered,
         }
     }
 
@@ -54,6 +51,32 @@ impl Phase {
             Self::Ordered => "ordered",
         }
     }
+}
+
+/// The largest h at which the program calls a point "in the critical domain": 10⁻².
+///
+/// The domain is the scaling region ξ* − 1 = h^½ δ, φ = h^½ η of Sec. V.C, an h → 0 notion: the
+/// scaled equation of state drops terms of relative order h^½ η (from (1+φ)^½ and (1+φ)^{3/2}
+/// in (2.10): with φ = h^½η, h = φ[(1+φ)^½ − ξ*]/(1+φ)^{3/2} becomes 1 = η(η/2 − δ)(1 +
+/// O(h^½η))). Asking h^½ ≤ 0.1 keeps them at the 10 % level: over |δ| ≤ 1 the scaled form
+/// h^½(δ + (δ²+2)^½) of (2.9b) is within 14 % of φ_s at h = 10⁻² and within 4.5 % at h = 10⁻³.
+/// The paper's own examples near the transition (Figs. 1, 7: h = 10⁻², 10⁻³) lie within.
+pub const CRITICAL_DOMAIN_H_MAX: f64 = 1e-2;
+
+/// Whether (ξ*, h) lies in the critical domain: |δ| = |ξ*−1|/√h ≤ 1 with 0 < h ≤
+/// [`CRITICAL_DOMAIN_H_MAX`], or the critical point itself (ξ* = 1, h = 0).
+///
+/// The comparison |ξ*−1| ≤ √h allows for the rounding of the inputs: ε (2.2e-16, twice the
+/// rounding of a decimal ξ* near 1) absolute, and 2ε relative for √h. So points on the boundary
+/// in decimal (ξ* = 0.9 or 1.1 at h = 10⁻², where δ is exactly ∓1 but computes as
+/// −0.9999999999999998 or 1.0000000000000009) are inside whichever way their rounding went.
+pub fn in_critical_domain(xi: f64, h: f64) -> bool {
+    if h == 0.0 {
+        return xi == 1.0;
+    }
+    h > 0.0
+        && h <= CRITICAL_DOMAIN_H_MAX
+        && (xi - 1.0).abs() <= h.sqrt() * (1.0 + 2.0 * f64::EPSILON) + f64::EPSILON
 }
 
 /// The stationary state (2.8a) at one (ξ*, h), with the auxiliary quantities that make the
@@ -281,9 +304,14 @@ impl Stationary {
         self.gap + 0.5 * self.xi * self.phi
     }
 
-    /// The phase at these parameters.
+    /// The phase at these parameters ([`Phase::of`] ξ*).
     pub fn phase(&self) -> Phase {
-        Phase::of(self.xi, self.h)
+        Phase::of(self.xi)
+    }
+
+    /// Whether these parameters lie in the critical domain ([`in_critical_domain`]).
+    pub fn critical_domain(&self) -> bool {
+        in_critical_domain(self.xi, self.h)
     }
 
     /// The Gibbs free energy Φ(ξ*, h) = Φ(ξ*, h; φ_s) (2.12).
@@ -339,6 +367,17 @@ impl Stationary {
     /// The mean energy ratio ε0/ε = (m0/m) φ_s (Sec. II.A, Fig. 3).
     pub fn energy_ratio(&self, mass_ratio: f64) -> f64 {
         mass_ratio * self.phi
+    }
+
+    /// The limit h → 0 of ε0/ε = (m0/m) φ_s with m0/m = (1+α0)/(2h) − 1 (2.3): (1+α0)/[2(1−ξ*)]
+    /// for ξ* < 1, where φ_s → h/(1−ξ*) (2.9; the temperature ratio T0/T of (3.13)), and +∞ for
+    /// ξ* ≥ 1, where φ_s stays finite or vanishes only as h^½.
+    pub fn energy_ratio_limit(&self, alpha0: f64) -> f64 {
+        if self.xi < 1.0 {
+            0.5 * (1.0 + alpha0) / (1.0 - self.xi)
+        } else {
+            f64::INFINITY
+        }
     }
 }
 

@@ -21,7 +21,8 @@ pub struct EvalArgs {
         allow_negative_numbers = true
     )]
     pub phi0: f64,
-    /// Times s ≥ 0 (in collisions) at which to report the trajectory, comma-separated.
+    /// Times s ≥ 0 at which to report the trajectory, comma-separated: the paper's dimensionless
+    /// time, ds = ν_c dt (2.5), not a collision count.
     #[arg(
         long,
         value_name = "S1,S2,...",
@@ -36,7 +37,13 @@ pub struct EvalArgs {
 pub struct Evaluation {
     pub xi: f64,
     pub h: f64,
+    /// By ξ* alone: normal (ξ* < 1), critical (ξ* = 1), ordered (ξ* > 1) ([`maxent::Phase`]).
     pub phase: maxent::Phase,
+    /// δ = (ξ*−1)/√h, the distance from ξ* = 1 in units of the critical domain's width; null at
+    /// h = 0 (±∞, or undefined at ξ* = 1).
+    pub delta: Option<f64>,
+    /// |δ| ≤ 1 at h ≤ 10⁻² ([`maxent::in_critical_domain`]).
+    pub critical_domain: bool,
     pub phi_s: f64,
     pub free_energy: f64,
     pub entropy: f64,
@@ -96,6 +103,8 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
         xi: st.xi,
         h: st.h,
         phase: st.phase(),
+        delta: finite((st.xi - 1.0) / st.h.sqrt()),
+        critical_domain: st.critical_domain(),
         phi_s: st.phi,
         free_energy: st.free_energy(),
         entropy: st.entropy(),

@@ -29,9 +29,10 @@ pub const TEXTS: [Text; 12] = [
                   horizontal lines ξ* = 0.9, 1, and 1.1 give the corresponding values of \
                   φ_s(ξ*, h) (circles).",
         explanation: "The impurity's cooling rate ξ0*(φ) must equal the fluid's, ξ*: each \
-                      circle is a stationary state. At h = 0 the curve starts at 1, so a \
-                      line below 1 meets it only at φ = 0 (normal phase) and a line above 1 \
-                      at φ = ξ*² − 1 (ordered phase).",
+                      circle is a stationary state. At h > 0 every line meets its curve once. \
+                      At h = 0 the curve is (1 + φ)^½, which starts at 1: a line above 1 meets \
+                      it at φ = ξ*² − 1 (ordered phase); a line below 1 never meets it, and \
+                      φ_s = 0 (normal phase).",
     },
     // Fig. 3
     Text {

@@ -107,7 +107,7 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
         ),
         short_title: format!("{}(s)", g.dphi),
         x: Axis {
-            title: "s (collisions)".into(),
+            title: "s".into(),
             bounds: d.x,
             scale: Scale::Linear,
         },

@@ -77,6 +77,17 @@ pub fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 Span::styled(what.clone(), th.style("text")),
             ])
         })
+        .chain([
+            Line::raw(""),
+            Line::from(Span::styled(
+                if ctx.unicode() {
+                    " s: time, ds = ν_c dt (2.5), not a collision count"
+                } else {
+                    " s: time, ds = nu_c dt (2.5), not a collision count"
+                },
+                th.style("muted"),
+            )),
+        ])
         .collect();
     let w = (lines.iter().map(Line::width).max().unwrap_or(0) as u16 + 3).min(area.width);
     let h = (lines.len() as u16 + 2).min(area.height);

@@ -210,7 +210,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             let pages = scenes::page_hint(a.scene, app.scene_view().charts(), app.chart_page);
             status::title(app, a.title, buf, &ctx, pages.as_deref());
             controls::render(app, a.controls, buf, &ctx);
-            readouts::render(a.readouts, buf, &ctx, mass_ratio(app));
+            readouts::render(a.readouts, buf, &ctx, &app.collision);
             help::hints(a.keys, buf, &ctx);
             app.scene_view().render(a.scene, buf, &ctx, app.chart_page);
             status::render(app, a.status, buf, &ctx);
@@ -224,15 +224,6 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     }
     if app.marker == MarkerKind::Ascii {
         ascii::transliterate(buf, area);
-    }
-}
-
-/// m0/m at the current h (2.3): ∞ at h = 0, `None` when not positive and finite otherwise.
-fn mass_ratio(app: &App) -> Option<f64> {
-    if app.knobs.h == 0.0 {
-        Some(f64::INFINITY)
-    } else {
-        app.collision.mass_ratio_from_h(app.knobs.h)
     }
 }
 

@@ -134,7 +134,7 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
         title: "Mean square displacement MSD(s)".into(),
         short_title: "MSD(s)".into(),
         x: Axis {
-            title: "s (collisions)".into(),
+            title: "s".into(),
             bounds: d.x,
             scale: Scale::Log,
         },

@@ -1,11 +1,12 @@
 //! Chart: the order parameter φ_s versus h (log–log) at the current ξ* (Fig. 1), with the
-//! small-h asymptotes (2.9) dashed: normal h/(1−ξ*) for ξ* < 1, critical (2h)^½, ordered
-//! ξ*²−1+2ξ*⁴h/(ξ*²−1) for ξ* > 1. The marker is the current (h, φ_s).
+//! small-h asymptote of (2.9) that holds at this ξ* dashed: normal h/(1−ξ*) for ξ* < 1, critical
+//! (2h)^½ at ξ* = 1, ordered ξ*²−1+2ξ*⁴h/(ξ*²−1) for ξ* > 1; and, off ξ* = 1 but near it, the
+//! critical domain's ξ*−1 + ((ξ*−1)² + 2h)^½ (2.9b). The marker is the current (h, φ_s).
 
 use super::plot::{Axis, Plot, Scale, Series, Stroke, decade_bounds};
 use super::{Ctx, num};
 use crate::dashboard::model::{Deps, SWEEP_DECADES};
-use hcs_model::maxent::{Stationary, asymptotes};
+use hcs_model::maxent::{CRITICAL_DOMAIN_H_MAX, Phase, Stationary, asymptotes, in_critical_domain};
 
 /// The curve depends on ξ* alone (the marker is read from the shared point).
 pub const DEPS: Deps = Deps {
@@ -21,7 +22,7 @@ const HALF_LOG10: f64 = -std::f64::consts::LOG10_2;
 #[derive(Debug, Clone, Default)]
 pub struct Data {
     pub phi: Vec<(f64, f64)>,
-    /// (name, curve) for the asymptotes that apply at this ξ*.
+    /// (name, curve) for the asymptotes that hold at this ξ*.
     pub asymptotes: Vec<(&'static str, Vec<(f64, f64)>)>,
     pub y: [f64; 2],
 }
@@ -32,12 +33,18 @@ pub fn compute(xi: f64, sweep: &[Stationary]) -> Data {
     let phi: Vec<(f64, f64)> = sweep.iter().map(|s| log(s.h, s.phi)).collect();
     let mut asy: Vec<(&'static str, Vec<(f64, f64)>)> = Vec::new();
     let curve = |f: &dyn Fn(f64) -> f64| sweep.iter().map(|s| log(s.h, f(s.h))).collect();
-    if xi < 1.0 {
-        asy.push(("normal (2.9)", curve(&|h| asymptotes::normal(xi, h))));
+    match Phase::of(xi) {
+        Phase::Normal => asy.push(("normal (2.9)", curve(&|h| asymptotes::normal(xi, h)))),
+        Phase::Critical => asy.push(("critical (2.9)", curve(&|h| asymptotes::critical(h)))),
+        Phase::Ordered => asy.push(("ordered (2.9)", curve(&|h| asymptotes::ordered(xi, h)))),
     }
-    asy.push(("critical (2.9)", curve(&|h| asymptotes::critical(h))));
-    if xi > 1.0 {
-        asy.push(("ordered (2.9)", curve(&|h| asymptotes::ordered(xi, h))));
+    // Off ξ* = 1, the critical domain's form where the chart has one: some h ≤ 10⁻² with
+    // |δ| ≤ 1; |δ| falls as h grows, so the largest such h tells.
+    if xi != 1.0 && in_critical_domain(xi, CRITICAL_DOMAIN_H_MAX) {
+        asy.push((
+            "critical domain (2.9b)",
+            curve(&|h| asymptotes::crossover(xi, h)),
+        ));
     }
     // φ_s diverges as h → 1; bound the axis by h ≤ 1/2 so that the small-h behaviour the chart
     // is about keeps its room (the marker widens the bounds when it lies above).

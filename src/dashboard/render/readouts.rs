@@ -1,6 +1,8 @@
-//! The readouts at the current parameters: phase, φ_s, τ*, ω_D, D*, δ = (ξ*−1)/√h, m0/m, ε0/ε.
+//! The readouts at the current parameters: phase (and the critical domain), φ_s, τ*, ω_D, D*,
+//! δ = (ξ*−1)/√h, m0/m, ε0/ε.
 
 use super::{Ctx, num};
+use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -10,8 +12,9 @@ use ratatui::widgets::{Block, Borders, Widget};
 /// Height of the panel: borders and eight readouts.
 pub const HEIGHT: u16 = 10;
 
-/// The readouts as (name, value) pairs, values formatted for the screen.
-pub fn values(ctx: &Ctx, mass_ratio: Option<f64>) -> [(String, String); 8] {
+/// The readouts as (name, value) pairs, values formatted for the screen in a panel `width`
+/// columns wide inside its borders.
+pub fn values(ctx: &Ctx, collision: &Collision, width: usize) -> [(String, String); 8] {
     let g = &ctx.glyphs;
     let p = ctx.now;
     let st = &p.st;
@@ -31,9 +34,20 @@ pub fn values(ctx: &Ctx, mass_ratio: Option<f64>) -> [(String, String); 8] {
             g,
         )
     };
-    let none = || "-".to_string();
+    // m0/m (2.3) and ε0/ε: at h = 0, ∞ and the limit h → 0; "-" where no mass ratio gives h.
+    let (mass_ratio, energy_ratio) = if h == 0.0 {
+        (
+            Some(f64::INFINITY),
+            Some(st.energy_ratio_limit(collision.alpha0)),
+        )
+    } else {
+        let m = collision.mass_ratio_from_h(h);
+        (m, m.map(|m| st.energy_ratio(m)))
+    };
+    let shown = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |v| num(v, g));
     [
-        ("phase".into(), st.phase().name().into()),
+        // The name, a space either side and two of padding leave the rest to the value.
+        ("phase".into(), phase_text(st, width.saturating_sub(9))),
         (g.phi_s.into(), num(st.phi, g)),
         (g.tau.into(), num(st.tau(), g)),
         (g.omega.into(), num(p.omega, g)),
@@ -42,16 +56,29 @@ pub fn values(ctx: &Ctx, mass_ratio: Option<f64>) -> [(String, String); 8] {
             p.diffusion.map_or_else(|| g.infinity.into(), |d| num(d, g)),
         ),
         (g.delta.into(), delta),
-        ("m0/m".into(), mass_ratio.map_or_else(none, |m| num(m, g))),
-        (
-            g.eps_ratio.into(),
-            mass_ratio.map_or_else(none, |m| num(st.energy_ratio(m), g)),
-        ),
+        ("m0/m".into(), shown(mass_ratio)),
+        (g.eps_ratio.into(), shown(energy_ratio)),
     ]
 }
 
+/// The phase by ξ* (the paper's two phases and the critical point) and, off ξ* = 1 where |δ| ≤ 1
+/// at small h ([`hcs_model::maxent::in_critical_domain`]), "critical domain", shortened to fit
+/// `room` columns (down to the phase alone).
+fn phase_text(st: &hcs_model::maxent::Stationary, room: usize) -> String {
+    let phase = st.phase();
+    let name = phase.name();
+    if !st.critical_domain() || phase == hcs_model::maxent::Phase::Critical {
+        return name.to_string();
+    }
+    [", critical domain", ", crit. domain", ", crit."]
+        .iter()
+        .map(|tail| format!("{name}{tail}"))
+        .find(|t| t.chars().count() <= room)
+        .unwrap_or_else(|| name.to_string())
+}
+
 /// Draws the panel.
-pub fn render(area: Rect, buf: &mut Buffer, ctx: &Ctx, mass_ratio: Option<f64>) {
+pub fn render(area: Rect, buf: &mut Buffer, ctx: &Ctx, collision: &Collision) {
     let th = ctx.theme;
     Block::default()
         .borders(Borders::ALL)
@@ -62,7 +89,10 @@ pub fn render(area: Rect, buf: &mut Buffer, ctx: &Ctx, mass_ratio: Option<f64>) 
         ))
         .render(area, buf);
     let inner_w = area.width.saturating_sub(2);
-    for (i, (name, value)) in values(ctx, mass_ratio).into_iter().enumerate() {
+    for (i, (name, value)) in values(ctx, collision, usize::from(inner_w))
+        .into_iter()
+        .enumerate()
+    {
         let y = area.y + 1 + i as u16;
         if y >= area.bottom().saturating_sub(1) {
             break;
