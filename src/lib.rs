@@ -3,11 +3,13 @@
 
 pub mod args;
 pub mod bench;
+pub mod budget;
 pub mod cli;
 pub mod commands;
 pub mod config;
 pub mod dashboard;
 pub mod figures;
+pub mod files;
 pub mod monte_carlo;
 pub mod snapshot;
 pub mod theme;

@@ -7,6 +7,7 @@
 //! written as the string "inf" or "-inf".
 
 use crate::args::{UsageError, check};
+use crate::budget::json_rows;
 use clap::Args;
 use hcs_model::critical;
 use hcs_model::params::show;
@@ -36,6 +37,8 @@ pub struct CriticalArgs {
         allow_negative_numbers = true
     )]
     pub x: Vec<f64>,
+    #[command(flatten)]
+    pub budget: crate::budget::Budget,
 }
 
 /// A number that may be infinite: a JSON number, or the string "inf"/"-inf".
@@ -89,6 +92,13 @@ pub fn evaluate(args: &CriticalArgs) -> Result<Vec<CriticalPoint>, UsageError> {
     for &x in &args.x {
         check("x", "a list of finite numbers ≥ 0", x, |x| x >= 0.0)?;
     }
+    let (nd, nx) = (args.delta.len() as f64, args.x.len() as f64);
+    args.budget
+        .check(
+            "--delta × --x",
+            json_rows(nd, 4.0, 40.0) + json_rows(nd * nx, 2.0, 40.0),
+        )
+        .map_err(UsageError)?;
     Ok(args
         .delta
         .iter()

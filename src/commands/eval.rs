@@ -29,6 +29,8 @@ pub struct EvalArgs {
         allow_negative_numbers = true
     )]
     pub s: Vec<f64>,
+    #[command(flatten)]
+    pub budget: crate::budget::Budget,
 }
 
 /// The JSON object printed by `hcs eval`.
@@ -78,6 +80,9 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
     for &s in &args.s {
         check("s", "a list of finite numbers ≥ 0", s, |s| s >= 0.0)?;
     }
+    args.budget
+        .check("--s", crate::budget::json_rows(args.s.len() as f64, 6.0, 56.0))
+        .map_err(UsageError)?;
     let st = maxent::stationary(resolved.params);
     let omega = diffusion::omega_d(&st);
     let energy_ratio = resolved.mass_ratio.map(|m| st.energy_ratio(m));

@@ -26,6 +26,8 @@ pub struct KineticArgs {
         conflicts_with = "xi"
     )]
     pub phi: Vec<f64>,
+    #[command(flatten)]
+    pub budget: crate::budget::Budget,
     /// Control parameter ξ* ∈ [0, 1e6]: report φ̄_0s(ξ*) (3.10).
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub xi: Option<f64>,
@@ -112,6 +114,9 @@ pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
             "--h goes with --xi (the stationary state at ξ*, h)".into(),
         ));
     }
+    args.budget
+        .check("--phi", crate::budget::json_rows(args.phi.len() as f64, 7.0, 48.0))
+        .map_err(UsageError)?;
     let points = args
         .phi
         .iter()

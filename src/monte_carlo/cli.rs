@@ -20,6 +20,8 @@ use clap::{Args, Subcommand};
 use serde::{Deserialize, Serialize};
 
 use super::{Cancelled, Config, Control, Shard, Spec, Start, Summary, Tally, run as simulate};
+use crate::budget::{Budget, JSON_F64};
+use crate::files::{ReadError, read_regular};
 
 /// Arguments of `hcs mc`.
 #[derive(Debug, Clone, Args)]
@@ -71,6 +73,8 @@ pub struct McArgs {
     /// inf for no limit).
     #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true)]
     pub max_events: f64,
+    #[command(flatten)]
+    pub budget: Budget,
 }
 
 /// The default of `--max-events`: 10¹² events, about 14 core-hours at 2×10⁷ a second. A run
@@ -86,6 +90,8 @@ pub enum McCommand {
         /// The shards' JSON files.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+        #[command(flatten)]
+        budget: Budget,
     },
 }
 
@@ -110,16 +116,40 @@ fn bad(message: String) -> McError {
     McError { code: 2, message }
 }
 
-/// The JSON object printed by `hcs mc` and `hcs mc merge`.
+/// The JSON object printed by `hcs mc` and `hcs mc merge` (`T`: the tally, borrowed when
+/// printing, owned when reading a part).
 #[derive(Debug, Serialize, Deserialize)]
-struct Output {
+struct Output<T> {
     #[serde(flatten)]
     summary: Summary,
     config: Config,
     /// "i/n" for a shard; "0/1" for a complete run (also after a complete merge).
     shard: Option<String>,
     complete: bool,
-    tally: Tally,
+    tally: T,
+}
+
+/// Bytes held and printed by a run (or merge) of `blocks` blocks of `config`, with `threads`
+/// threads simulating (0 for a merge): the blocks' sums; the jackknife's leave-one-out
+/// estimates (one row per block); the summary; the JSON text, built in memory before it is
+/// printed (its buffer may reach twice its length while it grows); and each simulating
+/// thread's grid samples of a group of particles (48 bytes each, see `run_block`).
+fn footprint(config: &Config, blocks: usize, threads: usize) -> f64 {
+    let points = config.points() as f64 + 1.0;
+    let lags = config.layout().lags() as f64 + 1.0;
+    let bins = config.hist_bins() as f64;
+    let nb = blocks as f64;
+    let per_block = points + 2.0 * lags + bins + 8.0;
+    let summary = 3.0 * points + 4.0 * lags + 2.0 * bins + 16.0;
+    // A count is at most particles · lags; its digits and a comma.
+    let count_max = config.particles() as f64 * lags;
+    let count_json = count_max.log10().floor().max(0.0) + 2.0;
+    let json = nb * ((points + 2.0 * lags + 8.0) * JSON_F64 + bins * count_json + 200.0)
+        + summary * JSON_F64
+        + 4096.0;
+    let group = ((1u64 << 20) / config.points().max(1) as u64).clamp(2, 64) as f64;
+    let samples = threads.min(blocks) as f64 * group * config.points() as f64 * 48.0;
+    8.0 * (2.0 * nb * per_block + summary) + 2.0 * json + samples
 }
 
 /// Runs `hcs mc` (or `hcs mc merge`) and returns the JSON for stdout.
@@ -129,7 +159,7 @@ struct Output {
 /// if the run was cancelled.
 pub fn run(args: &McArgs) -> Result<String, McError> {
     match &args.command {
-        Some(McCommand::Merge { files }) => merge(files),
+        Some(McCommand::Merge { files, budget }) => merge(files, budget),
         None => run_simulation(args),
     }
 }
@@ -165,6 +195,14 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
         )));
     }
     let total = config.shard_particles(shard);
+    let blocks = shard.blocks(config.blocks()).count();
+    let threads = rayon::current_num_threads();
+    args.budget
+        .check(
+            &format!("--blocks × (--points + --hist-bins), with --points × {threads} threads,"),
+            footprint(&config, blocks, threads),
+        )
+        .map_err(bad)?;
     if args.max_events.is_nan() || args.max_events <= 0.0 {
         return Err(bad(format!(
             "--max-events must be > 0 (inf for no limit), got {}",
@@ -194,14 +232,30 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
 /// Merges the parts in `files`. When blocks are missing the merge still succeeds (a deliberate
 /// partial merge is allowed, with `"complete": false`), and a warning on stderr names the
 /// missing shards.
-fn merge(files: &[PathBuf]) -> Result<String, McError> {
+///
+/// Each file must be a regular file; the files' text in all, and after each file the
+/// [`footprint`] of the blocks read so far, must be within the budget.
+fn merge(files: &[PathBuf], budget: &Budget) -> Result<String, McError> {
     let mut parts = Vec::with_capacity(files.len());
     let mut shards = Vec::with_capacity(files.len());
+    let mut read = 0.0;
+    let mut blocks = 0;
     for path in files {
         let name = path.display();
-        let text = std::fs::read_to_string(path).map_err(|e| bad(format!("files: {name}: {e}")))?;
-        let out: Output = serde_json::from_str(&text)
+        let cap = (budget.max_memory - read).max(0.0).min(u64::MAX as f64) as u64;
+        let text = read_regular(path, cap).map_err(|e| match e {
+            ReadError::NotFound => bad(format!("files: {name}: no such file")),
+            ReadError::Refused(why) if why.starts_with("larger than") => bad(format!(
+                "files: {name}: {why}, with the other files above the limit of {} \
+                 (--max-memory)",
+                crate::budget::show(budget.max_memory)
+            )),
+            ReadError::Refused(why) => bad(format!("files: {name}: {why}")),
+        })?;
+        read += text.len() as f64;
+        let out: Output<Tally> = serde_json::from_str(&text)
             .map_err(|e| bad(format!("files: {name}: not an `hcs mc` output: {e}")))?;
+        drop(text);
         let tally = out.tally;
         if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
             return Err(bad(format!("files: {name}: invalid config")));
@@ -212,10 +266,22 @@ fn merge(files: &[PathBuf]) -> Result<String, McError> {
                  (an edited or corrupt part?)"
             )));
         }
+        blocks += tally.blocks().len();
+        budget
+            .check(
+                "files: the merged blocks × (--points + --hist-bins)",
+                footprint(tally.config(), blocks, 0),
+            )
+            .map_err(bad)?;
         parts.push(tally);
         shards.push(out.shard.and_then(|s| s.parse::<Shard>().ok()));
     }
-    let tally = Tally::merge(parts).map_err(|e| bad(format!("files: {e}")))?;
+    let tally = Tally::merge(parts).map_err(|e| {
+        bad(format!(
+            "files: {}",
+            e.describe(|i| files[i].display().to_string())
+        ))
+    })?;
     if tally.blocks().len() < 2 {
         return Err(bad("files: the parts hold fewer than 2 blocks".into()));
     }
@@ -284,7 +350,7 @@ fn render(tally: &Tally, shard: Option<String>) -> Result<String, McError> {
         config: *tally.config(),
         shard: shard.or_else(|| complete.then(|| Shard::ALL.to_string())),
         complete,
-        tally: tally.clone(),
+        tally,
     };
     serde_json::to_string(&out).map_err(|e| bad(format!("output: {e}")))
 }

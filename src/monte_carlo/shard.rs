@@ -64,27 +64,45 @@ impl FromStr for Shard {
     }
 }
 
-/// Why tallies cannot be merged.
+/// Why tallies cannot be merged. Parts are named by their position in the list given to
+/// [`Tally::merge`] (from 0), so a caller can name their files.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum MergeError {
     /// Nothing to merge.
     Empty,
-    /// Two parts come from different runs (parameters, sizes or seed differ).
-    Mismatch,
-    /// A block appears twice.
-    Duplicate(usize),
-    /// A block does not fit its run (index, particle count or vector lengths).
-    Malformed(usize),
+    /// Part `part` comes from a different run than part 0 (parameters, sizes or seed differ).
+    Mismatch { part: usize },
+    /// Block `block` appears in parts `parts.0` and `parts.1`.
+    Duplicate { block: usize, parts: (usize, usize) },
+    /// Block `block` of part `part` does not fit its run (index, particle count or lengths).
+    Malformed { part: usize, block: usize },
+}
+
+impl MergeError {
+    /// The message, with each part named by `name(part)` (a file name, say).
+    pub fn describe(&self, name: impl Fn(usize) -> String) -> String {
+        match *self {
+            Self::Empty => "nothing to merge".into(),
+            Self::Mismatch { part } => format!(
+                "{} and {} come from different runs (config differs)",
+                name(0),
+                name(part)
+            ),
+            Self::Duplicate { block, parts } => format!(
+                "block {block} appears in both {} and {}",
+                name(parts.0),
+                name(parts.1)
+            ),
+            Self::Malformed { part, block } => {
+                format!("{}: block {block} does not match its run's config", name(part))
+            }
+        }
+    }
 }
 
 impl fmt::Display for MergeError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Self::Empty => write!(f, "nothing to merge"),
-            Self::Mismatch => write!(f, "the parts come from different runs (config differs)"),
-            Self::Duplicate(b) => write!(f, "block {b} appears in more than one part"),
-            Self::Malformed(b) => write!(f, "block {b} does not match its run's config"),
-        }
+        f.write_str(&self.describe(|i| format!("part {i}")))
     }
 }
 
@@ -96,36 +114,48 @@ impl Tally {
     ///
     /// # Errors
     /// [`MergeError`] when there is nothing to merge, the configs differ, a block repeats, or a
-    /// block does not fit the config.
+    /// block does not fit the config, naming the parts by position.
     pub fn merge(parts: Vec<Tally>) -> Result<Tally, MergeError> {
         let config = parts.first().ok_or(MergeError::Empty)?.config;
-        if parts.iter().any(|p| p.config != config) {
-            return Err(MergeError::Mismatch);
+        if let Some(part) = parts.iter().position(|p| p.config != config) {
+            return Err(MergeError::Mismatch { part });
         }
-        let mut blocks: Vec<_> = parts.into_iter().flat_map(|p| p.blocks).collect();
-        blocks.sort_by_key(|b| b.index);
+        for (part, p) in parts.iter().enumerate() {
+            p.check()
+                .map_err(|block| MergeError::Malformed { part, block })?;
+        }
+        let mut blocks: Vec<(usize, _)> = parts
+            .into_iter()
+            .enumerate()
+            .flat_map(|(i, p)| p.blocks.into_iter().map(move |b| (i, b)))
+            .collect();
+        blocks.sort_by_key(|(_, b)| b.index);
         for pair in blocks.windows(2) {
-            if pair[0].index == pair[1].index {
-                return Err(MergeError::Duplicate(pair[0].index));
+            if pair[0].1.index == pair[1].1.index {
+                return Err(MergeError::Duplicate {
+                    block: pair[0].1.index,
+                    parts: (pair[0].0, pair[1].0),
+                });
             }
         }
-        let tally = Tally { config, blocks };
-        tally.check()?;
-        Ok(tally)
+        Ok(Tally {
+            config,
+            blocks: blocks.into_iter().map(|(_, b)| b).collect(),
+        })
     }
 
     /// Checks that every block fits the config (after reading a part from a file).
     ///
     /// # Errors
-    /// [`MergeError::Malformed`] naming the first block that does not.
-    pub fn check(&self) -> Result<(), MergeError> {
+    /// The index of the first block that does not.
+    pub fn check(&self) -> Result<(), usize> {
         let c = &self.config;
         for b in &self.blocks {
             let ok = b.index < c.blocks()
                 && b.particles == c.block_particles(b.index).count() as u64
                 && b.has_shape(c.points(), c.layout().lags(), c.hist_bins());
             if !ok {
-                return Err(MergeError::Malformed(b.index));
+                return Err(b.index);
             }
         }
         Ok(())

@@ -1,0 +1,148 @@
+//! The memory budget of a command: what it will hold and print, estimated from its sizes
+//! before it starts, against one limit.
+//!
+//! Every command whose memory grows with its arguments (`hcs mc` and `hcs mc merge`,
+//! `hcs critical`, `hcs eval --s`, `hcs kinetic --phi`) computes an estimate in bytes (the data
+//! it holds, plus its output, which is built in memory before it is printed) and refuses with
+//! [`check`] when the estimate is above `--max-memory` (default [`MAX_MEMORY`]). The estimates
+//! are upper bounds for the data the sizes make; the program's own fixed footprint (code,
+//! thread stacks, a simulation's per-thread buffers) comes on top.
+
+use clap::Args;
+
+/// The default of `--max-memory`: 2 GB.
+pub const MAX_MEMORY: f64 = 2e9;
+
+/// The `--max-memory` flag, shared by the commands that take sizes.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct Budget {
+    /// Refuse to start when the data held and printed is estimated above this many bytes
+    /// (a number with an optional k, M, G or T suffix, powers of 1000; inf for no limit).
+    #[arg(long, value_name = "BYTES", default_value = "2G", value_parser = parse)]
+    pub max_memory: f64,
+}
+
+impl Default for Budget {
+    fn default() -> Self {
+        Self {
+            max_memory: MAX_MEMORY,
+        }
+    }
+}
+
+impl Budget {
+    /// Checks an estimate against the limit.
+    ///
+    /// # Errors
+    /// One line: "{what} needs ~{estimate}; the limit is {limit} (--max-memory)…".
+    pub fn check(&self, what: &str, bytes: f64) -> Result<(), String> {
+        check(what, bytes, self.max_memory)
+    }
+}
+
+/// Checks that `bytes` (what the sizes named by `what` need) is within `limit`.
+///
+/// # Errors
+/// One line naming `what`, the estimate, the limit and how to go on.
+pub fn check(what: &str, bytes: f64, limit: f64) -> Result<(), String> {
+    if bytes <= limit {
+        Ok(())
+    } else {
+        Err(format!(
+            "{what} needs ~{}; the limit is {} (--max-memory); lower them, or raise --max-memory \
+             if the machine has the memory",
+            show(bytes),
+            show(limit)
+        ))
+    }
+}
+
+/// Bytes for people: "512 B", "775 MB", "98 GB", "inf".
+pub fn show(bytes: f64) -> String {
+    const UNITS: [&str; 6] = ["B", "kB", "MB", "GB", "TB", "PB"];
+    if !bytes.is_finite() {
+        return "inf".into();
+    }
+    let mut v = bytes;
+    let mut u = 0;
+    while v >= 1000.0 && u + 1 < UNITS.len() {
+        v /= 1000.0;
+        u += 1;
+    }
+    if u == 0 || v >= 10.0 {
+        format!("{v:.0} {}", UNITS[u])
+    } else {
+        format!("{v:.1} {}", UNITS[u])
+    }
+}
+
+/// Parses `--max-memory`: a number > 0 with an optional k, M, G or T (×10³ … ×10¹²; a trailing
+/// B is allowed), or inf.
+///
+/// # Errors
+/// A message with the allowed forms.
+pub fn parse(s: &str) -> Result<f64, String> {
+    let bad = || format!("expected bytes > 0 such as 2G, 500M or 1e9 (or inf), got {s:?}");
+    let t = s.trim();
+    if let Ok(v) = t.parse::<f64>() {
+        return if v > 0.0 { Ok(v) } else { Err(bad()) };
+    }
+    let t = t.strip_suffix(['B', 'b']).unwrap_or(t);
+    let (num, scale) = match t.char_indices().last() {
+        Some((i, c)) if c.is_ascii_alphabetic() => {
+            let scale = match c.to_ascii_lowercase() {
+                'k' => 1e3,
+                'm' => 1e6,
+                'g' => 1e9,
+                't' => 1e12,
+                _ => return Err(bad()),
+            };
+            (&t[..i], scale)
+        }
+        _ => (t, 1.0),
+    };
+    let v: f64 = num.trim().parse().map_err(|_| bad())?;
+    let v = v * scale;
+    if v > 0.0 { Ok(v) } else { Err(bad()) }
+}
+
+/// Bytes of a JSON number as `serde_json` writes an f64 (at most 24 characters), with its
+/// separator.
+pub const JSON_F64: f64 = 25.0;
+
+/// Bytes held and printed for `rows` records of `fields` numbers each, printed as pretty JSON
+/// with lines of at most `line` bytes a number (indent, key, 24 characters of number, comma):
+/// the records (8 bytes a number) and the text, built in memory before it is printed (plus 20
+/// bytes of braces a record; its buffer may reach twice its length while it grows).
+pub fn json_rows(rows: f64, fields: f64, line: f64) -> f64 {
+    rows * (fields * (8.0 + 2.0 * line) + 2.0 * 20.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parses_sizes_and_refuses_the_rest() {
+        assert_eq!(parse("2G"), Ok(2e9));
+        assert_eq!(parse("500MB"), Ok(5e8));
+        assert_eq!(parse("1e9"), Ok(1e9));
+        assert_eq!(parse("1.5k"), Ok(1500.0));
+        assert_eq!(parse("inf"), Ok(f64::INFINITY));
+        for bad in ["0", "-1G", "nan", "2X", "G", "", "1e400x"] {
+            assert!(parse(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn the_refusal_names_the_sizes_and_the_limit() {
+        assert!(check("--x", 2e9, MAX_MEMORY).is_ok());
+        let e = check("--blocks × --points", 9.8e10, MAX_MEMORY).unwrap_err();
+        assert!(
+            e.starts_with("--blocks × --points needs ~98 GB; the limit is 2.0 GB (--max-memory)"),
+            "{e}"
+        );
+        assert_eq!(show(775e6), "775 MB");
+        assert_eq!(show(512.0), "512 B");
+    }
+}
