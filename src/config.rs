@@ -5,22 +5,30 @@
 //! (`~/.config/hcs` on Linux, `~/Library/Application Support/hcs` on macOS,
 //! `%APPDATA%\hcs\config` on Windows). User themes live in its `themes/` subdirectory.
 //!
-//! A user's file is never lost or silently overwritten: an unreadable or invalid file is moved
-//! aside to the first free `config.toml.bak`, `config.toml.bak.1`, … and reported; a file that
-//! changed on disk while the dashboard ran is left alone (and that is reported); writes go to a
-//! temporary file in the same directory that is then renamed over the old one, so a crash
-//! leaves either the old or the new file, never half of one.
+//! A user's file is never lost, replaced or half-written:
+//! - the file is read only if it is a regular file of at most [`TEXT_CAP`] bytes (a FIFO or a
+//!   device never blocks start-up); `--config /dev/null` reads nothing and saves nothing;
+//! - a `--config` path that exists and is not an hcs settings file (not a regular file, not
+//!   TOML, or values out of range) is refused with exit 2, untouched; the default
+//!   `config.toml`, when invalid, is moved aside to the first free `config.toml.bak`,
+//!   `config.toml.bak.1`, … and reported (a symlink or non-regular file there is left alone
+//!   and nothing is saved);
+//! - keys this version does not know (a newer version's) are reported once, ignored, and kept
+//!   in the file when it is saved;
+//! - a file that changed on disk while the dashboard ran is left alone (and that is reported);
+//! - saving goes through [`crate::files::replace`]: atomically, through a symlink to its
+//!   target, never over anything that is not a regular file.
 
 use crate::dashboard::{Lock, MarkerKind};
+use crate::files::{ReadError, TEXT_CAP, read_regular};
 use hcs_model::params::{Params, XI_MAX};
 use serde::{Deserialize, Serialize};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 /// What is saved between runs. Every field is optional so that an older or hand-written file
-/// with fewer keys still loads.
+/// with fewer keys still loads; keys not listed in [`KEYS`] are ignored (see [`Store`]).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(default)]
 pub struct Settings {
     pub xi: Option<f64>,
     pub h: Option<f64>,
@@ -31,6 +39,18 @@ pub struct Settings {
     pub marker: Option<MarkerKind>,
     pub inverse_tau: Option<bool>,
 }
+
+/// The keys of [`Settings`], as written in the file.
+pub const KEYS: [&str; 8] = [
+    "xi",
+    "h",
+    "alpha",
+    "phi0",
+    "lock",
+    "theme",
+    "marker",
+    "inverse_tau",
+];
 
 impl Settings {
     /// Checks the saved numbers against the model's domain (ξ* ∈ [0, 10⁶], h ∈ [0, 1),
@@ -65,15 +85,32 @@ pub fn config_dir() -> Option<PathBuf> {
     directories::ProjectDirs::from("", "", "hcs").map(|d| d.config_dir().to_path_buf())
 }
 
+/// Where the settings come from: `--config PATH` (refused when not a settings file) or the
+/// default `<config dir>/config.toml` (an invalid one is moved aside).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Origin {
+    Flag,
+    Default,
+}
+
+/// The settings read at start, the store to save them through (`None`: nothing is saved) and
+/// the warnings to show.
+#[derive(Debug)]
+pub struct Opened {
+    pub settings: Settings,
+    pub store: Option<Store>,
+    pub warnings: Vec<String>,
+}
+
 /// Where the settings live and what was read at start, so that saving can tell whether the
-/// file changed underneath us.
+/// file changed underneath us, and keep the keys this version does not know.
 #[derive(Debug, Clone)]
 pub struct Store {
     pub path: PathBuf,
     /// The file's text when loaded (`None`: there was no file).
     loaded: Option<String>,
-    /// False when the file could not be moved aside: then nothing is ever written.
-    writable: bool,
+    /// The keys of the file not in [`KEYS`], written back on save.
+    unknown: toml::Table,
 }
 
 /// The first `path.bak`, `path.bak.1`, … that does not exist.
@@ -89,131 +126,173 @@ fn free_backup(path: &Path) -> PathBuf {
             });
             PathBuf::from(p)
         })
-        .find(|p| !p.exists())
+        .find(|p| std::fs::symlink_metadata(p).is_err())
         .expect("an unbounded sequence of names has a free one")
 }
 
-impl Store {
-    /// Reads and checks the settings at `path`: `Ok(None)` when there is no file, the
-    /// settings and the text read otherwise.
-    fn read(path: &Path) -> Result<Option<(Settings, String)>, String> {
-        let text = match std::fs::read_to_string(path) {
-            Ok(t) => t,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
-            Err(e) => return Err(format!("unreadable ({e})")),
-        };
-        let settings = toml::from_str::<Settings>(&text)
-            .map_err(|e| {
-                let line = e.span().map(|s| 1 + text[..s.start].matches('\n').count());
-                match line {
-                    Some(l) => format!("invalid (line {l}: {})", e.message()),
-                    None => format!("invalid ({})", e.message()),
-                }
-            })
-            .and_then(|s| s.check().map(|()| s).map_err(|e| format!("invalid ({e})")))?;
-        Ok(Some((settings, text)))
-    }
+/// True for `/dev/null` under any name (a symlink to it included).
+fn is_dev_null(path: &Path) -> bool {
+    std::fs::canonicalize(path).is_ok_and(|p| p == Path::new("/dev/null"))
+}
 
-    /// The settings at `path` without touching the file (for `hcs snapshot`): defaults and a
-    /// message when it is bad.
-    pub fn peek(path: &Path) -> (Settings, Option<String>) {
-        match Self::read(path) {
-            Ok(s) => (s.map(|s| s.0).unwrap_or_default(), None),
-            Err(why) => (
-                Settings::default(),
-                Some(format!(
-                    "config {} was {why}; using defaults",
-                    path.display()
-                )),
-            ),
+/// The first few keys of `table`, each cut to 40 characters, for a message.
+fn shown_keys(table: &toml::Table) -> String {
+    let mut keys: Vec<String> = table
+        .keys()
+        .take(5)
+        .map(|k| match k.char_indices().nth(40) {
+            Some((i, _)) => format!("{:?}…", &k[..i]),
+            None => format!("{k:?}"),
+        })
+        .collect();
+    if table.len() > 5 {
+        keys.push(format!("… ({} in all)", table.len()));
+    }
+    keys.join(", ")
+}
+
+/// The settings in `text` and the keys not in [`KEYS`] (with their values).
+fn parse(text: &str) -> Result<(Settings, toml::Table), String> {
+    let at = |e: toml::de::Error| {
+        let line = e.span().map(|s| 1 + text[..s.start].matches('\n').count());
+        match line {
+            Some(l) => format!("line {l}: {}", e.message()),
+            None => e.message().to_string(),
         }
-    }
+    };
+    let mut table: toml::Table = toml::from_str(text).map_err(at)?;
+    table.retain(|k, _| !KEYS.contains(&k));
+    let settings: Settings = toml::from_str(text).map_err(at)?;
+    settings.check()?;
+    Ok((settings, table))
+}
 
-    /// Loads the settings at `path`. Returns the settings (defaults when the file is absent or
-    /// bad), the store to save through, and a message to show when something was wrong (a bad
-    /// file is moved aside first).
-    pub fn load(path: PathBuf) -> (Settings, Self, Option<String>) {
-        match Self::read(&path) {
-            Ok(found) => {
-                let (settings, loaded) =
-                    found.map_or((Settings::default(), None), |(s, t)| (s, Some(t)));
+impl Store {
+    /// Reads the settings at `path`. With `set_aside` (the dashboard), an invalid default file
+    /// is moved aside; without (a snapshot), nothing is ever moved.
+    ///
+    /// # Errors
+    /// For [`Origin::Flag`] only: a message naming `--config` when the path exists and is not
+    /// an hcs settings file.
+    pub fn open(path: PathBuf, origin: Origin, set_aside: bool) -> Result<Opened, String> {
+        let shown = path.display().to_string();
+        let nothing = |warnings: Vec<String>| Opened {
+            settings: Settings::default(),
+            store: None,
+            warnings,
+        };
+        if origin == Origin::Flag && is_dev_null(&path) {
+            return Ok(nothing(Vec::new()));
+        }
+        let why = match read_regular(&path, TEXT_CAP) {
+            Err(ReadError::NotFound) => {
                 let store = Self {
                     path,
-                    loaded,
-                    writable: true,
+                    loaded: None,
+                    unknown: toml::Table::new(),
                 };
-                (settings, store, None)
+                return Ok(Opened {
+                    settings: Settings::default(),
+                    store: Some(store),
+                    warnings: Vec::new(),
+                });
             }
-            Err(why) => Self::set_aside(path, &why),
+            Err(ReadError::Refused(why)) => why,
+            Ok(text) => match parse(&text) {
+                Ok((settings, unknown)) => {
+                    let mut warnings = Vec::new();
+                    if !unknown.is_empty() {
+                        warnings.push(format!(
+                            "config {shown}: ignored unknown keys {} (from a newer hcs?); they \
+                             are kept in the file",
+                            shown_keys(&unknown)
+                        ));
+                    }
+                    let store = Self {
+                        path,
+                        loaded: Some(text),
+                        unknown,
+                    };
+                    return Ok(Opened {
+                        settings,
+                        store: Some(store),
+                        warnings,
+                    });
+                }
+                Err(e) => format!("not an hcs settings file ({e})"),
+            },
+        };
+        if origin == Origin::Flag {
+            return Err(format!(
+                "--config: {shown} is {why}; give a settings file, a new path, or /dev/null"
+            ));
         }
-    }
-
-    fn set_aside(path: PathBuf, why: &str) -> (Settings, Self, Option<String>) {
+        let regular = std::fs::symlink_metadata(&path).is_ok_and(|m| m.is_file());
+        if !set_aside || !regular {
+            return Ok(nothing(vec![format!(
+                "config {shown} is {why}; using defaults, not saving"
+            )]));
+        }
         let bak = free_backup(&path);
-        let (writable, msg) = match std::fs::rename(&path, &bak) {
+        let (store, msg) = match std::fs::rename(&path, &bak) {
             Ok(()) => (
-                true,
+                Some(Self {
+                    path,
+                    loaded: None,
+                    unknown: toml::Table::new(),
+                }),
                 format!(
-                    "config {} was {why}; moved to {}; using defaults",
-                    path.display(),
+                    "config {shown} was {why}; moved to {}; using defaults",
                     bak.display()
                 ),
             ),
             Err(e) => (
-                false,
+                None,
                 format!(
-                    "config {} was {why} and could not be moved aside ({e}); using defaults, not saving",
-                    path.display()
+                    "config {shown} was {why} and could not be moved aside ({e}); using \
+                     defaults, not saving"
                 ),
             ),
         };
-        let store = Self {
-            path,
-            loaded: None,
-            writable,
-        };
-        (Settings::default(), store, Some(msg))
+        Ok(Opened {
+            settings: Settings::default(),
+            store,
+            warnings: vec![msg],
+        })
     }
 
-    /// Writes `settings` atomically (temporary file in the same directory, then rename).
+    /// Writes `settings` (and the unknown keys read at start) with [`crate::files::replace`].
     ///
     /// # Errors
-    /// A message when the store is not writable, when the file changed on disk since it was
-    /// loaded (it is then left as it is), or on an I/O error (the old file is then intact).
+    /// A message when the file changed on disk since it was loaded (it is then left as it is),
+    /// when the path is not a regular file (or a symlink to one), or on an I/O error (the old
+    /// file is then intact).
     pub fn save(&self, settings: &Settings) -> Result<(), String> {
-        if !self.writable {
-            return Err(format!("not saving over {}", self.path.display()));
-        }
-        let now = std::fs::read_to_string(&self.path).ok();
+        let now = read_regular(&self.path, TEXT_CAP).ok();
         if now != self.loaded {
             return Err(format!(
                 "{} changed on disk while hcs ran; left it as it is (settings not saved)",
                 self.path.display()
             ));
         }
+        let mut table = toml::Table::try_from(settings).map_err(|e| e.to_string())?;
+        table.extend(self.unknown.clone());
         let text = format!(
             "# hcs dashboard settings, written on exit (safe to edit while hcs is not running)\n{}",
-            toml::to_string(settings).map_err(|e| e.to_string())?
+            toml::to_string(&table).map_err(|e| e.to_string())?
         );
-        let dir = self.path.parent().unwrap_or(Path::new("."));
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let tmp = dir.join(format!(".config.toml.{}.tmp", std::process::id()));
-        let write = || -> std::io::Result<()> {
-            let mut f = std::fs::File::create(&tmp)?;
-            f.write_all(text.as_bytes())?;
-            f.sync_all()?;
-            std::fs::rename(&tmp, &self.path)
-        };
-        write().map_err(|e| {
-            let _ = std::fs::remove_file(&tmp);
-            format!("saving {}: {e}", self.path.display())
-        })
+        if let Some(dir) = self.path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+        }
+        crate::files::replace(&self.path, text.as_bytes())
+            .map_err(|e| format!("saving {}: {e}", self.path.display()))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::os::unix::fs::FileTypeExt;
 
     fn scratch(name: &str) -> PathBuf {
         let d = std::env::temp_dir().join(format!("hcs-config-{}-{name}", std::process::id()));
@@ -222,11 +301,39 @@ mod tests {
         d.join("config.toml")
     }
 
+    fn open(p: &Path, origin: Origin) -> Opened {
+        Store::open(p.to_path_buf(), origin, true).unwrap()
+    }
+
+    fn entries(d: &Path) -> usize {
+        std::fs::read_dir(d).unwrap().count()
+    }
+
+    #[test]
+    fn keys_are_the_fields() {
+        let all = Settings {
+            xi: Some(1.0),
+            h: Some(0.1),
+            alpha: Some(0.5),
+            phi0: Some(1.0),
+            lock: Some(Lock::Xi),
+            theme: Some("light".into()),
+            marker: Some(MarkerKind::Dot),
+            inverse_tau: Some(true),
+        };
+        let table = toml::Table::try_from(&all).unwrap();
+        let mut keys: Vec<&str> = table.keys().map(|k| &**k).collect();
+        let mut want = KEYS.to_vec();
+        keys.sort_unstable();
+        want.sort_unstable();
+        assert_eq!(keys, want);
+    }
+
     #[test]
     fn round_trip_is_atomic_and_exact() {
         let p = scratch("rt");
-        let (s, store, msg) = Store::load(p.clone());
-        assert_eq!((s, msg), (Settings::default(), None));
+        let o = open(&p, Origin::Default);
+        assert_eq!((&o.settings, o.warnings.len()), (&Settings::default(), 0));
         let s = Settings {
             xi: Some(0.9),
             h: Some(1e-3),
@@ -234,21 +341,20 @@ mod tests {
             marker: Some(MarkerKind::Ascii),
             ..Default::default()
         };
-        store.save(&s).unwrap();
-        let (back, _, msg) = Store::load(p.clone());
-        assert_eq!((back, msg), (s, None));
-        let leftovers = std::fs::read_dir(p.parent().unwrap()).unwrap().count();
-        assert_eq!(leftovers, 1, "no temporary file left behind");
+        o.store.unwrap().save(&s).unwrap();
+        let back = open(&p, Origin::Flag);
+        assert_eq!((back.settings, back.warnings.len()), (s, 0));
+        assert_eq!(entries(p.parent().unwrap()), 1, "no temporary file left behind");
     }
 
     #[test]
-    fn invalid_files_are_moved_aside_never_lost() {
+    fn an_invalid_default_file_is_moved_aside_never_lost() {
         let p = scratch("bad");
         std::fs::write(&p, "xi = 0.9\nh = \"oops\"\n").unwrap();
         std::fs::write(p.with_extension("toml.bak"), "older backup").unwrap();
-        let (s, store, msg) = Store::load(p.clone());
-        assert_eq!(s, Settings::default());
-        let msg = msg.unwrap();
+        let o = open(&p, Origin::Default);
+        assert_eq!(o.settings, Settings::default());
+        let msg = &o.warnings[0];
         assert!(
             msg.contains("line 2") && msg.contains("config.toml.bak.1"),
             "{msg}"
@@ -259,17 +365,91 @@ mod tests {
             std::fs::read_to_string(p.with_extension("toml.bak")).unwrap(),
             "older backup"
         );
-        store.save(&Settings::default()).unwrap();
+        o.store.unwrap().save(&Settings::default()).unwrap();
         std::fs::write(&p, "xi = 5.0\nh = 2.0\n").unwrap();
-        let (_, _, msg) = Store::load(p.clone());
-        assert!(msg.unwrap().contains("h must be"));
+        assert!(open(&p, Origin::Default).warnings[0].contains("h must be"));
+    }
+
+    /// `--config` naming something that is not a settings file: refused, and left as it was.
+    #[test]
+    fn a_config_flag_that_is_not_a_settings_file_is_refused_untouched() {
+        let p = scratch("flag");
+        let d = p.parent().unwrap();
+        let script = d.join("script.sh");
+        std::fs::write(&script, "#!/bin/sh\nrm -rf \"$HOME/x\"\n").unwrap();
+        let sub = d.join("somedir");
+        std::fs::create_dir(&sub).unwrap();
+        let fifo = d.join("fifo");
+        let fifo_made = std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .is_ok_and(|s| s.success());
+        let mut cases = vec![
+            (script.clone(), "not an hcs settings file"),
+            (sub.clone(), "a directory"),
+            (PathBuf::from("/dev/zero"), "a device"),
+        ];
+        if fifo_made {
+            cases.push((fifo.clone(), "a FIFO"));
+        }
+        for (path, why) in cases {
+            let e = Store::open(path.clone(), Origin::Flag, true).unwrap_err();
+            assert!(e.starts_with("--config: ") && e.contains(why), "{e}");
+        }
+        assert_eq!(
+            std::fs::read_to_string(&script).unwrap(),
+            "#!/bin/sh\nrm -rf \"$HOME/x\"\n"
+        );
+        assert!(sub.is_dir());
+        assert_eq!(entries(d), 2 + usize::from(fifo_made), "nothing moved aside");
+    }
+
+    #[test]
+    fn dev_null_reads_nothing_and_saves_nothing() {
+        let o = open(Path::new("/dev/null"), Origin::Flag);
+        assert!(o.store.is_none() && o.warnings.is_empty());
+        assert_eq!(o.settings, Settings::default());
+        assert!(std::fs::metadata("/dev/null").unwrap().file_type().is_char_device());
+    }
+
+    #[test]
+    fn a_symlinked_file_is_written_through() {
+        let p = scratch("link");
+        let d = p.parent().unwrap();
+        let real = d.join("dotfiles-config.toml");
+        std::fs::write(&real, "xi = 0.5\n").unwrap();
+        std::os::unix::fs::symlink(&real, &p).unwrap();
+        let o = open(&p, Origin::Default);
+        assert_eq!(o.settings.xi, Some(0.5));
+        let saved = Settings {
+            xi: Some(0.7),
+            ..Default::default()
+        };
+        o.store.unwrap().save(&saved).unwrap();
+        assert!(std::fs::symlink_metadata(&p).unwrap().file_type().is_symlink());
+        assert!(std::fs::read_to_string(&real).unwrap().contains("xi = 0.7"));
+        assert_eq!(entries(d), 2);
+    }
+
+    /// A newer version's key: reported, ignored, the rest kept, and still there after a save.
+    #[test]
+    fn unknown_keys_are_reported_ignored_and_kept() {
+        let p = scratch("unknown");
+        std::fs::write(&p, "xi = 0.5\nsparkle = true\nh = 0.25\n").unwrap();
+        let o = open(&p, Origin::Flag);
+        assert_eq!((o.settings.xi, o.settings.h), (Some(0.5), Some(0.25)));
+        assert_eq!(o.warnings.len(), 1);
+        assert!(o.warnings[0].contains("\"sparkle\""), "{:?}", o.warnings);
+        o.store.unwrap().save(&o.settings).unwrap();
+        let text = std::fs::read_to_string(&p).unwrap();
+        assert!(text.contains("sparkle = true") && text.contains("xi = 0.5"), "{text}");
     }
 
     #[test]
     fn a_file_changed_during_the_run_is_not_overwritten() {
         let p = scratch("race");
         std::fs::write(&p, "xi = 0.5\n").unwrap();
-        let (_, store, _) = Store::load(p.clone());
+        let store = open(&p, Origin::Default).store.unwrap();
         std::fs::write(&p, "xi = 0.7\n").unwrap();
         assert!(store.save(&Settings::default()).is_err());
         assert_eq!(std::fs::read_to_string(&p).unwrap(), "xi = 0.7\n");

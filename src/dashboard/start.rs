@@ -5,7 +5,7 @@ use super::app::{App, Knobs, Tone};
 use super::scenes::Scene;
 use super::{DashArgs, Lock, MarkerKind, Size, ascii_from_env, use_color};
 use crate::args::{UsageError, describe};
-use crate::config::{Settings, Store, config_dir};
+use crate::config::{Opened, Origin, Settings, Store, config_dir};
 use crate::theme::Theme;
 use hcs_model::params::Inputs;
 use std::io::IsTerminal;
@@ -22,10 +22,26 @@ pub const DEFAULT_SNAPSHOT: Size = Size {
 };
 
 /// The config file: `--config PATH`, else `<config dir>/config.toml`.
-fn config_path(args: &DashArgs) -> Option<PathBuf> {
-    args.config
-        .clone()
-        .or_else(|| config_dir().map(|d| d.join("config.toml")))
+fn config_path(args: &DashArgs) -> Option<(PathBuf, Origin)> {
+    match &args.config {
+        Some(p) => Some((p.clone(), Origin::Flag)),
+        None => config_dir().map(|d| (d.join("config.toml"), Origin::Default)),
+    }
+}
+
+/// The saved settings (see [`Store::open`]); `set_aside` for the dashboard, which saves.
+///
+/// # Errors
+/// A [`UsageError`] naming `--config` when it is not a settings file.
+fn open_settings(args: &DashArgs, set_aside: bool) -> Result<Opened, UsageError> {
+    match config_path(args) {
+        Some((p, origin)) => Store::open(p, origin, set_aside).map_err(UsageError),
+        None => Ok(Opened {
+            settings: Settings::default(),
+            store: None,
+            warnings: vec!["no config directory; settings are not saved".into()],
+        }),
+    }
 }
 
 /// The starting knobs: parameter flags first, then the saved settings, then the defaults.
@@ -144,11 +160,14 @@ pub fn snapshot(
     size: Option<Size>,
     scene: Option<(Scene, Option<u8>)>,
 ) -> Result<String, UsageError> {
-    let (saved, msg) =
-        config_path(args).map_or_else(|| (Settings::default(), None), |p| Store::peek(&p));
+    let Opened {
+        settings: saved,
+        warnings,
+        ..
+    } = open_settings(args, false)?;
     let tty = std::io::stdout().is_terminal();
     let (mut app, msgs) = build(inputs, args, &saved, tty)?;
-    for m in msg.into_iter().chain(msgs) {
+    for m in warnings.into_iter().chain(msgs) {
         eprintln!("warning: {m}");
     }
     if let Some((scene, figure)) = scene {
@@ -172,18 +191,11 @@ pub fn snapshot(
 /// (exit code, message): 2 for bad parameters, 1 for a terminal I/O error (the terminal is
 /// restored before either is returned).
 pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)> {
-    let path = config_path(args);
-    let (saved, store, msg) = match path {
-        Some(p) => {
-            let (s, store, m) = Store::load(p);
-            (s, Some(store), m)
-        }
-        None => (
-            Settings::default(),
-            None,
-            Some("no config directory; settings are not saved".into()),
-        ),
-    };
+    let Opened {
+        settings: saved,
+        store,
+        warnings: msg,
+    } = open_settings(args, true).map_err(|e| (2, e.0))?;
     let (mut app, msgs) = build(inputs, args, &saved, true).map_err(|e| (2, e.0))?;
     if let Some(m) = msg.iter().chain(&msgs).next_back() {
         app.say(m.clone(), Tone::Warning);
