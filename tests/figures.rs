@@ -490,6 +490,38 @@ fn saving_never_overwrites() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `s` on a full disk (a 16 KiB tmpfs, where this process may mount one): the save fails and
+/// leaves no file, partial or empty, behind; the files already there are untouched.
+#[test]
+fn saving_on_a_full_disk_leaves_nothing() {
+    let dir = temp_dir("full");
+    let mounted = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=16k", "tmpfs"])
+        .arg(&dir)
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success());
+    if !mounted {
+        eprintln!("skipped: cannot mount a tmpfs here (not root?)");
+        return;
+    }
+    std::fs::write(dir.join("hcs-kinetic-001.json"), "mine").unwrap();
+    let mut app = app_at(0.9, 1e-2);
+    app.open_scene(Scene::Kinetic, None);
+    let big = "x".repeat(1 << 20);
+    let saved = save::save(&app, &big, &dir);
+    let mut left: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    let mine = std::fs::read_to_string(dir.join("hcs-kinetic-001.json"));
+    let _ = Command::new("umount").arg(&dir).status();
+    assert!(saved.is_err(), "{saved:?}");
+    assert_eq!(left, ["hcs-kinetic-001.json"]);
+    assert_eq!(mine.unwrap(), "mine");
+}
+
 fn hcs(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_hcs"))
         .args(args)

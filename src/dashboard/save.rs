@@ -6,8 +6,8 @@ use super::render::Ctx;
 use super::scenes::Scene;
 use crate::figures::{Live, Panel, table};
 use serde::Serialize;
-use std::fs::OpenOptions;
-use std::io::{self, Write};
+use crate::files::create_new;
+use std::io;
 use std::path::{Path, PathBuf};
 
 /// A scene's data: its name, the parameters it was drawn at, and its charts.
@@ -60,18 +60,13 @@ pub fn scene_data(app: &App) -> SceneData {
     }
 }
 
-/// Creates `path` only if it does not exist (`create_new`: no race can overwrite a file).
-fn create_new(path: &Path, contents: &str) -> io::Result<()> {
-    let mut f = OpenOptions::new().write(true).create_new(true).open(path)?;
-    f.write_all(contents.as_bytes())
-}
-
 /// How many numbers `save` tries before giving up.
 const MAX_NUMBER: u32 = 9999;
 
 /// Saves the current scene's data (JSON) and the text snapshot `frame` into `dir` as
 /// `hcs-<scene>-NNN.json` and `.txt`, NNN the first number for which neither exists. Existing
-/// files are never touched; returns the two paths.
+/// files are never touched, and a name appears only with its complete file
+/// ([`create_new`]): a failed save (a full disk) leaves nothing behind. Returns the two paths.
 ///
 /// # Errors
 /// An I/O error other than an existing file, or all numbers up to 9999 taken.
@@ -84,11 +79,11 @@ pub fn save(app: &App, frame: &str, dir: &Path) -> io::Result<(PathBuf, PathBuf)
             dir.join(format!("{stem}.json")),
             dir.join(format!("{stem}.txt")),
         );
-        match create_new(&j, &json) {
+        match create_new(&j, json.as_bytes()) {
             Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
             other => other?,
         }
-        match create_new(&t, frame) {
+        match create_new(&t, frame.as_bytes()) {
             Ok(()) => return Ok((j, t)),
             Err(e) => {
                 // The .json is ours (just created): take it back, then try the next number.
