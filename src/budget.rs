@@ -6,7 +6,7 @@
 //! it holds, plus its output, which is built in memory before it is printed) and refuses with
 //! [`check`] when the estimate is above `--max-memory` (default [`MAX_MEMORY`]). The estimates
 //! are upper bounds for the data the sizes make; the program's own fixed footprint (code,
-//! thread stacks, a simulation's per-thread buffers) comes on top.
+//! thread stacks, the allocator's per-thread arenas) comes on top.
 
 use clap::Args;
 

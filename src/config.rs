@@ -344,7 +344,11 @@ mod tests {
         o.store.unwrap().save(&s).unwrap();
         let back = open(&p, Origin::Flag);
         assert_eq!((back.settings, back.warnings.len()), (s, 0));
-        assert_eq!(entries(p.parent().unwrap()), 1, "no temporary file left behind");
+        assert_eq!(
+            entries(p.parent().unwrap()),
+            1,
+            "no temporary file left behind"
+        );
     }
 
     #[test]
@@ -401,7 +405,11 @@ mod tests {
             "#!/bin/sh\nrm -rf \"$HOME/x\"\n"
         );
         assert!(sub.is_dir());
-        assert_eq!(entries(d), 2 + usize::from(fifo_made), "nothing moved aside");
+        assert_eq!(
+            entries(d),
+            2 + usize::from(fifo_made),
+            "nothing moved aside"
+        );
     }
 
     #[test]
@@ -409,7 +417,12 @@ mod tests {
         let o = open(Path::new("/dev/null"), Origin::Flag);
         assert!(o.store.is_none() && o.warnings.is_empty());
         assert_eq!(o.settings, Settings::default());
-        assert!(std::fs::metadata("/dev/null").unwrap().file_type().is_char_device());
+        assert!(
+            std::fs::metadata("/dev/null")
+                .unwrap()
+                .file_type()
+                .is_char_device()
+        );
     }
 
     #[test]
@@ -426,7 +439,12 @@ mod tests {
             ..Default::default()
         };
         o.store.unwrap().save(&saved).unwrap();
-        assert!(std::fs::symlink_metadata(&p).unwrap().file_type().is_symlink());
+        assert!(
+            std::fs::symlink_metadata(&p)
+                .unwrap()
+                .file_type()
+                .is_symlink()
+        );
         assert!(std::fs::read_to_string(&real).unwrap().contains("xi = 0.7"));
         assert_eq!(entries(d), 2);
     }
@@ -442,7 +460,10 @@ mod tests {
         assert!(o.warnings[0].contains("\"sparkle\""), "{:?}", o.warnings);
         o.store.unwrap().save(&o.settings).unwrap();
         let text = std::fs::read_to_string(&p).unwrap();
-        assert!(text.contains("sparkle = true") && text.contains("xi = 0.5"), "{text}");
+        assert!(
+            text.contains("sparkle = true") && text.contains("xi = 0.5"),
+            "{text}"
+        );
     }
 
     #[test]

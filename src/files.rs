@@ -53,7 +53,11 @@ fn kind(meta: &std::fs::Metadata) -> &'static str {
             return "a socket";
         }
     }
-    if t.is_dir() { "a directory" } else { "not a regular file" }
+    if t.is_dir() {
+        "a directory"
+    } else {
+        "not a regular file"
+    }
 }
 
 /// Human-readable bytes: "512 B", "1.0 MiB".
@@ -123,9 +127,8 @@ pub fn write_target(path: &Path) -> io::Result<PathBuf> {
         Err(e) if e.kind() == io::ErrorKind::NotFound => Ok(path.to_path_buf()),
         Err(e) => Err(e),
         Ok(m) if m.file_type().is_symlink() => {
-            let target = std::fs::canonicalize(path).map_err(|e| {
-                refused(format!("a symlink whose target cannot be resolved ({e})"))
-            })?;
+            let target = std::fs::canonicalize(path)
+                .map_err(|e| refused(format!("a symlink whose target cannot be resolved ({e})")))?;
             let meta = std::fs::metadata(&target)?;
             if meta.is_file() {
                 Ok(target)

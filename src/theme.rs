@@ -10,6 +10,7 @@
 //! User themes are `<config dir>/themes/NAME.toml`. A theme that fails to parse yields a
 //! [`ThemeError`] naming the file and the line; callers report it and fall back to the default.
 
+use crate::files::{ReadError, TEXT_CAP, read_regular};
 use ratatui::style::{Color, Modifier, Style};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -89,6 +90,27 @@ fn line_of(text: &str, offset: usize) -> usize {
         .count()
 }
 
+/// Checks that `name` names a theme, not a path: not empty, no '/', '\\' or "..", no leading
+/// '.'.
+///
+/// # Errors
+/// The reason, for a message.
+pub fn check_name(name: &str) -> Result<(), String> {
+    if name.is_empty()
+        || name.contains(['/', '\\', '\0'])
+        || name.contains("..")
+        || name.starts_with('.')
+    {
+        Err(
+            "not a theme name (a builtin, or the file stem NAME of a user theme \
+             CONFIG_DIR/themes/NAME.toml: no '/', '\\', '..' or leading '.')"
+                .into(),
+        )
+    } else {
+        Ok(())
+    }
+}
+
 /// A role's index in [`ROLES`].
 fn role_index(role: &str) -> Option<usize> {
     ROLES.iter().position(|(r, _)| *r == role)
@@ -161,26 +183,36 @@ impl Theme {
         })
     }
 
-    /// Loads the theme called `name`: a user file `<themes_dir>/NAME.toml` if there is one,
-    /// else the builtin of that name.
+    /// Loads the theme called `name`: a user file `<themes_dir>/NAME.toml` if there is one
+    /// (a regular file of at most [`TEXT_CAP`] bytes; the theme is then called by its file
+    /// stem, whatever its `name` key says), else the builtin of that name.
     ///
     /// # Errors
-    /// A [`ThemeError`] if the user file cannot be read or parsed, or no theme has that name.
+    /// A [`ThemeError`] if `name` is path-like ([`check_name`], refused before any file is
+    /// touched), the user file cannot be read or parsed, or no theme has that name.
     pub fn load(name: &str, themes_dir: Option<&Path>) -> Result<Self, ThemeError> {
-        if let Some(path) = themes_dir.map(|d| d.join(format!("{name}.toml")))
-            && path.exists()
-        {
+        check_name(name).map_err(|reason| ThemeError {
+            file: format!("{:?}", name.chars().take(40).collect::<String>()),
+            line: None,
+            reason,
+        })?;
+        if let Some(path) = themes_dir.map(|d| d.join(format!("{name}.toml"))) {
             let shown = path.display().to_string();
-            let text = std::fs::read_to_string(&path).map_err(|e| ThemeError {
-                file: shown.clone(),
-                line: None,
-                reason: e.to_string(),
-            })?;
-            let mut theme = Self::parse(&shown, &text, None)?;
-            if theme.name == shown {
-                theme.name = name.to_string();
+            match read_regular(&path, TEXT_CAP) {
+                Ok(text) => {
+                    let mut theme = Self::parse(&shown, &text, None)?;
+                    theme.name = name.to_string();
+                    return Ok(theme);
+                }
+                Err(ReadError::NotFound) => {}
+                Err(ReadError::Refused(reason)) => {
+                    return Err(ThemeError {
+                        file: shown,
+                        line: None,
+                        reason,
+                    });
+                }
             }
-            return Ok(theme);
         }
         match BUILTIN.iter().find(|(n, _)| *n == name) {
             Some((n, t)) => Self::parse(n, t, None),
@@ -302,5 +334,34 @@ mod tests {
         let e = Theme::parse("z.toml", "[colors\n", None).unwrap_err();
         assert_eq!(e.line, Some(1));
         assert!(Theme::load("nonesuch", None).is_err());
+    }
+
+    #[test]
+    fn user_themes_go_by_file_stem_and_paths_are_refused() {
+        let d = std::env::temp_dir().join(format!("hcs-theme-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        std::fs::write(
+            d.join("mine.toml"),
+            "name = \"Solarized\"\n[colors]\ncurve = \"red\"\n",
+        )
+        .unwrap();
+        let t = Theme::load("mine", Some(&d)).unwrap();
+        assert_eq!((t.name.as_str(), t.color("curve")), ("mine", Color::Red));
+        assert!(Theme::available(Some(&d)).contains(&"mine".to_string()));
+        std::fs::write(d.parent().unwrap().join("outside.toml"), "[colors]\n").unwrap();
+        for bad in ["../outside", "a/b", "a\\b", ".hidden", "", ".."] {
+            let e = Theme::load(bad, Some(&d)).unwrap_err();
+            assert!(e.reason.starts_with("not a theme name"), "{bad}: {e}");
+        }
+        let made = std::process::Command::new("mkfifo")
+            .arg(d.join("fifo.toml"))
+            .status()
+            .is_ok_and(|s| s.success());
+        if made {
+            let e = Theme::load("fifo", Some(&d)).unwrap_err();
+            assert!(e.reason.contains("FIFO"), "{e}");
+        }
+        std::fs::remove_dir_all(&d).unwrap();
     }
 }

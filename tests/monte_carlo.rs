@@ -648,3 +648,215 @@ fn small_h_ordered_phase() {
     eprintln!("ordered: phi_s -> {y} ± {e}");
     within("ordered phase phi_s", y, e, reference("phi_0s"), 0.01);
 }
+
+/// Merge errors name the files: a block in two parts, and parts of different runs.
+#[test]
+fn merge_errors_name_the_files() {
+    let (dir, files) = shard_files("names", 2);
+    let stderr = common::usage_error(&["mc", "merge", &files[0], &files[1], &files[0]]);
+    assert!(
+        stderr.contains("appears in both") && stderr.matches("part-0.json").count() == 2,
+        "{stderr}"
+    );
+    let other = dir.join("other.json");
+    let args: Vec<&str> = SMALL
+        .iter()
+        .copied()
+        .chain(["--seed", "99", "--shard", "1/2"])
+        .collect();
+    std::fs::write(&other, mc(&parse(&args).expect("parses")).expect("runs")).expect("write");
+    let other = other.display().to_string();
+    let stderr = common::usage_error(&["mc", "merge", &files[0], &other]);
+    assert!(
+        stderr.contains("part-0.json") && stderr.contains("other.json"),
+        "{stderr}"
+    );
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+/// `hcs` under `ulimit -v` (KiB), with RAYON_NUM_THREADS=2 so the per-thread buffers are known.
+fn under_ulimit(kib: u64, args: &[&str]) -> std::process::Output {
+    let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
+    let script = format!(
+        "ulimit -v {kib}; exec '{}' {} > /dev/null",
+        env!("CARGO_BIN_EXE_hcs"),
+        quoted.join(" ")
+    );
+    std::process::Command::new("sh")
+        .args(["-c", &script])
+        .env("RAYON_NUM_THREADS", "2")
+        .output()
+        .expect("sh runs")
+}
+
+/// What the program itself needs besides the data its sizes make, in bytes: the allowance on
+/// top of --max-memory for the ulimit tests. 40 MB for code, libraries and stacks, and 64 MiB
+/// of address space that glibc reserves for each worker thread's malloc arena (2 threads
+/// here); `ulimit -v` counts reserved address space, not memory used.
+const OWN: u64 = 40_000_000 + 2 * (64 << 20);
+
+/// The largest `--{flag}` (by bisection on [lo, hi]) for which `args(n)` is accepted at
+/// `--max-memory 100M`; the refusal above it is the one-line usage error naming
+/// --max-memory.
+fn largest_accepted(lo: usize, hi: usize, args: impl Fn(usize) -> Vec<String>) -> usize {
+    let refused = |n: usize| {
+        let a = args(n);
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_hcs"))
+            .args(&a)
+            .args(["--max-memory", "100M"])
+            .env("RAYON_NUM_THREADS", "2")
+            .stdout(std::process::Stdio::null())
+            .output()
+            .expect("runs");
+        match out.status.code() {
+            Some(2) if String::from_utf8_lossy(&out.stderr).contains("--max-memory") => true,
+            Some(0) => false,
+            c => panic!("{a:?}: {c:?} {}", String::from_utf8_lossy(&out.stderr)),
+        }
+    };
+    let (mut lo, mut hi) = (lo, hi);
+    assert!(!refused(lo) && refused(hi));
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if refused(mid) { hi = mid } else { lo = mid }
+    }
+    lo
+}
+
+/// The run (~10⁴ × 10⁵ × 10⁵ tallies) is refused by its sizes; the largest run accepted
+/// at --max-memory 100M runs to the end under a matching `ulimit -v`.
+#[test]
+fn mc_memory_is_bounded_before_the_run() {
+    let stderr = common::usage_error(&[
+        "mc",
+        "--xi",
+        "1.5",
+        "--h",
+        "0.5",
+        "--particles",
+        "10000",
+        "--blocks",
+        "10000",
+        "--points",
+        "100000",
+        "--hist-bins",
+        "100000",
+        "--s-max",
+        "1e-6",
+    ]);
+    assert!(
+        stderr.contains("--blocks × (--points + --hist-bins)")
+            && stderr.contains("GB; the limit is 2.0 GB (--max-memory)"),
+        "{stderr}"
+    );
+    let args = |blocks: usize| -> Vec<String> {
+        let b = blocks.to_string();
+        [
+            "mc",
+            "--xi",
+            "1.5",
+            "--h",
+            "0.5",
+            "--particles",
+            &b,
+            "--blocks",
+            &b,
+            "--points",
+            "4000",
+            "--hist-bins",
+            "20000",
+            "--s-max",
+            "1e-6",
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    let blocks = largest_accepted(2, 400, args);
+    let mut a = args(blocks);
+    a.extend(["--max-memory".into(), "100M".into()]);
+    let a: Vec<&str> = a.iter().map(String::as_str).collect();
+    let out = under_ulimit((100_000_000 + OWN) / 1024, &a);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{blocks} blocks: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// `hcs critical` holds |δ| × |x| points: 6000 × 3000 is refused by its sizes, and the largest
+/// list accepted at --max-memory 100M runs under a matching `ulimit -v`.
+#[test]
+fn critical_memory_is_bounded_before_the_run() {
+    let list = |n: usize, step: f64| -> String {
+        (0..n)
+            .map(|i| (i as f64 * step).to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let stderr = common::usage_error(&[
+        "critical",
+        "--delta",
+        &list(6000, 0.001),
+        "--x",
+        &list(3000, 0.001),
+    ]);
+    assert!(
+        stderr.starts_with("error: --delta × --x needs ~3.9 GB"),
+        "{stderr}"
+    );
+    let x = list(1000, 0.003);
+    let args = |n: usize| -> Vec<String> {
+        vec![
+            "critical".into(),
+            "--delta".into(),
+            list(n, 0.01),
+            "--x".into(),
+            x.clone(),
+        ]
+    };
+    let n = largest_accepted(1, 2000, args);
+    let mut a = args(n);
+    a.extend(["--max-memory".into(), "100M".into()]);
+    let a: Vec<&str> = a.iter().map(String::as_str).collect();
+    let out = under_ulimit((100_000_000 + OWN) / 1024, &a);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{n}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// `mc merge` reads only regular files, within the budget: /dev/zero, a FIFO, a directory and
+/// a file larger than --max-memory are refused by name, at once.
+#[test]
+fn merge_reads_only_regular_files_within_the_budget() {
+    let (dir, files) = shard_files("special", 2);
+    let stderr = common::usage_error(&["mc", "merge", &files[0], "/dev/zero"]);
+    assert!(
+        stderr.contains("/dev/zero: a device, not a regular file"),
+        "{stderr}"
+    );
+    let d = dir.display().to_string();
+    let stderr = common::usage_error(&["mc", "merge", &d]);
+    assert!(stderr.contains("a directory"), "{stderr}");
+    let fifo = dir.join("fifo.json");
+    if std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        let stderr = common::usage_error(&["mc", "merge", &fifo.display().to_string()]);
+        assert!(stderr.contains("a FIFO"), "{stderr}");
+    } else {
+        eprintln!("skipped the FIFO: mkfifo failed");
+    }
+    let stderr = common::usage_error(&["mc", "merge", &files[0], &files[1], "--max-memory", "10k"]);
+    assert!(
+        stderr.contains("part-0.json: larger than 10 kB"),
+        "{stderr}"
+    );
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}

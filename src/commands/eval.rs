@@ -81,7 +81,10 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
         check("s", "a list of finite numbers ≥ 0", s, |s| s >= 0.0)?;
     }
     args.budget
-        .check("--s", crate::budget::json_rows(args.s.len() as f64, 6.0, 56.0))
+        .check(
+            "--s",
+            crate::budget::json_rows(args.s.len() as f64, 6.0, 56.0),
+        )
         .map_err(UsageError)?;
     let st = maxent::stationary(resolved.params);
     let omega = diffusion::omega_d(&st);

@@ -115,7 +115,10 @@ pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
         ));
     }
     args.budget
-        .check("--phi", crate::budget::json_rows(args.phi.len() as f64, 7.0, 48.0))
+        .check(
+            "--phi",
+            crate::budget::json_rows(args.phi.len() as f64, 7.0, 48.0),
+        )
         .map_err(UsageError)?;
     let points = args
         .phi

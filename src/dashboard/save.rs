@@ -5,8 +5,8 @@ use super::app::App;
 use super::render::Ctx;
 use super::scenes::Scene;
 use crate::figures::{Live, Panel, table};
-use serde::Serialize;
 use crate::files::create_new;
+use serde::Serialize;
 use std::io;
 use std::path::{Path, PathBuf};
 

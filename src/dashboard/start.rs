@@ -128,6 +128,9 @@ fn build(
     tty: bool,
 ) -> Result<(App, Vec<String>), UsageError> {
     let (knobs, collision) = starting_knobs(inputs, saved)?;
+    if let Some(name) = &args.theme {
+        crate::theme::check_name(name).map_err(|why| UsageError(format!("--theme: {why}")))?;
+    }
     let (themes, index, msgs) = themes(args.theme.as_deref(), saved.theme.as_deref());
     let mut app = App::new(knobs, collision, themes, index, marker(args, saved));
     app.color = use_color(args.color, tty);

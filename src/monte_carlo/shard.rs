@@ -94,7 +94,10 @@ impl MergeError {
                 name(parts.1)
             ),
             Self::Malformed { part, block } => {
-                format!("{}: block {block} does not match its run's config", name(part))
+                format!(
+                    "{}: block {block} does not match its run's config",
+                    name(part)
+                )
             }
         }
     }
