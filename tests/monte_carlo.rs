@@ -695,6 +695,20 @@ fn under_ulimit(kib: u64, args: &[&str]) -> std::process::Output {
 /// here); `ulimit -v` counts reserved address space, not memory used.
 const OWN: u64 = 40_000_000 + 2 * (64 << 20);
 
+/// Runs `args` at --max-memory 100M under `ulimit -v` of 100 MB + [`OWN`] and asserts it ends
+/// normally.
+fn runs_under_matching_ulimit(mut args: Vec<String>) {
+    args.extend(["--max-memory".into(), "100M".into()]);
+    let a: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = under_ulimit((100_000_000 + OWN) / 1024, &a);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{a:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 /// The largest `--{flag}` (by bisection on [lo, hi]) for which `args(n)` is accepted at
 /// `--max-memory 100M`; the refusal above it is the one-line usage error naming
 /// --max-memory.
@@ -773,16 +787,7 @@ fn mc_memory_is_bounded_before_the_run() {
         .to_vec()
     };
     let blocks = largest_accepted(2, 400, args);
-    let mut a = args(blocks);
-    a.extend(["--max-memory".into(), "100M".into()]);
-    let a: Vec<&str> = a.iter().map(String::as_str).collect();
-    let out = under_ulimit((100_000_000 + OWN) / 1024, &a);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{blocks} blocks: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    runs_under_matching_ulimit(args(blocks));
 }
 
 /// `hcs critical` holds |δ| × |x| points: 6000 × 3000 is refused by its sizes, and the largest
@@ -817,16 +822,7 @@ fn critical_memory_is_bounded_before_the_run() {
         ]
     };
     let n = largest_accepted(1, 2000, args);
-    let mut a = args(n);
-    a.extend(["--max-memory".into(), "100M".into()]);
-    let a: Vec<&str> = a.iter().map(String::as_str).collect();
-    let out = under_ulimit((100_000_000 + OWN) / 1024, &a);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{n}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    runs_under_matching_ulimit(args(n));
 }
 
 /// `mc merge` reads only regular files, within the budget: /dev/zero, a FIFO, a directory and
