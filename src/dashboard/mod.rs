@@ -104,7 +104,7 @@ pub struct DashArgs {
     /// Do not save the settings on exit.
     #[arg(long)]
     pub no_save: bool,
-    /// Settings file to read and write instead of CONFIG_DIR/config.toml.
+    /// Settings file to read and write instead of CONFIG_DIR/config.toml (/dev/null: none).
     #[arg(long, value_name = "PATH")]
     pub config: Option<PathBuf>,
 }
