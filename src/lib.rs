@@ -10,6 +10,7 @@ pub mod dashboard;
 pub mod figures;
 pub mod monte_carlo;
 pub mod snapshot;
+pub mod term;
 pub mod theme;
 
 /// Runs the command line and returns the process exit code.

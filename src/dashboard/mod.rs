@@ -129,52 +129,19 @@ pub struct SnapshotArgs {
     pub figure: Option<u8>,
 }
 
-/// True when the environment cannot show Unicode: TERM is `linux` or `dumb`, or the locale
-/// (the first of LC_ALL, LC_CTYPE, LANG that is set and non-empty) is not UTF-8.
-pub fn ascii_environment(term: Option<&str>, locale: Option<&str>) -> bool {
-    let utf8 = locale.is_some_and(|l| {
-        let l = l.to_ascii_lowercase();
-        l.contains("utf-8") || l.contains("utf8")
-    });
-    matches!(term, Some("linux" | "dumb")) || !utf8
-}
-
-/// [`ascii_environment`] for this process's environment.
-pub fn ascii_from_env() -> bool {
-    let term = std::env::var("TERM").ok();
-    let locale = ["LC_ALL", "LC_CTYPE", "LANG"]
-        .iter()
-        .filter_map(|k| std::env::var(k).ok())
-        .find(|v| !v.is_empty());
-    ascii_environment(term.as_deref(), locale.as_deref())
-}
-
-/// Whether to colour: `always`/`never` as given; `auto` colours when `tty` and NO_COLOR is
-/// unset or empty (<https://no-color.org>).
+/// Whether to colour: `always`/`never` as given; `auto` colours when `tty` and the environment
+/// allows it ([`crate::term::color_from_env`]: NO_COLOR unset or empty, TERM not `dumb`).
 pub fn use_color(mode: ColorMode, tty: bool) -> bool {
     match mode {
         ColorMode::Always => true,
         ColorMode::Never => false,
-        ColorMode::Auto => tty && std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty()),
+        ColorMode::Auto => tty && crate::term::color_from_env(),
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ascii_is_chosen_for_plain_terminals_and_locales() {
-        assert!(!ascii_environment(
-            Some("xterm-256color"),
-            Some("en_US.UTF-8")
-        ));
-        assert!(!ascii_environment(Some("screen"), Some("C.utf8")));
-        assert!(ascii_environment(Some("linux"), Some("en_US.UTF-8")));
-        assert!(ascii_environment(Some("dumb"), Some("en_US.UTF-8")));
-        assert!(ascii_environment(Some("xterm"), Some("C")));
-        assert!(ascii_environment(Some("xterm"), None));
-    }
 
     #[test]
     fn sizes_parse() {

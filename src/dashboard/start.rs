@@ -3,9 +3,10 @@
 
 use super::app::{App, Knobs, Tone};
 use super::scenes::Scene;
-use super::{DashArgs, Lock, MarkerKind, Size, ascii_from_env, use_color};
+use super::{DashArgs, Lock, MarkerKind, Size, use_color};
 use crate::args::{UsageError, describe};
 use crate::config::{Settings, Store, config_dir};
+use crate::term::ascii_from_env;
 use crate::theme::Theme;
 use hcs_model::params::Inputs;
 use std::io::IsTerminal;
@@ -149,7 +150,7 @@ pub fn snapshot(
     let tty = std::io::stdout().is_terminal();
     let (mut app, msgs) = build(inputs, args, &saved, tty)?;
     for m in msg.into_iter().chain(msgs) {
-        eprintln!("warning: {m}");
+        crate::term::warning(&m);
     }
     if let Some((scene, figure)) = scene {
         app.headless();
@@ -191,14 +192,14 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)>
     let outcome = super::terminal::run(&mut app, !args.no_mouse);
     // The terminal is restored by now: messages go to stderr.
     for m in msg.iter().chain(&msgs) {
-        eprintln!("warning: {m}");
+        crate::term::warning(m);
     }
     outcome.map_err(|e| (1, format!("terminal: {e}")))?;
     if !args.no_save
         && let Some(store) = store
         && let Err(e) = store.save(&settings_of(&app))
     {
-        eprintln!("warning: {e}");
+        crate::term::warning(&e);
     }
     Ok(())
 }

@@ -221,7 +221,7 @@ fn merge(files: &[PathBuf]) -> Result<String, McError> {
     }
     let out = render(&tally, None)?;
     if let Some(warning) = partial_warning(&tally, &shards) {
-        eprintln!("warning: {warning}");
+        crate::term::warning(&warning);
     }
     Ok(out)
 }

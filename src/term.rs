@@ -1,0 +1,230 @@
+//! What the terminal and the locale allow (Unicode, colour), and the one way messages reach
+//! stderr.
+//!
+//! Every error and warning goes through [`error`] or [`warning`]: one line `error: …` or
+//! `warning: …`, in ASCII where the terminal or locale cannot show Unicode ([`ascii_from_env`]),
+//! written so that a stderr that cannot be written (a closed pipe, a full disk) never turns into
+//! a panic. User text quoted in a message goes through [`quote`].
+
+use std::borrow::Cow;
+use std::io::Write;
+
+/// The most characters of user text a message quotes ([`quote`]).
+pub const QUOTE_MAX: usize = 80;
+
+/// The most characters of one message line; longer lines are cut with an ellipsis. Messages
+/// quote user text through [`quote`], so only a message that forgot to is ever cut here.
+const LINE_MAX: usize = 500;
+
+/// True when the environment cannot show Unicode: TERM is `linux` or `dumb`, or the locale
+/// (the first of LC_ALL, LC_CTYPE, LANG that is set and non-empty) is not UTF-8.
+pub fn ascii_environment(term: Option<&str>, locale: Option<&str>) -> bool {
+    let utf8 = locale.is_some_and(|l| {
+        let l = l.to_ascii_lowercase();
+        l.contains("utf-8") || l.contains("utf8")
+    });
+    matches!(term, Some("linux" | "dumb")) || !utf8
+}
+
+/// [`ascii_environment`] for this process's environment.
+pub fn ascii_from_env() -> bool {
+    let term = std::env::var("TERM").ok();
+    let locale = ["LC_ALL", "LC_CTYPE", "LANG"]
+        .iter()
+        .filter_map(|k| std::env::var(k).ok())
+        .find(|v| !v.is_empty());
+    ascii_environment(term.as_deref(), locale.as_deref())
+}
+
+/// Whether the environment allows colour at all: not when NO_COLOR is set and non-empty
+/// (<https://no-color.org>) or TERM is `dumb`.
+pub fn color_from_env() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+        && std::env::var_os("TERM").is_none_or(|t| t != "dumb")
+}
+
+/// `text` in 7-bit ASCII: Greek letters by name (ξ → xi, φ → phi), mathematical signs by
+/// their ASCII forms (− → -, ≤ → <=, √ → sqrt, ² → ^2, … → ...), a combining macron as `bar`
+/// (η̄ → etabar), and `?` for anything else outside ASCII.
+pub fn to_ascii(text: &str) -> Cow<'_, str> {
+    if text.is_ascii() {
+        return Cow::Borrowed(text);
+    }
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_ascii() {
+            out.push(c);
+        } else {
+            out.push_str(ascii_of(c));
+        }
+    }
+    Cow::Owned(out)
+}
+
+fn ascii_of(c: char) -> &'static str {
+    match c {
+        'α' => "alpha",
+        'β' => "beta",
+        'γ' => "gamma",
+        'Γ' => "Gamma",
+        'δ' => "delta",
+        'Δ' => "Delta",
+        'ε' => "epsilon",
+        'η' => "eta",
+        'θ' => "theta",
+        'κ' => "kappa",
+        'λ' => "lambda",
+        'μ' => "mu",
+        'ν' => "nu",
+        'ξ' => "xi",
+        'π' => "pi",
+        'ρ' => "rho",
+        'σ' => "sigma",
+        'Σ' => "Sigma",
+        'τ' => "tau",
+        'φ' | 'ϕ' => "phi",
+        'Φ' => "Phi",
+        'χ' => "chi",
+        'ψ' => "psi",
+        'Ψ' => "Psi",
+        'ω' => "omega",
+        'Ω' => "Omega",
+        '\u{304}' => "bar",
+        '\u{301}' | '\u{300}' | '\u{308}' => "",
+        '−' | '–' | '‐' => "-",
+        '—' => "--",
+        '≤' => "<=",
+        '≥' => ">=",
+        '≠' => "!=",
+        '≈' | '∝' | '∼' => "~",
+        '≪' => "<<",
+        '≫' => ">>",
+        '∈' => "in",
+        '√' => "sqrt",
+        '∞' => "inf",
+        '±' => "+-",
+        '×' => "x",
+        '·' | '•' => "*",
+        '…' => "...",
+        '→' => "->",
+        '←' => "<-",
+        '↔' => "<->",
+        '⟨' => "<",
+        '⟩' => ">",
+        '∂' => "d",
+        '∫' => "int",
+        '′' | '‘' | '’' => "'",
+        '″' | '“' | '”' => "\"",
+        '°' => "deg",
+        '½' => "1/2",
+        '¼' => "1/4",
+        '¾' => "3/4",
+        '⁰' => "^0",
+        '¹' => "^1",
+        '²' => "^2",
+        '³' => "^3",
+        '⁴' => "^4",
+        '⁵' => "^5",
+        '⁶' => "^6",
+        '⁷' => "^7",
+        '⁸' => "^8",
+        '⁹' => "^9",
+        '⁻' => "^-",
+        '₀' => "0",
+        '₁' => "1",
+        '₂' => "2",
+        '₃' => "3",
+        '\u{a0}' | '\u{2009}' | '\u{202f}' => " ",
+        'é' | 'è' => "e",
+        _ => "?",
+    }
+}
+
+/// `text` for this terminal: [`to_ascii`] when [`ascii_from_env`], else unchanged.
+pub fn for_terminal(text: &str) -> Cow<'_, str> {
+    if ascii_from_env() {
+        to_ascii(text)
+    } else {
+        Cow::Borrowed(text)
+    }
+}
+
+/// User text as a message quotes it: in double quotes with control characters escaped, and cut
+/// to [`QUOTE_MAX`] characters with an ellipsis.
+pub fn quote(text: &str) -> String {
+    match text.char_indices().nth(QUOTE_MAX) {
+        None => format!("{text:?}"),
+        Some((end, _)) => format!("{:?}…", &text[..end]),
+    }
+}
+
+/// Writes `error: {message}` as one line on stderr.
+pub fn error(message: &str) {
+    line("error", message);
+}
+
+/// Writes `warning: {message}` as one line on stderr.
+pub fn warning(message: &str) {
+    line("warning", message);
+}
+
+/// `{prefix}: {message}` as one line on stderr: the message's lines joined with spaces, other
+/// control characters shown as `?`, cut to [`LINE_MAX`] characters, in ASCII where
+/// [`ascii_from_env`]. A failed write is ignored: there is nowhere left to report it, and the
+/// exit code still tells.
+fn line(prefix: &str, message: &str) {
+    let joined: Vec<&str> = message
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    let mut text: String = joined
+        .join(" ")
+        .chars()
+        .map(|c| if c.is_control() { '?' } else { c })
+        .collect();
+    if let Some((end, _)) = text.char_indices().nth(LINE_MAX) {
+        text.truncate(end);
+        text.push('…');
+    }
+    let text = for_terminal(&text);
+    let _ = writeln!(std::io::stderr().lock(), "{prefix}: {text}");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ascii_is_chosen_for_plain_terminals_and_locales() {
+        assert!(!ascii_environment(
+            Some("xterm-256color"),
+            Some("en_US.UTF-8")
+        ));
+        assert!(!ascii_environment(Some("screen"), Some("C.utf8")));
+        assert!(ascii_environment(Some("linux"), Some("en_US.UTF-8")));
+        assert!(ascii_environment(Some("dumb"), Some("en_US.UTF-8")));
+        assert!(ascii_environment(Some("xterm"), Some("C")));
+        assert!(ascii_environment(Some("xterm"), None));
+    }
+
+    #[test]
+    fn transliteration_is_ascii_and_readable() {
+        assert_eq!(
+            to_ascii("ξ* = κ(1−α²)/(4√2 h) ∈ [0, 1e6], η̄_s, φ ≥ 0 …"),
+            "xi* = kappa(1-alpha^2)/(4sqrt2 h) in [0, 1e6], etabar_s, phi >= 0 ..."
+        );
+        assert!(to_ascii("漢字 ☃").is_ascii());
+        assert!(matches!(to_ascii("plain"), Cow::Borrowed("plain")));
+    }
+
+    #[test]
+    fn quotes_are_cut_and_escaped() {
+        assert_eq!(quote("dark"), "\"dark\"");
+        assert_eq!(quote("a\nb\x1b"), "\"a\\nb\\u{1b}\"");
+        let long = "é".repeat(10 * QUOTE_MAX);
+        let q = quote(&long);
+        assert_eq!(q.chars().count(), QUOTE_MAX + 3, "{q}");
+        assert!(q.ends_with("\"…"));
+    }
+}
