@@ -7,28 +7,28 @@ use hcs_model::params::{Inputs, ParamError, Resolved, show};
 #[derive(Debug, Clone, Default, Args)]
 pub struct ParamArgs {
     /// Control parameter ξ* ∈ [0, 1e6]: fluid cooling rate over impurity collision rate.
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub xi: Option<f64>,
     /// Field h ∈ [0, 1): (1+α0)/2 · m/(m+m0).
-    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub h: Option<f64>,
     /// Fluid restitution α ∈ [0, 1], in place of --xi: ξ* = κ(1−α²)/(4√2 h).
-    #[arg(long, value_name = "A", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub alpha: Option<f64>,
     /// Mass ratio m0/m > 0, in place of --h.
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub mass_ratio: Option<f64>,
     /// Impurity restitution α0 ∈ [0, 1] (default 1).
-    #[arg(long, value_name = "A0", allow_negative_numbers = true)]
+    #[arg(long, value_name = "A0", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub alpha0: Option<f64>,
     /// Diameter ratio σ0/σ > 0 (default 1).
-    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    #[arg(long, value_name = "R", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub sigma_ratio: Option<f64>,
     /// Fluid–fluid contact value g > 0 (default 1).
-    #[arg(long, value_name = "G", allow_negative_numbers = true)]
+    #[arg(long, value_name = "G", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub g: Option<f64>,
     /// Fluid–impurity contact value g0 > 0 (default 1).
-    #[arg(long, value_name = "G0", allow_negative_numbers = true)]
+    #[arg(long, value_name = "G0", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub g0: Option<f64>,
 }
 
@@ -58,6 +58,26 @@ impl ParamArgs {
     }
 }
 
+/// The parser of every floating-point flag: Rust's `f64` syntax (`0.5`, `-1e-3`, `inf`, `nan`),
+/// and a nonzero literal that reads as 0 (below half the smallest subnormal, 5e-324, such as
+/// `1e-400`) is refused instead of silently becoming 0, a different regime for h or ξ*.
+///
+/// # Errors
+/// The reason, for clap to print after "invalid value '…' for '--flag <X>'".
+pub fn number(text: &str) -> Result<f64, String> {
+    let x: f64 = text
+        .parse()
+        .map_err(|_| "not a number (such as 0.5, -1e-3, inf)".to_string())?;
+    let mantissa = text.split(['e', 'E']).next().unwrap_or(text);
+    if x == 0.0 && mantissa.bytes().any(|b| (b'1'..=b'9').contains(&b)) {
+        return Err(format!(
+            "nonzero, but below the smallest double ({}) in magnitude: it would read as 0",
+            show(f64::from_bits(1))
+        ));
+    }
+    Ok(x)
+}
+
 /// Bad input from the user: printed as one line on stderr, exit code 2.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UsageError(pub String);
@@ -77,6 +97,18 @@ pub fn describe(e: &ParamError) -> String {
             format!("--{a} and --{b} both determine the same quantity: give only one")
         }
         ParamError::Missing { a, b } => format!("give --{a} or --{b}"),
+        ParamError::OutOfRangeWith {
+            name,
+            allowed,
+            value,
+            by,
+            by_value,
+            why,
+        } => format!(
+            "--{name} must be {allowed} with --{by} {}, got {}: {why}",
+            show(*by_value),
+            show(*value)
+        ),
         ParamError::Derived { from, reason, .. } => format!("--{from}: {reason}"),
     }
 }

@@ -111,18 +111,56 @@ fn bad_input_messages_name_what_the_user_gave() {
             &["--xi", "1", "--mass-ratio", "5e-324"][..],
             "--mass-ratio must be a finite number > 1.1102230246251565e-16",
         ),
-        // ξ*(α) overflows at h ≠ 0: not "infinite at h = 0".
+        // ξ*(α) overflows at h ≠ 0: not "infinite at h = 0"; a huge κ is blamed on the
+        // constant that makes it, a tiny h on --alpha (ξ* is derived from it).
         (
             &["--alpha", "0.9", "--h", "0.01", "--g", "1e308"],
-            "--alpha: ξ* = κ(1−α²)/(4√2 h) overflows (κ = (g/g0)(σ/σ̄)² = 1e308, h = 0.01)",
+            "--g: ξ* = κ(1−α²)/(4√2 h) overflows (κ = (g/g0)(σ/σ̄)² = 1e308 from g = 1e308, \
+             g0 = 1, σ0/σ = 1; h = 0.01)",
         ),
         (
             &["--alpha", "0.9", "--h", "5e-324"],
-            "overflows (κ = (g/g0)(σ/σ̄)² = 1, h = 5e-324)",
+            "--alpha: ξ* = κ(1−α²)/(4√2 h) overflows (κ = (g/g0)(σ/σ̄)² = 1; h = 5e-324)",
         ),
+        // κ itself outside the doubles: the flag that puts it there, and κ's range.
         (
             &["--alpha", "0.9", "--h", "0.01", "--g0", "5e-324"],
-            "overflows",
+            "--g0: κ = (g/g0)(σ/σ̄)² overflows to inf",
+        ),
+        (
+            &["--xi", "1", "--h", "0.01", "--g", "1e200", "--g0", "1e-200"],
+            "--g: κ = (g/g0)(σ/σ̄)² overflows to inf",
+        ),
+        (
+            &["--xi", "1", "--h", "0.01", "--sigma-ratio", "1e200"],
+            "--sigma-ratio: κ = (g/g0)(σ/σ̄)² underflows to 0",
+        ),
+        (
+            &["--xi", "1", "--h", "0.01", "--g", "1e-300", "--g0", "1e10"],
+            "it must be a finite number in [2.2250738585072014e-308, 1.7976931348623157e308]",
+        ),
+        // h above (1+α0)/2 would make m0/m negative.
+        (
+            &["--alpha", "0.9", "--h", "0.6", "--alpha0", "0"],
+            "--h must be in [0, (1+α0)/2) = [0, 0.5) with --alpha0 0, got 0.6",
+        ),
+        (
+            &["--xi", "1", "--h", "0.75", "--alpha0", "0.5"],
+            "[0, 0.75)",
+        ),
+        // A nonzero literal that underflows to 0 is refused, for every float flag.
+        (
+            &["--xi", "1", "--h", "1e-400"],
+            "invalid value '1e-400' for '--h <H>': nonzero, but below the smallest double",
+        ),
+        (&["--xi", "-1e-330", "--h", "0.1"], "'--xi <X>'"),
+        (
+            &["--xi", "1", "--h", "0.1", "--s", "1,1e-999"],
+            "'--s <S1,S2,...>'",
+        ),
+        (
+            &["--xi", "1", "--h", "0.1", "--phi0", "0.0001e-330"],
+            "'--phi0 <P>'",
         ),
         (&["--alpha", "0.9", "--h", "0"], "is infinite at h = 0"),
         // Negative numbers in every form reach the range check.

@@ -34,6 +34,16 @@ pub enum ParamError {
         allowed: &'static str,
         value: u64,
     },
+    /// `name` is outside `allowed`, a range that the value of another parameter, `by`, sets
+    /// (for the reason `why`).
+    OutOfRangeWith {
+        name: &'static str,
+        allowed: String,
+        value: f64,
+        by: &'static str,
+        by_value: f64,
+        why: &'static str,
+    },
     /// Both `a` and `b` were given, but they determine the same quantity.
     Overdetermined { a: &'static str, b: &'static str },
     /// Neither of the two ways to give a quantity was used.
@@ -61,6 +71,19 @@ impl fmt::Display for ParamError {
                 allowed,
                 value,
             } => write!(f, "{name} must be {allowed}, got {value}"),
+            Self::OutOfRangeWith {
+                name,
+                allowed,
+                value,
+                by,
+                by_value,
+                why,
+            } => write!(
+                f,
+                "{name} must be {allowed} at {by} = {}, got {}: {why}",
+                show(*by_value),
+                show(*value)
+            ),
             Self::Overdetermined { a, b } => {
                 write!(
                     f,
@@ -83,6 +106,7 @@ impl ParamError {
         match self {
             Self::OutOfRange { name, .. }
             | Self::CountOutOfRange { name, .. }
+            | Self::OutOfRangeWith { name, .. }
             | Self::Derived { from: name, .. } => name,
             Self::Overdetermined { a, .. } | Self::Missing { a, .. } => a,
         }
@@ -178,13 +202,16 @@ impl Default for Collision {
 }
 
 impl Collision {
-    /// Validates α0 ∈ [0, 1] and σ0/σ, g, g0 > 0.
+    /// Validates α0 ∈ [0, 1], σ0/σ, g, g0 > 0, and κ = (g/g0)(σ/σ̄)² a normal double (finite,
+    /// not rounded to 0 or to a subnormal).
     ///
     /// # Errors
-    /// [`ParamError::OutOfRange`] naming the offending constant.
+    /// [`ParamError::OutOfRange`] naming the offending constant; [`ParamError::Derived`] for κ,
+    /// from the constant of g, g0, σ0/σ whose factor in κ is the largest (in magnitude of its
+    /// logarithm).
     pub fn new(alpha0: f64, sigma_ratio: f64, g: f64, g0: f64) -> Result<Self, ParamError> {
         let positive = "a finite number > 0";
-        Ok(Self {
+        let collision = Self {
             alpha0: check(
                 "alpha0",
                 "a finite number in [0, 1]",
@@ -194,7 +221,77 @@ impl Collision {
             sigma_ratio: check("sigma-ratio", positive, sigma_ratio, sigma_ratio > 0.0)?,
             g: check("g", positive, g, g > 0.0)?,
             g0: check("g0", positive, g0, g0 > 0.0)?,
+        };
+        let kappa = collision.kappa();
+        if kappa.is_normal() {
+            return Ok(collision);
+        }
+        Err(ParamError::Derived {
+            name: "kappa",
+            from: collision.kappa_culprit(),
+            reason: format!(
+                "κ = (g/g0)(σ/σ̄)² {} to {} (g = {}, g0 = {}, σ0/σ = {}); it must be a finite \
+                 number in [{:e}, {:e}]",
+                if kappa < 1.0 {
+                    "underflows"
+                } else {
+                    "overflows"
+                },
+                show(kappa),
+                show(collision.g),
+                show(collision.g0),
+                show(collision.sigma_ratio),
+                f64::MIN_POSITIVE,
+                f64::MAX
+            ),
         })
+    }
+
+    /// The constant of g, g0 and σ0/σ that moves κ furthest from 1: the one whose factor in κ
+    /// (g, 1/g0, (σ/σ̄)²) has the logarithm of largest magnitude (g on a tie).
+    fn kappa_culprit(self) -> &'static str {
+        let half_sum = 0.5 * (1.0 + self.sigma_ratio);
+        [
+            ("g", self.g.ln()),
+            ("g0", self.g0.ln()),
+            ("sigma-ratio", 2.0 * half_sum.ln()),
+        ]
+        .into_iter()
+        .fold(("g", -1.0), |best, (name, log)| {
+            if log.abs() > best.1 {
+                (name, log.abs())
+            } else {
+                best
+            }
+        })
+        .0
+    }
+
+    /// κ as a message shows it: `κ = (g/g0)(σ/σ̄)² = 1` at the defaults, else with the constants
+    /// it comes from.
+    fn kappa_shown(self) -> String {
+        let kappa = format!("κ = (g/g0)(σ/σ̄)² = {}", show(self.kappa()));
+        if (self.g, self.g0, self.sigma_ratio) == (1.0, 1.0, 1.0) {
+            kappa
+        } else {
+            format!(
+                "{kappa} from g = {}, g0 = {}, σ0/σ = {}",
+                show(self.g),
+                show(self.g0),
+                show(self.sigma_ratio)
+            )
+        }
+    }
+
+    /// Who is named when ξ*(α) = κ(1−α²)/(4√2 h) leaves the domain: the constant behind κ
+    /// ([`Self::kappa_culprit`]) when κ > 1 weighs more in ξ* than 1/h does, else α.
+    fn xi_culprit(self, h: f64) -> &'static str {
+        let kappa = self.kappa();
+        if kappa > 1.0 && kappa.ln() > -h.ln() {
+            self.kappa_culprit()
+        } else {
+            "alpha"
+        }
     }
 
     /// κ = (g/g0)(σ/σ̄)² with σ̄/σ = (1 + σ0/σ)/2 (2.6).
@@ -296,7 +393,22 @@ impl Inputs {
                     b: "mass-ratio",
                 });
             }
-            (Some(h), None) => check("h", "a finite number in [0, 1)", h, (0.0..1.0).contains(&h))?,
+            (Some(h), None) => {
+                let h = check("h", "a finite number in [0, 1)", h, (0.0..1.0).contains(&h))?;
+                // h = (1+α0)/2 · m/(m+m0) (2.3): below (1+α0)/2 for any m0/m > 0.
+                let top = 0.5 * (1.0 + collision.alpha0);
+                if h >= top {
+                    return Err(ParamError::OutOfRangeWith {
+                        name: "h",
+                        allowed: format!("in [0, (1+α0)/2) = [0, {})", show(top)),
+                        value: h,
+                        by: "alpha0",
+                        by_value: collision.alpha0,
+                        why: "the mass ratio m0/m = (1+α0)/(2h) − 1 must be > 0",
+                    });
+                }
+                h
+            }
             (None, Some(m)) => {
                 let m = check("mass-ratio", "a finite number > 0", m, m > 0.0)?;
                 // h < 1 needs 1 + m0/m > 1 in floating point at α0 = 1: m0/m > 2⁻⁵³.
@@ -329,14 +441,18 @@ impl Inputs {
                     .xi_from_alpha(a, h)
                     .ok_or_else(|| ParamError::Derived {
                         name: "xi",
-                        from: "alpha",
+                        from: if h == 0.0 {
+                            "alpha"
+                        } else {
+                            collision.xi_culprit(h)
+                        },
                         reason: if h == 0.0 {
                             "ξ* = κ(1−α²)/(4√2 h) is infinite at h = 0 unless α = 1".into()
                         } else {
                             format!(
-                                "ξ* = κ(1−α²)/(4√2 h) overflows (κ = (g/g0)(σ/σ̄)² = {}, \
-                                 h = {}), beyond the model's domain [0, 1e6]",
-                                show(collision.kappa()),
+                                "ξ* = κ(1−α²)/(4√2 h) overflows ({}; h = {}), beyond the \
+                                 model's domain [0, 1e6]",
+                                collision.kappa_shown(),
                                 show(h)
                             )
                         },
@@ -344,10 +460,13 @@ impl Inputs {
                 if derived > XI_MAX {
                     return Err(ParamError::Derived {
                         name: "xi",
-                        from: "alpha",
+                        from: collision.xi_culprit(h),
                         reason: format!(
-                            "ξ* = {} exceeds the model's domain [0, 1e6]",
-                            show(derived)
+                            "ξ* = κ(1−α²)/(4√2 h) = {} exceeds the model's domain [0, 1e6] \
+                             ({}; h = {})",
+                            show(derived),
+                            collision.kappa_shown(),
+                            show(h)
                         ),
                     });
                 }
@@ -438,6 +557,62 @@ mod tests {
             .alpha_from_xi(r.params.xi(), r.params.h())
             .unwrap();
         assert!((back - 0.9).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_kappa_outside_the_doubles_names_the_constant_behind_it() {
+        for (g, g0, sigma_ratio, name) in [
+            (1.0, 5e-324, 1.0, "g0"),
+            (1e308, 1e-10, 1.0, "g"),
+            (1e-300, 1e10, 1.0, "g"),
+            (1.0, 1.0, 1e200, "sigma-ratio"),
+        ] {
+            let e = Collision::new(1.0, sigma_ratio, g, g0).unwrap_err();
+            assert_eq!(e.param(), name, "{e}");
+        }
+        assert!(Collision::new(1.0, 1.0, 1e300, 1.0).is_ok());
+    }
+
+    #[test]
+    fn xi_from_alpha_out_of_the_domain_names_what_drives_it() {
+        let at = |g: f64, h: f64| Inputs {
+            alpha: Some(0.9),
+            h: Some(h),
+            g: Some(g),
+            ..Default::default()
+        };
+        assert_eq!(at(1e308, 0.01).resolve().unwrap_err().param(), "g");
+        assert_eq!(at(1.0, 1e-9).resolve().unwrap_err().param(), "alpha");
+        assert_eq!(at(10.0, 1e-9).resolve().unwrap_err().param(), "alpha");
+    }
+
+    #[test]
+    fn h_above_what_alpha0_allows_is_refused() {
+        let at = |h: f64, alpha0: f64| {
+            Inputs {
+                alpha: Some(0.9),
+                h: Some(h),
+                alpha0: Some(alpha0),
+                ..Default::default()
+            }
+            .resolve()
+        };
+        let e = at(0.6, 0.0).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ParamError::OutOfRangeWith {
+                    name: "h",
+                    by: "alpha0",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("[0, 0.5)"), "{e}");
+        assert!(at(0.5, 0.0).is_err(), "m0/m = 0 at h = (1+α0)/2");
+        let r = at(0.49, 0.0).unwrap();
+        assert!(r.mass_ratio.unwrap() > 0.0);
     }
 
     #[test]

@@ -25,7 +25,8 @@ pub struct CriticalArgs {
         value_name = "D1,D2,...",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        required = true
+        required = true,
+        value_parser = crate::args::number
     )]
     pub delta: Vec<f64>,
     /// Points x ≥ 0 (x = φ/φ̄_s) at which to give P*_s(x), comma-separated.
@@ -33,7 +34,8 @@ pub struct CriticalArgs {
         long,
         value_name = "X1,X2,...",
         value_delimiter = ',',
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::args::number
     )]
     pub x: Vec<f64>,
 }

@@ -18,7 +18,8 @@ pub struct EvalArgs {
         long,
         value_name = "P",
         default_value_t = 1.0,
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::args::number
     )]
     pub phi0: f64,
     /// Times s ≥ 0 (in collisions) at which to report the trajectory, comma-separated.
@@ -26,7 +27,8 @@ pub struct EvalArgs {
         long,
         value_name = "S1,S2,...",
         value_delimiter = ',',
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = crate::args::number
     )]
     pub s: Vec<f64>,
 }

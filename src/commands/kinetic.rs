@@ -23,14 +23,15 @@ pub struct KineticArgs {
         value_name = "P1,P2,...",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        conflicts_with = "xi"
+        conflicts_with = "xi",
+        value_parser = crate::args::number
     )]
     pub phi: Vec<f64>,
     /// Control parameter ξ* ∈ [0, 1e6]: report φ̄_0s(ξ*) (3.10).
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
+    #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub xi: Option<f64>,
     /// Field h ∈ [0, 1) with --xi: add the Fokker–Planck stationary state at h > 0.
-    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub h: Option<f64>,
 }
 

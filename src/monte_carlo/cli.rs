@@ -29,13 +29,13 @@ pub struct McArgs {
     #[command(subcommand)]
     pub command: Option<McCommand>,
     /// Control parameter ξ* ∈ [0, 1e6].
-    #[arg(long, required = true, allow_negative_numbers = true)]
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub xi: Option<f64>,
     /// Field h ∈ (0, 1).
-    #[arg(long, required = true, allow_negative_numbers = true)]
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub h: Option<f64>,
     /// Initial ⟨c0²⟩ of the start, in (0, 1e100].
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub phi0: f64,
     /// Initial distribution: maxwellian (⟨c0²⟩ = phi0) or sharp (|c0|² = phi0).
     #[arg(long, value_enum, default_value_t = Start::Maxwellian)]
@@ -44,10 +44,12 @@ pub struct McArgs {
     #[arg(long, default_value_t = 10_000)]
     pub particles: u64,
     /// Length of the run in the paper's s, ≥ 1e-6.
-    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true,
+    value_parser = crate::args::number
+)]
     pub s_max: f64,
     /// Start of the stationary window [default: s-max/2].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub s_relax: Option<f64>,
     /// Grid intervals on [0, s-max].
     #[arg(long, default_value_t = 200)]
@@ -65,11 +67,13 @@ pub struct McArgs {
     #[arg(long, default_value_t = 200)]
     pub hist_bins: usize,
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from ξ* and h].
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true,
+    value_parser = crate::args::number
+)]
     pub hist_max: Option<f64>,
     /// Refuse a run (or shard) estimated above this many events, > 0 (1e12: about 14 core-hours;
     /// inf for no limit).
-    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub max_events: f64,
 }
 
