@@ -4,9 +4,9 @@
 use crate::args::{ParamArgs, UsageError};
 use crate::commands;
 use crate::dashboard::scenes::Scene;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::ffi::OsString;
-use std::io::Write;
+use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
 /// hcs — the HCS Explorer: a heavy impurity in a cooling granular fluid (Santos & Dufty).
@@ -62,29 +62,44 @@ pub struct BenchArgs {
 
 /// Entry point of the binary.
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse_from(join_negative_values(std::env::args_os())) {
-        Ok(cli) => cli,
-        Err(e) if !e.use_stderr() => {
-            // --help and --version: print them as clap would, on stdout.
-            return match e.print() {
-                Ok(()) => ExitCode::SUCCESS,
-                Err(_) => ExitCode::FAILURE,
-            };
-        }
-        Err(e) => {
-            // Bad usage: clap's first paragraph (it names the flag and the problem) on one line;
-            // the usage summary and the hint that follow it are left out.
-            let rendered = e.render().to_string();
-            let first = rendered.split("\n\n").next().unwrap_or("error: bad usage");
-            let line: Vec<&str> = first
-                .lines()
-                .map(str::trim)
-                .filter(|l| !l.is_empty())
-                .collect();
-            eprintln!("{}", line.join(" "));
+    let color = if crate::term::color_from_env() {
+        clap::ColorChoice::Auto
+    } else {
+        clap::ColorChoice::Never
+    };
+    let command = Cli::command().color(color);
+    let args = match prepare(&command, std::env::args_os().collect()) {
+        Ok(args) => args,
+        Err(message) => {
+            crate::term::error(&message);
             return ExitCode::from(2);
         }
     };
+    let parsed = command
+        .try_get_matches_from(args)
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => {
+            // --help and --version, on stdout, coloured as clap would colour them.
+            let styled = e.render();
+            let tty = std::io::stdout().is_terminal();
+            let text = if tty && color == clap::ColorChoice::Auto {
+                styled.ansi().to_string()
+            } else {
+                styled.to_string()
+            };
+            return print(&trim_newline(crate::term::for_terminal(&text).into_owned()));
+        }
+        Err(e) => {
+            crate::term::error(&clap_line(&e));
+            return ExitCode::from(2);
+        }
+    };
+    if let Err(e) = output() {
+        crate::term::error(&e);
+        return ExitCode::FAILURE;
+    }
     let usage = |e: UsageError| (2, e.0);
     let outcome = match &cli.command {
         Some(Command::Eval(args)) => commands::eval::evaluate(args)
@@ -108,7 +123,7 @@ pub fn main() -> ExitCode {
             .map_err(usage),
         Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
         Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
-        None if std::io::IsTerminal::is_terminal(&std::io::stdout()) => {
+        None if std::io::stdout().is_terminal() => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(()) => return ExitCode::SUCCESS,
                 Err(e) => Err(e),
@@ -121,37 +136,172 @@ pub fn main() -> ExitCode {
     match outcome {
         Ok(text) => print(&text),
         Err((code, message)) => {
-            eprintln!("error: {message}");
+            crate::term::error(&message);
             ExitCode::from(code)
         }
     }
 }
 
-/// The arguments with `--name -X` written `--name=-X` where X is a number or a comma-separated
-/// list of numbers that starts with '-'.
-///
-/// clap's `allow_negative_numbers` reads only its simple forms (`-1`, `-2.5e3`) as numbers and
-/// takes `-5e-324`, `-1e+3`, `-inf` or `-1,2` for flags; `allow_hyphen_values` would take any
-/// next flag (`--xi --h 0.1`) for the value and then blame `0.1`. Joined with `=`, the value
-/// goes to its option whatever its form, and a missing value is still reported as missing.
-fn join_negative_values(args: impl IntoIterator<Item = OsString>) -> Vec<OsString> {
-    let numbers = |v: &str| v.starts_with('-') && v.split(',').all(|x| x.parse::<f64>().is_ok());
-    let mut joined: Vec<OsString> = Vec::new();
-    for arg in args {
-        let value = arg.to_str().filter(|v| numbers(v));
-        match (joined.last_mut(), value) {
-            (Some(last), Some(value))
-                if last
-                    .to_str()
-                    .is_some_and(|l| l.starts_with("--") && l.len() > 2 && !l.contains('=')) =>
-            {
-                last.push("=");
-                last.push(value);
+/// A clap usage error as one line without its `error: ` prefix: clap's first paragraph (it names
+/// the flag and the problem; the usage summary and the hint that follow are left out), with
+/// every quoted value cut as [`crate::term::quote`] cuts it.
+fn clap_line(e: &clap::Error) -> String {
+    let rendered = e.render().to_string();
+    let first = rendered.split("\n\n").next().unwrap_or("bad usage");
+    let line: Vec<&str> = first
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    let line = line.join(" ");
+    let line = line.strip_prefix("error: ").unwrap_or(&line);
+    // clap quotes with '…': the odd pieces between quotes are the quoted text.
+    line.split('\'')
+        .enumerate()
+        .map(|(i, piece)| {
+            if i % 2 == 1 && piece.chars().count() > crate::term::QUOTE_MAX {
+                // quote's own double quotes are not wanted inside clap's single ones.
+                crate::term::quote(piece).trim_matches('"').to_owned()
+            } else {
+                piece.to_owned()
             }
-            _ => joined.push(arg),
-        }
+        })
+        .collect::<Vec<_>>()
+        .join("'")
+}
+
+/// The arguments as clap is to read them, or the one-line refusal of a form clap would misread.
+///
+/// Walking the arguments with the command tree (each subcommand's own options):
+/// - `-h` followed by a value (`-h 0.01`, `-h=0.01`, `-h0.01`) is refused: in this program h is
+///   the field `--h`, and clap would print help, into a data file, with exit code 0. `-h` alone
+///   and `--help` are help.
+/// - `--name VALUE` where `--name` takes a value and VALUE starts with one `-` (`--xi -1e-3`,
+///   `--size -1x40`, `--shard -1/2`) is written `--name=VALUE`, so the value reaches the flag's
+///   own check, whatever its form. A next argument that is a flag (`--h`, `-h`, `-V`) is left
+///   alone, so a missing value is still reported as missing.
+/// - A flag of the top level given before a subcommand (`hcs --xi 1.1 snapshot`) is refused by
+///   name: the top-level flags are the dashboard's, and the subcommand would not see them.
+fn prepare(command: &clap::Command, args: Vec<OsString>) -> Result<Vec<OsString>, String> {
+    let mut out: Vec<OsString> = Vec::with_capacity(args.len());
+    let mut current = command;
+    let mut depth = 0;
+    // Top-level flags seen before the first subcommand.
+    let mut top_flags: Vec<String> = Vec::new();
+    let mut args = args.into_iter();
+    if let Some(program) = args.next() {
+        out.push(program);
     }
-    joined
+    let mut rest = args.peekable();
+    while let Some(arg) = rest.next() {
+        let Some(text) = arg.to_str().map(str::to_owned) else {
+            out.push(arg);
+            continue;
+        };
+        if text == "--" {
+            out.push(arg);
+            out.extend(rest);
+            break;
+        }
+        let next_value = rest
+            .peek()
+            .and_then(|n| n.to_str())
+            .filter(|n| is_value(n) && current.find_subcommand(n).is_none());
+        if text.starts_with("-h") && (text.len() > 2 || next_value.is_some()) {
+            let given = if text.len() > 2 {
+                text.clone()
+            } else {
+                format!("-h {}", next_value.unwrap_or_default())
+            };
+            return Err(format!(
+                "{}: the field is --h; -h is help (alone, or --help)",
+                crate::term::quote(&given)
+            ));
+        }
+        if let Some(flag) = text.strip_prefix("--") {
+            let (long, inline) = flag
+                .split_once('=')
+                .map_or((flag, false), |(l, _)| (l, true));
+            let takes_value = !inline
+                && current
+                    .get_arguments()
+                    .find(|a| a.get_long() == Some(long))
+                    .is_some_and(|a| a.get_action().takes_values());
+            if depth == 0
+                && !matches!(long, "help" | "version")
+                && current.get_arguments().any(|a| a.get_long() == Some(long))
+            {
+                top_flags.push(format!("--{long}"));
+            }
+            if takes_value {
+                let joins = rest
+                    .peek()
+                    .and_then(|n| n.to_str())
+                    .is_some_and(|n| n.starts_with('-') && !is_flag(n));
+                out.push(arg);
+                if joins {
+                    let value = rest.next().unwrap_or_default();
+                    let last = out.last_mut().expect("the flag was just pushed");
+                    last.push("=");
+                    last.push(value);
+                } else if let Some(value) = rest.next_if(|n| !n.to_str().is_some_and(is_flag)) {
+                    // The value, taken here so that it is never read as a subcommand.
+                    out.push(value);
+                }
+                continue;
+            }
+        } else if !text.starts_with('-')
+            && let Some(sub) = current.find_subcommand(&text)
+        {
+            if depth == 0
+                && let Some(flag) = top_flags.first()
+            {
+                return Err(misplaced(flag, sub, &out[1..], rest.clone()));
+            }
+            current = sub;
+            depth += 1;
+        }
+        out.push(arg);
+    }
+    Ok(out)
+}
+
+/// The refusal of a top-level `flag` given before the subcommand `sub`.
+fn misplaced(
+    flag: &str,
+    sub: &clap::Command,
+    before: &[OsString],
+    after: impl Iterator<Item = OsString>,
+) -> String {
+    let name = sub.get_name();
+    let long = flag.trim_start_matches('-');
+    if sub.get_arguments().any(|a| a.get_long() == Some(long)) {
+        let words: Vec<String> = before
+            .iter()
+            .cloned()
+            .chain(after)
+            .map(|w| w.to_string_lossy().into_owned())
+            .collect();
+        let fixed = format!("hcs {name} {}", words.join(" "));
+        format!(
+            "{flag}: give it after the subcommand: {}",
+            crate::term::quote(&fixed).trim_matches('"')
+        )
+    } else {
+        format!("{flag}: a flag of the dashboard (plain `hcs`), not of `hcs {name}`")
+    }
+}
+
+/// A flag clap knows in any command: `--name`, `-h`, `-V` (a value that starts with `-` is
+/// anything else, such as `-1e-3` or `-1x40`).
+fn is_flag(arg: &str) -> bool {
+    arg.starts_with("--") || matches!(arg, "-h" | "-V")
+}
+
+/// An argument that is a value, not a flag: it does not start with `-`, or it is a number or a
+/// comma-separated list of numbers (`-0.01`, `-1,2`).
+fn is_value(arg: &str) -> bool {
+    !arg.starts_with('-') || arg.split(',').all(|x| x.parse::<f64>().is_ok())
 }
 
 /// The scene `hcs snapshot` draws: `--scene N` (1-7), and `--figure N` for the figure scene
@@ -201,15 +351,55 @@ fn json(value: &impl serde::Serialize) -> String {
     serde_json::to_string_pretty(value).expect("command results are plain data")
 }
 
-/// Writes the result to stdout; a closed pipe (`hcs eval … | head`) is not an error.
+/// Writes the result to stdout; a closed pipe (`hcs eval … | head`) is not an error, a stdout
+/// that cannot be written (closed, read-only, a full disk) is: exit code 1 and a message.
 fn print(text: &str) -> ExitCode {
-    let mut out = std::io::stdout().lock();
-    match writeln!(out, "{text}").and_then(|()| out.flush()) {
+    let written = output().and_then(|mut out| {
+        match out
+            .write_all(text.as_bytes())
+            .and_then(|()| out.write_all(b"\n"))
+        {
+            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                Err(format!("writing the output: {e}"))
+            }
+            _ => Ok(()),
+        }
+    });
+    match written {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: writing the output: {e}");
+            crate::term::error(&e);
             ExitCode::FAILURE
         }
     }
+}
+
+/// Stdout as a file of its own (a duplicate of descriptor 1), so that every write error is seen:
+/// Rust's `std::io::stdout()` reports a write to a closed or read-only descriptor (EBADF) as
+/// success.
+///
+/// # Errors
+/// "stdout is closed" when descriptor 1 is not open, or is the `/dev/null` opened read-write that
+/// the Rust runtime puts in place of a closed descriptor at start-up (`hcs … >&-`; Linux, where
+/// /proc shows it).
+fn output() -> Result<std::fs::File, String> {
+    use std::os::fd::AsFd;
+    let closed = "stdout is closed; nothing can be written (was it closed with >&-?)";
+    let fd = std::io::stdout()
+        .as_fd()
+        .try_clone_to_owned()
+        .map_err(|_| closed.to_string())?;
+    let stand_in = std::fs::read_link("/proc/self/fd/1")
+        .is_ok_and(|p| p == std::path::Path::new("/dev/null"))
+        && std::fs::read_to_string("/proc/self/fdinfo/1").is_ok_and(|info| {
+            // flags are octal; O_ACCMODE = 3, O_RDWR = 2.
+            info.lines()
+                .find_map(|l| l.strip_prefix("flags:"))
+                .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+                .is_some_and(|f| f & 3 == 2)
+        });
+    if stand_in {
+        return Err(closed.to_string());
+    }
+    Ok(std::fs::File::from(fd))
 }

@@ -150,11 +150,11 @@ pub fn for_terminal(text: &str) -> Cow<'_, str> {
 }
 
 /// User text as a message quotes it: in double quotes with control characters escaped, and cut
-/// to [`QUOTE_MAX`] characters with an ellipsis.
+/// to [`QUOTE_MAX`] characters and an ellipsis.
 pub fn quote(text: &str) -> String {
     match text.char_indices().nth(QUOTE_MAX) {
         None => format!("{text:?}"),
-        Some((end, _)) => format!("{:?}…", &text[..end]),
+        Some((end, _)) => format!("{:?}", format!("{}…", &text[..end])),
     }
 }
 
@@ -225,6 +225,6 @@ mod tests {
         let long = "é".repeat(10 * QUOTE_MAX);
         let q = quote(&long);
         assert_eq!(q.chars().count(), QUOTE_MAX + 3, "{q}");
-        assert!(q.ends_with("\"…"));
+        assert!(q.ends_with("…\""));
     }
 }

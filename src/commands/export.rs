@@ -56,9 +56,9 @@ fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
 pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
     let (scene, figure) = parse_scene(&args.scene).ok_or_else(|| {
         UsageError(format!(
-            "--scene must be one of {}, got {:?}",
+            "--scene must be one of {}, got {}",
             scene_names().join(", "),
-            args.scene
+            crate::term::quote(&args.scene)
         ))
     })?;
     let (knobs, collision) = starting_knobs(&args.params.inputs(), &Settings::default())?;

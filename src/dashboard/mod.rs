@@ -68,13 +68,13 @@ impl std::str::FromStr for Size {
     fn from_str(s: &str) -> Result<Self, String> {
         let (w, h) = s
             .split_once(['x', 'X'])
-            .ok_or_else(|| format!("expected WxH such as 120x40, got {s:?}"))?;
+            .ok_or_else(|| format!("expected WxH such as 120x40, got {}", crate::term::quote(s)))?;
         let parse = |v: &str| {
             v.trim()
                 .parse::<u16>()
                 .ok()
                 .filter(|&n| (1..=1000).contains(&n))
-                .ok_or_else(|| format!("{v:?} is not a size in 1..=1000"))
+                .ok_or_else(|| format!("{} is not a size in 1..=1000", crate::term::quote(v)))
         };
         Ok(Self {
             width: parse(w)?,

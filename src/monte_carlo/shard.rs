@@ -56,7 +56,12 @@ impl FromStr for Shard {
 
     /// Parses "i/n" with 0 ≤ i < n.
     fn from_str(s: &str) -> Result<Self, String> {
-        let bad = || format!("shard must be i/n with 0 <= i < n, got {s:?}");
+        let bad = || {
+            format!(
+                "shard must be i/n with 0 <= i < n, got {}",
+                crate::term::quote(s)
+            )
+        };
         let (i, n) = s.split_once('/').ok_or_else(bad)?;
         let i = i.trim().parse().map_err(|_| bad())?;
         let n = n.trim().parse().map_err(|_| bad())?;

@@ -4,12 +4,22 @@
 
 use std::process::{Command, Output};
 
-/// Runs `hcs` with `args`.
+/// `hcs` with `args`, in a UTF-8 locale on a colour terminal type (messages in ASCII and no
+/// colour are what other environments get; see tests/cli_safety.rs).
+pub fn command(args: &[&str]) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_hcs"));
+    c.args(args)
+        .env("LANG", "C.UTF-8")
+        .env("TERM", "xterm-256color")
+        .env_remove("LC_ALL")
+        .env_remove("LC_CTYPE")
+        .env_remove("NO_COLOR");
+    c
+}
+
+/// Runs `hcs` with `args` ([`command`]).
 pub fn hcs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hcs"))
-        .args(args)
-        .output()
-        .expect("the hcs binary runs")
+    command(args).output().expect("the hcs binary runs")
 }
 
 /// Asserts the bad-input contract for `args`, with a message that names `flag`.

@@ -1,0 +1,403 @@
+//! The command line on a hostile machine, through the real binary: `-h` is help and never the
+//! field, a flag before its subcommand is refused by name, errors come out (exit code 2, or 0
+//! for warnings) whatever stderr is, a stdout that cannot be written is an error, every float
+//! flag refuses a literal that underflows, user text is echoed cut, and messages and help are
+//! ASCII where the locale or TERM need it.
+
+mod common;
+
+use clap::CommandFactory;
+use common::{assert_usage_error, command, hcs, usage_error};
+use std::fs::File;
+use std::process::{Command, Stdio};
+
+/// Every command path (`[]` for the top level, `["mc", "merge"]`, …) with its clap command.
+fn commands() -> Vec<(Vec<String>, clap::Command)> {
+    fn walk(path: Vec<String>, c: &clap::Command, out: &mut Vec<(Vec<String>, clap::Command)>) {
+        out.push((path.clone(), c.clone()));
+        for sub in c.get_subcommands() {
+            let mut p = path.clone();
+            p.push(sub.get_name().to_owned());
+            walk(p, sub, out);
+        }
+    }
+    let mut out = Vec::new();
+    walk(Vec::new(), &hcs::cli::Cli::command(), &mut out);
+    out
+}
+
+fn with<'a>(path: &'a [String], args: &[&'a str]) -> Vec<&'a str> {
+    path.iter()
+        .map(String::as_str)
+        .chain(args.iter().copied())
+        .collect()
+}
+
+#[test]
+fn every_command_is_walked() {
+    let names: Vec<String> = commands().iter().map(|(p, _)| p.join(" ")).collect();
+    for want in [
+        "", "eval", "kinetic", "critical", "mc", "mc merge", "snapshot", "figure",
+    ] {
+        assert!(names.iter().any(|n| n == want), "{want:?} in {names:?}");
+    }
+}
+
+/// `-h` followed by a value is refused at every level (help would go into the data file with
+/// exit code 0); `-h` alone and `--help` are help.
+#[test]
+fn dash_h_with_a_value_is_refused_and_alone_is_help() {
+    for (path, _) in commands() {
+        for form in [
+            &["-h", "0.01"][..],
+            &["-h", "-0.01"],
+            &["-h", "1e-3"],
+            &["--xi", "1", "-h", "0.01"],
+            &["-h=0.01"],
+            &["-h0.01"],
+        ] {
+            let stderr = usage_error(&with(&path, form));
+            assert!(
+                stderr.contains("the field is --h; -h is help"),
+                "{path:?} {form:?}: {stderr}"
+            );
+        }
+        for help in [&["-h"][..], &["--help"], &["-h", "--xi", "1"]] {
+            let out = hcs(&with(&path, help));
+            assert!(out.status.success(), "{path:?} {help:?}");
+            let text = String::from_utf8_lossy(&out.stdout);
+            assert!(text.contains("Usage:"), "{path:?} {help:?}: {text}");
+            assert!(out.stderr.is_empty(), "{path:?} {help:?}");
+        }
+    }
+}
+
+/// A top-level flag (the dashboard's) given before a subcommand is refused, naming the flag;
+/// it is never parsed and then ignored.
+#[test]
+fn every_top_level_flag_before_every_subcommand_is_refused_by_name() {
+    let all = commands();
+    let root = &all[0].1;
+    for arg in root.get_arguments() {
+        let Some(long) = arg.get_long() else { continue };
+        if matches!(long, "help" | "version") {
+            continue;
+        }
+        let flag = format!("--{long}");
+        let value = arg
+            .get_possible_values()
+            .first()
+            .map_or("0.5".to_owned(), |v| v.get_name().to_owned());
+        let given: Vec<&str> = if arg.get_action().takes_values() {
+            vec![&flag, &value]
+        } else {
+            vec![&flag]
+        };
+        for sub in root.get_subcommands() {
+            let args: Vec<&str> = given.iter().copied().chain([sub.get_name()]).collect();
+            assert_usage_error(&args, &flag);
+        }
+    }
+    let stderr = usage_error(&["--xi", "1.1", "--h", "1e-3", "snapshot"]);
+    assert!(
+        stderr.contains("--xi: give it after the subcommand: hcs snapshot --xi 1.1 --h 1e-3"),
+        "{stderr}"
+    );
+    let stderr = usage_error(&["--xi", "1.1", "eval", "--h", "1e-3"]);
+    assert!(stderr.contains("hcs eval --xi 1.1 --h 1e-3"), "{stderr}");
+    assert_usage_error(&["--h=5", "snapshot"], "--h");
+    assert_usage_error(&["--theme", "light", "eval"], "--theme");
+}
+
+/// Every floating-point flag of every command refuses a nonzero literal that underflows to 0,
+/// naming itself, and accepts an exact 0 in any spelling.
+#[test]
+fn every_float_flag_refuses_a_literal_that_underflows() {
+    let mut seen = 0;
+    for (path, c) in commands() {
+        for arg in c.get_arguments() {
+            let Some(long) = arg.get_long() else { continue };
+            if arg.get_value_parser().type_id() != std::any::TypeId::of::<f64>() {
+                continue;
+            }
+            seen += 1;
+            let flag = format!("--{long}");
+            for tiny in ["1e-400", "-2e-324", "0.00001e-320"] {
+                let stderr = usage_error(&with(&path, &[&flag, tiny]));
+                assert!(
+                    stderr.contains(&format!("invalid value '{tiny}' for '{flag}"))
+                        && stderr.contains("it would read as 0"),
+                    "{path:?} {flag} {tiny}: {stderr}"
+                );
+            }
+        }
+    }
+    assert!(seen >= 20, "{seen} float flags");
+    for zero in ["0", "0e-400", "-0.0", "0.000e5"] {
+        let out = hcs(&["eval", "--xi", "1", "--h", zero]);
+        assert!(out.status.success(), "--h {zero}");
+    }
+    assert!(
+        hcs(&["eval", "--xi", "1", "--h", "0.1", "--phi0", "5e-324"])
+            .status
+            .success()
+    );
+}
+
+/// A value that starts with '-' reaches its flag's own check, which names the flag and says
+/// what is wrong, instead of "unexpected argument '-1'".
+#[test]
+fn negative_values_reach_their_flag() {
+    for (args, says) in [
+        (&["snapshot", "--size", "-1x40"][..], "'--size <WxH>'"),
+        (&["figure", "1", "--size", "-1x40"], "'--size <WxH>'"),
+        (
+            &["mc", "--xi", "1", "--h", "0.5", "--shard", "-1/2"],
+            "--shard",
+        ),
+        (&["export", "--scene", "-x", "--format", "csv"], "--scene"),
+        (&["eval", "--xi", "-1e-3", "--h", "0.1"], "--xi must be"),
+    ] {
+        let stderr = usage_error(args);
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
+        assert!(
+            !stderr.contains("unexpected argument"),
+            "{args:?}: {stderr}"
+        );
+    }
+    // A next flag is not taken for the missing value.
+    assert!(usage_error(&["eval", "--xi", "-h"]).contains("a value is required for '--xi <X>'"));
+}
+
+/// Error paths of several kinds: the model's range check, a clap error, the `-h` refusal, a
+/// misplaced flag, a command's own check.
+const ERRORS: [&[&str]; 5] = [
+    &["eval", "--xi", "nan", "--h", "0.1"],
+    &["eval", "--bogus"],
+    &["eval", "--xi", "1", "-h", "0.01"],
+    &["--xi", "1", "snapshot"],
+    &["mc", "--xi", "1", "--h", "0.5", "--shard", "3/2"],
+];
+
+/// Bad input exits with code 2 whatever stderr is: /dev/full, a closed pipe, a closed
+/// descriptor. (`eprintln!` panics with code 101 on the first two.)
+#[test]
+fn errors_exit_2_whatever_stderr_is() {
+    for args in ERRORS {
+        let full = command(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::from(File::create("/dev/full").unwrap()))
+            .status()
+            .unwrap();
+        assert_eq!(full.code(), Some(2), "{args:?} 2>/dev/full");
+        for _ in 0..3 {
+            let mut child = command(args)
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            drop(child.stderr.take());
+            assert_eq!(
+                child.wait().unwrap().code(),
+                Some(2),
+                "{args:?} 2>&1 | true"
+            );
+        }
+        let closed = sh(&format!("exec {} 2>&-", words(args)));
+        assert_eq!(closed.status.code(), Some(2), "{args:?} 2>&-");
+    }
+}
+
+/// A warning (here: a theme that is not available) still exits 0 with the output when stderr
+/// cannot be written.
+#[test]
+fn warnings_exit_0_whatever_stderr_is() {
+    let xdg = std::env::temp_dir().join(format!("hcs-safety-{}", std::process::id()));
+    std::fs::create_dir_all(&xdg).unwrap();
+    let args = ["snapshot", "--xi", "1", "--h", "0.1", "--theme", "nosuch"];
+    let normal = command(&args)
+        .env("XDG_CONFIG_HOME", &xdg)
+        .output()
+        .unwrap();
+    assert!(normal.status.success());
+    assert!(String::from_utf8_lossy(&normal.stderr).starts_with("warning: "));
+    let full = command(&args)
+        .env("XDG_CONFIG_HOME", &xdg)
+        .stderr(Stdio::from(File::create("/dev/full").unwrap()))
+        .output()
+        .unwrap();
+    assert!(full.status.success(), "2>/dev/full");
+    assert_eq!(full.stdout, normal.stdout);
+    let mut child = command(&args)
+        .env("XDG_CONFIG_HOME", &xdg)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stderr.take());
+    assert!(child.wait().unwrap().success(), "2>&1 | true");
+    let _ = std::fs::remove_dir_all(&xdg);
+}
+
+/// A stdout that cannot be written is an error (exit code 1 and a message): closed (`>&-`),
+/// read-only (EBADF), a full disk. A closed pipe (`| head`) and /dev/null are not.
+#[test]
+fn an_unwritable_stdout_is_an_error_and_a_closed_pipe_is_not() {
+    let eval = "eval --xi 1 --h 0.1";
+    for redirect in [">&-", "</dev/null 1<&0", ">/dev/full"] {
+        let out = sh(&format!("exec {} {eval} {redirect}", bin()));
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{redirect}: {stderr}");
+        assert!(stderr.starts_with("error: "), "{redirect}: {stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{redirect}: {stderr}");
+    }
+    let help = sh(&format!("exec {} eval --help >&-", bin()));
+    assert_eq!(help.status.code(), Some(1), "--help >&-");
+    let null = sh(&format!("exec {} {eval} >/dev/null", bin()));
+    assert!(
+        null.status.success() && null.stderr.is_empty(),
+        ">/dev/null"
+    );
+    let mut child = command(&["eval", "--xi", "1", "--h", "0.1", "--s", "0,1,2,3,4,5"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success(), "| head: {:?}", out.status);
+    assert!(out.stderr.is_empty());
+}
+
+/// User text in messages is cut: clap's own echo of a value, and the commands' messages.
+#[test]
+fn user_text_is_echoed_cut() {
+    let long = "x".repeat(100_000);
+    let bogus = format!("--bogus{long}");
+    for args in [
+        &["eval", "--xi", &long, "--h", "0.1"][..],
+        &["eval", &bogus],
+        &["snapshot", "--size", &long],
+        &["mc", "--xi", "1", "--h", "0.5", "--shard", &long],
+        &["export", "--scene", &long, "--format", "csv"],
+        &["eval", "-h", &long],
+    ] {
+        let stderr = usage_error(args);
+        assert!(
+            stderr.len() < 400,
+            "{} bytes: {}",
+            stderr.len(),
+            &stderr[..400]
+        );
+        assert!(stderr.contains("xxxxxxxx…"), "{args:?}: {stderr}");
+    }
+}
+
+/// In a non-UTF-8 locale or on TERM=dumb, messages and help are ASCII; in a UTF-8 locale they
+/// keep their symbols.
+#[test]
+fn messages_and_help_are_ascii_where_the_terminal_needs_it() {
+    let kappa = ["eval", "--alpha", "0.9", "--h", "0.01", "--g0", "5e-324"];
+    for (lang, term) in [("C", "xterm"), ("POSIX", "xterm"), ("C.UTF-8", "dumb")] {
+        let env = |args: &[&str]| {
+            command(args)
+                .env("LANG", lang)
+                .env("TERM", term)
+                .output()
+                .unwrap()
+        };
+        let out = env(&kappa);
+        assert_eq!(out.status.code(), Some(2));
+        let stderr = String::from_utf8(out.stderr).unwrap();
+        assert!(stderr.is_ascii(), "LANG={lang} TERM={term}: {stderr}");
+        assert!(
+            stderr.contains("kappa = (g/g0)(sigma/sigmabar)^2"),
+            "{stderr}"
+        );
+        for (path, _) in commands() {
+            let help = env(&with(&path, &["--help"]));
+            assert!(help.status.success());
+            assert!(
+                help.stdout.is_ascii(),
+                "LANG={lang} TERM={term} hcs {path:?} --help: {}",
+                String::from_utf8_lossy(&help.stdout)
+            );
+        }
+    }
+    let utf8 = usage_error(&kappa);
+    assert!(utf8.contains("κ = (g/g0)(σ/σ̄)²"), "{utf8}");
+}
+
+/// On a terminal, help is coloured unless TERM=dumb or NO_COLOR (through `script`, which gives
+/// the command a pseudo-terminal; skipped with a reason where it is absent).
+#[test]
+fn no_colour_escapes_for_term_dumb_or_no_color() {
+    if Command::new("script").arg("--version").output().is_err() {
+        eprintln!("skipped: `script` (util-linux) is not installed");
+        return;
+    }
+    let on_tty = |env: &str| {
+        let out = sh(&format!(
+            "{env} script -qec '{} eval --help' /dev/null",
+            bin()
+        ));
+        assert!(out.status.success(), "{env}");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    assert!(
+        on_tty("TERM=xterm-256color LANG=C.UTF-8").contains("\x1b["),
+        "coloured on xterm"
+    );
+    for env in [
+        "TERM=dumb LANG=C.UTF-8",
+        "TERM=xterm NO_COLOR=1 LANG=C.UTF-8",
+    ] {
+        let text = on_tty(env);
+        assert!(
+            text.contains("Usage:") && !text.contains("\x1b["),
+            "{env}: {text:?}"
+        );
+    }
+    let snapshot = |env: &str| {
+        let xdg = std::env::temp_dir().join(format!("hcs-safety-tty-{}", std::process::id()));
+        let out = sh(&format!(
+            "XDG_CONFIG_HOME={} {env} script -qec '{} snapshot --xi 1 --h 0.1 --size 80x24' \
+             /dev/null",
+            xdg.display(),
+            bin()
+        ));
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    assert!(
+        snapshot("TERM=xterm-256color").contains("\x1b[3"),
+        "snapshot on xterm"
+    );
+    assert!(
+        !snapshot("TERM=dumb").contains("\x1b[3"),
+        "snapshot on TERM=dumb"
+    );
+}
+
+fn bin() -> &'static str {
+    env!("CARGO_BIN_EXE_hcs")
+}
+
+fn words(args: &[&str]) -> String {
+    std::iter::once(bin())
+        .chain(args.iter().copied())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// `sh -c script` in a UTF-8 locale.
+fn sh(script: &str) -> std::process::Output {
+    Command::new("sh")
+        .arg("-c")
+        .arg(script)
+        .env("LANG", "C.UTF-8")
+        .env_remove("LC_ALL")
+        .env_remove("LC_CTYPE")
+        .env_remove("NO_COLOR")
+        .output()
+        .unwrap()
+}
