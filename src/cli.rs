@@ -1,5 +1,8 @@
 //! The command line: parses the arguments, dispatches to a command, and turns the outcome into
-//! an exit code. Bad input: one line on stderr, nothing on stdout, exit code 2.
+//! an exit code. Bad input: one line on stderr, nothing on stdout, exit code 2. A stdout that
+//! cannot be written (closed, read-only, full): a message and exit code 1; a closed pipe is
+//! success. Messages reach stderr through [`crate::term`], so an unwritable stderr changes
+//! nothing but the lost message.
 
 use crate::args::{ParamArgs, UsageError};
 use crate::commands;
