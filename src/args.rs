@@ -63,7 +63,7 @@ impl ParamArgs {
 /// `1e-400`) is refused instead of silently becoming 0, a different regime for h or ξ*.
 ///
 /// # Errors
-/// The reason, for clap to print after "invalid value '…' for '--flag <X>'".
+/// The reason, for clap to print after `invalid value '…' for '--flag <X>'`.
 pub fn number(text: &str) -> Result<f64, String> {
     let x: f64 = text
         .parse()
