@@ -12,6 +12,7 @@ pub mod figures;
 pub mod files;
 pub mod monte_carlo;
 pub mod snapshot;
+pub mod term;
 pub mod theme;
 
 /// Runs the command line and returns the process exit code.

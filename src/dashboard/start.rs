@@ -3,12 +3,13 @@
 
 use super::app::{App, Knobs, Tone};
 use super::scenes::Scene;
-use super::{DashArgs, Lock, MarkerKind, Size, ascii_from_env, use_color};
+use super::{DashArgs, Lock, MarkerKind, Size, use_color};
 use crate::args::{UsageError, describe};
 use crate::config::{Opened, Origin, Settings, Store, config_dir};
+use crate::term::ascii_from_env;
 use crate::theme::Theme;
 use hcs_model::params::Inputs;
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex, PoisonError};
 
@@ -172,7 +173,7 @@ pub fn snapshot(
     let tty = std::io::stdout().is_terminal();
     let (mut app, msgs) = build(inputs, args, &saved, tty)?;
     for m in warnings.into_iter().chain(msgs) {
-        eprintln!("warning: {m}");
+        crate::term::warning(&m);
     }
     if let Some((scene, figure)) = scene {
         app.headless();
@@ -213,13 +214,13 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)>
         let latest = Arc::clone(&latest);
         Box::new(move || {
             for m in msg.iter().chain(&msgs) {
-                warn(m);
+                crate::term::warning(m);
             }
             let settings = latest.lock().unwrap_or_else(PoisonError::into_inner);
             if let Some(store) = &store
                 && let Err(e) = store.save(&settings)
             {
-                warn(&e);
+                crate::term::warning(&e);
             }
         })
     };
@@ -228,9 +229,4 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)>
     };
     super::terminal::run(&mut app, !args.no_mouse, changed, finish)
         .map_err(|e| (1, format!("terminal: {e}")))
-}
-
-/// A warning on stderr, whatever stderr is (after a lost terminal it is gone too).
-fn warn(message: &str) {
-    let _ = writeln!(std::io::stderr(), "warning: {message}");
 }
