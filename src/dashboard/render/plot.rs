@@ -112,15 +112,33 @@ pub fn decade_label(e: i32, unicode: bool) -> String {
     format!("10{}{digits}", if e < 0 { "⁻" } else { "" })
 }
 
-/// A short label for a linear tick value.
-fn linear_label(v: f64) -> String {
+/// The label of the linear tick `v` on a grid of spacing `step`: exactly as many decimals as
+/// the spacing needs (0.025 → three, so −0.075 is "-0.075", never "-0.08"), in scientific form
+/// (mantissa trimmed) when |v| ≥ 10⁴ or the spacing is below 10⁻³.
+fn linear_label(v: f64, step: f64) -> String {
     if v == 0.0 {
-        "0".into()
-    } else if v.abs() >= 1e4 || v.abs() < 1e-2 {
-        format!("{v:.0e}")
+        return "0".into();
+    }
+    // The fewest decimals that write the step exactly (steps are 1, 2, 2.5 or 5 × 10^k).
+    let decimals = (0..=15)
+        .find(|&d| {
+            let scaled = step * 10f64.powi(d);
+            (scaled - scaled.round()).abs() <= 1e-9 * scaled
+        })
+        .unwrap_or(15);
+    if v.abs() >= 1e4 || step < 1e-3 {
+        let exponent = v.abs().log10().floor() as i32;
+        let digits = (decimals + exponent).max(0) as usize;
+        let text = format!("{v:.digits$e}");
+        let (mantissa, exp) = text.split_once('e').unwrap_or((&text, "0"));
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        format!("{mantissa}e{exp}")
     } else {
-        let s = format!("{v:.2}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
+        format!("{v:.prec$}", prec = decimals as usize)
     }
 }
 
@@ -194,7 +212,7 @@ fn ticks(axis: &Axis, cells: u16, unicode: bool, along_x: bool) -> Vec<(f64, Opt
             (first..=last)
                 .map(|i| {
                     let v = i as f64 * step;
-                    (v, Some(linear_label(v)))
+                    (v, Some(linear_label(v, step)))
                 })
                 .collect()
         }
@@ -572,6 +590,48 @@ mod tests {
         assert_eq!(nice_step(30.0, 4), 10.0);
         assert_eq!(nice_step(5.0, 4), 2.5);
         assert_eq!(nice_step(60.0, 4), 20.0);
+    }
+
+    /// Every linear tick label reads back as its tick's value (to a millionth of the spacing),
+    /// over axes of every magnitude and offset the charts use and beyond: spans 10⁻⁶ … 10⁶,
+    /// bounds from −10 to +10 spans off zero, 8 to 120 cells.
+    #[test]
+    fn linear_tick_labels_are_their_ticks_values() {
+        let mut checked = 0;
+        for exp in -6..=6 {
+            for mantissa in [1.0, 1.3, 2.0, 2.5, 3.0, 4.5, 6.0, 7.5] {
+                let span = mantissa * 10f64.powi(exp);
+                for offset in [-10.0, -1.0, -0.5, -0.3, 0.0, 0.1, 0.7, 3.0, 10.0] {
+                    for cells in [8, 13, 24, 40, 81, 120] {
+                        for along_x in [true, false] {
+                            let lo = offset * span;
+                            let axis = Axis {
+                                title: String::new(),
+                                bounds: [lo, lo + span],
+                                scale: Scale::Linear,
+                            };
+                            let t = ticks(&axis, cells, false, along_x);
+                            let step = t.get(1).map_or(span, |b| b.0 - t[0].0);
+                            for (v, label) in &t {
+                                let label = label.as_deref().unwrap();
+                                let read: f64 = label.parse().unwrap_or(f64::NAN);
+                                assert!(
+                                    (read - v).abs() <= 1e-6 * step,
+                                    "tick {v} (step {step}) labelled {label:?}"
+                                );
+                                checked += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 10_000, "{checked}");
+        assert_eq!(linear_label(-0.075, 0.025), "-0.075");
+        assert_eq!(linear_label(0.5, 0.5), "0.5");
+        assert_eq!(linear_label(20.0, 10.0), "20");
+        assert_eq!(linear_label(12500.0, 2500.0), "1.25e4");
+        assert_eq!(linear_label(2.5e-5, 2.5e-5), "2.5e-5");
     }
 
     #[test]
