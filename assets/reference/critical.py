@@ -109,7 +109,11 @@ def deltas():
     # (0.3 sqrt(20/9)) in doubles, and neighbours 1e-12 away on either side.
     scale = 0.3 * (20.0 / 9.0) ** 0.5
     boundaries = [1.0 * scale, 10.0 * scale, 12.0 * scale]
-    out = [0.0]
+    # A dense sweep, so that the worst error found is near the true worst: every 1/40 over
+    # |delta| <= 10, where the methods of model/src/critical change and the error varies most.
+    # Also the double next to -0.825 from below, where the width's error is near its largest.
+    dense = [k / 40 for k in range(-400, 401)] + [-0.8250000000000002]
+    out = [0.0] + dense
     for v in ordinary:
         out += [v, -v]
     for v in boundaries:

@@ -38,10 +38,10 @@
 //! 1 < a < 12, the quadrature (1.5–2.8 µs) rather than the I form's four Bessel calls
 //! (3.3–4.5 µs).
 //!
-//! Accuracy (relative, against the mpmath table `assets/reference/critical.json`: 120 δ in
-//! [−1e4, 1e4] incl. every branch switch, and 224 P*_s points): default η̄_s ≤ 2.1e-15,
-//! Δη_s ≤ 8.8e-15, P*_s ≤ 9.6e-14; Bessel 2.1e-15, 8.8e-15, 1.4e-13; Moments 1.1e-15, 8.1e-16,
-//! 7.9e-13 (P*_s at x = 50, δ = −1, where the exponent −(x⟨u⟩ − a)²/2 ≈ −360 amplifies the
+//! Accuracy (relative, against the mpmath table `assets/reference/critical.json`: 866 δ in
+//! [−1e4, 1e4], every 1/40 over |δ| ≤ 10 and every branch switch, and 224 P*_s points): default
+//! η̄_s ≤ 1.2e-14, Δη_s ≤ 5.2e-14, P*_s ≤ 9.6e-14; Bessel 1.2e-14, 5.2e-14, 1.4e-13; Moments
+//! 1.5e-15, 1.3e-15, 7.9e-13 (P*_s at x = 50, δ = −1, where the exponent −(x⟨u⟩ − a)²/2 ≈ −360 amplifies the
 //! rounding of ⟨u⟩). The two methods agree to 8.1e-15, 3.2e-14 and 3.6e-13 on 2001 δ over
 //! [−1e4, 1e4]. The targets are 1e-12, 1e-11 and 1e-10.
 
@@ -206,7 +206,7 @@ fn shape_density(method: Option<Method>, delta: f64, x: f64) -> f64 {
 ///
 /// Domain: every δ, with η̄_s(−∞) = 0 and η̄_s(+∞) = +∞ (n7: η̄_s ≈ n1*(0)/|δ| as δ → −∞,
 /// √λ1 at 0, δ/γ*′(0) as δ → +∞); NaN for NaN. Accuracy: relative error ≤ 1e-12 (measured
-/// ≤ 2.1e-15 against the mpmath table over δ ∈ [−1e4, 1e4]).
+/// ≤ 1.2e-14 against the mpmath table over δ ∈ [−1e4, 1e4], every 1/40 over |δ| ≤ 10).
 pub fn eta_s(delta: f64) -> f64 {
     eta(None, delta)
 }
@@ -221,7 +221,8 @@ pub fn eta_s_with(method: Method, delta: f64) -> f64 {
 ///
 /// Computed without the cancellation of (n6) as δ → −∞ (where Δη_s ≈ √(2/3) n1*(0)/|δ|).
 /// Domain: every δ; 0 at δ = −∞ and √B(0) at +∞ (n7.2); NaN for NaN. Accuracy: relative error
-/// ≤ 1e-11 (measured ≤ 8.8e-15 against the mpmath table over δ ∈ [−1e4, 1e4]).
+/// ≤ 1e-11 (measured ≤ 5.2e-14 against the mpmath table over δ ∈ [−1e4, 1e4], every 1/40 over
+/// |δ| ≤ 10).
 pub fn width(delta: f64) -> f64 {
     spread(None, delta)
 }
