@@ -83,8 +83,15 @@ pub fn show(bytes: f64) -> String {
 /// A message with the allowed forms.
 pub fn parse(s: &str) -> Result<f64, String> {
     let bad = || format!("expected bytes > 0 such as 2G, 500M or 1e9 (or inf), got {s:?}");
+    // The number itself through the parser of every float flag: a literal that underflows is
+    // refused as such, not read as 0.
+    let number = |t: &str| match crate::args::number(t) {
+        Err(e) if t.parse::<f64>().is_ok() => Err(e),
+        other => other.map_err(|_| bad()),
+    };
     let t = s.trim();
-    if let Ok(v) = t.parse::<f64>() {
+    if t.parse::<f64>().is_ok() {
+        let v = number(t)?;
         return if v > 0.0 { Ok(v) } else { Err(bad()) };
     }
     let t = t.strip_suffix(['B', 'b']).unwrap_or(t);
@@ -101,8 +108,7 @@ pub fn parse(s: &str) -> Result<f64, String> {
         }
         _ => (t, 1.0),
     };
-    let v: f64 = num.trim().parse().map_err(|_| bad())?;
-    let v = v * scale;
+    let v = number(num.trim())? * scale;
     if v > 0.0 { Ok(v) } else { Err(bad()) }
 }
 
