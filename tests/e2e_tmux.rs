@@ -338,6 +338,24 @@ fn a_lost_terminal_ends_the_dashboard_and_saves() {
 }
 
 #[test]
+fn a_terminal_lost_while_stopped_still_ends_the_dashboard_and_saves() {
+    if !tmux_available() {
+        return;
+    }
+    // Ctrl-Z, then the terminal goes away: the kernel continues the orphaned, stopped job with
+    // SIGHUP and SIGCONT, and the dashboard must end as it does when running.
+    let t = Tmux::new("stopped-loss");
+    t.start();
+    let pid = start_dashboard(&t, "--xi 1.25");
+    t.keys(&["C-z"]);
+    wait_state(&pid, &[Some('T')], Duration::from_secs(5));
+    t.run(&["kill-session", "-t", "e2e"]);
+    wait_state(&pid, &[None, Some('Z')], Duration::from_secs(2));
+    let saved = std::fs::read_to_string(t.config()).expect("settings saved on terminal loss");
+    assert!(saved.contains("xi = 1.25"), "{saved}");
+}
+
+#[test]
 fn stop_and_continue_give_the_terminal_back_and_take_it_again() {
     if !tmux_available() {
         return;

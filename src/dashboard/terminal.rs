@@ -91,7 +91,15 @@ pub fn run(
         enter(mouse).inspect_err(|_| leave(mouse))?;
         let _restore = Restore { mouse };
         let mut terminal = Terminal::new(CrosstermBackend::new(io::stdout()))?;
-        event_loop(&mut terminal, app, &lifeline, &mut changed)
+        let outcome = event_loop(&mut terminal, app, &lifeline, &mut changed);
+        // ratatui's `Drop` shows the cursor and, when that fails, reports it with `eprintln!`,
+        // which panics when stderr is the same lost terminal (before the settings are saved).
+        // So the cursor is shown here, and a terminal that cannot take it is not dropped: the
+        // process is about to end, and `leave` has already given back what could be.
+        if terminal.show_cursor().is_err() {
+            std::mem::forget(terminal);
+        }
+        outcome
     })();
     lifeline.left_loop();
     lifeline.finish();
