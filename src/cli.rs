@@ -128,7 +128,7 @@ pub fn main() -> ExitCode {
         Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
         None if std::io::stdout().is_terminal() => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
-                Ok(()) => return ExitCode::SUCCESS,
+                Ok(status) => return ExitCode::from(status),
                 Err(e) => Err(e),
             }
         }

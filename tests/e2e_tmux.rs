@@ -299,12 +299,13 @@ fn every_ending_signal_restores_the_terminal() {
     if !tmux_available() {
         return;
     }
-    for sig in ["TERM", "HUP", "INT", "QUIT"] {
+    // Each exits as the shell reports a process the signal ended: 128 + its number.
+    for (sig, status) in [("TERM", 143), ("HUP", 129), ("INT", 130), ("QUIT", 131)] {
         let t = Tmux::new(&format!("sig{sig}"));
         t.start();
         let pid = start_dashboard(&t, "--no-save");
         send_signal(sig, &pid);
-        t.wait_for("HCS-EXIT=0");
+        t.wait_for(&format!("HCS-EXIT={status}"));
         assert_restored(&t);
         assert_modes_restored(&t);
         assert!(!t.config().exists(), "--no-save wrote settings");

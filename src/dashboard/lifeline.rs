@@ -17,7 +17,7 @@
 //! Ending asks the loop to stop and waits [`GRACE`] for it (the loop looks every 250 ms). A
 //! loop that has not left by then is stuck, and the thread finishes for it: gives the
 //! terminal back when there still is one, runs the finish action (the settings are saved),
-//! and exits the process with status 0. The finish action runs once, whichever thread gets
+//! and exits the process with status 128 + the signal's number (129 for a lost terminal). The finish action runs once, whichever thread gets
 //! to it first; a second caller waits until the first is done. Every output to the terminal
 //! holds [`Lifeline::screen`], so a suspend never interleaves with half a frame.
 
@@ -27,7 +27,7 @@ use signal_hook::consts::{SIGCONT, SIGHUP, SIGINT, SIGQUIT, SIGTERM, SIGTSTP};
 use signal_hook::iterator::Signals;
 use std::io::{self, IsTerminal};
 use std::os::fd::{AsFd, OwnedFd};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicI32, Ordering};
 use std::sync::{Arc, Mutex, MutexGuard, Once};
 use std::time::{Duration, Instant};
 
@@ -44,6 +44,7 @@ pub struct Lifeline {
     stop: AtomicBool,
     redraw: AtomicBool,
     left: AtomicBool,
+    ended_by: AtomicI32,
     screen: Mutex<()>,
     finish: Box<dyn Fn() + Send + Sync>,
     finished: Once,
@@ -61,6 +62,7 @@ impl Lifeline {
             stop: AtomicBool::new(false),
             redraw: AtomicBool::new(false),
             left: AtomicBool::new(false),
+            ended_by: AtomicI32::new(0),
             screen: Mutex::new(()),
             finish,
             finished: Once::new(),
@@ -74,7 +76,7 @@ impl Lifeline {
                     match sig {
                         SIGTSTP => l.suspend(),
                         SIGCONT => l.resume(),
-                        _ => l.end(true),
+                        sig => l.end(sig, true),
                     }
                 }
             })?;
@@ -84,7 +86,7 @@ impl Lifeline {
                 .name("hcs-hangup".into())
                 .spawn(move || {
                     if wait_for_hangup(&tty) {
-                        l.end(false);
+                        l.end(SIGHUP, false);
                     }
                 })?;
         }
@@ -136,9 +138,14 @@ impl Lifeline {
         self.redraw.store(true, Ordering::Relaxed);
     }
 
-    /// Ends the dashboard: asks the loop to stop and, if it has not left within [`GRACE`],
-    /// finishes for it and exits. `restore`: whether a terminal is still there to give back.
-    fn end(&self, restore: bool) {
+    /// Ends the dashboard for signal `sig` (SIGHUP for a lost terminal): asks the loop to stop
+    /// and, if it has not left within [`GRACE`], finishes for it and exits with status 128 + sig,
+    /// as the shell reports a process the signal ended. `restore`: whether a terminal is still
+    /// there to give back.
+    fn end(&self, sig: i32, restore: bool) {
+        let _ = self
+            .ended_by
+            .compare_exchange(0, sig, Ordering::SeqCst, Ordering::SeqCst);
         self.stop.store(true, Ordering::SeqCst);
         let deadline = Instant::now() + GRACE;
         while !self.left.load(Ordering::SeqCst) && Instant::now() < deadline {
@@ -152,7 +159,12 @@ impl Lifeline {
             leave(self.mouse);
         }
         self.finish();
-        std::process::exit(0);
+        std::process::exit(128 + self.ended_by.load(Ordering::SeqCst));
+    }
+
+    /// The signal that ended the dashboard (SIGHUP for a lost terminal), if one did.
+    pub fn ended_by(&self) -> Option<i32> {
+        Some(self.ended_by.load(Ordering::SeqCst)).filter(|&s| s != 0)
     }
 }
 

@@ -190,12 +190,14 @@ pub fn snapshot(
     })
 }
 
-/// Plain `hcs` on a terminal: runs the dashboard, then saves the settings.
+/// Plain `hcs` on a terminal: runs the dashboard, saves the settings on the way out, and
+/// returns the exit status: 0 when the user quit, 128 + the signal's number when one ended it
+/// (129 for a lost terminal).
 ///
 /// # Errors
 /// (exit code, message): 2 for bad parameters, 1 for a terminal I/O error (the terminal is
 /// restored before either is returned).
-pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)> {
+pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<u8, (u8, String)> {
     let Opened {
         settings: saved,
         store,
@@ -227,6 +229,8 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<(), (u8, String)>
     let changed = |app: &App| {
         *latest.lock().unwrap_or_else(PoisonError::into_inner) = settings_of(app);
     };
-    super::terminal::run(&mut app, !args.no_mouse, changed, finish)
-        .map_err(|e| (1, format!("terminal: {e}")))
+    let ended_by = super::terminal::run(&mut app, !args.no_mouse, changed, finish)
+        .map_err(|e| (1, format!("terminal: {e}")))?;
+    // As the shell reports a process a signal ended: 128 + its number.
+    Ok(ended_by.map_or(0, |sig| 128 + u8::try_from(sig).unwrap_or(0)))
 }

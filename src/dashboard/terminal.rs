@@ -71,7 +71,8 @@ impl Drop for Restore {
 /// Sets the terminal up, runs the dashboard until the user quits, a signal ends it or the
 /// terminal goes away, restores the terminal, and runs `finish` (once, whichever thread gets
 /// there first: see [`Lifeline`]). `changed` sees the state after every change, so that what
-/// `finish` saves is current even when the lifeline has to finish for a stuck loop.
+/// `finish` saves is current even when the lifeline has to finish for a stuck loop. Returns the
+/// signal that ended the dashboard (SIGHUP for a lost terminal), `None` when the user quit.
 ///
 /// # Errors
 /// Terminal I/O errors (the terminal is restored and `finish` run first).
@@ -80,7 +81,7 @@ pub fn run(
     mouse: bool,
     mut changed: impl FnMut(&App),
     finish: Box<dyn Fn() + Send + Sync>,
-) -> io::Result<()> {
+) -> io::Result<Option<i32>> {
     let lifeline = Lifeline::start(mouse, finish)?;
     let outcome = (|| {
         let previous = std::panic::take_hook();
@@ -103,7 +104,7 @@ pub fn run(
     })();
     lifeline.left_loop();
     lifeline.finish();
-    outcome
+    outcome.map(|()| lifeline.ended_by())
 }
 
 fn draw(terminal: &mut DefaultTerminal, app: &mut App, lifeline: &Lifeline) -> io::Result<()> {
