@@ -161,7 +161,12 @@ fn parse(text: &str) -> Result<(Settings, toml::Table), String> {
         }
     };
     let mut table: toml::Table = toml::from_str(text).map_err(at)?;
+    let keys = table.len();
     table.retain(|k, _| !KEYS.contains(&k));
+    // Keys, but none of ours: another program's TOML (a Cargo.toml), not settings to take over.
+    if keys > 0 && table.len() == keys {
+        return Err(format!("no hcs setting in it, only {}", shown_keys(&table)));
+    }
     let settings: Settings = toml::from_str(text).map_err(at)?;
     settings.check()?;
     Ok((settings, table))
@@ -464,6 +469,27 @@ mod tests {
             text.contains("sparkle = true") && text.contains("xi = 0.5"),
             "{text}"
         );
+    }
+
+    /// Another program's TOML (keys, none of them ours) given as `--config` is refused, not
+    /// taken over; an empty file is a fresh settings file.
+    #[test]
+    fn a_toml_file_of_another_program_is_refused() {
+        let p = scratch("cargo");
+        let cargo = "[package]\nname = \"x\"\n\n[dependencies]\nserde = \"1\"\n";
+        std::fs::write(&p, cargo).unwrap();
+        let e = Store::open(p.clone(), Origin::Flag, true).err().unwrap();
+        assert!(
+            e.starts_with("--config:") && e.contains("no hcs setting"),
+            "{e}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(&p).unwrap(),
+            cargo,
+            "left as it was"
+        );
+        std::fs::write(&p, "").unwrap();
+        assert!(Store::open(p, Origin::Flag, true).is_ok());
     }
 
     #[test]

@@ -4,8 +4,9 @@
 //!   `/dev/zero`, a directory or a socket is refused without reading), and only up to a size
 //!   cap, so no path can hang start-up or exhaust memory.
 //! - [`replace`] writes a file atomically: a temporary file in the target's directory, written
-//!   and synced, then renamed over the target. A symlink is written through (its final target
-//!   is replaced, the link stays); anything that exists and is not a regular file is refused.
+//!   and synced, then renamed over the target, with the target's permissions. A symlink is
+//!   written through (its final target is replaced, the link stays); anything that exists and
+//!   is not a regular file is refused.
 //! - [`create_new`] writes a file under a name that must not exist yet: the complete temporary
 //!   file is hard-linked to the name (which fails if the name exists), so the name never holds
 //!   a partial file and no existing file is overwritten.
@@ -188,7 +189,14 @@ pub fn replace(path: &Path, contents: &[u8]) -> io::Result<()> {
 
 fn replace_with(path: &Path, fill: impl FnOnce(&mut File) -> io::Result<()>) -> io::Result<()> {
     let target = write_target(path)?;
-    let tmp = write_temp(&target, fill)?;
+    // The new file keeps the old one's permissions (a `chmod 600` stays private).
+    let permissions = std::fs::metadata(&target).ok().map(|m| m.permissions());
+    let tmp = write_temp(&target, |f| {
+        if let Some(p) = permissions {
+            f.set_permissions(p)?;
+        }
+        fill(f)
+    })?;
     std::fs::rename(&tmp, &target).inspect_err(|_| {
         let _ = std::fs::remove_file(&tmp);
     })
@@ -285,6 +293,21 @@ mod tests {
         assert!(replace(&dangling, b"x").is_err());
         assert!(!d.join("gone").exists());
         assert_eq!(entries(&d), ["dangling", "link.toml", "real.toml"]);
+    }
+
+    /// The replaced file keeps its permissions: private settings stay private.
+    #[test]
+    fn replace_keeps_the_permissions() {
+        use std::os::unix::fs::PermissionsExt;
+        let d = scratch("mode");
+        for mode in [0o600, 0o640, 0o644] {
+            let f = d.join("settings.toml");
+            std::fs::write(&f, "old").unwrap();
+            std::fs::set_permissions(&f, std::fs::Permissions::from_mode(mode)).unwrap();
+            replace(&f, b"new").unwrap();
+            let now = std::fs::metadata(&f).unwrap().permissions().mode() & 0o777;
+            assert_eq!(now, mode, "{mode:o}");
+        }
     }
 
     /// A write that fails midway (a full disk) leaves the old file and no temporary file.

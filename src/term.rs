@@ -13,7 +13,7 @@ use std::io::Write;
 pub const QUOTE_MAX: usize = 80;
 
 /// The most characters of one message line; longer lines are cut with an ellipsis. Messages
-/// quote user text through [`quote`], so only a message that forgot to is ever cut here.
+/// quote user text through [`quote`] and long words are shortened, so a line is rarely cut.
 const LINE_MAX: usize = 500;
 
 /// True when the environment cannot show Unicode: TERM is `linux` or `dumb`, or the locale
@@ -168,8 +168,9 @@ pub fn warning(message: &str) {
     line("warning", message);
 }
 
-/// `{prefix}: {message}` as one line on stderr: the message's lines joined with spaces, other
-/// control characters shown as `?`, cut to [`LINE_MAX`] characters, in ASCII where
+/// `{prefix}: {message}` as one line on stderr: the message's lines joined with spaces, each
+/// word longer than [`QUOTE_MAX`] shortened in its middle ([`shorten_word`]), other control
+/// characters shown as `?`, cut to [`LINE_MAX`] characters, in ASCII where
 /// [`ascii_from_env`]. A failed write is ignored: there is nowhere left to report it, and the
 /// exit code still tells.
 fn line(prefix: &str, message: &str) {
@@ -180,6 +181,10 @@ fn line(prefix: &str, message: &str) {
         .collect();
     let mut text: String = joined
         .join(" ")
+        .split(' ')
+        .map(shorten_word)
+        .collect::<Vec<_>>()
+        .join(" ")
         .chars()
         .map(|c| if c.is_control() { '?' } else { c })
         .collect();
@@ -189,6 +194,18 @@ fn line(prefix: &str, message: &str) {
     }
     let text = for_terminal(&text);
     let _ = writeln!(std::io::stderr().lock(), "{prefix}: {text}");
+}
+
+/// A word (a path, a value) of at most [`QUOTE_MAX`] characters: a longer one keeps its first
+/// and last halves around an ellipsis, so the words after it (the cause) still fit the line.
+fn shorten_word(word: &str) -> std::borrow::Cow<'_, str> {
+    let n = word.chars().count();
+    if n <= QUOTE_MAX {
+        return word.into();
+    }
+    let head: String = word.chars().take(QUOTE_MAX / 2).collect();
+    let tail: String = word.chars().skip(n - (QUOTE_MAX / 2 - 1)).collect();
+    format!("{head}…{tail}").into()
 }
 
 #[cfg(test)]
@@ -226,5 +243,18 @@ mod tests {
         let q = quote(&long);
         assert_eq!(q.chars().count(), QUOTE_MAX + 3, "{q}");
         assert!(q.ends_with("…\""));
+    }
+
+    /// A long path in a message is shortened in its middle; the words after it stay.
+    #[test]
+    fn long_words_are_shortened_in_the_middle() {
+        let path = format!("/tmp/{}/config.toml", "x".repeat(1000));
+        let w = shorten_word(&path);
+        assert_eq!(w.chars().count(), QUOTE_MAX);
+        assert!(
+            w.starts_with("/tmp/xx") && w.ends_with("x/config.toml"),
+            "{w}"
+        );
+        assert_eq!(shorten_word("short"), "short");
     }
 }

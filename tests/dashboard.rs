@@ -703,3 +703,32 @@ fn the_order_chart_draws_each_asymptote_in_its_regime() {
         assert_eq!(drawn, names, "ξ* = {xi}");
     }
 }
+
+/// The rest of an arrow key split from its ESC (`[`, `A` within 100 ms of a lone Esc) is dropped,
+/// so it does not act as a coarse step; the same keys typed later act as usual.
+#[test]
+fn the_rest_of_a_split_escape_sequence_is_dropped() {
+    use std::time::{Duration, Instant};
+    let t0 = Instant::now();
+    let ms = |n| t0 + Duration::from_millis(n);
+    let char_key = |c| key(KeyCode::Char(c));
+    let mut split = input::SplitEscape::default();
+    // ESC, then "[1;2A" (Shift-Up) 30 ms later, then a real '[' a second later.
+    assert!(split.keep(&key(KeyCode::Esc), ms(0)));
+    for c in "[1;2A".chars() {
+        assert!(!split.keep(&char_key(c), ms(30)), "{c:?} kept");
+    }
+    assert!(
+        split.keep(&char_key('['), ms(1000)),
+        "a '[' typed later is a key"
+    );
+    // A mouse report split the same way, then a digit key: the digit acts (scene 2).
+    assert!(split.keep(&key(KeyCode::Esc), ms(2000)));
+    for c in "[<0;10;5M".chars() {
+        assert!(!split.keep(&char_key(c), ms(2010)), "{c:?} kept");
+    }
+    assert!(split.keep(&char_key('2'), ms(2020)));
+    // Esc then '[' 200 ms later: two keys.
+    assert!(split.keep(&key(KeyCode::Esc), ms(3000)));
+    assert!(split.keep(&char_key('['), ms(3200)));
+}

@@ -407,6 +407,11 @@ fn an_arrow_key_split_over_a_slow_link_does_not_quit() {
     t.keys(&["Escape"]);
     std::thread::sleep(Duration::from_millis(50));
     t.keys(&["-l", "[A"]);
+    // Neither quit nor a coarse step of ξ* (the '[' of the split arrow).
+    std::thread::sleep(Duration::from_millis(300));
+    let s = t.screen();
+    let xi_row = s.lines().find(|l| l.contains("ξ*")).unwrap_or_default();
+    assert!(xi_row.contains(" 0.9000 "), "ξ* moved:\n{s}");
     t.keys(&["?"]);
     t.wait_for("Keys (Esc");
     t.keys(&["Escape"]);

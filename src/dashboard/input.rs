@@ -8,6 +8,60 @@ use ratatui::crossterm::event::{
     Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEvent, MouseEventKind,
 };
 use ratatui::layout::{Position, Rect};
+use std::time::{Duration, Instant};
+
+/// How soon after a lone Esc a `[` or `O` is taken for the rest of a split escape sequence.
+pub const SPLIT_WINDOW: Duration = Duration::from_millis(100);
+
+/// Drops the rest of an escape sequence that arrived split from its ESC.
+///
+/// Over a slow link the ESC of an arrow key (`ESC [ A`) can arrive alone; crossterm then reports
+/// Esc, and the rest as the keys `[` and `A` (`[` is a coarse step). A `[` or `O` within
+/// [`SPLIT_WINDOW`] of a lone Esc starts such a rest: it and what follows up to the sequence's
+/// final character (a letter or `~`; the parameters between are digits, `;`, `<` and `?`) are
+/// dropped. The Esc itself only closes or cancels, so it is kept.
+#[derive(Debug, Default)]
+pub struct SplitEscape {
+    esc_at: Option<Instant>,
+    dropping: bool,
+}
+
+impl SplitEscape {
+    /// Whether to act on `event`, which arrived at `now`.
+    pub fn keep(&mut self, event: &Event, now: Instant) -> bool {
+        let Event::Key(k) = event else {
+            return true;
+        };
+        if k.kind != KeyEventKind::Press {
+            return true;
+        }
+        if self.dropping {
+            match k.code {
+                KeyCode::Char(c) if c.is_ascii_digit() || ";<?".contains(c) => return false,
+                KeyCode::Char(c) if c.is_ascii_alphabetic() || c == '~' => {
+                    self.dropping = false;
+                    return false;
+                }
+                _ => self.dropping = false,
+            }
+        }
+        let after_esc = self
+            .esc_at
+            .take()
+            .is_some_and(|t| now.duration_since(t) <= SPLIT_WINDOW);
+        match k.code {
+            KeyCode::Esc => {
+                self.esc_at = Some(now);
+                true
+            }
+            KeyCode::Char('[' | 'O') if after_esc => {
+                self.dropping = true;
+                false
+            }
+            _ => true,
+        }
+    }
+}
 
 /// The action for a terminal event, if any. `app` gives the mode (typing or not) and, for the
 /// mouse, the geometry of the last frame.

@@ -27,7 +27,7 @@ use ratatui::crossterm::terminal::{
 use ratatui::{DefaultTerminal, Terminal, backend::CrosstermBackend};
 use std::io;
 use std::sync::Arc;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 /// How long a poll waits before looking at the lifeline's flags again.
 const FLAG_CHECK: Duration = Duration::from_millis(250);
@@ -130,6 +130,7 @@ fn event_loop(
     let size = terminal.size()?;
     app.size = (size.width, size.height);
     let mut dirty = true;
+    let mut split = input::SplitEscape::default();
     while !app.quit && !lifeline.stopping() {
         if lifeline.take_redraw() {
             // Back from a stop: the screen is the shell's; draw every cell again.
@@ -145,7 +146,9 @@ fn event_loop(
             // Drain everything pending, then draw once.
             loop {
                 let ev = event::read()?;
-                dirty |= input::handle(app, &ev);
+                if split.keep(&ev, Instant::now()) {
+                    dirty |= input::handle(app, &ev);
+                }
                 if app.quit || app.suspend || !event::poll(Duration::ZERO)? {
                     break;
                 }

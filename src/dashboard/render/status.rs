@@ -65,7 +65,8 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
     }
 }
 
-/// The status line: the current message, or what the keys do.
+/// The status line: the current message, or what the keys do (how to quit and to get help first,
+/// so that a narrow window still shows them).
 pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let line = match (&app.entry, &app.message) {
@@ -91,9 +92,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         }
         (None, None) => Line::from(Span::styled(
             if ctx.unicode() {
-                " ↑↓ select  ←→ step  ⇧/[ ] coarse  e type  l lock  p preset  t theme  i 1/τ*  c charts  ? help  q quit"
+                " q quit  ? help  ↑↓ select  ←→ step  ⇧/[ ] coarse  e type  l lock  p preset  t theme  i 1/τ*  c charts"
             } else {
-                " up/down select  left/right step  shift/[ ] coarse  e type  l lock  p preset  t theme  ? help  q quit"
+                " q quit  ? help  up/down select  left/right step  shift/[ ] coarse  e type  l lock  p preset  t theme"
             },
             th.style("muted"),
         )),
