@@ -278,13 +278,21 @@ fn misplaced(
 ) -> String {
     let name = sub.get_name();
     let long = flag.trim_start_matches('-');
+    let words: Vec<String> = before
+        .iter()
+        .cloned()
+        .chain(after)
+        .map(|w| w.to_string_lossy().into_owned())
+        .collect();
+    // `hcs --xi 1 mc merge …`: the words name a subcommand of `sub`, which takes no such flag.
+    if let Some(inner) = sub
+        .get_subcommands()
+        .find(|c| words.iter().any(|w| w == c.get_name()))
+        && !inner.get_arguments().any(|a| a.get_long() == Some(long))
+    {
+        return format!("{flag}: not a flag of `hcs {name} {}`", inner.get_name());
+    }
     if sub.get_arguments().any(|a| a.get_long() == Some(long)) {
-        let words: Vec<String> = before
-            .iter()
-            .cloned()
-            .chain(after)
-            .map(|w| w.to_string_lossy().into_owned())
-            .collect();
         let fixed = format!("hcs {name} {}", words.join(" "));
         format!(
             "{flag}: give it after the subcommand: {}",

@@ -107,6 +107,12 @@ fn every_top_level_flag_before_every_subcommand_is_refused_by_name() {
     assert!(stderr.contains("hcs eval --xi 1.1 --h 1e-3"), "{stderr}");
     assert_usage_error(&["--h=5", "snapshot"], "--h");
     assert_usage_error(&["--theme", "light", "eval"], "--theme");
+    // Not a suggestion that is itself refused: merge takes no --xi.
+    let stderr = usage_error(&["--xi", "1", "mc", "merge", "a.json"]);
+    assert!(
+        stderr.contains("--xi: not a flag of `hcs mc merge`"),
+        "{stderr}"
+    );
 }
 
 /// Every floating-point flag of every command refuses a nonzero literal that underflows to 0,
