@@ -17,9 +17,10 @@
 //! Ending asks the loop to stop and waits [`GRACE`] for it (the loop looks every 250 ms). A
 //! loop that has not left by then is stuck, and the thread finishes for it: gives the
 //! terminal back when there still is one, runs the finish action (the settings are saved),
-//! and exits the process with status 128 + the signal's number (129 for a lost terminal). The finish action runs once, whichever thread gets
-//! to it first; a second caller waits until the first is done. Every output to the terminal
-//! holds [`Lifeline::screen`], so a suspend never interleaves with half a frame.
+//! and exits the process with status 128 + the signal's number (129 for a lost terminal).
+//! The finish action runs once, whichever thread gets to it first; a second caller waits
+//! until the first is done. Every output to the terminal holds [`Lifeline::screen`], so a
+//! suspend never interleaves with half a frame.
 
 use super::terminal::{enter, leave};
 use rustix::event::{PollFd, PollFlags, poll};
@@ -185,6 +186,7 @@ fn wait_for_hangup(tty: &OwnedFd) -> bool {
         let mut fds = [PollFd::new(tty, PollFlags::empty())];
         match poll(&mut fds, None) {
             Ok(_) if fds[0].revents().intersects(gone) => return true,
+            // Neither happens for long: poll returns only on those flags or a signal.
             Ok(_) | Err(rustix::io::Errno::INTR) => {}
             Err(_) => return false,
         }
