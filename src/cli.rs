@@ -17,7 +17,7 @@ use std::process::ExitCode;
 /// With no command, opens the interactive dashboard (or prints a snapshot of it when stdout is
 /// not a terminal).
 #[derive(Debug, Parser)]
-#[command(name = "hcs", version, about, long_about = None)]
+#[command(name = "hcs", version = crate::provenance::LONG_VERSION, about, long_about = None)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -109,10 +109,15 @@ pub fn main() -> ExitCode {
             .map(|e| json(&e))
             .map_err(usage),
         Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args)
-            .map(|k| json(&k))
+            .map(|k| match k {
+                commands::kinetic::KineticOutput::Functions(points) => {
+                    crate::provenance::json_each(&points)
+                }
+                commands::kinetic::KineticOutput::State(state) => json(&state),
+            })
             .map_err(usage),
         Some(Command::Critical(args)) => commands::critical::evaluate(args)
-            .map(|c| json(&c))
+            .map(|c| crate::provenance::json_each(&c))
             .map_err(usage),
         Some(Command::Mc(args)) => {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
@@ -348,10 +353,10 @@ fn bench(args: &BenchArgs) -> String {
     }
 }
 
-/// Serializes a command's result. Non-finite numbers never reach here: the commands map them
-/// to `None` (JSON null) themselves.
+/// Serializes a command's result, with the build ([`crate::provenance`]). Non-finite numbers
+/// never reach here: the commands map them to `None` (JSON null) themselves.
 fn json(value: &impl serde::Serialize) -> String {
-    serde_json::to_string_pretty(value).expect("command results are plain data")
+    crate::provenance::json(value, crate::provenance::Layout::Pretty)
 }
 
 /// Writes the result to stdout; a closed pipe (`hcs eval … | head`) is not an error, a stdout

@@ -118,16 +118,16 @@ pub fn render_text(rows: &[Measurement], ascii: bool) -> String {
     out
 }
 
-/// The measurements as JSON, with the machine.
+/// The measurements as JSON, with the machine and the build ([`crate::provenance`]).
 pub fn render_json(rows: &[Measurement]) -> String {
     #[derive(Serialize)]
     struct Doc<'a> {
         machine: Machine,
         measurements: &'a [Measurement],
     }
-    serde_json::to_string_pretty(&Doc {
+    let doc = Doc {
         machine: machine(),
         measurements: rows,
-    })
-    .expect("plain data")
+    };
+    crate::provenance::json(&doc, crate::provenance::Layout::Pretty)
 }

@@ -94,7 +94,7 @@ pub fn csv(source: &str, panels: &[Panel]) -> String {
     out
 }
 
-/// `value` as pretty JSON.
+/// `value` as pretty JSON, with the build ([`crate::provenance`]).
 pub fn json(value: &impl Serialize) -> String {
-    serde_json::to_string_pretty(value).expect("figure data are plain data")
+    crate::provenance::json(value, crate::provenance::Layout::Pretty)
 }

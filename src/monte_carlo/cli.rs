@@ -4,9 +4,11 @@
 //! [--seed K] [--shard i/n] …`
 //! prints one JSON object: the [`Summary`] fields (`phi_mean`, `phi_mean_err`, `particles`,
 //! `collisions`, the series `s`/`phi`/`phi_err`, `lag`/`vacf`/`msd` with errors, the
-//! histogram), then `config`, `shard`, `complete` and `tally` (every block's sums, which
-//! `merge` needs). `hcs mc merge FILES…` prints the same object for the union of the parts; with
-//! all parts present it is identical to the unsharded run's output; with parts missing it still
+//! histogram), then `config`, `shard`, `complete`, `tally` (every block's sums, which `merge`
+//! needs) and `hcs` (the build, [`crate::provenance`]). `hcs mc merge FILES…` prints the same
+//! object for the union of the parts, which must come from one build (`--allow-mixed-builds`
+//! to merge anyway); with all parts present it is identical to the unsharded run's output;
+//! with parts missing it still
 //! prints the object (`"complete": false`) and warns on stderr which shards are missing. Bad input: exit code 2, one
 //! line on stderr naming the parameter, nothing on stdout; that includes a run estimated above
 //! `--max-events`. A progress bar is drawn on stderr only when stderr is a terminal.
@@ -22,6 +24,7 @@ use serde::{Deserialize, Serialize};
 use super::{Cancelled, Config, Control, Shard, Spec, Start, Summary, Tally, run as simulate};
 use crate::budget::{Budget, JSON_F64};
 use crate::files::{ReadError, read_regular};
+use crate::provenance::{Layout, Provenance};
 
 /// Arguments of `hcs mc`.
 #[derive(Debug, Clone, Args)]
@@ -94,6 +97,10 @@ pub enum McCommand {
         /// The shards' JSON files.
         #[arg(required = true)]
         files: Vec<PathBuf>,
+        /// Merge parts made by different builds of hcs (their "hcs" objects differ): the output
+        /// then lists the builds under "mixed_builds".
+        #[arg(long)]
+        allow_mixed_builds: bool,
         #[command(flatten)]
         budget: Budget,
     },
@@ -121,7 +128,7 @@ fn bad(message: String) -> McError {
 }
 
 /// The JSON object printed by `hcs mc` and `hcs mc merge` (`T`: the tally, borrowed when
-/// printing, owned when reading a part).
+/// printing, owned when reading a part), followed by its `"hcs"` object ([`render`]).
 #[derive(Debug, Serialize, Deserialize)]
 struct Output<T> {
     #[serde(flatten)]
@@ -131,6 +138,14 @@ struct Output<T> {
     shard: Option<String>,
     complete: bool,
     tally: T,
+    /// A merge of parts from different builds (`--allow-mixed-builds`): each build once, in
+    /// the order of the files.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    mixed_builds: Option<Vec<Provenance>>,
+    /// The build that made a part, as read from its file; `None` when the file has no `"hcs"`
+    /// object. Written by [`render`], not here.
+    #[serde(default, skip_serializing)]
+    hcs: Option<Provenance>,
 }
 
 /// Bytes held and printed by a run (or merge) of `blocks` blocks of `config`, with `threads`
@@ -163,7 +178,11 @@ fn footprint(config: &Config, blocks: usize, threads: usize) -> f64 {
 /// if the run was cancelled.
 pub fn run(args: &McArgs) -> Result<String, McError> {
     match &args.command {
-        Some(McCommand::Merge { files, budget }) => merge(files, budget),
+        Some(McCommand::Merge {
+            files,
+            allow_mixed_builds,
+            budget,
+        }) => merge(files, *allow_mixed_builds, budget),
         None => run_simulation(args),
     }
 }
@@ -230,17 +249,23 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
             message: Cancelled.to_string(),
         },
     )?;
-    render(&tally, (shard != Shard::ALL).then(|| shard.to_string()))
+    let shard = (shard != Shard::ALL).then(|| shard.to_string());
+    render(&tally, shard, &Provenance::this_build(), None)
 }
 
 /// Merges the parts in `files`. When blocks are missing the merge still succeeds (a deliberate
 /// partial merge is allowed, with `"complete": false`), and a warning on stderr names the
 /// missing shards.
 ///
+/// The parts must come from one build (equal `"hcs"` objects), which the output then names, so
+/// that a complete merge prints what the unsharded run prints. With `allow_mixed` parts of
+/// different builds merge; the output names this build and lists the parts' builds.
+///
 /// Each file must be a regular file; the files' text in all, and after each file the
 /// [`footprint`] of the blocks read so far, must be within the budget.
-fn merge(files: &[PathBuf], budget: &Budget) -> Result<String, McError> {
+fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String, McError> {
     let mut parts = Vec::with_capacity(files.len());
+    let mut builds: Vec<Option<Provenance>> = Vec::with_capacity(files.len());
     let mut shards = Vec::with_capacity(files.len());
     let mut read = 0.0;
     let mut blocks = 0;
@@ -260,6 +285,16 @@ fn merge(files: &[PathBuf], budget: &Budget) -> Result<String, McError> {
         let out: Output<Tally> = serde_json::from_str(&text)
             .map_err(|e| bad(format!("files: {name}: not an `hcs mc` output: {e}")))?;
         drop(text);
+        if !allow_mixed && let Some(first) = builds.first().filter(|&b| *b != out.hcs) {
+            return Err(bad(format!(
+                "files: {} was made by {} and {name} by {}: merge parts of one build, or pass \
+                 --allow-mixed-builds",
+                files[0].display(),
+                made_by(first.as_ref()),
+                made_by(out.hcs.as_ref())
+            )));
+        }
+        builds.push(out.hcs);
         let tally = out.tally;
         if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
             return Err(bad(format!("files: {name}: invalid config")));
@@ -289,7 +324,18 @@ fn merge(files: &[PathBuf], budget: &Budget) -> Result<String, McError> {
     if tally.blocks().len() < 2 {
         return Err(bad("files: the parts hold fewer than 2 blocks".into()));
     }
-    let out = render(&tally, None)?;
+    let mut distinct: Vec<Provenance> = Vec::new();
+    for b in builds.iter().flatten() {
+        if !distinct.contains(b) {
+            distinct.push(b.clone());
+        }
+    }
+    let out = match builds.first() {
+        Some(Some(one)) if builds.iter().all(|b| b.as_ref() == Some(one)) => {
+            render(&tally, None, one, None)?
+        }
+        _ => render(&tally, None, &Provenance::this_build(), Some(distinct))?,
+    };
     if let Some(warning) = partial_warning(&tally, &shards) {
         crate::term::warning(&warning);
     }
@@ -344,7 +390,21 @@ fn listed(items: &[String]) -> String {
     }
 }
 
-fn render(tally: &Tally, shard: Option<String>) -> Result<String, McError> {
+/// How a merge error names a part's build.
+fn made_by(build: Option<&Provenance>) -> String {
+    build.map_or_else(
+        || "a build that did not record itself (no \"hcs\" object)".to_owned(),
+        |b| format!("hcs {b}"),
+    )
+}
+
+/// The output object for `tally`, its `"hcs"` object `hcs` (the build that simulated it).
+fn render(
+    tally: &Tally,
+    shard: Option<String>,
+    hcs: &Provenance,
+    mixed_builds: Option<Vec<Provenance>>,
+) -> Result<String, McError> {
     let summary = tally
         .summary()
         .ok_or_else(|| bad("blocks: fewer than 2 blocks, no error bars".into()))?;
@@ -355,8 +415,10 @@ fn render(tally: &Tally, shard: Option<String>) -> Result<String, McError> {
         shard: shard.or_else(|| complete.then(|| Shard::ALL.to_string())),
         complete,
         tally,
+        mixed_builds,
+        hcs: None,
     };
-    serde_json::to_string(&out).map_err(|e| bad(format!("output: {e}")))
+    Ok(crate::provenance::json_with(&out, hcs, Layout::Compact))
 }
 
 /// Runs `work` while a thread redraws a progress bar on stderr, if stderr is a terminal.
