@@ -47,6 +47,18 @@ pub enum Command {
     Figure(commands::figure::FigureArgs),
     /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
     Export(commands::export::ExportArgs),
+    /// Print the shell completion script for SHELL on stdout (README, "Install on a cluster").
+    Completions(CompletionsArgs),
+    /// Print the man page (roff) on stdout: `hcs man > ~/.local/share/man/man1/hcs.1`.
+    Man,
+}
+
+/// Arguments of `hcs completions`.
+#[derive(Debug, clap::Args)]
+pub struct CompletionsArgs {
+    /// The shell the script is for.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
 }
 
 /// Arguments of `hcs bench`.
@@ -131,6 +143,8 @@ pub fn main() -> ExitCode {
             .map_err(usage),
         Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
         Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
+        Some(Command::Completions(args)) => Ok(completions(args.shell)),
+        Some(Command::Man) => Ok(man()),
         None if std::io::stdout().is_terminal() => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(()) => return ExitCode::SUCCESS,
@@ -326,6 +340,22 @@ fn snapshot_scene(
             "--figure: applies to --scene 6 (the figure scene), not --scene {n}"
         ))),
     }
+}
+
+/// The completion script for `shell`, from the clap definitions.
+fn completions(shell: clap_complete::Shell) -> String {
+    let mut script = Vec::new();
+    clap_complete::generate(shell, &mut Cli::command(), "hcs", &mut script);
+    trim_newline(String::from_utf8_lossy(&script).into_owned())
+}
+
+/// The man page (roff), from the clap definitions.
+fn man() -> String {
+    let mut page = Vec::new();
+    clap_mangen::Man::new(Cli::command())
+        .render(&mut page)
+        .expect("writing into memory cannot fail");
+    trim_newline(String::from_utf8_lossy(&page).into_owned())
 }
 
 /// A snapshot without its final newline (`print` adds one).

@@ -1,0 +1,91 @@
+//! `hcs completions SHELL` and `hcs man`: written from the clap definitions, on stdout.
+
+mod common;
+
+use std::io::Write;
+use std::process::{Command, Stdio};
+
+fn stdout_of(args: &[&str]) -> String {
+    let out = common::hcs(args);
+    assert_eq!(out.status.code(), Some(0), "{args:?}");
+    assert!(out.stderr.is_empty(), "{args:?}");
+    String::from_utf8(out.stdout).expect("UTF-8")
+}
+
+/// Runs bash with `args` and `stdin` as its input.
+fn bash(args: &[&str], stdin: &str) -> std::process::Output {
+    let mut child = Command::new("bash")
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("bash runs");
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(stdin.as_bytes())
+        .unwrap();
+    child.wait_with_output().unwrap()
+}
+
+/// The bash script parses (`bash -n`), and its completion function, driven as bash drives it
+/// (COMP_WORDS, COMP_CWORD, then the function with the command, the word and the one before),
+/// completes `hcs ev` to `eval` and `hcs mc merge --allow` to the flag.
+#[test]
+fn bash_completion_parses_and_completes_subcommands() {
+    let script = stdout_of(&["completions", "bash"]);
+    let check = bash(&["-n"], &script);
+    assert!(
+        check.status.success(),
+        "{}",
+        String::from_utf8_lossy(&check.stderr)
+    );
+    let complete = |words: &[&str]| {
+        let driver = format!(
+            "{script}\nCOMP_WORDS=({words}); COMP_CWORD={cword}; COMP_LINE=\"{words}\"; \
+             COMP_POINT=${{#COMP_LINE}}\n_hcs hcs {cur} {prev}\nprintf '%s\\n' \"${{COMPREPLY[@]}}\"\n",
+            words = words.join(" "),
+            cword = words.len() - 1,
+            cur = words[words.len() - 1],
+            prev = words[words.len() - 2],
+        );
+        let out = bash(&["-s"], &driver);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    assert_eq!(complete(&["hcs", "ev"]).trim(), "eval");
+    assert_eq!(
+        complete(&["hcs", "mc", "merge", "--allow"]).trim(),
+        "--allow-mixed-builds"
+    );
+}
+
+#[test]
+fn every_shell_gets_a_script() {
+    for (shell, mark) in [
+        ("bash", "complete -F _hcs"),
+        ("zsh", "#compdef hcs"),
+        ("fish", "complete -c hcs"),
+        ("elvish", "edit:completion:arg-completer[hcs]"),
+        ("powershell", "Register-ArgumentCompleter"),
+    ] {
+        let script = stdout_of(&["completions", shell]);
+        assert!(script.contains(mark), "{shell}: no {mark:?}");
+        assert!(script.contains("eval"), "{shell}: no subcommand");
+    }
+    let stderr = common::usage_error(&["completions", "tcsh"]);
+    assert!(stderr.contains("tcsh"), "{stderr}");
+}
+
+#[test]
+fn man_page_is_roff() {
+    let page = stdout_of(&["man"]);
+    assert!(page.lines().any(|l| l.starts_with(".TH")), "{page}");
+    assert!(page.contains("completions"), "lists the subcommands");
+}
