@@ -367,15 +367,44 @@ fn trim_newline(mut s: String) -> String {
 }
 
 /// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
-/// 4 s with --quick, errors included).
+/// 4 s with --quick, errors included). On a terminal, stderr shows which method is being
+/// measured, of how many, and about how long is left ([`crate::progress`]); Ctrl-C stops it
+/// with exit code 130.
 fn bench(args: &BenchArgs) -> String {
+    use std::sync::atomic::{AtomicUsize, Ordering};
     let computations = crate::bench::computations();
-    let methods: usize = computations.iter().map(|c| c.methods.len()).sum();
+    let names: Vec<(&str, &str)> = computations
+        .iter()
+        .flat_map(|c| c.methods.iter().map(|m| (c.name, m.name)))
+        .collect();
+    let methods = names.len();
     let total = if args.quick { 3.0 } else { 24.0 };
-    let rows = crate::bench::measure(
-        &computations,
-        std::time::Duration::from_secs_f64(total / methods as f64),
-    );
+    let budget = std::time::Duration::from_secs_f64(total / methods as f64);
+    let current = AtomicUsize::new(0);
+    let ascii = args.ascii || crate::term::ascii_from_env();
+    let status = |elapsed: std::time::Duration| {
+        let i = current.load(Ordering::Relaxed);
+        let (computation, method) = names[i.min(methods.saturating_sub(1))];
+        let left = crate::progress::eta(elapsed, i as f64, methods as f64)
+            .map_or_else(String::new, |d| {
+                format!(", about {} left", crate::progress::human(d))
+            });
+        let line = format!("bench {}/{methods}: {computation} by {method}{left}", i + 1);
+        if ascii {
+            crate::term::to_ascii(&line).into_owned()
+        } else {
+            line
+        }
+    };
+    let interrupted = || {
+        crate::term::error("hcs bench: interrupted");
+        std::process::exit(130);
+    };
+    let rows = crate::progress::while_working(status, interrupted, || {
+        crate::bench::measure(&computations, budget, &|i| {
+            current.store(i, Ordering::Relaxed);
+        })
+    });
     if args.json {
         crate::bench::render_json(&rows)
     } else {

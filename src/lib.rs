@@ -11,6 +11,7 @@ pub mod dashboard;
 pub mod figures;
 pub mod files;
 pub mod monte_carlo;
+pub mod progress;
 pub mod provenance;
 pub mod snapshot;
 pub mod term;

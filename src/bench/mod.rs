@@ -147,11 +147,17 @@ fn rel_err(got: f64, want: f64) -> Option<f64> {
 }
 
 /// Measures every method of every computation. `budget` is the wall time given to timing each
-/// method (the error pass is extra and cheap).
-pub fn measure(computations: &[Computation], budget: Duration) -> Vec<Measurement> {
+/// method (the error pass is extra and cheap). `starting(i)` is called before the i-th method
+/// (from 0, computation by computation, method by method) is measured.
+pub fn measure(
+    computations: &[Computation],
+    budget: Duration,
+    starting: &dyn Fn(usize),
+) -> Vec<Measurement> {
     let mut out = Vec::new();
     for c in computations {
         for m in &c.methods {
+            starting(out.len());
             out.push(Measurement {
                 computation: c.name,
                 method: m.name,

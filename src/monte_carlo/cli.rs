@@ -13,10 +13,8 @@
 //! line on stderr naming the parameter, nothing on stdout; that includes a run estimated above
 //! `--max-events`. A progress bar is drawn on stderr only when stderr is a terminal.
 
-use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use clap::{Args, Subcommand};
 use serde::{Deserialize, Serialize};
@@ -421,41 +419,25 @@ fn render(
     Ok(crate::provenance::json_with(&out, hcs, Layout::Compact))
 }
 
-/// Runs `work` while a thread redraws a progress bar on stderr, if stderr is a terminal.
-///
-/// A bar redrawn from two atomics needs ~20 lines; a progress crate would add a dependency tree
-/// for no more than that.
-fn with_progress<T: Send>(control: &Control, total: u64, work: impl FnOnce() -> T + Send) -> T {
-    if !std::io::stderr().is_terminal() {
-        return work();
-    }
-    let done = AtomicBool::new(false);
-    std::thread::scope(|scope| {
-        scope.spawn(|| {
-            let start = Instant::now();
-            let mut err = std::io::stderr();
-            while !done.load(Ordering::Relaxed) {
-                std::thread::sleep(Duration::from_millis(200));
-                let n = control.particles_done();
-                let frac = n as f64 / total.max(1) as f64;
-                let width = 30;
-                let fill = (frac * width as f64) as usize;
-                let rate = control.collisions() as f64 / start.elapsed().as_secs_f64();
-                // Writing to a terminal may fail only if it went away; the bar is best effort.
-                let _ = write!(
-                    err,
-                    "\r[{}{}] {:5.1}%  {n}/{total} particles  {rate:.2e} collisions/s ",
-                    "#".repeat(fill.min(width)),
-                    " ".repeat(width - fill.min(width)),
-                    100.0 * frac,
-                );
-                let _ = err.flush();
-            }
-            let _ = write!(err, "\r\x1b[2K");
-            let _ = err.flush();
-        });
-        let out = work();
-        done.store(true, Ordering::Relaxed);
-        out
-    })
+/// Runs `work` with a progress bar on stderr when stderr is a terminal ([`crate::progress`]):
+/// particles done, the collision rate and the time left; Ctrl-C cancels the run.
+fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> T {
+    let status = |elapsed: Duration| {
+        let n = control.particles_done();
+        let frac = n as f64 / total.max(1) as f64;
+        let width = 30;
+        let fill = ((frac * width as f64) as usize).min(width);
+        let rate = control.collisions() as f64 / elapsed.as_secs_f64().max(1e-3);
+        let left = crate::progress::eta(elapsed, n as f64, total as f64).map_or_else(
+            || "ETA --".to_owned(),
+            |d| format!("ETA {}", crate::progress::human(d)),
+        );
+        format!(
+            "[{}{}] {:5.1}%  {n}/{total} particles  {rate:.2e} collisions/s  {left}",
+            "#".repeat(fill),
+            " ".repeat(width - fill),
+            100.0 * frac,
+        )
+    };
+    crate::progress::while_working(status, || control.cancel(), work)
 }

@@ -1,0 +1,142 @@
+//! One line of progress on stderr for long work (`hcs mc`, `hcs bench`): drawn only when stderr
+//! is a terminal, redrawn in place five times a second, cut to the terminal's width, and erased
+//! when the work ends, and on Ctrl-C (SIGINT) or SIGTERM, before the program stops. A second
+//! Ctrl-C stops the program at once.
+//!
+//! The line is written by hand rather than with a progress crate (indicatif): what the commands
+//! need is one redrawn line and an ETA, and the part a crate does not do — erasing the line when
+//! a signal arrives, and turning the signal into a cancelled run — has to be written here anyway.
+
+use std::io::{IsTerminal, Write};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use signal_hook::consts::{SIGINT, SIGTERM};
+
+/// How often the line is redrawn.
+const REDRAW: Duration = Duration::from_millis(200);
+
+/// How often the drawing thread looks at the work and the signals.
+const TICK: Duration = Duration::from_millis(50);
+
+/// Runs `work` on this thread while another redraws `status(elapsed)` on stderr, if stderr is a
+/// terminal (otherwise `work` runs alone, and signals keep their default action).
+///
+/// On SIGINT or SIGTERM the line is erased and `interrupted` is called once (it cancels the
+/// work, or ends the process); nothing is drawn after that. The signal handlers are removed
+/// when `work` returns.
+pub fn while_working<T>(
+    status: impl Fn(Duration) -> String + Sync,
+    interrupted: impl Fn() + Sync,
+    work: impl FnOnce() -> T,
+) -> T {
+    if !std::io::stderr().is_terminal() {
+        return work();
+    }
+    let signalled = Arc::new(AtomicBool::new(false));
+    let mut handlers = Vec::new();
+    for signal in [SIGINT, SIGTERM] {
+        // The first registration ends the process on a signal that finds the flag already set
+        // (a second Ctrl-C); the second sets the flag.
+        for registered in [
+            signal_hook::flag::register_conditional_shutdown(
+                signal,
+                128 + signal,
+                Arc::clone(&signalled),
+            ),
+            signal_hook::flag::register(signal, Arc::clone(&signalled)),
+        ] {
+            // Without a handler the signal keeps its default action: the work stops, the line
+            // stays. Not worth refusing the work over.
+            handlers.extend(registered.ok());
+        }
+    }
+    let done = AtomicBool::new(false);
+    let out = std::thread::scope(|scope| {
+        scope.spawn(|| {
+            let start = Instant::now();
+            let mut drawn_at: Option<Instant> = None;
+            let mut err = std::io::stderr();
+            while !done.load(Ordering::Relaxed) {
+                if signalled.load(Ordering::Relaxed) {
+                    erase(&mut err);
+                    interrupted();
+                    break;
+                }
+                if drawn_at.is_none_or(|t| t.elapsed() >= REDRAW) {
+                    drawn_at = Some(Instant::now());
+                    let line = fit(&status(start.elapsed()), width());
+                    // Writing to a terminal fails only if it went away; the line is best effort.
+                    let _ = write!(err, "\r\x1b[2K{line}");
+                    let _ = err.flush();
+                }
+                std::thread::sleep(TICK);
+            }
+            erase(&mut err);
+        });
+        let out = work();
+        done.store(true, Ordering::Relaxed);
+        out
+    });
+    for id in handlers {
+        signal_hook::low_level::unregister(id);
+    }
+    out
+}
+
+/// Erases the progress line.
+fn erase(err: &mut std::io::Stderr) {
+    let _ = write!(err, "\r\x1b[2K");
+    let _ = err.flush();
+}
+
+/// The terminal's width in columns (80 when it cannot be read).
+fn width() -> usize {
+    ratatui::crossterm::terminal::size().map_or(80, |(w, _)| usize::from(w))
+}
+
+/// `line` cut to fewer than `width` characters (the last column is left free, so that the line
+/// never wraps).
+fn fit(line: &str, width: usize) -> String {
+    line.chars().take(width.saturating_sub(1)).collect()
+}
+
+/// A duration for a person: `42 s`, `3 min 05 s`, `2 h 10 min`.
+pub fn human(d: Duration) -> String {
+    let s = d.as_secs();
+    match s {
+        0..60 => format!("{s} s"),
+        60..3600 => format!("{} min {:02} s", s / 60, s % 60),
+        _ => format!("{} h {:02} min", s / 3600, s % 3600 / 60),
+    }
+}
+
+/// The time left when `done` of `total` took `elapsed`, if anything is done yet.
+pub fn eta(elapsed: Duration, done: f64, total: f64) -> Option<Duration> {
+    (done > 0.0 && done <= total)
+        .then(|| elapsed.mul_f64((total - done) / done))
+        .filter(|d| d.as_secs() < 100 * 365 * 86400)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn durations_and_eta() {
+        assert_eq!(human(Duration::from_secs(42)), "42 s");
+        assert_eq!(human(Duration::from_secs(185)), "3 min 05 s");
+        assert_eq!(human(Duration::from_secs(7800)), "2 h 10 min");
+        let ten = Duration::from_secs(10);
+        assert_eq!(eta(ten, 0.0, 4.0), None);
+        assert_eq!(eta(ten, 1.0, 4.0), Some(Duration::from_secs(30)));
+        assert_eq!(eta(ten, 4.0, 4.0), Some(Duration::ZERO));
+    }
+
+    #[test]
+    fn a_line_never_reaches_the_last_column() {
+        assert_eq!(fit("φ_s by newton", 6), "φ_s b");
+        assert_eq!(fit("short", 80), "short");
+    }
+}
