@@ -420,3 +420,37 @@ fn no_mouse_leaves_mouse_reporting_off() {
     t.wait_for("HCS-EXIT=0");
     assert_restored(&t);
 }
+
+/// `hcs mc` on a terminal: its progress bar on stderr shows the time left; Ctrl-C cancels the
+/// run (exit code 130, one error line) and erases the bar; stdout (a file) gets nothing.
+#[test]
+fn the_monte_carlo_bar_shows_the_time_left_and_is_erased_on_ctrl_c() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("mc-bar");
+    t.start();
+    let out = t.dir.join("mc.json");
+    t.keys(&[
+        &format!(
+            "{} mc --xi 0.5 --h 0.01 --particles 2000000 --s-max 50 > {}; echo HCS-EXIT=$?",
+            bin(),
+            out.display()
+        ),
+        "Enter",
+    ]);
+    let screen = t.wait_for("ETA ");
+    assert!(screen.contains("particles"), "{screen}");
+    t.keys(&["C-c"]);
+    let screen = t.wait_for("HCS-EXIT=");
+    assert!(screen.contains("HCS-EXIT=130"), "{screen}");
+    assert!(
+        screen.contains("error: the Monte Carlo run was cancelled"),
+        "{screen}"
+    );
+    assert!(
+        !screen.contains("ETA "),
+        "the bar was left behind:\n{screen}"
+    );
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "");
+}
