@@ -442,7 +442,8 @@ fn the_monte_carlo_bar_shows_the_time_left_and_is_erased_on_ctrl_c() {
     let screen = t.wait_for("ETA ");
     assert!(screen.contains("particles"), "{screen}");
     t.keys(&["C-c"]);
-    let screen = t.wait_for("HCS-EXIT=");
+    // "HCS-EXIT=$?" is on the screen from the typed command: wait for the printed code.
+    let screen = t.wait_for("HCS-EXIT=1");
     assert!(screen.contains("HCS-EXIT=130"), "{screen}");
     assert!(
         screen.contains("error: the Monte Carlo run was cancelled"),
