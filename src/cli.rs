@@ -17,7 +17,7 @@ use std::process::ExitCode;
 /// With no command, opens the interactive dashboard (or prints a snapshot of it when stdout is
 /// not a terminal).
 #[derive(Debug, Parser)]
-#[command(name = "hcs", version, about, long_about = None)]
+#[command(name = "hcs", version = crate::provenance::LONG_VERSION, about, long_about = None)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -47,6 +47,18 @@ pub enum Command {
     Figure(commands::figure::FigureArgs),
     /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
     Export(commands::export::ExportArgs),
+    /// Print the shell completion script for SHELL on stdout (README, "Install on a cluster").
+    Completions(CompletionsArgs),
+    /// Print the man page (roff) on stdout: `hcs man > ~/.local/share/man/man1/hcs.1`.
+    Man,
+}
+
+/// Arguments of `hcs completions`.
+#[derive(Debug, clap::Args)]
+pub struct CompletionsArgs {
+    /// The shell the script is for.
+    #[arg(value_enum)]
+    pub shell: clap_complete::Shell,
 }
 
 /// Arguments of `hcs bench`.
@@ -109,10 +121,15 @@ pub fn main() -> ExitCode {
             .map(|e| json(&e))
             .map_err(usage),
         Some(Command::Kinetic(args)) => commands::kinetic::evaluate(args)
-            .map(|k| json(&k))
+            .map(|k| match k {
+                commands::kinetic::KineticOutput::Functions(points) => {
+                    crate::provenance::json_each(&points)
+                }
+                commands::kinetic::KineticOutput::State(state) => json(&state),
+            })
             .map_err(usage),
         Some(Command::Critical(args)) => commands::critical::evaluate(args)
-            .map(|c| json(&c))
+            .map(|c| crate::provenance::json_each(&c))
             .map_err(usage),
         Some(Command::Mc(args)) => {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
@@ -126,6 +143,8 @@ pub fn main() -> ExitCode {
             .map_err(usage),
         Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
         Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
+        Some(Command::Completions(args)) => Ok(completions(args.shell)),
+        Some(Command::Man) => Ok(man()),
         None if std::io::stdout().is_terminal() => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(status) => return ExitCode::from(status),
@@ -331,6 +350,22 @@ fn snapshot_scene(
     }
 }
 
+/// The completion script for `shell`, from the clap definitions.
+fn completions(shell: clap_complete::Shell) -> String {
+    let mut script = Vec::new();
+    clap_complete::generate(shell, &mut Cli::command(), "hcs", &mut script);
+    trim_newline(String::from_utf8_lossy(&script).into_owned())
+}
+
+/// The man page (roff), from the clap definitions.
+fn man() -> String {
+    let mut page = Vec::new();
+    clap_mangen::Man::new(Cli::command())
+        .render(&mut page)
+        .expect("writing into memory cannot fail");
+    trim_newline(String::from_utf8_lossy(&page).into_owned())
+}
+
 /// A snapshot without its final newline (`print` adds one).
 fn trim_newline(mut s: String) -> String {
     if s.ends_with('\n') {
@@ -340,15 +375,44 @@ fn trim_newline(mut s: String) -> String {
 }
 
 /// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
-/// 4 s with --quick, errors included).
+/// 4 s with --quick, errors included). On a terminal, stderr shows which method is being
+/// measured, of how many, and about how long is left ([`crate::progress`]); Ctrl-C stops it
+/// with exit code 130.
 fn bench(args: &BenchArgs) -> String {
+    use std::sync::atomic::{AtomicUsize, Ordering};
     let computations = crate::bench::computations();
-    let methods: usize = computations.iter().map(|c| c.methods.len()).sum();
+    let names: Vec<(&str, &str)> = computations
+        .iter()
+        .flat_map(|c| c.methods.iter().map(|m| (c.name, m.name)))
+        .collect();
+    let methods = names.len();
     let total = if args.quick { 3.0 } else { 24.0 };
-    let rows = crate::bench::measure(
-        &computations,
-        std::time::Duration::from_secs_f64(total / methods as f64),
-    );
+    let budget = std::time::Duration::from_secs_f64(total / methods as f64);
+    let current = AtomicUsize::new(0);
+    let ascii = args.ascii || crate::term::ascii_from_env();
+    let status = |elapsed: std::time::Duration| {
+        let i = current.load(Ordering::Relaxed);
+        let (computation, method) = names[i.min(methods.saturating_sub(1))];
+        let left = crate::progress::eta(elapsed, i as f64, methods as f64)
+            .map_or_else(String::new, |d| {
+                format!(", about {} left", crate::progress::human(d))
+            });
+        let line = format!("bench {}/{methods}: {computation} by {method}{left}", i + 1);
+        if ascii {
+            crate::term::to_ascii(&line).into_owned()
+        } else {
+            line
+        }
+    };
+    let interrupted = || {
+        crate::term::error("hcs bench: interrupted");
+        std::process::exit(130);
+    };
+    let rows = crate::progress::while_working(status, interrupted, || {
+        crate::bench::measure(&computations, budget, &|i| {
+            current.store(i, Ordering::Relaxed);
+        })
+    });
     if args.json {
         crate::bench::render_json(&rows)
     } else {
@@ -356,10 +420,10 @@ fn bench(args: &BenchArgs) -> String {
     }
 }
 
-/// Serializes a command's result. Non-finite numbers never reach here: the commands map them
-/// to `None` (JSON null) themselves.
+/// Serializes a command's result, with the build ([`crate::provenance`]). Non-finite numbers
+/// never reach here: the commands map them to `None` (JSON null) themselves.
 fn json(value: &impl serde::Serialize) -> String {
-    serde_json::to_string_pretty(value).expect("command results are plain data")
+    crate::provenance::json(value, crate::provenance::Layout::Pretty)
 }
 
 /// Writes the result to stdout; a closed pipe (`hcs eval … | head`) is not an error, a stdout
