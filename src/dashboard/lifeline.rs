@@ -122,7 +122,8 @@ impl Lifeline {
     }
 
     /// Gives the terminal back and stops the process (SIGSTOP, which cannot be caught: the
-    /// shell sees a stopped job); the process goes on when SIGCONT comes, and the signal thread takes the terminal again.
+    /// shell sees a stopped job); the process goes on when SIGCONT comes, and the signal thread
+    /// takes the terminal again.
     pub fn suspend(&self) {
         {
             let _screen = self.screen();
