@@ -46,7 +46,7 @@ pub enum Command {
     /// Draw the paper's Fig. N (1-12) as text, or write its plotted series as CSV or JSON.
     Figure(commands::figure::FigureArgs),
     /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
-    Export(commands::export::ExportArgs),
+    Export(crate::dashboard::export::ExportArgs),
 }
 
 /// Arguments of `hcs bench`.
@@ -125,7 +125,9 @@ pub fn main() -> ExitCode {
             .map(trim_newline)
             .map_err(usage),
         Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
-        Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
+        Some(Command::Export(args)) => crate::dashboard::export::run(args)
+            .map(trim_newline)
+            .map_err(usage),
         None if std::io::stdout().is_terminal() => {
             match crate::dashboard::start::interactive(&cli.params.inputs(), &cli.dash) {
                 Ok(()) => return ExitCode::SUCCESS,

@@ -19,11 +19,21 @@
 //! - saving goes through [`crate::files::replace`]: atomically, through a symlink to its
 //!   target, never over anything that is not a regular file.
 
-use crate::dashboard::{Lock, MarkerKind};
 use crate::files::{ReadError, TEXT_CAP, read_regular};
+use crate::term::MarkerKind;
 use hcs_model::params::{Params, XI_MAX};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+
+/// Which of ξ* and α stays fixed when h moves (a saved setting; the dashboard couples the
+/// sliders by it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Lock {
+    #[default]
+    Xi,
+    Alpha,
+}
 
 /// What is saved between runs. Every field is optional so that an older or hand-written file
 /// with fewer keys still loads; keys not listed in [`KEYS`] are ignored (see [`Store`]).

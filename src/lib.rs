@@ -4,6 +4,7 @@
 pub mod args;
 pub mod bench;
 pub mod budget;
+pub mod chart;
 pub mod cli;
 pub mod commands;
 pub mod config;

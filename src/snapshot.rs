@@ -1,24 +1,10 @@
-//! `hcs snapshot`: the frame the dashboard would draw, as text.
-//!
-//! The frame comes from the same [`crate::dashboard::render::render`] the terminal loop uses,
-//! drawn into a buffer of the requested size. Plain text is one line per row with trailing
-//! blanks trimmed; with colour each run of equally styled cells is wrapped in its SGR codes
+//! A drawn buffer as text (`hcs snapshot`, `hcs figure`): plain text is one line per row with
+//! trailing blanks trimmed; with colour each run of equally styled cells is wrapped in its SGR codes
 //! (crossterm's own encoding, as the live terminal gets it), reset at the end of every line.
 
-use crate::dashboard::App;
-use crate::dashboard::render;
 use ratatui::backend::IntoCrossterm;
 use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
 use ratatui::style::Style;
-
-/// The frame `app` draws at `width × height`.
-pub fn frame(app: &App, width: u16, height: u16) -> Buffer {
-    let area = Rect::new(0, 0, width, height);
-    let mut buf = Buffer::empty(area);
-    render::render(app, area, &mut buf);
-    buf
-}
 
 /// The frame as plain text: rows joined by newlines, trailing spaces trimmed.
 pub fn plain(buf: &Buffer) -> String {

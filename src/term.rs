@@ -1,4 +1,5 @@
-//! What the terminal and the locale allow (Unicode, colour), and the one way messages reach
+//! What the terminal and the locale allow (Unicode, colour), the text-output choices that
+//! follow from them ([`MarkerKind`], [`ColorMode`], [`Size`]), and the one way messages reach
 //! stderr.
 //!
 //! Every error and warning goes through [`error`] or [`warning`]: one line `error: …` or
@@ -6,6 +7,8 @@
 //! written so that a stderr that cannot be written (a closed pipe, a full disk) never turns into
 //! a panic. User text quoted in a message goes through [`quote`].
 
+use clap::ValueEnum;
+use serde::{Deserialize, Serialize};
 use std::borrow::Cow;
 use std::io::Write;
 
@@ -191,6 +194,63 @@ fn line(prefix: &str, message: &str) {
     let _ = writeln!(std::io::stderr().lock(), "{prefix}: {text}");
 }
 
+/// How chart points are drawn. `Ascii` is pure 7-bit output (also for borders and labels).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum MarkerKind {
+    #[default]
+    Braille,
+    Halfblock,
+    Dot,
+    Ascii,
+}
+
+/// `--color`: colour on a terminal unless NO_COLOR is set (`auto`), always, or never.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum ColorMode {
+    #[default]
+    Auto,
+    Always,
+    Never,
+}
+
+/// A terminal size `WxH` (for `hcs snapshot --size`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Size {
+    pub width: u16,
+    pub height: u16,
+}
+
+impl std::str::FromStr for Size {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let (w, h) = s
+            .split_once(['x', 'X'])
+            .ok_or_else(|| format!("expected WxH such as 120x40, got {}", quote(s)))?;
+        let parse = |v: &str| {
+            v.trim()
+                .parse::<u16>()
+                .ok()
+                .filter(|&n| (1..=1000).contains(&n))
+                .ok_or_else(|| format!("{} is not a size in 1..=1000", quote(v)))
+        };
+        Ok(Self {
+            width: parse(w)?,
+            height: parse(h)?,
+        })
+    }
+}
+
+/// Whether to colour: `always`/`never` as given; `auto` colours when `tty` and the environment
+/// allows it ([`color_from_env`]: NO_COLOR unset or empty, TERM not `dumb`).
+pub fn use_color(mode: ColorMode, tty: bool) -> bool {
+    match mode {
+        ColorMode::Always => true,
+        ColorMode::Never => false,
+        ColorMode::Auto => tty && color_from_env(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -226,5 +286,18 @@ mod tests {
         let q = quote(&long);
         assert_eq!(q.chars().count(), QUOTE_MAX + 3, "{q}");
         assert!(q.ends_with("…\""));
+    }
+
+    #[test]
+    fn sizes_parse() {
+        assert_eq!(
+            "120x40".parse::<Size>(),
+            Ok(Size {
+                width: 120,
+                height: 40
+            })
+        );
+        assert!("120".parse::<Size>().is_err());
+        assert!("0x40".parse::<Size>().is_err());
     }
 }

@@ -5,12 +5,13 @@
 //! Snapshots live in tests/snapshots/. A mismatch fails the test; run with INSTA_UPDATE=no in
 //! CI so that nothing is written, and review changes locally with `cargo insta review`.
 
+use hcs::chart::ascii::ascii_of;
 use hcs::dashboard::app::{Control, PRESETS};
-use hcs::dashboard::render::ascii::ascii_of;
+use hcs::dashboard::render::frame;
 use hcs::dashboard::render::layout;
 use hcs::dashboard::update::{Action, preset_knobs, update};
 use hcs::dashboard::{App, Lock, MarkerKind, input};
-use hcs::snapshot::{frame, plain};
+use hcs::snapshot::plain;
 use hcs::theme::{BUILTIN, Theme};
 use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;

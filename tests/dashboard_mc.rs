@@ -3,6 +3,7 @@
 //! scene or changing h cancels the worker.
 
 use hcs::dashboard::app::Control as Knob;
+use hcs::dashboard::render::frame;
 use hcs::dashboard::save::scene_data;
 use hcs::dashboard::scenes::Scene;
 use hcs::dashboard::scenes::simulation::{XI, spec, theory};
@@ -10,7 +11,7 @@ use hcs::dashboard::update::{preset_knobs, set};
 use hcs::dashboard::{App, MarkerKind};
 use hcs::figures::Panel;
 use hcs::monte_carlo::{self, Control, Shard};
-use hcs::snapshot::{frame, plain};
+use hcs::snapshot::plain;
 use hcs::theme::Theme;
 use hcs_model::params::{Collision, Params};
 use hcs_model::{deterministic, fokker_planck, maxent};

@@ -111,7 +111,7 @@ fn kinetic_series_are_the_model_functions() {
 
 #[test]
 fn strokes_are_the_captions() {
-    use hcs::dashboard::render::plot::Stroke as S;
+    use hcs::chart::Stroke as S;
     let strokes = |n: u8, panel: usize| -> Vec<S> {
         fig(n).panels[panel]
             .curves
@@ -143,7 +143,7 @@ fn strokes_are_the_captions() {
 
 #[test]
 fn log_axes_where_the_paper_has_them() {
-    use hcs::dashboard::render::plot::Scale;
+    use hcs::chart::Scale;
     for n in [1, 3, 7] {
         for p in &fig(n).panels {
             assert_eq!((p.x.scale, p.y.scale), (Scale::Log, Scale::Log), "Fig. {n}");
@@ -556,7 +556,7 @@ fn bad_input_exits_2_with_a_message() {
 
 #[test]
 fn export_writes_every_scene() {
-    let names = hcs::commands::export::scene_names();
+    let names = hcs::dashboard::export::scene_names();
     assert_eq!(names.len(), 6 + 12);
     for name in &names {
         let out = hcs(&[
@@ -584,7 +584,7 @@ fn new_scenes_in_the_dashboard() {
         let mut app = app_at(1.1, 1e-3);
         app.open_scene(*scene, Some(2));
         app.poll_background(true);
-        let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+        let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
         insta::assert_snapshot!(format!("scene_{}_{}_120x40", i + 1, scene.title()), text);
     }
 }
@@ -610,7 +610,7 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
         app.gallery.map(|g| (g.mode, g.selected)),
         Some((Mode::Browse, 1))
     );
-    let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+    let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
     assert!(text.contains("Fig.  1  Order parameter"), "{text}");
     insta::assert_snapshot!("gallery_120x40", text);
     press(&mut app, K::Up);
@@ -643,7 +643,7 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
     assert_eq!(app.gallery.map(|g| g.mode), Some(Mode::Tour));
     press(&mut app, K::Right);
     assert_eq!(app.figure, 3);
-    let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+    let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
     assert!(
         text.contains("Fig. 3 of 12") && text.contains("equipartition"),
         "{text}"

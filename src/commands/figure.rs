@@ -1,13 +1,10 @@
-//! `hcs figure N`: the paper's Fig. N drawn as text through the dashboard's chart widget, or
+//! `hcs figure N`: the paper's Fig. N drawn as text through [`crate::chart::text`], or
 //! its plotted series as CSV or JSON.
 
 use crate::args::UsageError;
-use crate::dashboard::app::Knobs;
-use crate::dashboard::model::Point;
-use crate::dashboard::render::{Ctx, glyphs};
-use crate::dashboard::{ColorMode, Lock, MarkerKind, Size, use_color};
+use crate::chart::text::Look;
 use crate::figures::{self, Figure, draw, table};
-use crate::term::ascii_from_env;
+use crate::term::{ColorMode, MarkerKind, Size, ascii_from_env, use_color};
 use crate::theme::Theme;
 use clap::{Args, ValueEnum};
 use ratatui::buffer::Buffer;
@@ -53,26 +50,13 @@ pub fn picture(f: &Figure, size: Size, marker: MarkerKind, color: bool) -> Strin
     } else {
         Theme::builtin_default().without_color()
     };
-    // The figure is drawn without the dashboard's state; the context needs some knobs.
-    let knobs = Knobs {
-        xi: 0.0,
-        h: 0.0,
-        alpha: Some(1.0),
-        phi0: 1.0,
-        lock: Lock::Xi,
-    };
-    let now = Point::default();
-    let ctx = Ctx {
+    let look = Look {
         theme: &theme,
-        glyphs: glyphs(marker),
         marker,
-        knobs: &knobs,
-        now: &now,
-        inverse_tau: false,
     };
     let area = Rect::new(0, 0, size.width, size.height);
     let mut buf = Buffer::empty(area);
-    draw::figure(f, area, &mut buf, &ctx);
+    draw::figure(f, area, &mut buf, &look);
     if color {
         crate::snapshot::ansi(&buf)
     } else {

@@ -2,6 +2,5 @@
 
 pub mod critical;
 pub mod eval;
-pub mod export;
 pub mod figure;
 pub mod kinetic;

@@ -9,7 +9,8 @@
 use super::app::App;
 use super::render::Ctx;
 use super::scenes::Scene;
-use crate::figures::{self, draw::label};
+use crate::chart::text::label;
+use crate::figures;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};

@@ -12,6 +12,7 @@
 //! - [`lifeline`]: signals and the loss of the terminal, which end or pause the loop from outside.
 
 pub mod app;
+pub mod export;
 pub mod gallery;
 pub mod input;
 pub mod lifeline;
@@ -23,67 +24,11 @@ pub mod start;
 pub mod terminal;
 pub mod update;
 
+pub use crate::config::Lock;
+pub use crate::term::{ColorMode, MarkerKind, Size, use_color};
 pub use app::App;
 
-use clap::ValueEnum;
-use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
-
-/// Which of ξ* and α stays fixed when h moves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Lock {
-    #[default]
-    Xi,
-    Alpha,
-}
-
-/// How chart points are drawn. `Ascii` is pure 7-bit output (also for borders and labels).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ValueEnum)]
-#[serde(rename_all = "lowercase")]
-pub enum MarkerKind {
-    #[default]
-    Braille,
-    Halfblock,
-    Dot,
-    Ascii,
-}
-
-/// `--color`: colour on a terminal unless NO_COLOR is set (`auto`), always, or never.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
-pub enum ColorMode {
-    #[default]
-    Auto,
-    Always,
-    Never,
-}
-
-/// A terminal size `WxH` (for `hcs snapshot --size`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Size {
-    pub width: u16,
-    pub height: u16,
-}
-
-impl std::str::FromStr for Size {
-    type Err = String;
-    fn from_str(s: &str) -> Result<Self, String> {
-        let (w, h) = s
-            .split_once(['x', 'X'])
-            .ok_or_else(|| format!("expected WxH such as 120x40, got {}", crate::term::quote(s)))?;
-        let parse = |v: &str| {
-            v.trim()
-                .parse::<u16>()
-                .ok()
-                .filter(|&n| (1..=1000).contains(&n))
-                .ok_or_else(|| format!("{} is not a size in 1..=1000", crate::term::quote(v)))
-        };
-        Ok(Self {
-            width: parse(w)?,
-            height: parse(h)?,
-        })
-    }
-}
 
 /// The dashboard's own flags (shared by `hcs` and `hcs snapshot`).
 #[derive(Debug, Clone, Default, clap::Args)]
@@ -129,32 +74,4 @@ pub struct SnapshotArgs {
     /// With --scene 6: the paper's figure to draw, 1-12 (default 1).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=12))]
     pub figure: Option<u8>,
-}
-
-/// Whether to colour: `always`/`never` as given; `auto` colours when `tty` and the environment
-/// allows it ([`crate::term::color_from_env`]: NO_COLOR unset or empty, TERM not `dumb`).
-pub fn use_color(mode: ColorMode, tty: bool) -> bool {
-    match mode {
-        ColorMode::Always => true,
-        ColorMode::Never => false,
-        ColorMode::Auto => tty && crate::term::color_from_env(),
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sizes_parse() {
-        assert_eq!(
-            "120x40".parse::<Size>(),
-            Ok(Size {
-                width: 120,
-                height: 40
-            })
-        );
-        assert!("120".parse::<Size>().is_err());
-        assert!("0x40".parse::<Size>().is_err());
-    }
 }

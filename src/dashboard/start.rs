@@ -182,7 +182,7 @@ pub fn snapshot(
         app.poll_background(true);
     }
     let size = size.unwrap_or(DEFAULT_SNAPSHOT);
-    let buf = crate::snapshot::frame(&app, size.width, size.height);
+    let buf = crate::dashboard::render::frame(&app, size.width, size.height);
     Ok(if app.color {
         crate::snapshot::ansi(&buf)
     } else {

@@ -383,7 +383,7 @@ fn save(app: &mut App) {
     } else {
         (120, 40)
     };
-    let frame = crate::snapshot::plain(&crate::snapshot::frame(app, w, h));
+    let frame = crate::snapshot::plain(&crate::dashboard::render::frame(app, w, h));
     match super::save::save(app, &frame, &app.save_dir) {
         Ok((j, t)) => app.say(
             format!("saved {} and {}", j.display(), t.display()),

@@ -4,7 +4,7 @@
 use super::{
     Curve, Figure, Live, Mark, Panel, SAMPLES, curve, linear, linspace, nice_bounds, short,
 };
-use crate::dashboard::render::plot::Stroke;
+use crate::chart::Stroke;
 use hcs_model::{critical, deterministic, kinetic, maxent};
 
 /// The φ range of Figs. 8 and 10.

@@ -7,7 +7,7 @@ use super::{
     AxisSpec, Curve, Figure, Live, Mark, Panel, SAMPLES, curve, linear, linspace, log, log_bounds,
     logspace, nice_bounds, short,
 };
-use crate::dashboard::render::plot::Stroke;
+use crate::chart::Stroke;
 use hcs_model::maxent::{self, Stationary};
 use hcs_model::params::{Collision, Params};
 

@@ -4,7 +4,7 @@
 //!
 //! - [`maxent_figs`]: Figs. 1–7, the maximum-entropy theory (Sec. II);
 //! - [`kinetic_figs`]: Figs. 8–12, the kinetic theory (Sec. V, App. B);
-//! - [`draw`]: a [`Figure`] through the dashboard's [`Plot`](crate::dashboard::render::plot::Plot);
+//! - [`draw`]: a [`Figure`] as text, through [`crate::chart::text`];
 //! - [`table`]: the plotted series as CSV or JSON.
 //!
 //! [`paper`] gives the figure as printed; [`live`] adds what the dashboard's parameters select
@@ -21,8 +21,8 @@ pub mod maxent_figs;
 pub mod table;
 pub mod texts;
 
-use crate::dashboard::render::plot::{Scale, Stroke};
-use serde::{Serialize, Serializer};
+pub use crate::chart::{AxisSpec, Curve, Mark, Panel, Scale, Stroke, scale_label, stroke_label};
+use serde::Serialize;
 
 /// The number of figures in the paper.
 pub const COUNT: u8 = 12;
@@ -41,48 +41,6 @@ pub struct Figure {
     /// What the figure shows, in two or three sentences (the tour).
     pub explanation: String,
     pub panels: Vec<Panel>,
-}
-
-/// One chart of a figure.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Panel {
-    pub title: String,
-    pub x: AxisSpec,
-    pub y: AxisSpec,
-    pub curves: Vec<Curve>,
-    /// Points marked with circles (the paper's marks).
-    pub marks: Vec<Mark>,
-    /// The point at the dashboard's current parameters (figure scenes only).
-    pub now: Option<Mark>,
-}
-
-/// An axis: label, scale and bounds in data coordinates (whole decades on a log axis).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct AxisSpec {
-    pub label: String,
-    #[serde(serialize_with = "scale_name")]
-    pub scale: Scale,
-    pub bounds: [f64; 2],
-}
-
-/// A curve: label, the parameters it was computed at, stroke and points.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Curve {
-    pub label: String,
-    #[serde(serialize_with = "param_map")]
-    pub params: Vec<(String, f64)>,
-    #[serde(serialize_with = "stroke_name")]
-    pub stroke: Stroke,
-    /// (x, y) in data coordinates; JSON null for a non-finite coordinate.
-    pub points: Vec<[f64; 2]>,
-}
-
-/// A marked point.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Mark {
-    pub label: String,
-    pub x: f64,
-    pub y: f64,
 }
 
 /// The dashboard's parameters that a figure scene follows.
@@ -228,9 +186,9 @@ pub fn log(label: &str, lo: i32, hi: i32) -> AxisSpec {
 }
 
 /// Linear bounds that hold every finite y of `curves`: from 0 (or the negative of a nice
-/// number) to a nice number, via the dashboard's tick rules.
+/// number) to a nice number, via the chart's tick rules.
 pub fn nice_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>) -> [f64; 2] {
-    use crate::dashboard::render::plot::nice_ceil;
+    use crate::chart::nice_ceil;
     let (mut lo, mut hi) = (0.0f64, 0.0f64);
     for p in curves.into_iter().flat_map(|c| &c.points) {
         if p[1].is_finite() {
@@ -244,9 +202,9 @@ pub fn nice_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>) -> [f64; 2] 
 }
 
 /// Whole-decade log bounds that hold the finite positive y of `curves` (at most `decades`
-/// decades, counted down from the top), via the dashboard's decade rule.
+/// decades, counted down from the top), via the chart's decade rule.
 pub fn log_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>, decades: f64) -> [f64; 2] {
-    use crate::dashboard::render::plot::decade_bounds;
+    use crate::chart::decade_bounds;
     let logs = curves
         .into_iter()
         .flat_map(|c| &c.points)
@@ -274,48 +232,6 @@ pub fn short(x: f64) -> String {
         let s = s.trim_end_matches('0').trim_end_matches('.');
         if s == "-0" { "0".into() } else { s.into() }
     }
-}
-
-/// The name of a stroke in the exported data.
-pub fn stroke_label(s: Stroke) -> &'static str {
-    match s {
-        Stroke::Solid => "solid",
-        Stroke::Dashed => "dashed",
-        Stroke::Dotted => "dotted",
-        Stroke::DashDot => "dash-dot",
-        Stroke::DashDotDot => "dash-dot-dot",
-    }
-}
-
-/// The name of a scale in the exported data.
-pub fn scale_label(s: Scale) -> &'static str {
-    match s {
-        Scale::Log => "log",
-        Scale::Linear => "linear",
-    }
-}
-
-fn stroke_name<S: Serializer>(s: &Stroke, ser: S) -> Result<S::Ok, S::Error> {
-    ser.serialize_str(stroke_label(*s))
-}
-
-fn scale_name<S: Serializer>(s: &Scale, ser: S) -> Result<S::Ok, S::Error> {
-    ser.serialize_str(scale_label(*s))
-}
-
-/// Parameters as a JSON object; ±∞ (Fig. 12's δ = −∞) as the strings "inf" and "-inf", since
-/// JSON has no infinities.
-fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S::Error> {
-    use serde::ser::SerializeMap;
-    let mut m = ser.serialize_map(Some(params.len()))?;
-    for (k, v) in params {
-        if v.is_finite() {
-            m.serialize_entry(k, v)?;
-        } else {
-            m.serialize_entry(k, &table::number(*v))?;
-        }
-    }
-    m.end()
 }
 
 #[cfg(test)]

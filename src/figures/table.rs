@@ -10,16 +10,7 @@
 use super::{Panel, stroke_label};
 use serde::Serialize;
 
-/// A number as the CSV writes it: shortest round-trip, `inf`, `-inf`, or empty for NaN.
-pub fn number(x: f64) -> String {
-    if x.is_nan() {
-        String::new()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf".into() } else { "-inf".into() }
-    } else {
-        format!("{x:?}")
-    }
-}
+pub use crate::chart::number;
 
 /// A CSV field, quoted when it holds a comma, quote or line break.
 fn field(s: &str) -> String {

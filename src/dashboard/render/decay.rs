@@ -5,8 +5,9 @@
 //! ΔΦ(0): s_max = 20 ln 10 · τ*/2 rounded up (10³ at the critical point h = 0, ξ* = 1, where
 //! τ* = ∞ and the decay is a power law).
 
-use super::plot::{Axis, Plot, Scale, Series, Stroke, nice_ceil};
 use super::{Ctx, num};
+use crate::chart::text::{Axis, Plot, Series};
+use crate::chart::{Scale, Stroke, nice_ceil};
 use crate::dashboard::model::{Deps, Point};
 use hcs_model::relaxation;
 

@@ -3,13 +3,12 @@
 //! [`draw`] is the one entry point, used by the terminal loop, `hcs snapshot` and the tests
 //! alike, so a snapshot is exactly the frame the dashboard draws. [`layout`] is the geometry,
 //! shared with the mouse hit tests. One file per panel: [`controls`], [`readouts`], [`help`],
-//! [`status`]; charts draw through [`plot`]. In ASCII mode [`ascii::transliterate`] maps every
+//! [`status`]; charts draw through [`crate::chart::text`]. In ASCII mode
+//! [`crate::chart::ascii::transliterate`] maps every
 //! drawn cell to 7-bit characters after the widgets have drawn.
 
-pub mod ascii;
 pub mod controls;
 pub mod help;
-pub mod plot;
 pub mod readouts;
 pub mod status;
 
@@ -22,6 +21,7 @@ use super::MarkerKind;
 use super::app::{App, Knobs};
 use super::model::Point;
 use super::scenes;
+use crate::chart::text::Look;
 use crate::theme::Theme;
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
@@ -105,6 +105,14 @@ impl<'a> Ctx<'a> {
     /// False in ASCII mode.
     pub fn unicode(&self) -> bool {
         self.marker != MarkerKind::Ascii
+    }
+
+    /// What the chart renderer needs of this context.
+    pub fn look(&self) -> Look<'a> {
+        Look {
+            theme: self.theme,
+            marker: self.marker,
+        }
     }
 }
 
@@ -223,8 +231,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
         }
     }
     if app.marker == MarkerKind::Ascii {
-        ascii::transliterate(buf, area);
+        crate::chart::ascii::transliterate(buf, area);
     }
+}
+
+/// The frame `app` draws at `width × height` (`hcs snapshot`, `s`, the tests): what
+/// [`render`] draws into a fresh buffer.
+pub fn frame(app: &App, width: u16, height: u16) -> Buffer {
+    let area = Rect::new(0, 0, width, height);
+    let mut buf = Buffer::empty(area);
+    render(app, area, &mut buf);
+    buf
 }
 
 /// The message shown instead of the dashboard below the minimum size.

@@ -7,7 +7,8 @@
 //! largest double (s ~ 1/ω_D ~ 1/h ≥ 10¹⁵⁴ at h ≲ 10⁻¹⁵⁴).
 
 use super::Ctx;
-use super::plot::{Axis, Plot, Scale, Series, Stroke, decade_bounds};
+use crate::chart::text::{Axis, Plot, Series};
+use crate::chart::{Scale, Stroke, decade_bounds};
 use crate::dashboard::model::{Deps, Point};
 use hcs_model::diffusion;
 

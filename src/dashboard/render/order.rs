@@ -3,8 +3,9 @@
 //! (2h)^½ at ξ* = 1, ordered ξ*²−1+2ξ*⁴h/(ξ*²−1) for ξ* > 1; and, off ξ* = 1 but near it, the
 //! critical domain's ξ*−1 + ((ξ*−1)² + 2h)^½ (2.9b). The marker is the current (h, φ_s).
 
-use super::plot::{Axis, Plot, Scale, Series, Stroke, decade_bounds};
 use super::{Ctx, num};
+use crate::chart::text::{Axis, Plot, Series};
+use crate::chart::{Scale, Stroke, decade_bounds};
 use crate::dashboard::model::{Deps, SWEEP_DECADES};
 use hcs_model::maxent::{CRITICAL_DOMAIN_H_MAX, Phase, Stationary, asymptotes, in_critical_domain};
 

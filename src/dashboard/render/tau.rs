@@ -2,8 +2,9 @@
 //! current ξ*, 1/τ* = [(1+φ_s)^½ − ξ*(1 − φ_s/2)]/(1+φ_s) (2.26). Critical slowing down shows
 //! as τ* growing like h^{−½} at ξ* = 1.
 
-use super::plot::{Axis, Plot, Scale, Series, Stroke, decade_bounds};
 use super::{Ctx, num};
+use crate::chart::text::{Axis, Plot, Series};
+use crate::chart::{Scale, Stroke, decade_bounds};
 use crate::dashboard::model::{Deps, SWEEP_DECADES};
 use hcs_model::maxent::Stationary;
 

@@ -9,11 +9,11 @@
 
 use super::SceneView;
 use super::figures::FigureScene;
+use crate::chart::{Scale, Stroke, nice_ceil};
 use crate::dashboard::app::Knobs;
 use crate::dashboard::model::{Deps, Shared};
 use crate::dashboard::render::Ctx;
-use crate::dashboard::render::plot::{Scale, Stroke, nice_ceil};
-use crate::figures::{self, AxisSpec, Curve, Panel, draw, linear, nice_bounds, short};
+use crate::figures::{self, AxisSpec, Curve, Panel, linear, nice_bounds, short};
 use hcs_model::fokker_planck::{FokkerPlanck, Initial};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -233,7 +233,7 @@ impl SceneView for Distribution {
         let mut panels = self.figure.data(ctx);
         panels.extend(self.fp_panels());
         let list: Vec<&Panel> = panels.iter().collect();
-        draw::panels(&list, area, buf, ctx, page);
+        crate::chart::text::panels(&list, area, buf, &ctx.look(), page);
     }
 
     fn charts(&self) -> usize {

@@ -42,10 +42,10 @@ impl SceneView for Explorer {
     fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
         for (i, rect) in grid(area, self.charts(), page) {
             match i {
-                0 => order::plot(self.order.get(), ctx).render(rect, buf, ctx),
-                1 => decay::plot(self.decay.get(), ctx).render(rect, buf, ctx),
-                2 => tau::plot(self.tau.get(), ctx).render(rect, buf, ctx),
-                _ => msd::plot(self.msd.get(), ctx).render(rect, buf, ctx),
+                0 => order::plot(self.order.get(), ctx).render(rect, buf, &ctx.look()),
+                1 => decay::plot(self.decay.get(), ctx).render(rect, buf, &ctx.look()),
+                2 => tau::plot(self.tau.get(), ctx).render(rect, buf, &ctx.look()),
+                _ => msd::plot(self.msd.get(), ctx).render(rect, buf, &ctx.look()),
             }
         }
     }

@@ -9,7 +9,7 @@ use super::SceneView;
 use crate::dashboard::app::Knobs;
 use crate::dashboard::model::{Deps, Memo, Shared};
 use crate::dashboard::render::Ctx;
-use crate::figures::{self, Figure, Live, Panel, draw};
+use crate::figures::{self, Figure, Live, Panel};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 
@@ -69,7 +69,7 @@ impl SceneView for FigureScene {
     }
 
     fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
-        draw::panels(&self.panels(), area, buf, ctx, page);
+        crate::chart::text::panels(&self.panels(), area, buf, &ctx.look(), page);
     }
 
     fn charts(&self) -> usize {

@@ -13,6 +13,7 @@ pub mod simulation;
 use super::app::Knobs;
 use super::model::Shared;
 use super::render::Ctx;
+pub use crate::chart::grid::{MIN_CHART, grid};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 
@@ -121,39 +122,4 @@ pub fn page_hint(area: Rect, n: usize, page: usize) -> Option<String> {
             n.div_ceil(shown.len())
         )
     })
-}
-
-/// Smallest chart that stays readable, in cells.
-pub const MIN_CHART: (u16, u16) = (30, 10);
-
-/// Splits `area` into a grid for `n` charts: as many columns (≤ 2) and rows (≤ 2) as keep each
-/// chart at least [`MIN_CHART`]; returns (chart index, rect) for the charts shown, starting at
-/// chart `page × shown` (wrapping), so that `c` pages through them in small windows.
-pub fn grid(area: Rect, n: usize, page: usize) -> Vec<(usize, Rect)> {
-    let cols = if area.width >= 2 * MIN_CHART.0 { 2 } else { 1 };
-    let rows = if area.height >= 2 * MIN_CHART.1 { 2 } else { 1 };
-    let shown = (cols * rows).min(n).max(1);
-    let first = (page % n.div_ceil(shown)) * shown;
-    let w = area.width / cols as u16;
-    let h = area.height / rows as u16;
-    (0..shown)
-        .map(|i| {
-            let (c, r) = ((i % cols) as u16, (i / cols) as u16);
-            let rect = Rect {
-                x: area.x + c * w,
-                y: area.y + r * h,
-                width: if c + 1 == cols as u16 {
-                    area.width - c * w
-                } else {
-                    w
-                },
-                height: if r + 1 == rows as u16 {
-                    area.height - r * h
-                } else {
-                    h
-                },
-            };
-            ((first + i) % n, rect)
-        })
-        .collect()
 }

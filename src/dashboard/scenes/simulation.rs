@@ -13,11 +13,11 @@
 //! is shown.
 
 use super::SceneView;
+use crate::chart::{Scale, Stroke};
 use crate::dashboard::app::Knobs;
 use crate::dashboard::model::Shared;
 use crate::dashboard::render::Ctx;
-use crate::dashboard::render::plot::{Scale, Stroke};
-use crate::figures::{self, AxisSpec, Curve, Mark, Panel, draw, linear, nice_bounds, short};
+use crate::figures::{self, AxisSpec, Curve, Mark, Panel, linear, nice_bounds, short};
 use crate::monte_carlo::{self, Cancelled, Control, Spec, Summary, Tally};
 use hcs_model::fokker_planck::{self, DEFAULT_CELLS, FokkerPlanck};
 use hcs_model::params::Params;
@@ -448,7 +448,7 @@ impl SceneView for Simulation {
     fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
         let panels = self.data(ctx);
         let list: Vec<&Panel> = panels.iter().collect();
-        draw::panels(&list, area, buf, ctx, page);
+        crate::chart::text::panels(&list, area, buf, &ctx.look(), page);
     }
 
     fn charts(&self) -> usize {

@@ -1,6 +1,6 @@
 //! ASCII mode: every drawn cell mapped to 7-bit characters after the widgets have drawn, so
 //! borders, axes, sliders and chart dots all read on a terminal without Unicode (TERM=linux,
-//! a non-UTF-8 locale). Labels are already chosen in ASCII ([`super::Glyphs`]); anything still
+//! a non-UTF-8 locale). Labels are already chosen in ASCII ([`super::text::label`]); anything still
 //! outside ASCII becomes `?` (a test checks that nothing does).
 
 use ratatui::buffer::Buffer;

@@ -1,14 +1,16 @@
 //! `hcs export --scene NAME`: the data of any dashboard scene at the given parameters, as CSV
-//! or JSON (what `s` saves from the dashboard).
+//! or JSON (what `s` saves from the dashboard). It lives in the dashboard because a scene's
+//! data are what the dashboard's scenes compute, headless.
 
-use super::figure::Format;
+use super::App;
+use super::save::scene_data;
+use super::scenes::Scene;
+use super::start::starting_knobs;
 use crate::args::{ParamArgs, UsageError};
+use crate::commands::figure::Format;
 use crate::config::Settings;
-use crate::dashboard::save::scene_data;
-use crate::dashboard::scenes::Scene;
-use crate::dashboard::start::starting_knobs;
-use crate::dashboard::{App, MarkerKind};
 use crate::figures::{self, table};
+use crate::term::MarkerKind;
 use crate::theme::Theme;
 use clap::Args;
 

@@ -3,9 +3,26 @@
 //!
 //! ratatui's `Chart` has no log axes and spreads its labels evenly over the axis, which puts
 //! intermediate labels off their ticks; so the axes are drawn here and the curves on a
-//! ratatui `Canvas`. Data are given in plotted coordinates (log10 of the value on a log axis).
+//! ratatui `Canvas`. A [`Plot`] holds plotted coordinates (log10 of the value on a log axis).
 
-use super::Ctx;
+/// How text output looks: the theme and the chart markers (ASCII mode is 7-bit throughout).
+#[derive(Clone, Copy)]
+pub struct Look<'a> {
+    pub theme: &'a Theme,
+    pub marker: MarkerKind,
+}
+
+impl Look<'_> {
+    /// False in ASCII mode.
+    pub fn unicode(&self) -> bool {
+        self.marker != MarkerKind::Ascii
+    }
+}
+
+use super::grid::{grid, layout};
+use super::{AxisSpec, Panel, Scale, Stroke};
+use crate::term::MarkerKind;
+use crate::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
@@ -14,34 +31,12 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Painter, Shape};
 use ratatui::widgets::{Block, Borders, Widget};
 
-/// How an axis maps values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Scale {
-    /// Plotted coordinate = log10(value); bounds are whole decades.
-    Log,
-    Linear,
-}
-
 /// One axis: title, bounds (plotted coordinates) and scale.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
     pub title: String,
     pub bounds: [f64; 2],
     pub scale: Scale,
-}
-
-/// How a series is stroked.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Stroke {
-    Solid,
-    /// Dashes of 3 dots on, 3 off (asymptotes).
-    Dashed,
-    /// One dot in three (comparison lines, crossovers).
-    Dotted,
-    /// A dash of 4 dots and one dot (the paper's Fig. 12, "–·–").
-    DashDot,
-    /// A dash of 4 dots and two dots (the paper's Fig. 12, "–··–").
-    DashDotDot,
 }
 
 impl Stroke {
@@ -321,8 +316,8 @@ impl Shape for Polyline<'_> {
 }
 
 /// The ratatui marker for a marker kind (ASCII uses dots, transliterated afterwards).
-fn canvas_marker(m: super::super::MarkerKind) -> Marker {
-    use super::super::MarkerKind as K;
+fn canvas_marker(m: MarkerKind) -> Marker {
+    use MarkerKind as K;
     match m {
         K::Braille => Marker::Braille,
         K::Halfblock => Marker::HalfBlock,
@@ -332,7 +327,7 @@ fn canvas_marker(m: super::super::MarkerKind) -> Marker {
 
 impl Plot<'_> {
     /// Draws the chart into `area` of `buf`.
-    pub fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    pub fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Look) {
         let th = ctx.theme;
         let unicode = ctx.unicode();
         let title = if self.title.chars().count() + 4 <= usize::from(area.width) {
@@ -446,7 +441,7 @@ impl Plot<'_> {
         })
     }
 
-    fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Ctx) {
+    fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Look) {
         let th = ctx.theme;
         let unicode = ctx.unicode();
         let axis_style = th.style("border");
@@ -487,7 +482,7 @@ impl Plot<'_> {
     }
 
     /// The legend, in whichever corner of the plot holds the fewest painted cells.
-    fn render_legend(&self, plot: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    fn render_legend(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
         let th = ctx.theme;
         let unicode = ctx.unicode();
         let entries: Vec<&Series> = self.series.iter().filter(|s| !s.name.is_empty()).collect();
@@ -550,6 +545,177 @@ impl Plot<'_> {
             );
             buf.set_string(x + 3, row, "now", th.style("text"));
         }
+    }
+}
+
+/// Theme colours given to a panel's curves in order (cycled).
+const PALETTE: [&str; 6] = ["curve", "curve2", "marker", "title", "focus", "lock"];
+
+/// `s` for the screen: as is in Unicode, else in 7-bit words (ξ* → xi*, η̄ → eta_bar, …).
+pub fn label(s: &str, unicode: bool) -> String {
+    if unicode {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len());
+    for c in s.replace("η̄", "eta_bar").chars() {
+        let sub = match c {
+            'ξ' => "xi",
+            'φ' => "phi",
+            'Φ' => "Phi",
+            'η' => "eta",
+            'γ' => "gamma",
+            'Σ' => "Sigma",
+            'χ' => "chi",
+            'α' => "alpha",
+            'ε' => "eps",
+            'τ' => "tau",
+            'δ' => "delta",
+            'Δ' => "Delta",
+            'λ' => "lambda",
+            'σ' => "sigma",
+            '∂' => "d",
+            '∝' => "~",
+            '…' => "...",
+            '⁶' => "6",
+            '⁰' => "0",
+            '⁴' => "4",
+            'ψ' => "psi",
+            '×' => "x",
+            '∞' => "inf",
+            '½' => "1/2",
+            '²' => "^2",
+            '³' => "^3",
+            '⁻' => "^-",
+            '¹' => "1",
+            '′' => "'",
+            '−' | '–' | '—' => "-",
+            '·' => ".",
+            '≈' => "~",
+            '≡' => "=",
+            '≤' => "<=",
+            '→' => "->",
+            '\u{302}' => "",
+            c if c.is_ascii() => {
+                out.push(c);
+                continue;
+            }
+            _ => "?",
+        };
+        out.push_str(sub);
+    }
+    out
+}
+
+/// A value in the plotted coordinate of `scale` (log10 on a log axis; NaN where ≤ 0).
+fn plotted(v: f64, scale: Scale) -> f64 {
+    match scale {
+        Scale::Linear => v,
+        Scale::Log if v > 0.0 => v.log10(),
+        Scale::Log => f64::NAN,
+    }
+}
+
+/// A panel's curves in plotted coordinates, which the [`Plot`] borrows.
+pub struct Plotted<'p> {
+    panel: &'p Panel,
+    curves: Vec<Vec<(f64, f64)>>,
+}
+
+impl<'p> Plotted<'p> {
+    /// Transforms the panel's points to plotted coordinates.
+    pub fn new(panel: &'p Panel) -> Self {
+        let (sx, sy) = (panel.x.scale, panel.y.scale);
+        let curves = panel
+            .curves
+            .iter()
+            .map(|c| {
+                c.points
+                    .iter()
+                    .map(|p| (plotted(p[0], sx), plotted(p[1], sy)))
+                    .collect()
+            })
+            .collect();
+        Self { panel, curves }
+    }
+
+    /// The chart of the panel.
+    pub fn plot(&self, ctx: &Look) -> Plot<'_> {
+        let u = ctx.unicode();
+        let p = self.panel;
+        let axis = |a: &AxisSpec| {
+            let b = a.bounds.map(|v| plotted(v, a.scale));
+            Axis {
+                title: label(&a.label, u),
+                // Decades are whole: log10 of the double nearest 10^k may be off by an ulp.
+                bounds: if a.scale == Scale::Log {
+                    b.map(f64::round)
+                } else {
+                    b
+                },
+                scale: a.scale,
+            }
+        };
+        let series = p
+            .curves
+            .iter()
+            .zip(&self.curves)
+            .enumerate()
+            .map(|(i, (c, pts))| Series {
+                name: label(&c.label, u),
+                points: pts,
+                stroke: c.stroke,
+                color: ctx.theme.color(PALETTE[i % PALETTE.len()]),
+            })
+            .collect();
+        let title = label(&p.title, u);
+        Plot {
+            short_title: title.clone(),
+            title,
+            x: axis(&p.x),
+            y: axis(&p.y),
+            series,
+            marker: p
+                .now
+                .as_ref()
+                .map(|m| (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale))),
+            note: None,
+        }
+    }
+
+    /// Draws the chart into `area`, then the panel's marks as circles.
+    pub fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Look) {
+        let plot = self.plot(ctx);
+        plot.render(area, buf, ctx);
+        let p = self.panel;
+        let ring = if ctx.unicode() { "○" } else { "o" };
+        let style = ctx.theme.style("marker").add_modifier(Modifier::BOLD);
+        for m in &p.marks {
+            let (x, y) = (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale));
+            // Over the curves, never over the legend's text.
+            if let Some(cell) = plot.cell_at(area, ctx.unicode(), x, y)
+                && buf[cell]
+                    .symbol()
+                    .chars()
+                    .all(|c| c == ' ' || ('\u{2800}'..='\u{28ff}').contains(&c))
+            {
+                buf[cell].set_symbol(ring).set_style(style);
+            }
+        }
+    }
+}
+
+/// Draws `panels` over `area`: all of them by [`layout`] when they fit, else
+/// [`grid`] from chart page `page`.
+pub fn panels(panels: &[&Panel], area: Rect, buf: &mut Buffer, ctx: &Look, page: usize) {
+    if panels.is_empty() {
+        return;
+    }
+    let cells: Vec<(usize, Rect)> = match layout(area, panels.len()) {
+        Some(rects) => rects.into_iter().enumerate().collect(),
+        None => grid(area, panels.len(), page),
+    };
+    for (i, rect) in cells {
+        Plotted::new(panels[i]).render(rect, buf, ctx);
     }
 }
 

@@ -1,0 +1,135 @@
+//! The chart description every output draws: panels with their axes (linear or log, bounds in
+//! data coordinates), curves (label, parameters, stroke, points in data coordinates), marked
+//! points and the current point. It holds no colours, glyphs or cells: [`text`] draws it into
+//! a ratatui buffer (the dashboard, `hcs figure`, `hcs snapshot`), and the exported data
+//! (`hcs export`, `s`) are these values as computed.
+//!
+//! - [`text`]: the text renderer (log axes as whole decades, legend, strokes, marker);
+//! - [`grid`]: how several charts share an area;
+//! - [`ascii`]: the 7-bit transliteration of a drawn buffer.
+
+pub mod ascii;
+pub mod grid;
+pub mod text;
+
+pub use text::{decade_bounds, nice_ceil, nice_step};
+
+use serde::{Serialize, Serializer};
+
+/// How an axis maps values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scale {
+    /// Decades equally spaced; bounds are whole decades.
+    Log,
+    Linear,
+}
+
+/// How a curve is stroked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    Solid,
+    /// Dashes (asymptotes).
+    Dashed,
+    /// Dots (comparison lines, crossovers).
+    Dotted,
+    /// A dash and one dot (the paper's Fig. 12, "–·–").
+    DashDot,
+    /// A dash and two dots (the paper's Fig. 12, "–··–").
+    DashDotDot,
+}
+
+/// One chart of a figure.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Panel {
+    pub title: String,
+    pub x: AxisSpec,
+    pub y: AxisSpec,
+    pub curves: Vec<Curve>,
+    /// Points marked with circles (the paper's marks).
+    pub marks: Vec<Mark>,
+    /// The point at the current parameters (the dashboard's scenes only).
+    pub now: Option<Mark>,
+}
+
+/// An axis: label, scale and bounds in data coordinates (whole decades on a log axis).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AxisSpec {
+    pub label: String,
+    #[serde(serialize_with = "scale_name")]
+    pub scale: Scale,
+    pub bounds: [f64; 2],
+}
+
+/// A curve: label, the parameters it was computed at, stroke and points.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    pub label: String,
+    #[serde(serialize_with = "param_map")]
+    pub params: Vec<(String, f64)>,
+    #[serde(serialize_with = "stroke_name")]
+    pub stroke: Stroke,
+    /// (x, y) in data coordinates; JSON null for a non-finite coordinate.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// A marked point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mark {
+    pub label: String,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// A value as the exported data write it: shortest round-trip decimal, `inf`/`-inf` for the
+/// infinities (JSON has none) and the empty string for NaN. The one convention of the program.
+pub fn number(x: f64) -> String {
+    if x.is_nan() {
+        String::new()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf".into() } else { "-inf".into() }
+    } else {
+        format!("{x:?}")
+    }
+}
+
+/// The name of a stroke in the exported data.
+pub fn stroke_label(s: Stroke) -> &'static str {
+    match s {
+        Stroke::Solid => "solid",
+        Stroke::Dashed => "dashed",
+        Stroke::Dotted => "dotted",
+        Stroke::DashDot => "dash-dot",
+        Stroke::DashDotDot => "dash-dot-dot",
+    }
+}
+
+/// The name of a scale in the exported data.
+pub fn scale_label(s: Scale) -> &'static str {
+    match s {
+        Scale::Log => "log",
+        Scale::Linear => "linear",
+    }
+}
+
+fn stroke_name<S: Serializer>(s: &Stroke, ser: S) -> Result<S::Ok, S::Error> {
+    ser.serialize_str(stroke_label(*s))
+}
+
+fn scale_name<S: Serializer>(s: &Scale, ser: S) -> Result<S::Ok, S::Error> {
+    ser.serialize_str(scale_label(*s))
+}
+
+/// Parameters as a JSON object; ±∞ (Fig. 12's δ = −∞) as the strings "inf" and "-inf", since
+/// JSON has no infinities.
+fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut m = ser.serialize_map(Some(params.len()))?;
+    for (k, v) in params {
+        if v.is_finite() {
+            m.serialize_entry(k, v)?;
+        } else {
+            m.serialize_entry(k, &number(*v))?;
+        }
+    }
+    m.end()
+}
