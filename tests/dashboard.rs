@@ -544,9 +544,9 @@ fn sampled_curves_are_within_half_a_dot_of_the_exact_ones() {
             let p = Point::at(xi, h);
             let d = hcs::dashboard::render::msd::compute(&p);
             for w in d.msd.windows(2) {
-                let s_mid = 10f64.powf(0.5 * (w[0].0 + w[1].0));
+                let s_mid = (w[0][0] * w[1][0]).sqrt();
                 let exact = hcs_model::diffusion::msd(p.omega, s_mid).log10();
-                worst = worst.max((0.5 * (w[0].1 + w[1].1) - exact).abs());
+                worst = worst.max((0.5 * (w[0][1].log10() + w[1][1].log10()) - exact).abs());
             }
         }
     }
@@ -593,17 +593,16 @@ fn the_decay_has_no_noise_floor() {
     ] {
         let p = Point::at(xi, h);
         let d = decay::compute(&p, phi0);
-        assert_eq!(d.y[1] - d.y[0], 20.0);
-        let last = d.decay.last().unwrap();
+        assert_eq!(d.y[1].log10() - d.y[0].log10(), 20.0);
+        let last = d.decay.last().unwrap()[1].log10();
         assert!(
-            last.1.is_finite() && last.1 < d.y[0] + 1.5,
-            "{xi} {h}: ends at {}",
-            last.1
+            last.is_finite() && last < d.y[0].log10() + 1.5,
+            "{xi} {h}: ends at {last}"
         );
         let want = -2.0 / (p.st.tau() * std::f64::consts::LN_10);
         let n = d.decay.len();
         let (a, b) = (d.decay[n - 21], d.decay[n - 1]);
-        let slope = (b.1 - a.1) / (b.0 - a.0);
+        let slope = (b[1].log10() - a[1].log10()) / (b[0] - a[0]);
         assert!(
             (slope / want - 1.0).abs() < 1e-3,
             "{xi} {h}: slope {slope} vs {want}"

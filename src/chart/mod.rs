@@ -17,10 +17,11 @@ pub use text::{decade_bounds, nice_ceil, nice_step};
 use serde::{Serialize, Serializer};
 
 /// How an axis maps values.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Scale {
     /// Decades equally spaced; bounds are whole decades.
     Log,
+    #[default]
     Linear,
 }
 
@@ -38,10 +39,28 @@ pub enum Stroke {
     DashDotDot,
 }
 
-/// One chart of a figure.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// What a curve is to its chart, for a renderer to choose its ink: `Auto` takes the next of the
+/// renderer's inks in order; the others are the chart's main quantity, a second quantity, a
+/// reference line (an asymptote, a comparison) and a highlighted guide (a crossover).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Role {
+    #[default]
+    Auto,
+    Main,
+    Second,
+    Reference,
+    Highlight,
+}
+
+/// One chart: its title, axes, curves, marked points, the current point, and what is shown
+/// instead of what cannot be plotted. Labels are written in Unicode with the paper's symbols; a
+/// renderer transliterates them where it must.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct Panel {
     pub title: String,
+    /// The title used where `title` does not fit (`None`: `title`).
+    #[serde(skip)]
+    pub short_title: Option<String>,
     pub x: AxisSpec,
     pub y: AxisSpec,
     pub curves: Vec<Curve>,
@@ -49,10 +68,14 @@ pub struct Panel {
     pub marks: Vec<Mark>,
     /// The point at the current parameters (the dashboard's scenes only).
     pub now: Option<Mark>,
+    /// Shown at the foot of the plot: why the current point is off the axes, or nothing to
+    /// plot.
+    #[serde(skip)]
+    pub note: Option<String>,
 }
 
 /// An axis: label, scale and bounds in data coordinates (whole decades on a log axis).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct AxisSpec {
     pub label: String,
     #[serde(serialize_with = "scale_name")]
@@ -70,6 +93,8 @@ pub struct Curve {
     pub stroke: Stroke,
     /// (x, y) in data coordinates; JSON null for a non-finite coordinate.
     pub points: Vec<[f64; 2]>,
+    #[serde(skip)]
+    pub role: Role,
 }
 
 /// A marked point.
@@ -78,6 +103,19 @@ pub struct Mark {
     pub label: String,
     pub x: f64,
     pub y: f64,
+}
+
+/// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off): the bounds of a
+/// log axis.
+pub fn decade(e: i32) -> f64 {
+    format!("1e{e}").parse().unwrap_or_else(|_| 10f64.powi(e))
+}
+
+/// Whole-decade bounds, as data, covering the positive values of `values` (at most
+/// `max_decades` decades counted down from the top; see [`decade_bounds`]).
+pub fn log_bounds_of(values: impl Iterator<Item = f64>, max_decades: f64) -> [f64; 2] {
+    let logs = values.filter(|v| *v > 0.0).map(f64::log10);
+    decade_bounds(logs, max_decades).map(|e| decade(e as i32))
 }
 
 /// A value as the exported data write it: shortest round-trip decimal, `inf`/`-inf` for the

@@ -20,7 +20,7 @@ impl Look<'_> {
 }
 
 use super::grid::{grid, layout};
-use super::{AxisSpec, Panel, Scale, Stroke};
+use super::{AxisSpec, Panel, Role, Scale, Stroke};
 use crate::term::MarkerKind;
 use crate::theme::Theme;
 use ratatui::buffer::Buffer;
@@ -551,13 +551,14 @@ impl Plot<'_> {
 /// Theme colours given to a panel's curves in order (cycled).
 const PALETTE: [&str; 6] = ["curve", "curve2", "marker", "title", "focus", "lock"];
 
-/// `s` for the screen: as is in Unicode, else in 7-bit words (ξ* → xi*, η̄ → eta_bar, …).
+/// `s` for the screen: as is in Unicode, else in 7-bit words (ξ* → xi*, η̄ → eta_bar, ΔΦ → dPhi,
+/// ω → w, …).
 pub fn label(s: &str, unicode: bool) -> String {
     if unicode {
         return s.to_string();
     }
     let mut out = String::with_capacity(s.len());
-    for c in s.replace("η̄", "eta_bar").chars() {
+    for c in s.replace("η̄", "eta_bar").replace("ΔΦ", "dPhi").chars() {
         let sub = match c {
             'ξ' => "xi",
             'φ' => "phi",
@@ -580,6 +581,7 @@ pub fn label(s: &str, unicode: bool) -> String {
             '⁰' => "0",
             '⁴' => "4",
             'ψ' => "psi",
+            'ω' => "w",
             '×' => "x",
             '∞' => "inf",
             '½' => "1/2",
@@ -664,12 +666,21 @@ impl<'p> Plotted<'p> {
                 name: label(&c.label, u),
                 points: pts,
                 stroke: c.stroke,
-                color: ctx.theme.color(PALETTE[i % PALETTE.len()]),
+                color: ctx.theme.color(match c.role {
+                    Role::Auto => PALETTE[i % PALETTE.len()],
+                    Role::Main => "curve",
+                    Role::Second => "curve2",
+                    Role::Reference => "asymptote",
+                    Role::Highlight => "marker",
+                }),
             })
             .collect();
         let title = label(&p.title, u);
         Plot {
-            short_title: title.clone(),
+            short_title: p
+                .short_title
+                .as_ref()
+                .map_or_else(|| title.clone(), |t| label(t, u)),
             title,
             x: axis(&p.x),
             y: axis(&p.y),
@@ -678,7 +689,7 @@ impl<'p> Plotted<'p> {
                 .now
                 .as_ref()
                 .map(|m| (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale))),
-            note: None,
+            note: p.note.as_ref().map(|n| label(n, u)),
         }
     }
 

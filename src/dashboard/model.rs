@@ -119,6 +119,8 @@ impl Shared {
 
 /// log10 of the h range of the h-sweeps: 10⁻⁸ … 1 (the top sample is h = 0.99 < 1).
 pub const SWEEP_DECADES: (f64, f64) = (-8.0, 0.0);
+/// The h axis of the h-sweeps' charts, as data: 10⁻⁸ … 1.
+pub const SWEEP_BOUNDS: [f64; 2] = [1e-8, 1.0];
 /// Samples per decade of the h-sweeps: 40 in h up to h = 1/2, then 40 per decade of 1 − h down
 /// to 1 − h = 0.01, where φ_s ∝ (1−h)⁻² steepens without bound on a log-h axis. The
 /// piecewise-linear curves between samples are then within 0.005 decade of the exact ones

@@ -2,59 +2,13 @@
 //! [`crate::chart::text`], and its caption.
 
 use super::{Figure, Panel};
-use crate::chart::Scale;
 use crate::chart::ascii;
-use crate::chart::text::{Axis, Look, Plot, label, panels};
+use crate::chart::text::{Look, label, panels};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
 use ratatui::text::Line;
 use ratatui::widgets::{Paragraph, Widget, Wrap};
-
-/// A value back from the plotted coordinate of `scale`.
-fn data_value(v: f64, scale: Scale) -> f64 {
-    match scale {
-        Scale::Linear => v,
-        Scale::Log => 10f64.powf(v),
-    }
-}
-
-/// The data of a chart drawn by the dashboard (the explorer's), back in data coordinates: the
-/// inverse of [`crate::chart::text::Plotted::plot`]. The curves carry no parameters of their own (they are the
-/// scene's).
-pub fn panel_of(plot: &Plot) -> Panel {
-    let axis = |a: &Axis| super::AxisSpec {
-        label: a.title.clone(),
-        scale: a.scale,
-        bounds: a.bounds.map(|v| data_value(v, a.scale)),
-    };
-    let (sx, sy) = (plot.x.scale, plot.y.scale);
-    Panel {
-        title: plot.title.clone(),
-        x: axis(&plot.x),
-        y: axis(&plot.y),
-        curves: plot
-            .series
-            .iter()
-            .map(|s| super::Curve {
-                label: s.name.clone(),
-                params: Vec::new(),
-                stroke: s.stroke,
-                points: s
-                    .points
-                    .iter()
-                    .map(|p| [data_value(p.0, sx), data_value(p.1, sy)])
-                    .collect(),
-            })
-            .collect(),
-        marks: Vec::new(),
-        now: plot.marker.map(|(x, y)| super::Mark {
-            label: "now".into(),
-            x: data_value(x, sx),
-            y: data_value(y, sy),
-        }),
-    }
-}
 
 /// Rows of the caption under a figure drawn by [`figure`].
 const CAPTION_ROWS: u16 = 3;

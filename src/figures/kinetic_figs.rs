@@ -29,6 +29,8 @@ pub const DELTAS: [(f64, Stroke); 5] = [
 fn panel(title: &str, x: super::AxisSpec, y_label: &str, curves: Vec<Curve>) -> Panel {
     let y = linear(y_label, nice_bounds(&curves));
     Panel {
+        short_title: None,
+        note: None,
         title: title.into(),
         x,
         y,

@@ -62,6 +62,8 @@ fn h_axis() -> AxisSpec {
 
 fn panel(title: &str, x: AxisSpec, y: AxisSpec, curves: Vec<Curve>) -> Panel {
     Panel {
+        short_title: None,
+        note: None,
         title: title.into(),
         x,
         y,

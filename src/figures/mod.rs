@@ -21,7 +21,9 @@ pub mod maxent_figs;
 pub mod table;
 pub mod texts;
 
-pub use crate::chart::{AxisSpec, Curve, Mark, Panel, Scale, Stroke, scale_label, stroke_label};
+pub use crate::chart::{
+    AxisSpec, Curve, Mark, Panel, Scale, Stroke, decade, scale_label, stroke_label,
+};
 use serde::Serialize;
 
 /// The number of figures in the paper.
@@ -139,11 +141,6 @@ pub fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off).
-pub fn decade(e: i32) -> f64 {
-    format!("1e{e}").parse().unwrap_or_else(|_| 10f64.powi(e))
-}
-
 /// A curve of `f` over the samples `xs`. A value that is not finite (ξ0* = −∞ at φ = 0, the
 /// Dirac mass of P*_s at δ = +∞) is stored as NaN: a break in the curve, `null` in JSON.
 pub fn curve(
@@ -154,6 +151,7 @@ pub fn curve(
     f: impl Fn(f64) -> f64,
 ) -> Curve {
     Curve {
+        role: crate::chart::Role::Auto,
         label: label.into(),
         params: params.iter().map(|(k, v)| ((*k).to_string(), *v)).collect(),
         stroke,

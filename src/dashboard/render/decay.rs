@@ -5,10 +5,10 @@
 //! ΔΦ(0): s_max = 20 ln 10 · τ*/2 rounded up (10³ at the critical point h = 0, ξ* = 1, where
 //! τ* = ∞ and the decay is a power law).
 
-use super::{Ctx, num};
-use crate::chart::text::{Axis, Plot, Series};
-use crate::chart::{Scale, Stroke, nice_ceil};
+use super::{Ctx, glyphs, num};
+use crate::chart::{AxisSpec, Curve, Mark, Panel, Role, Scale, Stroke, decade, nice_ceil};
 use crate::dashboard::model::{Deps, Point};
+use crate::term::MarkerKind;
 use hcs_model::relaxation;
 
 /// The decay depends on all three knobs.
@@ -19,17 +19,17 @@ pub const DEPS: Deps = Deps {
 };
 
 /// Decades of ΔΦ the y axis shows below its top.
-const DECADES: f64 = 20.0;
+const DECADES: i32 = 20;
 /// Samples of s.
 const SAMPLES: usize = 241;
 
-/// The curves in plotted coordinates (s, log10 ΔΦ).
+/// The curves as computed, (s, ΔΦ), with the axes' bounds (data).
 #[derive(Debug, Clone, Default)]
 pub struct Data {
-    pub decay: Vec<(f64, f64)>,
-    pub linear: Vec<(f64, f64)>,
+    pub decay: Vec<[f64; 2]>,
+    pub linear: Vec<[f64; 2]>,
     /// The marker: the start (0, ΔΦ(0)).
-    pub start: Option<(f64, f64)>,
+    pub start: Option<[f64; 2]>,
     pub x: [f64; 2],
     pub y: [f64; 2],
 }
@@ -38,7 +38,7 @@ pub struct Data {
 /// up to a nice number; 10³ when τ* is infinite (the critical point).
 fn s_max(tau: f64) -> f64 {
     let target = if tau.is_finite() {
-        (DECADES * std::f64::consts::LN_10 * tau / 2.0).clamp(1e-3, 1e8)
+        (f64::from(DECADES) * std::f64::consts::LN_10 * tau / 2.0).clamp(1e-3, 1e8)
     } else {
         1e3
     };
@@ -55,26 +55,24 @@ pub fn compute(p: &Point, phi0: f64) -> Data {
     let dphi = relaxation::trajectory(&p.st, phi0, &s)
         .into_iter()
         .map(|q| q.delta_free_energy);
-    let log = |v: f64| if v > 0.0 { v.log10() } else { f64::NAN };
-    let decay: Vec<(f64, f64)> = s.iter().zip(dphi).map(|(&s, d)| (s, log(d))).collect();
-    let top = decay.first().map_or(0.0, |d| d.1);
-    let y = if top.is_finite() {
-        let t = (top - 1e-9).ceil();
-        [t - DECADES, t]
-    } else {
-        [-DECADES, 0.0]
+    let decay: Vec<[f64; 2]> = s.iter().zip(dphi).map(|(&s, d)| [s, d]).collect();
+    let start = decay.first().map(|d| d[1]).filter(|&d| d > 0.0);
+    let top = match start {
+        Some(d) => (d.log10() - 1e-9).ceil() as i32,
+        None => 0,
     };
+    let y = [decade(top - DECADES), decade(top)];
     // The linear relaxation from the same start: ΔΦ(0) e^{−2s/τ*}; late in the decay the two
     // are parallel, the offset is what the nonlinear early stage did.
-    let linear = match decay.first() {
-        Some(&(_, l0)) if l0.is_finite() && tau.is_finite() => {
-            let slope = -2.0 / tau / std::f64::consts::LN_10;
-            s.iter().map(|&s| (s, l0 + slope * s)).collect()
-        }
+    let linear = match start {
+        Some(d0) if tau.is_finite() => s
+            .iter()
+            .map(|&s| [s, d0 * (-2.0 * s / tau).exp()])
+            .collect(),
         _ => Vec::new(),
     };
     Data {
-        start: top.is_finite().then_some((0.0, top)),
+        start: start.map(|d| [0.0, d]),
         decay,
         linear,
         x,
@@ -83,42 +81,50 @@ pub fn compute(p: &Point, phi0: f64) -> Data {
 }
 
 /// The chart for the current state.
-pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
-    let g = &ctx.glyphs;
-    let th = ctx.theme;
-    let mut series = vec![Series {
-        name: format!("{}(s) (2.24b)", g.dphi),
-        points: &d.decay,
+pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
+    let g = glyphs(MarkerKind::Braille);
+    let k = ctx.knobs;
+    let params = vec![
+        ("xi".to_string(), k.xi),
+        ("h".to_string(), k.h),
+        ("phi0".to_string(), k.phi0),
+    ];
+    let mut curves = vec![Curve {
+        label: format!("{}(s) (2.24b)", g.dphi),
+        params: params.clone(),
         stroke: Stroke::Solid,
-        color: th.color("curve"),
+        points: d.decay.clone(),
+        role: Role::Main,
     }];
     if !d.linear.is_empty() {
-        series.push(Series {
-            name: format!("e^(-2s/{})", g.tau),
-            points: &d.linear,
+        curves.push(Curve {
+            label: format!("e^(-2s/{})", g.tau),
+            params,
             stroke: Stroke::Dotted,
-            color: th.color("asymptote"),
+            points: d.linear.clone(),
+            role: Role::Reference,
         });
     }
-    Plot {
-        title: format!(
-            "Free-energy decay from {} = {}",
-            g.phi0,
-            num(ctx.knobs.phi0, g)
-        ),
-        short_title: format!("{}(s)", g.dphi),
-        x: Axis {
-            title: "s".into(),
-            bounds: d.x,
+    Panel {
+        title: format!("Free-energy decay from {} = {}", g.phi0, num(k.phi0, &g)),
+        short_title: Some(format!("{}(s)", g.dphi)),
+        x: AxisSpec {
+            label: "s".into(),
             scale: Scale::Linear,
+            bounds: d.x,
         },
-        y: Axis {
-            title: g.dphi.into(),
-            bounds: d.y,
+        y: AxisSpec {
+            label: g.dphi.into(),
             scale: Scale::Log,
+            bounds: d.y,
         },
-        series,
-        marker: d.start,
+        curves,
+        marks: Vec::new(),
+        now: d.start.map(|[x, y]| Mark {
+            label: "now".into(),
+            x,
+            y,
+        }),
         note: d
             .start
             .is_none()

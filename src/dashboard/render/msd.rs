@@ -2,14 +2,13 @@
 //! log–log, with the ballistic s² and diffusive 6D*s asymptotes (4.12) dashed and the
 //! crossover s = 1/ω_D dotted. The s range is six decades centred on the crossover.
 //!
-//! The curves are computed in log10 through the scaling of (4.11), MSD(ω_D, s) =
-//! MSD(1, ω_D s)/ω_D² and 6D*s = 2s/ω_D, so that they stay finite where MSD itself exceeds the
-//! largest double (s ~ 1/ω_D ~ 1/h ≥ 10¹⁵⁴ at h ≲ 10⁻¹⁵⁴).
+//! The curves are the model's values; where MSD exceeds the largest double (s ~ 1/ω_D ~ 1/h
+//! ≥ 10¹⁵⁴ at h ≲ 10⁻¹⁵⁴) a point is a break, and a chart with no finite point says so.
 
-use super::Ctx;
-use crate::chart::text::{Axis, Plot, Series};
-use crate::chart::{Scale, Stroke, decade_bounds};
+use super::{Ctx, glyphs};
+use crate::chart::{AxisSpec, Curve, Mark, Panel, Role, Scale, Stroke, decade, log_bounds_of};
 use crate::dashboard::model::{Deps, Point};
+use crate::term::MarkerKind;
 use hcs_model::diffusion;
 
 /// ω_D and D* depend on ξ* and h.
@@ -22,16 +21,16 @@ pub const DEPS: Deps = Deps {
 /// Samples per decade of s.
 const PER_DECADE: usize = 40;
 
-/// The curves in plotted coordinates (log10 s, log10 ·).
+/// The curves as computed, (s, ·), with the axes' whole-decade bounds (data).
 #[derive(Debug, Clone, Default)]
 pub struct Data {
-    pub msd: Vec<(f64, f64)>,
-    pub ballistic: Vec<(f64, f64)>,
-    pub diffusive: Vec<(f64, f64)>,
+    pub msd: Vec<[f64; 2]>,
+    pub ballistic: Vec<[f64; 2]>,
+    pub diffusive: Vec<[f64; 2]>,
     /// The crossover s = 1/ω_D as a vertical segment (empty when ω_D = 0).
-    pub crossover: Vec<(f64, f64)>,
+    pub crossover: Vec<[f64; 2]>,
     /// The marker: MSD at the crossover s = 1/ω_D.
-    pub crossover_point: Option<(f64, f64)>,
+    pub crossover_point: Option<[f64; 2]>,
     pub x: [f64; 2],
     pub y: [f64; 2],
 }
@@ -41,35 +40,36 @@ pub fn compute(p: &Point) -> Data {
     let omega = p.omega;
     // Centre on the crossover when there is one; ballistic motion (ω_D = 0) shows s ∈ [1e-2, 1e4].
     let centre = if omega > 0.0 {
-        (1.0 / omega).log10().round()
+        (1.0 / omega).log10().round() as i32
     } else {
-        1.0
+        1
     };
-    let x = [centre - 3.0, centre + 3.0];
+    let x = [decade(centre - 3), decade(centre + 3)];
     let n = 6 * PER_DECADE + 1;
-    let logs: Vec<f64> = (0..n)
-        .map(|i| x[0] + 6.0 * i as f64 / (n - 1) as f64)
+    let s: Vec<f64> = (0..n)
+        .map(|i| {
+            let l = f64::from(centre - 3) + 6.0 * i as f64 / (n - 1) as f64;
+            if l.fract() == 0.0 {
+                decade(l as i32)
+            } else {
+                10f64.powf(l)
+            }
+        })
         .collect();
-    let msd: Vec<(f64, f64)> = logs.iter().map(|&l| (l, log_msd(omega, l))).collect();
-    let ballistic = logs.iter().map(|&l| (l, 2.0 * l)).collect();
+    let finite = |v: f64| if v.is_finite() { v } else { f64::NAN };
+    let msd: Vec<[f64; 2]> = s.iter().map(|&s| [s, finite(msd_at(omega, s))]).collect();
+    let ballistic = s.iter().map(|&s| [s, finite(s * s)]).collect();
     let diffusive = match p.diffusion {
-        Some(_) => logs
-            .iter()
-            .map(|&l| (l, 2f64.log10() - omega.log10() + l))
-            .collect(),
+        Some(d) => s.iter().map(|&s| [s, finite(6.0 * d * s)]).collect(),
         None => Vec::new(),
     };
-    let y = decade_bounds(msd.iter().map(|p| p.1), 14.0);
+    let y = log_bounds_of(msd.iter().map(|p| p[1]).filter(|v| v.is_finite()), 14.0);
     let crossover = if omega > 0.0 {
-        let c = (1.0 / omega).log10();
-        vec![(c, y[0]), (c, y[1])]
+        vec![[1.0 / omega, y[0]], [1.0 / omega, y[1]]]
     } else {
         Vec::new()
     };
-    let crossover_point = (omega > 0.0).then(|| {
-        let c = -omega.log10();
-        (c, log_msd(omega, c))
-    });
+    let crossover_point = (omega > 0.0).then(|| [1.0 / omega, finite(msd_at(omega, 1.0 / omega))]);
     Data {
         crossover_point,
         msd,
@@ -81,72 +81,86 @@ pub fn compute(p: &Point) -> Data {
     }
 }
 
-/// log10 MSD(s) at log10 s = `l`: log10 MSD(1, ω_D s) − 2 log10 ω_D (module docs), s² at
-/// ω_D = 0.
-fn log_msd(omega: f64, l: f64) -> f64 {
+/// MSD(s) (4.11); s² at ω_D = 0.
+fn msd_at(omega: f64, s: f64) -> f64 {
     if omega > 0.0 {
-        diffusion::msd(1.0, omega * 10f64.powf(l)).log10() - 2.0 * omega.log10()
+        diffusion::msd(omega, s)
     } else {
-        2.0 * l
+        s * s
     }
 }
 
 /// The chart for the current state.
-pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
-    let g = &ctx.glyphs;
-    let th = ctx.theme;
-    let mut series = vec![
-        Series {
-            name: "MSD (4.11)".into(),
-            points: &d.msd,
-            stroke: Stroke::Solid,
-            color: th.color("curve"),
-        },
-        Series {
-            name: if ctx.unicode() {
-                "s² ballistic"
-            } else {
-                "s^2 ballistic"
-            }
-            .into(),
-            points: &d.ballistic,
-            stroke: Stroke::Dashed,
-            color: th.color("asymptote"),
-        },
+pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
+    let g = glyphs(MarkerKind::Braille);
+    let params = vec![
+        ("xi".to_string(), ctx.knobs.xi),
+        ("h".to_string(), ctx.knobs.h),
+    ];
+    let curve = |label: String, stroke, points: &Vec<[f64; 2]>, role| Curve {
+        label,
+        params: params.clone(),
+        stroke,
+        points: points.clone(),
+        role,
+    };
+    let mut curves = vec![
+        curve("MSD (4.11)".into(), Stroke::Solid, &d.msd, Role::Main),
+        curve(
+            "s² ballistic".into(),
+            Stroke::Dashed,
+            &d.ballistic,
+            Role::Reference,
+        ),
     ];
     if !d.diffusive.is_empty() {
-        series.push(Series {
-            name: "6D*s diffusive".into(),
-            points: &d.diffusive,
-            stroke: Stroke::Dashed,
-            color: th.color("curve2"),
-        });
+        curves.push(curve(
+            "6D*s diffusive".into(),
+            Stroke::Dashed,
+            &d.diffusive,
+            Role::Second,
+        ));
     }
     if !d.crossover.is_empty() {
-        series.push(Series {
-            name: format!("s = 1/{}", g.omega),
-            points: &d.crossover,
-            stroke: Stroke::Dotted,
-            color: th.color("marker"),
-        });
+        curves.push(curve(
+            format!("s = 1/{}", g.omega),
+            Stroke::Dotted,
+            &d.crossover,
+            Role::Highlight,
+        ));
     }
     let p = ctx.now;
-    Plot {
+    let overflow = d.msd.iter().all(|p| !p[1].is_finite());
+    Panel {
         title: "Mean square displacement MSD(s)".into(),
-        short_title: "MSD(s)".into(),
-        x: Axis {
-            title: "s".into(),
+        short_title: Some("MSD(s)".into()),
+        x: AxisSpec {
+            label: "s".into(),
+            scale: Scale::Log,
             bounds: d.x,
-            scale: Scale::Log,
         },
-        y: Axis {
-            title: "MSD".into(),
+        y: AxisSpec {
+            label: "MSD".into(),
+            scale: Scale::Log,
             bounds: d.y,
-            scale: Scale::Log,
         },
-        series,
-        marker: d.crossover_point,
-        note: (p.omega == 0.0).then(|| format!("{} = 0: ballistic, D* = {}", g.omega, g.infinity)),
+        curves,
+        marks: Vec::new(),
+        now: d
+            .crossover_point
+            .filter(|p| p[1].is_finite())
+            .map(|[x, y]| Mark {
+                label: "now".into(),
+                x,
+                y,
+            }),
+        note: if p.omega == 0.0 {
+            Some(format!("{} = 0: ballistic, D* = {}", g.omega, g.infinity))
+        } else if overflow {
+            Some("MSD beyond the largest double".into())
+        } else {
+            None
+        },
     }
 }
 
@@ -154,25 +168,17 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
 mod tests {
     use super::*;
 
-    /// The scaled form is log10 of (4.11) where MSD is finite (to a few ulp of its logarithm),
-    /// and stays finite where MSD exceeds the largest double (h = 10⁻³⁰⁰: s ~ 10³⁰⁰).
+    /// The curves are (4.11) itself, and at the smallest h, where MSD exceeds the largest
+    /// double over the whole s range (h = 10⁻³⁰⁰: s ~ 10³⁰⁰), the axes stay finite and the
+    /// chart says why it is empty.
     #[test]
-    fn curves_are_finite_at_the_smallest_h() {
+    fn curves_are_the_model_and_overflow_is_said() {
         let p = Point::at(1.5, 0.01);
-        for (l, y) in compute(&p).msd {
-            let want = diffusion::msd(p.omega, 10f64.powf(l)).log10();
-            assert!(
-                (y - want).abs() <= 1e-13 * want.abs().max(1.0),
-                "{l}: {y} vs {want}"
-            );
+        for [s, y] in compute(&p).msd {
+            assert_eq!(y.to_bits(), diffusion::msd(p.omega, s).to_bits());
         }
         let d = compute(&Point::at(1.5, 1e-300));
-        let all = d.msd.iter().chain(&d.diffusive).chain(&d.ballistic);
-        assert!(all.clone().all(|&(x, y)| x.is_finite() && y.is_finite()));
-        assert!(d.y.iter().all(|y| y.is_finite()));
-        assert!(
-            d.crossover_point
-                .is_some_and(|(x, y)| x > 299.0 && y > 590.0)
-        );
+        assert!(d.x.iter().chain(&d.y).all(|v| v.is_finite()));
+        assert!(d.msd.iter().all(|p| p[0].is_finite() && p[1].is_nan()));
     }
 }

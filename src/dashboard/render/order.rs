@@ -3,10 +3,10 @@
 //! (2h)^½ at ξ* = 1, ordered ξ*²−1+2ξ*⁴h/(ξ*²−1) for ξ* > 1; and, off ξ* = 1 but near it, the
 //! critical domain's ξ*−1 + ((ξ*−1)² + 2h)^½ (2.9b). The marker is the current (h, φ_s).
 
-use super::{Ctx, num};
-use crate::chart::text::{Axis, Plot, Series};
-use crate::chart::{Scale, Stroke, decade_bounds};
-use crate::dashboard::model::{Deps, SWEEP_DECADES};
+use super::{Ctx, glyphs, num};
+use crate::chart::{AxisSpec, Curve, Mark, Panel, Role, Scale, Stroke, log_bounds_of};
+use crate::dashboard::model::{Deps, SWEEP_BOUNDS};
+use crate::term::MarkerKind;
 use hcs_model::maxent::{CRITICAL_DOMAIN_H_MAX, Phase, Stationary, asymptotes, in_critical_domain};
 
 /// The curve depends on ξ* alone (the marker is read from the shared point).
@@ -16,24 +16,24 @@ pub const DEPS: Deps = Deps {
     phi0: false,
 };
 
-/// log10(1/2): the largest h whose φ_s sets the y bounds.
-const HALF_LOG10: f64 = -std::f64::consts::LOG10_2;
+/// The largest h whose φ_s sets the y bounds.
+const HALF: f64 = 0.5;
 
-/// The curves in plotted coordinates (log10 h, log10 φ).
+/// The curves as the model computes them: (h, φ_s) and the asymptotes, with the y bounds.
 #[derive(Debug, Clone, Default)]
 pub struct Data {
-    pub phi: Vec<(f64, f64)>,
+    pub phi: Vec<[f64; 2]>,
     /// (name, curve) for the asymptotes that hold at this ξ*.
-    pub asymptotes: Vec<(&'static str, Vec<(f64, f64)>)>,
+    pub asymptotes: Vec<(&'static str, Vec<[f64; 2]>)>,
+    /// Whole-decade y bounds (data).
     pub y: [f64; 2],
 }
 
 /// Computes the curves from the shared h-sweep at ξ* = `xi`.
 pub fn compute(xi: f64, sweep: &[Stationary]) -> Data {
-    let log = |h: f64, v: f64| (h.log10(), if v > 0.0 { v.log10() } else { f64::NAN });
-    let phi: Vec<(f64, f64)> = sweep.iter().map(|s| log(s.h, s.phi)).collect();
-    let mut asy: Vec<(&'static str, Vec<(f64, f64)>)> = Vec::new();
-    let curve = |f: &dyn Fn(f64) -> f64| sweep.iter().map(|s| log(s.h, f(s.h))).collect();
+    let phi: Vec<[f64; 2]> = sweep.iter().map(|s| [s.h, s.phi]).collect();
+    let mut asy: Vec<(&'static str, Vec<[f64; 2]>)> = Vec::new();
+    let curve = |f: &dyn Fn(f64) -> f64| sweep.iter().map(|s| [s.h, f(s.h)]).collect();
     match Phase::of(xi) {
         Phase::Normal => asy.push(("normal (2.9)", curve(&|h| asymptotes::normal(xi, h)))),
         Phase::Critical => asy.push(("critical (2.9)", curve(&|h| asymptotes::critical(h)))),
@@ -49,7 +49,7 @@ pub fn compute(xi: f64, sweep: &[Stationary]) -> Data {
     }
     // φ_s diverges as h → 1; bound the axis by h ≤ 1/2 so that the small-h behaviour the chart
     // is about keeps its room (the marker widens the bounds when it lies above).
-    let y = decade_bounds(phi.iter().filter(|p| p.0 <= HALF_LOG10).map(|p| p.1), 12.0);
+    let y = log_bounds_of(phi.iter().filter(|p| p[0] <= HALF).map(|p| p[1]), 12.0);
     Data {
         phi,
         asymptotes: asy,
@@ -58,59 +58,65 @@ pub fn compute(xi: f64, sweep: &[Stationary]) -> Data {
 }
 
 /// The chart for the current state.
-pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
-    let g = &ctx.glyphs;
-    let th = ctx.theme;
-    let mut series = vec![Series {
-        name: g.phi_s.to_string(),
-        points: &d.phi,
+pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
+    let g = glyphs(MarkerKind::Braille);
+    let xi = ctx.knobs.xi;
+    let params = vec![("xi".to_string(), xi)];
+    let mut curves = vec![Curve {
+        label: g.phi_s.to_string(),
+        params: params.clone(),
         stroke: Stroke::Solid,
-        color: th.color("curve"),
+        points: d.phi.clone(),
+        role: Role::Main,
     }];
     for (name, pts) in &d.asymptotes {
-        series.push(Series {
-            name: (*name).to_string(),
-            points: pts,
+        curves.push(Curve {
+            label: (*name).to_string(),
+            params: params.clone(),
             stroke: Stroke::Dashed,
-            color: th.color("asymptote"),
+            points: pts.clone(),
+            role: Role::Reference,
         });
     }
     let st = &ctx.now.st;
     let mut y = d.y;
-    let (marker, note) = if st.h > 0.0 && st.phi > 0.0 {
-        let m = st.phi.log10();
-        y = [y[0].min(m.floor()), y[1].max(m.ceil())];
-        (Some((st.h.log10(), m)), None)
+    let (now, note) = if st.h > 0.0 && st.phi > 0.0 {
+        let [lo, hi] = log_bounds_of([st.phi].into_iter(), 1.0);
+        y = [y[0].min(lo), y[1].max(hi)];
+        (
+            Some(Mark {
+                label: "now".into(),
+                x: st.h,
+                y: st.phi,
+            }),
+            None,
+        )
     } else {
         (
             None,
             Some(format!(
                 "h = 0: {} = {} (off axis)",
                 g.phi_s,
-                num(st.phi, g)
+                num(st.phi, &g)
             )),
         )
     };
-    Plot {
-        title: format!(
-            "Order parameter {}(h), {} = {}",
-            g.phi_s,
-            g.xi,
-            num(ctx.knobs.xi, g)
-        ),
-        short_title: format!("{}(h)", g.phi_s),
-        x: Axis {
-            title: "h".into(),
-            bounds: [SWEEP_DECADES.0, SWEEP_DECADES.1],
+    Panel {
+        title: format!("Order parameter {}(h), {} = {}", g.phi_s, g.xi, num(xi, &g)),
+        short_title: Some(format!("{}(h)", g.phi_s)),
+        x: AxisSpec {
+            label: "h".into(),
             scale: Scale::Log,
+            bounds: SWEEP_BOUNDS,
         },
-        y: Axis {
-            title: g.phi_s.into(),
+        y: AxisSpec {
+            label: g.phi_s.into(),
+            scale: Scale::Log,
             bounds: y,
-            scale: Scale::Log,
         },
-        series,
-        marker,
+        curves,
+        marks: Vec::new(),
+        now,
         note,
     }
 }

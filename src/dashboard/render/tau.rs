@@ -2,10 +2,10 @@
 //! current ξ*, 1/τ* = [(1+φ_s)^½ − ξ*(1 − φ_s/2)]/(1+φ_s) (2.26). Critical slowing down shows
 //! as τ* growing like h^{−½} at ξ* = 1.
 
-use super::{Ctx, num};
-use crate::chart::text::{Axis, Plot, Series};
-use crate::chart::{Scale, Stroke, decade_bounds};
-use crate::dashboard::model::{Deps, SWEEP_DECADES};
+use super::{Ctx, glyphs, num};
+use crate::chart::{AxisSpec, Curve, Mark, Panel, Role, Scale, Stroke, log_bounds_of};
+use crate::dashboard::model::{Deps, SWEEP_BOUNDS};
+use crate::term::MarkerKind;
 use hcs_model::maxent::Stationary;
 
 /// Both curves depend on ξ* alone (the toggle picks one at render time).
@@ -15,49 +15,49 @@ pub const DEPS: Deps = Deps {
     phi0: false,
 };
 
-/// τ* and 1/τ* in plotted coordinates (log10 h, log10 ·), with their y bounds.
+/// τ* and 1/τ* against h as the model computes them, with their whole-decade y bounds.
 #[derive(Debug, Clone, Default)]
 pub struct Data {
-    pub tau: Vec<(f64, f64)>,
-    pub inv_tau: Vec<(f64, f64)>,
+    pub tau: Vec<[f64; 2]>,
+    pub inv_tau: Vec<[f64; 2]>,
     pub y_tau: [f64; 2],
     pub y_inv: [f64; 2],
 }
 
 /// Computes both curves from the shared h-sweep.
 pub fn compute(sweep: &[Stationary]) -> Data {
-    let tau: Vec<(f64, f64)> = sweep
-        .iter()
-        .map(|s| (s.h.log10(), s.tau().log10()))
-        .collect();
-    let inv_tau: Vec<(f64, f64)> = sweep
-        .iter()
-        .map(|s| (s.h.log10(), s.inv_tau().log10()))
-        .collect();
+    let tau: Vec<[f64; 2]> = sweep.iter().map(|s| [s.h, s.tau()]).collect();
+    let inv_tau: Vec<[f64; 2]> = sweep.iter().map(|s| [s.h, s.inv_tau()]).collect();
     Data {
-        y_tau: decade_bounds(tau.iter().map(|p| p.1), 12.0),
-        y_inv: decade_bounds(inv_tau.iter().map(|p| p.1), 12.0),
+        y_tau: log_bounds_of(tau.iter().map(|p| p[1]).filter(|v| v.is_finite()), 12.0),
+        y_inv: log_bounds_of(inv_tau.iter().map(|p| p[1]).filter(|v| v.is_finite()), 12.0),
         tau,
         inv_tau,
     }
 }
 
 /// The chart for the current state.
-pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
-    let g = &ctx.glyphs;
-    let th = ctx.theme;
+pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
+    let g = glyphs(MarkerKind::Braille);
     let st = &ctx.now.st;
     let (name, points, y, value) = if ctx.inverse_tau {
         (g.inv_tau, &d.inv_tau, d.y_inv, st.inv_tau())
     } else {
         (g.tau, &d.tau, d.y_tau, st.tau())
     };
-    let (marker, note) = if st.h > 0.0 && value.is_finite() && value > 0.0 {
-        (Some((st.h.log10(), value.log10())), None)
+    let (now, note) = if st.h > 0.0 && value.is_finite() && value > 0.0 {
+        (
+            Some(Mark {
+                label: "now".into(),
+                x: st.h,
+                y: value,
+            }),
+            None,
+        )
     } else {
-        (None, Some(format!("h = 0: {name} = {}", num(value, g))))
+        (None, Some(format!("h = 0: {name} = {}", num(value, &g))))
     };
-    Plot {
+    Panel {
         title: format!(
             "{} {name}(h), {} = {}",
             if ctx.inverse_tau {
@@ -66,26 +66,32 @@ pub fn plot<'a>(d: &'a Data, ctx: &Ctx) -> Plot<'a> {
                 "Relaxation time"
             },
             g.xi,
-            num(ctx.knobs.xi, g)
+            num(ctx.knobs.xi, &g)
         ),
-        short_title: format!("{name}(h)"),
-        x: Axis {
-            title: "h".into(),
-            bounds: [SWEEP_DECADES.0, SWEEP_DECADES.1],
+        short_title: Some(format!("{name}(h)")),
+        x: AxisSpec {
+            label: "h".into(),
             scale: Scale::Log,
+            bounds: SWEEP_BOUNDS,
         },
-        y: Axis {
-            title: name.into(),
+        y: AxisSpec {
+            label: name.into(),
+            scale: Scale::Log,
             bounds: y,
-            scale: Scale::Log,
         },
-        series: vec![Series {
-            name: format!("{name} (2.26)"),
-            points,
+        curves: vec![Curve {
+            label: format!("{name} (2.26)"),
+            params: vec![("xi".to_string(), ctx.knobs.xi)],
             stroke: Stroke::Solid,
-            color: th.color(if ctx.inverse_tau { "curve2" } else { "curve" }),
+            points: points.clone(),
+            role: if ctx.inverse_tau {
+                Role::Second
+            } else {
+                Role::Main
+            },
         }],
-        marker,
+        marks: Vec::new(),
+        now,
         note,
     }
 }

@@ -69,6 +69,7 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
     let mut add = |label: String, density: &[f64], stroke: Stroke, params: &[(&str, f64)]| {
         let params: Vec<(String, f64)> = params.iter().map(|(k, v)| ((*k).into(), *v)).collect();
         energy.push(Curve {
+            role: crate::chart::Role::Auto,
             label: label.clone(),
             params: params.clone(),
             stroke,
@@ -76,6 +77,7 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
         });
         // (3.3) with ⟨v²⟩ = 1: f0(v0) = P(φ)/(2π φ^½) at v0 = φ^½.
         velocity.push(Curve {
+            role: crate::chart::Role::Auto,
             label,
             params,
             stroke,
@@ -129,6 +131,8 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
     let title = format!("φP(φ, s) from φ0 = {}, λ1 = {}", short(phi0), short(rate));
     Ok(vec![
         Panel {
+            short_title: None,
+            note: None,
             title,
             y: linear("φP", nice_bounds(&energy)),
             x,
@@ -137,6 +141,8 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
             now: None,
         },
         Panel {
+            short_title: None,
+            note: None,
             title: "impurity velocity distribution f0(v0)".into(),
             y: linear("f0", nice_bounds(&velocity)),
             x: linear("v0", [0.0, v_max]),
@@ -174,6 +180,8 @@ impl Distribution {
     /// The Fokker–Planck panels: the result, or a placeholder saying why there is none yet.
     fn fp_panels(&self) -> Vec<Panel> {
         let placeholder = |title: String| Panel {
+            short_title: None,
+            note: None,
             title,
             x: linear("φ", [0.0, 1.0]),
             y: linear("φP", [0.0, 1.0]),

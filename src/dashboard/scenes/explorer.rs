@@ -2,6 +2,7 @@
 //! mean square displacement, each recomputed only when its own inputs change.
 
 use super::{SceneView, grid};
+use crate::chart::text::Plotted;
 use crate::dashboard::app::Knobs;
 use crate::dashboard::model::{Deps, Memo, Shared, sweep};
 use crate::dashboard::render::{Ctx, decay, msd, order, tau};
@@ -40,13 +41,9 @@ impl SceneView for Explorer {
     }
 
     fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
+        let panels = self.data(ctx);
         for (i, rect) in grid(area, self.charts(), page) {
-            match i {
-                0 => order::plot(self.order.get(), ctx).render(rect, buf, &ctx.look()),
-                1 => decay::plot(self.decay.get(), ctx).render(rect, buf, &ctx.look()),
-                2 => tau::plot(self.tau.get(), ctx).render(rect, buf, &ctx.look()),
-                _ => msd::plot(self.msd.get(), ctx).render(rect, buf, &ctx.look()),
-            }
+            Plotted::new(&panels[i]).render(rect, buf, &ctx.look());
         }
     }
 
@@ -55,15 +52,12 @@ impl SceneView for Explorer {
     }
 
     fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel> {
-        [
-            order::plot(self.order.get(), ctx),
-            decay::plot(self.decay.get(), ctx),
-            tau::plot(self.tau.get(), ctx),
-            msd::plot(self.msd.get(), ctx),
+        vec![
+            order::panel(self.order.get(), ctx),
+            decay::panel(self.decay.get(), ctx),
+            tau::panel(self.tau.get(), ctx),
+            msd::panel(self.msd.get(), ctx),
         ]
-        .iter()
-        .map(crate::figures::draw::panel_of)
-        .collect()
     }
 
     fn computes(&self) -> Vec<(&'static str, u64)> {

@@ -299,6 +299,7 @@ impl Simulation {
             }
         }
         curves.push(Curve {
+            role: crate::chart::Role::Auto,
             label: "Monte Carlo ± σ".into(),
             params: vec![("h".into(), h)],
             stroke: Stroke::Solid,
@@ -320,6 +321,8 @@ impl Simulation {
             }
         };
         Panel {
+            short_title: None,
+            note: None,
             title: format!("φ̄_s(ξ*), h = {}{status}", short(h)),
             x: linear("ξ*", [THEORY_XI.0, THEORY_XI.1]),
             y: AxisSpec {
@@ -342,6 +345,7 @@ impl Simulation {
         let mut curves = Vec::new();
         if let Some(st) = &self.stationary {
             curves.push(Curve {
+                role: crate::chart::Role::Auto,
                 label: "Fokker-Planck P_s".into(),
                 params: p.clone(),
                 stroke: Stroke::Solid,
@@ -358,6 +362,7 @@ impl Simulation {
             let w = s.hist_bin_width;
             let bins = || s.hist_density.iter().zip(&s.hist_density_err).enumerate();
             curves.push(Curve {
+                role: crate::chart::Role::Auto,
                 label: "Monte Carlo".into(),
                 params: p.clone(),
                 stroke: Stroke::Solid,
@@ -366,6 +371,7 @@ impl Simulation {
                     .collect(),
             });
             curves.push(Curve {
+                role: crate::chart::Role::Auto,
                 label: "Monte Carlo ± σ".into(),
                 params: p,
                 stroke: Stroke::Solid,
@@ -387,6 +393,8 @@ impl Simulation {
             _ => format!("P(φ) at ξ* = {}, h = {}", short(xi), short(h)),
         };
         Panel {
+            short_title: None,
+            note: None,
             title,
             y: linear("P", nice_bounds(&curves)),
             x: linear("φ", [0.0, top]),
