@@ -470,9 +470,11 @@ fn saving_never_overwrites() {
     app.open_scene(Scene::Kinetic, None);
     let taken = dir.join("hcs-kinetic-001.json");
     std::fs::write(&taken, "mine").unwrap();
-    let (j, t) = save::save(&app, "frame", &dir).unwrap();
+    let [j, v, t] = save::save(&app, "frame", &dir).unwrap();
     assert_eq!(j, dir.join("hcs-kinetic-002.json"));
+    assert_eq!(v, dir.join("hcs-kinetic-002.svg"));
     assert_eq!(t, dir.join("hcs-kinetic-002.txt"));
+    assert!(std::fs::read_to_string(&v).unwrap().contains("<svg "));
     assert_eq!(std::fs::read_to_string(&taken).unwrap(), "mine");
     assert_eq!(std::fs::read_to_string(&t).unwrap(), "frame");
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
@@ -480,7 +482,7 @@ fn saving_never_overwrites() {
     assert_eq!(v["panels"].as_array().unwrap().len(), 2);
     // Only the .txt of 003 exists: 003 is skipped whole, and no lone 003.json is left.
     std::fs::write(dir.join("hcs-kinetic-003.txt"), "theirs").unwrap();
-    let (j, _) = save::save(&app, "frame", &dir).unwrap();
+    let [j, ..] = save::save(&app, "frame", &dir).unwrap();
     assert_eq!(j, dir.join("hcs-kinetic-004.json"));
     assert!(!dir.join("hcs-kinetic-003.json").exists());
     assert_eq!(
@@ -676,7 +678,9 @@ fn s_saves_into_the_working_directory() {
         msg.contains("hcs-critical-002.json") && msg.contains("hcs-critical-002.txt"),
         "{msg}"
     );
-    for f in ["001.json", "001.txt", "002.json", "002.txt"] {
+    for f in [
+        "001.json", "001.svg", "001.txt", "002.json", "002.svg", "002.txt",
+    ] {
         assert!(dir.join(format!("hcs-critical-{f}")).exists(), "{f}");
     }
     let txt = std::fs::read_to_string(dir.join("hcs-critical-001.txt")).unwrap();

@@ -1,15 +1,18 @@
 //! The chart description every output draws: panels with their axes (linear or log, bounds in
 //! data coordinates), curves (label, parameters, stroke, points in data coordinates), marked
 //! points and the current point. It holds no colours, glyphs or cells: [`text`] draws it into
-//! a ratatui buffer (the dashboard, `hcs figure`, `hcs snapshot`), and the exported data
+//! a ratatui buffer (the dashboard, `hcs figure`, `hcs snapshot`), [`svg`] into an SVG
+//! document, and the exported data
 //! (`hcs export`, `s`) are these values as computed.
 //!
 //! - [`text`]: the text renderer (log axes as whole decades, legend, strokes, marker);
+//! - [`svg`]: the vector renderer (a figure for a paper: `hcs figure --format svg`);
 //! - [`grid`]: how several charts share an area;
 //! - [`ascii`]: the 7-bit transliteration of a drawn buffer.
 
 pub mod ascii;
 pub mod grid;
+pub mod svg;
 pub mod text;
 
 pub use text::{decade_bounds, nice_ceil, nice_step};

@@ -110,7 +110,7 @@ pub fn decade_label(e: i32, unicode: bool) -> String {
 /// The label of the linear tick `v` on a grid of spacing `step`: exactly as many decimals as
 /// the spacing needs (0.025 → three, so −0.075 is "-0.075", never "-0.08"), in scientific form
 /// (mantissa trimmed) when |v| ≥ 10⁴ or the spacing is below 10⁻³.
-fn linear_label(v: f64, step: f64) -> String {
+pub fn linear_label(v: f64, step: f64) -> String {
     if v == 0.0 {
         return "0".into();
     }

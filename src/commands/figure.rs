@@ -1,7 +1,8 @@
-//! `hcs figure N`: the paper's Fig. N drawn as text through [`crate::chart::text`], or
-//! its plotted series as CSV or JSON.
+//! `hcs figure N`: the paper's Fig. N drawn as text through [`crate::chart::text`], its
+//! plotted series as CSV or JSON, or the figure as SVG through [`crate::chart::svg`].
 
 use crate::args::UsageError;
+use crate::chart::svg::Sheet;
 use crate::chart::text::Look;
 use crate::figures::{self, Figure, draw, table};
 use crate::term::{ColorMode, MarkerKind, Size, ascii_from_env, use_color};
@@ -15,6 +16,8 @@ use ratatui::layout::Rect;
 pub enum Format {
     Csv,
     Json,
+    /// A vector figure (SVG), for a paper or slides.
+    Svg,
 }
 
 /// Arguments of `hcs figure`.
@@ -23,7 +26,8 @@ pub struct FigureArgs {
     /// The figure's number, 1 … 12.
     #[arg(value_name = "N", allow_negative_numbers = true)]
     pub number: i64,
-    /// Size of the picture, WxH (default 120x40).
+    /// Size of the picture, WxH: cells as text (default 120x40), px with --format svg
+    /// (default 720x540).
     #[arg(long, value_name = "WxH")]
     pub size: Option<Size>,
     /// Chart markers (ascii: pure 7-bit; chosen automatically for a non-UTF-8 locale).
@@ -32,7 +36,8 @@ pub struct FigureArgs {
     /// Colour: auto (on a terminal, unless NO_COLOR is set), always, never.
     #[arg(long, value_enum, default_value_t = ColorMode::Auto)]
     pub color: ColorMode,
-    /// Write the plotted series (every curve with its label and parameters) instead.
+    /// Write the plotted series (every curve with its label and parameters: csv, json) or the
+    /// figure as SVG instead.
     #[arg(long, value_enum)]
     pub format: Option<Format>,
 }
@@ -64,12 +69,30 @@ pub fn picture(f: &Figure, size: Size, marker: MarkerKind, color: bool) -> Strin
     }
 }
 
-/// The figure's series in `format`.
+/// The default size of a figure's SVG, px.
+pub const SVG_SIZE: Size = Size {
+    width: 720,
+    height: 540,
+};
+
+/// The figure's series in `format` (SVG at [`SVG_SIZE`]).
 pub fn series(f: &Figure, format: Format) -> String {
     match format {
         Format::Csv => table::csv(&format!("fig{}", f.number), &f.panels),
         Format::Json => table::json(f),
+        Format::Svg => svg(f, SVG_SIZE),
     }
+}
+
+/// The figure as SVG at `size` px: "Fig. N. title", its panels and its caption.
+pub fn svg(f: &Figure, size: Size) -> String {
+    crate::chart::svg::render(&Sheet {
+        title: &format!("Fig. {}. {}", f.number, f.title),
+        caption: &f.caption,
+        panels: &f.panels,
+        width: u32::from(size.width),
+        height: u32::from(size.height),
+    })
 }
 
 /// Runs `hcs figure`.
@@ -88,6 +111,7 @@ pub fn run(args: &FigureArgs) -> Result<String, UsageError> {
             ))
         })?;
     Ok(match args.format {
+        Some(Format::Svg) => svg(&f, args.size.unwrap_or(SVG_SIZE)),
         Some(format) => series(&f, format),
         None => {
             let marker = args.marker.unwrap_or_else(|| {

@@ -1,16 +1,16 @@
 //! `hcs export --scene NAME`: the data of any dashboard scene at the given parameters, as CSV
-//! or JSON (what `s` saves from the dashboard). It lives in the dashboard because a scene's
+//! or JSON, or its charts as an SVG figure (what `s` saves from the dashboard). It lives in the dashboard because a scene's
 //! data are what the dashboard's scenes compute, headless.
 
 use super::App;
-use super::save::scene_data;
+use super::save::{SVG_SIZE, scene_data, svg};
 use super::scenes::Scene;
 use super::start::starting_knobs;
 use crate::args::{ParamArgs, UsageError};
 use crate::commands::figure::Format;
 use crate::config::Settings;
 use crate::figures::{self, table};
-use crate::term::MarkerKind;
+use crate::term::{MarkerKind, Size};
 use crate::theme::Theme;
 use clap::Args;
 
@@ -22,9 +22,12 @@ pub struct ExportArgs {
     pub scene: String,
     #[command(flatten)]
     pub params: ParamArgs,
-    /// csv or json.
+    /// csv, json, or svg (a vector figure of the scene's charts).
     #[arg(long, value_enum)]
     pub format: Format,
+    /// With --format svg: the figure's size in px, WxH (default 900x675).
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<Size>,
 }
 
 /// Every scene name `--scene` takes.
@@ -78,5 +81,11 @@ pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
     Ok(match args.format {
         Format::Csv => table::csv(&data.scene, &data.panels),
         Format::Json => table::json(&data),
+        Format::Svg => {
+            let (w, h) = args
+                .size
+                .map_or(SVG_SIZE, |s| (u32::from(s.width), u32::from(s.height)));
+            svg(&data, w, h)
+        }
     })
 }

@@ -1,10 +1,11 @@
-//! The current scene's data: for `s` (saved next to a text snapshot, never overwriting) and for
-//! `hcs export`.
+//! The current scene's data: for `s` (saved with its SVG figure next to a text snapshot, never
+//! overwriting) and for `hcs export`.
 
 use super::app::App;
 use super::render::Ctx;
 use super::scenes::Scene;
-use crate::figures::{Live, Panel, table};
+use crate::chart::svg::Sheet;
+use crate::figures::{Live, Panel, short, table};
 use crate::files::create_new;
 use serde::Serialize;
 use std::io;
@@ -60,39 +61,66 @@ pub fn scene_data(app: &App) -> SceneData {
     }
 }
 
+/// The scene's data as an SVG figure of `width` × `height` px: the scene's panels, titled by
+/// the scene, with the parameters as the caption.
+pub fn svg(data: &SceneData, width: u32, height: u32) -> String {
+    let caption = format!(
+        "Scene {} at ξ* = {}, h = {}, φ0 = {}, δ = {}.",
+        data.scene,
+        short(data.xi),
+        short(data.h),
+        short(data.phi0),
+        short(data.delta)
+    );
+    crate::chart::svg::render(&Sheet {
+        title: &format!("hcs: {}", data.scene),
+        caption: &caption,
+        panels: &data.panels,
+        width,
+        height,
+    })
+}
+
+/// The default size of a scene's SVG, px.
+pub const SVG_SIZE: (u32, u32) = (900, 675);
+
 /// How many numbers `save` tries before giving up.
 const MAX_NUMBER: u32 = 9999;
 
-/// Saves the current scene's data (JSON) and the text snapshot `frame` into `dir` as
-/// `hcs-<scene>-NNN.json` and `.txt`, NNN the first number for which neither exists. Existing
-/// files are never touched, and a name appears only with its complete file
-/// ([`create_new`]): a failed save (a full disk) leaves nothing behind. Returns the two paths.
+/// Saves the current scene's data (JSON), its figure (SVG) and the text snapshot `frame` into
+/// `dir` as `hcs-<scene>-NNN.json`, `.svg` and `.txt`, NNN the first number for which none
+/// exists. Existing files are never touched, and a name appears only with its complete file
+/// ([`create_new`]): a failed save (a full disk) leaves nothing behind. Returns the paths
+/// (.json, .svg, .txt).
 ///
 /// # Errors
 /// An I/O error other than an existing file, or all numbers up to 9999 taken.
-pub fn save(app: &App, frame: &str, dir: &Path) -> io::Result<(PathBuf, PathBuf)> {
+pub fn save(app: &App, frame: &str, dir: &Path) -> io::Result<[PathBuf; 3]> {
     let name = scene_name(app);
-    let json = table::json(&scene_data(app));
-    for n in 1..=MAX_NUMBER {
+    let data = scene_data(app);
+    let json = table::json(&data);
+    let svg = svg(&data, SVG_SIZE.0, SVG_SIZE.1);
+    let files = [
+        ("json", json.as_bytes()),
+        ("svg", svg.as_bytes()),
+        ("txt", frame.as_bytes()),
+    ];
+    'numbers: for n in 1..=MAX_NUMBER {
         let stem = format!("hcs-{name}-{n:03}");
-        let (j, t) = (
-            dir.join(format!("{stem}.json")),
-            dir.join(format!("{stem}.txt")),
-        );
-        match create_new(&j, json.as_bytes()) {
-            Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
-            other => other?,
-        }
-        match create_new(&t, frame.as_bytes()) {
-            Ok(()) => return Ok((j, t)),
-            Err(e) => {
-                // The .json is ours (just created): take it back, then try the next number.
-                std::fs::remove_file(&j)?;
-                if e.kind() != io::ErrorKind::AlreadyExists {
-                    return Err(e);
+        let paths = files.map(|(ext, _)| dir.join(format!("{stem}.{ext}")));
+        for (i, (path, (_, bytes))) in paths.iter().zip(&files).enumerate() {
+            if let Err(e) = create_new(path, bytes) {
+                // The files before this one are ours (just created): take them back.
+                for made in &paths[..i] {
+                    std::fs::remove_file(made)?;
                 }
+                if e.kind() == io::ErrorKind::AlreadyExists {
+                    continue 'numbers;
+                }
+                return Err(e);
             }
         }
+        return Ok(paths);
     }
     Err(io::Error::other(format!(
         "hcs-{name}-001 … {MAX_NUMBER} all exist"

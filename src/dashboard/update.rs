@@ -385,8 +385,8 @@ fn save(app: &mut App) {
     };
     let frame = crate::snapshot::plain(&crate::dashboard::render::frame(app, w, h));
     match super::save::save(app, &frame, &app.save_dir) {
-        Ok((j, t)) => app.say(
-            format!("saved {} and {}", j.display(), t.display()),
+        Ok([j, v, t]) => app.say(
+            format!("saved {}, {} and {}", j.display(), v.display(), t.display()),
             Tone::Info,
         ),
         Err(e) => app.say(format!("could not save: {e}"), Tone::Warning),

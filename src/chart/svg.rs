@@ -1,0 +1,603 @@
+//! The SVG renderer: a sheet of panels as a vector figure for a paper or slides.
+//!
+//! White background; each panel a framed plot with ticks on all four sides, log axes in
+//! whole decades labelled 10⁻⁸ … 10⁰ (the exponent a raised `<tspan>`) with minor ticks at
+//! 2…9 × 10ᵏ, linear axes on the text renderer's tick rules; the paper's symbols in the axis
+//! labels (`φ_s` set as φ with a subscript s); one `<path>` per curve (a break in the data
+//! starts a new subpath), clipped to the plot; strokes told apart by dash pattern as well as
+//! colour (the colours are the Okabe–Ito palette, which stays distinct in colour blindness,
+//! and the dashes keep curves apart in greyscale); the paper's marks as open circles, the
+//! current point as a filled one; a legend in the plot corner the curves cross least; the
+//! title above and the caption (with the parameters) below.
+//!
+//! Coordinates are user units of 1 px (the `width`/`height` given); curves are written as
+//! sampled, vertex for vertex, to 0.01 px. Each curve's path carries `data-panel` and
+//! `data-curve` (indices into the panels) and each plot rectangle `class="plot"`, so a reader
+//! can map the path back to the data.
+
+use super::text::{linear_label, nice_step};
+use super::{Panel, Role, Scale, Stroke};
+use std::fmt::Write;
+
+/// What one SVG holds: a title, panels and a caption, at `width` × `height` px.
+pub struct Sheet<'a> {
+    pub title: &'a str,
+    pub caption: &'a str,
+    pub panels: &'a [Panel],
+    pub width: u32,
+    pub height: u32,
+}
+
+/// The colours of curves by role; `Auto` takes [`PALETTE`] in order.
+const BLACK: &str = "#000000";
+/// Okabe–Ito: black, blue, vermillion, bluish green, reddish purple, orange, sky blue.
+const PALETTE: [&str; 7] = [
+    BLACK, "#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9",
+];
+
+const FONT: &str = "font-family=\"'Times New Roman', Times, 'DejaVu Serif', serif\"";
+const TITLE_PX: f64 = 15.0;
+const LABEL_PX: f64 = 13.0;
+const TICK_PX: f64 = 11.0;
+const CAPTION_PX: f64 = 11.0;
+
+/// The dash pattern of a stroke (`None`: solid), in px.
+fn dashes(s: Stroke) -> Option<&'static str> {
+    match s {
+        Stroke::Solid => None,
+        Stroke::Dashed => Some("7 4"),
+        Stroke::Dotted => Some("1.2 3"),
+        Stroke::DashDot => Some("7 3 1.2 3"),
+        Stroke::DashDotDot => Some("7 3 1.2 3 1.2 3"),
+    }
+}
+
+/// `s` escaped for XML text and attribute values.
+pub fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// A label as SVG text content: `_x` (a run of letters and digits) as a subscript, `^x` or
+/// `^(…)` as a superscript, each a `<tspan>` shifted by `dy` and shifted back after.
+pub fn rich(label: &str) -> String {
+    let chars: Vec<char> = label.chars().collect();
+    let mut out = String::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if (c == '_' || c == '^') && i + 1 < chars.len() {
+            let (run, next) = if chars[i + 1] == '(' && c == '^' {
+                let end = chars[i + 1..]
+                    .iter()
+                    .position(|&d| d == ')')
+                    .map_or(chars.len(), |p| i + 1 + p);
+                (chars[i + 2..end].iter().collect::<String>(), end + 1)
+            } else {
+                let end = chars[i + 1..]
+                    .iter()
+                    .position(|d| !(d.is_alphanumeric() || *d == '*'))
+                    .map_or(chars.len(), |p| i + 1 + p);
+                (chars[i + 1..end].iter().collect::<String>(), end)
+            };
+            if run.is_empty() {
+                out.push_str(&escape(&c.to_string()));
+                i += 1;
+                continue;
+            }
+            let dy = if c == '_' { 0.3 } else { -0.45 };
+            let _ = write!(
+                out,
+                "<tspan dy=\"{dy}em\" font-size=\"75%\">{}</tspan><tspan dy=\"{}em\">\u{200B}</tspan>",
+                escape(&run),
+                -dy
+            );
+            i = next;
+        } else {
+            out.push_str(&escape(&c.to_string()));
+            i += 1;
+        }
+    }
+    out
+}
+
+/// 10^e as SVG text: "10" and the exponent raised (− for minus).
+fn decade_text(e: i32) -> String {
+    let exp = if e < 0 {
+        format!("\u{2212}{}", -e)
+    } else {
+        e.to_string()
+    };
+    format!(
+        "10<tspan dy=\"-0.45em\" font-size=\"75%\">{exp}</tspan><tspan dy=\"0.45em\">\u{200B}</tspan>"
+    )
+}
+
+/// The map of one axis onto a pixel span.
+#[derive(Debug, Clone, Copy)]
+pub struct AxisMap {
+    pub scale: Scale,
+    /// Bounds in plotted coordinates (log10 on a log axis).
+    pub lo: f64,
+    pub hi: f64,
+    /// Pixel of `lo` and of `hi`.
+    pub from: f64,
+    pub to: f64,
+}
+
+impl AxisMap {
+    /// An axis with data bounds `bounds` drawn from pixel `from` to `to`.
+    pub fn new(scale: Scale, bounds: [f64; 2], from: f64, to: f64) -> Self {
+        let [lo, hi] = match scale {
+            Scale::Linear => bounds,
+            // Decades are whole: log10 of the double nearest 10^k may be off by an ulp.
+            Scale::Log => bounds.map(|b| b.log10().round()),
+        };
+        Self {
+            scale,
+            lo,
+            hi,
+            from,
+            to,
+        }
+    }
+
+    /// The plotted coordinate of a data value (NaN where a log axis has none).
+    pub fn plotted(&self, v: f64) -> f64 {
+        match self.scale {
+            Scale::Linear => v,
+            Scale::Log if v > 0.0 => v.log10(),
+            Scale::Log => f64::NAN,
+        }
+    }
+
+    /// The pixel of a data value (NaN where it has none).
+    pub fn px(&self, v: f64) -> f64 {
+        let t = (self.plotted(v) - self.lo) / (self.hi - self.lo);
+        self.from + t * (self.to - self.from)
+    }
+
+    fn px_plotted(&self, t: f64) -> f64 {
+        self.from + (t - self.lo) / (self.hi - self.lo) * (self.to - self.from)
+    }
+
+    /// Major ticks (plotted coordinate, label) and minor ticks (plotted coordinate).
+    fn ticks(&self, max_labels: usize) -> (Vec<(f64, String)>, Vec<f64>) {
+        let span = self.hi - self.lo;
+        if span.is_nan() || span <= 0.0 {
+            return (Vec::new(), Vec::new());
+        }
+        match self.scale {
+            Scale::Log => {
+                let (a, b) = (self.lo.ceil() as i32, self.hi.floor() as i32);
+                let stride = [1, 2, 3, 4, 5, 10, 20, 50, 100]
+                    .into_iter()
+                    .find(|&k| ((b - a) / k + 1) as usize <= max_labels)
+                    .unwrap_or(100);
+                let major = (a..=b)
+                    .filter(|e| (e - b).rem_euclid(stride) == 0)
+                    .map(|e| (f64::from(e), decade_text(e)))
+                    .collect();
+                let mut minor: Vec<f64> = (a..=b)
+                    .filter(|e| (e - b).rem_euclid(stride) != 0)
+                    .map(f64::from)
+                    .collect();
+                if stride == 1 && b - a <= 12 {
+                    for e in (a - 1)..=b {
+                        for m in 2..=9 {
+                            let t = f64::from(e) + f64::from(m).log10();
+                            if t > self.lo && t < self.hi {
+                                minor.push(t);
+                            }
+                        }
+                    }
+                }
+                (major, minor)
+            }
+            Scale::Linear => {
+                let step = nice_step(span, max_labels.saturating_sub(1).max(1));
+                let first = (self.lo / step - 1e-9).ceil() as i64;
+                let last = (self.hi / step + 1e-9).floor() as i64;
+                let major = (first..=last)
+                    .map(|i| {
+                        let v = i as f64 * step;
+                        (v, linear_label(v, step).replace('-', "\u{2212}"))
+                    })
+                    .collect();
+                let minor = (first * 2 - 1..=last * 2 + 1)
+                    .filter(|i| i % 2 != 0)
+                    .map(|i| i as f64 * step / 2.0)
+                    .filter(|&t| t > self.lo && t < self.hi)
+                    .collect();
+                (major, minor)
+            }
+        }
+    }
+}
+
+/// The colour of curve `i` of a panel.
+fn colour(role: Role, i: usize) -> &'static str {
+    match role {
+        Role::Auto => PALETTE[i % PALETTE.len()],
+        Role::Main => BLACK,
+        Role::Second => PALETTE[1],
+        Role::Reference => "#555555",
+        Role::Highlight => PALETTE[2],
+    }
+}
+
+/// Margins of a panel's plot inside its cell: left, right, top, bottom (px).
+const MARGIN: [f64; 4] = [62.0, 14.0, 26.0, 44.0];
+
+/// The plot rectangle (x, y, w, h) of a panel drawn in the cell (x, y, w, h).
+pub fn plot_rect(cell: [f64; 4]) -> [f64; 4] {
+    let [x, y, w, h] = cell;
+    [
+        x + MARGIN[0],
+        y + MARGIN[2],
+        (w - MARGIN[0] - MARGIN[1]).max(10.0),
+        (h - MARGIN[2] - MARGIN[3]).max(10.0),
+    ]
+}
+
+/// Cells (x, y, w, h) for `n` panels in `area`: one column for one panel, else two.
+fn cells(n: usize, area: [f64; 4]) -> Vec<[f64; 4]> {
+    let cols = if n <= 1 { 1 } else { 2 };
+    let rows = n.div_ceil(cols).max(1);
+    let (w, h) = (area[2] / cols as f64, area[3] / rows as f64);
+    (0..n)
+        .map(|i| {
+            [
+                area[0] + (i % cols) as f64 * w,
+                area[1] + (i / cols) as f64 * h,
+                w,
+                h,
+            ]
+        })
+        .collect()
+}
+
+/// `text` broken into lines of at most `chars` characters at spaces.
+fn wrap(text: &str, chars: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > chars {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// A pixel coordinate as written.
+fn c(v: f64) -> String {
+    let s = format!("{v:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" { "0".into() } else { s.into() }
+}
+
+/// The sheet as an SVG document.
+pub fn render(sheet: &Sheet) -> String {
+    let (w, h) = (f64::from(sheet.width), f64::from(sheet.height));
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" \
+         width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" {FONT}>",
+        sheet.width, sheet.height, sheet.width, sheet.height
+    );
+    let _ = writeln!(out, "<title>{}</title>", escape(sheet.title));
+    let _ = writeln!(
+        out,
+        "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>"
+    );
+    let mut top = 6.0;
+    if !sheet.title.is_empty() {
+        let _ = writeln!(
+            out,
+            "<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"{TITLE_PX}\" text-anchor=\"middle\" font-weight=\"bold\">{}</text>",
+            c(w / 2.0),
+            c(top + TITLE_PX),
+            rich(sheet.title)
+        );
+        top += TITLE_PX + 8.0;
+    }
+    let per_line = ((w - 20.0) / (0.48 * CAPTION_PX)).max(20.0) as usize;
+    let caption = wrap(sheet.caption, per_line);
+    let caption_h = caption.len() as f64 * (CAPTION_PX + 3.0) + 8.0;
+    let area = [0.0, top, w, (h - top - caption_h).max(40.0)];
+    for (i, (panel, cell)) in sheet
+        .panels
+        .iter()
+        .zip(cells(sheet.panels.len(), area))
+        .enumerate()
+    {
+        draw_panel(&mut out, panel, i, cell);
+    }
+    if !caption.is_empty() {
+        let _ = write!(
+            out,
+            "<text class=\"caption\" x=\"10\" y=\"{}\" font-size=\"{CAPTION_PX}\">",
+            c(area[1] + area[3] + 4.0)
+        );
+        for line in &caption {
+            let _ = write!(
+                out,
+                "<tspan x=\"10\" dy=\"{}\">{}</tspan>",
+                CAPTION_PX + 3.0,
+                rich(line)
+            );
+        }
+        out.push_str("</text>\n");
+    }
+    out.push_str("</svg>\n");
+    out
+}
+
+fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
+    let [px, py, pw, ph] = plot_rect(cell);
+    let xm = AxisMap::new(p.x.scale, p.x.bounds, px, px + pw);
+    let ym = AxisMap::new(p.y.scale, p.y.bounds, py + ph, py);
+    let _ = writeln!(out, "<g class=\"panel\" data-panel=\"{index}\">");
+    let clip = format!("clip{index}");
+    let _ = writeln!(
+        out,
+        "<clipPath id=\"{clip}\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>",
+        c(px),
+        c(py),
+        c(pw),
+        c(ph)
+    );
+    let _ = writeln!(
+        out,
+        "<text class=\"panel-title\" x=\"{}\" y=\"{}\" font-size=\"{LABEL_PX}\" text-anchor=\"middle\">{}</text>",
+        c(px + pw / 2.0),
+        c(py - 9.0),
+        rich(&p.title)
+    );
+    // Ticks, inward on all four sides, labels left and below.
+    let mut ticks = String::new();
+    let (xmajor, xminor) = xm.ticks(((pw / 55.0) as usize).clamp(2, 9));
+    let (ymajor, yminor) = ym.ticks(((ph / 28.0) as usize).clamp(2, 9));
+    for (t, label) in &xmajor {
+        let x = xm.px_plotted(*t);
+        let _ = write!(ticks, "M{} {}v-6M{} {}v6", c(x), c(py + ph), c(x), c(py));
+        let _ = writeln!(
+            out,
+            "<text class=\"tick\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\">{label}</text>",
+            c(x),
+            c(py + ph + TICK_PX + 5.0)
+        );
+    }
+    for t in &xminor {
+        let x = xm.px_plotted(*t);
+        let _ = write!(ticks, "M{} {}v-3M{} {}v3", c(x), c(py + ph), c(x), c(py));
+    }
+    for (t, label) in &ymajor {
+        let y = ym.px_plotted(*t);
+        let _ = write!(ticks, "M{} {}h6M{} {}h-6", c(px), c(y), c(px + pw), c(y));
+        let _ = writeln!(
+            out,
+            "<text class=\"tick\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"end\">{label}</text>",
+            c(px - 4.0),
+            c(y + TICK_PX * 0.35)
+        );
+    }
+    for t in &yminor {
+        let y = ym.px_plotted(*t);
+        let _ = write!(ticks, "M{} {}h3M{} {}h-3", c(px), c(y), c(px + pw), c(y));
+    }
+    let _ = writeln!(
+        out,
+        "<path class=\"ticks\" d=\"{ticks}\" stroke=\"#000000\" stroke-width=\"0.8\" fill=\"none\"/>"
+    );
+    let _ = writeln!(
+        out,
+        "<text class=\"axis-label\" x=\"{}\" y=\"{}\" font-size=\"{LABEL_PX}\" text-anchor=\"middle\" font-style=\"italic\">{}</text>",
+        c(px + pw / 2.0),
+        c(py + ph + TICK_PX + LABEL_PX + 12.0),
+        rich(&p.x.label)
+    );
+    let _ = writeln!(
+        out,
+        "<text class=\"axis-label\" transform=\"translate({} {}) rotate(-90)\" font-size=\"{LABEL_PX}\" text-anchor=\"middle\" font-style=\"italic\">{}</text>",
+        c(px - 46.0),
+        c(py + ph / 2.0),
+        rich(&p.y.label)
+    );
+    // Curves: one path each, clipped.
+    let _ = writeln!(out, "<g clip-path=\"url(#{clip})\">");
+    for (i, curve) in p.curves.iter().enumerate() {
+        let mut d = String::new();
+        let mut pen_down = false;
+        for pt in &curve.points {
+            let (x, y) = (xm.px(pt[0]), ym.px(pt[1]));
+            if x.is_finite() && y.is_finite() {
+                let _ = write!(d, "{}{} {}", if pen_down { "L" } else { "M" }, c(x), c(y));
+                pen_down = true;
+            } else {
+                pen_down = false;
+            }
+        }
+        let dash = dashes(curve.stroke)
+            .map(|d| format!(" stroke-dasharray=\"{d}\""))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "<path class=\"curve\" data-panel=\"{index}\" data-curve=\"{i}\" d=\"{d}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\" stroke-linecap=\"round\" stroke-linejoin=\"round\"{dash}><title>{}</title></path>",
+            colour(curve.role, i),
+            escape(&curve.label)
+        );
+    }
+    for m in &p.marks {
+        let (x, y) = (xm.px(m.x), ym.px(m.y));
+        if x.is_finite() && y.is_finite() {
+            let _ = writeln!(
+                out,
+                "<circle class=\"mark\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"1.2\"/>",
+                c(x),
+                c(y)
+            );
+        }
+    }
+    if let Some(m) = &p.now {
+        let (x, y) = (xm.px(m.x), ym.px(m.y));
+        if x.is_finite() && y.is_finite() {
+            let _ = writeln!(
+                out,
+                "<circle class=\"now\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#000000\"/>",
+                c(x),
+                c(y)
+            );
+        }
+    }
+    out.push_str("</g>\n");
+    let _ = writeln!(
+        out,
+        "<rect class=\"plot\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.8\"/>",
+        c(px),
+        c(py),
+        c(pw),
+        c(ph)
+    );
+    legend(out, p, &xm, &ym, [px, py, pw, ph]);
+    if let Some(note) = &p.note {
+        let _ = writeln!(
+            out,
+            "<text class=\"note\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\">{}</text>",
+            c(px + pw / 2.0),
+            c(py + ph - 8.0),
+            rich(note)
+        );
+    }
+    out.push_str("</g>\n");
+}
+
+/// The legend: a sample of each labelled curve's stroke and its label, and the current point,
+/// in the corner of the plot where the fewest curve points fall.
+fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4]) {
+    let [px, py, pw, ph] = rect;
+    let entries: Vec<(usize, &super::Curve)> = p
+        .curves
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| !c.label.is_empty())
+        .collect();
+    let rows = entries.len() + usize::from(p.now.is_some());
+    if rows == 0 {
+        return;
+    }
+    let row_h = TICK_PX + 4.0;
+    let chars = entries
+        .iter()
+        .map(|(_, c)| c.label.chars().count())
+        .max()
+        .unwrap_or(3)
+        .max(3);
+    let (lw, lh) = (
+        (30.0 + chars as f64 * TICK_PX * 0.5).min(pw),
+        rows as f64 * row_h + 6.0,
+    );
+    let corners = [
+        (px + pw - lw - 4.0, py + 4.0),
+        (px + 4.0, py + 4.0),
+        (px + pw - lw - 4.0, py + ph - lh - 4.0),
+        (px + 4.0, py + ph - lh - 4.0),
+    ];
+    let inside = |(x, y): (f64, f64), (cx, cy): (f64, f64)| {
+        x >= cx && x <= cx + lw && y >= cy && y <= cy + lh
+    };
+    let busy = |corner: (f64, f64)| {
+        p.curves
+            .iter()
+            .flat_map(|c| &c.points)
+            .filter(|pt| inside((xm.px(pt[0]), ym.px(pt[1])), corner))
+            .count()
+    };
+    let (lx, ly) = corners
+        .into_iter()
+        .min_by_key(|&c| busy(c))
+        .unwrap_or(corners[0]);
+    let _ = writeln!(
+        out,
+        "<g class=\"legend\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999999\" stroke-width=\"0.5\"/>",
+        c(lx),
+        c(ly),
+        c(lw),
+        c(lh)
+    );
+    for (row, (i, curve)) in entries.iter().enumerate() {
+        let y = ly + 3.0 + (row as f64 + 0.5) * row_h;
+        let dash = dashes(curve.stroke)
+            .map(|d| format!(" stroke-dasharray=\"{d}\""))
+            .unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "<path d=\"M{} {}h20\" stroke=\"{}\" stroke-width=\"1.4\" stroke-linecap=\"round\"{dash}/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">{}</text>",
+            c(lx + 4.0),
+            c(y),
+            colour(curve.role, *i),
+            c(lx + 28.0),
+            c(y + TICK_PX * 0.35),
+            rich(&curve.label)
+        );
+    }
+    if p.now.is_some() {
+        let y = ly + 3.0 + (entries.len() as f64 + 0.5) * row_h;
+        let _ = writeln!(
+            out,
+            "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#000000\"/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">now</text>",
+            c(lx + 14.0),
+            c(y),
+            c(lx + 28.0),
+            c(y + TICK_PX * 0.35)
+        );
+    }
+    out.push_str("</g>\n");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_set_subscripts_and_superscripts() {
+        assert_eq!(
+            rich("φ_s"),
+            "φ<tspan dy=\"0.3em\" font-size=\"75%\">s</tspan><tspan dy=\"-0.3em\">\u{200B}</tspan>"
+        );
+        assert!(rich("e^(-2s/τ*)").contains(">-2s/τ*</tspan>"));
+        assert_eq!(rich("a < b & c"), "a &lt; b &amp; c");
+        assert!(decade_text(-8).contains(">\u{2212}8</tspan>"));
+    }
+
+    #[test]
+    fn log_axes_map_decades_to_equal_spans() {
+        let m = AxisMap::new(Scale::Log, [1e-8, 1.0], 0.0, 800.0);
+        assert_eq!(m.px(1e-4), 400.0);
+        let (major, minor) = m.ticks(9);
+        assert_eq!(major.len(), 9);
+        assert_eq!(minor.len(), 8 * 8);
+    }
+
+    #[test]
+    fn captions_wrap_at_spaces() {
+        assert_eq!(wrap("aa bb cc", 5), vec!["aa bb", "cc"]);
+    }
+}

@@ -1,0 +1,252 @@
+//! SVG output: every figure and every scene is XML with one path per curve, its axis labels,
+//! legend entries and caption as text, and path vertices that map back to the exported data
+//! within a pixel; and the sampled curves are within half a pixel of smooth ones at the
+//! default size.
+
+mod common;
+
+use common::hcs;
+use hcs::commands::figure::{Format, SVG_SIZE, series, svg};
+use serde_json::Value;
+
+/// The text of an element and its descendants, without the zero-width spaces that end
+/// raised or lowered runs.
+fn text_of(n: roxmltree::Node) -> String {
+    n.descendants()
+        .filter(|d| d.is_text())
+        .filter_map(|d| d.text())
+        .collect::<String>()
+        .replace('\u{200B}', "")
+}
+
+/// A label as the SVG's text reads: sub- and superscript marks dropped (`φ_s` → `φs`,
+/// `e^(-2s/τ*)` → `e-2s/τ*`).
+fn as_read(label: &str) -> String {
+    let mut out = String::new();
+    let mut chars = label.chars().peekable();
+    let mut open = 0;
+    while let Some(c) = chars.next() {
+        match c {
+            '^' | '_' if chars.peek().is_some() => {
+                if c == '^' && chars.peek() == Some(&'(') {
+                    chars.next();
+                    open += 1;
+                }
+            }
+            ')' if open > 0 => open -= 1,
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// The vertices of each subpath of a path's `d` (only M and L are written).
+fn vertices(d: &str) -> Vec<Vec<(f64, f64)>> {
+    let mut subpaths: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut rest = d;
+    while let Some(cmd) = rest.chars().next() {
+        rest = &rest[1..];
+        let end = rest.find(['M', 'L']).unwrap_or(rest.len());
+        let (x, y) = rest[..end].split_once(' ').unwrap();
+        let p = (x.parse().unwrap(), y.parse().unwrap());
+        if cmd == 'M' {
+            subpaths.push(vec![p]);
+        } else {
+            subpaths.last_mut().unwrap().push(p);
+        }
+        rest = &rest[end..];
+    }
+    subpaths
+}
+
+fn attr(n: roxmltree::Node, name: &str) -> f64 {
+    n.attribute(name).unwrap().parse().unwrap()
+}
+
+/// One axis of exported data onto the plot's pixels, as the SVG says it draws.
+fn map(axis: &Value, from: f64, to: f64) -> impl Fn(f64) -> f64 {
+    let log = axis["scale"] == "log";
+    let b = [
+        axis["bounds"][0].as_f64().unwrap(),
+        axis["bounds"][1].as_f64().unwrap(),
+    ];
+    let t = move |v: f64| if log { v.log10() } else { v };
+    let (lo, hi) = if log {
+        (b[0].log10().round(), b[1].log10().round())
+    } else {
+        (b[0], b[1])
+    };
+    move |v| from + (t(v) - lo) / (hi - lo) * (to - from)
+}
+
+/// Checks `svg` against the exported `data` (a figure's or a scene's JSON); returns the worst
+/// half-pixel sampling estimate over smooth curves (see [`sagitta`]).
+fn check(name: &str, svg: &str, data: &Value) -> f64 {
+    let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let root = doc.root_element();
+    assert_eq!(root.tag_name().name(), "svg");
+    let texts: Vec<String> = root
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(text_of)
+        .collect();
+    let class = |n: &roxmltree::Node, c: &str| n.attribute("class") == Some(c);
+    let panels = data["panels"].as_array().unwrap();
+    let mut worst = 0.0f64;
+    for (i, panel) in panels.iter().enumerate() {
+        let g = root
+            .descendants()
+            .find(|n| class(n, "panel") && n.attribute("data-panel") == Some(&i.to_string()))
+            .unwrap_or_else(|| panic!("{name}: no panel {i}"));
+        for axis in ["x", "y"] {
+            let label = as_read(panel[axis]["label"].as_str().unwrap());
+            assert!(
+                g.descendants()
+                    .any(|n| class(&n, "axis-label") && text_of(n) == label),
+                "{name} panel {i}: no axis label {label:?}"
+            );
+        }
+        let rect = g.descendants().find(|n| class(n, "plot")).unwrap();
+        let (x, y, w, h) = (
+            attr(rect, "x"),
+            attr(rect, "y"),
+            attr(rect, "width"),
+            attr(rect, "height"),
+        );
+        let rect_w = w;
+        let mx = map(&panel["x"], x, x + w);
+        let my = map(&panel["y"], y + h, y);
+        let curves = panel["curves"].as_array().unwrap();
+        let paths: Vec<_> = g.descendants().filter(|n| class(n, "curve")).collect();
+        assert_eq!(
+            paths.len(),
+            curves.len(),
+            "{name} panel {i}: one path per curve"
+        );
+        let legend: Vec<String> = g
+            .descendants()
+            .filter(|n| class(n, "legend-entry"))
+            .map(text_of)
+            .collect();
+        for (j, (curve, path)) in curves.iter().zip(&paths).enumerate() {
+            assert_eq!(path.attribute("data-curve"), Some(j.to_string().as_str()));
+            let label = curve["label"].as_str().unwrap();
+            if !label.is_empty() {
+                assert!(
+                    legend.contains(&as_read(label)),
+                    "{name} panel {i}: no legend entry {label:?} in {legend:?}"
+                );
+            }
+            // The exported points that have a pixel, split where the data break.
+            let mut want: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+            for p in curve["points"].as_array().unwrap() {
+                let px = p[0].as_f64().map_or(f64::NAN, &mx);
+                let py = p[1].as_f64().map_or(f64::NAN, &my);
+                if px.is_finite() && py.is_finite() {
+                    want.last_mut().unwrap().push((px, py));
+                } else if !want.last().unwrap().is_empty() {
+                    want.push(Vec::new());
+                }
+            }
+            want.retain(|s| !s.is_empty());
+            let got = vertices(path.attribute("d").unwrap());
+            assert_eq!(
+                got.len(),
+                want.len(),
+                "{name} panel {i} curve {j}: subpaths"
+            );
+            for (g, w) in got.iter().zip(&want) {
+                assert_eq!(g.len(), w.len(), "{name} panel {i} curve {j}");
+                for (a, b) in g.iter().zip(w) {
+                    assert!(
+                        (a.0 - b.0).abs() <= 1.0 && (a.1 - b.1).abs() <= 1.0,
+                        "{name} panel {i} curve {j}: {a:?} vs {b:?}"
+                    );
+                }
+                // Only curves drawn as smooth (solid or dashed lines of 50+ samples, not
+                // error bars or histograms) and only the part inside the plot.
+                if w.len() >= 50 && !label.starts_with("Monte Carlo") {
+                    worst = worst.max(sagitta(w, [x, y, rect_w, h]));
+                }
+            }
+        }
+    }
+    if let Some(caption) = data["caption"].as_str() {
+        let all = texts.join(" ");
+        let first = caption
+            .split_whitespace()
+            .take(4)
+            .collect::<Vec<_>>()
+            .join(" ");
+        assert!(all.contains(&as_read(&first)), "{name}: caption {first:?}");
+    }
+    worst
+}
+
+/// An estimate of how far the polyline through `pts` lies from the smooth curve it samples,
+/// in px: for a curve smooth on the scale of the sampling, the chord between samples i−1 and
+/// i+1 misses sample i by four times what the chord between neighbours misses the curve, so
+/// the distance of each sample from its neighbours' chord, over 4, is that error. Only samples
+/// inside the plot count (`rect`: x, y, and extents).
+fn sagitta(pts: &[(f64, f64)], rect: [f64; 4]) -> f64 {
+    let [x0, y0, w, h] = rect;
+    let mut worst = 0.0f64;
+    for t in pts.windows(3) {
+        let (a, b, c) = (t[0], t[1], t[2]);
+        let inside = |p: (f64, f64)| p.0 >= x0 && p.0 <= x0 + w && p.1 >= y0 && p.1 <= y0 + h;
+        if !(inside(a) && inside(b) && inside(c)) {
+            continue;
+        }
+        let (dx, dy) = (c.0 - a.0, c.1 - a.1);
+        let len = (dx * dx + dy * dy).sqrt();
+        if len == 0.0 {
+            continue;
+        }
+        let dist = ((b.0 - a.0) * dy - (b.1 - a.1) * dx).abs() / len;
+        worst = worst.max(dist / 4.0);
+    }
+    worst
+}
+
+#[test]
+fn every_figure_is_an_svg_of_its_data() {
+    let mut report = Vec::new();
+    for n in 1..=12u8 {
+        let f = hcs::figures::paper(n).unwrap();
+        let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
+        let worst = check(&format!("Fig. {n}"), &svg(&f, SVG_SIZE), &data);
+        report.push((n, worst));
+        assert!(
+            worst < 0.5,
+            "Fig. {n}: sampled {worst} px off a smooth curve"
+        );
+    }
+    eprintln!("worst sampling estimate at 720x540 by figure (px): {report:?}");
+}
+
+#[test]
+fn every_scene_is_an_svg_of_its_data() {
+    for name in hcs::dashboard::export::scene_names() {
+        let run = |format: &str| {
+            let out = hcs(&[
+                "export", "--scene", &name, "--xi", "1.1", "--h", "1e-2", "--format", format,
+            ]);
+            assert!(out.status.success(), "{name} {format}");
+            String::from_utf8(out.stdout).unwrap()
+        };
+        let data: Value = serde_json::from_str(&run("json")).unwrap();
+        let worst = check(&name, &run("svg"), &data);
+        eprintln!("{name}: worst sampling estimate {worst:.3} px");
+    }
+}
+
+#[test]
+fn svg_is_refused_nowhere_and_sized_as_asked() {
+    let out = hcs(&["figure", "1", "--format", "svg", "--size", "400x300"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    assert_eq!(doc.root_element().attribute("width"), Some("400"));
+    // Decade labels with a raised exponent and a true minus.
+    assert!(text.contains("10<tspan dy=\"-0.45em\" font-size=\"75%\">\u{2212}"));
+}
