@@ -1,7 +1,7 @@
 //! Colour themes: TOML files naming a colour for each role of the dashboard.
 //!
 //! A theme file has an optional `name`, an optional `base` (the theme it starts from, `default`
-//! unless given) and a `[colors]` table mapping a role (see [`ROLES`]) to a colour: a name
+//! unless given) and a `[colors]` table mapping a role (its name in [`ROLES`]) to a colour: a name
 //! (`red`, `light-blue`, `dark-gray`, `reset`), an ANSI index (`0`–`255`) or `#rrggbb`. Roles a
 //! file does not name keep the base theme's colour, so a user theme may override any subset.
 //!
@@ -28,24 +28,77 @@ pub const BUILTIN: [(&str, &str); 4] = [
     ("monochrome", include_str!("../themes/monochrome.toml")),
 ];
 
-/// Every colour role a theme may set, with what it paints.
-pub const ROLES: [(&str, &str); 15] = [
-    ("background", "the background of every panel"),
-    ("text", "ordinary text and values"),
-    ("muted", "labels, axis ticks and hints"),
-    ("border", "panel borders"),
-    ("title", "panel titles"),
-    ("focus", "the selected control and its border"),
-    ("slider", "the filled part of a slider"),
-    ("track", "the empty part of a slider"),
-    ("lock", "the lock mark"),
-    ("curve", "the main curve of a chart"),
-    ("curve2", "the second curve of a chart (1/τ*, D*)"),
-    ("asymptote", "dashed asymptotes and comparison lines"),
-    ("marker", "the marker at the current parameters"),
-    ("warning", "refusals and notices (α unreachable, bad input)"),
-    ("ok", "confirmations"),
+/// A colour role of a theme: what a colour paints. Its name in a theme file is [`Role::name`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Role {
+    Background,
+    Text,
+    Muted,
+    Border,
+    Title,
+    Focus,
+    Slider,
+    Track,
+    Lock,
+    Curve,
+    Curve2,
+    Asymptote,
+    Marker,
+    Warning,
+    Ok,
+}
+
+/// Every role, with its name in theme files and what it paints: the one place the TOML names
+/// map onto [`Role`] (in the order of the enum).
+pub const ROLES: [(Role, &str, &str); 15] = [
+    (
+        Role::Background,
+        "background",
+        "the background of every panel",
+    ),
+    (Role::Text, "text", "ordinary text and values"),
+    (Role::Muted, "muted", "labels, axis ticks and hints"),
+    (Role::Border, "border", "panel borders"),
+    (Role::Title, "title", "panel titles"),
+    (Role::Focus, "focus", "the selected control and its border"),
+    (Role::Slider, "slider", "the filled part of a slider"),
+    (Role::Track, "track", "the empty part of a slider"),
+    (Role::Lock, "lock", "the lock mark"),
+    (Role::Curve, "curve", "the main curve of a chart"),
+    (
+        Role::Curve2,
+        "curve2",
+        "the second curve of a chart (1/τ*, D*)",
+    ),
+    (
+        Role::Asymptote,
+        "asymptote",
+        "dashed asymptotes and comparison lines",
+    ),
+    (
+        Role::Marker,
+        "marker",
+        "the marker at the current parameters",
+    ),
+    (
+        Role::Warning,
+        "warning",
+        "refusals and notices (α unreachable, bad input)",
+    ),
+    (Role::Ok, "ok", "confirmations"),
 ];
+
+impl Role {
+    /// The role's name in theme files.
+    pub fn name(self) -> &'static str {
+        ROLES[self as usize].1
+    }
+
+    /// The role a theme file's key names.
+    pub fn from_name(name: &str) -> Option<Role> {
+        ROLES.iter().find(|(_, n, _)| *n == name).map(|r| r.0)
+    }
+}
 
 /// A resolved theme: one colour per role.
 #[derive(Debug, Clone, PartialEq)]
@@ -111,11 +164,6 @@ pub fn check_name(name: &str) -> Result<(), String> {
     }
 }
 
-/// A role's index in [`ROLES`].
-fn role_index(role: &str) -> Option<usize> {
-    ROLES.iter().position(|(r, _)| *r == role)
-}
-
 impl Theme {
     /// The built-in default theme (dark, 16 ANSI colours).
     pub fn builtin_default() -> Self {
@@ -156,7 +204,7 @@ impl Theme {
             .as_ref()
             .map_or([None; ROLES.len()], |s| s.colors.map(Some));
         for (role, value) in &parsed.colors {
-            let Some(i) = role_index(role.get_ref()) else {
+            let Some(i) = Role::from_name(role.get_ref()).map(|r| r as usize) else {
                 return Err(err(
                     Some(role.span()),
                     format!("unknown colour role {:?}", role.get_ref()),
@@ -175,7 +223,7 @@ impl Theme {
         }
         let mut resolved = [Color::Reset; ROLES.len()];
         for (i, c) in colors.iter().enumerate() {
-            resolved[i] = c.ok_or_else(|| err(None, format!("missing role {:?}", ROLES[i].0)))?;
+            resolved[i] = c.ok_or_else(|| err(None, format!("missing role {:?}", ROLES[i].1)))?;
         }
         Ok(Self {
             name: parsed.name.unwrap_or_else(|| file.to_string()),
@@ -247,18 +295,15 @@ impl Theme {
     }
 
     /// The colour of `role`.
-    ///
-    /// # Panics
-    /// If `role` is not one of [`ROLES`] (a programming error, caught by the unit tests).
-    pub fn color(&self, role: &str) -> Color {
-        self.colors[role_index(role).unwrap_or_else(|| panic!("unknown theme role {role}"))]
+    pub fn color(&self, role: Role) -> Color {
+        self.colors[role as usize]
     }
 
     /// The style of `role`: its colour as foreground on the theme background.
-    pub fn style(&self, role: &str) -> Style {
+    pub fn style(&self, role: Role) -> Style {
         Style::new()
             .fg(self.color(role))
-            .bg(self.color("background"))
+            .bg(self.color(Role::Background))
     }
 
     /// This theme with every colour replaced by the terminal default (for `--color never` and
@@ -280,6 +325,18 @@ impl Theme {
 mod tests {
     use super::*;
 
+    /// [`ROLES`] lists every role once, in the order of the enum (so `role as usize` indexes
+    /// it), and names round-trip.
+    #[test]
+    fn roles_are_listed_in_enum_order() {
+        for (i, (role, name, _)) in ROLES.iter().enumerate() {
+            assert_eq!(*role as usize, i);
+            assert_eq!(Role::from_name(name), Some(*role));
+            assert_eq!(role.name(), *name);
+        }
+        assert_eq!(Role::from_name("curv"), None);
+    }
+
     #[test]
     fn every_builtin_parses_and_sets_every_role() {
         for (name, text) in BUILTIN {
@@ -297,10 +354,10 @@ mod tests {
     #[test]
     fn default_theme_is_16_colour_safe() {
         let t = Theme::builtin_default();
-        for (role, _) in ROLES {
+        for (role, name, _) in ROLES {
             assert!(
                 !matches!(t.color(role), Color::Rgb(..) | Color::Indexed(16..)),
-                "{role} = {:?}",
+                "{name} = {:?}",
                 t.color(role)
             );
         }
@@ -310,12 +367,12 @@ mod tests {
     fn partial_override_keeps_the_rest() {
         let t = Theme::parse("mine", "[colors]\ncurve = \"#ff8800\"\n", None).unwrap();
         let d = Theme::builtin_default();
-        assert_eq!(t.color("curve"), Color::Rgb(0xff, 0x88, 0));
-        assert_eq!(t.color("text"), d.color("text"));
+        assert_eq!(t.color(Role::Curve), Color::Rgb(0xff, 0x88, 0));
+        assert_eq!(t.color(Role::Text), d.color(Role::Text));
         let on_light = Theme::parse("l", "base = \"light\"\n[colors]\nlock = \"red\"\n", None);
         assert_eq!(
-            on_light.unwrap().color("text"),
-            Theme::load("light", None).unwrap().color("text")
+            on_light.unwrap().color(Role::Text),
+            Theme::load("light", None).unwrap().color(Role::Text)
         );
     }
 
@@ -347,7 +404,10 @@ mod tests {
         )
         .unwrap();
         let t = Theme::load("mine", Some(&d)).unwrap();
-        assert_eq!((t.name.as_str(), t.color("curve")), ("mine", Color::Red));
+        assert_eq!(
+            (t.name.as_str(), t.color(Role::Curve)),
+            ("mine", Color::Red)
+        );
         assert!(Theme::available(Some(&d)).contains(&"mine".to_string()));
         std::fs::write(d.parent().unwrap().join("outside.toml"), "[colors]\n").unwrap();
         for bad in ["../outside", "a/b", "a\\b", ".hidden", "", ".."] {

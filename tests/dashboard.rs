@@ -12,6 +12,7 @@ use hcs::dashboard::render::layout;
 use hcs::dashboard::update::{Action, preset_knobs, update};
 use hcs::dashboard::{App, Lock, MarkerKind, input};
 use hcs::snapshot::plain;
+use hcs::theme::Role;
 use hcs::theme::{BUILTIN, Theme};
 use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;
@@ -181,48 +182,63 @@ fn each_theme_paints_each_role_where_it_belongs() {
         let fg = |pos: (u16, u16)| buf[pos].fg;
         // The focused control's name (ξ*, focused at start).
         let (x, y) = find(&buf, "▶ξ*");
-        assert_eq!(fg((x + 1, y)), theme.color("focus"), "{} focus", theme.name);
+        assert_eq!(
+            fg((x + 1, y)),
+            theme.color(Role::Focus),
+            "{} focus",
+            theme.name
+        );
         assert_eq!(
             fg((x - 1, y)),
-            theme.color("border"),
+            theme.color(Role::Border),
             "{} border",
             theme.name
         );
         let (x, y) = find(&buf, "Parameters");
-        assert_eq!(fg((x, y)), theme.color("title"), "{} title", theme.name);
+        assert_eq!(fg((x, y)), theme.color(Role::Title), "{} title", theme.name);
         // The lock mark on ξ*.
         let (lx, ly) = (x + 32, y + 1);
         assert_eq!(buf[(lx, ly)].symbol(), "L");
-        assert_eq!(fg((lx, ly)), theme.color("lock"), "{} lock", theme.name);
+        assert_eq!(fg((lx, ly)), theme.color(Role::Lock), "{} lock", theme.name);
         // The slider knob, its filled part and its track.
         let row: Vec<(u16, &str)> = (0..36).map(|c| (c, buf[(c, ly)].symbol())).collect();
         let knob = row.iter().find(|(_, s)| *s == "●").unwrap().0;
-        assert_eq!(fg((knob, ly)), theme.color("marker"), "{} knob", theme.name);
+        assert_eq!(
+            fg((knob, ly)),
+            theme.color(Role::Marker),
+            "{} knob",
+            theme.name
+        );
         assert_eq!(
             fg((knob - 1, ly)),
-            theme.color("slider"),
+            theme.color(Role::Slider),
             "{} fill",
             theme.name
         );
         assert_eq!(
             fg((knob + 1, ly)),
-            theme.color("track"),
+            theme.color(Role::Track),
             "{} track",
             theme.name
         );
         // Every chart cell drawn by a curve has one of the curve colours; the φ_s legend
         // sample has the curve colour.
         let (x, y) = find(&buf, "━━ φ_s");
-        assert_eq!(fg((x, y)), theme.color("curve"), "{} legend", theme.name);
+        assert_eq!(
+            fg((x, y)),
+            theme.color(Role::Curve),
+            "{} legend",
+            theme.name
+        );
         let (x, y) = find(&buf, "╌╌ critical");
         assert_eq!(
             fg((x, y)),
-            theme.color("asymptote"),
+            theme.color(Role::Asymptote),
             "{} asymptote",
             theme.name
         );
         // Background everywhere.
-        let bg = theme.color("background");
+        let bg = theme.color(Role::Background);
         for y in 0..40 {
             for x in 0..120 {
                 assert_eq!(buf[(x, y)].bg, bg, "{} background at {x},{y}", theme.name);

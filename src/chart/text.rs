@@ -22,7 +22,7 @@ impl Look<'_> {
 use super::grid::{grid, layout};
 use super::{AxisSpec, Panel, Role, Scale, Stroke};
 use crate::term::MarkerKind;
-use crate::theme::Theme;
+use crate::theme::{Role as Ink, Theme};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
@@ -337,20 +337,20 @@ impl Plot<'_> {
         };
         let block = Block::default()
             .borders(Borders::ALL)
-            .border_style(th.style("border"))
-            .style(th.style("text"))
+            .border_style(th.style(Ink::Border))
+            .style(th.style(Ink::Text))
             .title(Line::from(Span::styled(
                 format!(" {title} "),
-                th.style("title").add_modifier(Modifier::BOLD),
+                th.style(Ink::Title).add_modifier(Modifier::BOLD),
             )))
             .title_bottom(Line::from(Span::styled(
                 format!(" {} {} ", if unicode { "↑" } else { "^" }, self.y.title),
-                th.style("muted"),
+                th.style(Ink::Muted),
             )))
             .title_bottom(
                 Line::from(Span::styled(
                     format!(" {} {} ", self.x.title, if unicode { "→" } else { ">" }),
-                    th.style("muted"),
+                    th.style(Ink::Muted),
                 ))
                 .right_aligned(),
             );
@@ -363,7 +363,7 @@ impl Plot<'_> {
         let series = &self.series;
         Canvas::default()
             .marker(marker)
-            .background_color(th.color("background"))
+            .background_color(th.color(Ink::Background))
             .x_bounds(self.x.bounds)
             .y_bounds(self.y.bounds)
             .paint(|c| {
@@ -388,7 +388,7 @@ impl Plot<'_> {
             let row = plot.y + cell_of(my, self.y.bounds, plot.height, true);
             if let Some(cell) = buf.cell_mut((col, row)) {
                 cell.set_symbol(if unicode { "●" } else { "O" })
-                    .set_style(th.style("marker").add_modifier(Modifier::BOLD));
+                    .set_style(th.style(Ink::Marker).add_modifier(Modifier::BOLD));
             }
         }
         self.render_legend(plot, buf, ctx);
@@ -400,7 +400,7 @@ impl Plot<'_> {
                 plot.bottom() - 1,
                 format!(" {note} "),
                 usize::from(plot.width),
-                th.style("warning"),
+                th.style(Ink::Warning),
             );
         }
     }
@@ -444,8 +444,8 @@ impl Plot<'_> {
     fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Look) {
         let th = ctx.theme;
         let unicode = ctx.unicode();
-        let axis_style = th.style("border");
-        let label_style = th.style("muted");
+        let axis_style = th.style(Ink::Border);
+        let label_style = th.style(Ink::Muted);
         let axis_x = plot.x - 1;
         let axis_y = plot.bottom();
         for row in plot.y..plot.bottom() {
@@ -522,7 +522,7 @@ impl Plot<'_> {
             .into_iter()
             .min_by_key(|&c| busy(c))
             .unwrap_or(corners[0]);
-        let bg = th.style("text");
+        let bg = th.style(Ink::Text);
         for (i, s) in entries.iter().enumerate() {
             let row = y + i as u16;
             buf.set_stringn(x, row, " ".repeat(width as usize), width as usize, bg);
@@ -530,9 +530,15 @@ impl Plot<'_> {
                 x,
                 row,
                 s.stroke.sample(unicode),
-                Style::new().fg(s.color).bg(th.color("background")),
+                Style::new().fg(s.color).bg(th.color(Ink::Background)),
             );
-            buf.set_stringn(x + 3, row, &s.name, (width - 3) as usize, th.style("text"));
+            buf.set_stringn(
+                x + 3,
+                row,
+                &s.name,
+                (width - 3) as usize,
+                th.style(Ink::Text),
+            );
         }
         if has_marker {
             let row = y + entries.len() as u16;
@@ -541,15 +547,22 @@ impl Plot<'_> {
                 x,
                 row,
                 if unicode { "●" } else { "O" },
-                th.style("marker").add_modifier(Modifier::BOLD),
+                th.style(Ink::Marker).add_modifier(Modifier::BOLD),
             );
-            buf.set_string(x + 3, row, "now", th.style("text"));
+            buf.set_string(x + 3, row, "now", th.style(Ink::Text));
         }
     }
 }
 
 /// Theme colours given to a panel's curves in order (cycled).
-const PALETTE: [&str; 6] = ["curve", "curve2", "marker", "title", "focus", "lock"];
+const PALETTE: [Ink; 6] = [
+    Ink::Curve,
+    Ink::Curve2,
+    Ink::Marker,
+    Ink::Title,
+    Ink::Focus,
+    Ink::Lock,
+];
 
 /// `s` for the screen: as is in Unicode, else in 7-bit words (ξ* → xi*, η̄ → eta_bar, ΔΦ → dPhi,
 /// ω → w, …).
@@ -668,10 +681,10 @@ impl<'p> Plotted<'p> {
                 stroke: c.stroke,
                 color: ctx.theme.color(match c.role {
                     Role::Auto => PALETTE[i % PALETTE.len()],
-                    Role::Main => "curve",
-                    Role::Second => "curve2",
-                    Role::Reference => "asymptote",
-                    Role::Highlight => "marker",
+                    Role::Main => Ink::Curve,
+                    Role::Second => Ink::Curve2,
+                    Role::Reference => Ink::Asymptote,
+                    Role::Highlight => Ink::Marker,
                 }),
             })
             .collect();
@@ -699,7 +712,7 @@ impl<'p> Plotted<'p> {
         plot.render(area, buf, ctx);
         let p = self.panel;
         let ring = if ctx.unicode() { "○" } else { "o" };
-        let style = ctx.theme.style("marker").add_modifier(Modifier::BOLD);
+        let style = ctx.theme.style(Ink::Marker).add_modifier(Modifier::BOLD);
         for m in &p.marks {
             let (x, y) = (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale));
             // Over the curves, never over the legend's text.

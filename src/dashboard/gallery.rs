@@ -11,6 +11,7 @@ use super::render::Ctx;
 use super::scenes::Scene;
 use crate::chart::text::label;
 use crate::figures;
+use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent};
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -117,11 +118,11 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     Clear.render(rect, buf);
     let block = Block::default()
         .borders(Borders::ALL)
-        .border_style(th.style("focus"))
-        .style(th.style("text"))
+        .border_style(th.style(Role::Focus))
+        .style(th.style(Role::Text))
         .title(Span::styled(
             " Gallery: the paper's figures ",
-            th.style("title").add_modifier(Modifier::BOLD),
+            th.style(Role::Title).add_modifier(Modifier::BOLD),
         ))
         .title_bottom(Line::from(Span::styled(
             if u {
@@ -129,7 +130,7 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             } else {
                 " up/down choose  Enter open  t tour  Esc close "
             },
-            th.style("muted"),
+            th.style(Role::Muted),
         )));
     let inner = block.inner(rect);
     block.render(rect, buf);
@@ -144,21 +145,21 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             if n == g.selected {
                 Line::from(Span::styled(
                     text,
-                    th.style("focus").add_modifier(Modifier::REVERSED),
+                    th.style(Role::Focus).add_modifier(Modifier::REVERSED),
                 ))
             } else {
-                Line::from(Span::styled(text, th.style("text")))
+                Line::from(Span::styled(text, th.style(Role::Text)))
             }
         })
         .collect();
     Paragraph::new(lines).render(list, buf);
     Paragraph::new(label(figures::text(g.selected).caption, u))
-        .style(th.style("muted"))
+        .style(th.style(Role::Muted))
         .wrap(Wrap { trim: true })
         .block(
             Block::default()
                 .borders(Borders::TOP)
-                .border_style(th.style("border")),
+                .border_style(th.style(Role::Border)),
         )
         .render(caption, buf);
 }
@@ -167,7 +168,7 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let u = ctx.unicode();
     Clear.render(area, buf);
-    buf.set_style(area, th.style("text"));
+    buf.set_style(area, th.style(Role::Text));
     let margin = (area.width / 20).max(1);
     let inner = Rect {
         x: area.x + margin,
@@ -189,19 +190,19 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     );
     Paragraph::new(Line::from(Span::styled(
         title,
-        th.style("title").add_modifier(Modifier::BOLD),
+        th.style(Role::Title).add_modifier(Modifier::BOLD),
     )))
     .centered()
     .render(head, buf);
     app.scene_view().render(body, buf, ctx, 0);
     let text = figures::text(g.selected).explanation;
     Paragraph::new(label(text, u))
-        .style(th.style("text").add_modifier(Modifier::BOLD))
+        .style(th.style(Role::Text).add_modifier(Modifier::BOLD))
         .wrap(Wrap { trim: true })
         .block(
             Block::default()
                 .borders(Borders::TOP)
-                .border_style(th.style("border")),
+                .border_style(th.style(Role::Border)),
         )
         .render(foot, buf);
     Paragraph::new(Line::from(Span::styled(
@@ -210,7 +211,7 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         } else {
             "Right/Space next   Left previous   Esc leave the tour"
         },
-        th.style("muted"),
+        th.style(Role::Muted),
     )))
     .centered()
     .render(keys, buf);

@@ -4,6 +4,7 @@
 use super::{Figure, Panel};
 use crate::chart::ascii;
 use crate::chart::text::{Look, label, panels};
+use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -17,14 +18,14 @@ const CAPTION_ROWS: u16 = 3;
 /// caption (wrapped, at most three rows) at the foot. ASCII mode is applied to the whole area.
 pub fn figure(f: &Figure, area: Rect, buf: &mut Buffer, ctx: &Look) {
     let u = ctx.unicode();
-    buf.set_style(area, ctx.theme.style("text"));
+    buf.set_style(area, ctx.theme.style(Role::Text));
     let head = format!("Fig. {}. {}", f.number, label(&f.title, u));
     buf.set_stringn(
         area.x,
         area.y,
         head,
         usize::from(area.width),
-        ctx.theme.style("title").add_modifier(Modifier::BOLD),
+        ctx.theme.style(Role::Title).add_modifier(Modifier::BOLD),
     );
     let caption_rows = if area.height > 12 { CAPTION_ROWS } else { 0 };
     let body = Rect {
@@ -41,7 +42,7 @@ pub fn figure(f: &Figure, area: Rect, buf: &mut Buffer, ctx: &Look) {
             ..area
         };
         Paragraph::new(Line::from(label(&f.caption, u)))
-            .style(ctx.theme.style("muted"))
+            .style(ctx.theme.style(Role::Muted))
             .wrap(Wrap { trim: true })
             .render(foot, buf);
     }

@@ -8,6 +8,7 @@
 use super::{Ctx, num};
 use crate::dashboard::Lock;
 use crate::dashboard::app::{App, Control, Knobs};
+use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -96,10 +97,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let g = &ctx.glyphs;
     let block = Block::default()
         .borders(Borders::ALL)
-        .border_style(th.style("border"))
+        .border_style(th.style(Role::Border))
         .title(Span::styled(
             " Parameters ",
-            th.style("title").add_modifier(Modifier::BOLD),
+            th.style(Role::Title).add_modifier(Modifier::BOLD),
         ));
     block.render(area, buf);
     let k = &app.knobs;
@@ -122,11 +123,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             " "
         };
         let name_style = if focused {
-            th.style("focus").add_modifier(Modifier::BOLD)
+            th.style(Role::Focus).add_modifier(Modifier::BOLD)
         } else {
-            th.style("text")
+            th.style(Role::Text)
         };
-        buf.set_string(r.x, r.y, mark, th.style("focus"));
+        buf.set_string(r.x, r.y, mark, th.style(Role::Focus));
         buf.set_stringn(r.x + 1, r.y, format!("{name:<5}"), 5, name_style);
         let editing = app.entry.as_ref().filter(|e| e.control == control);
         let (value, style) = match editing {
@@ -136,17 +137,17 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 let skip = t.chars().count().saturating_sub(VALUE_CELLS);
                 (
                     t.chars().skip(skip).collect::<String>(),
-                    th.style("focus").add_modifier(Modifier::REVERSED),
+                    th.style(Role::Focus).add_modifier(Modifier::REVERSED),
                 )
             }
             None => {
                 let unreachable = control == Control::Alpha && k.alpha.is_none();
                 let style = if unreachable {
-                    th.style("warning")
+                    th.style(Role::Warning)
                 } else if focused {
-                    th.style("focus").add_modifier(th.focus_modifier())
+                    th.style(Role::Focus).add_modifier(th.focus_modifier())
                 } else {
-                    th.style("text")
+                    th.style(Role::Text)
                 };
                 (value_text(control, k, ctx), style)
             }
@@ -168,7 +169,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 r.right() - 1,
                 r.y,
                 "L",
-                th.style("lock")
+                th.style(Role::Lock)
                     .add_modifier(Modifier::BOLD | Modifier::REVERSED),
             );
         }
@@ -180,8 +181,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             Lock::Alpha => g.alpha,
         };
         let line = Line::from(vec![
-            Span::styled(" L", th.style("lock").add_modifier(Modifier::BOLD)),
-            Span::styled(format!(" lock: {locked} (l toggles)"), th.style("muted")),
+            Span::styled(" L", th.style(Role::Lock).add_modifier(Modifier::BOLD)),
+            Span::styled(
+                format!(" lock: {locked} (l toggles)"),
+                th.style(Role::Muted),
+            ),
         ]);
         buf.set_line(area.x + 1, lock_row, &line, area.width.saturating_sub(2));
     }
@@ -198,19 +202,19 @@ fn slider(control: Control, k: &Knobs, r: Rect, buf: &mut Buffer, ctx: &Ctx) {
     if control == Control::H {
         let s = end_stop(r);
         let style = if k.h == 0.0 {
-            th.style("marker")
+            th.style(Role::Marker)
                 .add_modifier(Modifier::BOLD | Modifier::REVERSED)
         } else {
-            th.style("muted")
+            th.style(Role::Muted)
         };
         buf.set_string(s.x, s.y, "0", style);
     }
     let knob = f.map(|f| (f * f64::from(t.width - 1)).round() as u16);
     for i in 0..t.width {
         let (sym, style) = match knob {
-            Some(kx) if i < kx => ("━", th.style("slider")),
-            Some(kx) if i == kx => ("●", th.style("marker").add_modifier(Modifier::BOLD)),
-            _ => ("─", th.style("track")),
+            Some(kx) if i < kx => ("━", th.style(Role::Slider)),
+            Some(kx) if i == kx => ("●", th.style(Role::Marker).add_modifier(Modifier::BOLD)),
+            _ => ("─", th.style(Role::Track)),
         };
         buf[(t.x + i, t.y)].set_symbol(sym).set_style(style);
     }
@@ -218,7 +222,7 @@ fn slider(control: Control, k: &Knobs, r: Rect, buf: &mut Buffer, ctx: &Ctx) {
     if control == Control::Xi && k.xi > crate::dashboard::update::XI_SLIDER_MAX {
         buf[(t.right() - 1, t.y)]
             .set_symbol("▶")
-            .set_style(th.style("marker").add_modifier(Modifier::BOLD));
+            .set_style(th.style(Role::Marker).add_modifier(Modifier::BOLD));
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::Ctx;
 use crate::dashboard::app::Control;
+use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -72,9 +73,9 @@ pub fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             Line::from(vec![
                 Span::styled(
                     format!(" {k:<key_w$}  "),
-                    th.style("focus").add_modifier(Modifier::BOLD),
+                    th.style(Role::Focus).add_modifier(Modifier::BOLD),
                 ),
-                Span::styled(what.clone(), th.style("text")),
+                Span::styled(what.clone(), th.style(Role::Text)),
             ])
         })
         .chain([
@@ -85,7 +86,7 @@ pub fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 } else {
                     " s: time, ds = nu_c dt (2.5), not a collision count"
                 },
-                th.style("muted"),
+                th.style(Role::Muted),
             )),
         ])
         .collect();
@@ -94,14 +95,14 @@ pub fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let rect = super::centered(area, w, h);
     Clear.render(rect, buf);
     Paragraph::new(lines)
-        .style(th.style("text"))
+        .style(th.style(Role::Text))
         .block(
             Block::default()
                 .borders(Borders::ALL)
-                .border_style(th.style("focus"))
+                .border_style(th.style(Role::Focus))
                 .title(Span::styled(
                     " Keys (Esc or ? closes) ",
-                    th.style("title").add_modifier(Modifier::BOLD),
+                    th.style(Role::Title).add_modifier(Modifier::BOLD),
                 )),
         )
         .render(rect, buf);
@@ -115,10 +116,10 @@ pub fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let block = Block::default()
         .borders(Borders::ALL)
-        .border_style(th.style("border"))
+        .border_style(th.style(Role::Border))
         .title(Span::styled(
             " Keys ",
-            th.style("title").add_modifier(Modifier::BOLD),
+            th.style(Role::Title).add_modifier(Modifier::BOLD),
         ));
     let inner = block.inner(area);
     block.render(area, buf);
@@ -128,8 +129,8 @@ pub fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         .take(inner.height as usize)
     {
         let line = Line::from(vec![
-            Span::styled(format!(" {k:<11} "), th.style("focus")),
-            Span::styled(what, th.style("muted")),
+            Span::styled(format!(" {k:<11} "), th.style(Role::Focus)),
+            Span::styled(what, th.style(Role::Muted)),
         ]);
         buf.set_line(inner.x, inner.y + i as u16, &line, inner.width);
     }

@@ -22,6 +22,7 @@ use super::app::{App, Knobs};
 use super::model::Point;
 use super::scenes;
 use crate::chart::text::Look;
+use crate::theme::Role;
 use crate::theme::Theme;
 use ratatui::Frame;
 use ratatui::buffer::Buffer;
@@ -211,7 +212,7 @@ pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
 pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     let theme = app.theme();
     let ctx = Ctx::of(app, &theme);
-    buf.set_style(area, theme.style("text"));
+    buf.set_style(area, theme.style(Role::Text));
     match layout(area) {
         None => too_small(area, buf, &ctx),
         Some(a) => {
@@ -252,12 +253,12 @@ fn too_small(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             "terminal too small (need {}{}{})",
             MIN_SIZE.0, g.times, MIN_SIZE.1
         ))
-        .style(ctx.theme.style("warning")),
+        .style(ctx.theme.style(Role::Warning)),
         Line::from(format!(
             "now {}{}{}; q quits",
             area.width, g.times, area.height
         ))
-        .style(ctx.theme.style("muted")),
+        .style(ctx.theme.style(Role::Muted)),
     ];
     let y = area.y + area.height.saturating_sub(2) / 2;
     let rect = Rect {

@@ -2,6 +2,7 @@
 //! δ = (ξ*−1)/√h, m0/m, ε0/ε.
 
 use super::{Ctx, num};
+use crate::theme::Role;
 use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -82,10 +83,10 @@ pub fn render(area: Rect, buf: &mut Buffer, ctx: &Ctx, collision: &Collision) {
     let th = ctx.theme;
     Block::default()
         .borders(Borders::ALL)
-        .border_style(th.style("border"))
+        .border_style(th.style(Role::Border))
         .title(Span::styled(
             " Readouts ",
-            th.style("title").add_modifier(Modifier::BOLD),
+            th.style(Role::Title).add_modifier(Modifier::BOLD),
         ))
         .render(area, buf);
     let inner_w = area.width.saturating_sub(2);
@@ -100,11 +101,11 @@ pub fn render(area: Rect, buf: &mut Buffer, ctx: &Ctx, collision: &Collision) {
         let pad =
             (inner_w as usize).saturating_sub(name.chars().count() + value.chars().count() + 2);
         let line = Line::from(vec![
-            Span::styled(format!(" {name}"), th.style("muted")),
+            Span::styled(format!(" {name}"), th.style(Role::Muted)),
             Span::raw(" ".repeat(pad)),
             Span::styled(
                 format!("{value} "),
-                th.style("text").add_modifier(Modifier::BOLD),
+                th.style(Role::Text).add_modifier(Modifier::BOLD),
             ),
         ]);
         buf.set_line(area.x + 1, y, &line, inner_w);

@@ -3,6 +3,7 @@
 use super::Ctx;
 use crate::dashboard::app::{App, Tone};
 use crate::dashboard::scenes::Scene;
+use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
@@ -14,7 +15,7 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
     let th = ctx.theme;
     let mut spans = vec![Span::styled(
         " hcs ",
-        th.style("title")
+        th.style(Role::Title)
             .add_modifier(Modifier::BOLD | Modifier::REVERSED),
     )];
     const SUBTITLE: &str = " heavy impurity in a cooling granular fluid ";
@@ -28,14 +29,14 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
     let room = usize::from(area.width)
         .saturating_sub(5 + pages.map_or(0, |p| p.chars().count()) + right.chars().count());
     if area.width >= 100 && list + SUBTITLE.len() <= room {
-        spans.push(Span::styled(SUBTITLE, th.style("muted")));
+        spans.push(Span::styled(SUBTITLE, th.style(Role::Muted)));
     }
     if list <= room {
         for (i, s) in Scene::ALL.iter().enumerate() {
             let style = if *s == app.scene {
-                th.style("focus").add_modifier(Modifier::BOLD)
+                th.style(Role::Focus).add_modifier(Modifier::BOLD)
             } else {
-                th.style("muted")
+                th.style(Role::Muted)
             };
             spans.push(Span::styled(format!(" {} {} ", i + 1, s.title()), style));
         }
@@ -48,20 +49,20 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
                 Scene::ALL.len(),
                 app.scene.title()
             ),
-            th.style("focus").add_modifier(Modifier::BOLD),
+            th.style(Role::Focus).add_modifier(Modifier::BOLD),
         ));
     }
     if let Some(p) = pages {
         spans.push(Span::styled(
             p.to_string(),
-            th.style("focus").add_modifier(Modifier::REVERSED),
+            th.style(Role::Focus).add_modifier(Modifier::REVERSED),
         ));
     }
     let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
     buf.set_line(area.x, area.y, &Line::from(spans), area.width);
     let w = right.chars().count() as u16;
     if usize::from(area.width) >= used + usize::from(w) {
-        buf.set_string(area.right() - w, area.y, right, th.style("muted"));
+        buf.set_string(area.right() - w, area.y, right, th.style(Role::Muted));
     }
 }
 
@@ -72,20 +73,20 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         (Some(e), _) => Line::from(vec![
             Span::styled(
                 " typing ",
-                th.style("focus").add_modifier(Modifier::REVERSED),
+                th.style(Role::Focus).add_modifier(Modifier::REVERSED),
             ),
             Span::styled(
                 format!(
                     " {}: Enter accepts, Esc cancels",
                     super::help::range_text(e.control, ctx)
                 ),
-                th.style("text"),
+                th.style(Role::Text),
             ),
         ]),
         (None, Some((text, tone))) => {
             let style = match tone {
-                Tone::Warning => th.style("warning").add_modifier(Modifier::BOLD),
-                Tone::Info => th.style("ok"),
+                Tone::Warning => th.style(Role::Warning).add_modifier(Modifier::BOLD),
+                Tone::Info => th.style(Role::Ok),
             };
             Line::from(Span::styled(format!(" {text}"), style))
         }
@@ -95,7 +96,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             } else {
                 " up/down select  left/right step  shift/[ ] coarse  e type  l lock  p preset  t theme  ? help  q quit"
             },
-            th.style("muted"),
+            th.style(Role::Muted),
         )),
     };
     buf.set_line(area.x, area.y, &line, area.width);
