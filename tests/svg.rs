@@ -247,6 +247,11 @@ fn svg_is_refused_nowhere_and_sized_as_asked() {
     let text = String::from_utf8(out.stdout).unwrap();
     let doc = roxmltree::Document::parse(&text).unwrap();
     assert_eq!(doc.root_element().attribute("width"), Some("400"));
+    let refused = hcs(&[
+        "export", "--scene", "kinetic", "--format", "json", "--size", "9x9",
+    ]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert_eq!(String::from_utf8_lossy(&refused.stderr).lines().count(), 1);
     // Decade labels with a raised exponent and a true minus.
     assert!(text.contains("10<tspan dy=\"-0.45em\" font-size=\"75%\">\u{2212}"));
 }

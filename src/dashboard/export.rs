@@ -57,8 +57,14 @@ fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
 /// Runs `hcs export`.
 ///
 /// # Errors
-/// A [`UsageError`] for an unknown scene or parameters outside the model's domain.
+/// A [`UsageError`] for an unknown scene, parameters outside the model's domain, or `--size`
+/// with a data format.
 pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
+    if args.size.is_some() && args.format != Format::Svg {
+        return Err(UsageError(
+            "--size sets the figure of --format svg; csv and json have no size".into(),
+        ));
+    }
     let (scene, figure) = parse_scene(&args.scene).ok_or_else(|| {
         UsageError(format!(
             "--scene must be one of {}, got {}",
