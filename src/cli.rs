@@ -46,7 +46,7 @@ pub enum Command {
     /// Draw the paper's Fig. N (1-12) as text, or write its plotted series as CSV or JSON.
     Figure(commands::figure::FigureArgs),
     /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
-    Export(commands::export::ExportArgs),
+    Export(crate::dashboard::export::ExportArgs),
     /// Print the shell completion script for SHELL on stdout (README, "Install on a cluster").
     Completions(CompletionsArgs),
     /// Print the man page (roff) on stdout: `hcs man > ~/.local/share/man/man1/hcs.1`.
@@ -142,7 +142,9 @@ pub fn main() -> ExitCode {
             .map(trim_newline)
             .map_err(usage),
         Some(Command::Figure(args)) => commands::figure::run(args).map(trim_newline).map_err(usage),
-        Some(Command::Export(args)) => commands::export::run(args).map(trim_newline).map_err(usage),
+        Some(Command::Export(args)) => crate::dashboard::export::run(args)
+            .map(trim_newline)
+            .map_err(usage),
         Some(Command::Completions(args)) => Ok(completions(args.shell)),
         Some(Command::Man) => Ok(man()),
         None if std::io::stdout().is_terminal() => {

@@ -5,12 +5,14 @@
 //! Snapshots live in tests/snapshots/. A mismatch fails the test; run with INSTA_UPDATE=no in
 //! CI so that nothing is written, and review changes locally with `cargo insta review`.
 
+use hcs::chart::ascii::ascii_of;
 use hcs::dashboard::app::{Control, PRESETS};
-use hcs::dashboard::render::ascii::ascii_of;
+use hcs::dashboard::render::frame;
 use hcs::dashboard::render::layout;
 use hcs::dashboard::update::{Action, preset_knobs, update};
 use hcs::dashboard::{App, Lock, MarkerKind, input};
-use hcs::snapshot::{frame, plain};
+use hcs::snapshot::plain;
+use hcs::theme::Role;
 use hcs::theme::{BUILTIN, Theme};
 use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;
@@ -180,48 +182,63 @@ fn each_theme_paints_each_role_where_it_belongs() {
         let fg = |pos: (u16, u16)| buf[pos].fg;
         // The focused control's name (ξ*, focused at start).
         let (x, y) = find(&buf, "▶ξ*");
-        assert_eq!(fg((x + 1, y)), theme.color("focus"), "{} focus", theme.name);
+        assert_eq!(
+            fg((x + 1, y)),
+            theme.color(Role::Focus),
+            "{} focus",
+            theme.name
+        );
         assert_eq!(
             fg((x - 1, y)),
-            theme.color("border"),
+            theme.color(Role::Border),
             "{} border",
             theme.name
         );
         let (x, y) = find(&buf, "Parameters");
-        assert_eq!(fg((x, y)), theme.color("title"), "{} title", theme.name);
+        assert_eq!(fg((x, y)), theme.color(Role::Title), "{} title", theme.name);
         // The lock mark on ξ*.
         let (lx, ly) = (x + 32, y + 1);
         assert_eq!(buf[(lx, ly)].symbol(), "L");
-        assert_eq!(fg((lx, ly)), theme.color("lock"), "{} lock", theme.name);
+        assert_eq!(fg((lx, ly)), theme.color(Role::Lock), "{} lock", theme.name);
         // The slider knob, its filled part and its track.
         let row: Vec<(u16, &str)> = (0..36).map(|c| (c, buf[(c, ly)].symbol())).collect();
         let knob = row.iter().find(|(_, s)| *s == "●").unwrap().0;
-        assert_eq!(fg((knob, ly)), theme.color("marker"), "{} knob", theme.name);
+        assert_eq!(
+            fg((knob, ly)),
+            theme.color(Role::Marker),
+            "{} knob",
+            theme.name
+        );
         assert_eq!(
             fg((knob - 1, ly)),
-            theme.color("slider"),
+            theme.color(Role::Slider),
             "{} fill",
             theme.name
         );
         assert_eq!(
             fg((knob + 1, ly)),
-            theme.color("track"),
+            theme.color(Role::Track),
             "{} track",
             theme.name
         );
         // Every chart cell drawn by a curve has one of the curve colours; the φ_s legend
         // sample has the curve colour.
         let (x, y) = find(&buf, "━━ φ_s");
-        assert_eq!(fg((x, y)), theme.color("curve"), "{} legend", theme.name);
+        assert_eq!(
+            fg((x, y)),
+            theme.color(Role::Curve),
+            "{} legend",
+            theme.name
+        );
         let (x, y) = find(&buf, "╌╌ critical");
         assert_eq!(
             fg((x, y)),
-            theme.color("asymptote"),
+            theme.color(Role::Asymptote),
             "{} asymptote",
             theme.name
         );
         // Background everywhere.
-        let bg = theme.color("background");
+        let bg = theme.color(Role::Background);
         for y in 0..40 {
             for x in 0..120 {
                 assert_eq!(buf[(x, y)].bg, bg, "{} background at {x},{y}", theme.name);
@@ -543,9 +560,9 @@ fn sampled_curves_are_within_half_a_dot_of_the_exact_ones() {
             let p = Point::at(xi, h);
             let d = hcs::dashboard::render::msd::compute(&p);
             for w in d.msd.windows(2) {
-                let s_mid = 10f64.powf(0.5 * (w[0].0 + w[1].0));
+                let s_mid = (w[0][0] * w[1][0]).sqrt();
                 let exact = hcs_model::diffusion::msd(p.omega, s_mid).log10();
-                worst = worst.max((0.5 * (w[0].1 + w[1].1) - exact).abs());
+                worst = worst.max((0.5 * (w[0][1].log10() + w[1][1].log10()) - exact).abs());
             }
         }
     }
@@ -592,17 +609,16 @@ fn the_decay_has_no_noise_floor() {
     ] {
         let p = Point::at(xi, h);
         let d = decay::compute(&p, phi0);
-        assert_eq!(d.y[1] - d.y[0], 20.0);
-        let last = d.decay.last().unwrap();
+        assert_eq!(d.y[1].log10() - d.y[0].log10(), 20.0);
+        let last = d.decay.last().unwrap()[1].log10();
         assert!(
-            last.1.is_finite() && last.1 < d.y[0] + 1.5,
-            "{xi} {h}: ends at {}",
-            last.1
+            last.is_finite() && last < d.y[0].log10() + 1.5,
+            "{xi} {h}: ends at {last}"
         );
         let want = -2.0 / (p.st.tau() * std::f64::consts::LN_10);
         let n = d.decay.len();
         let (a, b) = (d.decay[n - 21], d.decay[n - 1]);
-        let slope = (b.1 - a.1) / (b.0 - a.0);
+        let slope = (b[1].log10() - a[1].log10()) / (b[0] - a[0]);
         assert!(
             (slope / want - 1.0).abs() < 1e-3,
             "{xi} {h}: slope {slope} vs {want}"

@@ -111,7 +111,7 @@ fn kinetic_series_are_the_model_functions() {
 
 #[test]
 fn strokes_are_the_captions() {
-    use hcs::dashboard::render::plot::Stroke as S;
+    use hcs::chart::Stroke as S;
     let strokes = |n: u8, panel: usize| -> Vec<S> {
         fig(n).panels[panel]
             .curves
@@ -143,7 +143,7 @@ fn strokes_are_the_captions() {
 
 #[test]
 fn log_axes_where_the_paper_has_them() {
-    use hcs::dashboard::render::plot::Scale;
+    use hcs::chart::Scale;
     for n in [1, 3, 7] {
         for p in &fig(n).panels {
             assert_eq!((p.x.scale, p.y.scale), (Scale::Log, Scale::Log), "Fig. {n}");
@@ -470,9 +470,11 @@ fn saving_never_overwrites() {
     app.open_scene(Scene::Kinetic, None);
     let taken = dir.join("hcs-kinetic-001.json");
     std::fs::write(&taken, "mine").unwrap();
-    let (j, t) = save::save(&app, "frame", &dir).unwrap();
+    let [j, v, t] = save::save(&app, "frame", &dir).unwrap();
     assert_eq!(j, dir.join("hcs-kinetic-002.json"));
+    assert_eq!(v, dir.join("hcs-kinetic-002.svg"));
     assert_eq!(t, dir.join("hcs-kinetic-002.txt"));
+    assert!(std::fs::read_to_string(&v).unwrap().contains("<svg "));
     assert_eq!(std::fs::read_to_string(&taken).unwrap(), "mine");
     assert_eq!(std::fs::read_to_string(&t).unwrap(), "frame");
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
@@ -480,7 +482,7 @@ fn saving_never_overwrites() {
     assert_eq!(v["panels"].as_array().unwrap().len(), 2);
     // Only the .txt of 003 exists: 003 is skipped whole, and no lone 003.json is left.
     std::fs::write(dir.join("hcs-kinetic-003.txt"), "theirs").unwrap();
-    let (j, _) = save::save(&app, "frame", &dir).unwrap();
+    let [j, ..] = save::save(&app, "frame", &dir).unwrap();
     assert_eq!(j, dir.join("hcs-kinetic-004.json"));
     assert!(!dir.join("hcs-kinetic-003.json").exists());
     assert_eq!(
@@ -556,7 +558,7 @@ fn bad_input_exits_2_with_a_message() {
 
 #[test]
 fn export_writes_every_scene() {
-    let names = hcs::commands::export::scene_names();
+    let names = hcs::dashboard::export::scene_names();
     assert_eq!(names.len(), 6 + 12);
     for name in &names {
         let out = hcs(&[
@@ -584,7 +586,7 @@ fn new_scenes_in_the_dashboard() {
         let mut app = app_at(1.1, 1e-3);
         app.open_scene(*scene, Some(2));
         app.poll_background(true);
-        let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+        let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
         insta::assert_snapshot!(format!("scene_{}_{}_120x40", i + 1, scene.title()), text);
     }
 }
@@ -610,7 +612,7 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
         app.gallery.map(|g| (g.mode, g.selected)),
         Some((Mode::Browse, 1))
     );
-    let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+    let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
     assert!(text.contains("Fig.  1  Order parameter"), "{text}");
     insta::assert_snapshot!("gallery_120x40", text);
     press(&mut app, K::Up);
@@ -643,7 +645,7 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
     assert_eq!(app.gallery.map(|g| g.mode), Some(Mode::Tour));
     press(&mut app, K::Right);
     assert_eq!(app.figure, 3);
-    let text = hcs::snapshot::plain(&hcs::snapshot::frame(&app, 120, 40));
+    let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
     assert!(
         text.contains("Fig. 3 of 12") && text.contains("equipartition"),
         "{text}"
@@ -676,7 +678,9 @@ fn s_saves_into_the_working_directory() {
         msg.contains("hcs-critical-002.json") && msg.contains("hcs-critical-002.txt"),
         "{msg}"
     );
-    for f in ["001.json", "001.txt", "002.json", "002.txt"] {
+    for f in [
+        "001.json", "001.svg", "001.txt", "002.json", "002.svg", "002.txt",
+    ] {
         assert!(dir.join(format!("hcs-critical-{f}")).exists(), "{f}");
     }
     let txt = std::fs::read_to_string(dir.join("hcs-critical-001.txt")).unwrap();

@@ -145,7 +145,7 @@ fn the_dashboards_saved_json_carries_the_build() {
     let k = hcs::dashboard::update::preset_knobs(0, &c, 1.0);
     let app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
     let dir = temp_dir("save");
-    let (j, _) = save::save(&app, "frame", &dir).unwrap();
+    let [j, ..] = save::save(&app, "frame", &dir).unwrap();
     let v: Value = serde_json::from_str(&std::fs::read_to_string(&j).unwrap()).unwrap();
     assert_eq!(v["hcs"]["version"], hcs::provenance::VERSION);
     assert_eq!(v["hcs"]["commit"], hcs::provenance::COMMIT);

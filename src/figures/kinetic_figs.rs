@@ -4,7 +4,7 @@
 use super::{
     Curve, Figure, Live, Mark, Panel, SAMPLES, curve, linear, linspace, nice_bounds, short,
 };
-use crate::dashboard::render::plot::Stroke;
+use crate::chart::Stroke;
 use hcs_model::{critical, deterministic, kinetic, maxent};
 
 /// The φ range of Figs. 8 and 10.
@@ -29,6 +29,8 @@ pub const DELTAS: [(f64, Stroke); 5] = [
 fn panel(title: &str, x: super::AxisSpec, y_label: &str, curves: Vec<Curve>) -> Panel {
     let y = linear(y_label, nice_bounds(&curves));
     Panel {
+        short_title: None,
+        note: None,
         title: title.into(),
         x,
         y,

@@ -7,7 +7,7 @@ use super::{
     AxisSpec, Curve, Figure, Live, Mark, Panel, SAMPLES, curve, linear, linspace, log, log_bounds,
     logspace, nice_bounds, short,
 };
-use crate::dashboard::render::plot::Stroke;
+use crate::chart::Stroke;
 use hcs_model::maxent::{self, Stationary};
 use hcs_model::params::{Collision, Params};
 
@@ -62,6 +62,8 @@ fn h_axis() -> AxisSpec {
 
 fn panel(title: &str, x: AxisSpec, y: AxisSpec, curves: Vec<Curve>) -> Panel {
     Panel {
+        short_title: None,
+        note: None,
         title: title.into(),
         x,
         y,

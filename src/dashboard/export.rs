@@ -1,14 +1,16 @@
 //! `hcs export --scene NAME`: the data of any dashboard scene at the given parameters, as CSV
-//! or JSON (what `s` saves from the dashboard).
+//! or JSON, or its charts as an SVG figure (what `s` saves from the dashboard). It lives in the dashboard because a scene's
+//! data are what the dashboard's scenes compute, headless.
 
-use super::figure::Format;
+use super::App;
+use super::save::{SVG_SIZE, scene_data, svg};
+use super::scenes::Scene;
+use super::start::starting_knobs;
 use crate::args::{ParamArgs, UsageError};
+use crate::commands::figure::Format;
 use crate::config::Settings;
-use crate::dashboard::save::scene_data;
-use crate::dashboard::scenes::Scene;
-use crate::dashboard::start::starting_knobs;
-use crate::dashboard::{App, MarkerKind};
 use crate::figures::{self, table};
+use crate::term::{MarkerKind, Size};
 use crate::theme::Theme;
 use clap::Args;
 
@@ -20,9 +22,12 @@ pub struct ExportArgs {
     pub scene: String,
     #[command(flatten)]
     pub params: ParamArgs,
-    /// csv or json.
+    /// csv, json, or svg (a vector figure of the scene's charts).
     #[arg(long, value_enum)]
     pub format: Format,
+    /// With --format svg: the figure's size in px, WxH (default 900x675).
+    #[arg(long, value_name = "WxH")]
+    pub size: Option<Size>,
 }
 
 /// Every scene name `--scene` takes.
@@ -52,8 +57,14 @@ fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
 /// Runs `hcs export`.
 ///
 /// # Errors
-/// A [`UsageError`] for an unknown scene or parameters outside the model's domain.
+/// A [`UsageError`] for an unknown scene, parameters outside the model's domain, or `--size`
+/// with a data format.
 pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
+    if args.size.is_some() && args.format != Format::Svg {
+        return Err(UsageError(
+            "--size sets the figure of --format svg; csv and json have no size".into(),
+        ));
+    }
     let (scene, figure) = parse_scene(&args.scene).ok_or_else(|| {
         UsageError(format!(
             "--scene must be one of {}, got {}",
@@ -76,5 +87,11 @@ pub fn run(args: &ExportArgs) -> Result<String, UsageError> {
     Ok(match args.format {
         Format::Csv => table::csv(&data.scene, &data.panels),
         Format::Json => table::json(&data),
+        Format::Svg => {
+            let (w, h) = args
+                .size
+                .map_or(SVG_SIZE, |s| (u32::from(s.width), u32::from(s.height)));
+            svg(&data, w, h)
+        }
     })
 }

@@ -1,0 +1,176 @@
+//! The chart description every output draws: panels with their axes (linear or log, bounds in
+//! data coordinates), curves (label, parameters, stroke, points in data coordinates), marked
+//! points and the current point. It holds no colours, glyphs or cells: [`text`] draws it into
+//! a ratatui buffer (the dashboard, `hcs figure`, `hcs snapshot`), [`svg`] into an SVG
+//! document, and the exported data
+//! (`hcs export`, `s`) are these values as computed.
+//!
+//! - [`text`]: the text renderer (log axes as whole decades, legend, strokes, marker);
+//! - [`svg`]: the vector renderer (a figure for a paper: `hcs figure --format svg`);
+//! - [`grid`]: how several charts share an area;
+//! - [`ascii`]: the 7-bit transliteration of a drawn buffer.
+
+pub mod ascii;
+pub mod grid;
+pub mod svg;
+pub mod text;
+
+pub use text::{decade_bounds, nice_ceil, nice_step};
+
+use serde::{Serialize, Serializer};
+
+/// How an axis maps values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Scale {
+    /// Decades equally spaced; bounds are whole decades.
+    Log,
+    #[default]
+    Linear,
+}
+
+/// How a curve is stroked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    Solid,
+    /// Dashes (asymptotes).
+    Dashed,
+    /// Dots (comparison lines, crossovers).
+    Dotted,
+    /// A dash and one dot (the paper's Fig. 12, "–·–").
+    DashDot,
+    /// A dash and two dots (the paper's Fig. 12, "–··–").
+    DashDotDot,
+}
+
+/// What a curve is to its chart, for a renderer to choose its ink: `Auto` takes the next of the
+/// renderer's inks in order; the others are the chart's main quantity, a second quantity, a
+/// reference line (an asymptote, a comparison) and a highlighted guide (a crossover).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Role {
+    #[default]
+    Auto,
+    Main,
+    Second,
+    Reference,
+    Highlight,
+}
+
+/// One chart: its title, axes, curves, marked points, the current point, and what is shown
+/// instead of what cannot be plotted. Labels are written in Unicode with the paper's symbols; a
+/// renderer transliterates them where it must.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct Panel {
+    pub title: String,
+    /// The title used where `title` does not fit (`None`: `title`).
+    #[serde(skip)]
+    pub short_title: Option<String>,
+    pub x: AxisSpec,
+    pub y: AxisSpec,
+    pub curves: Vec<Curve>,
+    /// Points marked with circles (the paper's marks).
+    pub marks: Vec<Mark>,
+    /// The point at the current parameters (the dashboard's scenes only).
+    pub now: Option<Mark>,
+    /// Shown at the foot of the plot: why the current point is off the axes, or nothing to
+    /// plot.
+    #[serde(skip)]
+    pub note: Option<String>,
+}
+
+/// An axis: label, scale and bounds in data coordinates (whole decades on a log axis).
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct AxisSpec {
+    pub label: String,
+    #[serde(serialize_with = "scale_name")]
+    pub scale: Scale,
+    pub bounds: [f64; 2],
+}
+
+/// A curve: label, the parameters it was computed at, stroke and points.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Curve {
+    pub label: String,
+    #[serde(serialize_with = "param_map")]
+    pub params: Vec<(String, f64)>,
+    #[serde(serialize_with = "stroke_name")]
+    pub stroke: Stroke,
+    /// (x, y) in data coordinates; JSON null for a non-finite coordinate.
+    pub points: Vec<[f64; 2]>,
+    #[serde(skip)]
+    pub role: Role,
+}
+
+/// A marked point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mark {
+    pub label: String,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off): the bounds of a
+/// log axis.
+pub fn decade(e: i32) -> f64 {
+    format!("1e{e}").parse().unwrap_or_else(|_| 10f64.powi(e))
+}
+
+/// Whole-decade bounds, as data, covering the positive values of `values` (at most
+/// `max_decades` decades counted down from the top; see [`decade_bounds`]).
+pub fn log_bounds_of(values: impl Iterator<Item = f64>, max_decades: f64) -> [f64; 2] {
+    let logs = values.filter(|v| *v > 0.0).map(f64::log10);
+    decade_bounds(logs, max_decades).map(|e| decade(e as i32))
+}
+
+/// A value as the exported data write it: shortest round-trip decimal, `inf`/`-inf` for the
+/// infinities (JSON has none) and the empty string for NaN. The one convention of the program.
+pub fn number(x: f64) -> String {
+    if x.is_nan() {
+        String::new()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf".into() } else { "-inf".into() }
+    } else {
+        format!("{x:?}")
+    }
+}
+
+/// The name of a stroke in the exported data.
+pub fn stroke_label(s: Stroke) -> &'static str {
+    match s {
+        Stroke::Solid => "solid",
+        Stroke::Dashed => "dashed",
+        Stroke::Dotted => "dotted",
+        Stroke::DashDot => "dash-dot",
+        Stroke::DashDotDot => "dash-dot-dot",
+    }
+}
+
+/// The name of a scale in the exported data.
+pub fn scale_label(s: Scale) -> &'static str {
+    match s {
+        Scale::Log => "log",
+        Scale::Linear => "linear",
+    }
+}
+
+fn stroke_name<S: Serializer>(s: &Stroke, ser: S) -> Result<S::Ok, S::Error> {
+    ser.serialize_str(stroke_label(*s))
+}
+
+fn scale_name<S: Serializer>(s: &Scale, ser: S) -> Result<S::Ok, S::Error> {
+    ser.serialize_str(scale_label(*s))
+}
+
+/// Parameters as a JSON object; ±∞ (Fig. 12's δ = −∞) as the strings "inf" and "-inf", since
+/// JSON has no infinities.
+fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut m = ser.serialize_map(Some(params.len()))?;
+    for (k, v) in params {
+        if v.is_finite() {
+            m.serialize_entry(k, v)?;
+        } else {
+            m.serialize_entry(k, &number(*v))?;
+        }
+    }
+    m.end()
+}
