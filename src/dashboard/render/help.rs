@@ -40,7 +40,7 @@ pub fn keys(ctx: &Ctx) -> Vec<(&'static str, String)> {
         ("c", "page charts".into()),
         ("1-9", "scene".into()),
         ("g T", "gallery of the figures; tour".into()),
-        ("s", "save scene data and snapshot".into()),
+        ("s", "save data, SVG, text".into()),
         ("mouse", "click, drag, wheel".into()),
         ("?", "this help".into()),
         ("q Ctrl-C", "quit (Esc closes)".into()),
