@@ -133,8 +133,3 @@ pub fn check(
         )))
     }
 }
-
-/// `Some(x)` for finite x, `None` (JSON null) for ±∞.
-pub fn finite(x: f64) -> Option<f64> {
-    x.is_finite().then_some(x)
-}

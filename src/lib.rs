@@ -14,6 +14,7 @@ pub mod files;
 pub mod monte_carlo;
 pub mod progress;
 pub mod provenance;
+pub mod real;
 pub mod snapshot;
 pub mod term;
 pub mod theme;

@@ -77,7 +77,10 @@ fn phase_by_xi_and_the_critical_domain_by_delta_at_small_h() {
     }
     let v = eval_json(&["--xi", "0.9", "--h", "1e-2"]);
     assert!((v["delta"].as_f64().unwrap() + 1.0).abs() < 1e-15);
-    assert!(eval_json(&["--xi", "1.2", "--h", "0"])["delta"].is_null());
+    assert_eq!(eval_json(&["--xi", "1.2", "--h", "0"])["delta"], "inf");
+    assert_eq!(eval_json(&["--xi", "0.8", "--h", "0"])["delta"], "-inf");
+    // At the critical point δ = 0/0 has no value: undefined, not infinite.
+    assert!(eval_json(&["--xi", "1", "--h", "0"])["delta"].is_null());
 }
 
 #[test]
@@ -91,19 +94,19 @@ fn physical_inputs_are_reported_and_derive_xi_and_h() {
     assert_eq!(v["energy_ratio"].as_f64().unwrap(), energy);
 }
 
+/// At the critical point χ, τ* and D* diverge ("inf"), while α_h, which jumps from 0 to 2
+/// there, has no value (null): the two stay apart ([`hcs::real`]).
 #[test]
-fn infinities_are_null_at_the_critical_point() {
+fn infinite_and_undefined_at_the_critical_point() {
     let v = eval_json(&["--xi", "1", "--h", "0"]);
-    for key in [
-        "susceptibility",
-        "expansion_coefficient",
-        "tau",
-        "diffusion",
-    ] {
-        assert!(v[key].is_null(), "{key} = {}", v[key]);
+    for key in ["susceptibility", "tau", "diffusion"] {
+        assert_eq!(v[key], "inf", "{key}");
     }
+    assert!(v["expansion_coefficient"].is_null());
     assert_eq!(v["phi_s"], 0.0);
     assert!(v.get("mass_ratio").is_none(), "m0/m is infinite at h = 0");
+    // D* is infinite in the whole ordered phase at h = 0.
+    assert_eq!(eval_json(&["--xi", "1.5", "--h", "0"])["diffusion"], "inf");
 }
 
 #[test]

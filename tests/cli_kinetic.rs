@@ -110,7 +110,11 @@ fn the_fokker_planck_state_at_finite_h() {
         "width {width}"
     );
     assert!(v["fp_relaxation_rate"].as_f64().unwrap() > 0.0);
-    assert!(json(&["kinetic", "--xi", "0.5", "--h", "0.7"])["fp_phi_width"].is_null());
+    // ∫φ²P_s diverges: the width is infinite.
+    assert_eq!(
+        json(&["kinetic", "--xi", "0.5", "--h", "0.7"])["fp_phi_width"],
+        "inf"
+    );
 }
 
 /// Below h = 1e-7 the Fokker–Planck outputs are refused, never a panic (h = 1e-305 panicked in

@@ -94,7 +94,8 @@ pub struct Curve {
     pub params: Vec<(String, f64)>,
     #[serde(serialize_with = "stroke_name")]
     pub stroke: Stroke,
-    /// (x, y) in data coordinates; JSON null for a non-finite coordinate.
+    /// (x, y) in data coordinates (NaN: a break in the curve).
+    #[serde(serialize_with = "crate::real::json_points")]
     pub points: Vec<[f64; 2]>,
     #[serde(skip)]
     pub role: Role,
@@ -104,7 +105,9 @@ pub struct Curve {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mark {
     pub label: String,
+    #[serde(serialize_with = "crate::real::json")]
     pub x: f64,
+    #[serde(serialize_with = "crate::real::json")]
     pub y: f64,
 }
 
@@ -119,18 +122,6 @@ pub fn decade(e: i32) -> f64 {
 pub fn log_bounds_of(values: impl Iterator<Item = f64>, max_decades: f64) -> [f64; 2] {
     let logs = values.filter(|v| *v > 0.0).map(f64::log10);
     decade_bounds(logs, max_decades).map(|e| decade(e as i32))
-}
-
-/// A value as the exported data write it: shortest round-trip decimal, `inf`/`-inf` for the
-/// infinities (JSON has none) and the empty string for NaN. The one convention of the program.
-pub fn number(x: f64) -> String {
-    if x.is_nan() {
-        String::new()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf".into() } else { "-inf".into() }
-    } else {
-        format!("{x:?}")
-    }
 }
 
 /// The name of a stroke in the exported data.
@@ -160,17 +151,7 @@ fn scale_name<S: Serializer>(s: &Scale, ser: S) -> Result<S::Ok, S::Error> {
     ser.serialize_str(scale_label(*s))
 }
 
-/// Parameters as a JSON object; ±∞ (Fig. 12's δ = −∞) as the strings "inf" and "-inf", since
-/// JSON has no infinities.
+/// Parameters as a JSON object, the values by [`crate::real`] (Fig. 12's δ = −∞ is `"-inf"`).
 fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S::Error> {
-    use serde::ser::SerializeMap;
-    let mut m = ser.serialize_map(Some(params.len()))?;
-    for (k, v) in params {
-        if v.is_finite() {
-            m.serialize_entry(k, v)?;
-        } else {
-            m.serialize_entry(k, &number(*v))?;
-        }
-    }
-    m.end()
+    ser.collect_map(params.iter().map(|(k, v)| (k, crate::real::Real(*v))))
 }

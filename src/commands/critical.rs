@@ -2,16 +2,16 @@
 //! order parameter η̄_s(δ) (n1–n4), the width Δη_s(δ) (n6) and, with `--x`, the normalised
 //! stationary distribution P*_s(x) (eq. "new", n13), at a list of δ = (ξ*−1)/√h.
 //!
-//! δ may be ±∞ (written `inf`, `-inf`), the limits (n7, n7.2, n13). JSON has no infinity, so
-//! an infinite number in the output (δ itself, η̄_s(+∞), P*_s(1) at δ = +∞, a Dirac peak) is
-//! written as the string "inf" or "-inf".
+//! δ may be ±∞ (written `inf`, `-inf`), the limits (n7, n7.2, n13); an infinite number in the
+//! output (δ itself, η̄_s(+∞), P*_s(1) at δ = +∞, a Dirac peak) follows [`crate::real`].
 
 use crate::args::{UsageError, check};
 use crate::budget::json_rows;
+use crate::real::Real;
 use clap::Args;
 use hcs_model::critical;
 use hcs_model::params::show;
-use serde::{Serialize, Serializer};
+use serde::Serialize;
 
 /// The largest finite δ: η̄_s ≈ δ/γ*′(0) = δ/0.3 (n7) and P*_s(1) ≈ 0.89 δ stay finite up to
 /// here; +∞ itself is the limit (n7, n13), written "inf".
@@ -43,33 +43,19 @@ pub struct CriticalArgs {
     pub budget: crate::budget::Budget,
 }
 
-/// A number that may be infinite: a JSON number, or the string "inf"/"-inf".
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Extended(pub f64);
-
-impl Serialize for Extended {
-    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        match self.0 {
-            f64::INFINITY => s.serialize_str("inf"),
-            f64::NEG_INFINITY => s.serialize_str("-inf"),
-            x => s.serialize_f64(x),
-        }
-    }
-}
-
 /// P*_s at one x.
 #[derive(Debug, Serialize)]
 pub struct PStar {
     pub x: f64,
-    pub p: Extended,
+    pub p: Real,
 }
 
 /// One δ of `hcs critical`.
 #[derive(Debug, Serialize)]
 pub struct CriticalPoint {
-    pub delta: Extended,
-    pub eta_s: Extended,
-    pub width: Extended,
+    pub delta: Real,
+    pub eta_s: Real,
+    pub width: Real,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub pstar: Option<Vec<PStar>>,
 }
@@ -105,15 +91,15 @@ pub fn evaluate(args: &CriticalArgs) -> Result<Vec<CriticalPoint>, UsageError> {
         .delta
         .iter()
         .map(|&delta| CriticalPoint {
-            delta: Extended(delta),
-            eta_s: Extended(critical::eta_s(delta)),
-            width: Extended(critical::width(delta)),
+            delta: Real(delta),
+            eta_s: Real(critical::eta_s(delta)),
+            width: Real(critical::width(delta)),
             pstar: (!args.x.is_empty()).then(|| {
                 args.x
                     .iter()
                     .map(|&x| PStar {
                         x,
-                        p: Extended(critical::p_star(delta, x)),
+                        p: Real(critical::p_star(delta, x)),
                     })
                     .collect()
             }),

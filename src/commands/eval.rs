@@ -1,7 +1,7 @@
 //! `hcs eval`: the maximum-entropy theory, the relaxation and the diffusion at one parameter
 //! point, as one JSON object. The keys are a stable contract (README, "hcs eval").
 
-use crate::args::{ParamArgs, UsageError, check, finite};
+use crate::args::{ParamArgs, UsageError, check};
 use clap::Args;
 use hcs_model::params::{Resolved, show};
 use hcs_model::{diffusion, maxent, relaxation};
@@ -43,20 +43,24 @@ pub struct Evaluation {
     pub h: f64,
     /// By ξ* alone: normal (ξ* < 1), critical (ξ* = 1), ordered (ξ* > 1) ([`maxent::Phase`]).
     pub phase: maxent::Phase,
-    /// δ = (ξ*−1)/√h, the distance from ξ* = 1 in units of the critical domain's width; null at
-    /// h = 0 (±∞, or undefined at ξ* = 1).
-    pub delta: Option<f64>,
+    /// δ = (ξ*−1)/√h, the distance from ξ* = 1 in units of the critical domain's width; ±∞ at
+    /// h = 0, undefined at the critical point itself.
+    #[serde(serialize_with = "crate::real::json")]
+    pub delta: f64,
     /// |δ| ≤ 1 at h ≤ 10⁻² ([`maxent::in_critical_domain`]).
     pub critical_domain: bool,
     pub phi_s: f64,
     pub free_energy: f64,
     pub entropy: f64,
-    pub susceptibility: Option<f64>,
+    #[serde(serialize_with = "crate::real::json")]
+    pub susceptibility: f64,
     pub expansion_coefficient: Option<f64>,
     pub heat_capacity: f64,
-    pub tau: Option<f64>,
+    #[serde(serialize_with = "crate::real::json")]
+    pub tau: f64,
     pub omega_d: f64,
-    pub diffusion: Option<f64>,
+    #[serde(serialize_with = "crate::real::json")]
+    pub diffusion: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub alpha: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -113,17 +117,17 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
         xi: st.xi,
         h: st.h,
         phase: st.phase(),
-        delta: finite((st.xi - 1.0) / st.h.sqrt()),
+        delta: (st.xi - 1.0) / st.h.sqrt(),
         critical_domain: st.critical_domain(),
         phi_s: st.phi,
         free_energy: st.free_energy(),
         entropy: st.entropy(),
-        susceptibility: finite(st.susceptibility()),
+        susceptibility: st.susceptibility(),
         expansion_coefficient: st.expansion_coefficient(),
         heat_capacity: st.heat_capacity(),
-        tau: finite(st.tau()),
+        tau: st.tau(),
         omega_d: omega,
-        diffusion: diffusion::diffusion(omega),
+        diffusion: diffusion::diffusion(omega).unwrap_or(f64::INFINITY),
         alpha: resolved.alpha,
         mass_ratio: resolved.mass_ratio,
         energy_ratio,

@@ -38,7 +38,7 @@ pub struct KineticArgs {
 }
 
 /// The stationary state of the kinetic theory at (ξ*, h): φ̄_0s, and at h > 0 the
-/// Fokker–Planck stationary mean, width (null where ∫φ²P_s diverges, h ≥ 0.6) and relaxation
+/// Fokker–Planck stationary mean, width (infinite where ∫φ²P_s diverges, h ≥ 0.6) and relaxation
 /// rate (the smallest nonzero eigenvalue, converged in the grid).
 #[derive(Debug, Serialize)]
 pub struct KineticState {
@@ -50,15 +50,11 @@ pub struct KineticState {
     pub fp_phi_mean: Option<f64>,
     #[serde(
         skip_serializing_if = "Option::is_none",
-        serialize_with = "null_if_infinite"
+        serialize_with = "crate::real::json_opt"
     )]
     pub fp_phi_width: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fp_relaxation_rate: Option<f64>,
-}
-
-fn null_if_infinite<S: serde::Serializer>(x: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
-    x.and_then(crate::args::finite).serialize(s)
 }
 
 /// What `hcs kinetic` prints.

@@ -18,18 +18,10 @@ pub struct SceneData {
     pub xi: f64,
     pub h: f64,
     pub phi0: f64,
-    /// δ = (ξ* − 1)/h^½ (JSON: "inf"/"-inf" at h = 0 off the critical point).
-    #[serde(serialize_with = "finite_or_text")]
+    /// δ = (ξ* − 1)/h^½ (±∞ at h = 0 off the critical point).
+    #[serde(serialize_with = "crate::real::json")]
     pub delta: f64,
     pub panels: Vec<Panel>,
-}
-
-fn finite_or_text<S: serde::Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-    if v.is_finite() {
-        s.serialize_f64(*v)
-    } else {
-        s.serialize_str(&table::number(*v))
-    }
 }
 
 /// The name of the current scene, as `hcs export --scene` takes it: the title in the title bar,

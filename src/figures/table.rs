@@ -3,14 +3,14 @@
 //!
 //! CSV (RFC 4180, one header row): `source,panel,kind,index,label,stroke,params,x,y`, one row
 //! per point; `kind` is `curve`, `mark` or `now`; `params` is `name=value` pairs joined by `;`.
-//! Numbers are written shortest-round-trip (Rust's `{:?}`), ±∞ as `inf`/`-inf` and a missing
-//! value (a break in a curve) as an empty field. JSON is the [`Figure`](super::Figure) or
-//! scene data itself (a break in a curve is `null`), with the same numbers.
+//! Numbers follow [`crate::real`] in both: shortest round-trip, ±∞ as `inf`/`-inf`, a break in
+//! a curve as an empty CSV field or JSON `null`. JSON is the [`Figure`](super::Figure) or scene
+//! data itself.
 
 use super::{Panel, stroke_label};
 use serde::Serialize;
 
-pub use crate::chart::number;
+use crate::real::text as number;
 
 /// A CSV field, quoted when it holds a comma, quote or line break.
 fn field(s: &str) -> String {
