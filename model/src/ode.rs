@@ -7,9 +7,8 @@
 //! Every step ends exactly on the requested end time, so a caller that needs the solution at a
 //! list of times gets each one without interpolation.
 //!
-//! Written by hand: the model crate depends on nalgebra, statrs and serde only, and a scalar
-//! Dormand–Prince stepper is sixty lines; the ODE crates would bring dependencies and dense
-//! vector machinery for a one-dimensional problem.
+//! Written by hand: a scalar Dormand–Prince stepper is sixty lines, and the ODE crates would bring
+//! dependencies and dense vector machinery for a one-dimensional problem.
 
 /// The Dormand–Prince 5(4) tableau: nodes c, stages a, 5th-order weights b, and the error weights
 /// e = b − b̂ (b̂ the embedded 4th-order weights).

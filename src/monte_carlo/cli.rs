@@ -41,7 +41,7 @@ pub struct McArgs {
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub phi0: f64,
     /// Initial distribution: maxwellian (⟨c0²⟩ = phi0) or sharp (|c0|² = phi0).
-    #[arg(long, value_enum, default_value_t = Start::Maxwellian)]
+    #[arg(long, default_value = "maxwellian", value_parser = start_parser())]
     pub start: Start,
     /// Number of impurities.
     #[arg(long, default_value_t = 10_000)]
@@ -120,6 +120,16 @@ impl std::fmt::Display for McError {
 }
 
 impl std::error::Error for McError {}
+
+/// `--start`: the names are those of the JSON's `config.start` (serde's, one source), listed
+/// for the help and the completions.
+fn start_parser() -> impl clap::builder::TypedValueParser<Value = Start> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(["maxwellian", "sharp"]).map(|name| {
+        serde_json::from_value(serde_json::Value::String(name))
+            .expect("every listed name is a start")
+    })
+}
 
 fn bad(message: String) -> McError {
     McError { code: 2, message }
@@ -440,4 +450,27 @@ fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> 
         )
     };
     crate::progress::while_working(status, || control.cancel(), work)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::builder::TypedValueParser;
+
+    /// Every name `--start` lists is one serde reads: the parser cannot reach its `expect`.
+    #[test]
+    fn every_listed_start_parses() {
+        let cmd = clap::Command::new("t");
+        let parser = start_parser();
+        for (name, want) in [("maxwellian", Start::Maxwellian), ("sharp", Start::Sharp)] {
+            let got = parser.parse_ref(&cmd, None, std::ffi::OsStr::new(name));
+            assert_eq!(got.unwrap(), want);
+        }
+        let listed: Vec<String> = parser
+            .possible_values()
+            .unwrap()
+            .map(|v| v.get_name().to_string())
+            .collect();
+        assert_eq!(listed, ["maxwellian", "sharp"]);
+    }
 }

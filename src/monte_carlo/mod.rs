@@ -94,7 +94,7 @@ pub use observables::{BlockTally, Layout, Summary};
 pub use shard::{MergeError, Shard};
 
 /// The initial velocity distribution of the impurities.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Start {
     /// Maxwellian with ⟨c0²⟩ = φ0 (the default).
