@@ -15,7 +15,6 @@ use hcs::snapshot::plain;
 use hcs::theme::Theme;
 use hcs_model::params::{Collision, Params};
 use hcs_model::{deterministic, fokker_planck, maxent};
-use std::time::{Duration, Instant};
 
 /// The dashboard at (ξ*, h) showing the simulation scene.
 fn app_at(xi: f64, h: f64) -> App {
@@ -133,12 +132,11 @@ fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
     app.refresh();
     assert!(progress(&app).contains("h = 2e-3, MC 0/"));
     app.open_scene(Scene::Explorer, None);
-    let t = Instant::now();
+    // poll(true) waits for a running worker to send or end: false means no run exists.
     assert!(
         !app.scenes[Scene::Simulation.index()].poll(true),
         "nothing runs when hidden"
     );
-    assert!(t.elapsed() < Duration::from_secs(1));
     app.open_scene(Scene::Simulation, None);
     assert!(progress(&app).contains("MC 0/"), "restarts from scratch");
 }

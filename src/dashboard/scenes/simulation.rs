@@ -480,7 +480,7 @@ impl SceneView for Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::time::{Duration, Instant};
+    use std::time::Duration;
 
     #[test]
     fn dropping_a_run_cancels_its_worker() {
@@ -489,12 +489,12 @@ mod tests {
         let rx = run.rx.take().unwrap();
         drop(run);
         assert!(control.is_cancelled());
-        // The worker stops within one grid step of its particle (ds ≤ 1, at most some 400
-        // collisions): its sender is dropped and the channel disconnects.
-        let t = Instant::now();
+        // The worker stops within one grid step of its particle: its sender is dropped and the
+        // channel disconnects with the sweep unfinished.
         while rx.recv().is_ok() {}
-        assert!(t.elapsed() < Duration::from_secs(2), "{:?}", t.elapsed());
         let done = control.particles_done();
+        let all: u64 = XI.iter().map(|&xi| spec(xi, 1e-3).particles).sum();
+        assert!(done < all, "the sweep ran to its end: {done} of {all}");
         std::thread::sleep(Duration::from_millis(50));
         assert_eq!(
             control.particles_done(),
