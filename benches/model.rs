@@ -42,7 +42,7 @@ fn round_robin<R>(c: &mut Criterion, name: &str, inputs: &[f64], f: impl Fn(f64)
         b.iter(|| {
             i = (i + 1) % inputs.len();
             black_box(f(black_box(inputs[i])))
-        })
+        });
     });
 }
 
@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             i = (i + 1) % points.len();
             black_box(maxent::phi_s(black_box(points[i])))
-        })
+        });
     });
     c.bench_function("stationary state and all response functions", |b| {
         let mut i = 0;
@@ -67,7 +67,7 @@ fn bench(c: &mut Criterion) {
                 s.expansion_coefficient(),
             ));
             black_box((s.heat_capacity(), s.tau(), diffusion::omega_d(&s)))
-        })
+        });
     });
     let hs = log_grid(1e-8, 0.99, 200);
     c.bench_function("order-parameter chart: phi_s on 200 h at one xi", |b| {
@@ -75,7 +75,7 @@ fn bench(c: &mut Criterion) {
             hs.iter()
                 .map(|&h| maxent::phi_s(Params::new(black_box(1.05), h).unwrap()))
                 .sum::<f64>()
-        })
+        });
     });
     // 200 times over 40 τ* (linear), or 1e-3 … 1e15 (logarithmic) where τ* = ∞; the last four
     // are the corners: the power law, ξ* = 10⁶, h → 1, and the escape from rest at h = 10⁻³⁰⁰.
@@ -91,12 +91,12 @@ fn bench(c: &mut Criterion) {
         let st = maxent::stationary(Params::new(xi, h).unwrap());
         let span = 40.0 * st.tau();
         let times: Vec<f64> = if span.is_finite() {
-            (0..200).map(|i| span * i as f64 / 199.0).collect()
+            (0..200).map(|i| span * f64::from(i) / 199.0).collect()
         } else {
             log_grid(1e-3, 1e15, 200)
         };
         c.bench_function(&format!("trajectory: 200 points with ΔΦ, {name}"), |b| {
-            b.iter(|| relaxation::trajectory(&st, black_box(phi0), &times))
+            b.iter(|| relaxation::trajectory(&st, black_box(phi0), &times));
         });
     }
     round_robin(
@@ -105,7 +105,9 @@ fn bench(c: &mut Criterion) {
         &log_grid(1e-6, 1e3, 64),
         kinetic::KineticPoint::at,
     );
-    let deltas: Vec<f64> = (0..64).map(|i| -30.0 + 60.0 * i as f64 / 63.0).collect();
+    let deltas: Vec<f64> = (0..64)
+        .map(|i| -30.0 + 60.0 * f64::from(i) / 63.0)
+        .collect();
     round_robin(
         c,
         "critical: η̄_s(δ) (mean over 64 δ in [−30, 30])",
@@ -113,7 +115,7 @@ fn bench(c: &mut Criterion) {
         critical::eta_s,
     );
     c.bench_function("critical: P*_s(x) at δ = 2 (one x)", |b| {
-        b.iter(|| black_box(critical::p_star(black_box(2.0), black_box(1.1))))
+        b.iter(|| black_box(critical::p_star(black_box(2.0), black_box(1.1))));
     });
     for (name, xi, h) in [
         (
@@ -133,7 +135,7 @@ fn bench(c: &mut Criterion) {
         ),
     ] {
         c.bench_function(name, |b| {
-            b.iter(|| fokker_planck::stationary_mean(black_box(xi), black_box(h)).unwrap())
+            b.iter(|| fokker_planck::stationary_mean(black_box(xi), black_box(h)).unwrap());
         });
     }
     let times = log_grid(1e-3, 1e6, 200);
@@ -144,7 +146,7 @@ fn bench(c: &mut Criterion) {
                 .iter()
                 .map(|&s| diffusion::msd(black_box(omega), s))
                 .sum::<f64>()
-        })
+        });
     });
 }
 

@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
         }
         group.throughput(Throughput::Elements(collisions));
         group.bench_function(name, |b| {
-            b.iter(|| run_tally_block(black_box(&config), 0, &Control::new()))
+            b.iter(|| run_tally_block(black_box(&config), 0, &Control::new()));
         });
     }
     group.finish();

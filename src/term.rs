@@ -201,7 +201,7 @@ fn line(prefix: &str, message: &str) {
 
 /// A word (a path, a value) of at most [`QUOTE_MAX`] characters: a longer one keeps its first
 /// and last halves around an ellipsis, so the words after it (the cause) still fit the line.
-fn shorten_word(word: &str) -> std::borrow::Cow<'_, str> {
+fn shorten_word(word: &str) -> Cow<'_, str> {
     let n = word.chars().count();
     if n <= QUOTE_MAX {
         return word.into();

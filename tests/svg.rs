@@ -13,7 +13,7 @@ use serde_json::Value;
 /// raised or lowered runs.
 fn text_of(n: roxmltree::Node) -> String {
     n.descendants()
-        .filter(|d| d.is_text())
+        .filter(roxmltree::Node::is_text)
         .filter_map(|d| d.text())
         .collect::<String>()
         .replace('\u{200B}', "")

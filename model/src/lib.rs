@@ -18,6 +18,7 @@
 //! - [`erf`]: erf and erfc to about one ulp (fdlibm's rational approximations).
 //! - [`fokker_planck`]: the Fokker–Planck equation (3.4): stationary state, spectrum, evolution.
 #![forbid(unsafe_code)]
+#![warn(missing_docs)]
 
 pub mod critical;
 pub mod deterministic;

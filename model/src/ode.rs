@@ -58,7 +58,9 @@ const E: [f64; 7] = [
 /// works from y = 0 when the solution leaves 0 linearly.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tolerance {
+    /// Absolute tolerance.
     pub atol: f64,
+    /// Relative tolerance.
     pub rtol: f64,
 }
 
@@ -229,13 +231,13 @@ mod tests {
         let b = A[6];
         for k in 0..5 {
             let got: f64 = (0..6).map(|i| b[i] * C[i].powi(k)).sum();
-            assert!((got - 1.0 / (k as f64 + 1.0)).abs() < 1e-15, "b, k={k}");
+            assert!((got - 1.0 / (f64::from(k) + 1.0)).abs() < 1e-15, "b, k={k}");
         }
         for k in 0..4 {
             let got: f64 = (0..7)
                 .map(|i| (if i < 6 { b[i] } else { 0.0 } - E[i]) * C[i].powi(k))
                 .sum();
-            assert!((got - 1.0 / (k as f64 + 1.0)).abs() < 1e-15, "b̂, k={k}");
+            assert!((got - 1.0 / (f64::from(k) + 1.0)).abs() < 1e-15, "b̂, k={k}");
         }
         // Σ b_i a_ij c_j = 1/6 and Σ b_i a_ij c_j² = 1/12 (two of the order-3, 4 trees).
         let bac = |p: i32| -> f64 {

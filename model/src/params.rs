@@ -23,35 +23,60 @@ pub const XI_MAX: f64 = 1e6;
 pub enum ParamError {
     /// `name` is outside `allowed` (or not a finite number).
     OutOfRange {
+        /// The parameter's name.
         name: &'static str,
+        /// Its range, in words.
         allowed: &'static str,
+        /// The value given.
         value: f64,
     },
     /// The count `name` is outside `allowed` (a count is shown as the integer given, which an
     /// `f64` could round).
     CountOutOfRange {
+        /// The count's name.
         name: &'static str,
+        /// Its range, in words.
         allowed: &'static str,
+        /// The count given.
         value: u64,
     },
     /// `name` is outside `allowed`, a range that the value of another parameter, `by`, sets
     /// (for the reason `why`).
     OutOfRangeWith {
+        /// The parameter's name.
         name: &'static str,
+        /// Its range at `by_value`, in words.
         allowed: String,
+        /// The value given.
         value: f64,
+        /// The parameter that sets the range.
         by: &'static str,
+        /// That parameter's value.
         by_value: f64,
+        /// Why it sets the range.
         why: &'static str,
     },
     /// Both `a` and `b` were given, but they determine the same quantity.
-    Overdetermined { a: &'static str, b: &'static str },
+    Overdetermined {
+        /// One way of giving the quantity.
+        a: &'static str,
+        /// The other.
+        b: &'static str,
+    },
     /// Neither of the two ways to give a quantity was used.
-    Missing { a: &'static str, b: &'static str },
+    Missing {
+        /// One way of giving the quantity.
+        a: &'static str,
+        /// The other.
+        b: &'static str,
+    },
     /// A derived quantity fell outside the model's domain.
     Derived {
+        /// The derived quantity.
         name: &'static str,
+        /// What it was derived from.
         from: &'static str,
+        /// Why it is outside the domain.
         reason: String,
     },
 }
@@ -184,9 +209,13 @@ impl Params {
 /// diameter ratio σ0/σ and contact values g, g0. Defaults: all 1 (κ = 1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Collision {
+    /// Impurity–fluid restitution coefficient α0 ∈ [0, 1].
     pub alpha0: f64,
+    /// Diameter ratio σ0/σ > 0.
     pub sigma_ratio: f64,
+    /// Fluid–fluid pair correlation at contact g > 0.
     pub g: f64,
+    /// Impurity–fluid pair correlation at contact g0 > 0.
     pub g0: f64,
 }
 
@@ -333,20 +362,30 @@ impl Collision {
 /// What a user may give: ξ* or α, h or m0/m, and the collision constants.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
+    /// ξ*, the reduced cooling rate (2.6).
     pub xi: Option<f64>,
+    /// h = μ(1 + α0)/2, the field (2.3).
     pub h: Option<f64>,
+    /// α, the fluid's restitution coefficient (gives ξ* with h).
     pub alpha: Option<f64>,
+    /// m0/m, the mass ratio (gives h with α0).
     pub mass_ratio: Option<f64>,
+    /// α0 ([`Collision::alpha0`]).
     pub alpha0: Option<f64>,
+    /// σ0/σ ([`Collision::sigma_ratio`]).
     pub sigma_ratio: Option<f64>,
+    /// g ([`Collision::g`]).
     pub g: Option<f64>,
+    /// g0 ([`Collision::g0`]).
     pub g0: Option<f64>,
 }
 
 /// Validated inputs: the model parameters and what is known of the physical ones.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Resolved {
+    /// ξ* and h.
     pub params: Params,
+    /// The collision constants.
     pub collision: Collision,
     /// α, when it was given.
     pub alpha: Option<f64>,

@@ -94,7 +94,7 @@ fn p_star_matches_the_table() {
 fn dense_deltas() -> Vec<f64> {
     let mut out = vec![0.0];
     for i in 0..=1000 {
-        let d = 10f64.powf(-6.0 + 10.0 * i as f64 / 1000.0);
+        let d = 10f64.powf(-6.0 + 10.0 * f64::from(i) / 1000.0);
         out.push(d);
         out.push(-d);
     }
@@ -323,10 +323,10 @@ fn p_star_is_normalised_with_unit_mean() {
             let w = width_with(method, delta) / eta_s_with(method, delta);
             let (lo, hi) = ((1.0 - 12.0 * w).max(0.0).sqrt(), (1.0 + 45.0 * w).sqrt());
             let panels = 16;
-            let step = (hi - lo) / panels as f64;
+            let step = (hi - lo) / f64::from(panels);
             let (mut mass, mut mean) = (0.0, 0.0);
             for p in 0..panels {
-                let (a, b) = (lo + p as f64 * step, lo + (p + 1) as f64 * step);
+                let (a, b) = (lo + f64::from(p) * step, lo + f64::from(p + 1) * step);
                 mass += rule.integrate(a, b, |v| 2.0 * v * p_star_with(method, delta, v * v));
                 mean += rule.integrate(a, b, |v| {
                     2.0 * v.powi(3) * p_star_with(method, delta, v * v)
@@ -518,10 +518,10 @@ fn timing() {
                 let start = std::time::Instant::now();
                 let mut sink = 0.0;
                 for i in 0..n {
-                    sink += f(delta * (1.0 + 1e-9 * i as f64));
+                    sink += f(delta * (1.0 + 1e-9 * f64::from(i)));
                 }
                 assert!(sink.is_finite());
-                best = best.min(start.elapsed().as_nanos() as f64 / n as f64);
+                best = best.min(start.elapsed().as_nanos() as f64 / f64::from(n));
             }
             eprintln!("{name:34} {label:14} {best:7.0} ns/call (best of 5)");
         }

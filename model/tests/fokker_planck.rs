@@ -252,7 +252,7 @@ fn sharp_start_relaxes_to_the_stationary_state() {
         let fp = FokkerPlanck::covering(xi, h, 300, phi0, phi0).unwrap();
         let init = Initial::Sharp(phi0);
         let tau = 1.0 / fp.relaxation_rate();
-        let times: Vec<f64> = (0..=40).map(|k| k as f64 * 0.5 * tau).collect();
+        let times: Vec<f64> = (0..=40).map(|k| f64::from(k) * 0.5 * tau).collect();
         check_evolution(&fp, &init, &times);
         // Each backward-Euler step contracts y by at least 1/(1 + Δs λ1) in the π-norm, so F
         // falls at least by (1 + Δs λ1)^{−2n} over n steps (the spectral gap at work).

@@ -285,7 +285,7 @@ proptest! {
         let phi0 = if phi0_zero { 0.0 } else { 10f64.powf(log_phi0) };
         let s = st(xi, h);
         let span = 10f64.powf(log_span);
-        let times: Vec<f64> = (0..40).map(|k| span * (k as f64 / 39.0).powi(2)).collect();
+        let times: Vec<f64> = (0..40).map(|k| span * (f64::from(k) / 39.0).powi(2)).collect();
         let pts = trajectory(&s, phi0, &times);
         check_lyapunov(&pts)?;
     }

@@ -140,7 +140,7 @@ pub fn computations() -> Vec<Computation> {
                 grid(50, false, "50 cells"),
                 grid(100, false, "100 cells"),
                 grid(200, false, "200 cells"),
-                grid(hcs_model::fokker_planck::DEFAULT_CELLS, true, "400 cells"),
+                grid(fokker_planck::DEFAULT_CELLS, true, "400 cells"),
                 grid(800, false, "800 cells"),
                 grid(3200, false, "3200 cells"),
             ],

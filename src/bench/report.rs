@@ -22,7 +22,7 @@ fn machine() -> Machine {
         .unwrap_or_else(|| std::env::consts::ARCH.to_string());
     Machine {
         cpu,
-        cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        cores: std::thread::available_parallelism().map_or(1, std::num::NonZero::get),
     }
 }
 

@@ -85,7 +85,7 @@ fn log_step(v: f64, dir: i8, coarse: bool) -> f64 {
     let n = (v.log10() * 10.0).round() as i32;
     let k = if coarse { 10 } else { 1 };
     let snapped = if coarse {
-        (n as f64 / 10.0).round() as i32 * 10
+        (f64::from(n) / 10.0).round() as i32 * 10
     } else {
         n
     };

@@ -238,7 +238,7 @@ mod tests {
         for weighted in [0.0, 1.0] {
             for e in [0.0, 1.5] {
                 let (c, rho2) = partner([f64x2::ZERO; 3], f64x2::splat(e), f64x2::splat(weighted));
-                assert_eq!(c.map(|c| c.to_array()), [[0.0; 2]; 3]);
+                assert_eq!(c.map(f64x2::to_array), [[0.0; 2]; 3]);
                 assert_eq!(rho2.to_array(), [0.0; 2]);
             }
         }

@@ -769,7 +769,7 @@ mod tests {
         }
         let unit = g.map(|x| x / g2.sqrt());
         let check = |what: String, sum: f64, sq: f64, want: f64| {
-            let (m, nf) = (sum / n as f64, n as f64);
+            let (m, nf) = (sum / f64::from(n), f64::from(n));
             let se = ((sq / nf - m * m) / nf).sqrt();
             assert!((m - want).abs() < 5.0 * se, "{what}: {m} ± {se} vs {want}");
         };

@@ -381,7 +381,7 @@ impl Config {
 
     /// The particle indices of block `b`: ⌊bN/n_b⌋ .. ⌊(b+1)N/n_b⌋.
     pub fn block_particles(&self, b: usize) -> std::ops::Range<u64> {
-        let cut = |b: usize| (b as u128 * self.particles as u128 / self.blocks as u128) as u64;
+        let cut = |b: usize| (b as u128 * u128::from(self.particles) / self.blocks as u128) as u64;
         cut(b)..cut(b + 1)
     }
 

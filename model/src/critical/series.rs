@@ -81,9 +81,9 @@ fn taylor(a: f64) -> Normalised {
         if dm.abs().max(dh.abs()).max(dp.abs()) <= 1e-18 * t_h.abs() {
             break;
         }
-        let next = (k as f64 + 1.5) * c[1];
+        let next = (f64::from(k) + 1.5) * c[1];
         c = [c[1], c[2], next];
-        term *= a / (k + 1) as f64;
+        term *= a / f64::from(k + 1);
     }
     let mean = t_p / t_h;
     let excess = 0.5 * t_m / t_h;
