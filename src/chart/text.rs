@@ -564,61 +564,14 @@ const PALETTE: [Ink; 6] = [
     Ink::Lock,
 ];
 
-/// `s` for the screen: as is in Unicode, else in 7-bit words (ξ* → xi*, η̄ → eta_bar, ΔΦ → dPhi,
-/// ω → w, …).
+/// `s` for the screen: as is in Unicode, else in 7-bit ASCII ([`crate::term::to_ascii`]: ξ* →
+/// xi*, η̄ → etabar, ΔΦ → DeltaPhi, …).
 pub fn label(s: &str, unicode: bool) -> String {
     if unicode {
-        return s.to_string();
+        s.to_string()
+    } else {
+        crate::term::to_ascii(s).into_owned()
     }
-    let mut out = String::with_capacity(s.len());
-    for c in s.replace("η̄", "eta_bar").replace("ΔΦ", "dPhi").chars() {
-        let sub = match c {
-            'ξ' => "xi",
-            'φ' => "phi",
-            'Φ' => "Phi",
-            'η' => "eta",
-            'γ' => "gamma",
-            'Σ' => "Sigma",
-            'χ' => "chi",
-            'α' => "alpha",
-            'ε' => "eps",
-            'τ' => "tau",
-            'δ' => "delta",
-            'Δ' => "Delta",
-            'λ' => "lambda",
-            'σ' => "sigma",
-            '∂' => "d",
-            '∝' => "~",
-            '…' => "...",
-            '⁶' => "6",
-            '⁰' => "0",
-            '⁴' => "4",
-            'ψ' => "psi",
-            'ω' => "w",
-            '×' => "x",
-            '∞' => "inf",
-            '½' => "1/2",
-            '²' => "^2",
-            '³' => "^3",
-            '⁻' => "^-",
-            '¹' => "1",
-            '′' => "'",
-            '−' | '–' | '—' => "-",
-            '·' => ".",
-            '≈' => "~",
-            '≡' => "=",
-            '≤' => "<=",
-            '→' => "->",
-            '\u{302}' => "",
-            c if c.is_ascii() => {
-                out.push(c);
-                continue;
-            }
-            _ => "?",
-        };
-        out.push_str(sub);
-    }
-    out
 }
 
 /// A value in the plotted coordinate of `scale` (log10 on a log axis; NaN where ≤ 0).
