@@ -79,6 +79,13 @@ pub fn in_critical_domain(xi: f64, h: f64) -> bool {
         && (xi - 1.0).abs() <= h.sqrt() * (1.0 + 2.0 * f64::EPSILON) + f64::EPSILON
 }
 
+/// δ = (ξ*−1)/h^½ (Sec. V.C), the distance from ξ* = 1 in units of the critical domain's width.
+/// At h = 0 it is its limit, −∞ below ξ* = 1 and +∞ above, and undefined (NaN) at the critical
+/// point itself, where the limit depends on the path. Exact to the rounding of one division.
+pub fn delta(xi: f64, h: f64) -> f64 {
+    (xi - 1.0) / h.sqrt()
+}
+
 /// The stationary state (2.8a) at one (ξ*, h), with the auxiliary quantities that make the
 /// response functions free of cancellation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

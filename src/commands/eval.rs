@@ -117,7 +117,7 @@ pub fn evaluate(args: &EvalArgs) -> Result<Evaluation, UsageError> {
         xi: st.xi,
         h: st.h,
         phase: st.phase(),
-        delta: (st.xi - 1.0) / st.h.sqrt(),
+        delta: maxent::delta(st.xi, st.h),
         critical_domain: st.critical_domain(),
         phi_s: st.phi,
         free_energy: st.free_energy(),

@@ -5,7 +5,7 @@ use super::app::App;
 use super::render::Ctx;
 use super::scenes::Scene;
 use crate::chart::svg::Sheet;
-use crate::figures::{Live, Panel, short, table};
+use crate::figures::{Panel, short, table};
 use crate::files::create_new;
 use serde::Serialize;
 use std::io;
@@ -18,7 +18,8 @@ pub struct SceneData {
     pub xi: f64,
     pub h: f64,
     pub phi0: f64,
-    /// δ = (ξ* − 1)/h^½ (±∞ at h = 0 off the critical point).
+    /// δ = (ξ* − 1)/h^½ ([`hcs_model::maxent::delta`]: ±∞ at h = 0, undefined at the critical
+    /// point).
     #[serde(serialize_with = "crate::real::json")]
     pub delta: f64,
     pub panels: Vec<Panel>,
@@ -43,12 +44,7 @@ pub fn scene_data(app: &App) -> SceneData {
         xi: k.xi,
         h: k.h,
         phi0: k.phi0,
-        delta: Live {
-            xi: k.xi,
-            h: k.h,
-            phi0: k.phi0,
-        }
-        .delta(),
+        delta: hcs_model::maxent::delta(k.xi, k.h),
         panels: app.scene_view().data(&ctx),
     }
 }

@@ -69,11 +69,11 @@ pub const H_MAX: f64 = 0.99;
 /// Range of the φ0 slider and of typed φ0.
 pub const PHI0_RANGE: (f64, f64) = (1e-4, 1e3);
 
-/// 10^(n/10) for an integer number `n` of tenths of a decade, exact at whole decades
-/// (`"1e-3"` parses to the double nearest 10⁻³, which `powf` need not give).
+/// 10^(n/10) for an integer number `n` of tenths of a decade, the double nearest 10^k at whole
+/// decades ([`crate::chart::decade`]; `powf` need not give it).
 fn tenth_decade(n: i32) -> f64 {
     if n % 10 == 0 {
-        format!("1e{}", n / 10).parse().unwrap_or(1.0)
+        crate::chart::decade(n / 10)
     } else {
         10f64.powf(f64::from(n) / 10.0)
     }

@@ -24,6 +24,7 @@ pub mod texts;
 pub use crate::chart::{
     AxisSpec, Curve, Mark, Panel, Scale, Stroke, decade, scale_label, stroke_label,
 };
+use hcs_model::maxent;
 use serde::Serialize;
 
 /// The number of figures in the paper.
@@ -54,17 +55,12 @@ pub struct Live {
 }
 
 impl Live {
-    /// The scaled control parameter of the critical domain δ = (ξ* − 1)/h^½ (Sec. V.C); at
-    /// h = 0 its limit: −∞ below ξ* = 1, +∞ above, 0 at the critical point.
+    /// The scaled control parameter of the critical domain δ = (ξ* − 1)/h^½
+    /// ([`maxent::delta`]), taken as 0 at the critical point itself: its value all along the
+    /// critical isotherm ξ* = 1.
     pub fn delta(&self) -> f64 {
-        let d = self.xi - 1.0;
-        if self.h > 0.0 {
-            d / self.h.sqrt()
-        } else if d == 0.0 {
-            0.0
-        } else {
-            d.signum() * f64::INFINITY
-        }
+        let d = maxent::delta(self.xi, self.h);
+        if d.is_nan() { 0.0 } else { d }
     }
 }
 
@@ -211,9 +207,12 @@ pub fn log_bounds<'a>(curves: impl IntoIterator<Item = &'a Curve>, decades: f64)
     decade_bounds(logs, decades).map(|e| decade(e as i32))
 }
 
-/// A parameter value for a label: `0.9`, `1e-3`, `-inf`, and `1 − 1e-6` for a value just below
+/// A parameter value for a label: `0.9`, `1e-3`, `-∞`, `undefined` for NaN, and `1 − 1e-6` for a value just below
 /// 1 (h near 1), which four decimals would show as `1`.
 pub fn short(x: f64) -> String {
+    if x.is_nan() {
+        return "undefined".into();
+    }
     if x.is_infinite() {
         return if x > 0.0 { "∞".into() } else { "-∞".into() };
     }

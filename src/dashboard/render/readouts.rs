@@ -3,6 +3,7 @@
 
 use super::{Ctx, num};
 use crate::theme::Role;
+use hcs_model::maxent;
 use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -20,21 +21,8 @@ pub fn values(ctx: &Ctx, collision: &Collision, width: usize) -> [(String, Strin
     let p = ctx.now;
     let st = &p.st;
     let (xi, h) = (st.xi, st.h);
-    // δ = (ξ*−1)/√h; at h = 0 it is ±∞ (or undefined exactly at ξ* = 1).
-    let delta = if h > 0.0 {
-        num((xi - 1.0) / h.sqrt(), g)
-    } else if xi == 1.0 {
-        "-".into()
-    } else {
-        num(
-            if xi > 1.0 {
-                f64::INFINITY
-            } else {
-                f64::NEG_INFINITY
-            },
-            g,
-        )
-    };
+    // ±∞ at h = 0, "-" (undefined) at the critical point.
+    let delta = num(maxent::delta(xi, h), g);
     // m0/m (2.3) and ε0/ε: at h = 0, ∞ and the limit h → 0; "-" where no mass ratio gives h.
     let (mass_ratio, energy_ratio) = if h == 0.0 {
         (
@@ -65,10 +53,10 @@ pub fn values(ctx: &Ctx, collision: &Collision, width: usize) -> [(String, Strin
 /// The phase by ξ* (the paper's two phases and the critical point) and, off ξ* = 1 where |δ| ≤ 1
 /// at small h ([`hcs_model::maxent::in_critical_domain`]), "critical domain", shortened to fit
 /// `room` columns (down to the phase alone).
-fn phase_text(st: &hcs_model::maxent::Stationary, room: usize) -> String {
+fn phase_text(st: &maxent::Stationary, room: usize) -> String {
     let phase = st.phase();
     let name = phase.name();
-    if !st.critical_domain() || phase == hcs_model::maxent::Phase::Critical {
+    if !st.critical_domain() || phase == maxent::Phase::Critical {
         return name.to_string();
     }
     [", critical domain", ", crit. domain", ", crit."]
