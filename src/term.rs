@@ -232,6 +232,31 @@ pub enum ColorMode {
     Never,
 }
 
+/// `--marker` and `--color`: the drawing flags of every command that draws charts as text (the
+/// dashboard, `hcs snapshot`, `hcs figure`).
+#[derive(Debug, Clone, Copy, Default, clap::Args)]
+pub struct Drawing {
+    /// Chart markers; ascii (pure 7-bit) is chosen automatically when the locale is not UTF-8
+    /// or TERM is linux or dumb.
+    #[arg(long, value_enum)]
+    pub marker: Option<MarkerKind>,
+    /// Colour: auto (on a terminal, unless NO_COLOR is set), always, never.
+    #[arg(long, value_enum, default_value_t = ColorMode::Auto)]
+    pub color: ColorMode,
+}
+
+impl Drawing {
+    /// The marker: the flag, else ASCII where the terminal or locale needs it
+    /// ([`ascii_from_env`]), else `otherwise`.
+    pub fn marker_or(&self, otherwise: MarkerKind) -> MarkerKind {
+        self.marker.unwrap_or(if ascii_from_env() {
+            MarkerKind::Ascii
+        } else {
+            otherwise
+        })
+    }
+}
+
 /// A terminal size `WxH` (for `hcs snapshot --size`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Size {

@@ -5,7 +5,7 @@ use crate::args::UsageError;
 use crate::chart::svg::Sheet;
 use crate::chart::text::Look;
 use crate::figures::{self, Figure, draw, table};
-use crate::term::{ColorMode, MarkerKind, Size, ascii_from_env, use_color};
+use crate::term::{MarkerKind, Size, use_color};
 use crate::theme::Theme;
 use clap::{Args, ValueEnum};
 use ratatui::buffer::Buffer;
@@ -30,12 +30,8 @@ pub struct FigureArgs {
     /// (default 720x540).
     #[arg(long, value_name = "WxH")]
     pub size: Option<Size>,
-    /// Chart markers (ascii: pure 7-bit; chosen automatically for a non-UTF-8 locale).
-    #[arg(long, value_enum)]
-    pub marker: Option<MarkerKind>,
-    /// Colour: auto (on a terminal, unless NO_COLOR is set), always, never.
-    #[arg(long, value_enum, default_value_t = ColorMode::Auto)]
-    pub color: ColorMode,
+    #[command(flatten)]
+    pub drawing: crate::term::Drawing,
     /// Write the plotted series (every curve with its label and parameters: csv, json) or the
     /// figure as SVG instead.
     #[arg(long, value_enum)]
@@ -114,19 +110,12 @@ pub fn run(args: &FigureArgs) -> Result<String, UsageError> {
         Some(Format::Svg) => svg(&f, args.size.unwrap_or(SVG_SIZE)),
         Some(format) => series(&f, format),
         None => {
-            let marker = args.marker.unwrap_or_else(|| {
-                if ascii_from_env() {
-                    MarkerKind::Ascii
-                } else {
-                    MarkerKind::Braille
-                }
-            });
             let tty = std::io::IsTerminal::is_terminal(&std::io::stdout());
             picture(
                 &f,
                 args.size.unwrap_or(DEFAULT_SIZE),
-                marker,
-                use_color(args.color, tty),
+                args.drawing.marker_or(MarkerKind::Braille),
+                use_color(args.drawing.color, tty),
             )
         }
     })

@@ -38,13 +38,8 @@ pub struct DashArgs {
     /// platform's, ~/.config/hcs on Linux).
     #[arg(long, value_name = "NAME")]
     pub theme: Option<String>,
-    /// Chart markers; ascii (pure 7-bit) is chosen automatically when the locale is not UTF-8
-    /// or TERM is linux or dumb.
-    #[arg(long, value_enum)]
-    pub marker: Option<MarkerKind>,
-    /// Colour: auto (on a terminal, unless NO_COLOR is set), always, never.
-    #[arg(long, value_enum, default_value_t = ColorMode::Auto)]
-    pub color: ColorMode,
+    #[command(flatten)]
+    pub drawing: crate::term::Drawing,
     /// Do not capture the mouse, so the terminal's own selection, copy and paste work.
     #[arg(long)]
     pub no_mouse: bool,

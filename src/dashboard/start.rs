@@ -6,7 +6,6 @@ use super::scenes::Scene;
 use super::{DashArgs, Lock, MarkerKind, Size, use_color};
 use crate::args::{UsageError, describe};
 use crate::config::{Opened, Origin, Settings, Store, config_dir};
-use crate::term::ascii_from_env;
 use crate::theme::Theme;
 use hcs_model::params::Inputs;
 use std::io::IsTerminal;
@@ -113,13 +112,7 @@ fn themes(asked: Option<&str>, saved: Option<&str>) -> (Vec<Theme>, usize, Vec<S
 
 /// The marker: the flag, else ASCII when the terminal or locale needs it, else the saved one.
 fn marker(args: &DashArgs, saved: &Settings) -> MarkerKind {
-    args.marker.unwrap_or_else(|| {
-        if ascii_from_env() {
-            MarkerKind::Ascii
-        } else {
-            saved.marker.unwrap_or_default()
-        }
-    })
+    args.drawing.marker_or(saved.marker.unwrap_or_default())
 }
 
 /// An [`App`] for the given flags and settings, with the messages to show.
@@ -135,7 +128,7 @@ fn build(
     }
     let (themes, index, msgs) = themes(args.theme.as_deref(), saved.theme.as_deref());
     let mut app = App::new(knobs, collision, themes, index, marker(args, saved));
-    app.color = use_color(args.color, tty);
+    app.color = use_color(args.drawing.color, tty);
     app.inverse_tau = saved.inverse_tau.unwrap_or(false);
     Ok((app, msgs))
 }
