@@ -88,7 +88,7 @@ pub fn delta(xi: f64, h: f64) -> f64 {
 
 /// The stationary state (2.8a) at one (ξ*, h), with the auxiliary quantities that make the
 /// response functions free of cancellation.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Stationary {
     /// ξ*.
     pub xi: f64,

@@ -167,7 +167,7 @@ fn check(
 }
 
 /// The two numbers that fix the model: ξ* ∈ [0, 10⁶] and h ∈ [0, 1).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Params {
     xi: f64,
     h: f64,
@@ -207,7 +207,7 @@ impl Params {
 
 /// The collision constants that enter κ = (g/g0)(σ/σ̄)² and h: impurity restitution α0,
 /// diameter ratio σ0/σ and contact values g, g0. Defaults: all 1 (κ = 1).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Collision {
     /// Impurity–fluid restitution coefficient α0 ∈ [0, 1].
     pub alpha0: f64,
@@ -381,7 +381,7 @@ pub struct Inputs {
 }
 
 /// Validated inputs: the model parameters and what is known of the physical ones.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Resolved {
     /// ξ* and h.
     pub params: Params,
