@@ -314,12 +314,10 @@ impl Theme {
             colors: [Color::Reset; ROLES.len()],
         }
     }
-
-    /// The emphasis modifier of the focused control, visible without colour.
-    pub fn focus_modifier(&self) -> Modifier {
-        Modifier::BOLD | Modifier::REVERSED
-    }
 }
+
+/// The emphasis of the focused control, the same in every theme and visible without colour.
+pub const FOCUS_MODIFIER: Modifier = Modifier::BOLD.union(Modifier::REVERSED);
 
 #[cfg(test)]
 mod tests {

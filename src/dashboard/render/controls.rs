@@ -145,7 +145,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 let style = if unreachable {
                     th.style(Role::Warning)
                 } else if focused {
-                    th.style(Role::Focus).add_modifier(th.focus_modifier())
+                    th.style(Role::Focus)
+                        .add_modifier(crate::theme::FOCUS_MODIFIER)
                 } else {
                     th.style(Role::Text)
                 };

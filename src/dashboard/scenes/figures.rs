@@ -38,11 +38,6 @@ impl FigureScene {
         }
     }
 
-    /// The figures shown, with the current parameters' additions.
-    pub fn figures(&self) -> &[Figure] {
-        self.live.get()
-    }
-
     fn panels(&self) -> Vec<&Panel> {
         self.live.get().iter().flat_map(|f| &f.panels).collect()
     }
