@@ -3,7 +3,7 @@
 //! properties over δ ∈ [−1e4, 1e4].
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, real, rel_err, rows};
 use hcs_model::critical::{
     LAMBDA1, LAMBDA2, Method, eta_s, eta_s_with, p_star, p_star_with, phi_s_critical, width,
     width_with,
@@ -11,11 +11,77 @@ use hcs_model::critical::{
 use hcs_model::kinetic::{B_0, GAMMA_PRIME_0, N1_0};
 use hcs_model::quadrature::GaussLegendre;
 use proptest::prelude::*;
+use serde::Deserialize;
 
-/// The accuracy targets of the issue (relative).
+/// The accuracy targets (relative).
 const TOL_ETA: f64 = 1e-12;
 const TOL_WIDTH: f64 = 1e-11;
 const TOL_P: f64 = 1e-10;
+
+/// A row of critical.json, of one of three kinds.
+#[derive(Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+enum Row {
+    Moments(Moments),
+    Pstar(Pstar),
+    Bessel(Bessel),
+}
+
+/// η̄_s(δ) and Δη_s(δ) (by the moment integrals at 50 digits).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Moments {
+    #[serde(deserialize_with = "real")]
+    delta: f64,
+    #[serde(deserialize_with = "real")]
+    eta_s: f64,
+    #[serde(deserialize_with = "real")]
+    width: f64,
+}
+
+/// P*_s(δ, x).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Pstar {
+    #[serde(deserialize_with = "real")]
+    delta: f64,
+    #[serde(deserialize_with = "real")]
+    x: f64,
+    #[serde(deserialize_with = "real")]
+    p: f64,
+}
+
+/// e^−x I_ν(x) and e^x K_ν(x).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Bessel {
+    #[serde(deserialize_with = "real")]
+    nu: f64,
+    #[serde(deserialize_with = "real")]
+    x: f64,
+    #[serde(deserialize_with = "real")]
+    i_scaled: f64,
+    #[serde(deserialize_with = "real")]
+    k_scaled: f64,
+}
+
+/// The rows of critical.json of the kind `pick` selects.
+fn table<T>(pick: fn(Row) -> Option<T>) -> Vec<T> {
+    rows::<Row>("critical")
+        .into_iter()
+        .filter_map(pick)
+        .collect()
+}
+
+fn moments() -> Vec<Moments> {
+    table(|r| {
+        if let Row::Moments(m) = r {
+            Some(m)
+        } else {
+            None
+        }
+    })
+}
 
 type Eval = fn(f64) -> f64;
 
@@ -37,47 +103,32 @@ fn methods() -> [(&'static str, Eval, Eval); 3] {
 
 #[test]
 fn eta_and_width_match_the_table() {
-    let rows: Vec<_> = cases("critical")
-        .into_iter()
-        .filter(|c| c["kind"] == "moments")
-        .collect();
+    let rows = moments();
     assert!(rows.len() > 100);
     for (name, eta, wid) in methods() {
-        let (mut worst_eta, mut worst_width) = (0.0_f64, 0.0_f64);
-        for c in &rows {
-            let delta = num(&c["delta"]);
-            let (e, w) = (
-                rel_err(eta(delta), num(&c["eta_s"])),
-                rel_err(wid(delta), num(&c["width"])),
-            );
-            assert!(e <= TOL_ETA, "{name} eta_s({delta:e}): rel err {e:e}");
-            assert!(w <= TOL_WIDTH, "{name} width({delta:e}): rel err {w:e}");
-            worst_eta = worst_eta.max(e);
-            worst_width = worst_width.max(w);
+        let mut worst = Worst::new(&format!("critical.json, {name} method"));
+        for r in &rows {
+            let at = format_args!("delta = {:e}", r.delta);
+            worst.record("eta_s", rel_err(eta(r.delta), r.eta_s), at);
+            worst.record("width", rel_err(wid(r.delta), r.width), at);
         }
-        eprintln!("{name}: max rel err eta_s {worst_eta:.2e}, width {worst_width:.2e}");
+        worst.check(&[("eta_s", TOL_ETA), ("width", TOL_WIDTH)]);
     }
 }
 
 #[test]
 fn p_star_matches_the_table() {
-    let rows: Vec<_> = cases("critical")
-        .into_iter()
-        .filter(|c| c["kind"] == "pstar")
-        .collect();
+    let rows = table(|r| if let Row::Pstar(p) = r { Some(p) } else { None });
     assert!(rows.len() > 100);
     for method in [None, Some(Method::Bessel), Some(Method::Moments)] {
-        let mut worst = 0.0_f64;
-        for c in &rows {
-            let (delta, x, want) = (num(&c["delta"]), num(&c["x"]), num(&c["p"]));
+        let name = method.map_or("default".to_owned(), |m| format!("{m:?}").to_lowercase());
+        let mut worst = Worst::new(&format!("critical.json, {name} method"));
+        for r in &rows {
+            let (delta, x, want) = (r.delta, r.x, r.p);
             let got = method.map_or_else(|| p_star(delta, x), |m| p_star_with(m, delta, x));
             if want >= f64::MIN_POSITIVE || want.is_infinite() {
-                let e = rel_err(got, want);
-                assert!(
-                    e <= TOL_P,
-                    "{method:?} P*({delta:e}, {x}) = {got:e}, want {want:e}"
-                );
-                worst = worst.max(e);
+                let at = format_args!("delta = {delta:e}, x = {x}");
+                worst.record("p_star", rel_err(got, want), at);
             } else {
                 // Below the normal range: the subnormal rounding of the true value, or 0.
                 assert!(
@@ -86,7 +137,7 @@ fn p_star_matches_the_table() {
                 );
             }
         }
-        eprintln!("{method:?}: max rel err P* {worst:.2e}");
+        worst.check(&[("p_star", TOL_P)]);
     }
 }
 
@@ -103,20 +154,19 @@ fn dense_deltas() -> Vec<f64> {
 
 #[test]
 fn bessel_and_moments_agree_over_the_whole_range() {
-    let (mut worst_eta, mut worst_width, mut worst_p) = (0.0_f64, 0.0_f64, 0.0_f64);
+    let mut worst = Worst::new("bessel vs moments");
     for delta in dense_deltas() {
+        let at = format_args!("delta = {delta:e}");
         let e = rel_err(
             eta_s_with(Method::Bessel, delta),
             eta_s_with(Method::Moments, delta),
         );
+        worst.record("eta_s", e, at);
         let w = rel_err(
             width_with(Method::Bessel, delta),
             width_with(Method::Moments, delta),
         );
-        assert!(e <= TOL_ETA, "eta_s({delta:e}): methods differ by {e:e}");
-        assert!(w <= TOL_WIDTH, "width({delta:e}): methods differ by {w:e}");
-        worst_eta = worst_eta.max(e);
-        worst_width = worst_width.max(w);
+        worst.record("width", w, at);
         // P* at the mean and two widths either side.
         let rel_width = width(delta) / eta_s(delta);
         for x in [1.0 - 2.0 * rel_width, 1.0, 1.0 + 2.0 * rel_width] {
@@ -125,14 +175,11 @@ fn bessel_and_moments_agree_over_the_whole_range() {
                     p_star_with(Method::Bessel, delta, x),
                     p_star_with(Method::Moments, delta, x),
                 );
-                assert!(p <= TOL_P, "P*({delta:e}, {x}): methods differ by {p:e}");
-                worst_p = worst_p.max(p);
+                worst.record("p_star", p, format_args!("delta = {delta:e}, x = {x}"));
             }
         }
     }
-    eprintln!(
-        "bessel vs moments: eta_s {worst_eta:.2e}, width {worst_width:.2e}, P* {worst_p:.2e}"
-    );
+    worst.check(&[("eta_s", TOL_ETA), ("width", TOL_WIDTH), ("p_star", TOL_P)]);
 }
 
 #[test]
@@ -140,27 +187,26 @@ fn complex_bessel_accuracy() {
     // The Bessel crate this module relies on, at the orders and arguments it is used with.
     use complex_bessel::{besseli_scaled, besselk_scaled};
     use num_complex::Complex;
-    let (mut worst_i, mut worst_k) = (0.0_f64, 0.0_f64);
-    for c in cases("critical")
-        .into_iter()
-        .filter(|c| c["kind"] == "bessel")
-    {
-        let (nu, x) = (num(&c["nu"]), num(&c["x"]));
-        let i = besseli_scaled(nu, Complex::new(x, 0.0))
+    let mut worst = Worst::new("complex-bessel");
+    for r in table(|r| {
+        if let Row::Bessel(b) = r {
+            Some(b)
+        } else {
+            None
+        }
+    }) {
+        let i = besseli_scaled(r.nu, Complex::new(r.x, 0.0))
             .expect("in the crate's domain")
             .re;
-        let k = besselk_scaled(nu, Complex::new(x, 0.0))
+        let k = besselk_scaled(r.nu, Complex::new(r.x, 0.0))
             .expect("in the crate's domain")
             .re;
-        worst_i = worst_i.max(rel_err(i, num(&c["i_scaled"])));
-        worst_k = worst_k.max(rel_err(k, num(&c["k_scaled"])));
+        let at = format_args!("nu = {}, x = {:e}", r.nu, r.x);
+        worst.record("e^-x I", rel_err(i, r.i_scaled), at);
+        worst.record("e^x K", rel_err(k, r.k_scaled), at);
     }
-    eprintln!("complex-bessel: max rel err e^-x I {worst_i:.2e}, e^x K {worst_k:.2e}");
     // The figures stated in critical/bessel.rs.
-    assert!(
-        worst_i <= 4e-14 && worst_k <= 4e-14,
-        "I {worst_i:e}, K {worst_k:e}"
-    );
+    worst.check(&[("e^-x I", 4e-14), ("e^x K", 4e-14)]);
 }
 
 #[test]
@@ -203,20 +249,19 @@ fn the_paper_s_bessel_forms_as_printed_agree() {
     }
 }
 
-/// The table's value of a column at an exact δ.
-fn table_value(delta: f64, column: &str) -> f64 {
-    cases("critical")
+/// The table's row at an exact δ.
+fn table_row(delta: f64) -> Moments {
+    moments()
         .into_iter()
-        .find(|c| c["kind"] == "moments" && num(&c["delta"]) == delta)
-        .map(|c| num(&c[column]))
+        .find(|r| r.delta == delta)
         .unwrap_or_else(|| panic!("δ = {delta} not in the table"))
 }
 
 #[test]
 fn lambdas_are_reproduced() {
     // λ1 = η̄_s(0)², λ2 = Δη_s(0)² (n7, n7.2); squaring the table's 30 digits adds one rounding.
-    let l1 = table_value(0.0, "eta_s").powi(2);
-    let l2 = table_value(0.0, "width").powi(2);
+    let at_0 = table_row(0.0);
+    let (l1, l2) = (at_0.eta_s.powi(2), at_0.width.powi(2));
     assert!(
         rel_err(LAMBDA1, l1) <= 4.0 * f64::EPSILON,
         "λ1 = {LAMBDA1}, want {l1}"
@@ -453,7 +498,7 @@ fn phi_s_critical_is_the_scaled_eta() {
     ] {
         let xi = 1.0 + delta * h.sqrt();
         let got = phi_s_critical(xi, h) / h.sqrt();
-        let want = table_value(delta, "eta_s");
+        let want = table_row(delta).eta_s;
         assert!(
             rel_err(got, want) <= TOL_ETA,
             "δ = {delta}: {got} vs {want}"

@@ -2,26 +2,33 @@
 //! defining properties.
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, real, rel_err, rows};
 use hcs_model::deterministic::phi_0s;
 use hcs_model::kinetic::{gamma, gamma_minus_one};
 use proptest::prelude::*;
+use serde::Deserialize;
 
-/// The accuracy target of issue 4, item 2.
+/// The accuracy target of φ̄_0s: 1e-12 relative.
 const TOL: f64 = 1e-12;
+
+/// A row of deterministic.json.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Row {
+    #[serde(deserialize_with = "real")]
+    xi: f64,
+    #[serde(deserialize_with = "real")]
+    phi_0s: f64,
+}
 
 #[test]
 fn against_the_table() {
-    let mut max = (0.0, f64::NAN);
-    for c in cases("deterministic") {
-        let xi = num(&c["xi"]);
-        let err = rel_err(phi_0s(xi), num(&c["phi_0s"]));
-        if err > max.0 || err.is_nan() {
-            max = (err, xi);
-        }
+    let mut worst = Worst::new("deterministic.json");
+    for row in rows::<Row>("deterministic") {
+        let err = rel_err(phi_0s(row.xi), row.phi_0s);
+        worst.record("phi_0s", err, format_args!("xi = {:e}", row.xi));
     }
-    eprintln!("phi_0s: max rel err {:.2e} at xi = {:e}", max.0, max.1);
-    assert!(max.0 <= TOL, "phi_0s: {:e} at xi = {:e}", max.0, max.1);
+    worst.check(&[("phi_0s", TOL)]);
 }
 
 #[test]

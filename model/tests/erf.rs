@@ -2,9 +2,10 @@
 //! the measurement of statrs 0.19.1's erf that is the reason `hcs_model::erf` exists.
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, real, rel_err, rows, subnormal_err};
 use hcs_model::erf::{erf, erfc};
 use proptest::prelude::*;
+use serde::Deserialize;
 
 /// Target: erf to 2e−16 relative for every x (about one ulp).
 const TOL_ERF: f64 = 2e-16;
@@ -47,53 +48,51 @@ fn exact_rel_err(got: f64, want: &str) -> f64 {
     ((got - w) - lo).abs() / w.abs()
 }
 
-/// (max relative error, at x) of `f` over the table column `key` (against the full reference
-/// digits); results the table says are subnormal are compared to within 2 units of 2^−1074
-/// instead (relative accuracy is not representable there), and count as exact when inside that.
-fn worst(key: &str, f: impl Fn(f64) -> f64) -> (f64, f64) {
-    let mut max = (0.0, f64::NAN);
-    for c in cases("erf") {
-        let x = num(&c["x"]);
-        let want_str = c[key].as_str().expect("a decimal string");
-        let want = num(&c[key]);
-        let got = f(x);
-        let err = if want != 0.0 && want.abs() < f64::MIN_POSITIVE {
-            if (got - want).abs() <= 2.0 * f64::from_bits(1) {
-                0.0
-            } else {
-                f64::INFINITY
-            }
-        } else {
-            exact_rel_err(got, want_str)
-        };
-        if err > max.0 || err.is_nan() {
-            max = (err, x);
-        }
+/// A row of erf.json: the values as their decimal strings (the error is measured against
+/// all their digits).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Row {
+    #[serde(deserialize_with = "real")]
+    x: f64,
+    erf: String,
+    erfc: String,
+}
+
+/// The worst relative error of `f` over the table column `column` (against the full reference
+/// digits), as the quantity `name`; results the table says are subnormal are compared to within
+/// 2 units of 2^−1074 instead (relative accuracy is not representable there), and count as
+/// exact when inside that.
+fn worst(name: &str, column: fn(&Row) -> &str, f: impl Fn(f64) -> f64) -> Worst {
+    let mut worst = Worst::new("erf.json");
+    for row in rows::<Row>("erf") {
+        let want_str = column(&row);
+        let want: f64 = want_str.parse().expect("a decimal string");
+        let got = f(row.x);
+        let err = subnormal_err(got, want, 2.0).unwrap_or_else(|| exact_rel_err(got, want_str));
+        worst.record(name, err, format_args!("x = {:e}", row.x));
     }
-    max
+    worst
 }
 
 #[test]
 fn erf_against_the_table() {
-    let (err, x) = worst("erf", erf);
-    eprintln!("erf: max rel err {err:.2e} at x = {x:e}");
-    assert!(err <= TOL_ERF, "erf: {err:e} at x = {x:e}");
+    worst("erf", |r| &r.erf, erf).check(&[("erf", TOL_ERF)]);
 }
 
 #[test]
 fn erfc_against_the_table() {
-    let (err, x) = worst("erfc", erfc);
-    eprintln!("erfc: max rel err {err:.2e} at x = {x:e}");
-    assert!(err <= TOL_ERFC, "erfc: {err:e} at x = {x:e}");
+    worst("erfc", |r| &r.erfc, erfc).check(&[("erfc", TOL_ERFC)]);
 }
 
-/// statrs 0.19.1's erf is only ~1e−10 accurate for x ≥ 0.5 (DESIGN.md hard case 8): measured
-/// here on the same table. Should a statrs release fix it, this test fails and the hand-written
-/// module can be reconsidered.
+/// statrs 0.19.1's erf is only ~1e−10 accurate for x ≥ 0.5 (its constants have 10 digits;
+/// fixed upstream, not released): measured here on the same table. Should a statrs release fix
+/// it, this test fails and the hand-written module can be reconsidered.
 #[test]
 fn statrs_erf_is_not_accurate_enough() {
-    let (err, x) = worst("erf", statrs::function::erf::erf);
-    eprintln!("statrs 0.19.1 erf: max rel err {err:.2e} at x = {x:e}");
+    let worst = worst("statrs erf", |r| &r.erf, statrs::function::erf::erf);
+    let (err, at) = worst.of("statrs erf");
+    eprintln!("statrs 0.19.1 erf: max rel err {err:.2e} at {at}");
     assert!(err > 1e-13, "statrs erf is now good to {err:e}");
 }
 

@@ -4,12 +4,39 @@
 //! Lyapunov functional (n16–n18).
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, real, rel_err, rows};
 use hcs_model::fokker_planck::{self, Coefficients, DEFAULT_CELLS, FokkerPlanck, Initial, Reduced};
 use proptest::prelude::*;
+use serde::Deserialize;
 
-/// The issue's target for the stationary mean (item 4).
+/// The accuracy target of the stationary mean and width: 1e-6 relative.
 const MEAN_TOL: f64 = 1e-6;
+
+/// A row of fokker_planck.json: the stationary mean and width at (ξ*, h).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Stationary {
+    #[serde(deserialize_with = "real")]
+    xi: f64,
+    #[serde(deserialize_with = "real")]
+    h: f64,
+    #[serde(deserialize_with = "real")]
+    mean: f64,
+    #[serde(deserialize_with = "real")]
+    width: f64,
+}
+
+/// A row of fokker_planck_rate.json: the continuum relaxation rate λ1 at (ξ*, h).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Rate {
+    #[serde(deserialize_with = "real")]
+    xi: f64,
+    #[serde(deserialize_with = "real")]
+    h: f64,
+    #[serde(deserialize_with = "real")]
+    rate: f64,
+}
 
 /// A = cφ − h n, D = (2/3) h n φ: the normal-phase limit (b25) of (3.4). Its stationary law is
 /// Gamma(3/2) with mean h n/c, P_s ∝ φ^{1/2} e^{−3cφ/(2hn)} (3.11), and its spectrum is
@@ -57,28 +84,21 @@ fn apply(fp: &FokkerPlanck, m: &[f64]) -> Vec<(f64, f64)> {
 
 #[test]
 fn stationary_mean_and_width_match_the_table() {
-    let mut worst: f64 = 0.0;
-    for case in cases("fokker_planck") {
-        let (xi, h) = (num(&case["xi"]), num(&case["h"]));
+    let mut worst = Worst::new("fokker_planck.json");
+    for row in rows::<Stationary>("fokker_planck") {
+        let (xi, h) = (row.xi, row.h);
         let fp = FokkerPlanck::new(xi, h, DEFAULT_CELLS).unwrap();
         let st = fp.stationary();
-        let (em, ew) = (
-            rel_err(st.mean, num(&case["mean"])),
-            rel_err(st.width, num(&case["width"])),
-        );
-        eprintln!("xi={xi} h={h}: mean rel err {em:.1e}, width {ew:.1e}");
-        assert!(
-            em <= MEAN_TOL && ew <= MEAN_TOL,
-            "xi={xi} h={h}: {em:e} {ew:e}"
-        );
+        let at = format_args!("xi={xi} h={h}");
+        worst.record("mean", rel_err(st.mean, row.mean), at);
+        worst.record("width", rel_err(st.width, row.width), at);
         assert_eq!(fokker_planck::stationary_mean(xi, h).unwrap(), st.mean);
-        worst = worst.max(em).max(ew);
     }
-    eprintln!("worst relative error {worst:.1e}");
+    worst.check(&[("mean", MEAN_TOL), ("width", MEAN_TOL)]);
 }
 
-/// Hard case 9: the discrete operator annihilates the sampled stationary state, to rounding,
-/// for the real coefficients in every regime and any resolution.
+/// The discrete operator annihilates the sampled stationary state, to rounding, for the real
+/// coefficients in every regime and any resolution.
 #[test]
 fn sampled_stationary_state_is_exactly_stationary() {
     for &(xi, h, cells) in &[
@@ -131,9 +151,9 @@ fn laguerre_case_mean_and_spectrum() {
 /// second order (the error falls by 4 per doubling of the cells).
 #[test]
 fn relaxation_rate_matches_the_table() {
-    let mut worst: f64 = 0.0;
-    for case in cases("fokker_planck_rate") {
-        let (xi, h, want) = (num(&case["xi"]), num(&case["h"]), num(&case["rate"]));
+    let mut worst = Worst::new("fokker_planck_rate.json");
+    for row in rows::<Rate>("fokker_planck_rate") {
+        let (xi, h, want) = (row.xi, row.h, row.rate);
         let got = fokker_planck::relaxation_rate(xi, h).unwrap();
         let err = rel_err(got, want);
         let discrete = |n: usize| {
@@ -147,25 +167,20 @@ fn relaxation_rate_matches_the_table() {
              {b:.2e} {c:.2e} (200, 400, 800 cells), orders {:.3} {:.3}",
             orders[0], orders[1]
         );
-        assert!(
-            err <= fokker_planck::RATE_ACCURACY,
-            "xi={xi} h={h}: {err:e}"
-        );
+        worst.record("relaxation_rate", err, format_args!("xi={xi} h={h}"));
         for order in orders {
             assert!((order - 2.0).abs() < 0.05, "xi={xi} h={h}: order {order}");
         }
-        worst = worst.max(err);
     }
-    eprintln!("worst relative error of relaxation_rate {worst:.1e}");
+    worst.check(&[("relaxation_rate", fokker_planck::RATE_ACCURACY)]);
 }
 
 /// The stationary mean converges faster than any power of the cell count: the error falls by
 /// more than 2⁸ per doubling until it reaches rounding (~1e−15).
 #[test]
 fn stationary_mean_converges_spectrally() {
-    for case in cases("fokker_planck") {
-        let (xi, h) = (num(&case["xi"]), num(&case["h"]));
-        let want = num(&case["mean"]);
+    for row in rows::<Stationary>("fokker_planck") {
+        let (xi, h, want) = (row.xi, row.h, row.mean);
         let err = |n: usize| rel_err(FokkerPlanck::new(xi, h, n).unwrap().stationary_mean(), want);
         let (e1, e2) = (err(50), err(100));
         eprintln!("xi={xi} h={h}: error at N = 50: {e1:.1e}, at 100: {e2:.1e}");
@@ -243,9 +258,9 @@ fn check_evolution(fp: &FokkerPlanck, init: &Initial, times: &[f64]) {
     }
 }
 
-/// Sharp starts far from the stationary state in every regime (hard case 9): P ≥ 0, mass to
-/// 1e−12, F non-increasing and decaying at least at the rate set by λ1, and the state reaches
-/// P_s.
+/// Sharp starts far from the stationary state in every regime (from which Crank–Nicolson gives
+/// negative densities): P ≥ 0, mass to 1e−12, F non-increasing and decaying at least at the
+/// rate set by λ1, and the state reaches P_s.
 #[test]
 fn sharp_start_relaxes_to_the_stationary_state() {
     for &(xi, h, phi0) in &[(0.5, 1e-3, 0.05), (1.0, 1e-4, 1e-4), (1.5, 1e-3, 0.3)] {

@@ -3,68 +3,73 @@
 //! finite-difference check of γ*′, continuity at the branch switches, and property tests.
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, real, rel_err, rows, subnormal_err};
 use hcs_model::kinetic::{
     B_0, GAMMA_MINUS_ONE_SERIES, GAMMA_PRIME_0, KineticPoint, N1_0, N2_0, PHI_SERIES, PHI_TAYLOR,
     b, gamma, gamma_minus_one, gamma_prime, n1, n2,
 };
 use proptest::prelude::*;
+use serde::Deserialize;
 
-/// The accuracy targets of issue 4, item 1.
+/// The accuracy targets (relative): γ*, γ* − 1, n1*, n2* ≤ 1e-13; γ*′ and B ≤ 1e-12.
 const TOL_VALUES: f64 = 1e-13;
 const TOL_DERIVED: f64 = 1e-12;
 
-/// A table column, the function that computes it, and its tolerance.
-type Check = (&'static str, fn(f64) -> f64, f64);
-
-/// Max relative error of `f` over the table column `key`, with the worst φ.
-fn worst(key: &str, f: impl Fn(f64) -> f64) -> (f64, f64) {
-    let mut max = (0.0, f64::NAN);
-    for c in cases("kinetic") {
-        let phi = num(&c["phi"]);
-        let want = num(&c[key]);
-        let got = f(phi);
-        // γ* − 1 at subnormal φ is itself subnormal: compare to within one unit of 2^−1074.
-        let err = if want.abs() < f64::MIN_POSITIVE {
-            if (got - want).abs() <= f64::from_bits(1) {
-                0.0
-            } else {
-                f64::INFINITY
-            }
-        } else {
-            rel_err(got, want)
-        };
-        if err > max.0 || err.is_nan() {
-            max = (err, phi);
-        }
-    }
-    max
+/// A row of kinetic.json: the functions at φ.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Row {
+    #[serde(deserialize_with = "real")]
+    phi: f64,
+    #[serde(deserialize_with = "real")]
+    gamma: f64,
+    #[serde(deserialize_with = "real")]
+    gamma_minus_one: f64,
+    #[serde(deserialize_with = "real")]
+    gamma_prime: f64,
+    #[serde(deserialize_with = "real")]
+    n1: f64,
+    #[serde(deserialize_with = "real")]
+    n2: f64,
+    #[serde(deserialize_with = "real")]
+    b: f64,
 }
+
+/// A quantity, the function that computes it, its table column, and its tolerance.
+type Check = (&'static str, fn(f64) -> f64, fn(&Row) -> f64, f64);
 
 #[test]
 fn against_the_table() {
     let checks: [Check; 6] = [
-        ("gamma", gamma, TOL_VALUES),
-        ("gamma_minus_one", gamma_minus_one, TOL_VALUES),
-        ("n1", n1, TOL_VALUES),
-        ("n2", n2, TOL_VALUES),
-        ("gamma_prime", gamma_prime, TOL_DERIVED),
-        ("b", b, TOL_DERIVED),
+        ("gamma", gamma, |r| r.gamma, TOL_VALUES),
+        (
+            "gamma_minus_one",
+            gamma_minus_one,
+            |r| r.gamma_minus_one,
+            TOL_VALUES,
+        ),
+        ("n1", n1, |r| r.n1, TOL_VALUES),
+        ("n2", n2, |r| r.n2, TOL_VALUES),
+        ("gamma_prime", gamma_prime, |r| r.gamma_prime, TOL_DERIVED),
+        ("b", b, |r| r.b, TOL_DERIVED),
     ];
-    for (key, f, tol) in checks {
-        let (err, phi) = worst(key, f);
-        eprintln!("{key:>16}: max rel err {err:.2e} at phi = {phi:e}");
-        assert!(
-            err <= tol,
-            "{key}: {err:e} at phi = {phi:e} (target {tol:e})"
-        );
+    let mut worst = Worst::new("kinetic.json");
+    for row in rows::<Row>("kinetic") {
+        for (name, f, column, _) in checks {
+            let (got, want) = (f(row.phi), column(&row));
+            // γ* − 1 at subnormal φ is itself subnormal: compare to within one unit of 2^−1074.
+            let err = subnormal_err(got, want, 1.0).unwrap_or_else(|| rel_err(got, want));
+            worst.record(name, err, format_args!("phi = {:e}", row.phi));
+        }
     }
+    let targets = checks.map(|(name, _, _, tol)| (name, tol));
+    worst.check(&targets);
 }
 
 #[test]
 fn kinetic_point_equals_the_functions() {
-    for c in cases("kinetic") {
-        let phi = num(&c["phi"]);
+    for row in rows::<Row>("kinetic") {
+        let phi = row.phi;
         let p = KineticPoint::at(phi);
         assert_eq!(p.phi.to_bits(), phi.to_bits());
         for (got, want) in [

@@ -1,90 +1,92 @@
 //! The maximum-entropy theory and diffusion against assets/reference/maxent.json (mpmath,
-//! 120–780 digits; assets/reference/maxent.py). Tolerances are issue 2's accuracy targets:
-//! φ_s ≤ 1e-13 relative, every other observable ≤ 1e-12, D*(s) and MSD(s) ≤ 1e-12.
+//! 120–780 digits; assets/reference/maxent.py). The accuracy targets: φ_s ≤ 1e-13 relative,
+//! every other observable ≤ 1e-12, D*(s) and MSD(s) ≤ 1e-12.
 
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, optional_real, real, reals, rel_err, rows};
 use hcs_model::{Params, diffusion, maxent};
+use serde::Deserialize;
 
 const PHI_TOL: f64 = 1e-13;
 const OBS_TOL: f64 = 1e-12;
 
+/// A row of maxent.json: the stationary state's observables at (ξ*, h), and D*(s), MSD(s) at
+/// the `times`. α_h is `null` where it is undefined.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Row {
+    #[serde(deserialize_with = "real")]
+    xi: f64,
+    #[serde(deserialize_with = "real")]
+    h: f64,
+    #[serde(deserialize_with = "real")]
+    phi_s: f64,
+    #[serde(deserialize_with = "real")]
+    free_energy: f64,
+    #[serde(deserialize_with = "real")]
+    entropy: f64,
+    #[serde(deserialize_with = "real")]
+    susceptibility: f64,
+    #[serde(deserialize_with = "optional_real")]
+    expansion_coefficient: Option<f64>,
+    #[serde(deserialize_with = "real")]
+    heat_capacity: f64,
+    #[serde(deserialize_with = "real")]
+    inv_tau: f64,
+    #[serde(deserialize_with = "real")]
+    omega_d: f64,
+    #[serde(deserialize_with = "reals")]
+    times: Vec<f64>,
+    #[serde(deserialize_with = "reals")]
+    diffusion_s: Vec<f64>,
+    #[serde(deserialize_with = "reals")]
+    msd: Vec<f64>,
+}
+
 #[test]
 fn matches_the_reference_table() {
-    let mut worst: Vec<(&str, f64, f64, f64)> = Vec::new();
-    let mut record = |name: &'static str, xi: f64, h: f64, got: f64, want: f64| {
-        let e = rel_err(got, want);
-        assert!(
-            got.is_finite() || got == want,
-            "{name} at xi={xi} h={h}: {got} vs {want}"
-        );
-        match worst.iter_mut().find(|w| w.0 == name) {
-            Some(w) if w.3 < e => *w = (name, xi, h, e),
-            Some(_) => {}
-            None => worst.push((name, xi, h, e)),
-        }
-    };
-    for case in cases("maxent") {
-        let (xi, h) = (num(&case["xi"]), num(&case["h"]));
+    let mut worst = Worst::new("maxent.json");
+    for row in rows::<Row>("maxent") {
+        let (xi, h) = (row.xi, row.h);
+        let mut record = |name: &str, got: f64, want: f64| {
+            assert!(
+                got.is_finite() || got == want,
+                "{name} at xi={xi} h={h}: {got} vs {want}"
+            );
+            worst.record(name, rel_err(got, want), format_args!("xi={xi}, h={h}"));
+        };
         let st = maxent::stationary(Params::new(xi, h).unwrap());
-        record("phi_s", xi, h, st.phi, num(&case["phi_s"]));
-        record(
-            "free_energy",
-            xi,
-            h,
-            st.free_energy(),
-            num(&case["free_energy"]),
-        );
-        record("entropy", xi, h, st.entropy(), num(&case["entropy"]));
-        record(
-            "susceptibility",
-            xi,
-            h,
-            st.susceptibility(),
-            num(&case["susceptibility"]),
-        );
-        match (
-            st.expansion_coefficient(),
-            case["expansion_coefficient"].is_null(),
-        ) {
-            (Some(a), false) => record(
-                "expansion_coefficient",
-                xi,
-                h,
-                a,
-                num(&case["expansion_coefficient"]),
-            ),
-            (None, true) => {}
+        record("phi_s", st.phi, row.phi_s);
+        record("free_energy", st.free_energy(), row.free_energy);
+        record("entropy", st.entropy(), row.entropy);
+        record("susceptibility", st.susceptibility(), row.susceptibility);
+        match (st.expansion_coefficient(), row.expansion_coefficient) {
+            (Some(got), Some(want)) => record("expansion_coefficient", got, want),
+            (None, None) => {}
             (got, _) => panic!("alpha_h at xi={xi} h={h}: {got:?}"),
         }
-        record(
-            "heat_capacity",
-            xi,
-            h,
-            st.heat_capacity(),
-            num(&case["heat_capacity"]),
-        );
-        record("inv_tau", xi, h, st.inv_tau(), num(&case["inv_tau"]));
+        record("heat_capacity", st.heat_capacity(), row.heat_capacity);
+        record("inv_tau", st.inv_tau(), row.inv_tau);
         let omega = diffusion::omega_d(&st);
-        record("omega_d", xi, h, omega, num(&case["omega_d"]));
-        for (i, t) in case["times"].as_array().unwrap().iter().enumerate() {
-            let t = num(t);
-            record(
-                "diffusion_s",
-                xi,
-                h,
-                diffusion::diffusion_s(omega, t),
-                num(&case["diffusion_s"][i]),
-            );
-            record("msd", xi, h, diffusion::msd(omega, t), num(&case["msd"][i]));
+        record("omega_d", omega, row.omega_d);
+        assert_eq!(row.times.len(), row.diffusion_s.len());
+        assert_eq!(row.times.len(), row.msd.len());
+        for ((&t, &d), &m) in row.times.iter().zip(&row.diffusion_s).zip(&row.msd) {
+            record("diffusion_s", diffusion::diffusion_s(omega, t), d);
+            record("msd", diffusion::msd(omega, t), m);
         }
     }
-    let mut failed = false;
-    for (name, xi, h, e) in &worst {
-        let tol = if *name == "phi_s" { PHI_TOL } else { OBS_TOL };
-        eprintln!("{name:>22}: max rel err {e:.2e} (at xi={xi}, h={h}), target {tol:.0e}");
-        failed |= *e > tol;
-    }
-    assert!(!failed, "an observable exceeds its accuracy target");
+    worst.check(&[
+        ("phi_s", PHI_TOL),
+        ("free_energy", OBS_TOL),
+        ("entropy", OBS_TOL),
+        ("susceptibility", OBS_TOL),
+        ("expansion_coefficient", OBS_TOL),
+        ("heat_capacity", OBS_TOL),
+        ("inv_tau", OBS_TOL),
+        ("omega_d", OBS_TOL),
+        ("diffusion_s", OBS_TOL),
+        ("msd", OBS_TOL),
+    ]);
 }

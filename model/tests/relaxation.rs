@@ -3,15 +3,41 @@
 //! the late-time rate 1/τ* (2.26), the critical power law Δφ ≈ 2/s).
 mod common;
 
-use common::{cases, num, rel_err};
+use common::{Worst, real, rel_err, rows};
 use hcs_model::Params;
 use hcs_model::maxent::{Stationary, free_energy, stationary};
 use hcs_model::relaxation::{Point, delta_free_energy, trajectory};
 use proptest::prelude::*;
+use serde::Deserialize;
 
-/// The accuracy target of issue 2, item 7, for Δφ(s) and ΔΦ(s) while ΔΦ(s) > 1e-280.
+/// The accuracy target for Δφ(s) and ΔΦ(s): 1e-8 relative while ΔΦ(s) > 1e-280.
 const TARGET: f64 = 1e-8;
 const COUNTED: f64 = 1e-280;
+
+/// A case of relaxation.json: the relaxation from φ0 at (ξ*, h), sampled at the `points`.
+/// (Its φ_s and 1/τ* are in the table too; the tests here do not read them.)
+#[derive(Deserialize)]
+struct Case {
+    #[serde(deserialize_with = "real")]
+    xi: f64,
+    #[serde(deserialize_with = "real")]
+    h: f64,
+    #[serde(deserialize_with = "real")]
+    phi0: f64,
+    points: Vec<Sample>,
+}
+
+/// Δφ(s) and ΔΦ(s) at one time s of a [`Case`].
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Sample {
+    #[serde(deserialize_with = "real")]
+    s: f64,
+    #[serde(deserialize_with = "real")]
+    delta_phi: f64,
+    #[serde(deserialize_with = "real")]
+    delta_free_energy: f64,
+}
 
 fn st(xi: f64, h: f64) -> Stationary {
     stationary(Params::new(xi, h).unwrap())
@@ -19,44 +45,37 @@ fn st(xi: f64, h: f64) -> Stationary {
 
 #[test]
 fn matches_the_reference_table() {
-    let mut worst = (0.0, String::new());
+    let mut worst = Worst::new("relaxation.json");
     let mut counted = 0;
-    for case in cases("relaxation") {
-        let (xi, h, phi0) = (num(&case["xi"]), num(&case["h"]), num(&case["phi0"]));
-        let rows = case["points"].as_array().unwrap();
-        let times: Vec<f64> = rows.iter().map(|r| num(&r["s"])).collect();
+    for case in rows::<Case>("relaxation") {
+        let (xi, h, phi0) = (case.xi, case.h, case.phi0);
+        let times: Vec<f64> = case.points.iter().map(|r| r.s).collect();
         let got = trajectory(&st(xi, h), phi0, &times);
-        for (row, p) in rows.iter().zip(&got) {
-            let (d, f) = (num(&row["delta_phi"]), num(&row["delta_free_energy"]));
+        for (row, p) in case.points.iter().zip(&got) {
             assert!(p.delta_free_energy >= 0.0 && p.delta_phi.is_finite());
-            if f <= COUNTED {
+            if row.delta_free_energy <= COUNTED {
                 continue;
             }
             counted += 1;
             for (what, got, want) in [
-                ("delta_phi", p.delta_phi, d),
-                ("delta_free_energy", p.delta_free_energy, f),
+                ("delta_phi", p.delta_phi, row.delta_phi),
+                (
+                    "delta_free_energy",
+                    p.delta_free_energy,
+                    row.delta_free_energy,
+                ),
             ] {
-                let e = rel_err(got, want);
-                if e > worst.0 {
-                    worst = (
-                        e,
-                        format!("xi={xi:e} h={h:e} phi0={phi0:e} s={:e}: {what}", p.s),
-                    );
-                }
-                assert!(
-                    e <= TARGET,
-                    "xi={xi} h={h} phi0={phi0} s={}: {what} {got:e} vs {want:e} ({e:.1e})",
-                    p.s
+                worst.record(
+                    what,
+                    rel_err(got, want),
+                    format_args!("xi={xi:e} h={h:e} phi0={phi0:e} s={:e}", p.s),
                 );
             }
         }
     }
     assert!(counted > 200, "only {counted} points counted");
-    println!(
-        "max relative error {:.2e} over {counted} points, at {}",
-        worst.0, worst.1
-    );
+    eprintln!("relaxation.json: {counted} points counted");
+    worst.check(&[("delta_phi", TARGET), ("delta_free_energy", TARGET)]);
 }
 
 #[test]
@@ -241,7 +260,7 @@ fn check_lyapunov(points: &[Point]) -> Result<(), TestCaseError> {
             b.delta_free_energy >= 0.0 && b.delta_free_energy.is_finite(),
             "{b:?}"
         );
-        // Non-increasing within ΔΦ's accuracy target (1e-8, issue 2): where φ creeps up far
+        // Non-increasing within ΔΦ's accuracy target (1e-8 relative): where φ creeps up far
         // below φ_s the true decrease of ΔΦ can be far below its rounding and quadrature error
         // (measured: rises of 1 ulp at h ~ 1e-72, of 1.8e-14 relative at h → 1, ξ* ≈ 400).
         prop_assert!(
