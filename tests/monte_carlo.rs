@@ -11,27 +11,36 @@ mod common;
 use clap::Parser;
 use hcs::monte_carlo::cli::{McArgs, run as mc};
 use hcs::monte_carlo::{Config, Control, Shard, Spec, Start, Summary, Tally, run, run_tally_block};
+use serde::Deserialize;
 use serde_json::Value;
+
+/// A row of assets/reference/monte_carlo.json: a quantity and its value as a decimal string.
+/// (Rows also name the ξ* or the histogram bin k they belong to; the tests here look them up
+/// by quantity.)
+#[derive(Deserialize)]
+struct Reference {
+    quantity: String,
+    value: String,
+}
 
 /// A reference value from assets/reference/monte_carlo.json.
 fn reference(quantity: &str) -> f64 {
+    #[derive(Deserialize)]
+    struct Table {
+        cases: Vec<Reference>,
+    }
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/assets/reference/monte_carlo.json"
     );
-    let table: Value =
+    let table: Table =
         serde_json::from_str(&std::fs::read_to_string(path).expect(path)).expect(path);
-    let case = table["cases"]
-        .as_array()
-        .expect("cases")
-        .iter()
-        .find(|c| c["quantity"] == quantity)
+    let row = table
+        .cases
+        .into_iter()
+        .find(|c| c.quantity == quantity)
         .unwrap_or_else(|| panic!("no {quantity} in the table"));
-    case["value"]
-        .as_str()
-        .expect("a string")
-        .parse()
-        .expect("a number")
+    row.value.parse().expect("a number")
 }
 
 /// A run from a Maxwellian start at ⟨c0²⟩ = φ0 (ξ* ≤ 1) or a sharp start |c0|² = φ0 (ξ* > 1,
@@ -738,7 +747,7 @@ fn largest_accepted(lo: usize, hi: usize, args: impl Fn(usize) -> Vec<String>) -
     lo
 }
 
-/// The run (~10⁴ × 10⁵ × 10⁵ tallies) is refused by its sizes; the largest run accepted
+/// A run of ~10⁴ × 10⁵ × 10⁵ tallies (a size a user may ask for) is refused by its sizes; the largest run accepted
 /// at --max-memory 100M runs to the end under a matching `ulimit -v`.
 #[test]
 fn mc_memory_is_bounded_before_the_run() {

@@ -1,5 +1,6 @@
-//! The bench's entries for the maximum-entropy theory and the diffusion (issue 2's targets),
-//! with the reference cases of assets/reference/maxent.json.
+//! The bench's entries for the maximum-entropy theory and the diffusion (targets: φ_s 1e-13
+//! relative, every other observable 1e-12), with the reference cases of
+//! assets/reference/maxent.json.
 
 use super::{Cases, Computation, Method, cases, num, rows};
 use hcs_model::{Params, diffusion, maxent};
