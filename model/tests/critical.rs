@@ -18,7 +18,7 @@ const TOL_ETA: f64 = 1e-12;
 const TOL_WIDTH: f64 = 1e-11;
 const TOL_P: f64 = 1e-10;
 
-/// A row of critical.json, of one of three kinds.
+/// A row of critical.json, of one of three kinds (every value correct to its 30 digits).
 #[derive(Deserialize)]
 #[serde(tag = "kind", rename_all = "lowercase")]
 enum Row {
@@ -27,7 +27,7 @@ enum Row {
     Bessel(Bessel),
 }
 
-/// η̄_s(δ) and Δη_s(δ) (by the moment integrals at 50 digits).
+/// η̄_s(δ) (n1–n4) and Δη_s(δ) (n6).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Moments {
@@ -39,7 +39,7 @@ struct Moments {
     width: f64,
 }
 
-/// P*_s(δ, x).
+/// P*_s at x for δ (n13).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Pstar {
