@@ -125,7 +125,12 @@ pub fn main() -> ExitCode {
                 commands::kinetic::KineticOutput::Functions(points) => {
                     crate::provenance::json_each(&points)
                 }
-                commands::kinetic::KineticOutput::State(state) => json(&state),
+                commands::kinetic::KineticOutput::State(state) => {
+                    if let Some(w) = state.warning() {
+                        crate::term::warning(&format!("hcs kinetic: {w}"));
+                    }
+                    json(&state)
+                }
             })
             .map_err(usage),
         Some(Command::Critical(args)) => commands::critical::evaluate(args)

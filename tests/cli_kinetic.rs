@@ -130,3 +130,53 @@ fn the_fokker_planck_state_below_its_domain_is_a_usage_error() {
     let rate = v["fp_relaxation_rate"].as_f64().unwrap();
     assert!((rate / 0.427765 - 1.0).abs() < 1e-5, "{rate}");
 }
+
+/// With the Fokker–Planck numbers comes their validity: (3.4) is first order in h, measured
+/// within `MEAN_ACCURACY` of the Monte Carlo up to `H_VALID`. Below the bound the output says
+/// so and stderr is empty; above it, the same JSON with `within: false` and one warning line.
+#[test]
+fn the_fokker_planck_validity_and_its_warning() {
+    use hcs_model::fokker_planck::{H_VALID, MEAN_ACCURACY};
+    let at = |h: f64| {
+        let h = h.to_string();
+        let out = hcs(&["kinetic", "--xi", "1.5", "--h", &h]);
+        assert!(out.status.success(), "h = {h}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("JSON on stdout");
+        (v, String::from_utf8(out.stderr).unwrap())
+    };
+    for (h, within) in [
+        (H_VALID / 2.0, true),
+        (H_VALID, true),
+        (5.0 * H_VALID, false),
+    ] {
+        let (v, stderr) = at(h);
+        let validity = &v["fp_validity"];
+        assert_eq!(validity["within"], within, "h = {h}");
+        assert_eq!(validity["h_max"].as_f64(), Some(H_VALID));
+        assert_eq!(validity["mean_accuracy"].as_f64(), Some(MEAN_ACCURACY));
+        assert!(
+            validity["approximation"]
+                .as_str()
+                .is_some_and(|a| a.contains("first order") && a.contains("(3.4)")),
+            "{validity}"
+        );
+        assert!(v["fp_phi_mean"].is_f64());
+        if within {
+            assert_eq!(stderr, "", "h = {h}");
+        } else {
+            assert_eq!(stderr.lines().count(), 1, "{stderr}");
+            assert!(
+                stderr.starts_with("warning:") && stderr.contains(&H_VALID.to_string()),
+                "{stderr}"
+            );
+        }
+    }
+    // Without h there is no Fokker–Planck number, so no validity.
+    let v = json(&["kinetic", "--xi", "1.5"]);
+    assert!(v.get("fp_validity").is_none(), "{v}");
+    assert!(
+        json(&["kinetic", "--xi", "1.5", "--h", "0"])
+            .get("fp_validity")
+            .is_none()
+    );
+}

@@ -103,7 +103,7 @@ fn monte_carlo_points_are_those_of_hcs_mc() {
         s.phi_mean_err
     );
     let hist = &p[1].curves;
-    assert_eq!(hist[0].label, "Fokker-Planck P_s");
+    assert_eq!(hist[0].label, "P_s (Fokker–Planck, O(h))");
     assert_eq!(hist[1].label, "Monte Carlo");
     let w = s.hist_bin_width;
     for (j, &d) in s.hist_density.iter().enumerate() {

@@ -71,8 +71,8 @@ pub struct Panel {
     pub marks: Vec<Mark>,
     /// The point at the current parameters (the dashboard's scenes only).
     pub now: Option<Mark>,
-    /// Shown at the foot of the plot: why the current point is off the axes, or nothing to
-    /// plot.
+    /// Shown at the foot of the plot: why the current point is off the axes, why there is
+    /// nothing to plot, or where a theory drawn is outside its validity.
     #[serde(skip)]
     pub note: Option<String>,
 }

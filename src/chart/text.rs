@@ -609,7 +609,8 @@ pub fn label(s: &str, unicode: bool) -> String {
             '≡' => "=",
             '≤' => "<=",
             '→' => "->",
-            '\u{302}' => "",
+            '±' => "+-",
+            '\u{302}' | '\u{304}' => "",
             c if c.is_ascii() => {
                 out.push(c);
                 continue;
@@ -822,6 +823,13 @@ mod tests {
         assert_eq!(linear_label(20.0, 10.0), "20");
         assert_eq!(linear_label(12500.0, 2500.0), "1.25e4");
         assert_eq!(linear_label(2.5e-5, 2.5e-5), "2.5e-5");
+    }
+
+    #[test]
+    fn seven_bit_labels_spell_out_the_symbols() {
+        assert_eq!(label("φ̄_s", false), "phi_s");
+        assert_eq!(label("Monte Carlo ± σ", false), "Monte Carlo +- sigma");
+        assert_eq!(label("Fokker–Planck, O(h)", false), "Fokker-Planck, O(h)");
     }
 
     #[test]

@@ -55,6 +55,58 @@ pub struct KineticState {
     pub fp_phi_width: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fp_relaxation_rate: Option<f64>,
+    /// Where the Fokker–Planck numbers hold (with them, at h > 0).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fp_validity: Option<Validity>,
+}
+
+/// The validity of the Fokker–Planck equation (3.4) at the requested h: a truncation after
+/// the first order in h, within [`fokker_planck::MEAN_ACCURACY`] of the Monte Carlo up to
+/// [`fokker_planck::H_VALID`].
+#[derive(Debug, Serialize)]
+pub struct Validity {
+    /// What (3.4) is.
+    pub approximation: &'static str,
+    /// [`fokker_planck::H_VALID`].
+    pub h_max: f64,
+    /// The relative accuracy of the stationary mean up to `h_max`,
+    /// [`fokker_planck::MEAN_ACCURACY`].
+    pub mean_accuracy: f64,
+    /// h ≤ `h_max`.
+    pub within: bool,
+}
+
+/// What (3.4) is, in the output.
+const APPROXIMATION: &str =
+    "Kramers-Moyal expansion in h truncated at first order (3.4): O(h) relative error";
+
+impl Validity {
+    /// The validity at `h`.
+    pub fn at(h: f64) -> Self {
+        Self {
+            approximation: APPROXIMATION,
+            h_max: fokker_planck::H_VALID,
+            mean_accuracy: fokker_planck::MEAN_ACCURACY,
+            within: h <= fokker_planck::H_VALID,
+        }
+    }
+}
+
+impl KineticState {
+    /// The warning for stderr when the Fokker–Planck numbers are given past
+    /// [`fokker_planck::H_VALID`].
+    pub fn warning(&self) -> Option<String> {
+        let v = self.fp_validity.as_ref().filter(|v| !v.within)?;
+        Some(format!(
+            "h = {} is above {}: the Fokker-Planck equation (3.4) is first order in h, and its \
+             stationary mean is within {} % of the Monte Carlo only up to h = {} (`hcs mc` \
+             simulates without the truncation)",
+            crate::chart::number(self.h.unwrap_or(f64::NAN)),
+            v.h_max,
+            v.mean_accuracy * 100.0,
+            v.h_max
+        ))
+    }
 }
 
 fn null_if_infinite<S: serde::Serializer>(x: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
@@ -99,6 +151,7 @@ pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
             fp_phi_mean: None,
             fp_phi_width: None,
             fp_relaxation_rate: None,
+            fp_validity: None,
         };
         if let Some(h) = h.filter(|&h| h > 0.0) {
             let fail = |e: ParamError| UsageError(describe(&e));
@@ -107,6 +160,7 @@ pub fn evaluate(args: &KineticArgs) -> Result<KineticOutput, UsageError> {
             state.fp_phi_mean = Some(stationary.mean);
             state.fp_phi_width = Some(stationary.width);
             state.fp_relaxation_rate = Some(fokker_planck::relaxation_rate(xi, h).map_err(fail)?);
+            state.fp_validity = Some(Validity::at(h));
         }
         return Ok(KineticOutput::State(state));
     }

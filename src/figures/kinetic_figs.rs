@@ -99,7 +99,13 @@ fn fig11() -> Figure {
     let curves = vec![
         curve("η̄_s", &[], Stroke::Solid, &xs, critical::eta_s),
         curve("Δη_s", &[], Stroke::Dotted, &xs, critical::width),
-        curve("δ + (δ² + 2)^½", &[], Stroke::Dashed, &xs, phenomenological),
+        curve(
+            "δ + (δ² + 2)^½ (max. entropy)",
+            &[],
+            Stroke::Dashed,
+            &xs,
+            phenomenological,
+        ),
     ];
     figure(
         11,

@@ -29,6 +29,29 @@ use serde::Serialize;
 /// The number of figures in the paper.
 pub const COUNT: u8 = 12;
 
+/// The legend of a Fokker–Planck result at finite h: (3.4) is the Kramers–Moyal expansion of
+/// the Boltzmann–Lorentz collision operator truncated after the first order in h (its error
+/// is O(h²) in the equation), which the paper uses as h → 0; the h up to which its stationary
+/// mean is measured to hold is [`hcs_model::fokker_planck::H_VALID`].
+pub const FOKKER_PLANCK: &str = "Fokker–Planck, O(h)";
+
+/// The note under a Fokker–Planck chart at h above [`hcs_model::fokker_planck::H_VALID`],
+/// where its O(h) truncation error exceeds [`hcs_model::fokker_planck::MEAN_ACCURACY`].
+pub fn fokker_planck_note(h: f64) -> Option<String> {
+    use hcs_model::fokker_planck::{H_VALID, MEAN_ACCURACY};
+    (h > H_VALID).then(|| {
+        format!(
+            "h > {H_VALID}: Fokker–Planck off by > {} %",
+            MEAN_ACCURACY * 100.0
+        )
+    })
+}
+
+/// The legend of the maximum-entropy theory of Sec. II (2.8): the cooling rates are averaged
+/// over a maximum-entropy ensemble, a "plausible but uncontrolled estimate" (Sec. III) that
+/// the kinetic theory confirms only qualitatively.
+pub const MAX_ENTROPY: &str = "max-entropy estimate";
+
 /// Points per curve (an odd number, so that the middle of a symmetric range is a sample).
 pub const SAMPLES: usize = 401;
 

@@ -136,6 +136,19 @@ pub struct Stationary {
     pub width: f64,
 }
 
+/// The largest h at which (3.4) is taken to describe the impurity: the equation is the
+/// Kramers–Moyal expansion of the Boltzmann–Lorentz collision operator truncated after the
+/// first order in h, so its stationary state carries an O(h) relative error, which grows
+/// with h. Chosen by measurement: up to here the stationary mean φ̄_s of (3.4) is within
+/// [`MEAN_ACCURACY`] of `hcs mc` (the same Maxwellian bath, no truncation) at ξ* = 0.9, 1 and
+/// 1.5, with Monte Carlo error bars that resolve the difference (the runs and their numbers:
+/// docs/validity.md).
+pub const H_VALID: f64 = 0.01;
+
+/// The relative accuracy of the stationary mean of (3.4) up to [`H_VALID`], against the
+/// Monte Carlo.
+pub const MEAN_ACCURACY: f64 = 0.01;
+
 /// The smallest h the solver accepts. Below it the ordered phase's peak, of relative width
 /// √(B(φ_0s) h)/φ_0s ~ 2√h, spans too few ulps of x = ln φ: rounding in the cell centres and in
 /// γ* − ξ* then dominates. Measured against the small-h limits (λ1 → φ_0s γ*′(φ_0s),

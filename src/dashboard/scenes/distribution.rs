@@ -128,11 +128,16 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
     for c in &mut velocity {
         c.points.retain(|p| p[0] <= v_max);
     }
-    let title = format!("φP(φ, s) from φ0 = {}, λ1 = {}", short(phi0), short(rate));
+    let title = format!(
+        "{}: φP(φ, s) from φ0 = {}, λ1 = {}",
+        figures::FOKKER_PLANCK,
+        short(phi0),
+        short(rate)
+    );
     Ok(vec![
         Panel {
-            short_title: None,
-            note: None,
+            short_title: Some(format!("φP(φ, s), {}", figures::FOKKER_PLANCK)),
+            note: figures::fokker_planck_note(h),
             title,
             y: linear("φP", nice_bounds(&energy)),
             x,
@@ -141,9 +146,12 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
             now: None,
         },
         Panel {
-            short_title: None,
-            note: None,
-            title: "impurity velocity distribution f0(v0)".into(),
+            short_title: Some(format!("f0(v0), {}", figures::FOKKER_PLANCK)),
+            note: figures::fokker_planck_note(h),
+            title: format!(
+                "impurity velocity distribution f0(v0), {}",
+                figures::FOKKER_PLANCK
+            ),
             y: linear("f0", nice_bounds(&velocity)),
             x: linear("v0", [0.0, v_max]),
             curves: velocity,
@@ -192,7 +200,7 @@ impl Distribution {
         match (&self.result, &self.pending) {
             (Some(Ok(p)), None) => p.clone(),
             (Some(Err(e)), None) => vec![placeholder(e.clone())],
-            _ => vec![placeholder("Fokker-Planck: computing...".into())],
+            _ => vec![placeholder("Fokker–Planck: computing...".into())],
         }
     }
 }
@@ -230,7 +238,7 @@ impl SceneView for Distribution {
             }
             Err(TryRecvError::Empty) => false,
             Err(TryRecvError::Disconnected) => {
-                self.result = Some(Err("Fokker-Planck: the worker stopped".into()));
+                self.result = Some(Err("Fokker–Planck: the worker stopped".into()));
                 self.pending = None;
                 true
             }

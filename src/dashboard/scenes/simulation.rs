@@ -227,10 +227,10 @@ pub fn theory(h: f64) -> Vec<Curve> {
     let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
     let p = [("h", h)];
     vec![
-        figures::curve("max-entropy", &p, Stroke::Solid, &xs, |xi| {
+        figures::curve(figures::MAX_ENTROPY, &p, Stroke::Solid, &xs, |xi| {
             Params::new(xi, h).map_or(f64::NAN, |p| maxent::stationary(p).phi)
         }),
-        figures::curve("Fokker-Planck", &p, Stroke::Dashed, &xs, |xi| {
+        figures::curve(figures::FOKKER_PLANCK, &p, Stroke::Dashed, &xs, |xi| {
             fokker_planck::stationary_mean(xi, h).unwrap_or(f64::NAN)
         }),
         // 0 below ξ* = 1: off a log axis, so a break.
@@ -322,7 +322,7 @@ impl Simulation {
         };
         Panel {
             short_title: None,
-            note: None,
+            note: figures::fokker_planck_note(h),
             title: format!("φ̄_s(ξ*), h = {}{status}", short(h)),
             x: linear("ξ*", [THEORY_XI.0, THEORY_XI.1]),
             y: AxisSpec {
@@ -346,7 +346,7 @@ impl Simulation {
         if let Some(st) = &self.stationary {
             curves.push(Curve {
                 role: crate::chart::Role::Auto,
-                label: "Fokker-Planck P_s".into(),
+                label: format!("P_s ({})", figures::FOKKER_PLANCK),
                 params: p.clone(),
                 stroke: Stroke::Solid,
                 points: st
@@ -394,7 +394,7 @@ impl Simulation {
         };
         Panel {
             short_title: None,
-            note: None,
+            note: figures::fokker_planck_note(h),
             title,
             y: linear("P", nice_bounds(&curves)),
             x: linear("φ", [0.0, top]),
