@@ -1,7 +1,7 @@
 //! SVG output: every figure and every scene is XML with one path per curve, its axis labels,
 //! legend entries and caption as text, and path vertices that map back to the exported data
-//! within a pixel; and the sampled curves are within half a pixel of smooth ones at the
-//! default size.
+//! within a pixel; every tick label prints the value at its position; and the sampled curves
+//! are within half a pixel of smooth ones at the default size.
 
 mod common;
 
@@ -79,6 +79,20 @@ fn map(axis: &Value, from: f64, to: f64) -> impl Fn(f64) -> f64 {
     move |v| from + (t(v) - lo) / (hi - lo) * (to - from)
 }
 
+/// The plot rectangle (x, y, width, height) of a panel's group.
+fn plot_rect(g: roxmltree::Node) -> [f64; 4] {
+    let rect = g
+        .descendants()
+        .find(|n| n.attribute("class") == Some("plot"))
+        .unwrap();
+    ["x", "y", "width", "height"].map(|a| attr(rect, a))
+}
+
+/// A panel's x and y axes onto its plot rectangle's pixels.
+fn maps(panel: &Value, [x, y, w, h]: [f64; 4]) -> (impl Fn(f64) -> f64, impl Fn(f64) -> f64) {
+    (map(&panel["x"], x, x + w), map(&panel["y"], y + h, y))
+}
+
 /// Checks `svg` against the exported `data` (a figure's or a scene's JSON); returns the worst
 /// half-pixel sampling estimate over smooth curves (see [`sagitta`]).
 fn check(name: &str, svg: &str, data: &Value) -> f64 {
@@ -106,16 +120,9 @@ fn check(name: &str, svg: &str, data: &Value) -> f64 {
                 "{name} panel {i}: no axis label {label:?}"
             );
         }
-        let rect = g.descendants().find(|n| class(n, "plot")).unwrap();
-        let (x, y, w, h) = (
-            attr(rect, "x"),
-            attr(rect, "y"),
-            attr(rect, "width"),
-            attr(rect, "height"),
-        );
+        let [x, y, w, h] = plot_rect(g);
         let rect_w = w;
-        let mx = map(&panel["x"], x, x + w);
-        let my = map(&panel["y"], y + h, y);
+        let (mx, my) = maps(panel, [x, y, w, h]);
         let curves = panel["curves"].as_array().unwrap();
         let paths: Vec<_> = g.descendants().filter(|n| class(n, "curve")).collect();
         assert_eq!(
@@ -183,6 +190,70 @@ fn check(name: &str, svg: &str, data: &Value) -> f64 {
     worst
 }
 
+/// The value a tick label prints: a decade `10` with a raised exponent (a `<tspan>`), or a
+/// decimal or `1.25e4` with − for minus.
+fn tick_value(n: roxmltree::Node) -> f64 {
+    let text = text_of(n).replace('\u{2212}', "-");
+    if n.children().any(|c| c.has_tag_name("tspan")) {
+        let exponent: i32 = text.strip_prefix("10").unwrap().parse().unwrap();
+        format!("1e{exponent}").parse().unwrap()
+    } else {
+        text.parse()
+            .unwrap_or_else(|_| panic!("tick label {text:?} is not a number"))
+    }
+}
+
+/// Every tick label of every panel prints its tick's value: the value it reads as, mapped
+/// through the panel's axis as exported, lands on the label's own position (x of a label
+/// below the plot, y of one left of it less the 0.35 em the renderer lowers it by) to the
+/// 0.01 px the SVG writes coordinates to; and on a linear axis the labels are equally spaced
+/// in value. Returns the number of labels checked.
+fn check_ticks(name: &str, svg: &str, data: &Value) -> usize {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    let class = |n: &roxmltree::Node, c: &str| n.attribute("class") == Some(c);
+    let mut checked = 0;
+    for (i, panel) in data["panels"].as_array().unwrap().iter().enumerate() {
+        let g = doc
+            .descendants()
+            .find(|n| class(n, "panel") && n.attribute("data-panel") == Some(&i.to_string()))
+            .unwrap();
+        let (mx, my) = maps(panel, plot_rect(g));
+        for (axis, anchor) in [("x", "middle"), ("y", "end")] {
+            let labels: Vec<(f64, f64)> = g
+                .descendants()
+                .filter(|n| class(n, "tick") && n.attribute("text-anchor") == Some(anchor))
+                .map(|n| {
+                    let at = if axis == "x" {
+                        attr(n, "x")
+                    } else {
+                        attr(n, "y") - 0.35 * attr(n, "font-size")
+                    };
+                    (tick_value(n), at)
+                })
+                .collect();
+            assert!(!labels.is_empty(), "{name} panel {i}: no {axis} labels");
+            for &(v, at) in &labels {
+                let want = if axis == "x" { mx(v) } else { my(v) };
+                assert!(
+                    (want - at).abs() <= 0.01,
+                    "{name} panel {i}: {axis} label {v} drawn at {at} px, its value is at {want}"
+                );
+            }
+            if panel[axis]["scale"] == "linear" && labels.len() >= 2 {
+                let step = labels[1].0 - labels[0].0;
+                for pair in labels.windows(2) {
+                    assert!(
+                        ((pair[1].0 - pair[0].0) - step).abs() <= 1e-9 * step.abs(),
+                        "{name} panel {i}: {axis} labels {labels:?} unevenly spaced"
+                    );
+                }
+            }
+            checked += labels.len();
+        }
+    }
+    checked
+}
+
 /// An estimate of how far the polyline through `pts` lies from the smooth curve it samples,
 /// in px: for a curve smooth on the scale of the sampling, the chord between samples i−1 and
 /// i+1 misses sample i by four times what the chord between neighbours misses the curve, so
@@ -211,10 +282,22 @@ fn sagitta(pts: &[(f64, f64)], rect: [f64; 4]) -> f64 {
 #[test]
 fn every_figure_is_an_svg_of_its_data() {
     let mut report = Vec::new();
+    let mut ticks = 0;
     for n in 1..=12u8 {
         let f = hcs::figures::paper(n).unwrap();
         let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
-        let worst = check(&format!("Fig. {n}"), &svg(&f, SVG_SIZE), &data);
+        let drawn = svg(&f, SVG_SIZE);
+        let worst = check(&format!("Fig. {n}"), &drawn, &data);
+        ticks += check_ticks(&format!("Fig. {n}"), &drawn, &data);
+        // Fewer and more ticks: a small figure and a large one.
+        for (width, height) in [(360, 270), (1600, 1200)] {
+            let size = hcs::term::Size { width, height };
+            ticks += check_ticks(
+                &format!("Fig. {n} at {width}x{height}"),
+                &svg(&f, size),
+                &data,
+            );
+        }
         report.push((n, worst));
         assert!(
             worst < 0.5,
@@ -222,6 +305,7 @@ fn every_figure_is_an_svg_of_its_data() {
         );
     }
     eprintln!("worst sampling estimate at 720x540 by figure (px): {report:?}");
+    eprintln!("{ticks} tick labels checked");
 }
 
 #[test]
@@ -235,8 +319,10 @@ fn every_scene_is_an_svg_of_its_data() {
             String::from_utf8(out.stdout).unwrap()
         };
         let data: Value = serde_json::from_str(&run("json")).unwrap();
-        let worst = check(&name, &run("svg"), &data);
-        eprintln!("{name}: worst sampling estimate {worst:.3} px");
+        let drawn = run("svg");
+        let worst = check(&name, &drawn, &data);
+        let ticks = check_ticks(&name, &drawn, &data);
+        eprintln!("{name}: worst sampling estimate {worst:.3} px, {ticks} tick labels checked");
     }
 }
 
