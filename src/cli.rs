@@ -68,8 +68,11 @@ pub struct BenchArgs {
     #[arg(long)]
     pub quick: bool,
     /// JSON on stdout instead of the table and plots.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "svg")]
     pub json: bool,
+    /// The plots as one SVG document on stdout instead (a panel per computation).
+    #[arg(long)]
+    pub svg: bool,
     /// 7-bit output.
     #[arg(long)]
     pub ascii: bool,
@@ -422,6 +425,8 @@ fn bench(args: &BenchArgs) -> String {
     });
     if args.json {
         crate::bench::render_json(&rows)
+    } else if args.svg {
+        crate::bench::render_svg(&rows)
     } else {
         crate::bench::render_text(&rows, args.ascii)
     }

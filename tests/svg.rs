@@ -341,3 +341,42 @@ fn svg_is_refused_nowhere_and_sized_as_asked() {
     // Decade labels with a raised exponent and a true minus.
     assert!(text.contains("10<tspan dy=\"-0.45em\" font-size=\"75%\">\u{2212}"));
 }
+
+/// `hcs bench --svg`: the bench's plots through the same renderer, each method's letter a
+/// text mark at its (time, error), the target a dashed path, tick labels at their values.
+#[test]
+fn the_bench_plots_are_an_svg_of_their_panels() {
+    use hcs::bench::{Measurement, panels, render_svg};
+    let row = |computation, method, err: Option<f64>, ns| Measurement {
+        computation,
+        method,
+        note: "",
+        used: false,
+        target: 1e-13,
+        max_rel_err: err,
+        median_ns: ns,
+        cases: 1,
+    };
+    let rows = [
+        row("phi_s", "a", Some(1e-15), 80.0),
+        row("phi_s", "b", None, 3e4),
+        row("chi", "a", Some(0.0), 120.0),
+        row("chi", "b", Some(2e-3), 95.0),
+    ];
+    let drawn = render_svg(&rows);
+    let data = serde_json::json!({ "panels": panels(&rows) });
+    check("bench", &drawn, &data);
+    assert!(check_ticks("bench", &drawn, &data) > 0);
+    let doc = roxmltree::Document::parse(&drawn).unwrap();
+    let marks: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("mark"))
+        .map(|n| {
+            n.first_child()
+                .and_then(|c| c.text())
+                .unwrap_or("")
+                .to_string()
+        })
+        .collect();
+    assert_eq!(marks, ["A", "!", "A", "B"]);
+}

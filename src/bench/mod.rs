@@ -5,7 +5,8 @@
 //! [`Method`]s: the one the program uses, and the ones a user would naively write. For each
 //! method the bench measures the maximum relative error over the cases, which span the hard
 //! corners, and the median time per call. The report is a table and a log–log plot of error
-//! against time, one letter per method, so the fastest method meeting each target is obvious.
+//! against time, one letter per method, so the fastest method meeting each target is obvious
+//! (drawn by the chart module: as text, or as one SVG document with `--svg`).
 
 mod critical;
 mod kinetic;
@@ -19,7 +20,7 @@ use serde::Serialize;
 use serde_json::Value;
 use std::time::{Duration, Instant};
 
-pub use report::{render_json, render_text};
+pub use report::{panels, render_json, render_svg, render_text};
 
 /// Reference cases: the inputs of each call and the value it must give.
 #[derive(Debug, Clone, Default)]

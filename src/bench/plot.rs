@@ -1,14 +1,26 @@
-//! A log–log scatter plot of error against time for the bench, drawn as text: one letter per
-//! method, the accuracy target as a dashed line, decade labels on both axes.
-//!
-//! Written by hand rather than with ratatui's `Chart`: the plot goes to stdout (a pipe, a file,
-//! a handout), its markers must be letters that a legend names, and it must be 7-bit when asked.
+//! The bench's plot of error against time, one per computation, as a chart [`Panel`]: log
+//! time per call against log max relative error, each method a mark drawn as its letter (the
+//! table above names it; `!`: the method failed, drawn at the top of the axis), exact results
+//! at [`ERROR_FLOOR`], errors above 10³ at the top, the accuracy target a dashed line. It is drawn by the chart module like
+//! every figure: as text ([`text`]) or in an SVG sheet ([`crate::chart::svg`]).
+
+use crate::chart::text::{Look, Plotted};
+use crate::chart::{AxisSpec, Curve, Mark, Panel, Role, Scale, Stroke, decade, log_bounds_of};
+use crate::term::MarkerKind;
+use crate::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
 
 /// Error plotted for an exact result (0 has no logarithm): the floor of the y axis.
-const ERROR_FLOOR: f64 = 1e-17;
+pub const ERROR_FLOOR: f64 = 1e-17;
 
-/// Width of the y-axis labels.
-const LABEL: usize = 7;
+/// The highest top of the y axis: larger errors (10¹³⁴ for bisection on the textbook form)
+/// are drawn at the top, their values in the table, so that the decades that matter keep
+/// their room.
+const ERROR_CEILING: f64 = 1e3;
+
+/// Decades of time shown at most.
+const TIME_DECADES: f64 = 12.0;
 
 /// One plotted method: its letter, time per call in ns, max relative error (`None`: failed,
 /// drawn at the top of the axis as `!`).
@@ -18,128 +30,79 @@ pub struct Point {
     pub err: Option<f64>,
 }
 
-/// A linear map from a log10 value in [lo, hi] to a cell index in [0, cells).
-struct Axis {
-    lo: f64,
-    hi: f64,
-    cells: usize,
-}
-
-impl Axis {
-    fn cell(&self, log: f64) -> usize {
-        let f = ((log - self.lo) / (self.hi - self.lo)).clamp(0.0, 1.0);
-        (f * (self.cells - 1) as f64).round() as usize
-    }
-}
-
-/// A label step in decades giving at most `max` labels over `span` decades.
-fn decade_step(span: f64, max: f64) -> i64 {
-    [1, 2, 3, 5, 10, 20, 50, 100, 200]
-        .into_iter()
-        .find(|&s| span / s as f64 <= max)
-        .unwrap_or(500)
-}
-
-fn time_label(decade: i64, ascii: bool) -> String {
-    let micro = if ascii { "us" } else { "µs" };
-    match decade {
-        i64::MIN..=-1 => "0.1ns".into(),
-        0..=2 => format!("{}ns", 10i64.pow(decade as u32)),
-        3..=5 => format!("{}{micro}", 10i64.pow(decade as u32 - 3)),
-        6..=8 => format!("{}ms", 10i64.pow(decade as u32 - 6)),
-        _ => format!("{}s", 10i64.pow(decade as u32 - 9)),
-    }
-}
-
-/// The plot as lines of text, `width` × `height` cells of plot area plus axes.
-pub fn scatter(
-    points: &[Point],
-    target: f64,
-    width: usize,
-    height: usize,
-    ascii: bool,
-) -> Vec<String> {
+/// The plot of one computation: `points` against its accuracy `target`.
+pub fn panel(title: &str, points: &[Point], target: f64) -> Panel {
     let worst = points
         .iter()
         .filter_map(|p| p.err)
-        .fold(target.max(1e-1), f64::max);
-    // Rows top to bottom: the y axis runs from `top` down to the floor.
-    let y = Axis {
-        lo: worst.log10().ceil(),
-        hi: ERROR_FLOOR.log10(),
-        cells: height,
-    };
-    let log_ns = |p: &Point| p.ns.max(0.1).log10();
-    let x_lo = points
+        .fold(target.max(1e-1), f64::max)
+        .min(ERROR_CEILING);
+    let top = decade(worst.log10().ceil() as i32);
+    let x = log_bounds_of(points.iter().map(|p| p.ns.max(0.1)), TIME_DECADES);
+    let marks = points
         .iter()
-        .map(log_ns)
-        .fold(f64::INFINITY, f64::min)
-        .floor();
-    let x_hi = points
-        .iter()
-        .map(log_ns)
-        .fold(f64::NEG_INFINITY, f64::max)
-        .ceil()
-        .max(x_lo + 1.0);
-    let x = Axis {
-        lo: x_lo,
-        hi: x_hi,
-        cells: width,
-    };
+        .map(|p| {
+            let (y, symbol) = match p.err {
+                Some(e) => (e.clamp(ERROR_FLOOR, top), p.mark),
+                None => (top, '!'),
+            };
+            Mark {
+                label: format!("{} {}", p.mark, if p.err.is_some() { "" } else { "failed" })
+                    .trim_end()
+                    .to_string(),
+                x: p.ns.max(0.1).clamp(x[0], x[1]),
+                y,
+                symbol: Some(symbol),
+            }
+        })
+        .collect();
+    Panel {
+        title: title.into(),
+        short_title: None,
+        x: AxisSpec {
+            label: "time per call (ns)".into(),
+            scale: Scale::Log,
+            bounds: x,
+        },
+        y: AxisSpec {
+            label: "max relative error".into(),
+            scale: Scale::Log,
+            bounds: [ERROR_FLOOR, top],
+        },
+        curves: vec![Curve {
+            label: format!("target {target:.0e}"),
+            params: vec![("target".into(), target)],
+            stroke: Stroke::Dashed,
+            points: vec![[x[0], target], [x[1], target]],
+            role: Role::Reference,
+        }],
+        marks,
+        now: None,
+        note: None,
+    }
+}
 
-    let mut grid = vec![vec![' '; width]; height];
-    let target_row = y.cell(target.log10());
-    for cell in grid[target_row].iter_mut().step_by(2) {
-        *cell = if ascii { '-' } else { '┄' };
-    }
-    for p in points {
-        let (row, mark) = match p.err {
-            Some(e) => (y.cell(e.max(ERROR_FLOOR).log10()), p.mark),
-            None => (0, '!'),
-        };
-        grid[row][x.cell(log_ns(p))] = mark;
-    }
-    let mut labels = vec![String::new(); height];
-    let step = decade_step(y.lo - y.hi, 4.0);
-    let mut decade = (y.hi as i64).div_euclid(step) * step;
-    while decade as f64 <= y.lo {
-        if decade as f64 >= y.hi {
-            labels[y.cell(decade as f64)] = format!("1e{decade}");
-        }
-        decade += step;
-    }
-    labels[target_row] = format!("{target:.0e}");
-
-    let (vertical, corner, horizontal) = if ascii {
-        ('|', '+', "-")
-    } else {
-        ('│', '└', "─")
+/// The panel drawn as `width` × `height` cells of text, without colour (7-bit if `ascii`).
+pub fn text(panel: &Panel, width: u16, height: u16, ascii: bool) -> Vec<String> {
+    let theme = Theme::builtin_default().without_color();
+    let look = Look {
+        theme: &theme,
+        marker: if ascii {
+            MarkerKind::Ascii
+        } else {
+            MarkerKind::Braille
+        },
     };
-    let mut lines = vec![format!(
-        "{:>LABEL$} max relative error (1e-17: exact; !: failed)",
-        ""
-    )];
-    for (label, cells) in labels.iter().zip(&grid) {
-        lines.push(format!(
-            "{label:>LABEL$} {vertical}{}",
-            cells.iter().collect::<String>()
-        ));
+    let area = Rect::new(0, 0, width, height);
+    let mut buf = Buffer::empty(area);
+    Plotted::new(panel).render(area, &mut buf, &look);
+    if ascii {
+        crate::chart::ascii::transliterate(&mut buf, area);
     }
-    lines.push(format!(
-        "{:>LABEL$} {corner}{}",
-        "",
-        horizontal.repeat(width)
-    ));
-    let mut ticks = vec![' '; LABEL + 2 + width + 6];
-    for d in (x_lo as i64)..=(x_hi as i64) {
-        let text: Vec<char> = time_label(d, ascii).chars().collect();
-        // Each label starts at its decade; the last one ends at the edge of the plot.
-        let start = (LABEL + 2 + x.cell(d as f64)).min(ticks.len() - text.len());
-        ticks[start..start + text.len()].copy_from_slice(&text);
-    }
-    lines.push(ticks.into_iter().collect::<String>().trim_end().to_string());
-    lines.push(format!("{:>w$}time per call (log)", "", w = LABEL + 2));
-    lines
+    crate::snapshot::plain(&buf)
+        .lines()
+        .map(str::to_string)
+        .collect()
 }
 
 #[cfg(test)]
@@ -164,19 +127,40 @@ mod tests {
                 ns: 200.0,
                 err: None,
             },
+            Point {
+                mark: 'D',
+                ns: 1e3,
+                err: Some(0.0),
+            },
+            Point {
+                mark: 'E',
+                ns: 1e3,
+                err: Some(1e134),
+            },
         ];
-        let lines = scatter(&points, 1e-13, 40, 12, true);
-        let row_of = |c: char| lines.iter().position(|l| l.contains(c)).unwrap();
-        assert!(row_of('!') < row_of('B') && row_of('B') < row_of('A'));
-        let target = lines
-            .iter()
-            .position(|l| l.trim_start().starts_with("1e-13"))
-            .unwrap();
-        assert!(row_of('B') < target && target < row_of('A'));
+        let p = panel("t", &points, 1e-13);
+        assert_eq!(p.x.bounds, [1e1, 1e5]);
+        assert_eq!(p.y.bounds, [ERROR_FLOOR, 1e3]);
+        let y: Vec<f64> = p.marks.iter().map(|m| m.y).collect();
+        assert_eq!(y, [1e-15, 1.0, 1e3, ERROR_FLOOR, 1e3]);
+        assert_eq!(p.marks[2].symbol, Some('!'));
+        let lines = text(&p, 70, 16, true);
+        let row_of = |c: char| {
+            lines
+                .iter()
+                .position(|l| l.chars().skip(8).any(|x| x == c))
+                .unwrap()
+        };
+        assert!(row_of('!') < row_of('A') && row_of('B') < row_of('A'));
+        assert!(row_of('A') < row_of('D'));
         assert!(
             lines.iter().all(|l| l.is_ascii()),
             "--ascii output is 7-bit"
         );
-        assert!(lines[lines.len() - 2].contains("100us"));
+        assert!(
+            lines.iter().any(|l| l.contains("target 1e-13")),
+            "{}",
+            lines.join("\n")
+        );
     }
 }

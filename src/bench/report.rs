@@ -1,7 +1,8 @@
 //! The bench's output: a table and one error-against-time plot per computation, or JSON.
 
 use super::Measurement;
-use super::plot::{Point, scatter};
+use super::plot::{self, Point};
+use crate::chart::Panel;
 use serde::Serialize;
 
 /// The machine the numbers were measured on, for the report's header.
@@ -24,6 +25,29 @@ fn machine() -> Machine {
         cpu,
         cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
     }
+}
+
+/// Columns and rows of each plot in the text report.
+const PLOT_SIZE: (u16, u16) = (76, 16);
+
+/// The error-against-time panel of one computation's measurements, method i lettered A + i
+/// as in the table.
+fn panel(group: &[Measurement]) -> Panel {
+    let points: Vec<Point> = group
+        .iter()
+        .enumerate()
+        .map(|(i, r)| Point {
+            mark: letter(i),
+            ns: r.median_ns,
+            err: r.max_rel_err,
+        })
+        .collect();
+    plot::panel(group[0].computation, &points, group[0].target)
+}
+
+/// The table's and the plot's letter of method `i`.
+fn letter(i: usize) -> char {
+    (b'A' + i as u8) as char
 }
 
 /// Groups the measurements by computation, in order.
@@ -64,8 +88,11 @@ pub fn render_text(rows: &[Measurement], ascii: bool) -> String {
     let m = machine();
     let mut out = format!(
         "hcs bench — speed against error ({}, {} cores; medians, this run)\n\
-         method letters: the plot's markers; [used]: what hcs uses; <- fastest within target\n\n",
-        m.cpu, m.cores
+         method letters: the plot's markers; [used]: what hcs uses; <- fastest within target\n\
+         plots: max relative error against time per call, log-log; on the floor {}: exact; !: failed\n\n",
+        m.cpu,
+        m.cores,
+        crate::chart::text::decade_label(plot::ERROR_FLOOR.log10().round() as i32, !ascii)
     );
     for group in groups(rows) {
         let first = &group[0];
@@ -75,7 +102,7 @@ pub fn render_text(rows: &[Measurement], ascii: bool) -> String {
             first.computation, first.target, first.cases
         );
         for (i, r) in group.iter().enumerate() {
-            let mark = (b'A' + i as u8) as char;
+            let mark = letter(i);
             let ok = if r.meets_target() { "ok" } else { "--" };
             let used = if r.used { "[used]" } else { "" };
             let best = if fastest == Some(r.method) {
@@ -91,16 +118,7 @@ pub fn render_text(rows: &[Measurement], ascii: bool) -> String {
                 r.note
             );
         }
-        let points: Vec<Point> = group
-            .iter()
-            .enumerate()
-            .map(|(i, r)| Point {
-                mark: (b'A' + i as u8) as char,
-                ns: r.median_ns,
-                err: r.max_rel_err,
-            })
-            .collect();
-        for line in scatter(&points, first.target, 56, 10, ascii) {
+        for line in plot::text(&panel(group), PLOT_SIZE.0, PLOT_SIZE.1, ascii) {
             out += "    ";
             out += &line;
             out += "\n";
@@ -108,14 +126,35 @@ pub fn render_text(rows: &[Measurement], ascii: bool) -> String {
         out += "\n";
     }
     if ascii {
-        out = out
-            .replace('µ', "u")
-            .replace('≤', "<=")
-            .chars()
-            .map(|c| if c.is_ascii() { c } else { '?' })
-            .collect();
+        out = crate::chart::text::label(&out.replace('µ', "u"), false);
     }
     out
+}
+
+/// The plots, a panel per computation.
+pub fn panels(rows: &[Measurement]) -> Vec<Panel> {
+    groups(rows).into_iter().map(panel).collect()
+}
+
+/// The plots as one SVG document, a panel per computation (the letters are the table's of
+/// the text report).
+pub fn render_svg(rows: &[Measurement]) -> String {
+    let m = machine();
+    let panels = panels(rows);
+    let caption = format!(
+        "Median time per call against max relative error over the reference cases ({}, {} \
+         cores); method letters as in the table of `hcs bench`; !: failed; dashed: the \
+         accuracy target.",
+        m.cpu, m.cores
+    );
+    let rows_of_panels = panels.len().div_ceil(2).max(1) as u32;
+    crate::chart::svg::render(&crate::chart::svg::Sheet {
+        title: "hcs bench: speed against error",
+        caption: &caption,
+        panels: &panels,
+        width: 900,
+        height: 120 + 300 * rows_of_panels,
+    })
 }
 
 /// The measurements as JSON, with the machine and the build ([`crate::provenance`]).
@@ -130,4 +169,25 @@ pub fn render_json(rows: &[Measurement]) -> String {
         measurements: rows,
     };
     crate::provenance::json(&doc, crate::provenance::Layout::Pretty)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::computations;
+    use crate::chart::text::label;
+
+    /// Every name and note of the bench has a 7-bit form (`--ascii`) with no `?` for a symbol.
+    #[test]
+    fn every_bench_text_has_an_ascii_form() {
+        for c in computations() {
+            let mut texts = vec![c.name.to_string()];
+            for m in &c.methods {
+                texts.extend([m.name.to_string(), m.note.to_string()]);
+            }
+            for t in texts {
+                let a = label(&t.replace('µ', "u"), false);
+                assert!(a.is_ascii() && !a.contains('?'), "{t:?} -> {a:?}");
+            }
+        }
+    }
 }

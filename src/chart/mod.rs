@@ -67,7 +67,7 @@ pub struct Panel {
     pub x: AxisSpec,
     pub y: AxisSpec,
     pub curves: Vec<Curve>,
-    /// Points marked with circles (the paper's marks).
+    /// Points marked with circles (the paper's marks) or their own symbols.
     pub marks: Vec<Mark>,
     /// The point at the current parameters (the dashboard's scenes only).
     pub now: Option<Mark>,
@@ -106,6 +106,10 @@ pub struct Mark {
     pub label: String,
     pub x: f64,
     pub y: f64,
+    /// Drawn as this character instead of a circle (`hcs bench`'s method letters, which its
+    /// table names).
+    #[serde(skip)]
+    pub symbol: Option<char>,
 }
 
 /// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off): the bounds of a

@@ -6,7 +6,7 @@
 //! labels (`φ_s` set as φ with a subscript s); one `<path>` per curve (a break in the data
 //! starts a new subpath), clipped to the plot; strokes told apart by dash pattern as well as
 //! colour (the colours are the Okabe–Ito palette, which stays distinct in colour blindness,
-//! and the dashes keep curves apart in greyscale); the paper's marks as open circles, the
+//! and the dashes keep curves apart in greyscale); the paper's marks as open circles (a mark with a symbol as that letter), the
 //! current point as a filled one; a legend in the plot corner the curves cross least; the
 //! title above and the caption (with the parameters) below.
 //!
@@ -447,7 +447,7 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
     }
     for m in &p.marks {
         let (x, y) = (xm.px(m.x), ym.px(m.y));
-        if x.is_finite() && y.is_finite() {
+        if m.symbol.is_none() && x.is_finite() && y.is_finite() {
             let _ = writeln!(
                 out,
                 "<circle class=\"mark\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"1.2\"/>",
@@ -468,6 +468,22 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         }
     }
     out.push_str("</g>\n");
+    // Marks drawn as symbols: unclipped, so that one on the plot's edge (a failed method at
+    // the top) stays whole, but only within the plot.
+    let within = |v: f64, lo: f64, len: f64| (lo - 1e-9..=lo + len + 1e-9).contains(&v);
+    for m in &p.marks {
+        let (x, y) = (xm.px(m.x), ym.px(m.y));
+        if let Some(symbol) = m.symbol.filter(|_| within(x, px, pw) && within(y, py, ph)) {
+            let _ = writeln!(
+                out,
+                "<text class=\"mark\" x=\"{}\" y=\"{}\" font-size=\"{LABEL_PX}\" text-anchor=\"middle\" font-weight=\"bold\">{}<title>{}</title></text>",
+                c(x),
+                c(y + LABEL_PX * 0.35),
+                escape(&symbol.to_string()),
+                escape(&m.label)
+            );
+        }
+    }
     let _ = writeln!(
         out,
         "<rect class=\"plot\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.8\"/>",

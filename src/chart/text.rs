@@ -88,6 +88,8 @@ pub struct Plot<'a> {
     pub x: Axis,
     pub y: Axis,
     pub series: Vec<Series<'a>>,
+    /// Marked points (plotted coordinates): a circle, or their own symbol.
+    pub marks: Vec<(f64, f64, Option<char>)>,
     pub marker: Option<(f64, f64)>,
     pub note: Option<String>,
 }
@@ -378,6 +380,7 @@ impl Plot<'_> {
             })
             .render(plot, buf);
         self.render_axes(inner, plot, label_w, buf, ctx);
+        self.render_marks(plot, buf, ctx);
         if let Some((mx, my)) = self.marker
             && mx.is_finite()
             && my.is_finite()
@@ -426,19 +429,30 @@ impl Plot<'_> {
         (plot.width >= 4 && plot.height >= 2).then_some((plot, label_w))
     }
 
-    /// The cell (column, row) where [`Plot::render`] into `area` puts the plotted point
-    /// (`x`, `y`), or `None` when it lies outside the bounds or the area is too small (for
-    /// drawing extra marks over a rendered plot).
-    pub fn cell_at(&self, area: Rect, unicode: bool, x: f64, y: f64) -> Option<(u16, u16)> {
-        let inner = Block::default().borders(Borders::ALL).inner(area);
-        let (plot, _) = self.geometry(inner, unicode)?;
+    /// The marks, over the curves (a mark on a cell another mark took is left out); the
+    /// legend, drawn after, stays readable.
+    fn render_marks(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
+        let ring = if ctx.unicode() { '○' } else { 'o' };
+        let style = ctx.theme.style(Ink::Marker).add_modifier(Modifier::BOLD);
         let inside = |v: f64, b: [f64; 2]| v.is_finite() && (b[0]..=b[1]).contains(&v);
-        (inside(x, self.x.bounds) && inside(y, self.y.bounds)).then(|| {
-            (
+        for &(x, y, symbol) in &self.marks {
+            if !(inside(x, self.x.bounds) && inside(y, self.y.bounds)) {
+                continue;
+            }
+            let cell = (
                 plot.x + cell_of(x, self.x.bounds, plot.width, false),
                 plot.y + cell_of(y, self.y.bounds, plot.height, true),
-            )
-        })
+            );
+            if buf[cell]
+                .symbol()
+                .chars()
+                .all(|c| c == ' ' || ('\u{2800}'..='\u{28ff}').contains(&c))
+            {
+                buf[cell]
+                    .set_symbol(&symbol.unwrap_or(ring).to_string())
+                    .set_style(style);
+            }
+        }
     }
 
     fn render_axes(&self, inner: Rect, plot: Rect, label_w: u16, buf: &mut Buffer, ctx: &Look) {
@@ -594,6 +608,9 @@ pub fn label(s: &str, unicode: bool) -> String {
             '⁰' => "0",
             '⁴' => "4",
             'ψ' => "psi",
+            '√' => "sqrt",
+            '∫' => "int",
+            'ν' => "nu",
             'ω' => "w",
             '×' => "x",
             '∞' => "inf",
@@ -699,6 +716,11 @@ impl<'p> Plotted<'p> {
             x: axis(&p.x),
             y: axis(&p.y),
             series,
+            marks: p
+                .marks
+                .iter()
+                .map(|m| (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale), m.symbol))
+                .collect(),
             marker: p
                 .now
                 .as_ref()
@@ -707,25 +729,9 @@ impl<'p> Plotted<'p> {
         }
     }
 
-    /// Draws the chart into `area`, then the panel's marks as circles.
+    /// Draws the chart into `area`.
     pub fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Look) {
-        let plot = self.plot(ctx);
-        plot.render(area, buf, ctx);
-        let p = self.panel;
-        let ring = if ctx.unicode() { "○" } else { "o" };
-        let style = ctx.theme.style(Ink::Marker).add_modifier(Modifier::BOLD);
-        for m in &p.marks {
-            let (x, y) = (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale));
-            // Over the curves, never over the legend's text.
-            if let Some(cell) = plot.cell_at(area, ctx.unicode(), x, y)
-                && buf[cell]
-                    .symbol()
-                    .chars()
-                    .all(|c| c == ' ' || ('\u{2800}'..='\u{28ff}').contains(&c))
-            {
-                buf[cell].set_symbol(ring).set_style(style);
-            }
-        }
+        self.plot(ctx).render(area, buf, ctx);
     }
 }
 

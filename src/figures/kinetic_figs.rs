@@ -156,6 +156,7 @@ fn now(x: f64, y: f64) -> Option<Mark> {
         label: "now".into(),
         x,
         y,
+        symbol: None,
     })
 }
 

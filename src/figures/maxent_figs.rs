@@ -152,6 +152,7 @@ fn intercept(xi: f64, h: f64) -> Option<Mark> {
         label: format!("φ_s(ξ* = {}, h = {})", short(xi), short(h)),
         x: phi,
         y: xi,
+        symbol: None,
     })
 }
 
@@ -316,6 +317,7 @@ fn now(label: &str, x: f64, y: f64) -> Option<Mark> {
         label: label.into(),
         x,
         y,
+        symbol: None,
     })
 }
 

@@ -124,6 +124,7 @@ pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
             label: "now".into(),
             x,
             y,
+            symbol: None,
         }),
         note: d
             .start

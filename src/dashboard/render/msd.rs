@@ -153,6 +153,7 @@ pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
                 label: "now".into(),
                 x,
                 y,
+                symbol: None,
             }),
         note: if p.omega == 0.0 {
             Some(format!("{} = 0: ballistic, D* = {}", g.omega, g.infinity))

@@ -88,6 +88,7 @@ pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
                 label: "now".into(),
                 x: st.h,
                 y: st.phi,
+                symbol: None,
             }),
             None,
         )

@@ -51,6 +51,7 @@ pub fn panel(d: &Data, ctx: &Ctx) -> Panel {
                 label: "now".into(),
                 x: st.h,
                 y: value,
+                symbol: None,
             }),
             None,
         )

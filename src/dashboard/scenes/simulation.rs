@@ -289,6 +289,7 @@ impl Simulation {
                 label: format!("Monte Carlo ξ* = {}", short(*xi)),
                 x: *xi,
                 y: s.phi_mean,
+                symbol: None,
             })
             .collect();
         let mut bounds = figures::log_bounds(&curves, 6.0);
