@@ -308,6 +308,83 @@ fn every_figure_is_an_svg_of_its_data() {
     eprintln!("{ticks} tick labels checked");
 }
 
+/// The distance in px from `p` to the segment a–b.
+fn to_segment(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 == 0.0 {
+        0.0
+    } else {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+    };
+    ((p.0 - a.0 - t * dx).powi(2) + (p.1 - a.1 - t * dy).powi(2)).sqrt()
+}
+
+/// The drawn polyline of every figure is within half a pixel of the exact curve at the
+/// default size: each figure is built again with its curves sampled at 2·SAMPLES − 1 points,
+/// whose odd points are the model's values midway (in the plotted coordinate) between the
+/// drawn vertices; each is mapped to its pixel and its distance to the drawn segment between
+/// its neighbours measured, inside the plot (the parts clipped away are not drawn).
+#[test]
+fn every_figure_polyline_is_within_half_a_pixel_of_its_curve() {
+    use hcs::figures::{SAMPLES, paper, sampled};
+    let mut report = Vec::new();
+    for n in 1..=12u8 {
+        let f = paper(n).unwrap();
+        let fine = sampled(n, 2 * SAMPLES - 1).unwrap();
+        let doc_text = svg(&f, SVG_SIZE);
+        let doc = roxmltree::Document::parse(&doc_text).unwrap();
+        let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
+        let mut worst = (0.0f64, String::new());
+        let mut measured = 0;
+        for (i, (panel, fine_panel)) in f.panels.iter().zip(&fine.panels).enumerate() {
+            let g = doc
+                .descendants()
+                .find(|d| {
+                    d.attribute("class") == Some("panel")
+                        && d.attribute("data-panel") == Some(&i.to_string())
+                })
+                .unwrap();
+            let rect = plot_rect(g);
+            let (mx, my) = maps(&data["panels"][i], rect);
+            let px = |p: [f64; 2]| (mx(p[0]), my(p[1]));
+            let inside = |q: (f64, f64)| {
+                q.0 >= rect[0]
+                    && q.0 <= rect[0] + rect[2]
+                    && q.1 >= rect[1]
+                    && q.1 <= rect[1] + rect[3]
+            };
+            for (c, fc) in panel.curves.iter().zip(&fine_panel.curves) {
+                if fc.points.len() != 2 * c.points.len() - 1 {
+                    // A curve not on the grid (Fig. 2's straight lines ξ* = const).
+                    assert!(c.points.len() < 50, "Fig. {n} {}: not resampled", c.label);
+                    continue;
+                }
+                for (k, w) in c.points.windows(2).enumerate() {
+                    assert_eq!(w[0][0], fc.points[2 * k][0], "Fig. {n} {}", c.label);
+                    let (a, b, m) = (px(w[0]), px(w[1]), px(fc.points[2 * k + 1]));
+                    let finite = |q: (f64, f64)| q.0.is_finite() && q.1.is_finite();
+                    if !(finite(a) && finite(b) && finite(m) && inside(a) && inside(b)) {
+                        continue;
+                    }
+                    measured += 1;
+                    let d = to_segment(m, a, b);
+                    if d > worst.0 {
+                        worst = (
+                            d,
+                            format!("panel {i} {:?} at x = {}", c.label, fc.points[2 * k + 1][0]),
+                        );
+                    }
+                }
+            }
+        }
+        assert!(measured > 300, "Fig. {n}: {measured} midpoints");
+        assert!(worst.0 <= 0.5, "Fig. {n}: {worst:?} px off its curve");
+        report.push((n, worst.0));
+    }
+    eprintln!("worst distance from the exact curve at 720x540 by figure (px): {report:?}");
+}
+
 #[test]
 fn every_scene_is_an_svg_of_its_data() {
     for name in hcs::dashboard::export::scene_names() {
@@ -323,6 +400,10 @@ fn every_scene_is_an_svg_of_its_data() {
         let worst = check(&name, &drawn, &data);
         let ticks = check_ticks(&name, &drawn, &data);
         eprintln!("{name}: worst sampling estimate {worst:.3} px, {ticks} tick labels checked");
+        // The scenes' curves that are not the figures' (the explorer's, the Fokker–Planck
+        // solutions on their cells, the theory curves of the simulation) have no finer
+        // sampling to compare with: the estimate from their own curvature.
+        assert!(worst < 0.5, "{name}: sampled {worst} px off a smooth curve");
     }
 }
 

@@ -44,12 +44,12 @@ fn figure(number: u8, p: Panel) -> Figure {
     super::figure(number, vec![p])
 }
 
-fn phis() -> Vec<f64> {
-    linspace(PHI_RANGE[0], PHI_RANGE[1], SAMPLES)
+fn phis(samples: usize) -> Vec<f64> {
+    linspace(PHI_RANGE[0], PHI_RANGE[1], samples)
 }
 
-fn fig8() -> Figure {
-    let xs = phis();
+fn fig8(samples: usize) -> Figure {
+    let xs = phis(samples);
     let curves = vec![
         curve("γ*", &[], Stroke::Solid, &xs, kinetic::gamma),
         curve("n1*", &[], Stroke::Dashed, &xs, kinetic::n1),
@@ -66,8 +66,8 @@ fn fig8() -> Figure {
     )
 }
 
-fn fig9() -> Figure {
-    let xs = linspace(XI_RANGE[0], XI_RANGE[1], SAMPLES);
+fn fig9(samples: usize) -> Figure {
+    let xs = linspace(XI_RANGE[0], XI_RANGE[1], samples);
     let curves = vec![
         curve("φ_0s", &[], Stroke::Solid, &xs, deterministic::phi_0s),
         curve(
@@ -84,8 +84,8 @@ fn fig9() -> Figure {
     )
 }
 
-fn fig10() -> Figure {
-    let curves = vec![curve("B", &[], Stroke::Solid, &phis(), kinetic::b)];
+fn fig10(samples: usize) -> Figure {
+    let curves = vec![curve("B", &[], Stroke::Solid, &phis(samples), kinetic::b)];
     figure(10, panel("B versus φ", linear("φ", PHI_RANGE), "B", curves))
 }
 
@@ -94,8 +94,8 @@ fn phenomenological(delta: f64) -> f64 {
     maxent::asymptotes::crossover(1.0 + delta, 1.0)
 }
 
-fn fig11() -> Figure {
-    let xs = linspace(DELTA_RANGE[0], DELTA_RANGE[1], SAMPLES);
+fn fig11(samples: usize) -> Figure {
+    let xs = linspace(DELTA_RANGE[0], DELTA_RANGE[1], samples);
     let curves = vec![
         curve("η̄_s", &[], Stroke::Solid, &xs, critical::eta_s),
         curve("Δη_s", &[], Stroke::Dotted, &xs, critical::width),
@@ -118,17 +118,17 @@ fn fig11() -> Figure {
     )
 }
 
-fn p_star_curve(delta: f64, stroke: Stroke, label: String) -> Curve {
-    let xs = linspace(X_RANGE[0], X_RANGE[1], SAMPLES);
+fn p_star_curve(delta: f64, stroke: Stroke, label: String, samples: usize) -> Curve {
+    let xs = linspace(X_RANGE[0], X_RANGE[1], samples);
     curve(label, &[("delta", delta)], stroke, &xs, |x| {
         critical::p_star(delta, x)
     })
 }
 
-fn fig12() -> Figure {
+fn fig12(samples: usize) -> Figure {
     let curves = DELTAS
         .iter()
-        .map(|&(d, s)| p_star_curve(d, s, format!("δ = {}", short(d))))
+        .map(|&(d, s)| p_star_curve(d, s, format!("δ = {}", short(d)), samples))
         .collect();
     figure(
         12,
@@ -136,17 +136,17 @@ fn fig12() -> Figure {
     )
 }
 
-/// Figs. 8–12 as printed.
+/// Figs. 8–12 as printed, their curves sampled at `samples` points.
 ///
 /// # Panics
 /// For `n` outside 8 ..= 12.
-pub fn paper(n: u8) -> Figure {
+pub fn paper(n: u8, samples: usize) -> Figure {
     match n {
-        8 => fig8(),
-        9 => fig9(),
-        10 => fig10(),
-        11 => fig11(),
-        12 => fig12(),
+        8 => fig8(samples),
+        9 => fig9(samples),
+        10 => fig10(samples),
+        11 => fig11(samples),
+        12 => fig12(samples),
         _ => panic!("Fig. {n} is not one of Figs. 8-12"),
     }
 }
@@ -173,7 +173,8 @@ pub fn overlay(f: &mut Figure, at: &Live) {
         11 => p.now = now(delta, critical::eta_s(delta)),
         12 if !DELTAS.iter().any(|&(d, _)| d == delta) => {
             let label = format!("now δ = {}", short(delta));
-            p.curves.push(p_star_curve(delta, Stroke::Solid, label));
+            p.curves
+                .push(p_star_curve(delta, Stroke::Solid, label, SAMPLES));
             p.y.bounds = nice_bounds(&p.curves);
         }
         _ => {}

@@ -52,8 +52,8 @@ pub fn st(xi: f64, h: f64) -> Stationary {
     maxent::stationary(p)
 }
 
-fn h_grid() -> Vec<f64> {
-    logspace(f64::from(H_DECADES.0), f64::from(H_DECADES.1), SAMPLES)
+fn h_grid(samples: usize) -> Vec<f64> {
+    logspace(f64::from(H_DECADES.0), f64::from(H_DECADES.1), samples)
 }
 
 fn h_axis() -> AxisSpec {
@@ -74,8 +74,8 @@ fn panel(title: &str, x: AxisSpec, y: AxisSpec, curves: Vec<Curve>) -> Panel {
 }
 
 /// A panel of `f(st(ξ*, h))` versus h (log–log) for the three ξ* of the paper.
-fn versus_h(title: &str, y_label: &str, f: fn(&Stationary) -> f64) -> Panel {
-    let hs = h_grid();
+fn versus_h(title: &str, y_label: &str, f: fn(&Stationary) -> f64, samples: usize) -> Panel {
+    let hs = h_grid(samples);
     let curves: Vec<Curve> = XIS
         .iter()
         .map(|&(xi, stroke)| {
@@ -94,8 +94,8 @@ fn versus_h(title: &str, y_label: &str, f: fn(&Stationary) -> f64) -> Panel {
 }
 
 /// A panel of `f(st(ξ*, h))` versus ξ* (linear) for the three h of Figs. 4 and 5.
-fn versus_xi(title: &str, y_label: &str, f: fn(&Stationary) -> f64) -> Panel {
-    let xs = linspace(XI_RANGE[0], XI_RANGE[1], SAMPLES);
+fn versus_xi(title: &str, y_label: &str, f: fn(&Stationary) -> f64, samples: usize) -> Panel {
+    let xs = linspace(XI_RANGE[0], XI_RANGE[1], samples);
     let curves: Vec<Curve> = HS
         .iter()
         .map(|&(h, stroke)| {
@@ -138,8 +138,8 @@ fn inv_tau(s: &Stationary) -> f64 {
     s.inv_tau()
 }
 
-fn fig1() -> Figure {
-    super::figure(1, vec![versus_h("φ_s versus h", "φ_s", phi_s)])
+fn fig1(samples: usize) -> Figure {
+    super::figure(1, vec![versus_h("φ_s versus h", "φ_s", phi_s, samples)])
 }
 
 /// The intercepts of ξ0*(φ) at field h with the line ξ*: (φ_s, ξ*) where ξ0*(φ_s) = ξ*
@@ -164,8 +164,8 @@ fn xi_line(xi: f64, label: String) -> Curve {
     curve(label, &[("xi", xi)], Stroke::Solid, &FIG2_PHI, |_| xi)
 }
 
-fn fig2() -> Figure {
-    let phis = phi_grid_fig2();
+fn fig2(samples: usize) -> Figure {
+    let phis = phi_grid_fig2(samples);
     let mut curves: Vec<Curve> = HS
         .iter()
         .map(|&(h, stroke)| xi0_curve(h, stroke, &phis, format!("ξ0*, h = {}", short(h))))
@@ -199,8 +199,8 @@ fn fig3_point(alpha: f64, h: f64) -> (f64, f64) {
     (s.phi, s.energy_ratio(m))
 }
 
-fn fig3() -> Figure {
-    let hs = h_grid();
+fn fig3(samples: usize) -> Figure {
+    let hs = h_grid(samples);
     let params = |a: f64| {
         [
             ("alpha", a),
@@ -248,35 +248,41 @@ fn fig3() -> Figure {
     )
 }
 
-fn fig4() -> Figure {
-    super::figure(4, vec![versus_xi("Σ versus ξ*", "Σ", entropy)])
+fn fig4(samples: usize) -> Figure {
+    super::figure(4, vec![versus_xi("Σ versus ξ*", "Σ", entropy, samples)])
 }
 
-fn fig5() -> Figure {
+fn fig5(samples: usize) -> Figure {
     super::figure(
         5,
         vec![
-            versus_xi("1/χ versus ξ*", "1/χ", inv_chi),
-            versus_xi("α_h versus ξ*", "α_h", alpha_h),
-            versus_xi("C_h versus ξ*", "C_h", heat_capacity),
+            versus_xi("1/χ versus ξ*", "1/χ", inv_chi, samples),
+            versus_xi("α_h versus ξ*", "α_h", alpha_h, samples),
+            versus_xi("C_h versus ξ*", "C_h", heat_capacity, samples),
         ],
     )
 }
 
-fn phi_grid() -> Vec<f64> {
-    linspace(FIG6_PHI[0], FIG6_PHI[1], SAMPLES)
+fn phi_grid(samples: usize) -> Vec<f64> {
+    linspace(FIG6_PHI[0], FIG6_PHI[1], samples)
 }
 
-fn free_energy_curve(xi: f64, h: f64, stroke: Stroke, label: String) -> Curve {
-    curve(label, &[("xi", xi), ("h", h)], stroke, &phi_grid(), |phi| {
-        maxent::free_energy(xi, h, phi)
-    })
+fn free_energy_curve(xi: f64, h: f64, stroke: Stroke, label: String, samples: usize) -> Curve {
+    curve(
+        label,
+        &[("xi", xi), ("h", h)],
+        stroke,
+        &phi_grid(samples),
+        |phi| maxent::free_energy(xi, h, phi),
+    )
 }
 
-fn fig6() -> Figure {
+fn fig6(samples: usize) -> Figure {
     let curves: Vec<Curve> = XIS
         .iter()
-        .map(|&(xi, stroke)| free_energy_curve(xi, 0.0, stroke, format!("ξ* = {}", short(xi))))
+        .map(|&(xi, stroke)| {
+            free_energy_curve(xi, 0.0, stroke, format!("ξ* = {}", short(xi)), samples)
+        })
         .collect();
     let y = nice_bounds(&curves);
     super::figure(
@@ -290,23 +296,23 @@ fn fig6() -> Figure {
     )
 }
 
-fn fig7() -> Figure {
-    super::figure(7, vec![versus_h("1/τ* versus h", "1/τ*", inv_tau)])
+fn fig7(samples: usize) -> Figure {
+    super::figure(7, vec![versus_h("1/τ* versus h", "1/τ*", inv_tau, samples)])
 }
 
-/// Figs. 1–7 as printed.
+/// Figs. 1–7 as printed, their curves sampled at `samples` points.
 ///
 /// # Panics
 /// For `n` outside 1 ..= 7.
-pub fn paper(n: u8) -> Figure {
+pub fn paper(n: u8, samples: usize) -> Figure {
     match n {
-        1 => fig1(),
-        2 => fig2(),
-        3 => fig3(),
-        4 => fig4(),
-        5 => fig5(),
-        6 => fig6(),
-        7 => fig7(),
+        1 => fig1(samples),
+        2 => fig2(samples),
+        3 => fig3(samples),
+        4 => fig4(samples),
+        5 => fig5(samples),
+        6 => fig6(samples),
+        7 => fig7(samples),
         _ => panic!("Fig. {n} is not one of Figs. 1-7"),
     }
 }
@@ -337,7 +343,7 @@ pub fn overlay(f: &mut Figure, at: &Live) {
             let p = &mut f.panels[0];
             let g: fn(&Stationary) -> f64 = if f.number == 1 { phi_s } else { inv_tau };
             if !drawn(at.xi, &XIS) {
-                let hs = h_grid();
+                let hs = h_grid(SAMPLES);
                 p.curves
                     .push(curve(now_xi, &[("xi", at.xi)], Stroke::Solid, &hs, |h| {
                         g(&st(at.xi, h))
@@ -349,8 +355,12 @@ pub fn overlay(f: &mut Figure, at: &Live) {
         2 => {
             let p = &mut f.panels[0];
             if !drawn(at.h, &HS) {
-                p.curves
-                    .push(xi0_curve(at.h, Stroke::Solid, &phi_grid_fig2(), now_h));
+                p.curves.push(xi0_curve(
+                    at.h,
+                    Stroke::Solid,
+                    &phi_grid_fig2(SAMPLES),
+                    now_h,
+                ));
             }
             if !drawn(at.xi, &XIS) {
                 p.curves.push(xi_line(at.xi, now_xi));
@@ -388,8 +398,13 @@ pub fn overlay(f: &mut Figure, at: &Live) {
             let p = &mut f.panels[0];
             if !(at.h == 0.0 && drawn(at.xi, &XIS)) {
                 let label = format!("now ξ* = {}, h = {}", short(at.xi), short(at.h));
-                p.curves
-                    .push(free_energy_curve(at.xi, at.h, Stroke::Solid, label));
+                p.curves.push(free_energy_curve(
+                    at.xi,
+                    at.h,
+                    Stroke::Solid,
+                    label,
+                    SAMPLES,
+                ));
                 p.y.bounds = nice_bounds(&p.curves);
             }
             p.now = now("now", s.phi, s.free_energy());
@@ -398,6 +413,6 @@ pub fn overlay(f: &mut Figure, at: &Live) {
     }
 }
 
-fn phi_grid_fig2() -> Vec<f64> {
-    linspace(FIG2_PHI[0], FIG2_PHI[1], SAMPLES)
+fn phi_grid_fig2(samples: usize) -> Vec<f64> {
+    linspace(FIG2_PHI[0], FIG2_PHI[1], samples)
 }

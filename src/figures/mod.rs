@@ -13,7 +13,9 @@
 //! Points are in data coordinates (not log10); a point with a non-finite coordinate breaks the
 //! curve (e.g. α_h at the critical point, where it jumps). Curves have [`SAMPLES`] points, so
 //! the piecewise-linear curve is within a fraction of a braille dot of the exact one on a
-//! 400-column terminal (2 dots per column, smooth curves).
+//! 400-column terminal (2 dots per column, smooth curves), and within half a pixel of it in
+//! an SVG at the default size (tests/svg.rs measures it against the exact values midway
+//! between the points, from [`sampled`]).
 
 pub mod draw;
 pub mod kinetic_figs;
@@ -93,9 +95,16 @@ impl Live {
 
 /// Fig. `n` as printed in the paper, or `None` outside 1 ..= 12.
 pub fn paper(n: u8) -> Option<Figure> {
+    sampled(n, SAMPLES)
+}
+
+/// Fig. `n` as printed with its curves sampled at `samples` points instead of [`SAMPLES`]:
+/// at 2·SAMPLES − 1 the odd points are the exact values midway between the drawn ones (in
+/// the plotted coordinate), which measures how far the drawn polyline is from the curve.
+pub fn sampled(n: u8, samples: usize) -> Option<Figure> {
     match n {
-        1..=7 => Some(maxent_figs::paper(n)),
-        8..=12 => Some(kinetic_figs::paper(n)),
+        1..=7 => Some(maxent_figs::paper(n, samples)),
+        8..=12 => Some(kinetic_figs::paper(n, samples)),
         _ => None,
     }
 }

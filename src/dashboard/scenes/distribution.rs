@@ -19,9 +19,11 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-/// Cells of the Fokker–Planck grid: the solver's default (λ1 within ~3e-3 relative of the
-/// continuum value, mean and width to 1e-13), ample for curves on a 400-column terminal.
-pub const CELLS: usize = hcs_model::fokker_planck::DEFAULT_CELLS;
+/// Cells of the Fokker–Planck grid, which are the curves' points: twice the solver's default
+/// (whose λ1 is within ~3e-3 relative of the continuum value, mean and width to 1e-13), so
+/// that the drawn polyline is within half a pixel of a smooth curve at the SVG's default size
+/// (tests/svg.rs measures it).
+pub const CELLS: usize = 2 * hcs_model::fokker_planck::DEFAULT_CELLS;
 /// Output times in units of the relaxation time 1/λ1 (0: the initial Maxwellian).
 pub const TIMES: [f64; 5] = [0.0, 0.1, 0.3, 1.0, 3.0];
 /// Strokes of the output times, from the start to the latest.

@@ -19,7 +19,7 @@ use crate::dashboard::model::Shared;
 use crate::dashboard::render::Ctx;
 use crate::figures::{self, AxisSpec, Curve, Mark, Panel, linear, nice_bounds, short};
 use crate::monte_carlo::{self, Cancelled, Control, Spec, Summary, Tally};
-use hcs_model::fokker_planck::{self, DEFAULT_CELLS, FokkerPlanck};
+use hcs_model::fokker_planck::{self, FokkerPlanck};
 use hcs_model::params::Params;
 use hcs_model::{deterministic, maxent};
 use ratatui::buffer::Buffer;
@@ -219,7 +219,7 @@ impl Drop for Run {
 
 /// The theory curves at one h: φ̄_s(ξ*) from the maximum-entropy theory (2.8)
 /// ([`maxent::stationary`], a few ulp), the Fokker–Planck equation (3.4)
-/// ([`fokker_planck::stationary_mean`] on [`DEFAULT_CELLS`] cells, ~0.2 ms a point) and the
+/// ([`fokker_planck::stationary_mean`] on the solver's default grid, ~0.2 ms a point) and the
 /// deterministic limit φ_0s ([`deterministic::phi_0s`], ≤ 1e−12), on the grid `THEORY_XI`
 /// (41 points: a few ms on the UI thread when h changes). Values are the functions' own; NaN
 /// (a break) where one has none (Fokker–Planck at h = 0, φ_0s = 0 below ξ* = 1).
@@ -419,7 +419,7 @@ impl SceneView for Simulation {
         let key = [k.xi.to_bits(), k.h.to_bits()];
         if self.xi_h_key != Some(key) {
             self.xi_h_key = Some(key);
-            self.stationary = FokkerPlanck::new(k.xi, k.h, DEFAULT_CELLS)
+            self.stationary = FokkerPlanck::new(k.xi, k.h, super::distribution::CELLS)
                 .ok()
                 .map(|fp| fp.stationary());
             self.computes[1] += 1;
