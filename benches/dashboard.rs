@@ -1,7 +1,7 @@
 //! Dashboard speed: one slider step (recompute what changed and render the whole dashboard
 //! into a 160×48 buffer), the first frame, and the bytes a step writes to the terminal.
 //!
-//! Targets (issue 3): a step ≤ 2 ms median; the first frame ≤ 100 ms; ≤ 16 KB per step at
+//! Targets: a step ≤ 2 ms median; the first frame ≤ 100 ms; ≤ 16 KB per step at
 //! 120×40. The byte counts are printed once (they are exact, not timed): run
 //! `cargo bench --bench dashboard` and read the `bytes per step` lines.
 

@@ -1,7 +1,7 @@
-//! Criterion benchmarks of the model's hot paths, against issue 2's speed targets:
-//! φ_s ≤ 200 ns per evaluation; a 200-point trajectory with ΔΦ ≤ 200 µs; the data of the
-//! dashboard's charts ≤ 1 ms at 200 points each; and issue 4's: the kinetic functions, η̄_s,
-//! P*_s, and a Fokker–Planck stationary mean to 1e-6 in ≤ 5 ms.
+//! Criterion benchmarks of the model's hot paths, against their speed targets: φ_s ≤ 200 ns
+//! per evaluation; a 200-point trajectory with ΔΦ ≤ 200 µs; the data of the dashboard's charts
+//! ≤ 1 ms at 200 points each; the kinetic functions, η̄_s, P*_s, and a Fokker–Planck stationary
+//! mean to 1e-6 in ≤ 5 ms.
 //! Run: `cargo bench --bench model`. Medians are quoted in the README with the machine.
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -9,7 +9,8 @@ use hcs_model::{Params, critical, diffusion, fokker_planck, kinetic, maxent, rel
 use std::hint::black_box;
 
 /// The parameter points the benchmarks cycle through: each phase, the critical point, and the
-/// hard corners of the domain (DESIGN, hard case 1).
+/// hard corners of the domain (h → 0 at ξ* → 1, where φ_s ≈ √(2h) is a double root; ξ* ≫ 1;
+/// h → 1, where φ_s → ∞; h = 0 exactly).
 fn points() -> Vec<Params> {
     [
         (0.5, 1e-3),

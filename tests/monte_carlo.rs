@@ -738,7 +738,7 @@ fn largest_accepted(lo: usize, hi: usize, args: impl Fn(usize) -> Vec<String>) -
     lo
 }
 
-/// The run (~10⁴ × 10⁵ × 10⁵ tallies) is refused by its sizes; the largest run accepted
+/// A run of ~10⁴ × 10⁵ × 10⁵ tallies is refused by its sizes; the largest run accepted
 /// at --max-memory 100M runs to the end under a matching `ulimit -v`.
 #[test]
 fn mc_memory_is_bounded_before_the_run() {

@@ -29,7 +29,7 @@ from mpmath import mp, mpf
 
 from refcommon import s, write_table
 
-# (xi, h): the three regimes of the issue, and neighbours.
+# (xi, h): the three regimes (normal, critical, ordered), and neighbours.
 CASES = [
     (0.5, 1e-3),   # normal
     (0.0, 1e-2),   # normal, no cooling

@@ -30,7 +30,7 @@
 //!   γ*′ = e^{−u} Σ w_n (9/8)/((n + 3/2)(n + 5/2)),
 //!   n2* = e^{−u} Σ w_n (5/4)(n + 3)/((n + 3/2)(n + 5/2)):
 //!   one loop, every term positive, no cancellation (the closed forms instead cancel terms of
-//!   order φ^{−5/2} down to O(1) as φ → 0: hard case 6).
+//!   order φ^{−5/2} down to O(1) as φ → 0, losing every digit).
 //! - φ > [`PHI_SERIES`]: (b6a–b6c) rewritten in x, v = 1/u, E = e^{−u} and
 //!   H = (√π/2) erf(x), ordered so that nothing overflows before the true value does:
 //!   - γ*  = (3/16)[(2 + v)E + (4x + (4 − v)/x)H],

@@ -6,7 +6,7 @@
 //!
 //! - φ = ε(2 + ε);
 //! - the gap (1+φ)^½ − ξ* = ε + c, which at φ_s equals h(1+φ_s)^{3/2}/φ_s by (2.8a);
-//! - (2+φ)/(1+φ)^½ − 2 = ε²/(1+ε) (DESIGN, hard case 2);
+//! - (2+φ)/(1+φ)^½ − 2 = ε²/(1+ε) (the left side cancels at small φ);
 //! - φ − ln(1+φ) − 2ε²/(1+ε) = J(ε) = 2 Σ_{n≥3} (−1)^{n+1} (n−1)/n εⁿ, an O(ε³) function.
 //!
 //! Accuracy (against the mpmath tables in assets/reference/maxent.json, made by
@@ -276,7 +276,8 @@ fn free_energy_at(xi: f64, h: f64, eps: f64, phi: f64) -> f64 {
 }
 
 /// The equation of state h(φ, ξ*) = φ[(1+φ)^½ − ξ*]/(1+φ)^{3/2} (2.10), with the bracket
-/// written (1 − ξ*) + ε (DESIGN, hard case 1). Its value at φ_s is h.
+/// written (1 − ξ*) + ε, which does not cancel near the critical point, where (1+φ)^½ → ξ* →
+/// 1. Its value at φ_s is h.
 pub fn equation_of_state(xi: f64, phi: f64) -> f64 {
     let eps = eps_of(phi);
     let u = 1.0 + eps;

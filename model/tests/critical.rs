@@ -12,7 +12,7 @@ use hcs_model::kinetic::{B_0, GAMMA_PRIME_0, N1_0};
 use hcs_model::quadrature::GaussLegendre;
 use proptest::prelude::*;
 
-/// The accuracy targets of the issue (relative).
+/// The accuracy targets (relative).
 const TOL_ETA: f64 = 1e-12;
 const TOL_WIDTH: f64 = 1e-11;
 const TOL_P: f64 = 1e-10;

@@ -7,7 +7,7 @@ use hcs_model::deterministic::phi_0s;
 use hcs_model::kinetic::{gamma, gamma_minus_one};
 use proptest::prelude::*;
 
-/// The accuracy target of issue 4, item 2.
+/// The accuracy target of φ_0s: relative error ≤ 1e-12, ξ* = 1 + 1e-6 included.
 const TOL: f64 = 1e-12;
 
 #[test]

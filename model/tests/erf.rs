@@ -87,8 +87,8 @@ fn erfc_against_the_table() {
     assert!(err <= TOL_ERFC, "erfc: {err:e} at x = {x:e}");
 }
 
-/// statrs 0.19.1's erf is only ~1e−10 accurate for x ≥ 0.5 (DESIGN.md hard case 8): measured
-/// here on the same table. Should a statrs release fix it, this test fails and the hand-written
+/// statrs 0.19.1's erf is only ~1e−10 accurate for x ≥ 0.5 (its constants have 10 digits; fixed
+/// upstream, not released): measured here on the same table. Should a statrs release fix it, this test fails and the hand-written
 /// module can be reconsidered.
 #[test]
 fn statrs_erf_is_not_accurate_enough() {

@@ -8,7 +8,7 @@ use common::{cases, num, rel_err};
 use hcs_model::fokker_planck::{self, Coefficients, DEFAULT_CELLS, FokkerPlanck, Initial, Reduced};
 use proptest::prelude::*;
 
-/// The target for the stationary mean (item 4).
+/// The accuracy target of the stationary mean (relative).
 const MEAN_TOL: f64 = 1e-6;
 
 /// A = cφ − h n, D = (2/3) h n φ: the normal-phase limit (b25) of (3.4). Its stationary law is
@@ -77,7 +77,7 @@ fn stationary_mean_and_width_match_the_table() {
     eprintln!("worst relative error {worst:.1e}");
 }
 
-/// Hard case 9: the discrete operator annihilates the sampled stationary state, to rounding,
+/// The discrete stationary state is exactly stationary: the discrete operator annihilates the sampled stationary state, to rounding,
 /// for the real coefficients in every regime and any resolution.
 #[test]
 fn sampled_stationary_state_is_exactly_stationary() {
@@ -243,7 +243,8 @@ fn check_evolution(fp: &FokkerPlanck, init: &Initial, times: &[f64]) {
     }
 }
 
-/// Sharp starts far from the stationary state in every regime (hard case 9): P ≥ 0, mass to
+/// Sharp starts far from the stationary state in every regime (where Crank–Nicolson gives
+/// negative densities): P ≥ 0, mass to
 /// 1e−12, F non-increasing and decaying at least at the rate set by λ1, and the state reaches
 /// P_s.
 #[test]

@@ -10,7 +10,7 @@ use hcs_model::kinetic::{
 };
 use proptest::prelude::*;
 
-/// The accuracy targets of issue 4, item 1.
+/// The accuracy targets: relative error ≤ 1e-13 for γ*, n1*, n2*, ≤ 1e-12 for γ*′ and B.
 const TOL_VALUES: f64 = 1e-13;
 const TOL_DERIVED: f64 = 1e-12;
 

@@ -1,5 +1,5 @@
 //! The maximum-entropy theory and diffusion against assets/reference/maxent.json (mpmath,
-//! 120–780 digits; assets/reference/maxent.py). Tolerances are issue 2's accuracy targets:
+//! 120–780 digits; assets/reference/maxent.py). Tolerances are the accuracy targets:
 //! φ_s ≤ 1e-13 relative, every other observable ≤ 1e-12, D*(s) and MSD(s) ≤ 1e-12.
 
 mod common;

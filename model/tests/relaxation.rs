@@ -9,7 +9,8 @@ use hcs_model::maxent::{Stationary, free_energy, stationary};
 use hcs_model::relaxation::{Point, delta_free_energy, trajectory};
 use proptest::prelude::*;
 
-/// The accuracy target of issue 2, item 7, for Δφ(s) and ΔΦ(s) while ΔΦ(s) > 1e-280.
+/// The accuracy target for Δφ(s) and ΔΦ(s), relative, while ΔΦ(s) > 1e-280 (the decay is
+/// exact down to near the underflow).
 const TARGET: f64 = 1e-8;
 const COUNTED: f64 = 1e-280;
 
@@ -241,7 +242,7 @@ fn check_lyapunov(points: &[Point]) -> Result<(), TestCaseError> {
             b.delta_free_energy >= 0.0 && b.delta_free_energy.is_finite(),
             "{b:?}"
         );
-        // Non-increasing within ΔΦ's accuracy target (1e-8, issue 2): where φ creeps up far
+        // Non-increasing within ΔΦ's accuracy target (1e-8): where φ creeps up far
         // below φ_s the true decrease of ΔΦ can be far below its rounding and quadrature error
         // (measured: rises of 1 ulp at h ~ 1e-72, of 1.8e-14 relative at h → 1, ξ* ≈ 400).
         prop_assert!(

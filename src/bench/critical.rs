@@ -1,5 +1,6 @@
-//! The bench's entries for the critical domain and the Fokker–Planck solver (issue 4's targets),
-//! with the cases of assets/reference/{critical,fokker_planck,fokker_planck_rate}.json.
+//! The bench's entries for the critical domain and the Fokker–Planck solver, each with its
+//! relative accuracy target, with the cases of
+//! assets/reference/{critical,fokker_planck,fokker_planck_rate}.json.
 
 use super::{Cases, Computation, Method, num, rows};
 use hcs_model::critical::{self, Method as Form};

@@ -1,6 +1,6 @@
-//! The bench's entries for the kinetic theory (issue 4's targets): erf, the friction and noise
-//! functions and the deterministic limit, with the cases of assets/reference/{erf,kinetic,
-//! deterministic}.json.
+//! The bench's entries for the kinetic theory, each with its relative accuracy target: erf,
+//! the friction and noise functions and the deterministic limit, with the cases of
+//! assets/reference/{erf,kinetic,deterministic}.json.
 
 use super::{Computation, Method, cases, rows};
 use hcs_model::{deterministic, erf, kinetic};
@@ -57,7 +57,7 @@ pub fn computations() -> Vec<Computation> {
     vec![
         Computation {
             name: "erf",
-            // "A few ulp" (issue 4), as 2 ulp: the bench compares with the double nearest the
+            // "A few ulp", as 2 ulp: the bench compares with the double nearest the
             // 30-digit reference, which is itself up to ½ ulp off (the model's test compares with
             // all 30 digits and finds ≤ 1.2e-16).
             target: 2.0 * f64::EPSILON,

@@ -1,5 +1,5 @@
-//! The bench's entries for the maximum-entropy theory and the diffusion (issue 2's targets),
-//! with the reference cases of assets/reference/maxent.json.
+//! The bench's entries for the maximum-entropy theory and the diffusion, each with its relative
+//! accuracy target, with the reference cases of assets/reference/maxent.json.
 
 use super::{Cases, Computation, Method, cases, num, rows};
 use hcs_model::{Params, diffusion, maxent};

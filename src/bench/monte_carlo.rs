@@ -1,4 +1,4 @@
-//! The bench's entry for the Monte Carlo (issue 6): its error is statistical, so the entry is
+//! The bench's entry for the Monte Carlo: its error is statistical, so the entry is
 //! the stationary φ̄_s of an elastic bath (ξ* = 0), where the exact answer is h/(1−h) for any h
 //! (equipartition with α0 = 1; the maximum-entropy (2.8a) and the kinetic theory agree there),
 //! against the number of impurities simulated. The error falls as N^(−1/2) while the time grows

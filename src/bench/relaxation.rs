@@ -1,5 +1,5 @@
-//! The bench's entries for the relaxation (2.7) and its Lyapunov decay (2.24b), issue 2's
-//! 1e-8 target, with the reference cases of assets/reference/relaxation.json: for each case of
+//! The bench's entries for the relaxation (2.7) and its Lyapunov decay (2.24b), to their
+//! 1e-8 relative accuracy target, with the reference cases of assets/reference/relaxation.json: for each case of
 //! the table, four of its times spread over the decay while ΔΦ > 1e-280 (the power law out to
 //! s = 1e95, h = 1e-300 escapes, ξ* = 1e6, h → 1 included).
 //!
@@ -18,7 +18,8 @@ const TABLE: &str = include_str!("../../assets/reference/relaxation.json");
 /// Points of each reference case used: this many, evenly spread over its counted times.
 const PER_CASE: usize = 4;
 
-/// Below this ΔΦ the target no longer applies (issue 2, item 7).
+/// Below this ΔΦ the 1e-8 target no longer applies: the decay is exact down to here, near
+/// the underflow.
 const COUNTED: f64 = 1e-280;
 
 /// Steps of the fixed-step RK4 method, whatever the time span.

@@ -33,12 +33,9 @@ fn mix(mut z: u64) -> u64 {
 /// random points of one cycle of length 2¹²⁸ − 1: N streams of L draws overlap with
 /// probability ≲ N²L/2¹²⁸ (10⁻²² for 10⁶ particles of 10⁹ draws). xoroshiro128++ passes
 /// BigCrush and PractRand; with two impurities side by side ([`super::collision`]) its two
-/// words of state per stream spill fewer registers than xoshiro256++'s four (measured with
-/// the scalar loop of before: 568 → 544 instructions per collision, 5–15 % more collisions per
-/// CPU-second). A lag-1 multiply-with-carry generator scrambled by a xor (Vigna's MWC128X
-/// design: one 64 × 64 → 128 multiplication per output, no crate offers it) cut 451 → 427
-/// instructions per collision and was 3–4 % faster (medians of 8 alternated runs, AMD EPYC
-/// Zen 2): too little to replace a crate's generator with a hand-written one.
+/// words of state per stream spill fewer registers than xoshiro256++'s four, and a
+/// hand-written multiply-with-carry generator was not enough faster to replace a crate's
+/// (docs/performance/monte-carlo.md).
 #[derive(Clone)]
 pub struct Stream(Xoroshiro128PlusPlus);
 
@@ -89,13 +86,9 @@ impl Stream {
     /// = 9e-21 and δ⁸/8! = 3e-18). The length of ω is 1 within a few ulp.
     ///
     /// No rejection, so no branch: Marsaglia's disc (1972), which this replaced, rejects 21 %
-    /// of its pairs, and its loop was 0.32 of the 0.70 mispredicted branches per collision.
-    /// Measured (`hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2`, callgrind): 0.41 instead of
-    /// 0.70 mispredicted branches per collision and 503 instructions either way; 3–14 % more
-    /// collisions per CPU-second in the top quartile of 40 alternated runs (1–4 % in another 40).
-    /// The pair's loop draws the variates ([`Stream::direction_variates`]) lane by lane and
-    /// does the arithmetic ([`direction`]) in both lanes at once: 422 → 396 instructions per
-    /// collision, 5 % more collisions per CPU-second (medians of 6 alternated runs).
+    /// of its pairs, a branch the predictor cannot learn. The pair's loop draws the variates
+    /// ([`Stream::direction_variates`]) lane by lane and does the arithmetic ([`direction`]) in
+    /// both lanes at once.
     #[inline(always)]
     pub fn direction(&mut self) -> [f64; 3] {
         direction(self.direction_variates().map(f64x2::splat)).map(|c| c.to_array()[0])
@@ -142,11 +135,7 @@ pub fn direction(variates: [f64x2; 4]) -> [f64x2; 3] {
 /// except at r² = 0 (three zeros of the ziggurat, probability 2⁻¹⁵⁶ per draw, far below its
 /// resolution of 2⁻⁵² per variate), where c = 0 for both laws. E is drawn for both laws and
 /// the choice is a factor, not a branch: the mixture picks the laws at random, and a
-/// mispredicted branch costs more than the unused variate (measured with callgrind and
-/// `benches/monte_carlo.rs`: on the speed-weighted law of an earlier majorant, 1.76 → 1.19
-/// mispredicted branches per collision and 5–14 % more collisions per CPU-second; on this law,
-/// drawing E only when weighted saved 20 instructions but cost 0.2–0.5 mispredicted branches,
-/// and was no faster).
+/// mispredicted branch costs more than the unused variate.
 #[inline(always)]
 pub fn partner(normals: [f64x2; 3], e: f64x2, weighted: f64x2) -> ([f64x2; 3], f64x2) {
     let [x, y, z] = normals;

@@ -71,26 +71,17 @@
 //!
 //! A window lasts at most one mean free time, so λ stays near 1 and the growing bound costs
 //! few null candidates: the acceptance at λ = 1 is ⟨|g|⟩/√S, 0.92 for |c0| → 0 (where |g| = ρ),
-//! 0.92 at |c0| = 1, 0.96 at |c0| = 3 and → 1 as |c0| → ∞, and the runs of the Cost section
-//! draw 1.055 candidates per collision at ξ* = 1.5, 1.094 at ξ* = 1 and 1.067 at ξ* = 0. The
-//! triangle bound |g| ≤ |c0| + ρ, with marks from f and the speed-weighted ρ f, accepts
-//! ⟨|g|⟩/(|c0| + ⟨c⟩): 0.68 at |c0| = 1 (1.1–1.4 candidates per collision in the runs
-//! measured before the pairing).
+//! 0.92 at |c0| = 1, 0.96 at |c0| = 3 and → 1 as |c0| → ∞. The triangle bound |g| ≤ |c0| + ρ,
+//! with marks from f and the speed-weighted ρ f, accepts only ⟨|g|⟩/(|c0| + ⟨c⟩), 0.68 at
+//! |c0| = 1.
 //!
 //! Any orthogonal involution that maps c0 to −c0 pairs the same way, with the same m(ρ). The
-//! mirror needs nothing of the window: the reflection in the plane normal to ĉ0, used before,
-//! needed c1·ĉ0 and a division by |c_w|² per window (503 → 487 instructions and 0.41 → 0.37
-//! mispredicted branches per collision at ξ* = 1.5 when it was dropped).
+//! mirror needs nothing of the window, where a reflection in the plane normal to ĉ0 would need
+//! c1·ĉ0 and a division by |c_w|² per window.
 //!
-//! The growing bound replaced a fixed one, B = |c_w|(1 + 1/22) over windows of at most
-//! ln(1 + 1/22)/a, which needed e^{aτ} − 1 at every candidate (a hand-written degree-7
-//! polynomial, libm's exp_m1 having taken a fifth of the run time) and ended windows without a
-//! collision, the more the rarer collisions are: in the runs of the Cost section 493 → 451
-//! instructions and 0.38 → 0.34 mispredicted branches per collision at ξ* = 1.5, 512 → 476 at
-//! ξ* = 1, and 1306 → 478 at ξ* = 1.5, h = 0.5 (1.5 → 0.8 mispredicted branches); 17–23 % more
-//! collisions per CPU-second in `benches/monte_carlo.rs` (medians of 5 alternated runs). Capping the growth instead (ending a
-//! window at λ = 1 + 1/8, 1 + 1/4, 1 + 1/2 or 2) trades window ends for null candidates: more
-//! instructions per collision at every cap measured.
+//! The bound grows with the speed rather than being fixed over a short window: a fixed bound
+//! needs e^{aτ} − 1 at every candidate and ends windows without a collision, the more the
+//! rarer collisions are; capping the growth instead trades window ends for null candidates.
 //!
 //! The mixture's choice U < 1/(2S) and the threshold share one uniform: given the choice,
 //! 2S·U (chosen) or (2S·U − 1)/(2S − 1) (not chosen) is again uniform on [0, 1) (to rounding,
@@ -111,101 +102,24 @@
 //! ```
 //!
 //! This replaces drawing cos²θ and a normal vector for the azimuth about ĝ (one uniform, three
-//! normals, a cross product and a division). Measured when it was introduced (callgrind,
-//! `benches/monte_carlo.rs`):
-//! 516 instead of 613 instructions per collision, 1.76 instead of 1.52 mispredicted branches
-//! (the disc's rejection), 4–16 % more collisions per CPU-second (medians of alternated runs
-//! on a shared VM). ω from three normals, normalised, has no rejection but costs 558
-//! instructions: slower. ω is drawn at every candidate and the jump scaled by 1 or 0 (a null
-//! event's c0 is unchanged to the bit), so the verdict is a factor, not a branch.
+//! normals, a cross product and a division). ω is drawn at every candidate and the jump scaled
+//! by 1 or 0 (a null event's c0 is unchanged to the bit), so the verdict is a factor, not a
+//! branch.
 //!
 //! # Cost
 //! The impurities run in pairs, and a pair's arithmetic runs in the two lanes of SSE2
 //! registers (`wide::f64x2`, the portable x86-64 baseline): one instruction stream, every
 //! candidate the same work in both lanes, the two streams taking turns variate by variate.
-//! That halves the square roots and divisions (on Zen 2 a `sqrtpd` of two lanes costs what a
-//! `sqrtsd` of one does: 8.3 and 8.4 cycles of throughput, measured), halves the registers the
-//! state needs, and lets the core overlap the two impurities' dependency chains, which two
-//! impurities' events interleaved one by one, each a long scalar chain of some 200
-//! instructions, did not (a scalar model of the loop, every candidate a collision, ran 190
-//! cycles per candidate with the impurities one after the other and 126 written lane by lane).
-//! A finished impurity's lane goes to the next of its group, so a lone impurity (its ghost lane
-//! computed and dropped) runs only at the end of a group.
+//! That halves the square roots and divisions (a `sqrtpd` of two lanes costs what a `sqrtsd`
+//! of one does), halves the registers the state needs, and lets the core overlap the two
+//! impurities' dependency chains, which two impurities' events interleaved one by one, each a
+//! long scalar chain, do not. A finished impurity's lane goes to the next of its group, so a
+//! lone impurity (its ghost lane computed and dropped) runs only at the end of a group.
 //!
-//! Measured with callgrind on `hcs mc --xi 1.5 --h 0.01 --start sharp --phi0 2 --particles 200`
-//! (one thread; the whole run over its collisions): 1.054 candidates, 396 instructions and 0.33
-//! mispredicted branches per collision; 427 and 0.45 at `--xi 1 --phi0 0.1`, 415 and 0.44 at
-//! `--xi 0 --h 0.5 --s-max 2000 --phi0 0.1`. The scalar loop before (one window per collision,
-//! the verdict a branch, two impurities' events interleaved) took 451, 476 and 467
-//! instructions; `benches/monte_carlo.rs` ran 16–23 % more collisions per CPU-second (medians
-//! of 5 alternated runs, AMD EPYC Zen 2 VM) before the direction's arithmetic went into the
-//! lanes too, and another 5 % after. Writing the loop so that LLVM's own vectorizer found the
-//! lanes did not work: arrays of per-lane structs kept the streams' states on the stack
-//! (550–584 instructions, 15–20 % slower than the scalar loop). The code's layout moves the
-//! speed by ±10 % with the instruction count going the other way: keeping the displacement's
-//! tracking flag or the counts as packed fields, or the part's end out of line, each took
-//! 8–10 % off in alternated runs with 20–27 fewer instructions per collision; measure any
-//! change to this loop.
-//!
-//! Of the instructions (counted at 503, before the mirror and the lanes), 37 % made the random
-//! numbers (6.5 variates and a direction a collision: xoroshiro128++ and rand_distr's
-//! ziggurats), 27 % register copies and spills, the rest the arithmetic above. Tried and
-//! dropped, most with the scalar loop and the fixed bound of the previous sections, measured
-//! the same way and by alternated runs of `benches/monte_carlo.rs`:
-//! - ω's z from the verdict's leftover uniform (the threshold is uniform on the chosen
-//!   partner's interval): one variate less, but a division on the chain from verdict to new
-//!   velocity: 15 % slower;
-//! - ω from two normals and a uniform, no rejection: 0.27 fewer mispredicted branches, 40 more
-//!   instructions: no faster;
-//! - one division for the majorant's three reciprocals: no faster, and it overflows for
-//!   |c0|² > 10¹²³;
-//! - three impurities interleaved instead of two: no faster;
-//! - the new velocity for both partners, blended by the choice's flag (a shorter chain, more
-//!   instructions): no faster;
-//! - keeping a window's majorant after a collision while it still bounds the new velocity
-//!   (no square root or division then): keep-or-renew is a coin flip to the branch predictor,
-//!   0.6 more mispredicted branches per collision, 20 % slower;
-//! - grid times as observations inside a window rather than window ends: no fewer
-//!   instructions;
-//! - the χ₅ exponential drawn only when the mixture picks it: 20 fewer instructions, 0.2–0.5
-//!   more mispredicted branches, no faster;
-//! - this loop compiled also for x86-64-v3 (AVX2's three-operand forms) and picked at run time
-//!   (the `pulp` crate): the same results to the bit and 431 instructions instead of 505, but
-//!   within −8 % to +4 % of the baseline in the best of 16 alternated runs; x86-64-v4
-//!   (AVX-512's 32 registers) no better, and three impurities interleaved there 25 % slower;
-//!   with the growing bound, on an AMD EPYC (Zen 2) VM, the whole build for x86-64-v3 was
-//!   +4 to +6 % at ξ* = 1.5 and 1 and −8 % at ξ* = 0 (medians of 8 alternated runs);
-//! - the verdict without square roots, T < |g| + |g′| as T² − 2Q < 0 or
-//!   (T² − 2Q)² < 4|g|²|g′|² = 4(Q² − 4(c0·c1)²), Q = |c0|² + ρ², with the partner c1 = k(x, y, z)
-//!   and k = (ρ²/r²)^½ taken only for a collision (two square roots and a division fewer per
-//!   candidate): 486 instead of 451 instructions and 0.72 instead of 0.34 mispredicted branches
-//!   (the two cases of the test became two branches), 9–11 % slower;
-//! - the variates drawn ahead, 32 candidates' and 32 directions' at a time: 590 instructions,
-//!   0.93 mispredicted branches, 15–25 % slower;
-//! - two disc points per attempt, the first inside chosen without a branch: 0.25 fewer
-//!   mispredicted branches, 50 more instructions, no faster;
-//! - a shorter chain from collision to verdict (the budget scaled before the majorant's
-//!   reciprocal, g = (c_w − c1) + c_w(λ − 1), c0′ = (c0 − hg) + |g|(hω)): 15 more
-//!   instructions, −4 % to +10 % in alternated runs, not clearly faster;
-//! - the pair in lockstep in the two lanes of SSE2 (the `wide` crate), both lanes'
-//!   xoroshiro128++ and the ziggurats' fast paths vectorized, every event branch-free (each
-//!   doing a candidate's, a collision's and a window end's work in both lanes): 469 instead
-//!   of 505 instructions and 0.52 instead of 0.80 mispredicted branches per collision (with
-//!   the growth 1 + 1/32 then), but 4–9 % fewer collisions per CPU-second in 40 alternated
-//!   runs on an idle machine, before the ziggurats' slow paths were even written (the lanes
-//!   now keep the streams and ziggurats scalar, and a part's end is a branch);
-//! - in the scalar loop, the verdict as a factor, not a branch (a null candidate restarts the
-//!   window from the flown velocity, and the collision's jump is scaled by 0 or 1): 0.10
-//!   fewer mispredicted branches (0.31), 38 more instructions per collision, 0–6 % slower
-//!   (the lanes need it, and there it pays);
-//! - the threshold's division by 2S − 1 moved to the other side of the verdict (one division
-//!   less per window, 11 fewer instructions per collision, but a multiplication after the
-//!   square roots, on the chain to the verdict): 1–5 % slower in 40 alternated runs;
-//! - √S rounded to a power of two, 2^k (any S > 0 bounds; no square root and one division
-//!   fewer in the majorant, on the chain from a collision to the next verdict): 1.5–2.5 %
-//!   more candidates, 451 → 476 instructions per collision, 1–5 % slower in the scalar loop;
-//! - the scalar pair's events in lockstep (both candidates' marks and verdicts before either
-//!   collision, the same realization): 451 → 464 instructions, 7 % slower.
+//! The speed of this loop moves by ±10 % with its code layout, with the instruction count
+//! going either way: measure any change to it (`cargo bench --bench monte_carlo` and
+//! callgrind, alternated runs). The measurements behind each choice above, and the variants
+//! tried and dropped, are in docs/performance/monte-carlo.md.
 
 use wide::f64x2;
 
@@ -387,8 +301,8 @@ impl Variate {
 }
 
 /// One variate per impurity, N = 2, or one for lane 0 and its ghost, N = 1. (An enum rather
-/// than a function argument: LLVM stopped inlining the functions' call shims as
-/// `Dynamics::run` grew, 417 → 489 instructions per collision.)
+/// than a function argument: LLVM does not inline the functions' call shims into a loop as
+/// large as `Dynamics::run`'s.)
 #[inline(always)]
 fn draw<const N: usize>(rng: &mut [Stream; 2], variate: Variate) -> f64x2 {
     if N == 2 {

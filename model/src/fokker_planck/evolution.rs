@@ -5,7 +5,7 @@
 //! π-weighted inner product, is a contraction of F\[y\] = Σ_j π_j y_j², y_j = m_j/π_j − 1
 //! (its eigenvalues in that inner product are 1/(1 + Δs λ_k) ∈ (0, 1]): F never increases.
 //! It is first order in Δs and L-stable (the fast modes of sharp data are damped, never
-//! oscillate). Crank–Nicolson is not used: it is not positive on sharp data (hard case 9).
+//! oscillate). Crank–Nicolson is not used: it gives negative densities from sharp initial data.
 //!
 //! The tridiagonal solve is Thomas' algorithm rewritten so that every operation adds positive
 //! numbers (column sums equal to 1 give the pivots as den_j = p_j + g_j with

@@ -12,8 +12,8 @@
 //! with κ = D/φ, Δa_j = (U_{j+1} − U_j) + Δx and the Bernoulli function B(z) = z/(e^z − 1).
 //! The two boundary fluxes are zero. Detailed balance π_j r⁺_j = π_{j+1} r⁻_{j+1} holds
 //! identically for π_j ∝ Δx e^{−U_j}/κ_j = Δx φ_j P_s(φ_j), so the sampled exact stationary
-//! state is annihilated by the discrete operator up to rounding (hard case 9), whatever the
-//! resolution. Every rate is a ratio of local quantities: no e^{±U} is ever formed.
+//! state is annihilated by the discrete operator up to rounding, whatever the resolution:
+//! the discrete stationary state is exactly stationary. Every rate is a ratio of local quantities: no e^{±U} is ever formed.
 
 use super::{Coefficients, Reduced};
 use crate::quadrature::GaussLegendre;
