@@ -495,8 +495,14 @@ impl Plot<'_> {
         }
     }
 
-    /// The legend, in whichever corner of the plot holds the fewest painted cells.
+    /// The legend, in whichever corner of the plot (above the note's row) holds the fewest
+    /// painted cells.
     fn render_legend(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
+        // The note takes the plot's last row.
+        let plot = Rect {
+            height: plot.height - u16::from(self.note.is_some() && plot.height > 1),
+            ..plot
+        };
         let th = ctx.theme;
         let unicode = ctx.unicode();
         let entries: Vec<&Series> = self.series.iter().filter(|s| !s.name.is_empty()).collect();
