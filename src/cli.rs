@@ -68,8 +68,11 @@ pub struct BenchArgs {
     #[arg(long)]
     pub quick: bool,
     /// JSON on stdout instead of the table and plots.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "svg")]
     pub json: bool,
+    /// The plots as one SVG document on stdout instead (a panel per computation).
+    #[arg(long)]
+    pub svg: bool,
     /// 7-bit output.
     #[arg(long)]
     pub ascii: bool,
@@ -125,7 +128,12 @@ pub fn main() -> ExitCode {
                 commands::kinetic::KineticOutput::Functions(points) => {
                     crate::provenance::json_each(&points)
                 }
-                commands::kinetic::KineticOutput::State(state) => json(&state),
+                commands::kinetic::KineticOutput::State(state) => {
+                    if let Some(w) = state.warning() {
+                        crate::term::warning(&format!("hcs kinetic: {w}"));
+                    }
+                    json(&state)
+                }
             })
             .map_err(usage),
         Some(Command::Critical(args)) => commands::critical::evaluate(args)
@@ -417,6 +425,8 @@ fn bench(args: &BenchArgs) -> String {
     });
     if args.json {
         crate::bench::render_json(&rows)
+    } else if args.svg {
+        crate::bench::render_svg(&rows)
     } else {
         crate::bench::render_text(&rows, args.ascii)
     }

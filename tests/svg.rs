@@ -1,7 +1,7 @@
 //! SVG output: every figure and every scene is XML with one path per curve, its axis labels,
 //! legend entries and caption as text, and path vertices that map back to the exported data
-//! within a pixel; and the sampled curves are within half a pixel of smooth ones at the
-//! default size.
+//! within a pixel; every tick label prints the value at its position; and the sampled curves
+//! are within half a pixel of smooth ones at the default size.
 
 mod common;
 
@@ -79,6 +79,20 @@ fn map(axis: &Value, from: f64, to: f64) -> impl Fn(f64) -> f64 {
     move |v| from + (t(v) - lo) / (hi - lo) * (to - from)
 }
 
+/// The plot rectangle (x, y, width, height) of a panel's group.
+fn plot_rect(g: roxmltree::Node) -> [f64; 4] {
+    let rect = g
+        .descendants()
+        .find(|n| n.attribute("class") == Some("plot"))
+        .unwrap();
+    ["x", "y", "width", "height"].map(|a| attr(rect, a))
+}
+
+/// A panel's x and y axes onto its plot rectangle's pixels.
+fn maps(panel: &Value, [x, y, w, h]: [f64; 4]) -> (impl Fn(f64) -> f64, impl Fn(f64) -> f64) {
+    (map(&panel["x"], x, x + w), map(&panel["y"], y + h, y))
+}
+
 /// Checks `svg` against the exported `data` (a figure's or a scene's JSON); returns the worst
 /// half-pixel sampling estimate over smooth curves (see [`sagitta`]).
 fn check(name: &str, svg: &str, data: &Value) -> f64 {
@@ -106,16 +120,9 @@ fn check(name: &str, svg: &str, data: &Value) -> f64 {
                 "{name} panel {i}: no axis label {label:?}"
             );
         }
-        let rect = g.descendants().find(|n| class(n, "plot")).unwrap();
-        let (x, y, w, h) = (
-            attr(rect, "x"),
-            attr(rect, "y"),
-            attr(rect, "width"),
-            attr(rect, "height"),
-        );
+        let [x, y, w, h] = plot_rect(g);
         let rect_w = w;
-        let mx = map(&panel["x"], x, x + w);
-        let my = map(&panel["y"], y + h, y);
+        let (mx, my) = maps(panel, [x, y, w, h]);
         let curves = panel["curves"].as_array().unwrap();
         let paths: Vec<_> = g.descendants().filter(|n| class(n, "curve")).collect();
         assert_eq!(
@@ -183,6 +190,70 @@ fn check(name: &str, svg: &str, data: &Value) -> f64 {
     worst
 }
 
+/// The value a tick label prints: a decade `10` with a raised exponent (a `<tspan>`), or a
+/// decimal or `1.25e4` with − for minus.
+fn tick_value(n: roxmltree::Node) -> f64 {
+    let text = text_of(n).replace('\u{2212}', "-");
+    if n.children().any(|c| c.has_tag_name("tspan")) {
+        let exponent: i32 = text.strip_prefix("10").unwrap().parse().unwrap();
+        format!("1e{exponent}").parse().unwrap()
+    } else {
+        text.parse()
+            .unwrap_or_else(|_| panic!("tick label {text:?} is not a number"))
+    }
+}
+
+/// Every tick label of every panel prints its tick's value: the value it reads as, mapped
+/// through the panel's axis as exported, lands on the label's own position (x of a label
+/// below the plot, y of one left of it less the 0.35 em the renderer lowers it by) to the
+/// 0.01 px the SVG writes coordinates to; and on a linear axis the labels are equally spaced
+/// in value. Returns the number of labels checked.
+fn check_ticks(name: &str, svg: &str, data: &Value) -> usize {
+    let doc = roxmltree::Document::parse(svg).unwrap();
+    let class = |n: &roxmltree::Node, c: &str| n.attribute("class") == Some(c);
+    let mut checked = 0;
+    for (i, panel) in data["panels"].as_array().unwrap().iter().enumerate() {
+        let g = doc
+            .descendants()
+            .find(|n| class(n, "panel") && n.attribute("data-panel") == Some(&i.to_string()))
+            .unwrap();
+        let (mx, my) = maps(panel, plot_rect(g));
+        for (axis, anchor) in [("x", "middle"), ("y", "end")] {
+            let labels: Vec<(f64, f64)> = g
+                .descendants()
+                .filter(|n| class(n, "tick") && n.attribute("text-anchor") == Some(anchor))
+                .map(|n| {
+                    let at = if axis == "x" {
+                        attr(n, "x")
+                    } else {
+                        attr(n, "y") - 0.35 * attr(n, "font-size")
+                    };
+                    (tick_value(n), at)
+                })
+                .collect();
+            assert!(!labels.is_empty(), "{name} panel {i}: no {axis} labels");
+            for &(v, at) in &labels {
+                let want = if axis == "x" { mx(v) } else { my(v) };
+                assert!(
+                    (want - at).abs() <= 0.01,
+                    "{name} panel {i}: {axis} label {v} drawn at {at} px, its value is at {want}"
+                );
+            }
+            if panel[axis]["scale"] == "linear" && labels.len() >= 2 {
+                let step = labels[1].0 - labels[0].0;
+                for pair in labels.windows(2) {
+                    assert!(
+                        ((pair[1].0 - pair[0].0) - step).abs() <= 1e-9 * step.abs(),
+                        "{name} panel {i}: {axis} labels {labels:?} unevenly spaced"
+                    );
+                }
+            }
+            checked += labels.len();
+        }
+    }
+    checked
+}
+
 /// An estimate of how far the polyline through `pts` lies from the smooth curve it samples,
 /// in px: for a curve smooth on the scale of the sampling, the chord between samples i−1 and
 /// i+1 misses sample i by four times what the chord between neighbours misses the curve, so
@@ -211,10 +282,22 @@ fn sagitta(pts: &[(f64, f64)], rect: [f64; 4]) -> f64 {
 #[test]
 fn every_figure_is_an_svg_of_its_data() {
     let mut report = Vec::new();
+    let mut ticks = 0;
     for n in 1..=12u8 {
         let f = hcs::figures::paper(n).unwrap();
         let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
-        let worst = check(&format!("Fig. {n}"), &svg(&f, SVG_SIZE), &data);
+        let drawn = svg(&f, SVG_SIZE);
+        let worst = check(&format!("Fig. {n}"), &drawn, &data);
+        ticks += check_ticks(&format!("Fig. {n}"), &drawn, &data);
+        // Fewer and more ticks: a small figure and a large one.
+        for (width, height) in [(360, 270), (1600, 1200)] {
+            let size = hcs::term::Size { width, height };
+            ticks += check_ticks(
+                &format!("Fig. {n} at {width}x{height}"),
+                &svg(&f, size),
+                &data,
+            );
+        }
         report.push((n, worst));
         assert!(
             worst < 0.5,
@@ -222,6 +305,84 @@ fn every_figure_is_an_svg_of_its_data() {
         );
     }
     eprintln!("worst sampling estimate at 720x540 by figure (px): {report:?}");
+    eprintln!("{ticks} tick labels checked");
+}
+
+/// The distance in px from `p` to the segment a–b.
+fn to_segment(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let len2 = dx * dx + dy * dy;
+    let t = if len2 == 0.0 {
+        0.0
+    } else {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / len2).clamp(0.0, 1.0)
+    };
+    ((p.0 - a.0 - t * dx).powi(2) + (p.1 - a.1 - t * dy).powi(2)).sqrt()
+}
+
+/// The drawn polyline of every figure is within half a pixel of the exact curve at the
+/// default size: each figure is built again with its curves sampled at 2·SAMPLES − 1 points,
+/// whose odd points are the model's values midway (in the plotted coordinate) between the
+/// drawn vertices; each is mapped to its pixel and its distance to the drawn segment between
+/// its neighbours measured, inside the plot (the parts clipped away are not drawn).
+#[test]
+fn every_figure_polyline_is_within_half_a_pixel_of_its_curve() {
+    use hcs::figures::{SAMPLES, paper, sampled};
+    let mut report = Vec::new();
+    for n in 1..=12u8 {
+        let f = paper(n).unwrap();
+        let fine = sampled(n, 2 * SAMPLES - 1).unwrap();
+        let doc_text = svg(&f, SVG_SIZE);
+        let doc = roxmltree::Document::parse(&doc_text).unwrap();
+        let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
+        let mut worst = (0.0f64, String::new());
+        let mut measured = 0;
+        for (i, (panel, fine_panel)) in f.panels.iter().zip(&fine.panels).enumerate() {
+            let g = doc
+                .descendants()
+                .find(|d| {
+                    d.attribute("class") == Some("panel")
+                        && d.attribute("data-panel") == Some(&i.to_string())
+                })
+                .unwrap();
+            let rect = plot_rect(g);
+            let (mx, my) = maps(&data["panels"][i], rect);
+            let px = |p: [f64; 2]| (mx(p[0]), my(p[1]));
+            let inside = |q: (f64, f64)| {
+                q.0 >= rect[0]
+                    && q.0 <= rect[0] + rect[2]
+                    && q.1 >= rect[1]
+                    && q.1 <= rect[1] + rect[3]
+            };
+            for (c, fc) in panel.curves.iter().zip(&fine_panel.curves) {
+                if fc.points.len() != 2 * c.points.len() - 1 {
+                    // A curve not on the grid (Fig. 2's straight lines ξ* = const).
+                    assert!(c.points.len() < 50, "Fig. {n} {}: not resampled", c.label);
+                    continue;
+                }
+                for (k, w) in c.points.windows(2).enumerate() {
+                    assert_eq!(w[0][0], fc.points[2 * k][0], "Fig. {n} {}", c.label);
+                    let (a, b, m) = (px(w[0]), px(w[1]), px(fc.points[2 * k + 1]));
+                    let finite = |q: (f64, f64)| q.0.is_finite() && q.1.is_finite();
+                    if !(finite(a) && finite(b) && finite(m) && inside(a) && inside(b)) {
+                        continue;
+                    }
+                    measured += 1;
+                    let d = to_segment(m, a, b);
+                    if d > worst.0 {
+                        worst = (
+                            d,
+                            format!("panel {i} {:?} at x = {}", c.label, fc.points[2 * k + 1][0]),
+                        );
+                    }
+                }
+            }
+        }
+        assert!(measured > 300, "Fig. {n}: {measured} midpoints");
+        assert!(worst.0 <= 0.5, "Fig. {n}: {worst:?} px off its curve");
+        report.push((n, worst.0));
+    }
+    eprintln!("worst distance from the exact curve at 720x540 by figure (px): {report:?}");
 }
 
 #[test]
@@ -235,8 +396,14 @@ fn every_scene_is_an_svg_of_its_data() {
             String::from_utf8(out.stdout).unwrap()
         };
         let data: Value = serde_json::from_str(&run("json")).unwrap();
-        let worst = check(&name, &run("svg"), &data);
-        eprintln!("{name}: worst sampling estimate {worst:.3} px");
+        let drawn = run("svg");
+        let worst = check(&name, &drawn, &data);
+        let ticks = check_ticks(&name, &drawn, &data);
+        eprintln!("{name}: worst sampling estimate {worst:.3} px, {ticks} tick labels checked");
+        // The scenes' curves that are not the figures' (the explorer's, the Fokker–Planck
+        // solutions on their cells, the theory curves of the simulation) have no finer
+        // sampling to compare with: the estimate from their own curvature.
+        assert!(worst < 0.5, "{name}: sampled {worst} px off a smooth curve");
     }
 }
 
@@ -254,4 +421,43 @@ fn svg_is_refused_nowhere_and_sized_as_asked() {
     assert_eq!(String::from_utf8_lossy(&refused.stderr).lines().count(), 1);
     // Decade labels with a raised exponent and a true minus.
     assert!(text.contains("10<tspan dy=\"-0.45em\" font-size=\"75%\">\u{2212}"));
+}
+
+/// `hcs bench --svg`: the bench's plots through the same renderer, each method's letter a
+/// text mark at its (time, error), the target a dashed path, tick labels at their values.
+#[test]
+fn the_bench_plots_are_an_svg_of_their_panels() {
+    use hcs::bench::{Measurement, panels, render_svg};
+    let row = |computation, method, err: Option<f64>, ns| Measurement {
+        computation,
+        method,
+        note: "",
+        used: false,
+        target: 1e-13,
+        max_rel_err: err,
+        median_ns: ns,
+        cases: 1,
+    };
+    let rows = [
+        row("phi_s", "a", Some(1e-15), 80.0),
+        row("phi_s", "b", None, 3e4),
+        row("chi", "a", Some(0.0), 120.0),
+        row("chi", "b", Some(2e-3), 95.0),
+    ];
+    let drawn = render_svg(&rows);
+    let data = serde_json::json!({ "panels": panels(&rows) });
+    check("bench", &drawn, &data);
+    assert!(check_ticks("bench", &drawn, &data) > 0);
+    let doc = roxmltree::Document::parse(&drawn).unwrap();
+    let marks: Vec<String> = doc
+        .descendants()
+        .filter(|n| n.attribute("class") == Some("mark"))
+        .map(|n| {
+            n.first_child()
+                .and_then(|c| c.text())
+                .unwrap_or("")
+                .to_string()
+        })
+        .collect();
+    assert_eq!(marks, ["A", "!", "A", "B"]);
 }

@@ -67,12 +67,12 @@ pub struct Panel {
     pub x: AxisSpec,
     pub y: AxisSpec,
     pub curves: Vec<Curve>,
-    /// Points marked with circles (the paper's marks).
+    /// Points marked with circles (the paper's marks) or their own symbols.
     pub marks: Vec<Mark>,
     /// The point at the current parameters (the dashboard's scenes only).
     pub now: Option<Mark>,
-    /// Shown at the foot of the plot: why the current point is off the axes, or nothing to
-    /// plot.
+    /// Shown at the foot of the plot: why the current point is off the axes, why there is
+    /// nothing to plot, or where a theory drawn is outside its validity.
     #[serde(skip)]
     pub note: Option<String>,
 }
@@ -109,6 +109,10 @@ pub struct Mark {
     pub x: f64,
     #[serde(serialize_with = "crate::real::json")]
     pub y: f64,
+    /// Drawn as this character instead of a circle (`hcs bench`'s method letters, which its
+    /// table names).
+    #[serde(skip)]
+    pub symbol: Option<char>,
 }
 
 /// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off): the bounds of a

@@ -13,7 +13,9 @@
 //! Points are in data coordinates (not log10); a point with a non-finite coordinate breaks the
 //! curve (e.g. α_h at the critical point, where it jumps). Curves have [`SAMPLES`] points, so
 //! the piecewise-linear curve is within a fraction of a braille dot of the exact one on a
-//! 400-column terminal (2 dots per column, smooth curves).
+//! 400-column terminal (2 dots per column, smooth curves), and within half a pixel of it in
+//! an SVG at the default size (tests/svg.rs measures it against the exact values midway
+//! between the points, from [`sampled`]).
 
 pub mod draw;
 pub mod kinetic_figs;
@@ -29,6 +31,29 @@ use serde::Serialize;
 
 /// The number of figures in the paper.
 pub const COUNT: u8 = 12;
+
+/// The legend of a Fokker–Planck result at finite h: (3.4) is the Kramers–Moyal expansion of
+/// the Boltzmann–Lorentz collision operator truncated after the first order in h (its error
+/// is O(h²) in the equation), which the paper uses as h → 0; the h up to which its stationary
+/// mean is measured to hold is [`hcs_model::fokker_planck::H_VALID`].
+pub const FOKKER_PLANCK: &str = "Fokker–Planck, O(h)";
+
+/// The note under a Fokker–Planck chart at h above [`hcs_model::fokker_planck::H_VALID`],
+/// where its O(h) truncation error exceeds [`hcs_model::fokker_planck::MEAN_ACCURACY`].
+pub fn fokker_planck_note(h: f64) -> Option<String> {
+    use hcs_model::fokker_planck::{H_VALID, MEAN_ACCURACY};
+    (h > H_VALID).then(|| {
+        format!(
+            "h > {H_VALID}: Fokker–Planck off by > {} %",
+            MEAN_ACCURACY * 100.0
+        )
+    })
+}
+
+/// The legend of the maximum-entropy theory of Sec. II (2.8): the cooling rates are averaged
+/// over a maximum-entropy ensemble, a "plausible but uncontrolled estimate" (Sec. III) that
+/// the kinetic theory confirms only qualitatively.
+pub const MAX_ENTROPY: &str = "max-entropy estimate";
 
 /// Points per curve (an odd number, so that the middle of a symmetric range is a sample).
 pub const SAMPLES: usize = 401;
@@ -66,9 +91,16 @@ impl Live {
 
 /// Fig. `n` as printed in the paper, or `None` outside 1 ..= 12.
 pub fn paper(n: u8) -> Option<Figure> {
+    sampled(n, SAMPLES)
+}
+
+/// Fig. `n` as printed with its curves sampled at `samples` points instead of [`SAMPLES`]:
+/// at 2·SAMPLES − 1 the odd points are the exact values midway between the drawn ones (in
+/// the plotted coordinate), which measures how far the drawn polyline is from the curve.
+pub fn sampled(n: u8, samples: usize) -> Option<Figure> {
     match n {
-        1..=7 => Some(maxent_figs::paper(n)),
-        8..=12 => Some(kinetic_figs::paper(n)),
+        1..=7 => Some(maxent_figs::paper(n, samples)),
+        8..=12 => Some(kinetic_figs::paper(n, samples)),
         _ => None,
     }
 }

@@ -19,9 +19,11 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
-/// Cells of the Fokker–Planck grid: the solver's default (λ1 within ~3e-3 relative of the
-/// continuum value, mean and width to 1e-13), ample for curves on a 400-column terminal.
-pub const CELLS: usize = hcs_model::fokker_planck::DEFAULT_CELLS;
+/// Cells of the Fokker–Planck grid, which are the curves' points: twice the solver's default
+/// (whose λ1 is within ~3e-3 relative of the continuum value, mean and width to 1e-13), so
+/// that the drawn polyline is within half a pixel of a smooth curve at the SVG's default size
+/// (tests/svg.rs measures it).
+pub const CELLS: usize = 2 * hcs_model::fokker_planck::DEFAULT_CELLS;
 /// Output times in units of the relaxation time 1/λ1 (0: the initial Maxwellian).
 pub const TIMES: [f64; 5] = [0.0, 0.1, 0.3, 1.0, 3.0];
 /// Strokes of the output times, from the start to the latest.
@@ -128,11 +130,16 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
     for c in &mut velocity {
         c.points.retain(|p| p[0] <= v_max);
     }
-    let title = format!("φP(φ, s) from φ0 = {}, λ1 = {}", short(phi0), short(rate));
+    let title = format!(
+        "{}: φP(φ, s) from φ0 = {}, λ1 = {}",
+        figures::FOKKER_PLANCK,
+        short(phi0),
+        short(rate)
+    );
     Ok(vec![
         Panel {
-            short_title: None,
-            note: None,
+            short_title: Some(format!("φP(φ, s), {}", figures::FOKKER_PLANCK)),
+            note: figures::fokker_planck_note(h),
             title,
             y: linear("φP", nice_bounds(&energy)),
             x,
@@ -141,9 +148,12 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
             now: None,
         },
         Panel {
-            short_title: None,
-            note: None,
-            title: "impurity velocity distribution f0(v0)".into(),
+            short_title: Some(format!("f0(v0), {}", figures::FOKKER_PLANCK)),
+            note: figures::fokker_planck_note(h),
+            title: format!(
+                "impurity velocity distribution f0(v0), {}",
+                figures::FOKKER_PLANCK
+            ),
             y: linear("f0", nice_bounds(&velocity)),
             x: linear("v0", [0.0, v_max]),
             curves: velocity,
@@ -192,7 +202,7 @@ impl Distribution {
         match (&self.result, &self.pending) {
             (Some(Ok(p)), None) => p.clone(),
             (Some(Err(e)), None) => vec![placeholder(e.clone())],
-            _ => vec![placeholder("Fokker-Planck: computing...".into())],
+            _ => vec![placeholder("Fokker–Planck: computing...".into())],
         }
     }
 }
@@ -230,7 +240,7 @@ impl SceneView for Distribution {
             }
             Err(TryRecvError::Empty) => false,
             Err(TryRecvError::Disconnected) => {
-                self.result = Some(Err("Fokker-Planck: the worker stopped".into()));
+                self.result = Some(Err("Fokker–Planck: the worker stopped".into()));
                 self.pending = None;
                 true
             }

@@ -19,7 +19,7 @@ use crate::dashboard::model::Shared;
 use crate::dashboard::render::Ctx;
 use crate::figures::{self, AxisSpec, Curve, Mark, Panel, linear, nice_bounds, short};
 use crate::monte_carlo::{self, Cancelled, Control, Spec, Summary, Tally};
-use hcs_model::fokker_planck::{self, DEFAULT_CELLS, FokkerPlanck};
+use hcs_model::fokker_planck::{self, FokkerPlanck};
 use hcs_model::params::Params;
 use hcs_model::{deterministic, maxent};
 use ratatui::buffer::Buffer;
@@ -219,7 +219,7 @@ impl Drop for Run {
 
 /// The theory curves at one h: φ̄_s(ξ*) from the maximum-entropy theory (2.8)
 /// ([`maxent::stationary`], a few ulp), the Fokker–Planck equation (3.4)
-/// ([`fokker_planck::stationary_mean`] on [`DEFAULT_CELLS`] cells, ~0.2 ms a point) and the
+/// ([`fokker_planck::stationary_mean`] on the solver's default grid, ~0.2 ms a point) and the
 /// deterministic limit φ_0s ([`deterministic::phi_0s`], ≤ 1e−12), on the grid `THEORY_XI`
 /// (41 points: a few ms on the UI thread when h changes). Values are the functions' own; NaN
 /// (a break) where one has none (Fokker–Planck at h = 0, φ_0s = 0 below ξ* = 1).
@@ -227,10 +227,10 @@ pub fn theory(h: f64) -> Vec<Curve> {
     let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
     let p = [("h", h)];
     vec![
-        figures::curve("max-entropy", &p, Stroke::Solid, &xs, |xi| {
+        figures::curve(figures::MAX_ENTROPY, &p, Stroke::Solid, &xs, |xi| {
             Params::new(xi, h).map_or(f64::NAN, |p| maxent::stationary(p).phi)
         }),
-        figures::curve("Fokker-Planck", &p, Stroke::Dashed, &xs, |xi| {
+        figures::curve(figures::FOKKER_PLANCK, &p, Stroke::Dashed, &xs, |xi| {
             fokker_planck::stationary_mean(xi, h).unwrap_or(f64::NAN)
         }),
         // 0 below ξ* = 1: off a log axis, so a break.
@@ -289,6 +289,7 @@ impl Simulation {
                 label: format!("Monte Carlo ξ* = {}", short(*xi)),
                 x: *xi,
                 y: s.phi_mean,
+                symbol: None,
             })
             .collect();
         let mut bounds = figures::log_bounds(&curves, 6.0);
@@ -322,7 +323,7 @@ impl Simulation {
         };
         Panel {
             short_title: None,
-            note: None,
+            note: figures::fokker_planck_note(h),
             title: format!("φ̄_s(ξ*), h = {}{status}", short(h)),
             x: linear("ξ*", [THEORY_XI.0, THEORY_XI.1]),
             y: AxisSpec {
@@ -346,7 +347,7 @@ impl Simulation {
         if let Some(st) = &self.stationary {
             curves.push(Curve {
                 role: crate::chart::Role::Auto,
-                label: "Fokker-Planck P_s".into(),
+                label: format!("P_s ({})", figures::FOKKER_PLANCK),
                 params: p.clone(),
                 stroke: Stroke::Solid,
                 points: st
@@ -394,7 +395,7 @@ impl Simulation {
         };
         Panel {
             short_title: None,
-            note: None,
+            note: figures::fokker_planck_note(h),
             title,
             y: linear("P", nice_bounds(&curves)),
             x: linear("φ", [0.0, top]),
@@ -418,7 +419,7 @@ impl SceneView for Simulation {
         let key = [k.xi.to_bits(), k.h.to_bits()];
         if self.xi_h_key != Some(key) {
             self.xi_h_key = Some(key);
-            self.stationary = FokkerPlanck::new(k.xi, k.h, DEFAULT_CELLS)
+            self.stationary = FokkerPlanck::new(k.xi, k.h, super::distribution::CELLS)
                 .ok()
                 .map(|fp| fp.stationary());
             self.computes[1] += 1;
