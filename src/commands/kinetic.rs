@@ -101,7 +101,7 @@ impl KineticState {
             "h = {} is above {}: the Fokker-Planck equation (3.4) is first order in h, and its \
              stationary mean is within {} % of the Monte Carlo only up to h = {} (`hcs mc` \
              simulates without the truncation)",
-            crate::chart::number(self.h.unwrap_or(f64::NAN)),
+            crate::real::text(self.h.unwrap_or(f64::NAN)),
             v.h_max,
             v.mean_accuracy * 100.0,
             v.h_max
