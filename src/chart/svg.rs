@@ -187,8 +187,10 @@ impl AxisMap {
                     .filter(|e| (e - b).rem_euclid(stride) == 0)
                     .map(|e| (f64::from(e), decade_text(e)))
                     .collect();
+                // Unlabelled decades as minor ticks, unless they would crowd into a bar (at
+                // most ten a label, a few px apart).
                 let mut minor: Vec<f64> = (a..=b)
-                    .filter(|e| (e - b).rem_euclid(stride) != 0)
+                    .filter(|e| (e - b).rem_euclid(stride) != 0 && b - a <= 10 * max_labels as i32)
                     .map(f64::from)
                     .collect();
                 if stride == 1 && b - a <= 12 {
@@ -610,6 +612,11 @@ mod tests {
         let (major, minor) = m.ticks(9);
         assert_eq!(major.len(), 9);
         assert_eq!(minor.len(), 8 * 8);
+        // 300 decades on 9 labels: every 50th labelled, no bar of minor ticks.
+        let wide = AxisMap::new(Scale::Log, [1e-17, 1e283], 0.0, 300.0);
+        let (major, minor) = wide.ticks(9);
+        assert_eq!(major.len(), 7);
+        assert!(minor.is_empty());
     }
 
     #[test]
