@@ -2,6 +2,7 @@
 #![forbid(unsafe_code)]
 
 pub mod args;
+pub mod background;
 pub mod bench;
 pub mod budget;
 pub mod chart;

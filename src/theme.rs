@@ -28,6 +28,10 @@ pub const BUILTIN: [(&str, &str); 4] = [
     ("monochrome", include_str!("../themes/monochrome.toml")),
 ];
 
+/// The theme name that stands for `light` on a light terminal background and `default` on a
+/// dark one (see [`crate::background`]); the default choice.
+pub const AUTO: &str = "auto";
+
 /// A colour role of a theme: what a colour paints. Its name in a theme file is [`Role::name`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Role {
@@ -320,6 +324,9 @@ impl Theme {
         Modifier::BOLD | Modifier::REVERSED
     }
 }
+
+#[cfg(test)]
+mod contrast;
 
 #[cfg(test)]
 mod tests {

@@ -722,6 +722,13 @@ fn the_order_chart_draws_each_asymptote_in_its_regime() {
 
 /// The rest of an arrow key split from its ESC (`[`, `A` within 100 ms of a lone Esc) is dropped,
 /// so it does not act as a coarse step; the same keys typed later act as usual.
+/// Asserts that `split` drops every character of `text`, arriving at `at`.
+fn drops_all(split: &mut input::SplitEscape, text: &str, at: std::time::Instant) {
+    for c in text.chars() {
+        assert!(!split.keep(&key(KeyCode::Char(c)), at), "{c:?} kept");
+    }
+}
+
 #[test]
 fn the_rest_of_a_split_escape_sequence_is_dropped() {
     use std::time::{Duration, Instant};
@@ -731,20 +738,57 @@ fn the_rest_of_a_split_escape_sequence_is_dropped() {
     let mut split = input::SplitEscape::default();
     // ESC, then "[1;2A" (Shift-Up) 30 ms later, then a real '[' a second later.
     assert!(split.keep(&key(KeyCode::Esc), ms(0)));
-    for c in "[1;2A".chars() {
-        assert!(!split.keep(&char_key(c), ms(30)), "{c:?} kept");
-    }
+    drops_all(&mut split, "[1;2A", ms(30));
     assert!(
         split.keep(&char_key('['), ms(1000)),
         "a '[' typed later is a key"
     );
     // A mouse report split the same way, then a digit key: the digit acts (scene 2).
     assert!(split.keep(&key(KeyCode::Esc), ms(2000)));
-    for c in "[<0;10;5M".chars() {
-        assert!(!split.keep(&char_key(c), ms(2010)), "{c:?} kept");
-    }
+    drops_all(&mut split, "[<0;10;5M", ms(2010));
     assert!(split.keep(&char_key('2'), ms(2020)));
     // Esc then '[' 200 ms later: two keys.
     assert!(split.keep(&key(KeyCode::Esc), ms(3000)));
     assert!(split.keep(&char_key('['), ms(3200)));
+}
+
+#[test]
+fn a_late_answer_to_the_background_query_never_reaches_the_keys() {
+    use std::time::{Duration, Instant};
+    let t0 = Instant::now();
+    let ms = |n| t0 + Duration::from_millis(n);
+    let alt = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::ALT));
+    let char_key = |c| key(KeyCode::Char(c));
+    // As crossterm reads "ESC ]11;rgb:ffff/ffff/ffff ESC \": Alt-], the text, Alt-\.
+    let mut split = input::SplitEscape::default();
+    assert!(!split.keep(&alt(']'), ms(0)));
+    drops_all(&mut split, "11;rgb:ffff/ffff/ffff", ms(1));
+    assert!(!split.keep(&alt('\\'), ms(1)));
+    assert!(
+        split.keep(&char_key('g'), ms(2)),
+        "a key after the answer acts"
+    );
+    // Ended by BEL (Ctrl-G), and arriving split from its ESC.
+    assert!(split.keep(&key(KeyCode::Esc), ms(100)));
+    drops_all(&mut split, "]11;rgb:0000/0000/0000", ms(110));
+    let bel = Event::Key(KeyEvent::new(KeyCode::Char('g'), KeyModifiers::CONTROL));
+    assert!(!split.keep(&bel, ms(110)));
+    assert!(split.keep(&char_key('r'), ms(111)));
+    // An Alt-] typed by hand drops nothing a person types after it.
+    assert!(!split.keep(&alt(']'), ms(1000)));
+    assert!(split.keep(&char_key('q'), ms(1400)));
+    // Through the whole input path, an answer changes nothing on screen.
+    let mut app = app_at(0, MarkerKind::Braille);
+    let before = text(&app, 120, 40);
+    let mut split = input::SplitEscape::default();
+    let answer = [alt(']')]
+        .into_iter()
+        .chain("11;rgb:ffff/ffff/ffff".chars().map(char_key))
+        .chain([alt('\\')]);
+    for ev in answer {
+        if split.keep(&ev, ms(5000)) {
+            input::handle(&mut app, &ev);
+        }
+    }
+    assert_eq!(text(&app, 120, 40), before);
 }

@@ -107,6 +107,8 @@ pub struct App {
     /// Themes `t` cycles through, loaded at start, and the index of the current one.
     pub themes: Vec<Theme>,
     pub theme_index: usize,
+    /// The theme was chosen from the terminal's background (`auto`) and not changed since.
+    pub auto_theme: bool,
     /// False for `--color never`/NO_COLOR: every colour is the terminal default.
     pub color: bool,
     pub marker: MarkerKind,
@@ -158,6 +160,7 @@ impl App {
             preset: None,
             theme_index: theme_index.min(themes.len() - 1),
             themes,
+            auto_theme: false,
             color: true,
             marker,
             inverse_tau: false,

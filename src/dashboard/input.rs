@@ -20,10 +20,17 @@ pub const SPLIT_WINDOW: Duration = Duration::from_millis(100);
 /// [`SPLIT_WINDOW`] of a lone Esc starts such a rest: it and what follows up to the sequence's
 /// final character (a letter or `~`; the parameters between are digits, `;`, `<` and `?`) are
 /// dropped. The Esc itself only closes or cancels, so it is kept.
+///
+/// A terminal's late answer to the background query (OSC 11: `ESC ] 11;rgb:…` ended by BEL or
+/// `ESC \`) comes as Alt-`]` (or Esc, `]`) and keys: everything from there to its end, or for
+/// [`SPLIT_WINDOW`] at most (an answer arrives in one burst; a person's next key later), is
+/// dropped.
 #[derive(Debug, Default)]
 pub struct SplitEscape {
     esc_at: Option<Instant>,
     dropping: bool,
+    /// When an OSC answer being dropped began.
+    osc_since: Option<Instant>,
 }
 
 impl SplitEscape {
@@ -34,6 +41,21 @@ impl SplitEscape {
         };
         if k.kind != KeyEventKind::Press {
             return true;
+        }
+        if let Some(t) = self.osc_since {
+            if now.duration_since(t) <= SPLIT_WINDOW {
+                let ends = match k.code {
+                    KeyCode::Char('g') => k.modifiers.contains(KeyModifiers::CONTROL),
+                    KeyCode::Char('\\') => k.modifiers.contains(KeyModifiers::ALT),
+                    KeyCode::Esc => true,
+                    _ => false,
+                };
+                if ends {
+                    self.osc_since = None;
+                }
+                return false;
+            }
+            self.osc_since = None;
         }
         if self.dropping {
             match k.code {
@@ -56,6 +78,10 @@ impl SplitEscape {
             }
             KeyCode::Char('[' | 'O') if after_esc => {
                 self.dropping = true;
+                false
+            }
+            KeyCode::Char(']') if after_esc || k.modifiers.contains(KeyModifiers::ALT) => {
+                self.osc_since = Some(now);
                 false
             }
             _ => true,

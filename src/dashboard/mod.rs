@@ -33,7 +33,8 @@ use std::path::PathBuf;
 /// The dashboard's own flags (shared by `hcs` and `hcs snapshot`).
 #[derive(Debug, Clone, Default, clap::Args)]
 pub struct DashArgs {
-    /// Colour theme: default, light, high-contrast, monochrome, or a user theme in
+    /// Colour theme: auto (the default: light on a light terminal background, else default),
+    /// default, light, high-contrast, monochrome, or a user theme in
     /// CONFIG_DIR/themes/NAME.toml (CONFIG_DIR: $XDG_CONFIG_HOME/hcs if set, else the
     /// platform's, ~/.config/hcs on Linux).
     #[arg(long, value_name = "NAME")]

@@ -5,9 +5,10 @@ use super::app::{App, Knobs, Tone};
 use super::scenes::Scene;
 use super::{DashArgs, Lock, MarkerKind, Size, use_color};
 use crate::args::{UsageError, describe};
+use crate::background::Shade;
 use crate::config::{Opened, Origin, Settings, Store, config_dir};
 use crate::term::ascii_from_env;
-use crate::theme::Theme;
+use crate::theme::{AUTO, Theme};
 use hcs_model::params::Inputs;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -84,8 +85,20 @@ pub fn starting_knobs(
     Ok((knobs, r.collision))
 }
 
-/// Every theme available, the index of the one asked for, and the messages of any that failed.
-fn themes(asked: Option<&str>, saved: Option<&str>) -> (Vec<Theme>, usize, Vec<String>) {
+/// The themes available, and which one to start with.
+struct Themes {
+    themes: Vec<Theme>,
+    index: usize,
+    /// The theme was chosen by [`AUTO`] (and is saved as `auto`).
+    auto: bool,
+    /// Messages of the themes that failed.
+    msgs: Vec<String>,
+}
+
+/// Every theme available, the index of the one asked for (the flag, else the saved one, else
+/// [`AUTO`]: `light` on a light terminal background, else `default`; the terminal is asked only
+/// when `tty`), and the messages of any that failed.
+fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Themes {
     let dir = config_dir().map(|d| d.join("themes"));
     let mut msgs = Vec::new();
     let mut themes = Vec::new();
@@ -95,20 +108,31 @@ fn themes(asked: Option<&str>, saved: Option<&str>) -> (Vec<Theme>, usize, Vec<S
             Err(e) => msgs.push(format!("{e}; skipped")),
         }
     }
-    let mut index = 0;
-    if let Some(want) = asked.or(saved) {
-        match themes.iter().position(|t| t.name == want) {
-            Some(i) => index = i,
-            None => {
-                let fallback = "; using the default theme";
-                match Theme::load(want, dir.as_deref()) {
-                    Err(e) => msgs.push(format!("{e}{fallback}")),
-                    Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
-                }
-            }
-        }
+    let mut want = asked.or(saved).unwrap_or(AUTO);
+    let auto = want == AUTO;
+    if auto {
+        want = match tty.then(crate::background::detect) {
+            Some(Shade::Light) => "light",
+            _ => "default",
+        };
     }
-    (themes, index, msgs)
+    let index = themes
+        .iter()
+        .position(|t| t.name == want)
+        .unwrap_or_else(|| {
+            let fallback = "; using the default theme";
+            match Theme::load(want, dir.as_deref()) {
+                Err(e) => msgs.push(format!("{e}{fallback}")),
+                Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
+            }
+            0
+        });
+    Themes {
+        themes,
+        index,
+        auto,
+        msgs,
+    }
 }
 
 /// The marker: the flag, else ASCII when the terminal or locale needs it, else the saved one.
@@ -133,8 +157,14 @@ fn build(
     if let Some(name) = &args.theme {
         crate::theme::check_name(name).map_err(|why| UsageError(format!("--theme: {why}")))?;
     }
-    let (themes, index, msgs) = themes(args.theme.as_deref(), saved.theme.as_deref());
+    let Themes {
+        themes,
+        index,
+        auto,
+        msgs,
+    } = themes(args.theme.as_deref(), saved.theme.as_deref(), tty);
     let mut app = App::new(knobs, collision, themes, index, marker(args, saved));
+    app.auto_theme = auto;
     app.color = use_color(args.color, tty);
     app.inverse_tau = saved.inverse_tau.unwrap_or(false);
     Ok((app, msgs))
@@ -149,7 +179,11 @@ fn settings_of(app: &App) -> Settings {
         alpha: k.alpha,
         phi0: Some(k.phi0),
         lock: Some(k.lock),
-        theme: Some(app.themes[app.theme_index].name.clone()),
+        theme: Some(if app.auto_theme {
+            AUTO.to_string()
+        } else {
+            app.themes[app.theme_index].name.clone()
+        }),
         marker: Some(app.marker),
         inverse_tau: Some(app.inverse_tau),
     }

@@ -355,6 +355,7 @@ pub fn update(app: &mut App, action: Action) -> bool {
         }
         Action::NextTheme => {
             app.theme_index = (app.theme_index + 1) % app.themes.len();
+            app.auto_theme = false;
             let name = app.themes[app.theme_index].name.clone();
             app.say(format!("theme: {name}"), Tone::Info);
         }
