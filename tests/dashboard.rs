@@ -230,7 +230,7 @@ fn each_theme_paints_each_role_where_it_belongs() {
             "{} legend",
             theme.name
         );
-        let (x, y) = find(&buf, "╌╌ critical");
+        let (x, y) = find(&buf, "┈┈ critical");
         assert_eq!(
             fg((x, y)),
             theme.color(Role::Asymptote),

@@ -53,7 +53,18 @@ impl Stroke {
         }
     }
 
-    fn sample(self, unicode: bool) -> &'static str {
+    /// Every stroke, in the order a curve that shares its stroke and colour with an earlier one
+    /// of its chart takes a free one.
+    pub const ALL: [Stroke; 5] = [
+        Stroke::Solid,
+        Stroke::Dashed,
+        Stroke::Dotted,
+        Stroke::DashDot,
+        Stroke::DashDotDot,
+    ];
+
+    /// The legend's sample of the stroke (two cells).
+    pub fn sample(self, unicode: bool) -> &'static str {
         match (self, unicode) {
             (Stroke::Solid, true) => "━━",
             (Stroke::Dashed, true) => "╌╌",
@@ -69,13 +80,69 @@ impl Stroke {
     }
 }
 
+/// Glyphs set along a solid curve when a chart has more curves of one colour than there are
+/// strokes: (Unicode, ASCII).
+const GLYPHS: [(&str, &str); 4] = [("+", "+"), ("×", "x"), ("◇", "<>"), ("△", "^")];
+
+/// Columns between two glyphs along a curve.
+const GLYPH_EVERY: u16 = 8;
+
 /// A named curve in plotted coordinates. Non-finite points break the curve.
 #[derive(Debug, Clone)]
 pub struct Series<'a> {
     pub name: String,
     pub points: &'a [(f64, f64)],
     pub stroke: Stroke,
+    /// The glyph set along the curve (an index into the glyph list), when strokes ran out.
+    pub glyph: Option<usize>,
     pub color: Color,
+}
+
+impl Series<'_> {
+    /// The legend's sample of the curve (two cells): its stroke's, or the glyph after a dash.
+    pub fn sample(&self, unicode: bool) -> String {
+        match self.glyph {
+            None => self.stroke.sample(unicode).to_string(),
+            Some(g) => {
+                let (u, a) = GLYPHS[g % GLYPHS.len()];
+                if unicode {
+                    format!("━{u}")
+                } else {
+                    format!("={}", a.chars().next().unwrap_or('*'))
+                }
+            }
+        }
+    }
+}
+
+/// Gives each curve of `series` whose stroke and colour an earlier one already has a look of
+/// its own: the first stroke no other curve of the chart has (neither an earlier one as drawn
+/// nor a later one as asked), else a solid line with the next glyph along it. Without colour
+/// (the monochrome theme, `--color never`) every curve of a chart is so told apart by its
+/// stroke alone; with colour, only curves that also share their colour change.
+fn distinct_pens(series: &mut [Series]) {
+    for i in 0..series.len() {
+        let (before, rest) = series.split_at(i);
+        let me = &rest[0];
+        let clashes = before
+            .iter()
+            .any(|b| b.color == me.color && b.stroke == me.stroke && b.glyph.is_none());
+        if !clashes {
+            continue;
+        }
+        let taken = |st: Stroke| {
+            before.iter().any(|b| b.stroke == st && b.glyph.is_none())
+                || rest[1..].iter().any(|l| l.stroke == st)
+        };
+        let glyphs = before.iter().filter(|b| b.glyph.is_some()).count();
+        match Stroke::ALL.into_iter().find(|&st| !taken(st)) {
+            Some(st) => series[i].stroke = st,
+            None => {
+                series[i].stroke = Stroke::Solid;
+                series[i].glyph = Some(glyphs);
+            }
+        }
+    }
 }
 
 /// A chart: title, axes, curves, an optional marker at the current parameters, and an
@@ -90,6 +157,23 @@ pub struct Plot<'a> {
     pub series: Vec<Series<'a>>,
     pub marker: Option<(f64, f64)>,
     pub note: Option<String>,
+}
+
+/// `text` in at most `width` cells: as it is when it fits, else cut after the last whole word
+/// that leaves room for an ellipsis (`…`, or `...` in ASCII); a first word longer than the
+/// width is cut inside.
+pub fn shorten(text: &str, width: usize, unicode: bool) -> String {
+    if text.chars().count() <= width {
+        return text.to_string();
+    }
+    let (ellipsis, cells) = if unicode { ("…", 1) } else { ("...", 3) };
+    let room = width.saturating_sub(cells);
+    let cut: String = text.chars().take(room + 1).collect();
+    let head = match cut.rfind(' ') {
+        Some(i) if i > 0 => cut[..i].trim_end_matches([',', ';', ':', ' ']).to_string(),
+        _ => cut.chars().take(room).collect(),
+    };
+    format!("{head}{ellipsis}")
 }
 
 /// The label of 10^e: `10⁻³` with superscripts, or `1e-3` in ASCII.
@@ -330,10 +414,11 @@ impl Plot<'_> {
     pub fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Look) {
         let th = ctx.theme;
         let unicode = ctx.unicode();
-        let title = if self.title.chars().count() + 4 <= usize::from(area.width) {
-            &self.title
+        let room = usize::from(area.width).saturating_sub(4);
+        let title = if self.title.chars().count() <= room {
+            self.title.clone()
         } else {
-            &self.short_title
+            shorten(&self.short_title, room, unicode)
         };
         let block = Block::default()
             .borders(Borders::ALL)
@@ -377,6 +462,7 @@ impl Plot<'_> {
                 }
             })
             .render(plot, buf);
+        self.render_glyphs(plot, buf, ctx);
         self.render_axes(inner, plot, label_w, buf, ctx);
         if let Some((mx, my)) = self.marker
             && mx.is_finite()
@@ -481,6 +567,37 @@ impl Plot<'_> {
         }
     }
 
+    /// The glyphs along the curves that have one: every [`GLYPH_EVERY`] columns (offset per
+    /// glyph, so that two glyphed curves never share a column), where the curve crosses the
+    /// column (interpolated along its segments).
+    fn render_glyphs(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
+        let [x0, x1] = self.x.bounds;
+        let last_col = f64::from(plot.width.saturating_sub(1)).max(1.0);
+        for s in &self.series {
+            let Some(g) = s.glyph else { continue };
+            let (u, a) = GLYPHS[g % GLYPHS.len()];
+            let glyph = if ctx.unicode() { u } else { &a[..1] };
+            let style = Style::new()
+                .fg(s.color)
+                .bg(ctx.theme.color(Ink::Background));
+            let offset = (g as u16 * 3) % GLYPH_EVERY;
+            for col in (offset..plot.width).step_by(usize::from(GLYPH_EVERY)) {
+                let x = x0 + (x1 - x0) * f64::from(col) / last_col;
+                let y = s.points.windows(2).find_map(|w| {
+                    let (a, b) = (w[0], w[1]);
+                    let within = (a.0.min(b.0)..=a.0.max(b.0)).contains(&x) && a.0 != b.0;
+                    within.then(|| a.1 + (b.1 - a.1) * (x - a.0) / (b.0 - a.0))
+                });
+                if let Some(y) = y.filter(|y| (self.y.bounds[0]..=self.y.bounds[1]).contains(y)) {
+                    let row = cell_of(y, self.y.bounds, plot.height, true);
+                    buf[(plot.x + col, plot.y + row)]
+                        .set_symbol(glyph)
+                        .set_style(style);
+                }
+            }
+        }
+    }
+
     /// The legend, in whichever corner of the plot holds the fewest painted cells.
     fn render_legend(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
         let th = ctx.theme;
@@ -529,7 +646,7 @@ impl Plot<'_> {
             buf.set_string(
                 x,
                 row,
-                s.stroke.sample(unicode),
+                s.sample(unicode),
                 Style::new().fg(s.color).bg(th.color(Ink::Background)),
             );
             buf.set_stringn(
@@ -670,7 +787,7 @@ impl<'p> Plotted<'p> {
                 scale: a.scale,
             }
         };
-        let series = p
+        let mut series: Vec<Series> = p
             .curves
             .iter()
             .zip(&self.curves)
@@ -679,6 +796,7 @@ impl<'p> Plotted<'p> {
                 name: label(&c.label, u),
                 points: pts,
                 stroke: c.stroke,
+                glyph: None,
                 color: ctx.theme.color(match c.role {
                     Role::Auto => PALETTE[i % PALETTE.len()],
                     Role::Main => Ink::Curve,
@@ -688,6 +806,7 @@ impl<'p> Plotted<'p> {
                 }),
             })
             .collect();
+        distinct_pens(&mut series);
         let title = label(&p.title, u);
         Plot {
             short_title: p
@@ -763,6 +882,20 @@ pub fn decade_bounds(log_values: impl Iterator<Item = f64>, max_decades: f64) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn titles_are_shortened_at_word_boundaries() {
+        let t = "Order parameter φ_s(h), ξ* = 0.9000";
+        assert_eq!(shorten(t, 40, true), t);
+        assert_eq!(shorten(t, 30, true), "Order parameter φ_s(h), ξ* =…");
+        assert_eq!(shorten(t, 22, true), "Order parameter φ_s(h)…");
+        assert_eq!(shorten(t, 21, true), "Order parameter…");
+        assert_eq!(shorten(t, 16, false), "Order...");
+        assert_eq!(shorten("Supercalifragilistic", 8, true), "Superca…");
+        for w in 0..40 {
+            assert!(shorten(t, w, true).chars().count() <= w.max(1), "{w}");
+        }
+    }
 
     #[test]
     fn decade_labels() {
