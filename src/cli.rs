@@ -41,6 +41,9 @@ pub enum Command {
     Mc(crate::monte_carlo::cli::McArgs),
     /// Speed against error for every computation and method, against the shipped references.
     Bench(BenchArgs),
+    /// The dashboard running itself, for a lecture: ξ* swept through the transition with
+    /// captions, then the tour of the paper's figures (Space pauses, q quits).
+    Demo(crate::dashboard::DemoArgs),
     /// Print the frame the dashboard would draw (plain text unless colour is asked for).
     Snapshot(crate::dashboard::SnapshotArgs),
     /// Draw the paper's Fig. N (1-12) as text, or write its plotted series as CSV or JSON.
@@ -135,6 +138,10 @@ pub fn main() -> ExitCode {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
         }
         Some(Command::Bench(args)) => Ok(bench(args)),
+        Some(Command::Demo(a)) => match crate::dashboard::start::demo(a) {
+            Ok(status) => return ExitCode::from(status),
+            Err(e) => Err(e),
+        },
         Some(Command::Snapshot(a)) => snapshot_scene(a)
             .and_then(|scene| {
                 crate::dashboard::start::snapshot(&a.params.inputs(), &a.dash, a.size, scene)

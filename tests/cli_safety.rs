@@ -407,3 +407,13 @@ fn sh(script: &str) -> std::process::Output {
         .output()
         .unwrap()
 }
+
+#[test]
+fn demo_refuses_bad_flags_and_a_missing_terminal() {
+    assert_usage_error(&["demo", "--interval", "0"], "--interval");
+    assert_usage_error(&["demo", "--interval", "nan"], "--interval");
+    assert_usage_error(&["demo", "--h", "1.5"], "--h");
+    // stdout is a pipe here: the demo needs a terminal and says so.
+    let stderr = usage_error(&["demo"]);
+    assert!(stderr.contains("needs a terminal"), "{stderr}");
+}

@@ -792,3 +792,155 @@ fn a_late_answer_to_the_background_query_never_reaches_the_keys() {
     }
     assert_eq!(text(&app, 120, 40), before);
 }
+
+#[test]
+fn the_demo_sweeps_through_the_transition_then_tours_the_figures() {
+    use hcs::dashboard::demo::{self, SWEEP, SWEEP_TICKS, Stage};
+    use hcs::dashboard::gallery::Mode;
+    use std::time::{Duration, Instant};
+    let mut app = app_at(0, MarkerKind::Braille);
+    let t0 = Instant::now();
+    let interval = Duration::from_secs(8);
+    let step = interval / SWEEP_TICKS;
+    demo::start(&mut app, interval, false, t0);
+    assert_eq!(app.knobs.xi, SWEEP.0);
+    assert!(text(&app, 100, 30).contains("normal phase: φ_s ∝ h"));
+    // Nothing is due before the first step.
+    assert!(!demo::tick(&mut app, t0 + step / 2));
+    let mut now = t0;
+    let mut seen = Vec::new();
+    while app.gallery.is_none() {
+        now += step;
+        assert!(demo::tick(&mut app, now));
+        seen.push(app.knobs.xi);
+        assert!(seen.len() < 1000, "the sweep never ends");
+    }
+    let top = seen.iter().copied().fold(0.0, f64::max);
+    assert!((top - SWEEP.1).abs() < 1e-9, "up to {top}");
+    assert_eq!(seen.len(), 200, "0.5 → 1.5 → 0.5 in steps of 0.01");
+    // Passing ξ* = 1 at h = 1e-2, the caption said so.
+    let mut at_one = app_at(0, MarkerKind::Braille);
+    demo::start(&mut at_one, interval, false, t0);
+    hcs::dashboard::update::set(
+        &mut at_one.knobs,
+        &Collision::default(),
+        hcs::dashboard::app::Control::Xi,
+        1.0,
+    )
+    .unwrap();
+    at_one.refresh();
+    assert!(text(&at_one, 100, 30).contains("critical: χ and τ* peak"));
+    // The tour, one figure per interval, from Fig. 1 to Fig. 12, then the end.
+    let g = app.gallery.unwrap();
+    assert_eq!((g.mode, g.selected), (Mode::Tour, 1));
+    for fig in 2..=12 {
+        assert!(!demo::tick(&mut app, now + interval / 2));
+        now += interval;
+        assert!(demo::tick(&mut app, now));
+        assert_eq!(app.gallery.unwrap().selected, fig);
+    }
+    now += interval;
+    demo::tick(&mut app, now);
+    assert_eq!(app.demo.unwrap().stage, Stage::End);
+    assert!(
+        !demo::tick(&mut app, now + 10 * interval),
+        "stopped at the end"
+    );
+    assert!(text(&app, 100, 30).contains("the end"));
+    // q quits the demo from its tour too.
+    press(&mut app, KeyCode::Char('q'));
+    assert!(app.quit);
+    // With --loop, the last figure leads back to the sweep.
+    let mut kiosk = app_at(0, MarkerKind::Braille);
+    demo::start(&mut kiosk, interval, true, t0);
+    hcs::dashboard::gallery::open_at(&mut kiosk, Mode::Tour, 12);
+    kiosk.gallery.as_mut().unwrap().timer = Some(demo::Timer::running(interval, t0));
+    kiosk.demo.as_mut().unwrap().stage = Stage::Tour;
+    assert!(demo::tick(&mut kiosk, t0 + interval));
+    assert!(kiosk.gallery.is_none());
+    assert_eq!(kiosk.demo.unwrap().stage, Stage::Sweep { up: true });
+    assert_eq!(kiosk.knobs.xi, SWEEP.0);
+}
+
+#[test]
+fn space_pauses_the_demo_and_a_slider_key_takes_over() {
+    use hcs::dashboard::demo;
+    use std::time::{Duration, Instant};
+    let mut app = app_at(0, MarkerKind::Braille);
+    let t0 = Instant::now();
+    let interval = Duration::from_secs(8);
+    demo::start(&mut app, interval, false, t0);
+    assert!(demo::running(&app));
+    press(&mut app, KeyCode::Char(' '));
+    assert!(!demo::running(&app));
+    assert!(text(&app, 100, 30).contains(" paused "));
+    let xi = app.knobs.xi;
+    assert!(!demo::tick(&mut app, t0 + 100 * interval), "paused");
+    assert_eq!(app.knobs.xi, xi);
+    press(&mut app, KeyCode::Char(' '));
+    assert!(demo::running(&app));
+    // → steps ξ* by hand and the sweep waits.
+    press(&mut app, KeyCode::Right);
+    assert!(!demo::running(&app));
+    assert!((app.knobs.xi - (xi + 0.01)).abs() < 1e-12);
+    press(&mut app, KeyCode::Char(' '));
+    // Any other key of the dashboard takes over too, and acts.
+    press(&mut app, KeyCode::Tab);
+    assert!(!demo::running(&app));
+    assert_eq!(app.focus, hcs::dashboard::app::Control::H);
+    // q quits.
+    press(&mut app, KeyCode::Char('q'));
+    assert!(app.quit);
+}
+
+#[test]
+fn presentation_mode_shows_one_chart_large_in_every_scene() {
+    use hcs::dashboard::scenes::Scene;
+    for (i, scene) in Scene::ALL.iter().enumerate() {
+        if *scene == Scene::Simulation {
+            continue;
+        }
+        let mut app = app_at(0, MarkerKind::Braille);
+        app.open_scene(*scene, Some(3));
+        press(&mut app, KeyCode::Char('z'));
+        assert!(app.present);
+        for (w, h) in [(80, 24), (100, 30), (160, 48)] {
+            let t = text(&app, w, h);
+            assert!(
+                t.contains(&format!("{}: chart 1 of", scene.title())),
+                "{w}x{h}\n{t}"
+            );
+            assert!(t.contains("z back"), "{w}x{h}\n{t}");
+            // No sliders: the readouts stay, the parameter panel's controls go.
+            assert!(!t.contains("lock: ξ*"), "{w}x{h}\n{t}");
+            assert!(t.contains("φ_s") && t.contains("τ*"), "{w}x{h}\n{t}");
+            if i == 0 {
+                insta::assert_snapshot!(format!("present_scene_1_{w}x{h}"), t);
+            }
+        }
+        press(&mut app, KeyCode::Char('c'));
+        if app.scene_view().charts() > 1 {
+            assert!(text(&app, 100, 30).contains("chart 2 of"));
+        }
+        press(&mut app, KeyCode::Char('z'));
+        assert!(text(&app, 100, 30).contains("Parameters"));
+        assert!(text(&app, 100, 30).contains("lock: ξ*"));
+    }
+}
+
+#[test]
+fn the_hint_line_fits_every_width_and_keeps_quit_and_help() {
+    let app = app_at(0, MarkerKind::Braille);
+    for w in [60u16, 80, 100, 120, 160] {
+        let t = text(&app, w, 30);
+        let last = t.lines().last().unwrap().trim_end().to_string();
+        assert!(last.starts_with(" q quit  ? help"), "{w}: {last:?}");
+        assert!(last.chars().count() <= usize::from(w));
+        // It ends on a whole key: the line as drawn is the line as built.
+        let built = hcs::dashboard::render::status::hint_line(
+            usize::from(w),
+            &hcs::dashboard::render::Ctx::of(&app, &app.theme()),
+        );
+        assert_eq!(last, built.trim_end(), "{w}");
+    }
+}

@@ -479,3 +479,30 @@ fn the_monte_carlo_bar_shows_the_time_left_and_is_erased_on_ctrl_c() {
     );
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "");
 }
+
+#[test]
+fn the_demo_runs_by_itself_pauses_on_space_and_quits() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("demo");
+    t.start();
+    t.keys(&[&format!("{} demo; echo HCS-EXIT=$?", bin()), "Enter"]);
+    t.wait_for(" demo ");
+    // Without a key, the sweep moves on: two captures 3 s apart differ.
+    let before = t.screen();
+    std::thread::sleep(Duration::from_secs(3));
+    let after = t.screen();
+    assert_ne!(before, after, "the demo stood still:\n{after}");
+    // After Space, nothing moves.
+    t.keys(&["Space"]);
+    t.wait_for(" paused ");
+    std::thread::sleep(Duration::from_millis(300));
+    let before = t.screen();
+    std::thread::sleep(Duration::from_secs(3));
+    let after = t.screen();
+    assert_eq!(before, after, "the paused demo moved");
+    t.keys(&["q"]);
+    t.wait_for("HCS-EXIT=0");
+    assert_restored(&t);
+}

@@ -582,12 +582,20 @@ fn export_writes_every_scene() {
 
 #[test]
 fn new_scenes_in_the_dashboard() {
-    for (i, scene) in Scene::ALL.iter().enumerate().skip(1) {
+    for (i, scene) in Scene::ALL.iter().enumerate() {
         let mut app = app_at(1.1, 1e-3);
         app.open_scene(*scene, Some(2));
         app.poll_background(true);
-        let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, 120, 40));
-        insta::assert_snapshot!(format!("scene_{}_{}_120x40", i + 1, scene.title()), text);
+        // Every scene at the projector sizes too: nothing cut at 80×24 and 100×30.
+        let sizes: &[(u16, u16)] = if i == 0 {
+            &[(80, 24), (100, 30)]
+        } else {
+            &[(80, 24), (100, 30), (120, 40)]
+        };
+        for &(w, h) in sizes {
+            let text = hcs::snapshot::plain(&hcs::dashboard::render::frame(&app, w, h));
+            insta::assert_snapshot!(format!("scene_{}_{}_{w}x{h}", i + 1, scene.title()), text);
+        }
     }
 }
 

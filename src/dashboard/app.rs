@@ -114,8 +114,11 @@ pub struct App {
     pub marker: MarkerKind,
     /// Show 1/τ* instead of τ* (Fig. 7).
     pub inverse_tau: bool,
-    /// First chart shown when the window holds fewer than all of them (`c` pages).
+    /// First chart shown when the window holds fewer than all of them (`c` pages); in
+    /// presentation mode, the chart shown.
     pub chart_page: usize,
+    /// Presentation mode (`z`): one chart over the whole window.
+    pub present: bool,
     pub scene: Scene,
     pub scenes: Vec<Box<dyn SceneView>>,
     /// Shared model quantities (φ_s and what derives from it), once per step.
@@ -130,6 +133,8 @@ pub struct App {
     pub save_dir: std::path::PathBuf,
     /// The gallery or tour (`g`, `T`) when open.
     pub gallery: Option<super::gallery::Gallery>,
+    /// `hcs demo`: the sweep and tour that run by themselves.
+    pub demo: Option<super::demo::Demo>,
     /// Ctrl-Z was pressed: the loop gives the terminal back and stops the process.
     pub suspend: bool,
     pub quit: bool,
@@ -165,6 +170,7 @@ impl App {
             marker,
             inverse_tau: false,
             chart_page: 0,
+            present: false,
             scene: Scene::ALL[0],
             scenes: Scene::ALL.iter().map(|s| s.build()).collect(),
             shared: Shared::default(),
@@ -173,6 +179,7 @@ impl App {
             figure: 1,
             save_dir: std::path::PathBuf::from("."),
             gallery: None,
+            demo: None,
             suspend: false,
             quit: false,
         };

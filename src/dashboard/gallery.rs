@@ -3,10 +3,13 @@
 //! The gallery lists the figures with the selected one's caption; ↑↓ (or ←→) choose, Enter
 //! opens the figure as the figure scene (whose sliders move its parameters), `t` starts the
 //! tour there, Esc closes. The tour shows one figure at a time over the whole window, large
-//! and uncluttered for a projector, with a short explanation; → or Space next, ← previous, Esc
-//! leaves the tour on that figure's scene.
+//! and uncluttered for a projector, with a short explanation, and moves to the next figure by
+//! itself every [`DEFAULT_INTERVAL`] (the demo's interval in `hcs demo`); Space pauses and
+//! resumes that, → or Enter next, ← previous (either waits a whole interval again), Esc leaves
+//! the tour on that figure's scene.
 
 use super::app::App;
+use super::demo::{DEFAULT_INTERVAL, Timer};
 use super::render::Ctx;
 use super::scenes::Scene;
 use crate::chart::text::label;
@@ -18,6 +21,7 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget, Wrap};
+use std::time::Instant;
 
 /// Browsing the list, or touring.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -26,11 +30,12 @@ pub enum Mode {
     Tour,
 }
 
-/// The open gallery: its mode and the selected figure (1 … 12).
+/// The open gallery: its mode, the selected figure (1 … 12), and in the tour the timed advance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Gallery {
     pub mode: Mode,
     pub selected: u8,
+    pub timer: Option<Timer>,
 }
 
 /// What a key does in the gallery.
@@ -44,6 +49,8 @@ pub enum Move {
     Tour,
     /// Close (the tour stays on its figure's scene).
     Close,
+    /// Pause or resume the tour's timed advance.
+    Pause,
 }
 
 /// The gallery's action for a key, if any.
@@ -55,20 +62,27 @@ pub fn key(g: Gallery, k: &KeyEvent) -> Option<Move> {
         (Mode::Browse, KeyCode::Enter) => Move::Open,
         (Mode::Browse, KeyCode::Char('t' | 'T')) => Move::Tour,
         (Mode::Tour, KeyCode::Left | KeyCode::Backspace) => Move::Step(-1),
-        (Mode::Tour, KeyCode::Right | KeyCode::Char(' ') | KeyCode::Enter) => Move::Step(1),
+        (Mode::Tour, KeyCode::Right | KeyCode::Enter) => Move::Step(1),
+        (Mode::Tour, KeyCode::Char(' ')) => Move::Pause,
         _ => return None,
     })
 }
 
 /// Opens the gallery (`g`) at the current figure, or the tour (`T`) there.
 pub fn open(app: &mut App, mode: Mode) {
+    open_at(app, mode, app.figure);
+}
+
+/// Opens the gallery, or the tour with its timed advance running, at Fig. `figure`.
+pub fn open_at(app: &mut App, mode: Mode, figure: u8) {
     app.help = false;
     app.gallery = Some(Gallery {
         mode,
-        selected: app.figure,
+        selected: figure,
+        timer: (mode == Mode::Tour).then(|| Timer::running(DEFAULT_INTERVAL, Instant::now())),
     });
     if mode == Mode::Tour {
-        app.open_scene(Scene::Figure, Some(app.figure));
+        app.open_scene(Scene::Figure, Some(figure));
     }
 }
 
@@ -81,6 +95,9 @@ pub fn update(app: &mut App, m: Move) {
         Move::Step(d) => {
             let n = i16::from(figures::COUNT);
             g.selected = ((i16::from(g.selected) - 1 + i16::from(d)).rem_euclid(n) + 1) as u8;
+            if let Some(t) = g.timer.as_mut() {
+                t.restart(Instant::now());
+            }
             app.gallery = Some(g);
             if g.mode == Mode::Tour {
                 app.open_scene(Scene::Figure, Some(g.selected));
@@ -90,14 +107,9 @@ pub fn update(app: &mut App, m: Move) {
             app.gallery = None;
             app.open_scene(Scene::Figure, Some(g.selected));
         }
-        Move::Tour => {
-            app.gallery = Some(Gallery {
-                mode: Mode::Tour,
-                ..g
-            });
-            app.open_scene(Scene::Figure, Some(g.selected));
-        }
+        Move::Tour => open_at(app, Mode::Tour, g.selected),
         Move::Close => app.gallery = None,
+        Move::Pause => super::demo::toggle(app, Instant::now()),
     }
 }
 
@@ -205,12 +217,21 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 .border_style(th.style(Role::Border)),
         )
         .render(foot, buf);
+    let advance = match g.timer {
+        Some(t) if !t.paused() => format!("next in {} s   Space pause", t.every.as_secs()),
+        Some(_) if app.demo.is_some_and(|d| d.stage == super::demo::Stage::End) => {
+            "the end   Space again   q quit".into()
+        }
+        Some(_) => "paused   Space resume".into(),
+        None => String::new(),
+    };
+    let keys_text = if u {
+        format!("{advance}   → next   ← previous   Esc leave the tour")
+    } else {
+        format!("{advance}   Right next   Left previous   Esc leave the tour")
+    };
     Paragraph::new(Line::from(Span::styled(
-        if u {
-            "→ Space next   ← previous   Esc leave the tour"
-        } else {
-            "Right/Space next   Left previous   Esc leave the tour"
-        },
+        label(&keys_text, u),
         th.style(Role::Muted),
     )))
     .centered()

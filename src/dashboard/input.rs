@@ -121,6 +121,10 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
             _ => None,
         };
     }
+    if app.demo.is_some() && k.code == KeyCode::Char('q') {
+        // In the demo q quits, even in its tour (where it would close the tour).
+        return Some(Action::Quit);
+    }
     if let Some(g) = app.gallery {
         return super::gallery::key(g, k).map(Action::Gallery);
     }
@@ -153,9 +157,11 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
         KeyCode::Char('?') => Action::ToggleHelp,
         KeyCode::Char('i') => Action::ToggleInverseTau,
         KeyCode::Char('c') => Action::NextCharts,
+        KeyCode::Char('z') => Action::TogglePresent,
         KeyCode::Char('g') => Action::OpenGallery(super::gallery::Mode::Browse),
         KeyCode::Char('T') => Action::OpenGallery(super::gallery::Mode::Tour),
         KeyCode::Char('s') => Action::Save,
+        KeyCode::Char(' ') => Action::Pause,
         KeyCode::Char(d @ '1'..='9') => Action::Scene(d as usize - '1' as usize),
         _ => return None,
     })
@@ -182,6 +188,10 @@ fn slider_at(control: Control, r: Rect, x: u16) -> Option<Option<f64>> {
 }
 
 fn mouse(app: &App, m: &MouseEvent) -> Option<Action> {
+    // Presentation mode shows no sliders.
+    if app.present {
+        return None;
+    }
     let area = Rect::new(0, 0, app.size.0, app.size.1);
     let pos = Position {
         x: m.column,

@@ -12,6 +12,7 @@
 //! - [`lifeline`]: signals and the loss of the terminal, which end or pause the loop from outside.
 
 pub mod app;
+pub mod demo;
 pub mod export;
 pub mod gallery;
 pub mod input;
@@ -75,4 +76,32 @@ pub struct SnapshotArgs {
     /// With --scene 6: the paper's figure to draw, 1-12 (default 1).
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=12))]
     pub figure: Option<u8>,
+}
+
+/// `hcs demo`: the field of the sweep, the interval, looping, and the dashboard flags.
+#[derive(Debug, Clone, clap::Args)]
+pub struct DemoArgs {
+    /// Field h ∈ [0, 1) of the sweep (default 1e-2).
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub h: Option<f64>,
+    /// Seconds between the figures of the tour, in [1, 3600]; the sweep takes a step every
+    /// 1/32 of it (default 8).
+    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = demo_interval)]
+    pub interval: Option<f64>,
+    /// Start again after the last figure, forever (a kiosk).
+    #[arg(long = "loop")]
+    pub looping: bool,
+    #[command(flatten)]
+    pub dash: DashArgs,
+}
+
+/// Parses `--interval`: a number of seconds in [`demo::INTERVAL_RANGE`].
+fn demo_interval(text: &str) -> Result<f64, String> {
+    let (lo, hi) = demo::INTERVAL_RANGE;
+    let s = crate::args::number(text)?;
+    if (lo..=hi).contains(&s) {
+        Ok(s)
+    } else {
+        Err(format!("must be in [{lo}, {hi}] seconds"))
+    }
 }

@@ -263,8 +263,53 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<u8, (u8, String)>
     let changed = |app: &App| {
         *latest.lock().unwrap_or_else(PoisonError::into_inner) = settings_of(app);
     };
-    let ended_by = super::terminal::run(&mut app, !args.no_mouse, changed, finish)
+    run(&mut app, args, changed, finish)
+}
+
+/// Runs the dashboard `app` on the terminal; the exit status as [`interactive`] returns it.
+fn run(
+    app: &mut App,
+    args: &DashArgs,
+    changed: impl FnMut(&App),
+    finish: Box<dyn Fn() + Send + Sync>,
+) -> Result<u8, (u8, String)> {
+    let ended_by = super::terminal::run(app, !args.no_mouse, changed, finish)
         .map_err(|e| (1, format!("terminal: {e}")))?;
     // As the shell reports a process a signal ended: 128 + its number.
     Ok(ended_by.map_or(0, |sig| 128 + u8::try_from(sig).unwrap_or(0)))
+}
+
+/// `hcs demo` on a terminal: the dashboard running itself ([`super::demo`]) at the field
+/// `--h`, from the saved look (theme, marker) but never saving: a lecture leaves the settings
+/// as they were.
+///
+/// # Errors
+/// (exit code, message): 2 for a bad field or no terminal, 1 for a terminal I/O error.
+pub fn demo(a: &super::DemoArgs) -> Result<u8, (u8, String)> {
+    let inputs = Inputs {
+        xi: Some(super::demo::SWEEP.0),
+        h: Some(a.h.unwrap_or(DEFAULT_H)),
+        ..Inputs::default()
+    };
+    inputs.resolve().map_err(|e| (2, describe(&e)))?;
+    if !std::io::stdout().is_terminal() {
+        return Err((2, "hcs demo needs a terminal (stdout is not one)".into()));
+    }
+    let Opened {
+        settings: saved,
+        warnings,
+        ..
+    } = open_settings(&a.dash, false).map_err(|e| (2, e.0))?;
+    let (mut app, msgs) = build(&inputs, &a.dash, &saved, true).map_err(|e| (2, e.0))?;
+    let interval = std::time::Duration::from_secs_f64(
+        a.interval
+            .unwrap_or(super::demo::DEFAULT_INTERVAL.as_secs_f64()),
+    );
+    super::demo::start(&mut app, interval, a.looping, std::time::Instant::now());
+    let finish = Box::new(move || {
+        for m in warnings.iter().chain(&msgs) {
+            crate::term::warning(m);
+        }
+    });
+    run(&mut app, &a.dash, |_| {}, finish)
 }

@@ -10,7 +10,8 @@
 //!
 //! The loop is event driven: it blocks in `poll`, drains every pending event, and draws once
 //! if something changed; an idle dashboard draws nothing (the poll wakes four times a second
-//! only to look at the lifeline's flags). Each draw is wrapped in a synchronized update, so
+//! only to look at the lifeline's flags), and a running demo or tour wakes it for its next
+//! timed step. Each draw is wrapped in a synchronized update, so
 //! terminals that support it show whole frames.
 
 use super::app::App;
@@ -142,7 +143,11 @@ fn event_loop(
             changed(app);
             dirty = false;
         }
-        if event::poll(FLAG_CHECK)? {
+        // Sleep until an event, the next timed step of the demo or tour, or the flag check.
+        let wait = super::demo::due(app).map_or(FLAG_CHECK, |t| {
+            t.saturating_duration_since(Instant::now()).min(FLAG_CHECK)
+        });
+        if event::poll(wait)? {
             // Drain everything pending, then draw once.
             loop {
                 let ev = event::read()?;
@@ -158,6 +163,7 @@ fn event_loop(
             lifeline.suspend();
         }
         dirty |= app.poll_background(false);
+        dirty |= super::demo::tick(app, Instant::now());
     }
     Ok(())
 }

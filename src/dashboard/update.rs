@@ -46,11 +46,15 @@ pub enum Action {
     ToggleHelp,
     ToggleInverseTau,
     NextCharts,
+    /// Presentation mode on or off (`z`).
+    TogglePresent,
     Scene(usize),
     /// Open the gallery of the paper's figures (`g`) or the tour (`T`).
     OpenGallery(super::gallery::Mode),
     /// A key in the open gallery or tour.
     Gallery(super::gallery::Move),
+    /// Pause or resume the demo (Space).
+    Pause,
     /// Save the current scene's data and a text snapshot (`s`).
     Save,
     Quit,
@@ -256,6 +260,23 @@ pub fn preset_knobs(p: usize, c: &Collision, phi0: f64) -> Knobs {
 
 /// Applies `action` to `app`. Returns whether anything visible changed (a redraw is needed).
 pub fn update(app: &mut App, action: Action) -> bool {
+    if app.demo.is_some() {
+        match action {
+            Action::Pause => {
+                super::demo::toggle(app, std::time::Instant::now());
+                return true;
+            }
+            // Keys that change only the view leave the demo running.
+            Action::Quit
+            | Action::Suspend
+            | Action::Resize(..)
+            | Action::Gallery(_)
+            | Action::TogglePresent
+            | Action::NextCharts => {}
+            // Any other key takes over: the demo pauses, the key acts.
+            _ => super::demo::pause(app),
+        }
+    }
     if let Some(entry) = app.entry.as_mut() {
         match action {
             Action::EntryChar(ch) => {
@@ -362,6 +383,7 @@ pub fn update(app: &mut App, action: Action) -> bool {
         Action::ToggleHelp => app.help = !app.help,
         Action::ToggleInverseTau => app.inverse_tau = !app.inverse_tau,
         Action::NextCharts => app.chart_page = app.chart_page.wrapping_add(1),
+        Action::TogglePresent => app.present = !app.present,
         Action::Scene(i) => match super::scenes::Scene::ALL.get(i) {
             Some(&s) => app.scene = s,
             None => {
@@ -371,6 +393,7 @@ pub fn update(app: &mut App, action: Action) -> bool {
         Action::OpenGallery(mode) => super::gallery::open(app, mode),
         Action::Gallery(m) => super::gallery::update(app, m),
         Action::Save => save(app),
+        Action::Pause => return false,
         Action::Resize(w, h) => app.size = (w, h),
     }
     app.refresh();

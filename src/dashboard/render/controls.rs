@@ -13,7 +13,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Widget};
+use ratatui::widgets::Widget;
 
 /// Height of the panel: borders, four sliders, the lock line.
 pub const HEIGHT: u16 = 7;
@@ -95,14 +95,7 @@ fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
 pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let g = &ctx.glyphs;
-    let block = Block::default()
-        .borders(Borders::ALL)
-        .border_style(th.style(Role::Border))
-        .title(Span::styled(
-            " Parameters ",
-            th.style(Role::Title).add_modifier(Modifier::BOLD),
-        ));
-    block.render(area, buf);
+    super::titled("Parameters", th).render(area, buf);
     let k = &app.knobs;
     for control in Control::ALL {
         let r = row(area, control);

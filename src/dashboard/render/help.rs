@@ -37,9 +37,9 @@ pub fn keys(ctx: &Ctx) -> Vec<(&'static str, String)> {
         ("p", "next preset (paper)".into()),
         ("t", "next theme".into()),
         ("i", format!("{} or {}", g.tau, g.inv_tau)),
-        ("c", "page charts".into()),
+        ("c z", "page charts; one chart large".into()),
         ("1-9", "scene".into()),
-        ("g T", "gallery of the figures; tour".into()),
+        ("g T Space", "gallery; tour; pause it".into()),
         ("s", "save data, SVG, text".into()),
         ("mouse", "click, drag, wheel".into()),
         ("?", "this help".into()),
@@ -114,13 +114,7 @@ pub fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         return;
     }
     let th = ctx.theme;
-    let block = Block::default()
-        .borders(Borders::ALL)
-        .border_style(th.style(Role::Border))
-        .title(Span::styled(
-            " Keys ",
-            th.style(Role::Title).add_modifier(Modifier::BOLD),
-        ));
+    let block = super::titled("Keys", th);
     let inner = block.inner(area);
     block.render(area, buf);
     for (i, (k, what)) in keys(ctx)

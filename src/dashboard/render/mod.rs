@@ -9,6 +9,7 @@
 
 pub mod controls;
 pub mod help;
+pub mod present;
 pub mod readouts;
 pub mod status;
 
@@ -198,6 +199,20 @@ pub fn draw(frame: &mut Frame, app: &App) {
     render(app, area, frame.buffer_mut());
 }
 
+/// A bordered panel titled `title` (padded with a space each side), in the theme's border and
+/// title styles.
+pub fn titled(title: &str, theme: &Theme) -> ratatui::widgets::Block<'static> {
+    ratatui::widgets::Block::default()
+        .borders(ratatui::widgets::Borders::ALL)
+        .border_style(theme.style(Role::Border))
+        .title(ratatui::text::Span::styled(
+            format!(" {title} "),
+            theme
+                .style(Role::Title)
+                .add_modifier(ratatui::style::Modifier::BOLD),
+        ))
+}
+
 /// A `w` × `h` rectangle centred in `area` (overlays: help, gallery); `w`, `h` ≤ the area's.
 pub fn centered(area: Rect, w: u16, h: u16) -> Rect {
     Rect {
@@ -215,6 +230,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
     buf.set_style(area, theme.style(Role::Text));
     match layout(area) {
         None => too_small(area, buf, &ctx),
+        Some(_) if app.present => {
+            present::render(app, area, buf, &ctx);
+            overlays(app, area, buf, &ctx);
+        }
         Some(a) => {
             let pages = scenes::page_hint(a.scene, app.scene_view().charts(), app.chart_page);
             status::title(app, a.title, buf, &ctx, pages.as_deref());
@@ -223,16 +242,21 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             help::hints(a.keys, buf, &ctx);
             app.scene_view().render(a.scene, buf, &ctx, app.chart_page);
             status::render(app, a.status, buf, &ctx);
-            if let Some(g) = app.gallery {
-                super::gallery::render(app, g, area, buf, &ctx);
-            }
-            if app.help {
-                help::overlay(area, buf, &ctx);
-            }
+            overlays(app, area, buf, &ctx);
         }
     }
     if app.marker == MarkerKind::Ascii {
         crate::chart::ascii::transliterate(buf, area);
+    }
+}
+
+/// The gallery or tour and the help, over whatever is drawn.
+fn overlays(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    if let Some(g) = app.gallery {
+        super::gallery::render(app, g, area, buf, ctx);
+    }
+    if app.help {
+        help::overlay(area, buf, ctx);
     }
 }
 

@@ -8,7 +8,7 @@ use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Widget};
+use ratatui::widgets::Widget;
 
 /// Height of the panel: borders and eight readouts.
 pub const HEIGHT: u16 = 10;
@@ -81,14 +81,7 @@ fn phase_text(st: &hcs_model::maxent::Stationary, room: usize) -> String {
 /// Draws the panel.
 pub fn render(area: Rect, buf: &mut Buffer, ctx: &Ctx, collision: &Collision) {
     let th = ctx.theme;
-    Block::default()
-        .borders(Borders::ALL)
-        .border_style(th.style(Role::Border))
-        .title(Span::styled(
-            " Readouts ",
-            th.style(Role::Title).add_modifier(Modifier::BOLD),
-        ))
-        .render(area, buf);
+    super::titled("Readouts", th).render(area, buf);
     let inner_w = area.width.saturating_sub(2);
     for (i, (name, value)) in values(ctx, collision, usize::from(inner_w))
         .into_iter()

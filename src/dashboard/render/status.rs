@@ -84,6 +84,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 th.style(Role::Text),
             ),
         ]),
+        (None, _) if app.demo.is_some() => demo_line(app, ctx),
         (None, Some((text, tone))) => {
             let style = match tone {
                 Tone::Warning => th.style(Role::Warning).add_modifier(Modifier::BOLD),
@@ -92,13 +93,79 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             Line::from(Span::styled(format!(" {text}"), style))
         }
         (None, None) => Line::from(Span::styled(
-            if ctx.unicode() {
-                " q quit  ? help  ↑↓ select  ←→ step  ⇧/[ ] coarse  e type  l lock  p preset  t theme  i 1/τ*  c charts"
-            } else {
-                " q quit  ? help  up/down select  left/right step  shift/[ ] coarse  e type  l lock  p preset  t theme"
-            },
+            hint_line(usize::from(area.width), ctx),
             th.style(Role::Muted),
         )),
     };
     buf.set_line(area.x, area.y, &line, area.width);
+}
+
+/// The demo's line: what the sweep shows, and how to pause, step and quit.
+fn demo_line(app: &App, ctx: &Ctx) -> Line<'static> {
+    let th = ctx.theme;
+    let running = crate::dashboard::demo::running(app);
+    let caption = crate::dashboard::demo::caption(app.knobs.xi, app.knobs.h, ctx.unicode());
+    let keys = if ctx.unicode() {
+        "  Space pause  ←→ step  q quit"
+    } else {
+        "  Space pause  left/right step  q quit"
+    };
+    Line::from(vec![
+        Span::styled(
+            if running { " demo " } else { " paused " },
+            th.style(Role::Focus).add_modifier(Modifier::REVERSED),
+        ),
+        Span::styled(
+            format!(" {caption}"),
+            th.style(Role::Text).add_modifier(Modifier::BOLD),
+        ),
+        Span::styled(
+            if running {
+                keys
+            } else {
+                "  Space resume  q quit"
+            },
+            th.style(Role::Muted),
+        ),
+    ])
+}
+
+/// The keys the status line names: (keys in Unicode, in ASCII, what they do). `q` and `?` come
+/// first, so that the shortest form still says how to quit and where the rest is.
+const HINTS: [(&str, &str, &str); 12] = [
+    ("q", "q", "quit"),
+    ("?", "?", "help"),
+    ("↑↓", "up/down", "select"),
+    ("←→", "left/right", "step"),
+    ("⇧/[ ]", "shift/[ ]", "coarse"),
+    ("e", "e", "type"),
+    ("l", "l", "lock"),
+    ("p", "p", "preset"),
+    ("t", "t", "theme"),
+    ("c", "c", "charts"),
+    ("z", "z", "present"),
+    ("g T", "g T", "figures"),
+];
+
+/// The key hints in at most `width` cells: `q quit  ? help` first, then each key with what it
+/// does while the keys after it still fit alone, then the keys alone, as many as fit.
+pub fn hint_line(width: usize, ctx: &Ctx) -> String {
+    let unicode = ctx.unicode();
+    let key = |h: &(&'static str, &'static str, &'static str)| if unicode { h.0 } else { h.1 };
+    let pair = |h| format!(" {} {} ", key(h), h.2);
+    let alone = |h| format!(" {}", key(h));
+    let mut line: String = HINTS[..2].iter().map(pair).collect();
+    let cells = |s: &str| s.chars().count();
+    for (i, h) in HINTS.iter().enumerate().skip(2) {
+        let rest: usize = HINTS[i + 1..].iter().map(|h| cells(&alone(h))).sum();
+        let (p, a) = (pair(h), alone(h));
+        if cells(&line) + cells(&p) + rest <= width {
+            line.push_str(&p);
+        } else if cells(&line) + cells(&a) <= width {
+            line.push_str(&a);
+        } else {
+            break;
+        }
+    }
+    line
 }
