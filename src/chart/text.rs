@@ -159,18 +159,29 @@ pub struct Plot<'a> {
     pub note: Option<String>,
 }
 
-/// `text` in at most `width` cells: as it is when it fits, else cut after the last whole word
-/// that leaves room for an ellipsis (`…`, or `...` in ASCII); a first word longer than the
-/// width is cut inside.
+/// `text` in at most `width` cells: as it is when it fits, else cut after the last whole clause
+/// (up to a comma) that keeps at least half the width, or else the last whole word, with an
+/// ellipsis (`…`, or `...` in ASCII); a first word longer than the width is cut inside.
 pub fn shorten(text: &str, width: usize, unicode: bool) -> String {
     if text.chars().count() <= width {
         return text.to_string();
     }
     let (ellipsis, cells) = if unicode { ("…", 1) } else { ("...", 3) };
     let room = width.saturating_sub(cells);
-    let cut: String = text.chars().take(room + 1).collect();
-    let head = match cut.rfind(' ') {
-        Some(i) if i > 0 => cut[..i].trim_end_matches([',', ';', ':', ' ']).to_string(),
+    let mut cut: String = text.chars().take(room + 1).collect();
+    if cut.ends_with([',', ';', ':']) {
+        // The first `room` cells end a word.
+        cut.pop();
+        cut.push(' ');
+    }
+    // A whole clause (up to a comma) when that keeps at least half the room, else whole words.
+    let clause = cut
+        .rfind(", ")
+        .filter(|&i| cut[..i].chars().count() * 2 >= room);
+    let head = match clause.or_else(|| cut.rfind(' ')) {
+        Some(i) if i > 0 => cut[..i]
+            .trim_end_matches([',', ';', ':', '=', ' '])
+            .to_string(),
         _ => cut.chars().take(room).collect(),
     };
     format!("{head}{ellipsis}")
@@ -452,7 +463,10 @@ impl Plot<'_> {
             .x_bounds(self.x.bounds)
             .y_bounds(self.y.bounds)
             .paint(|c| {
-                for s in series {
+                // A later layer covers an earlier one where both have dots: the dashed and
+                // dotted guides first, so the solid curves stay whole where they meet them.
+                let guides = series.iter().filter(|s| s.stroke != Stroke::Solid);
+                for s in guides.chain(series.iter().filter(|s| s.stroke == Stroke::Solid)) {
                     c.draw(&Polyline {
                         points: s.points,
                         color: s.color,
@@ -887,9 +901,13 @@ mod tests {
     fn titles_are_shortened_at_word_boundaries() {
         let t = "Order parameter φ_s(h), ξ* = 0.9000";
         assert_eq!(shorten(t, 40, true), t);
-        assert_eq!(shorten(t, 30, true), "Order parameter φ_s(h), ξ* =…");
-        assert_eq!(shorten(t, 22, true), "Order parameter φ_s(h)…");
-        assert_eq!(shorten(t, 21, true), "Order parameter…");
+        assert_eq!(shorten(t, 30, true), "Order parameter φ_s(h)…");
+        assert_eq!(
+            shorten("φP(φ, s) from φ0 = 1, λ1 = 0.091", 27, true),
+            "φP(φ, s) from φ0 = 1…"
+        );
+        assert_eq!(shorten(t, 23, true), "Order parameter φ_s(h)…");
+        assert_eq!(shorten(t, 22, true), "Order parameter…");
         assert_eq!(shorten(t, 16, false), "Order...");
         assert_eq!(shorten("Supercalifragilistic", 8, true), "Superca…");
         for w in 0..40 {
