@@ -3,8 +3,10 @@
 
 use ratatui::layout::Rect;
 
-/// Smallest chart that stays readable, in cells.
-pub const MIN_CHART: (u16, u16) = (30, 10);
+/// Smallest chart that stays readable, in cells, with room for its full title: a 100×30
+/// dashboard shows two charts of 64×14 (not four of 32×14), an 80×24 one of 52×22 at a
+/// time, paged with `c`.
+pub const MIN_CHART: (u16, u16) = (36, 12);
 
 /// Splits `area` into a grid for `n` charts: as many columns (≤ 2) and rows (≤ 2) as keep each
 /// chart at least [`MIN_CHART`]; returns (chart index, rect) for the charts shown, starting at
