@@ -218,7 +218,15 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         )
         .render(foot, buf);
     let advance = match g.timer {
-        Some(t) if !t.paused() => format!("next in {} s   Space pause", t.every.as_secs()),
+        Some(t) if !t.paused() => {
+            let s = t.every.as_secs_f64();
+            let every = if s.fract() == 0.0 {
+                format!("{s:.0}")
+            } else {
+                format!("{s:.1}")
+            };
+            format!("a figure every {every} s   Space pause")
+        }
         Some(_) if app.demo.is_some_and(|d| d.stage == super::demo::Stage::End) => {
             "the end   Space again   q quit".into()
         }
