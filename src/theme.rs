@@ -28,6 +28,10 @@ pub const BUILTIN: [(&str, &str); 4] = [
     ("monochrome", include_str!("../themes/monochrome.toml")),
 ];
 
+/// The theme name that stands for `light` on a light terminal background and `default` on a
+/// dark one (see [`crate::background`]); the default choice.
+pub const AUTO: &str = "auto";
+
 /// A colour role of a theme: what a colour paints. Its name in a theme file is [`Role::name`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Role {
@@ -318,6 +322,9 @@ impl Theme {
 
 /// The emphasis of the focused control, the same in every theme and visible without colour.
 pub const FOCUS_MODIFIER: Modifier = Modifier::BOLD.union(Modifier::REVERSED);
+
+#[cfg(test)]
+mod contrast;
 
 #[cfg(test)]
 mod tests {

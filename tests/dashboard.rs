@@ -230,7 +230,7 @@ fn each_theme_paints_each_role_where_it_belongs() {
             "{} legend",
             theme.name
         );
-        let (x, y) = find(&buf, "╌╌ critical");
+        let (x, y) = find(&buf, "┈┈ critical");
         assert_eq!(
             fg((x, y)),
             theme.color(Role::Asymptote),
@@ -722,6 +722,13 @@ fn the_order_chart_draws_each_asymptote_in_its_regime() {
 
 /// The rest of an arrow key split from its ESC (`[`, `A` within 100 ms of a lone Esc) is dropped,
 /// so it does not act as a coarse step; the same keys typed later act as usual.
+/// Asserts that `split` drops every character of `text`, arriving at `at`.
+fn drops_all(split: &mut input::SplitEscape, text: &str, at: std::time::Instant) {
+    for c in text.chars() {
+        assert!(!split.keep(&key(KeyCode::Char(c)), at), "{c:?} kept");
+    }
+}
+
 #[test]
 fn the_rest_of_a_split_escape_sequence_is_dropped() {
     use std::time::{Duration, Instant};
@@ -731,20 +738,204 @@ fn the_rest_of_a_split_escape_sequence_is_dropped() {
     let mut split = input::SplitEscape::default();
     // ESC, then "[1;2A" (Shift-Up) 30 ms later, then a real '[' a second later.
     assert!(split.keep(&key(KeyCode::Esc), ms(0)));
-    for c in "[1;2A".chars() {
-        assert!(!split.keep(&char_key(c), ms(30)), "{c:?} kept");
-    }
+    drops_all(&mut split, "[1;2A", ms(30));
     assert!(
         split.keep(&char_key('['), ms(1000)),
         "a '[' typed later is a key"
     );
     // A mouse report split the same way, then a digit key: the digit acts (scene 2).
     assert!(split.keep(&key(KeyCode::Esc), ms(2000)));
-    for c in "[<0;10;5M".chars() {
-        assert!(!split.keep(&char_key(c), ms(2010)), "{c:?} kept");
-    }
+    drops_all(&mut split, "[<0;10;5M", ms(2010));
     assert!(split.keep(&char_key('2'), ms(2020)));
     // Esc then '[' 200 ms later: two keys.
     assert!(split.keep(&key(KeyCode::Esc), ms(3000)));
     assert!(split.keep(&char_key('['), ms(3200)));
+}
+
+#[test]
+fn a_late_answer_to_the_background_query_never_reaches_the_keys() {
+    use std::time::{Duration, Instant};
+    let t0 = Instant::now();
+    let ms = |n| t0 + Duration::from_millis(n);
+    let alt = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::ALT));
+    let char_key = |c| key(KeyCode::Char(c));
+    // As crossterm reads "ESC ]11;rgb:ffff/ffff/ffff ESC \": Alt-], the text, Alt-\.
+    let mut split = input::SplitEscape::default();
+    assert!(!split.keep(&alt(']'), ms(0)));
+    drops_all(&mut split, "11;rgb:ffff/ffff/ffff", ms(1));
+    assert!(!split.keep(&alt('\\'), ms(1)));
+    assert!(
+        split.keep(&char_key('g'), ms(2)),
+        "a key after the answer acts"
+    );
+    // Ended by BEL (Ctrl-G), and arriving split from its ESC.
+    assert!(split.keep(&key(KeyCode::Esc), ms(100)));
+    drops_all(&mut split, "]11;rgb:0000/0000/0000", ms(110));
+    let bel = Event::Key(KeyEvent::new(KeyCode::Char('g'), KeyModifiers::CONTROL));
+    assert!(!split.keep(&bel, ms(110)));
+    assert!(split.keep(&char_key('r'), ms(111)));
+    // An Alt-] typed by hand drops nothing a person types after it.
+    assert!(!split.keep(&alt(']'), ms(1000)));
+    assert!(split.keep(&char_key('q'), ms(1400)));
+    // Through the whole input path, an answer changes nothing on screen.
+    let mut app = app_at(0, MarkerKind::Braille);
+    let before = text(&app, 120, 40);
+    let mut split = input::SplitEscape::default();
+    let answer = [alt(']')]
+        .into_iter()
+        .chain("11;rgb:ffff/ffff/ffff".chars().map(char_key))
+        .chain([alt('\\')]);
+    for ev in answer {
+        if split.keep(&ev, ms(5000)) {
+            input::handle(&mut app, &ev);
+        }
+    }
+    assert_eq!(text(&app, 120, 40), before);
+}
+
+#[test]
+fn the_demo_sweeps_through_the_transition_then_tours_the_figures() {
+    use hcs::dashboard::demo::{self, SWEEP, SWEEP_TICKS, Stage};
+    use hcs::dashboard::gallery::Mode;
+    use std::time::{Duration, Instant};
+    let mut app = app_at(0, MarkerKind::Braille);
+    let t0 = Instant::now();
+    let interval = Duration::from_secs(8);
+    let step = interval / SWEEP_TICKS;
+    demo::start(&mut app, interval, false, t0);
+    assert_eq!(app.knobs.xi, SWEEP.0);
+    assert!(text(&app, 100, 30).contains("normal phase: φ_s ∝ h"));
+    // Nothing is due before the first step.
+    assert!(!demo::tick(&mut app, t0 + step / 2));
+    let mut now = t0;
+    let mut seen = Vec::new();
+    while app.gallery.is_none() {
+        now += step;
+        assert!(demo::tick(&mut app, now));
+        seen.push(app.knobs.xi);
+        assert!(seen.len() < 1000, "the sweep never ends");
+    }
+    let top = seen.iter().copied().fold(0.0, f64::max);
+    assert!((top - SWEEP.1).abs() < 1e-9, "up to {top}");
+    assert_eq!(seen.len(), 200, "0.5 → 1.5 → 0.5 in steps of 0.01");
+    // Passing ξ* = 1 at h = 1e-2, the caption said so.
+    let mut at_one = app_at(0, MarkerKind::Braille);
+    demo::start(&mut at_one, interval, false, t0);
+    hcs::dashboard::update::set(&mut at_one.knobs, &Collision::default(), Control::Xi, 1.0)
+        .unwrap();
+    at_one.refresh();
+    assert!(text(&at_one, 100, 30).contains("critical: χ and τ* peak"));
+    // The tour, one figure per interval, from Fig. 1 to Fig. 12, then the end.
+    let g = app.gallery.unwrap();
+    assert_eq!((g.mode, g.selected), (Mode::Tour, 1));
+    for fig in 2..=12 {
+        assert!(!demo::tick(&mut app, now + interval / 2));
+        now += interval;
+        assert!(demo::tick(&mut app, now));
+        assert_eq!(app.gallery.unwrap().selected, fig);
+    }
+    now += interval;
+    demo::tick(&mut app, now);
+    assert_eq!(app.demo.unwrap().stage, Stage::End);
+    assert!(
+        !demo::tick(&mut app, now + 10 * interval),
+        "stopped at the end"
+    );
+    assert!(text(&app, 100, 30).contains("the end"));
+    // q quits the demo from its tour too.
+    press(&mut app, KeyCode::Char('q'));
+    assert!(app.quit);
+    // With --loop, the last figure leads back to the sweep.
+    let mut kiosk = app_at(0, MarkerKind::Braille);
+    demo::start(&mut kiosk, interval, true, t0);
+    hcs::dashboard::gallery::open_at(&mut kiosk, Mode::Tour, 12);
+    kiosk.gallery.as_mut().unwrap().timer = Some(demo::Timer::running(interval, t0));
+    kiosk.demo.as_mut().unwrap().stage = Stage::Tour;
+    assert!(demo::tick(&mut kiosk, t0 + interval));
+    assert!(kiosk.gallery.is_none());
+    assert_eq!(kiosk.demo.unwrap().stage, Stage::Sweep { up: true });
+    assert_eq!(kiosk.knobs.xi, SWEEP.0);
+}
+
+#[test]
+fn space_pauses_the_demo_and_a_slider_key_takes_over() {
+    use hcs::dashboard::demo;
+    use std::time::{Duration, Instant};
+    let mut app = app_at(0, MarkerKind::Braille);
+    let t0 = Instant::now();
+    let interval = Duration::from_secs(8);
+    demo::start(&mut app, interval, false, t0);
+    assert!(demo::running(&app));
+    press(&mut app, KeyCode::Char(' '));
+    assert!(!demo::running(&app));
+    assert!(text(&app, 100, 30).contains(" paused "));
+    let xi = app.knobs.xi;
+    assert!(!demo::tick(&mut app, t0 + 100 * interval), "paused");
+    assert_eq!(app.knobs.xi, xi);
+    press(&mut app, KeyCode::Char(' '));
+    assert!(demo::running(&app));
+    // → steps ξ* by hand and the sweep waits.
+    press(&mut app, KeyCode::Right);
+    assert!(!demo::running(&app));
+    assert!((app.knobs.xi - (xi + 0.01)).abs() < 1e-12);
+    press(&mut app, KeyCode::Char(' '));
+    // Any other key of the dashboard takes over too, and acts.
+    press(&mut app, KeyCode::Tab);
+    assert!(!demo::running(&app));
+    assert_eq!(app.focus, Control::H);
+    // q quits.
+    press(&mut app, KeyCode::Char('q'));
+    assert!(app.quit);
+}
+
+#[test]
+fn presentation_mode_shows_one_chart_large_in_every_scene() {
+    use hcs::dashboard::scenes::Scene;
+    for (i, scene) in Scene::ALL.iter().enumerate() {
+        if *scene == Scene::Simulation {
+            continue;
+        }
+        let mut app = app_at(0, MarkerKind::Braille);
+        app.open_scene(*scene, Some(3));
+        press(&mut app, KeyCode::Char('z'));
+        assert!(app.present);
+        for (w, h) in [(80, 24), (100, 30), (160, 48)] {
+            let t = text(&app, w, h);
+            assert!(
+                t.contains(&format!("{}: chart 1 of", scene.title())),
+                "{w}x{h}\n{t}"
+            );
+            assert!(t.contains("z back"), "{w}x{h}\n{t}");
+            // No sliders: the readouts stay, the parameter panel's controls go.
+            assert!(!t.contains("lock: ξ*"), "{w}x{h}\n{t}");
+            assert!(t.contains("φ_s") && t.contains("τ*"), "{w}x{h}\n{t}");
+            if i == 0 {
+                insta::assert_snapshot!(format!("present_scene_1_{w}x{h}"), t);
+            }
+        }
+        press(&mut app, KeyCode::Char('c'));
+        if app.scene_view().charts() > 1 {
+            assert!(text(&app, 100, 30).contains("chart 2 of"));
+        }
+        press(&mut app, KeyCode::Char('z'));
+        assert!(text(&app, 100, 30).contains("Parameters"));
+        assert!(text(&app, 100, 30).contains("lock: ξ*"));
+    }
+}
+
+#[test]
+fn the_hint_line_fits_every_width_and_keeps_quit_and_help() {
+    let app = app_at(0, MarkerKind::Braille);
+    for w in [60u16, 80, 100, 120, 160] {
+        let t = text(&app, w, 30);
+        let last = t.lines().last().unwrap().trim_end().to_string();
+        assert!(last.starts_with(" q quit  ? help"), "{w}: {last:?}");
+        assert!(last.chars().count() <= usize::from(w));
+        // It ends on a whole key: the line as drawn is the line as built.
+        let built = hcs::dashboard::render::status::hint_line(
+            usize::from(w),
+            &hcs::dashboard::render::Ctx::of(&app, &app.theme()),
+        );
+        assert_eq!(last, built.trim_end(), "{w}");
+    }
 }

@@ -107,13 +107,18 @@ pub struct App {
     /// Themes `t` cycles through, loaded at start, and the index of the current one.
     pub themes: Vec<Theme>,
     pub theme_index: usize,
+    /// The theme was chosen from the terminal's background (`auto`) and not changed since.
+    pub auto_theme: bool,
     /// False for `--color never`/NO_COLOR: every colour is the terminal default.
     pub color: bool,
     pub marker: MarkerKind,
     /// Show 1/τ* instead of τ* (Fig. 7).
     pub inverse_tau: bool,
-    /// First chart shown when the window holds fewer than all of them (`c` pages).
+    /// First chart shown when the window holds fewer than all of them (`c` pages); in
+    /// presentation mode, the chart shown.
     pub chart_page: usize,
+    /// Presentation mode (`z`): one chart over the whole window.
+    pub present: bool,
     pub scene: Scene,
     pub scenes: Vec<Box<dyn SceneView>>,
     /// Shared model quantities (φ_s and what derives from it), once per step.
@@ -128,6 +133,8 @@ pub struct App {
     pub save_dir: std::path::PathBuf,
     /// The gallery or tour (`g`, `T`) when open.
     pub gallery: Option<super::gallery::Gallery>,
+    /// `hcs demo`: the sweep and tour that run by themselves.
+    pub demo: Option<super::demo::Demo>,
     /// Ctrl-Z was pressed: the loop gives the terminal back and stops the process.
     pub suspend: bool,
     pub quit: bool,
@@ -158,10 +165,12 @@ impl App {
             preset: None,
             theme_index: theme_index.min(themes.len() - 1),
             themes,
+            auto_theme: false,
             color: true,
             marker,
             inverse_tau: false,
             chart_page: 0,
+            present: false,
             scene: Scene::ALL[0],
             scenes: Scene::ALL.iter().map(|s| s.build()).collect(),
             shared: Shared::default(),
@@ -170,6 +179,7 @@ impl App {
             figure: 1,
             save_dir: std::path::PathBuf::from("."),
             gallery: None,
+            demo: None,
             suspend: false,
             quit: false,
         };

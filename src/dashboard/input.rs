@@ -20,10 +20,17 @@ pub const SPLIT_WINDOW: Duration = Duration::from_millis(100);
 /// [`SPLIT_WINDOW`] of a lone Esc starts such a rest: it and what follows up to the sequence's
 /// final character (a letter or `~`; the parameters between are digits, `;`, `<` and `?`) are
 /// dropped. The Esc itself only closes or cancels, so it is kept.
+///
+/// A terminal's late answer to the background query (OSC 11: `ESC ] 11;rgb:…` ended by BEL or
+/// `ESC \`) comes as Alt-`]` (or Esc, `]`) and keys: everything from there to its end, or for
+/// [`SPLIT_WINDOW`] at most (an answer arrives in one burst; a person's next key later), is
+/// dropped.
 #[derive(Debug, Default)]
 pub struct SplitEscape {
     esc_at: Option<Instant>,
     dropping: bool,
+    /// When an OSC answer being dropped began.
+    osc_since: Option<Instant>,
 }
 
 impl SplitEscape {
@@ -34,6 +41,21 @@ impl SplitEscape {
         };
         if k.kind != KeyEventKind::Press {
             return true;
+        }
+        if let Some(t) = self.osc_since {
+            if now.duration_since(t) <= SPLIT_WINDOW {
+                let ends = match k.code {
+                    KeyCode::Char('g') => k.modifiers.contains(KeyModifiers::CONTROL),
+                    KeyCode::Char('\\') => k.modifiers.contains(KeyModifiers::ALT),
+                    KeyCode::Esc => true,
+                    _ => false,
+                };
+                if ends {
+                    self.osc_since = None;
+                }
+                return false;
+            }
+            self.osc_since = None;
         }
         if self.dropping {
             match k.code {
@@ -56,6 +78,10 @@ impl SplitEscape {
             }
             KeyCode::Char('[' | 'O') if after_esc => {
                 self.dropping = true;
+                false
+            }
+            KeyCode::Char(']') if after_esc || k.modifiers.contains(KeyModifiers::ALT) => {
+                self.osc_since = Some(now);
                 false
             }
             _ => true,
@@ -95,6 +121,10 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
             _ => None,
         };
     }
+    if app.demo.is_some() && k.code == KeyCode::Char('q') {
+        // In the demo q quits, even in its tour (where it would close the tour).
+        return Some(Action::Quit);
+    }
     if let Some(g) = app.gallery {
         return super::gallery::key(g, k).map(Action::Gallery);
     }
@@ -127,9 +157,11 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
         KeyCode::Char('?') => Action::ToggleHelp,
         KeyCode::Char('i') => Action::ToggleInverseTau,
         KeyCode::Char('c') => Action::NextCharts,
+        KeyCode::Char('z') => Action::TogglePresent,
         KeyCode::Char('g') => Action::OpenGallery(super::gallery::Mode::Browse),
         KeyCode::Char('T') => Action::OpenGallery(super::gallery::Mode::Tour),
         KeyCode::Char('s') => Action::Save,
+        KeyCode::Char(' ') => Action::Pause,
         KeyCode::Char(d @ '1'..='9') => Action::Scene(d as usize - '1' as usize),
         _ => return None,
     })
@@ -156,6 +188,10 @@ fn slider_at(control: Control, r: Rect, x: u16) -> Option<Option<f64>> {
 }
 
 fn mouse(app: &App, m: &MouseEvent) -> Option<Action> {
+    // Presentation mode shows no sliders.
+    if app.present {
+        return None;
+    }
     let area = Rect::new(0, 0, app.size.0, app.size.1);
     let pos = Position {
         x: m.column,

@@ -5,8 +5,9 @@ use super::app::{App, Knobs, Tone};
 use super::scenes::Scene;
 use super::{DashArgs, Lock, MarkerKind, Size, use_color};
 use crate::args::{UsageError, describe};
+use crate::background::Shade;
 use crate::config::{Opened, Origin, Settings, Store, config_dir};
-use crate::theme::Theme;
+use crate::theme::{AUTO, Theme};
 use hcs_model::params::Inputs;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -83,8 +84,20 @@ pub fn starting_knobs(
     Ok((knobs, r.collision))
 }
 
-/// Every theme available, the index of the one asked for, and the messages of any that failed.
-fn themes(asked: Option<&str>, saved: Option<&str>) -> (Vec<Theme>, usize, Vec<String>) {
+/// The themes available, and which one to start with.
+struct Themes {
+    themes: Vec<Theme>,
+    index: usize,
+    /// The theme was chosen by [`AUTO`] (and is saved as `auto`).
+    auto: bool,
+    /// Messages of the themes that failed.
+    msgs: Vec<String>,
+}
+
+/// Every theme available, the index of the one asked for (the flag, else the saved one, else
+/// [`AUTO`]: `light` on a light terminal background, else `default`; the terminal is asked only
+/// when `tty`), and the messages of any that failed.
+fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Themes {
     let dir = config_dir().map(|d| d.join("themes"));
     let mut msgs = Vec::new();
     let mut themes = Vec::new();
@@ -94,20 +107,31 @@ fn themes(asked: Option<&str>, saved: Option<&str>) -> (Vec<Theme>, usize, Vec<S
             Err(e) => msgs.push(format!("{e}; skipped")),
         }
     }
-    let mut index = 0;
-    if let Some(want) = asked.or(saved) {
-        match themes.iter().position(|t| t.name == want) {
-            Some(i) => index = i,
-            None => {
-                let fallback = "; using the default theme";
-                match Theme::load(want, dir.as_deref()) {
-                    Err(e) => msgs.push(format!("{e}{fallback}")),
-                    Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
-                }
-            }
-        }
+    let mut want = asked.or(saved).unwrap_or(AUTO);
+    let auto = want == AUTO;
+    if auto {
+        want = match tty.then(crate::background::detect) {
+            Some(Shade::Light) => "light",
+            _ => "default",
+        };
     }
-    (themes, index, msgs)
+    let index = themes
+        .iter()
+        .position(|t| t.name == want)
+        .unwrap_or_else(|| {
+            let fallback = "; using the default theme";
+            match Theme::load(want, dir.as_deref()) {
+                Err(e) => msgs.push(format!("{e}{fallback}")),
+                Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
+            }
+            0
+        });
+    Themes {
+        themes,
+        index,
+        auto,
+        msgs,
+    }
 }
 
 /// The marker: the flag, else ASCII when the terminal or locale needs it, else the saved one.
@@ -126,8 +150,14 @@ fn build(
     if let Some(name) = &args.theme {
         crate::theme::check_name(name).map_err(|why| UsageError(format!("--theme: {why}")))?;
     }
-    let (themes, index, msgs) = themes(args.theme.as_deref(), saved.theme.as_deref());
+    let Themes {
+        themes,
+        index,
+        auto,
+        msgs,
+    } = themes(args.theme.as_deref(), saved.theme.as_deref(), tty);
     let mut app = App::new(knobs, collision, themes, index, marker(args, saved));
+    app.auto_theme = auto;
     app.color = use_color(args.drawing.color, tty);
     app.inverse_tau = saved.inverse_tau.unwrap_or(false);
     Ok((app, msgs))
@@ -142,7 +172,11 @@ fn settings_of(app: &App) -> Settings {
         alpha: k.alpha,
         phi0: Some(k.phi0),
         lock: Some(k.lock),
-        theme: Some(app.themes[app.theme_index].name.clone()),
+        theme: Some(if app.auto_theme {
+            AUTO.to_string()
+        } else {
+            app.themes[app.theme_index].name.clone()
+        }),
         marker: Some(app.marker),
         inverse_tau: Some(app.inverse_tau),
     }
@@ -222,8 +256,53 @@ pub fn interactive(inputs: &Inputs, args: &DashArgs) -> Result<u8, (u8, String)>
     let changed = |app: &App| {
         *latest.lock().unwrap_or_else(PoisonError::into_inner) = settings_of(app);
     };
-    let ended_by = super::terminal::run(&mut app, !args.no_mouse, changed, finish)
+    run(&mut app, args, changed, finish)
+}
+
+/// Runs the dashboard `app` on the terminal; the exit status as [`interactive`] returns it.
+fn run(
+    app: &mut App,
+    args: &DashArgs,
+    changed: impl FnMut(&App),
+    finish: Box<dyn Fn() + Send + Sync>,
+) -> Result<u8, (u8, String)> {
+    let ended_by = super::terminal::run(app, !args.no_mouse, changed, finish)
         .map_err(|e| (1, format!("terminal: {e}")))?;
     // As the shell reports a process a signal ended: 128 + its number.
     Ok(ended_by.map_or(0, |sig| 128 + u8::try_from(sig).unwrap_or(0)))
+}
+
+/// `hcs demo` on a terminal: the dashboard running itself ([`super::demo`]) at the field
+/// `--h`, from the saved look (theme, marker) but never saving: a lecture leaves the settings
+/// as they were.
+///
+/// # Errors
+/// (exit code, message): 2 for a bad field or no terminal, 1 for a terminal I/O error.
+pub fn demo(a: &super::DemoArgs) -> Result<u8, (u8, String)> {
+    let inputs = Inputs {
+        xi: Some(super::demo::SWEEP.0),
+        h: Some(a.h.unwrap_or(DEFAULT_H)),
+        ..Inputs::default()
+    };
+    inputs.resolve().map_err(|e| (2, describe(&e)))?;
+    if !std::io::stdout().is_terminal() {
+        return Err((2, "hcs demo needs a terminal (stdout is not one)".into()));
+    }
+    let Opened {
+        settings: saved,
+        warnings,
+        ..
+    } = open_settings(&a.dash, false).map_err(|e| (2, e.0))?;
+    let (mut app, msgs) = build(&inputs, &a.dash, &saved, true).map_err(|e| (2, e.0))?;
+    let interval = std::time::Duration::from_secs_f64(
+        a.interval
+            .unwrap_or(super::demo::DEFAULT_INTERVAL.as_secs_f64()),
+    );
+    super::demo::start(&mut app, interval, a.looping, std::time::Instant::now());
+    let finish = Box::new(move || {
+        for m in warnings.iter().chain(&msgs) {
+            crate::term::warning(m);
+        }
+    });
+    run(&mut app, &a.dash, |_| {}, finish)
 }
