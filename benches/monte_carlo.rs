@@ -29,7 +29,7 @@ fn bench(c: &mut Criterion) {
         let mut spec = Spec::new(xi, h);
         spec.particles = 40;
         spec.blocks = 2;
-        spec.s_max = s_max;
+        spec.s_max = Some(s_max);
         spec.start = Start::Sharp;
         spec.phi0 = if xi > 1.0 { 2.0 } else { 0.1 };
         let config = spec.validate().expect("valid spec");

@@ -131,6 +131,10 @@ pub fn main() -> ExitCode {
         Some(Command::Critical(args)) => commands::critical::evaluate(args)
             .map(|c| crate::provenance::json_each(&c))
             .map_err(usage),
+        Some(Command::Mc(crate::monte_carlo::cli::McArgs {
+            command: Some(crate::monte_carlo::cli::McCommand::Sweep(sweep)),
+            ..
+        })) => return mc_sweep(sweep),
         Some(Command::Mc(args)) => {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
         }
@@ -428,20 +432,48 @@ fn json(value: &impl serde::Serialize) -> String {
     crate::provenance::json(value, crate::provenance::Layout::Pretty)
 }
 
+/// `hcs mc sweep`: each point's line is written as soon as it is done (NDJSON), so that a
+/// partial sweep is still usable; errors as [`print`]'s, or the sweep's own.
+fn mc_sweep(args: &crate::monte_carlo::cli::SweepArgs) -> ExitCode {
+    let mut out = None;
+    let outcome = crate::monte_carlo::cli::sweep(args, |line| {
+        let file = match &mut out {
+            Some(file) => file,
+            None => out.insert(output().map_err(failure)?),
+        };
+        write_line(file, &line).map_err(failure)
+    });
+    match outcome {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            crate::term::error(&e.message);
+            ExitCode::from(e.code)
+        }
+    }
+}
+
+/// A failure to write stdout, as the Monte Carlo reports errors (exit code 1).
+fn failure(message: String) -> crate::monte_carlo::cli::McError {
+    crate::monte_carlo::cli::McError { code: 1, message }
+}
+
+/// Writes `text` and a newline to `out`; a closed pipe is not an error.
+fn write_line(out: &mut std::fs::File, text: &str) -> Result<(), String> {
+    match out
+        .write_all(text.as_bytes())
+        .and_then(|()| out.write_all(b"\n"))
+    {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("writing the output: {e}"))
+        }
+        _ => Ok(()),
+    }
+}
+
 /// Writes the result to stdout; a closed pipe (`hcs eval … | head`) is not an error, a stdout
 /// that cannot be written (closed, read-only, a full disk) is: exit code 1 and a message.
 fn print(text: &str) -> ExitCode {
-    let written = output().and_then(|mut out| {
-        match out
-            .write_all(text.as_bytes())
-            .and_then(|()| out.write_all(b"\n"))
-        {
-            Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-                Err(format!("writing the output: {e}"))
-            }
-            _ => Ok(()),
-        }
-    });
+    let written = output().and_then(|mut out| write_line(&mut out, text));
     match written {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -8,7 +8,6 @@
 
 mod common;
 
-use clap::Parser;
 use hcs::monte_carlo::cli::{McArgs, run as mc};
 use hcs::monte_carlo::{Config, Control, Shard, Spec, Start, Summary, Tally, run, run_tally_block};
 use serde_json::Value;
@@ -45,7 +44,7 @@ fn config(xi: f64, h: f64, phi0: f64, particles: u64, s_max: f64, s_relax: f64) 
         Start::Maxwellian
     };
     spec.particles = particles;
-    spec.s_max = s_max;
+    spec.s_max = Some(s_max);
     spec.s_relax = Some(s_relax);
     spec.points = 100;
     spec.blocks = 20;
@@ -156,7 +155,7 @@ fn extreme_starts_stay_finite() {
         for start in [Start::Sharp, Start::Maxwellian] {
             let mut spec = Spec::new(0.0, 0.5);
             (spec.phi0, spec.start, spec.particles, spec.blocks) = (phi0, start, 40, 4);
-            spec.s_max = 20.0;
+            spec.s_max = Some(20.0);
             let s = summary(&spec.validate().expect("a valid spec"));
             let all = s.phi.iter().chain(&s.phi_err).chain(&s.msd).chain(&s.vacf);
             assert!(
@@ -236,20 +235,8 @@ fn cancel_stops_the_run() {
     assert_eq!(control.particles_done(), 0);
 }
 
-#[derive(Parser)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(clap::Subcommand)]
-enum Command {
-    Mc(McArgs),
-}
-
 fn parse(args: &[&str]) -> Result<McArgs, clap::Error> {
-    let Command::Mc(a) = Cli::try_parse_from(["hcs", "mc"].iter().chain(args))?.command;
-    Ok(a)
+    common::mc_args(args)
 }
 
 /// The message of `hcs mc ARGS`, which must be refused with exit code 2 and one line.

@@ -3,7 +3,8 @@
 //! (equipartition with α0 = 1; the maximum-entropy (2.8a) and the kinetic theory agree there),
 //! against the number of impurities simulated. The error falls as N^(−1/2) while the time grows
 //! as N: the plot shows the price of each digit. Each call is a whole `hcs mc` run with the
-//! CLI's defaults (s_max = 50, stationary window [25, 50], 32 blocks, seed 1) on all cores.
+//! CLI's defaults (the theory's relaxation schedule, 32 blocks, seed 1) on all cores; a run
+//! that is not stationary counts as a failure (NaN, with the CLI's warning on stderr).
 
 use super::{Cases, Computation, Method};
 use crate::monte_carlo::{Control, Shard, Spec, run};
@@ -18,11 +19,17 @@ fn phi_mean(h: f64, particles: u64) -> f64 {
         ..Spec::new(0.0, h)
     };
     let config = spec.validate().expect("the bench's runs are valid");
-    run(&config, Shard::ALL, &Control::new())
+    let summary = run(&config, Shard::ALL, &Control::new())
         .expect("never cancelled")
         .summary()
-        .expect("32 blocks")
-        .phi_mean
+        .expect("32 blocks");
+    match summary.not_stationary() {
+        None => summary.phi_mean,
+        Some(warning) => {
+            crate::term::warning(&format!("hcs bench, Monte Carlo at h = {h}: {warning}"));
+            f64::NAN
+        }
+    }
 }
 
 /// The Monte Carlo computation and its budgets.

@@ -4,8 +4,11 @@
 //! [--seed K] [--shard i/n] …`
 //! prints one JSON object: the [`Summary`] fields (`phi_mean`, `phi_mean_err`, `particles`,
 //! `collisions`, the series `s`/`phi`/`phi_err`, `lag`/`vacf`/`msd` with errors, the
-//! histogram), then `config`, `shard`, `complete`, `tally` (every block's sums, which `merge`
-//! needs) and `hcs` (the build, [`crate::provenance`]). `hcs mc merge FILES…` prints the same
+//! histogram, `stationary` with `drift`, `relaxation_rate`), then `config`, `shard`,
+//! `complete`, `theory` ([`super::Theory`]), `tally` (every block's sums, which `merge` needs)
+//! and `hcs` (the build, [`crate::provenance`]); a run that is not stationary says so on
+//! stderr too. `hcs mc sweep --xi START:STOP:COUNT --h H [flags]` prints that object for each
+//! point on one line (NDJSON), as each finishes, with `sweep` (see [`sweep`]). `hcs mc merge FILES…` prints the same
 //! object for the union of the parts, which must come from one build (`--allow-mixed-builds`
 //! to merge anyway); with all parts present it is identical to the unsharded run's output;
 //! with parts missing it still
@@ -37,6 +40,16 @@ pub struct McArgs {
     /// Field h ∈ (0, 1).
     #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub h: Option<f64>,
+    /// Run only shard i of n (0 ≤ i < n ≤ blocks/2); combine with `hcs mc merge`.
+    #[arg(long, default_value = "0/1")]
+    pub shard: String,
+    #[command(flatten)]
+    pub run: RunFlags,
+}
+
+/// The flags of a run, shared by `hcs mc` and `hcs mc sweep`.
+#[derive(Debug, Clone, Args)]
+pub struct RunFlags {
     /// Initial ⟨c0²⟩ of the start, in (0, 1e100].
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub phi0: f64,
@@ -46,12 +59,11 @@ pub struct McArgs {
     /// Number of impurities.
     #[arg(long, default_value_t = 10_000)]
     pub particles: u64,
-    /// Length of the run in the paper's s, ≥ 1e-6.
-    #[arg(long, default_value_t = 50.0, allow_negative_numbers = true,
-    value_parser = crate::args::number
-)]
-    pub s_max: f64,
-    /// Start of the stationary window [default: s-max/2].
+    /// Length of the run in the paper's s, ≥ 1e-6 [default: s-relax + max(10/λ, 25), λ the
+    /// slowest relaxation rate of the theories, min(Fokker–Planck λ1, 1/τ*)].
+    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub s_max: Option<f64>,
+    /// Start of the stationary window [default: 10/λ, at most s-max/2].
     #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub s_relax: Option<f64>,
     /// Grid intervals on [0, s-max].
@@ -63,9 +75,6 @@ pub struct McArgs {
     /// Seed of the random streams.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Run only shard i of n (0 ≤ i < n ≤ blocks/2); combine with `hcs mc merge`.
-    #[arg(long, default_value = "0/1")]
-    pub shard: String,
     /// Histogram bins of P(φ).
     #[arg(long, default_value_t = 200)]
     pub hist_bins: usize,
@@ -90,6 +99,8 @@ const MAX_EVENTS: f64 = 1e12;
 /// Subcommands of `hcs mc`.
 #[derive(Debug, Clone, Subcommand)]
 pub enum McCommand {
+    /// Run a sweep over ξ* at one h, one JSON object a line per point (NDJSON).
+    Sweep(SweepArgs),
     /// Combine the JSON outputs of shards of one run exactly.
     Merge {
         /// The shards' JSON files.
@@ -103,6 +114,27 @@ pub enum McCommand {
         budget: Budget,
     },
 }
+
+/// Arguments of `hcs mc sweep`.
+#[derive(Debug, Clone, Args)]
+pub struct SweepArgs {
+    /// The ξ* of the points, START:STOP:COUNT: COUNT ∈ [1, 10000] evenly spaced values from
+    /// START to STOP (both in [0, 1e6]; with COUNT = 1, START = STOP).
+    #[arg(long, allow_hyphen_values = true)]
+    pub xi: String,
+    /// Field h ∈ (0, 1).
+    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub h: f64,
+    /// Run only the points p ≡ i (mod n), 0 ≤ i < n (a Slurm array task per point: n = COUNT);
+    /// concatenate the shards' lines to get the sweep.
+    #[arg(long, default_value = "0/1")]
+    pub shard: String,
+    #[command(flatten)]
+    pub run: RunFlags,
+}
+
+/// The most points of a sweep.
+const SWEEP_POINTS: usize = 10_000;
 
 /// A failure of `hcs mc`, with the process exit code.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -140,10 +172,27 @@ struct Output<T> {
     /// the order of the files.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     mixed_builds: Option<Vec<Provenance>>,
+    /// A point of `hcs mc sweep`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    sweep: Option<SweepPoint>,
+    /// What the theories predict for the run (computed when printing, not read back).
+    #[serde(default, skip_deserializing)]
+    theory: Option<super::Theory>,
     /// The build that made a part, as read from its file; `None` when the file has no `"hcs"`
     /// object. Written by [`render`], not here.
     #[serde(default, skip_serializing)]
     hcs: Option<Provenance>,
+}
+
+/// Where a line of `hcs mc sweep` sits in its sweep.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct SweepPoint {
+    /// Its index p, from 0.
+    point: usize,
+    /// The number of points, COUNT.
+    points: usize,
+    /// The range, START:STOP:COUNT as given.
+    xi: String,
 }
 
 /// Bytes held and printed by a run (or merge) of `blocks` blocks of `config`, with `threads`
@@ -155,13 +204,14 @@ fn footprint(config: &Config, blocks: usize, threads: usize) -> f64 {
     let points = config.points() as f64 + 1.0;
     let lags = config.layout().lags() as f64 + 1.0;
     let bins = config.hist_bins() as f64;
+    let acf = config.layout().acf().0 as f64;
     let nb = blocks as f64;
-    let per_block = points + 2.0 * lags + bins + 8.0;
-    let summary = 3.0 * points + 4.0 * lags + 2.0 * bins + 16.0;
+    let per_block = points + 2.0 * lags + acf + bins + 8.0;
+    let summary = 3.0 * points + 4.0 * lags + 3.0 * acf + 2.0 * bins + 16.0;
     // A count is at most particles · lags; its digits and a comma.
     let count_max = config.particles() as f64 * lags;
     let count_json = count_max.log10().floor().max(0.0) + 2.0;
-    let json = nb * ((points + 2.0 * lags + 8.0) * JSON_F64 + bins * count_json + 200.0)
+    let json = nb * ((points + 2.0 * lags + acf + 8.0) * JSON_F64 + bins * count_json + 200.0)
         + summary * JSON_F64
         + 4096.0;
     let group = ((1u64 << 20) / config.points().max(1) as u64).clamp(2, 64) as f64;
@@ -181,33 +231,116 @@ pub fn run(args: &McArgs) -> Result<String, McError> {
             allow_mixed_builds,
             budget,
         }) => merge(files, *allow_mixed_builds, budget),
+        Some(McCommand::Sweep(sweep_args)) => {
+            let mut lines = Vec::new();
+            sweep(sweep_args, |line| {
+                lines.push(line);
+                Ok(())
+            })?;
+            Ok(lines.join("\n"))
+        }
         None => run_simulation(args),
     }
 }
 
-fn run_simulation(args: &McArgs) -> Result<String, McError> {
-    let missing = |name: &str| bad(format!("--{name} is missing"));
-    let spec = Spec {
-        xi: args.xi.ok_or_else(|| missing("xi"))?,
-        h: args.h.ok_or_else(|| missing("h"))?,
-        phi0: args.phi0,
-        start: args.start,
-        particles: args.particles,
-        s_max: args.s_max,
-        s_relax: args.s_relax,
-        points: args.points,
-        blocks: args.blocks,
-        seed: args.seed,
-        hist_bins: args.hist_bins,
-        hist_max: args.hist_max,
+/// The ξ* of `--xi START:STOP:COUNT`.
+fn sweep_points(range: &str) -> Result<Vec<f64>, McError> {
+    let shown = crate::term::quote(range);
+    let bad_range = |why: &str| bad(format!("--xi: {why}, got {shown}"));
+    let parts: Vec<&str> = range.split(':').collect();
+    let [start, stop, count] = parts[..] else {
+        return Err(bad_range("expected START:STOP:COUNT such as 0.5:1.5:11"));
     };
-    let config = spec
-        .validate()
-        .map_err(|e| bad(crate::args::describe(&e)))?;
+    let number = |text: &str, name: &str| {
+        crate::args::number(text.trim())
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| bad_range(&format!("{name} is not a finite number")))
+    };
+    let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
+    let count: usize = count
+        .trim()
+        .parse()
+        .ok()
+        .filter(|n| (1..=SWEEP_POINTS).contains(n))
+        .ok_or_else(|| bad_range("COUNT must be an integer in [1, 10000]"))?;
+    if count == 1 && start != stop {
+        return Err(bad_range("with COUNT = 1, START and STOP must be equal"));
+    }
+    Ok(crate::figures::linspace(start, stop, count))
+}
+
+/// Runs `hcs mc sweep`: validates every point first (bad input: nothing is run), then runs the
+/// points of its shard in turn and gives `emit` each point's line, the `hcs mc` object with
+/// `"sweep"` (the point's index, the number of points and the range).
+///
+/// # Errors
+/// As [`run`]: code 2 for bad input (naming the flag, and the point's ξ*), 130 when cancelled;
+/// `emit`'s own error.
+pub fn sweep(
+    args: &SweepArgs,
+    mut emit: impl FnMut(String) -> Result<(), McError>,
+) -> Result<(), McError> {
+    let xis = sweep_points(&args.xi)?;
     let shard: Shard = args
         .shard
         .parse()
         .map_err(|e| bad(format!("--shard: {e}")))?;
+    let mine: Vec<usize> = shard.blocks(xis.len()).collect();
+    let configs = mine
+        .iter()
+        .map(|&p| {
+            checked(xis[p], args.h, &args.run, Shard::ALL)
+                .map_err(|e| bad(format!("{} (at the point ξ* = {})", e.message, xis[p])))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let provenance = Provenance::this_build();
+    for (&p, config) in mine.iter().zip(&configs) {
+        let tally = run_checked(config, Shard::ALL)?;
+        let point = SweepPoint {
+            point: p,
+            points: xis.len(),
+            xi: args.xi.clone(),
+        };
+        emit(render(&tally, None, &provenance, None, Some(point))?)?;
+    }
+    Ok(())
+}
+
+fn run_simulation(args: &McArgs) -> Result<String, McError> {
+    let missing = |name: &str| bad(format!("--{name} is missing"));
+    let xi = args.xi.ok_or_else(|| missing("xi"))?;
+    let h = args.h.ok_or_else(|| missing("h"))?;
+    let shard: Shard = args
+        .shard
+        .parse()
+        .map_err(|e| bad(format!("--shard: {e}")))?;
+    let config = checked(xi, h, &args.run, shard)?;
+    let tally = run_checked(&config, shard)?;
+    let shard = (shard != Shard::ALL).then(|| shard.to_string());
+    render(&tally, shard, &Provenance::this_build(), None, None)
+}
+
+/// The run at (ξ*, h) with `flags`, validated, and its `shard` checked against the blocks, the
+/// memory budget and `--max-events`.
+fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<Config, McError> {
+    let spec = Spec {
+        xi,
+        h,
+        phi0: flags.phi0,
+        start: flags.start,
+        particles: flags.particles,
+        s_max: flags.s_max,
+        s_relax: flags.s_relax,
+        points: flags.points,
+        blocks: flags.blocks,
+        seed: flags.seed,
+        hist_bins: flags.hist_bins,
+        hist_max: flags.hist_max,
+    };
+    let config = spec
+        .validate()
+        .map_err(|e| bad(crate::args::describe(&e)))?;
     if 2 * shard.count() > config.blocks() {
         return Err(bad(format!(
             "--shard: n = {} needs at least 2 blocks per shard (blocks = {})",
@@ -218,37 +351,42 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
     let total = config.shard_particles(shard);
     let blocks = shard.blocks(config.blocks()).count();
     let threads = rayon::current_num_threads();
-    args.budget
+    flags
+        .budget
         .check(
             &format!("--blocks × (--points + --hist-bins), with --points × {threads} threads,"),
             footprint(&config, blocks, threads),
         )
         .map_err(bad)?;
-    if args.max_events.is_nan() || args.max_events <= 0.0 {
+    if flags.max_events.is_nan() || flags.max_events <= 0.0 {
         return Err(bad(format!(
             "--max-events must be > 0 (inf for no limit), got {}",
-            args.max_events
+            flags.max_events
         )));
     }
     let events = spec.events() * total as f64 / spec.particles as f64;
-    if events > args.max_events {
+    if events > flags.max_events {
         return Err(bad(format!(
             "--max-events: this run is estimated at {events:.1e} events (~{:.1e} core-hours), \
              above --max-events {:e}; lower --particles or --s-max, raise --h, split it with \
              --shard, or raise --max-events",
             events / 2e7 / 3600.0,
-            args.max_events
+            flags.max_events
         )));
     }
+    Ok(config)
+}
+
+/// Runs the blocks of `shard` with the progress bar; Ctrl-C cancels (code 130).
+fn run_checked(config: &Config, shard: Shard) -> Result<Tally, McError> {
     let control = Control::new();
-    let tally = with_progress(&control, total, || simulate(&config, shard, &control)).map_err(
-        |Cancelled| McError {
+    let total = config.shard_particles(shard);
+    with_progress(&control, total, || simulate(config, shard, &control)).map_err(|Cancelled| {
+        McError {
             code: 130,
             message: Cancelled.to_string(),
-        },
-    )?;
-    let shard = (shard != Shard::ALL).then(|| shard.to_string());
-    render(&tally, shard, &Provenance::this_build(), None)
+        }
+    })
 }
 
 /// Merges the parts in `files`. When blocks are missing the merge still succeeds (a deliberate
@@ -330,9 +468,15 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
     }
     let out = match builds.first() {
         Some(Some(one)) if builds.iter().all(|b| b.as_ref() == Some(one)) => {
-            render(&tally, None, one, None)?
+            render(&tally, None, one, None, None)?
         }
-        _ => render(&tally, None, &Provenance::this_build(), Some(distinct))?,
+        _ => render(
+            &tally,
+            None,
+            &Provenance::this_build(),
+            Some(distinct),
+            None,
+        )?,
     };
     if let Some(warning) = partial_warning(&tally, &shards) {
         crate::term::warning(&warning);
@@ -402,18 +546,24 @@ fn render(
     shard: Option<String>,
     hcs: &Provenance,
     mixed_builds: Option<Vec<Provenance>>,
+    sweep: Option<SweepPoint>,
 ) -> Result<String, McError> {
     let summary = tally
         .summary()
         .ok_or_else(|| bad("blocks: fewer than 2 blocks, no error bars".into()))?;
+    if let Some(warning) = summary.not_stationary() {
+        crate::term::warning(&warning);
+    }
     let complete = tally.is_complete();
     let out = Output {
-        summary,
         config: *tally.config(),
         shard: shard.or_else(|| complete.then(|| Shard::ALL.to_string())),
         complete,
+        theory: Some(tally.config().theory(&summary)),
+        summary,
         tally,
         mixed_builds,
+        sweep,
         hcs: None,
     };
     Ok(crate::provenance::json_with(&out, hcs, Layout::Compact))

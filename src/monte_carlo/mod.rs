@@ -37,8 +37,11 @@
 //! # Run
 //! Each particle starts from a Maxwellian with ⟨c0²⟩ = φ0 (default) or from |c0|² = φ0 in a
 //! random direction ([`Start`]), runs to s_max, and is observed on
-//! the grid s_k = k s_max/K; samples from s_r (the relaxation time, default s_max/2, rounded to
-//! the grid) on are stationary ([`observables`] lists the estimates and their errors). Each
+//! the grid s_k = k s_max/K; samples from s_r (the relaxation time, rounded to the grid) on
+//! are averaged as stationary ([`observables`] lists the estimates and their errors). By
+//! default s_r and s_max come from the slowest relaxation rate the theories predict
+//! ([`schedule`]), and every summary says whether the two halves of the window agree
+//! ([`Summary::stationary`]). Each
 //! particle has its own random stream from (seed, index) ([`bath::Stream`]); within a block
 //! particles run two at a time, side by side in the lanes of SSE2 registers for speed
 //! ([`collision::Dynamics::run`]), and are summed in index order; blocks run in parallel
@@ -80,7 +83,9 @@ pub mod bath;
 pub mod cli;
 pub mod collision;
 pub mod observables;
+pub mod schedule;
 pub mod shard;
+pub mod theory;
 
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
@@ -88,10 +93,12 @@ use hcs_model::params::{ParamError, Params};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use bath::Stream;
+use bath::{Stream, dot};
 use collision::{Dynamics, Impurity};
 pub use observables::{BlockTally, Layout, Summary};
+pub use schedule::Schedule;
 pub use shard::{MergeError, Shard};
+pub use theory::Theory;
 
 /// The initial velocity distribution of the impurities.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
@@ -131,9 +138,10 @@ pub struct Spec {
     pub start: Start,
     /// Number of impurities N ≥ blocks.
     pub particles: u64,
-    /// Length of the run in s, ≥ [`S_MAX_MIN`].
-    pub s_max: f64,
-    /// Start of the stationary window, in [0, s_max); `None`: s_max/2.
+    /// Length of the run in s, ≥ [`S_MAX_MIN`]; `None`: the [`Schedule`]'s.
+    pub s_max: Option<f64>,
+    /// Start of the stationary window, in [0, s_max); `None`: the [`Schedule`]'s, at most
+    /// s_max/2.
     pub s_relax: Option<f64>,
     /// Grid intervals K ∈ [2, 10⁵].
     pub points: usize,
@@ -148,8 +156,8 @@ pub struct Spec {
 }
 
 impl Spec {
-    /// A run at (ξ*, h) with the CLI's defaults: Maxwellian start with φ0 = 1, N = 10⁴, s_max = 50, K = 200, 32 blocks,
-    /// seed 1, 200 bins.
+    /// A run at (ξ*, h) with the CLI's defaults: Maxwellian start with φ0 = 1, N = 10⁴, the
+    /// [`Schedule`]'s relaxation and window, K = 200, 32 blocks, seed 1, 200 bins.
     pub fn new(xi: f64, h: f64) -> Self {
         Self {
             xi,
@@ -157,7 +165,7 @@ impl Spec {
             phi0: 1.0,
             start: Start::Maxwellian,
             particles: 10_000,
-            s_max: 50.0,
+            s_max: None,
             s_relax: None,
             points: 200,
             blocks: 32,
@@ -179,7 +187,21 @@ impl Spec {
         };
         let phi = hcs_model::maxent::stationary(params).phi.max(self.phi0);
         let rate = 3.0 * (1.0 + phi).sqrt() / (8.0 * self.h * bath::MEAN_SPEED);
-        self.particles as f64 * (self.s_max * (rate + 0.5 * self.xi) + self.points as f64)
+        let (s_max, _) = self.window(params);
+        self.particles as f64 * (s_max * (rate + 0.5 * self.xi) + self.points as f64)
+    }
+
+    /// (s_max, s_relax) as given, or from the [`Schedule`] at `params` where not (module docs
+    /// of [`schedule`]).
+    fn window(&self, params: Params) -> (f64, f64) {
+        let schedule =
+            (self.s_max.is_none() || self.s_relax.is_none()).then(|| Schedule::new(params));
+        let s_max = self.s_max.or(schedule.map(|s| s.s_max)).unwrap_or(f64::NAN);
+        let s_relax = self
+            .s_relax
+            .or(schedule.map(|s| s.s_relax.min(0.5 * s_max)))
+            .unwrap_or(f64::NAN);
+        (s_max, s_relax)
     }
 
     /// Validates every field (ranges in the field docs).
@@ -235,18 +257,13 @@ impl Spec {
             self.phi0,
             self.phi0 > 0.0 && self.phi0 <= PHI0_MAX,
         )?;
-        need(
-            "s-max",
-            "a finite number ≥ 1e-6",
-            self.s_max,
-            self.s_max >= S_MAX_MIN,
-        )?;
-        let s_relax = self.s_relax.unwrap_or(0.5 * self.s_max);
+        let (s_max, s_relax) = self.window(params);
+        need("s-max", "a finite number ≥ 1e-6", s_max, s_max >= S_MAX_MIN)?;
         need(
             "s-relax",
             "a finite number in [0, s-max)",
             s_relax,
-            (0.0..self.s_max).contains(&s_relax),
+            (0.0..s_max).contains(&s_relax),
         )?;
         count(
             "points",
@@ -281,7 +298,7 @@ impl Spec {
             hist_max,
             (HIST_MAX_RANGE.0..=HIST_MAX_RANGE.1).contains(&hist_max),
         )?;
-        let ds = self.s_max / self.points as f64;
+        let ds = s_max / self.points as f64;
         let relax = ((s_relax / ds).round() as usize).min(self.points - 1);
         Ok(Config {
             xi: params.xi(),
@@ -289,7 +306,7 @@ impl Spec {
             phi0: self.phi0,
             start: self.start,
             particles: self.particles,
-            s_max: self.s_max,
+            s_max,
             relax,
             points: self.points,
             blocks: self.blocks,
@@ -339,7 +356,7 @@ impl Config {
             phi0: self.phi0,
             start: self.start,
             particles: self.particles,
-            s_max: self.s_max,
+            s_max: Some(self.s_max),
             s_relax: Some(self.relax as f64 * self.s_max / self.points as f64),
             points: self.points,
             blocks: self.blocks,
@@ -347,6 +364,16 @@ impl Config {
             hist_bins: self.hist_bins,
             hist_max: Some(self.hist_max),
         }
+    }
+
+    /// ξ* and h.
+    pub fn params(&self) -> Params {
+        Params::new(self.xi, self.h).expect("a config holds valid parameters")
+    }
+
+    /// The theories' predictions for this run ([`Theory`]), on the lags of `summary`.
+    pub fn theory(&self, summary: &Summary) -> Theory {
+        Theory::new(self.params(), &summary.lag)
     }
 
     /// Number of particles N.
@@ -510,7 +537,7 @@ pub fn run_tally_block(
 
 fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTally, Cancelled> {
     let layout = config.layout();
-    let mut tally = BlockTally::new(block, config.points, layout.lags(), config.hist_bins);
+    let mut tally = BlockTally::new(block, &layout, config.hist_bins);
     let dynamics = Dynamics::new(config.xi, config.h);
     // Groups of particles, run two at a time side by side ([`Dynamics::run`]); a group's grid
     // samples are kept until it ends, so groups are smaller on finer grids (at most 2²⁰
@@ -576,12 +603,19 @@ fn simulate(
     if cancelled {
         return Err(Cancelled);
     }
+    let (_, stride) = layout.acf();
+    // φ(s_k) of one particle's window, k_r ≤ k ≤ K.
+    let mut phi = Vec::with_capacity(layout.lags() + 1);
     for (start, path) in starts.into_iter().zip(&samples) {
         tally.particles += 1;
         tally.record(0, start);
         let mut c_ref = start;
         if layout.relax == 0 {
             tally.record_stationary(0, start, c_ref, [0.0; 3], layout.bin_width);
+        }
+        phi.clear();
+        if layout.relax == 0 {
+            phi.push(dot(start, start));
         }
         for (k, &(c0, r)) in (1..).zip(path) {
             tally.record(k, c0);
@@ -590,8 +624,10 @@ fn simulate(
             }
             if k >= layout.relax {
                 tally.record_stationary(k - layout.relax, c0, c_ref, r, layout.bin_width);
+                phi.push(dot(c0, c0));
             }
         }
+        tally.record_phi_acf(&phi, stride);
     }
     Ok(())
 }

@@ -12,10 +12,28 @@
 //! - φ̄(s_k) = ⟨c0²(s_k)⟩ (2.1): the relaxation from the initial state;
 //! - φ̄_s: the mean of c0² over the particles and the stationary samples k_r ≤ k ≤ K (a time
 //!   average), with the width Δφ_s = (⟨φ²⟩ − φ̄_s²)^½ and the histogram P(φ);
+//! - the stationarity test: the drift δ = φ̄(second half) − φ̄(first half) of the window
+//!   (samples k_r ≤ k < k_m and k_m ≤ k ≤ K, k_m = k_r + ⌈(L+1)/2⌉) with its jackknife error
+//!   (which counts the halves' correlation through the same particles); the run is
+//!   [`Summary::stationary`] when |δ| ≤ [`STATIONARITY_Z`] σ_δ. A transient left in the window
+//!   sits mostly in its first half, so δ ≈ −2 × the bias of φ̄_s and σ_δ ≈ 2σ(φ̄_s): the test
+//!   flags a bias above about 3σ(φ̄_s), and a stationary run fails it with probability 0.3 %;
 //! - the velocity autocorrelation C(τ_j) = ⟨c0(s_r + τ_j)·c0(s_r)⟩/⟨c0²(s_r)⟩, τ_j = j Δs;
 //! - the mean square displacement in units of ℓ = ⟨v0²⟩_s^½/ν_c (Sec. IV): dr*/ds = c0/φ̄_s^½
 //!   (module docs of `monte_carlo`), so MSD*(τ) = ⟨|∫_{s_r}^{s_r+τ} c0 ds|²⟩/φ̄_s, ballistic
 //!   MSD* → τ² for ω_D τ ≪ 1 and 6D*τ for ω_D τ ≫ 1 (4.12);
+//! - the relaxation rate of φ: the stationary autocovariance C(t) = ⟨φ(s)φ(s + t)⟩ − φ̄_s²
+//!   over every particle and every pair of window samples t apart, at lags t up to half the
+//!   window ([`Layout::acf`]), normalised to ρ(t) = C(t)/C(0). The mean subtracted is the
+//!   ensemble's over N(L+1) samples, so it biases C by Var(φ̄_s), below 10⁻³ C(0) for the
+//!   default runs. The speed |c0| is a Markov process (the bath is isotropic), so ρ(t) =
+//!   Σ_k a_k e^{−λ_k t} over the relaxation rates of the kinetic equation, and at late t it
+//!   falls at the slowest, λ1. The estimate is the log-slope ln(ρ(t1)/ρ(t2))/(t2 − t1) between
+//!   the first lags where ρ has fallen to e^{−1} and to e^{−2} ([`RATE_FIT`]); the lags are
+//!   chosen once from all blocks and kept in the jackknife's leave-one-out estimates, so the
+//!   error bar is that of a smooth function of block sums. The faster modes left at t1 bias it
+//!   upward; the lags keep that bias small without the noise of ρ's tail (measured against the
+//!   Fokker–Planck λ1 in tests/mc_dynamics.rs, and in the README's table);
 //! - D* = (1/6) dMSD*/dτ from the slope over the last quarter of the lags, reported only where
 //!   it is finite in the sense of (4.7): C(τ) has fallen below [`DECORRELATED`] at the start of
 //!   that quarter (for C = e^{−ω_D τ} the slope is then within 5 % of 6D*);
@@ -28,6 +46,17 @@ use super::bath::dot;
 
 /// The velocity autocorrelation below which the MSD slope is reported as D*.
 pub const DECORRELATED: f64 = 0.05;
+
+/// The levels of the normalised φ autocorrelation between which its log-slope gives the
+/// relaxation rate (module docs): e^{−1} and e^{−2}.
+pub const RATE_FIT: (f64, f64) = (0.367_879_441_171_442_3, 0.135_335_283_236_612_7);
+
+/// The most lags of the φ autocorrelation after lag 0 ([`Layout::acf`]).
+pub const ACF_LAGS: usize = 200;
+
+/// Standard errors of the drift between the window's halves beyond which a run is not
+/// stationary (a two-sided 0.27 % false alarm for a Gaussian drift).
+pub const STATIONARITY_Z: f64 = 3.0;
 
 /// The sums of one block of particles (sufficient statistics; see the module docs).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,6 +77,9 @@ pub struct BlockTally {
     pub phi_sq: f64,
     /// Σ c0(s_r + τ_j)·c0(s_r), j = 0..=L (L = K − k_r).
     pub vacf: Vec<f64>,
+    /// Σ_k φ(s_k) φ(s_k + t_i) over k_r ≤ k ≤ K − i·stride, at the autocorrelation's lags
+    /// t_i = i·stride·Δs ([`Layout::acf`]).
+    pub phi_acf: Vec<f64>,
     /// Σ |∫_{s_r}^{s_r+τ_j} c0 ds|², j = 0..=L.
     pub msd: Vec<f64>,
     /// Counts of the stationary samples of φ = c0² in the bins [i w, (i+1) w).
@@ -57,8 +89,9 @@ pub struct BlockTally {
 }
 
 impl BlockTally {
-    /// An empty block with `points` + 1 grid times, `lags` + 1 lags and `bins` bins.
-    pub fn new(index: usize, points: usize, lags: usize, bins: usize) -> Self {
+    /// An empty block of a run on `layout` with `bins` bins.
+    pub fn new(index: usize, layout: &Layout, bins: usize) -> Self {
+        let (points, lags) = (layout.points, layout.lags());
         Self {
             index,
             particles: 0,
@@ -68,6 +101,7 @@ impl BlockTally {
             phi: vec![0.0; points + 1],
             phi_sq: 0.0,
             vacf: vec![0.0; lags + 1],
+            phi_acf: vec![0.0; layout.acf().0],
             msd: vec![0.0; lags + 1],
             hist: vec![0; bins],
             hist_overflow: 0,
@@ -103,10 +137,20 @@ impl BlockTally {
         }
     }
 
-    /// True when the vectors have the lengths of a run with these sizes.
-    pub fn has_shape(&self, points: usize, lags: usize, bins: usize) -> bool {
+    /// Adds a particle's stationary φ(s_k), k_r ≤ k ≤ K, to the autocorrelation sums.
+    pub fn record_phi_acf(&mut self, phi: &[f64], stride: usize) {
+        for (i, sum) in self.phi_acf.iter_mut().enumerate() {
+            let lag = i * stride;
+            *sum += phi.iter().zip(&phi[lag..]).map(|(a, b)| a * b).sum::<f64>();
+        }
+    }
+
+    /// True when the vectors have the lengths of a run on `layout` with `bins` bins.
+    pub fn has_shape(&self, layout: &Layout, bins: usize) -> bool {
+        let (points, lags) = (layout.points, layout.lags());
         self.phi.len() == points + 1
             && self.vacf.len() == lags + 1
+            && self.phi_acf.len() == layout.acf().0
             && self.msd.len() == lags + 1
             && self.hist.len() == bins
     }
@@ -130,6 +174,20 @@ impl Layout {
     pub fn lags(&self) -> usize {
         self.points - self.relax
     }
+
+    /// Samples in the first half of the window, ⌈(L+1)/2⌉ (the second has the rest, ≥ 1).
+    pub fn halves(&self) -> usize {
+        (self.lags() + 2) / 2
+    }
+
+    /// The lags of the φ autocorrelation, (count, stride): every stride-th grid lag from 0 to
+    /// half the window, ⌊L/2⌋, at most [`ACF_LAGS`] + 1 of them (so its cost per particle,
+    /// (L+1)·count products, stays within a few times the grid's).
+    pub fn acf(&self) -> (usize, usize) {
+        let half = self.lags() / 2;
+        let stride = half.div_ceil(ACF_LAGS).max(1);
+        (half / stride + 1, stride)
+    }
 }
 
 /// Sums over a set of blocks, all as f64 (counts below 2⁵³ are exact).
@@ -140,6 +198,7 @@ struct Sums {
     phi: Vec<f64>,
     phi_sq: f64,
     vacf: Vec<f64>,
+    phi_acf: Vec<f64>,
     msd: Vec<f64>,
     hist: Vec<f64>,
     hist_overflow: f64,
@@ -154,6 +213,7 @@ impl Sums {
             phi: vec![0.0; b0.phi.len()],
             phi_sq: 0.0,
             vacf: vec![0.0; b0.vacf.len()],
+            phi_acf: vec![0.0; b0.phi_acf.len()],
             msd: vec![0.0; b0.msd.len()],
             hist: vec![0.0; b0.hist.len()],
             hist_overflow: 0.0,
@@ -174,6 +234,7 @@ impl Sums {
         axpy(&mut self.phi, &b.phi, sign);
         self.phi_sq += sign * b.phi_sq;
         axpy(&mut self.vacf, &b.vacf, sign);
+        axpy(&mut self.phi_acf, &b.phi_acf, sign);
         axpy(&mut self.msd, &b.msd, sign);
         self.hist
             .iter_mut()
@@ -182,8 +243,21 @@ impl Sums {
         self.hist_overflow += sign * b.hist_overflow as f64;
     }
 
-    /// The estimates from these sums, flattened in the order of [`Summary`]'s fields.
-    fn estimates(&self, layout: &Layout) -> Vec<f64> {
+    /// The normalised autocorrelation of φ, ρ(t_i) = C(t_i)/C(0) with C(t_i) =
+    /// ⟨φ(s)φ(s + t_i)⟩ − φ̄_s² ([`Layout::acf`]).
+    fn phi_acf(&self, layout: &Layout, phi_mean: f64) -> Vec<f64> {
+        let (_, stride) = layout.acf();
+        let cov = |i: usize| {
+            let pairs = (layout.lags() + 1 - i * stride) as f64;
+            self.phi_acf[i] / (self.particles * pairs) - phi_mean * phi_mean
+        };
+        let c0 = cov(0);
+        (0..self.phi_acf.len()).map(|i| cov(i) / c0).collect()
+    }
+
+    /// The estimates from these sums, flattened in the order of [`Summary`]'s fields, with the
+    /// relaxation rate from the autocorrelation's lags `fit` ([`rate_lags`]; NaN without).
+    fn estimates(&self, layout: &Layout, fit: Option<(usize, usize)>) -> Vec<f64> {
         let n = self.particles;
         let lags = layout.lags();
         let samples = n * (lags + 1) as f64;
@@ -197,15 +271,37 @@ impl Sums {
         let j1 = lags - quarter;
         let msd = |j: usize| self.msd[j] / n / phi_mean;
         let d_star = (msd(lags) - msd(j1)) / (6.0 * quarter as f64 * layout.ds);
-        let mut out = vec![phi_mean, width, rate, d_star];
+        let mid = layout.relax + layout.halves();
+        let half = |k: std::ops::Range<usize>| {
+            let len = k.len() as f64;
+            self.phi[k].iter().sum::<f64>() / (n * len)
+        };
+        let drift = half(mid..layout.points + 1) - half(layout.relax..mid);
+        let acf = self.phi_acf(layout, phi_mean);
+        let relaxation_rate = fit.map_or(f64::NAN, |(i1, i2)| {
+            let dt = ((i2 - i1) * layout.acf().1) as f64 * layout.ds;
+            (acf[i1] / acf[i2]).ln() / dt
+        });
+        let mut out = vec![phi_mean, width, rate, d_star, drift, relaxation_rate];
         out.extend(self.phi.iter().map(|p| p / n));
         out.extend(self.vacf.iter().map(|v| v / self.vacf[0]));
         out.extend((0..=lags).map(msd));
         let per_bin = 1.0 / (samples * layout.bin_width);
         out.extend(self.hist.iter().map(|c| c * per_bin));
         out.push(self.hist_overflow / samples);
+        out.extend(acf);
         out
     }
+}
+
+/// The lags (i1, i2) of the relaxation rate: the first where ρ falls to e^{−1}
+/// ([`RATE_FIT`].0) and the first after it where ρ falls to e^{−2} (.1); `None` when ρ does not
+/// fall that far within half the window.
+fn rate_lags(acf: &[f64]) -> Option<(usize, usize)> {
+    let below = |level: f64, from: usize| (from..acf.len()).find(|&i| acf[i] <= level);
+    let i1 = below(RATE_FIT.0, 1)?;
+    let i2 = below(RATE_FIT.1, i1 + 1)?;
+    Some((i1, i2))
 }
 
 /// Estimates with jackknife errors (module docs). Series are on the grid `s` (φ̄) and on the
@@ -224,6 +320,13 @@ pub struct Summary {
     pub phi_mean: f64,
     /// Its standard error.
     pub phi_mean_err: f64,
+    /// The drift of φ̄ across the window: second half minus first half (module docs).
+    pub drift: f64,
+    /// Its standard error.
+    pub drift_err: f64,
+    /// Whether the window's halves agree, |drift| ≤ [`STATIONARITY_Z`] drift_err: false means
+    /// the run had not relaxed and φ̄_s (and what else the window gives) is biased.
+    pub stationary: bool,
     /// Δφ_s = (⟨φ²⟩_s − φ̄_s²)^½, the width of P(φ).
     pub phi_width: f64,
     /// Its standard error.
@@ -262,6 +365,18 @@ pub struct Summary {
     pub hist_density_err: Vec<f64>,
     /// Fraction of the samples beyond the last bin.
     pub hist_overflow: f64,
+    /// The relaxation rate of φ: the log-slope of its stationary autocorrelation between the
+    /// levels [`RATE_FIT`] (module docs); `None` when it does not decay that far within half
+    /// the window.
+    pub relaxation_rate: Option<f64>,
+    /// Its standard error.
+    pub relaxation_rate_err: Option<f64>,
+    /// The lags t_i of the φ autocorrelation.
+    pub phi_acf_lag: Vec<f64>,
+    /// ρ(t_i) = C(t_i)/C(0), C the stationary autocovariance of φ.
+    pub phi_acf: Vec<f64>,
+    /// Its standard errors.
+    pub phi_acf_err: Vec<f64>,
 }
 
 impl Summary {
@@ -271,6 +386,8 @@ impl Summary {
         let scalars = [
             self.phi_mean,
             self.phi_mean_err,
+            self.drift,
+            self.drift_err,
             self.phi_width,
             self.phi_width_err,
             self.collision_rate,
@@ -290,13 +407,31 @@ impl Summary {
             &self.msd_err,
             &self.hist_density,
             &self.hist_density_err,
+            &self.phi_acf_lag,
+            &self.phi_acf,
+            &self.phi_acf_err,
         ];
         scalars
             .iter()
             .chain(self.d_star.iter())
             .chain(self.d_star_err.iter())
+            .chain(self.relaxation_rate.iter())
+            .chain(self.relaxation_rate_err.iter())
             .chain(series.into_iter().flatten())
             .all(|x| x.is_finite())
+    }
+
+    /// For a run that is not [`Summary::stationary`], the sentence that says so.
+    pub fn not_stationary(&self) -> Option<String> {
+        let end = self.s.last().copied().unwrap_or(self.s_relax);
+        (!self.stationary).then(|| {
+            format!(
+                "not stationary: φ̄ drifts by {:.2e} ± {:.1e} between the halves of the window \
+                 [{}, {end}], more than {STATIONARITY_Z} standard errors: the run had not \
+                 relaxed and φ̄_s is biased; lengthen --s-max or --s-relax",
+                self.drift, self.drift_err, self.s_relax,
+            )
+        })
     }
 
     /// The estimates over `blocks` (at least two, all of the same shape) on `layout`.
@@ -306,7 +441,10 @@ impl Summary {
     pub fn new(blocks: &[BlockTally], layout: &Layout) -> Self {
         assert!(blocks.len() >= 2, "a jackknife needs two blocks or more");
         let all = Sums::of(blocks);
-        let est = all.estimates(layout);
+        let phi_mean = all.phi[layout.relax..].iter().sum::<f64>()
+            / (all.particles * (layout.lags() + 1) as f64);
+        let fit = rate_lags(&all.phi_acf(layout, phi_mean));
+        let est = all.estimates(layout, fit);
         let nb = blocks.len() as f64;
         let mut sq = vec![0.0; est.len()];
         let mut mean = vec![0.0; est.len()];
@@ -315,7 +453,7 @@ impl Summary {
             .map(|b| {
                 let mut s = all.clone();
                 s.add(b, -1.0);
-                s.estimates(layout)
+                s.estimates(layout, fit)
             })
             .collect();
         for e in &leave_out {
@@ -332,9 +470,12 @@ impl Summary {
         let k = layout.points + 1;
         let l = lags + 1;
         let bins = blocks[0].hist.len();
-        let (v, e) = (&est[4..], &err[4..]);
+        let (v, e) = (&est[6..], &err[6..]);
+        let acf0 = k + 2 * l + bins + 1;
+        let (count, stride) = layout.acf();
+        let rate = (est[5].is_finite() && err[5].is_finite()).then_some((est[5], err[5]));
         let quarter = (lags / 4).max(1);
-        let decorrelated = est[4 + k + lags - quarter] <= DECORRELATED;
+        let decorrelated = v[k + lags - quarter] <= DECORRELATED;
         Self {
             particles: blocks.iter().map(|b| b.particles).sum(),
             blocks: blocks.len(),
@@ -342,6 +483,9 @@ impl Summary {
             candidates: blocks.iter().map(|b| b.candidates).sum(),
             phi_mean: est[0],
             phi_mean_err: err[0],
+            drift: est[4],
+            drift_err: err[4],
+            stationary: est[4].abs() <= STATIONARITY_Z * err[4],
             phi_width: est[1],
             phi_width_err: err[1],
             collision_rate: est[2],
@@ -361,6 +505,13 @@ impl Summary {
             hist_density: v[k + 2 * l..k + 2 * l + bins].to_vec(),
             hist_density_err: e[k + 2 * l..k + 2 * l + bins].to_vec(),
             hist_overflow: v[k + 2 * l + bins],
+            relaxation_rate: rate.map(|r| r.0),
+            relaxation_rate_err: rate.map(|r| r.1),
+            phi_acf_lag: (0..count)
+                .map(|i| (i * stride) as f64 * layout.ds)
+                .collect(),
+            phi_acf: v[acf0..acf0 + count].to_vec(),
+            phi_acf_err: e[acf0..acf0 + count].to_vec(),
         }
     }
 }

@@ -161,7 +161,7 @@ impl Tally {
         for b in &self.blocks {
             let ok = b.index < c.blocks()
                 && b.particles == c.block_particles(b.index).count() as u64
-                && b.has_shape(c.points(), c.layout().lags(), c.hist_bins());
+                && b.has_shape(&c.layout(), c.hist_bins());
             if !ok {
                 return Err(b.index);
             }

@@ -41,3 +41,19 @@ pub fn usage_error(args: &[&str]) -> String {
     assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
     stderr
 }
+
+/// `hcs mc ARGS` parsed as the binary parses it.
+pub fn mc_args(args: &[&str]) -> Result<hcs::monte_carlo::cli::McArgs, clap::Error> {
+    use clap::Parser;
+    #[derive(Parser)]
+    struct Cli {
+        #[command(subcommand)]
+        command: McCommand,
+    }
+    #[derive(clap::Subcommand)]
+    enum McCommand {
+        Mc(hcs::monte_carlo::cli::McArgs),
+    }
+    let McCommand::Mc(a) = Cli::try_parse_from(["hcs", "mc"].iter().chain(args))?.command;
+    Ok(a)
+}

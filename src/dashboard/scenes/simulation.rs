@@ -18,7 +18,7 @@ use crate::dashboard::app::Knobs;
 use crate::dashboard::model::Shared;
 use crate::dashboard::render::Ctx;
 use crate::figures::{self, AxisSpec, Curve, Mark, Panel, linear, nice_bounds, short};
-use crate::monte_carlo::{self, Cancelled, Control, Spec, Summary, Tally};
+use crate::monte_carlo::{self, Cancelled, Control, Schedule, Spec, Summary, Tally};
 use hcs_model::fokker_planck::{self, DEFAULT_CELLS, FokkerPlanck};
 use hcs_model::params::Params;
 use hcs_model::{deterministic, maxent};
@@ -33,8 +33,6 @@ pub const XI: [f64; 6] = [0.5, 0.9, 1.0, 1.1, 1.5, 2.0];
 pub const BLOCKS: usize = 8;
 /// Shortest and longest run in s (see [`s_max`]).
 pub const S_MAX: (f64, f64) = (40.0, 250.0);
-/// Relaxation times τ* per run: the stationary window starts at s_max/2 = 5τ*.
-const RELAX_TIMES: f64 = 10.0;
 /// Histogram bins.
 pub const HIST_BINS: usize = 40;
 /// Hard-sphere collisions per particle per unit s are ≥ 3/(8h) (the rate at c0 = 0, growing
@@ -56,18 +54,17 @@ pub const LIVE_EVENTS: f64 = 1e9;
 /// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16.
 const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 
-/// The length of a run at (ξ*, h): 10 τ*, τ* the maximum-entropy relaxation time (2.26),
-/// within [`S_MAX`] = [40, 250].
-///
-/// The estimates average from s_max/2 = 5τ* on, where the start's excess over φ_s has
-/// decayed by e^{−5}; its share in the average is then ≲ e^{−5}τ*/(s_max/2) ≈ 10⁻³ of the
-/// initial excess. A fixed s_max = 40 was too short near ξ* = 1 (critical slowing down: τ* =
-/// 7.3 at h = 10⁻², 22.6 at h = 10⁻³): at h = 10⁻² it gave φ̄_s = 0.185 against the
-/// Fokker–Planck 0.168. The cap keeps a run responsive as h → 0 (τ* ∝ h^{−½} at ξ* = 1).
+/// The length of a run at (ξ*, h): the [`Schedule`]'s s_max (relaxation 10/λ, then a window
+/// of max(10/λ, 25), λ = min(λ1, 1/τ*) the slowest rate of the theories) within [`S_MAX`] =
+/// [40, 250]; the window starts at the schedule's s_r, at most s_max/2 ([`Spec`]'s default).
+/// The cap keeps a run responsive as h → 0 (λ ∝ h^½ at ξ* = 1), where the window may start
+/// before the run has relaxed: the points then say "not stationary" ([`Summary::stationary`]).
+/// A fixed s_max = 40 was too short near ξ* = 1: at h = 10⁻² it gave φ̄_s = 0.185 against the
+/// Fokker–Planck 0.168.
 pub fn s_max(xi: f64, h: f64) -> f64 {
-    let tau = Params::new(xi, h).map_or(f64::NAN, |p| maxent::stationary(p).tau());
-    // max/min, not clamp: a NaN τ* (invalid parameters) gives the shortest run.
-    (RELAX_TIMES * tau).max(S_MAX.0).min(S_MAX.1)
+    let s = Params::new(xi, h).map_or(f64::NAN, |p| Schedule::new(p).s_max);
+    // max/min, not clamp: a NaN (invalid parameters) gives the shortest run.
+    s.max(S_MAX.0).min(S_MAX.1)
 }
 
 /// The Monte Carlo run of the scene at (ξ*, h): [`BLOCKS`] blocks of particles chosen so a
@@ -80,7 +77,7 @@ pub fn spec(xi: f64, h: f64) -> Spec {
         .clamp(BLOCK_PARTICLES.0 as f64, BLOCK_PARTICLES.1 as f64) as u64;
     Spec {
         particles: per_block * BLOCKS as u64,
-        s_max,
+        s_max: Some(s_max),
         points: s_max.ceil() as usize,
         blocks: BLOCKS,
         hist_bins: HIST_BINS,
@@ -286,7 +283,11 @@ impl Simulation {
         let marks: Vec<Mark> = points
             .iter()
             .map(|(xi, s)| Mark {
-                label: format!("Monte Carlo ξ* = {}", short(*xi)),
+                label: format!(
+                    "Monte Carlo ξ* = {}{}",
+                    short(*xi),
+                    if s.stationary { "" } else { ", not stationary" }
+                ),
                 x: *xi,
                 y: s.phi_mean,
             })
@@ -313,10 +314,14 @@ impl Simulation {
             Some(Err(e)) => format!("; {e}"),
             Some(Ok(r)) => {
                 let (got, all) = r.progress();
+                let drifting = match points.iter().filter(|(_, s)| !s.stationary).count() {
+                    0 => String::new(),
+                    n => format!(", {n} not stationary"),
+                };
                 match r.capped() {
-                    0 => format!(", MC {got}/{all}"),
+                    0 => format!(", MC {got}/{all}{drifting}"),
                     n if n == r.xis.len() => ", MC capped".into(),
-                    n => format!(", MC {got}/{all}, {n} capped"),
+                    n => format!(", MC {got}/{all}, {n} capped{drifting}"),
                 }
             }
         };
@@ -389,6 +394,13 @@ impl Simulation {
             Some(Ok(r)) if r.running() => {
                 let (got, all) = r.progress();
                 format!("P(φ) at ξ* = {}, MC {got}/{all}", short(xi))
+            }
+            _ if summary.is_some_and(|s| !s.stationary) => {
+                format!(
+                    "P(φ) at ξ* = {}, h = {}: not stationary",
+                    short(xi),
+                    short(h)
+                )
             }
             _ => format!("P(φ) at ξ* = {}, h = {}", short(xi), short(h)),
         };
@@ -504,15 +516,17 @@ mod tests {
     }
 
     #[test]
-    fn runs_last_ten_relaxation_times_within_bounds() {
-        let tau = |xi, h| maxent::stationary(Params::new(xi, h).unwrap()).tau();
-        // Far from ξ* = 1 the floor; at the critical point 10 τ*, and the cap as h → 0.
-        assert_eq!(s_max(0.5, 1e-2), S_MAX.0);
-        assert_eq!(s_max(1.0, 1e-2), 10.0 * tau(1.0, 1e-2));
+    fn runs_follow_the_schedule_within_bounds() {
+        let schedule = |xi, h| Schedule::new(Params::new(xi, h).unwrap()).s_max;
+        // Fast relaxation (elastic bath, large h): the floor; at the critical point the
+        // schedule, and the cap as h → 0.
+        assert!(schedule(0.0, 0.5) < S_MAX.0);
+        assert_eq!(s_max(0.0, 0.5), S_MAX.0);
+        assert_eq!(s_max(1.0, 1e-2), schedule(1.0, 1e-2));
         assert!(s_max(1.0, 1e-2) > S_MAX.0);
         assert_eq!(s_max(1.0, 1e-5), S_MAX.1);
         let spec = spec(1.0, 1e-3);
-        assert!(spec.s_max / spec.points as f64 <= 1.0);
+        assert!(spec.s_max.unwrap() / spec.points as f64 <= 1.0);
     }
 
     #[test]
@@ -543,7 +557,7 @@ mod tests {
             let block = monte_carlo::run_tally_block(&config, 0, &Control::new()).unwrap();
             let candidates = block.blocks()[0].candidates as f64 * BLOCKS as f64;
             // At most this many part ends, which the tally does not count.
-            let ends = sp.particles as f64 * (sp.s_max * 0.5 * xi + sp.points as f64);
+            let ends = sp.particles as f64 * (sp.s_max.unwrap() * 0.5 * xi + sp.points as f64);
             let estimate = sp.events();
             assert!(
                 (candidates..3.0 * candidates + ends).contains(&estimate),

@@ -1,0 +1,129 @@
+//! `hcs mc sweep`: one JSON object a line per point (NDJSON), sharded over the points.
+
+mod common;
+
+use hcs::monte_carlo::cli::{McCommand, McError, SweepArgs, sweep};
+use serde_json::Value;
+
+fn sweep_args(args: &[&str]) -> SweepArgs {
+    let all: Vec<&str> = ["sweep"].into_iter().chain(args.iter().copied()).collect();
+    match common::mc_args(&all).expect("parses").command {
+        Some(McCommand::Sweep(s)) => s,
+        other => panic!("not a sweep: {other:?}"),
+    }
+}
+
+/// The lines of `hcs mc sweep ARGS`.
+fn lines(args: &[&str]) -> Result<Vec<String>, McError> {
+    let mut out = Vec::new();
+    sweep(&sweep_args(args), |line| {
+        out.push(line);
+        Ok(())
+    })?;
+    Ok(out)
+}
+
+/// Small, quick runs: 3 points in the normal phase at h = 0.3.
+const SMALL: [&str; 12] = [
+    "--xi",
+    "0:0.5:3",
+    "--h",
+    "0.3",
+    "--particles",
+    "40",
+    "--blocks",
+    "4",
+    "--s-max",
+    "4",
+    "--points",
+    "40",
+];
+
+/// [`SMALL`] with the range `xi`.
+fn with_xi(xi: &str) -> Vec<&str> {
+    let mut args = SMALL.to_vec();
+    args[1] = xi;
+    args
+}
+
+#[test]
+fn one_object_a_line_per_point() {
+    let out = lines(&SMALL).expect("runs");
+    assert_eq!(out.len(), 3);
+    for (p, line) in out.iter().enumerate() {
+        assert!(!line.contains('\n'), "one line per point");
+        let v: Value = serde_json::from_str(line).expect("each line is JSON");
+        assert_eq!(v["sweep"]["point"], p);
+        assert_eq!(v["sweep"]["points"], 3);
+        assert_eq!(v["sweep"]["xi"], "0:0.5:3");
+        assert_eq!(v["config"]["xi"], [0.0, 0.25, 0.5][p]);
+        assert_eq!(v["config"]["h"], 0.3);
+        for key in [
+            "phi_mean",
+            "phi_mean_err",
+            "stationary",
+            "drift",
+            "hcs",
+            "tally",
+        ] {
+            assert!(!v[key].is_null(), "point {p}: missing {key}");
+        }
+        assert!(v.get("relaxation_rate").is_some(), "point {p}");
+        let theory = &v["theory"];
+        assert!(theory["lambda1"].as_f64().is_some_and(|x| x > 0.0));
+        assert!(theory["inv_tau"].as_f64().is_some_and(|x| x > 0.0));
+        assert_eq!(
+            theory["msd"].as_array().map(Vec::len),
+            v["lag"].as_array().map(Vec::len)
+        );
+    }
+}
+
+/// The shards' lines, together, are the whole sweep's, bit for bit.
+#[test]
+fn shards_split_the_points() {
+    let whole = lines(&SMALL).expect("runs");
+    let mut parts = Vec::new();
+    for shard in ["0/2", "1/2"] {
+        let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", shard]).collect();
+        parts.push(lines(&args).expect("runs"));
+    }
+    assert_eq!(parts[0].len(), 2);
+    assert_eq!(parts[1].len(), 1);
+    let point = |line: &String| {
+        let v: Value = serde_json::from_str(line).expect("JSON");
+        v["sweep"]["point"].as_u64().expect("an index")
+    };
+    let mut merged: Vec<String> = parts.concat();
+    merged.sort_by_key(point);
+    assert_eq!(merged, whole);
+    // More shards than points: the extra shards run nothing.
+    let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", "5/8"]).collect();
+    assert!(lines(&args).expect("runs").is_empty());
+}
+
+/// Bad input: code 2, one line naming the flag, and no point run.
+#[test]
+fn bad_ranges_are_refused_before_any_point_runs() {
+    for (range, words) in [
+        ("0.5:1.5", "START:STOP:COUNT"),
+        ("0.5:1.5:0", "COUNT"),
+        ("0.5:1.5:10001", "COUNT"),
+        ("x:1.5:3", "START"),
+        ("0.5:inf:3", "STOP"),
+        ("1:2:1", "COUNT = 1"),
+        ("-1:1:3", "xi"),
+    ] {
+        let err = lines(&with_xi(range)).expect_err(range);
+        assert_eq!(err.code, 2, "{range}");
+        assert!(
+            err.message.contains("--xi") && err.message.contains(words),
+            "{range}: {}",
+            err.message
+        );
+        assert!(!err.message.contains('\n'));
+    }
+    // A bad point late in the range stops the sweep before the first point runs.
+    let err = lines(&with_xi("0:2e6:3")).expect_err("ξ* = 2e6 is out of range");
+    assert!(err.message.contains("2000000"), "{}", err.message);
+}
