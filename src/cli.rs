@@ -340,7 +340,7 @@ fn is_value(arg: &str) -> bool {
     !arg.starts_with('-') || arg.split(',').all(|x| x.parse::<f64>().is_ok())
 }
 
-/// The scene `hcs snapshot` draws: `--scene N` (1-7), and `--figure N` for the figure scene
+/// The scene `hcs snapshot` draws: `--scene N` (1-8), and `--figure N` for the figure scene
 /// (alone it implies `--scene 6`); `None` for the dashboard's first scene.
 fn snapshot_scene(
     a: &crate::dashboard::SnapshotArgs,

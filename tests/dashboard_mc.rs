@@ -2,6 +2,8 @@
 //! functions, its Monte Carlo points are `hcs mc`'s results for the same runs, and hiding the
 //! scene or changing h cancels the worker.
 
+mod common;
+
 use hcs::dashboard::app::Control as Knob;
 use hcs::dashboard::render::frame;
 use hcs::dashboard::save::scene_data;
@@ -19,13 +21,7 @@ use std::time::{Duration, Instant};
 
 /// The dashboard at (ξ*, h) showing the simulation scene.
 fn app_at(xi: f64, h: f64) -> App {
-    let c = Collision::default();
-    let mut k = preset_knobs(0, &c, 1.0);
-    set(&mut k, &c, Knob::Xi, xi).unwrap();
-    set(&mut k, &c, Knob::H, h).unwrap();
-    let mut app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
-    app.open_scene(Scene::Simulation, None);
-    app
+    common::dashboard_at(Scene::Simulation, xi, h)
 }
 
 fn panels(app: &App) -> Vec<Panel> {
@@ -143,28 +139,36 @@ fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
     assert!(progress(&app).contains("MC 0/"), "restarts from scratch");
 }
 
-/// Only the shown scene runs the Monte Carlo: other scenes' refreshes start nothing.
+/// Only the shown scene runs the Monte Carlo (the simulation scene and the dynamics scene):
+/// other scenes' refreshes start nothing.
 #[test]
 fn other_scenes_never_start_the_monte_carlo() {
-    let c = Collision::default();
-    let k = preset_knobs(0, &c, 1.0);
-    let mut app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
-    let runs = |app: &App| {
-        app.scenes[Scene::Simulation.index()]
-            .computes()
-            .into_iter()
-            .find(|(n, _)| *n == "monte-carlo")
-            .unwrap()
-            .1
-    };
-    for scene in Scene::ALL.iter().filter(|s| **s != Scene::Simulation) {
-        app.open_scene(*scene, None);
-        set(&mut app.knobs, &c, Knob::H, 0.2).unwrap();
+    for mc in [Scene::Simulation, Scene::Dynamics] {
+        let c = Collision::default();
+        let k = preset_knobs(0, &c, 1.0);
+        let mut app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
+        let runs = |app: &App| {
+            app.scenes[mc.index()]
+                .computes()
+                .into_iter()
+                .find(|(n, _)| *n == "monte-carlo")
+                .unwrap()
+                .1
+        };
+        for scene in Scene::ALL.iter().filter(|s| **s != mc) {
+            app.open_scene(*scene, None);
+            set(&mut app.knobs, &c, Knob::H, 0.2).unwrap();
+            app.refresh();
+        }
+        assert_eq!(runs(&app), 0, "{mc:?}");
+        app.open_scene(mc, None);
+        assert_eq!(runs(&app), 2, "the sweep and the run at the current ξ*");
         app.refresh();
+        assert_eq!(runs(&app), 2, "unchanged knobs: nothing restarts");
+        app.open_scene(Scene::Explorer, None);
+        assert!(
+            !app.scenes[mc.index()].poll(true),
+            "nothing runs when hidden"
+        );
     }
-    assert_eq!(runs(&app), 0);
-    app.open_scene(Scene::Simulation, None);
-    assert_eq!(runs(&app), 2, "the sweep and the histogram run");
-    app.refresh();
-    assert_eq!(runs(&app), 2, "unchanged knobs: nothing restarts");
 }

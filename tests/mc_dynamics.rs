@@ -54,14 +54,19 @@ fn the_default_schedule_follows_the_slowest_rate() {
     assert!(s.lambda1.unwrap() < s.inv_tau);
 }
 
-/// A run at (ξ*, h) with the default schedule, `particles` impurities in 20 blocks.
-fn default_run(xi: f64, h: f64, particles: u64, seed: u64) -> Summary {
-    summary(&Spec {
+/// The default schedule at (ξ*, h), `particles` impurities in 20 blocks.
+fn default_spec(xi: f64, h: f64, particles: u64, seed: u64) -> Spec {
+    Spec {
         particles,
         blocks: 20,
         seed,
         ..Spec::new(xi, h)
-    })
+    }
+}
+
+/// A run of [`default_spec`].
+fn default_run(xi: f64, h: f64, particles: u64, seed: u64) -> Summary {
+    summary(&default_spec(xi, h, particles, seed))
 }
 
 /// At the critical point ξ* = 1, h = 0.01 (λ1 = 0.109) a run that averages over [5, 20] is
@@ -144,12 +149,7 @@ const RATE_CASES: [(f64, f64, f64); 6] = [
 /// A default run's relaxation rate at (ξ*, h), from a sharp start at the kinetic φ_0s in the
 /// ordered phase (a Maxwellian's slow particles escape φ ≈ 0 only at the rate ξ* − 1).
 fn rate_run(xi: f64, h: f64, particles: u64, seed: u64) -> (f64, f64) {
-    let mut spec = Spec {
-        particles,
-        blocks: 20,
-        seed,
-        ..Spec::new(xi, h)
-    };
+    let mut spec = default_spec(xi, h, particles, seed);
     if xi > 1.0 {
         spec.start = Start::Sharp;
         spec.phi0 = 2.0;
@@ -190,5 +190,39 @@ fn relaxation_rate_agrees_with_fokker_planck_in_the_normal_phase() {
 fn relaxation_rate_agrees_with_fokker_planck_in_every_phase() {
     for (xi, h, allowance) in RATE_CASES {
         rate_agrees(xi, h, allowance, 10_000, 0.05);
+    }
+}
+
+/// The elastic bath, ξ* = 0, h = 0.2: D* (the MSD slope), the velocity autocorrelation and the
+/// MSD against (4.7), e^{−ω_D τ} and (4.11), within 4σ at every lag. There the theory's
+/// first-order (Sonine) error is below the test's resolution, measured with
+/// `hcs mc --xi 0 --h 0.2 --particles 20000 --seed 2`: D* = 0.598 ± 0.008 against 0.5963 (at
+/// h = 0.5 it is 0.487 ± 0.007 against 0.471, 3 % off).
+#[test]
+fn elastic_bath_diffusion_agrees_with_the_theory() {
+    let (xi, h) = (0.0, 0.2);
+    let spec = default_spec(xi, h, 4000, 2);
+    let s = summary(&spec);
+    let theory = spec.validate().unwrap().theory(&s);
+    let (d, err) = (s.d_star.expect("decorrelated"), s.d_star_err.unwrap());
+    let want = theory.d_star.unwrap();
+    eprintln!("D* {d} ± {err} vs {want}");
+    assert!(err < 0.05 * want);
+    assert!((d - want).abs() <= 4.0 * err, "D* {d} ± {err} vs {want}");
+    // The window reaches well past the crossover 1/ω_D = 1.79.
+    assert!(s.lag.last().unwrap() > &(10.0 * theory.msd_crossover.unwrap()));
+    for j in 1..s.lag.len() {
+        let (c, ce, ct) = (s.vacf[j], s.vacf_err[j], theory.vacf[j]);
+        assert!(
+            (c - ct).abs() <= 4.0 * ce,
+            "C({}) = {c} ± {ce} vs {ct}",
+            s.lag[j]
+        );
+        let (m, me, mt) = (s.msd[j], s.msd_err[j], theory.msd[j]);
+        assert!(
+            (m - mt).abs() <= 4.0 * me,
+            "MSD({}) = {m} ± {me} vs {mt}",
+            s.lag[j]
+        );
     }
 }

@@ -57,3 +57,17 @@ pub fn mc_args(args: &[&str]) -> Result<hcs::monte_carlo::cli::McArgs, clap::Err
     let McCommand::Mc(a) = Cli::try_parse_from(["hcs", "mc"].iter().chain(args))?.command;
     Ok(a)
 }
+
+/// The dashboard at (ξ*, h) showing `scene`.
+pub fn dashboard_at(scene: hcs::dashboard::scenes::Scene, xi: f64, h: f64) -> hcs::dashboard::App {
+    use hcs::dashboard::app::Control as Knob;
+    use hcs::dashboard::update::{preset_knobs, set};
+    let c = hcs_model::params::Collision::default();
+    let mut k = preset_knobs(0, &c, 1.0);
+    set(&mut k, &c, Knob::Xi, xi).unwrap();
+    set(&mut k, &c, Knob::H, h).unwrap();
+    let themes = vec![hcs::theme::Theme::builtin_default()];
+    let mut app = hcs::dashboard::App::new(k, c, themes, 0, hcs::dashboard::MarkerKind::Braille);
+    app.open_scene(scene, None);
+    app
+}

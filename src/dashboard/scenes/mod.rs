@@ -6,6 +6,7 @@
 //! scenes in the order of [`Scene::ALL`].
 
 pub mod distribution;
+pub mod dynamics;
 pub mod explorer;
 pub mod figures;
 pub mod simulation;
@@ -23,8 +24,12 @@ pub trait SceneView {
     /// inputs; nothing is recomputed when they did not change).
     fn refresh(&mut self, knobs: &Knobs, shared: &Shared, inverse_tau: bool);
     /// Draws the scene into `area` from its caches; `page` picks which charts show first when
-    /// the area holds fewer than all of them.
-    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize);
+    /// the area holds fewer than all of them. By default: the panels of [`SceneView::data`].
+    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
+        let panels = self.data(ctx);
+        let list: Vec<&crate::figures::Panel> = panels.iter().collect();
+        crate::chart::text::panels(&list, area, buf, &ctx.look(), page);
+    }
     /// How many charts the scene has (the grid pages through them).
     fn charts(&self) -> usize;
     /// How many times each chart's data has been computed, by chart name.
@@ -33,17 +38,30 @@ pub trait SceneView {
     fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel>;
     /// For a scene that shows one figure of the gallery: show Fig. `figure` instead.
     fn select(&mut self, _figure: u8) {}
+    /// The scene's Monte Carlo runs, if it has any: the background work of the defaults of
+    /// [`SceneView::hide`], [`SceneView::headless`] and [`SceneView::poll`].
+    fn runs(&mut self) -> Option<&mut simulation::Runs> {
+        None
+    }
     /// Called on every refresh while another scene is shown: stop background work (a scene
     /// with none has nothing to do).
-    fn hide(&mut self) {}
+    fn hide(&mut self) {
+        if let Some(runs) = self.runs() {
+            runs.hide();
+        }
+    }
     /// Bounds the background work for a headless frame (`hcs snapshot`, `hcs export`), which
     /// waits for it; called before the scene is first refreshed. A scene with no background
     /// work has nothing to do.
-    fn headless(&mut self) {}
+    fn headless(&mut self) {
+        if let Some(runs) = self.runs() {
+            runs.headless();
+        }
+    }
     /// Takes in what a background computation finished (`wait`: blocks until it has);
     /// returns whether anything changed (a redraw is needed).
-    fn poll(&mut self, _wait: bool) -> bool {
-        false
+    fn poll(&mut self, wait: bool) -> bool {
+        self.runs().is_some_and(|runs| runs.poll(wait))
     }
 }
 
@@ -64,11 +82,13 @@ pub enum Scene {
     Figure,
     /// Monte Carlo against the theories at the current h.
     Simulation,
+    /// The Monte Carlo's relaxation rate and diffusion against the theories.
+    Dynamics,
 }
 
 impl Scene {
     /// Every scene, in number-key order.
-    pub const ALL: [Scene; 7] = [
+    pub const ALL: [Scene; 8] = [
         Scene::Explorer,
         Scene::Kinetic,
         Scene::Deterministic,
@@ -76,6 +96,7 @@ impl Scene {
         Scene::Distribution,
         Scene::Figure,
         Scene::Simulation,
+        Scene::Dynamics,
     ];
 
     /// Position in [`Scene::ALL`] (its number key minus one).
@@ -93,6 +114,7 @@ impl Scene {
             Scene::Distribution => "distribution",
             Scene::Figure => "figure",
             Scene::Simulation => "simulation",
+            Scene::Dynamics => "dynamics",
         }
     }
 
@@ -106,6 +128,7 @@ impl Scene {
             Scene::Distribution => Box::new(distribution::Distribution::default()),
             Scene::Figure => Box::new(figures::FigureScene::new(&[1])),
             Scene::Simulation => Box::new(simulation::Simulation::default()),
+            Scene::Dynamics => Box::new(dynamics::Dynamics::default()),
         }
     }
 }

@@ -22,8 +22,6 @@ use crate::monte_carlo::{self, Cancelled, Control, Schedule, Spec, Summary, Tall
 use hcs_model::fokker_planck::{self, DEFAULT_CELLS, FokkerPlanck};
 use hcs_model::params::Params;
 use hcs_model::{deterministic, maxent};
-use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
@@ -85,8 +83,9 @@ pub fn spec(xi: f64, h: f64) -> Spec {
     }
 }
 
-/// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far.
-struct Run {
+/// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far (also
+/// the dynamics scene's).
+pub(super) struct Run {
     control: Arc<Control>,
     rx: Option<Receiver<(usize, Tally)>>,
     /// Per ξ*: the merged blocks and their summary (from two blocks on).
@@ -102,7 +101,7 @@ impl Run {
     ///
     /// # Errors
     /// A message when the runs are invalid (h = 0: the Monte Carlo needs h > 0).
-    fn start(xis: &[f64], h: f64, cap: f64) -> Result<Self, String> {
+    pub(super) fn start(xis: &[f64], h: f64, cap: f64) -> Result<Self, String> {
         let configs = xis
             .iter()
             .map(|&xi| spec(xi, h).validate())
@@ -143,7 +142,7 @@ impl Run {
     }
 
     /// Merges what arrived (`wait`: until the worker is done); returns whether anything did.
-    fn poll(&mut self, wait: bool) -> bool {
+    pub(super) fn poll(&mut self, wait: bool) -> bool {
         let mut changed = false;
         while let Some(rx) = &self.rx {
             let got = if wait {
@@ -179,12 +178,12 @@ impl Run {
     }
 
     /// True while the worker may still send blocks.
-    fn running(&self) -> bool {
+    pub(super) fn running(&self) -> bool {
         self.rx.is_some()
     }
 
     /// Blocks received over blocks asked for.
-    fn progress(&self) -> (usize, usize) {
+    pub(super) fn progress(&self) -> (usize, usize) {
         let got = self
             .tallies
             .iter()
@@ -195,16 +194,126 @@ impl Run {
     }
 
     /// How many ξ* were left out, over the work cap.
-    fn capped(&self) -> usize {
+    pub(super) fn capped(&self) -> usize {
         self.capped.iter().filter(|&&c| c).count()
     }
 
+    /// What a panel title says of a sweep (or why there is none): the blocks received, the ξ*
+    /// left out over the cap and the points that are not stationary.
+    pub(super) fn status(run: Option<&Result<Self, String>>) -> String {
+        match run {
+            None => String::new(),
+            Some(Err(e)) => format!("; {e}"),
+            Some(Ok(r)) => {
+                let (got, all) = r.progress();
+                let drifting = match r.points().filter(|(_, s)| !s.stationary).count() {
+                    0 => String::new(),
+                    n => format!(", {n} not stationary"),
+                };
+                match r.capped() {
+                    0 => format!(", MC {got}/{all}{drifting}"),
+                    n if n == r.xis.len() => ", MC capped".into(),
+                    n => format!(", MC {got}/{all}, {n} capped{drifting}"),
+                }
+            }
+        }
+    }
+
     /// (ξ*, summary) of the points with error bars so far.
-    fn points(&self) -> impl Iterator<Item = (f64, &Summary)> {
+    pub(super) fn points(&self) -> impl Iterator<Item = (f64, &Summary)> {
         self.xis
             .iter()
             .zip(&self.tallies)
             .filter_map(|(&xi, t)| Some((xi, t.as_ref()?.1.as_ref()?)))
+    }
+}
+
+/// The Monte Carlo of a scene: the sweep over [`XI`] at the current h and the run at the
+/// current ξ*, each restarted when its parameters change (the old one is cancelled as it is
+/// dropped), and dropped when the scene is hidden.
+#[derive(Default)]
+pub struct Runs {
+    /// h of the sweep.
+    h_key: Option<u64>,
+    /// (ξ*, h) of the run at the current ξ*.
+    xi_h_key: Option<[u64; 2]>,
+    /// The sweep, or why there is none.
+    pub(super) sweep: Option<Result<Run, String>>,
+    /// The run at the current ξ*, or why there is none.
+    pub(super) here: Option<Result<Run, String>>,
+    /// Runs started.
+    started: u64,
+    /// A headless frame: runs are capped at [`HEADLESS_EVENTS`], not [`LIVE_EVENTS`].
+    headless: bool,
+}
+
+impl Runs {
+    /// Restarts the runs whose parameters changed; returns whether h changed and whether
+    /// (ξ*, h) did (also after [`Runs::hide`], so a scene recomputes its curves then too).
+    pub(super) fn refresh(&mut self, xi: f64, h: f64) -> (bool, bool) {
+        let cap = if self.headless {
+            HEADLESS_EVENTS
+        } else {
+            LIVE_EVENTS
+        };
+        let h_changed = self.h_key != Some(h.to_bits());
+        if h_changed {
+            self.h_key = Some(h.to_bits());
+            self.sweep = Some(Run::start(&XI, h, cap));
+            self.started += 1;
+        }
+        let key = [xi.to_bits(), h.to_bits()];
+        let here_changed = self.xi_h_key != Some(key);
+        if here_changed {
+            self.xi_h_key = Some(key);
+            self.here = Some(Run::start(&[xi], h, cap));
+            self.started += 1;
+        }
+        (h_changed, here_changed)
+    }
+
+    /// Drops the runs (cancelling them) and forgets their parameters.
+    pub(super) fn hide(&mut self) {
+        *self = Self {
+            started: self.started,
+            headless: self.headless,
+            ..Self::default()
+        };
+    }
+
+    /// Caps the runs for a headless frame.
+    pub(super) fn headless(&mut self) {
+        self.headless = true;
+    }
+
+    /// Merges what arrived (`wait`: until the workers are done); returns whether anything did.
+    pub(super) fn poll(&mut self, wait: bool) -> bool {
+        let mut changed = false;
+        for run in [&mut self.sweep, &mut self.here]
+            .into_iter()
+            .flatten()
+            .flatten()
+        {
+            changed |= run.poll(wait);
+        }
+        changed
+    }
+
+    /// How many runs were started.
+    pub(super) fn started(&self) -> u64 {
+        self.started
+    }
+
+    /// The sweep's points with error bars so far.
+    pub(super) fn sweep_points(&self) -> Vec<(f64, &Summary)> {
+        let run = self.sweep.as_ref().and_then(|r| r.as_ref().ok());
+        run.map(|r| r.points().collect()).unwrap_or_default()
+    }
+
+    /// The summary of the run at the current ξ*, once it has error bars.
+    pub(super) fn here_summary(&self) -> Option<&Summary> {
+        let run = self.here.as_ref()?.as_ref().ok()?;
+        run.points().next().map(|(_, s)| s)
     }
 }
 
@@ -240,7 +349,10 @@ pub fn theory(h: f64) -> Vec<Curve> {
 
 /// Vertical segments (x, y − σ) – (x, y + σ), separated by NaN points (breaks); a lower end
 /// below `floor` is drawn from `floor` (the axis bottom of a log axis).
-fn error_bars(points: impl Iterator<Item = (f64, f64, f64)>, floor: f64) -> Vec<[f64; 2]> {
+pub(super) fn error_bars(
+    points: impl Iterator<Item = (f64, f64, f64)>,
+    floor: f64,
+) -> Vec<[f64; 2]> {
     points
         .flat_map(|(x, y, e)| [[x, (y - e).max(floor)], [x, y + e], [x, f64::NAN]])
         .collect()
@@ -249,37 +361,19 @@ fn error_bars(points: impl Iterator<Item = (f64, f64, f64)>, floor: f64) -> Vec<
 /// Simulation against theory at the current (ξ*, h).
 #[derive(Default)]
 pub struct Simulation {
-    /// h of the theory curves and of the sweep.
-    h_key: Option<u64>,
     theory: Vec<Curve>,
-    /// The Monte Carlo at [`XI`], or why there is none.
-    sweep: Option<Result<Run, String>>,
-    /// (ξ*, h) of the histogram run and of P_s.
-    xi_h_key: Option<[u64; 2]>,
-    /// The Monte Carlo at the current ξ* (its histogram).
-    hist: Option<Result<Run, String>>,
     stationary: Option<fokker_planck::Stationary>,
-    /// Computations of the theory curves, of P_s and Monte Carlo runs started.
-    computes: [u64; 3],
-    /// A headless frame: runs are capped at [`HEADLESS_EVENTS`], not [`LIVE_EVENTS`].
-    headless: bool,
+    /// The Monte Carlo at [`XI`] and at the current ξ* (its histogram).
+    runs: Runs,
+    /// Computations of the theory curves and of P_s.
+    computes: [u64; 2],
 }
 
 impl Simulation {
-    /// The work cap of each run: [`HEADLESS_EVENTS`] or [`LIVE_EVENTS`].
-    fn cap(&self) -> f64 {
-        if self.headless {
-            HEADLESS_EVENTS
-        } else {
-            LIVE_EVENTS
-        }
-    }
-
     /// φ̄_s against ξ*: the theories and the Monte Carlo points.
     fn sweep_panel(&self, h: f64) -> Panel {
         let mut curves = self.theory.clone();
-        let run = self.sweep.as_ref().and_then(|r| r.as_ref().ok());
-        let points: Vec<(f64, &Summary)> = run.map(|r| r.points().collect()).unwrap_or_default();
+        let points = self.runs.sweep_points();
         let marks: Vec<Mark> = points
             .iter()
             .map(|(xi, s)| Mark {
@@ -309,22 +403,7 @@ impl Simulation {
                 bounds[0],
             ),
         });
-        let status = match &self.sweep {
-            None => String::new(),
-            Some(Err(e)) => format!("; {e}"),
-            Some(Ok(r)) => {
-                let (got, all) = r.progress();
-                let drifting = match points.iter().filter(|(_, s)| !s.stationary).count() {
-                    0 => String::new(),
-                    n => format!(", {n} not stationary"),
-                };
-                match r.capped() {
-                    0 => format!(", MC {got}/{all}{drifting}"),
-                    n if n == r.xis.len() => ", MC capped".into(),
-                    n => format!(", MC {got}/{all}, {n} capped{drifting}"),
-                }
-            }
-        };
+        let status = Run::status(self.runs.sweep.as_ref());
         Panel {
             short_title: None,
             note: None,
@@ -343,8 +422,7 @@ impl Simulation {
 
     /// P(φ) at the current ξ*: the Monte Carlo histogram over the Fokker–Planck P_s.
     fn hist_panel(&self, xi: f64, h: f64) -> Panel {
-        let run = self.hist.as_ref().and_then(|r| r.as_ref().ok());
-        let summary = run.and_then(|r| r.points().next().map(|(_, s)| s));
+        let summary = self.runs.here_summary();
         let top = monte_carlo::default_hist_max(xi, h);
         let p = vec![("xi".to_string(), xi), ("h".to_string(), h)];
         let mut curves = Vec::new();
@@ -386,7 +464,7 @@ impl Simulation {
                 ),
             });
         }
-        let title = match &self.hist {
+        let title = match &self.runs.here {
             Some(Err(e)) => e.clone(),
             Some(Ok(r)) if r.capped() > 0 => {
                 format!("P(φ) at ξ* = {}, h = {}: MC capped", short(xi), short(h))
@@ -419,56 +497,21 @@ impl Simulation {
 
 impl SceneView for Simulation {
     fn refresh(&mut self, k: &Knobs, _shared: &Shared, _inverse_tau: bool) {
-        if self.h_key != Some(k.h.to_bits()) {
-            self.h_key = Some(k.h.to_bits());
+        let (h_changed, here_changed) = self.runs.refresh(k.xi, k.h);
+        if h_changed {
             self.theory = theory(k.h);
             self.computes[0] += 1;
-            // The old run (if any) is cancelled as it is dropped.
-            self.sweep = Some(Run::start(&XI, k.h, self.cap()));
-            self.computes[2] += 1;
         }
-        let key = [k.xi.to_bits(), k.h.to_bits()];
-        if self.xi_h_key != Some(key) {
-            self.xi_h_key = Some(key);
+        if here_changed {
             self.stationary = FokkerPlanck::new(k.xi, k.h, DEFAULT_CELLS)
                 .ok()
                 .map(|fp| fp.stationary());
             self.computes[1] += 1;
-            self.hist = Some(Run::start(&[k.xi], k.h, self.cap()));
-            self.computes[2] += 1;
         }
     }
 
-    fn hide(&mut self) {
-        if self.sweep.is_some() || self.hist.is_some() {
-            *self = Self {
-                computes: self.computes,
-                headless: self.headless,
-                ..Self::default()
-            };
-        }
-    }
-
-    fn headless(&mut self) {
-        self.headless = true;
-    }
-
-    fn poll(&mut self, wait: bool) -> bool {
-        let mut changed = false;
-        for run in [&mut self.sweep, &mut self.hist]
-            .into_iter()
-            .flatten()
-            .flatten()
-        {
-            changed |= run.poll(wait);
-        }
-        changed
-    }
-
-    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
-        let panels = self.data(ctx);
-        let list: Vec<&Panel> = panels.iter().collect();
-        crate::chart::text::panels(&list, area, buf, &ctx.look(), page);
+    fn runs(&mut self) -> Option<&mut Runs> {
+        Some(&mut self.runs)
     }
 
     fn charts(&self) -> usize {
@@ -479,7 +522,7 @@ impl SceneView for Simulation {
         vec![
             ("theory", self.computes[0]),
             ("stationary", self.computes[1]),
-            ("monte-carlo", self.computes[2]),
+            ("monte-carlo", self.runs.started()),
         ]
     }
 

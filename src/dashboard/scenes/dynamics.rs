@@ -1,0 +1,353 @@
+//! The dynamics scene: the Monte Carlo's relaxation and diffusion against the theories at the
+//! current h and ξ*.
+//!
+//! - the relaxation rate against ξ*: the Fokker–Planck λ1 (3.4) and the maximum-entropy 1/τ*
+//!   (2.26), with the Monte Carlo's rate ([`Summary::relaxation_rate`]) at the ξ* of the
+//!   simulation scene ([`super::simulation::XI`]), each with its error bar, the minimum at the
+//!   transition (critical slowing down);
+//! - D* against ξ*: (4.7) and the Monte Carlo's MSD slope where the velocity has decorrelated
+//!   within the window;
+//! - MSD*(τ) at the current ξ*: the Monte Carlo over (4.11), with its ballistic τ² and
+//!   diffusive 6D*τ asymptotes, which cross at τ = 1/ω_D;
+//! - the autocorrelations at the current ξ*: the velocity's against e^{−ω_D τ} (Sec. IV) and
+//!   φ's against e^{−λ1 t}.
+//!
+//! The runs are the simulation scene's ([`super::simulation::spec`]: the default schedule within
+//! [40, 250] in s, capped in work as there), run on worker threads and cancelled when the
+//! parameters change, when the scene is hidden and when it is dropped; the panel titles say
+//! how far they are.
+
+use super::SceneView;
+use super::simulation::{Run, Runs, error_bars};
+use crate::chart::{Role, Scale, Stroke};
+use crate::dashboard::app::Knobs;
+use crate::dashboard::model::Shared;
+use crate::dashboard::render::Ctx;
+use crate::figures::{self, AxisSpec, Curve, Mark, Panel, linear, nice_bounds, short};
+use crate::monte_carlo::Summary;
+use hcs_model::fokker_planck::{DEFAULT_CELLS, FokkerPlanck};
+use hcs_model::params::Params;
+use hcs_model::{diffusion, maxent};
+
+/// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16 (λ1 on the solver's default grid,
+/// ~1 ms a point: ~40 ms on the UI thread when h changes).
+const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
+
+/// Samples of the lag curves.
+const LAG_SAMPLES: usize = 100;
+
+/// The theory curves against ξ* at one h: [λ1, 1/τ*] and [D*].
+pub fn theory(h: f64) -> [Vec<Curve>; 2] {
+    let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
+    let p = [("h", h)];
+    let st = |xi| Params::new(xi, h).ok().map(maxent::stationary);
+    [
+        vec![
+            figures::curve("Fokker-Planck λ1", &p, Stroke::Solid, &xs, |xi| {
+                FokkerPlanck::new(xi, h, DEFAULT_CELLS).map_or(f64::NAN, |fp| fp.relaxation_rate())
+            }),
+            figures::curve("max-entropy 1/τ*", &p, Stroke::Dashed, &xs, |xi| {
+                st(xi).map_or(f64::NAN, |s| s.inv_tau())
+            }),
+        ],
+        vec![figures::curve("D* (4.7)", &p, Stroke::Solid, &xs, |xi| {
+            st(xi)
+                .and_then(|s| diffusion::diffusion(diffusion::omega_d(&s)))
+                .unwrap_or(f64::NAN)
+        })],
+    ]
+}
+
+/// The Monte Carlo's relaxation and diffusion against the theories.
+#[derive(Default)]
+pub struct Dynamics {
+    theory: Option<[Vec<Curve>; 2]>,
+    /// The Monte Carlo at the simulation scene's ξ* and at the current ξ* (its MSD and
+    /// autocorrelations).
+    runs: Runs,
+    /// Computations of the theory curves.
+    computes: u64,
+}
+
+/// A value ± error at x, as a mark and an error bar.
+struct Point {
+    label: String,
+    x: f64,
+    y: f64,
+    err: f64,
+}
+
+/// A panel against ξ*: `curves` and the Monte Carlo `points` with their error bars on a log
+/// axis.
+fn xi_panel(title: String, y: &str, mut curves: Vec<Curve>, points: Vec<Point>, h: f64) -> Panel {
+    let mut bounds = figures::log_bounds(&curves, 4.0);
+    for p in points.iter().filter(|p| p.y > 0.0) {
+        bounds[0] = bounds[0].min(figures::decade(p.y.log10().floor() as i32));
+        bounds[1] = bounds[1].max(figures::decade(p.y.log10().ceil() as i32));
+    }
+    curves.push(Curve {
+        role: Role::Auto,
+        label: "Monte Carlo ± σ".into(),
+        params: vec![("h".into(), h)],
+        stroke: Stroke::Solid,
+        points: error_bars(points.iter().map(|p| (p.x, p.y, p.err)), bounds[0]),
+    });
+    Panel {
+        short_title: None,
+        note: None,
+        title,
+        x: linear("ξ*", [THEORY_XI.0, THEORY_XI.1]),
+        y: AxisSpec {
+            label: y.into(),
+            scale: Scale::Log,
+            bounds,
+        },
+        curves,
+        marks: points
+            .into_iter()
+            .map(|p| Mark {
+                label: p.label,
+                x: p.x,
+                y: p.y,
+            })
+            .collect(),
+        now: None,
+    }
+}
+
+/// The label of a Monte Carlo point at ξ*.
+fn label(xi: f64, s: &Summary) -> String {
+    let drift = if s.stationary { "" } else { ", not stationary" };
+    format!("Monte Carlo ξ* = {}{drift}", short(xi))
+}
+
+impl Dynamics {
+    /// The sweep's points where `value` gives a (value, error).
+    fn points(&self, value: impl Fn(&Summary) -> Option<(f64, f64)>) -> Vec<Point> {
+        self.runs
+            .sweep_points()
+            .into_iter()
+            .filter_map(|(xi, s)| {
+                let (y, err) = value(s)?;
+                Some(Point {
+                    label: label(xi, s),
+                    x: xi,
+                    y,
+                    err,
+                })
+            })
+            .collect()
+    }
+
+    fn rate_panel(&self, h: f64) -> Panel {
+        let points = self.points(|s| Some((s.relaxation_rate?, s.relaxation_rate_err?)));
+        let curves = self
+            .theory
+            .as_ref()
+            .map(|t| t[0].clone())
+            .unwrap_or_default();
+        let title = format!(
+            "relaxation rate(ξ*), h = {}{}",
+            short(h),
+            Run::status(self.runs.sweep.as_ref())
+        );
+        xi_panel(title, "rate", curves, points, h)
+    }
+
+    fn diffusion_panel(&self, h: f64) -> Panel {
+        let points = self.points(|s| Some((s.d_star?, s.d_star_err?)));
+        let curves = self
+            .theory
+            .as_ref()
+            .map(|t| t[1].clone())
+            .unwrap_or_default();
+        let title = format!("D*(ξ*), h = {}, MC where C(τ) decorrelates", short(h));
+        xi_panel(title, "D*", curves, points, h)
+    }
+
+    /// The status of the run at the current ξ* for its panels' titles.
+    fn here_status(&self) -> String {
+        match &self.runs.here {
+            Some(Err(e)) => format!(": {e}"),
+            Some(Ok(r)) if r.capped() > 0 => ": MC capped".into(),
+            Some(Ok(r)) if r.running() => {
+                let (got, all) = r.progress();
+                format!(", MC {got}/{all}")
+            }
+            _ if self.runs.here_summary().is_some_and(|s| !s.stationary) => {
+                ": not stationary".into()
+            }
+            _ => String::new(),
+        }
+    }
+
+    fn msd_panel(&self, xi: f64, h: f64) -> Panel {
+        let p = vec![("xi".to_string(), xi), ("h".to_string(), h)];
+        let st = Params::new(xi, h).ok().map(maxent::stationary);
+        let omega = st.as_ref().map_or(f64::NAN, diffusion::omega_d);
+        let summary = self.runs.here_summary();
+        let top = summary.and_then(|s| s.lag.last().copied()).unwrap_or(50.0);
+        let taus = figures::logspace(-2.0, top.log10(), LAG_SAMPLES);
+        let pp: Vec<(&str, f64)> = vec![("xi", xi), ("h", h)];
+        let mut curves = vec![
+            figures::curve("MSD (4.11)", &pp, Stroke::Solid, &taus, |t| {
+                diffusion::msd(omega, t)
+            }),
+            figures::curve("ballistic τ²", &pp, Stroke::Dotted, &taus, |t| t * t),
+        ];
+        if let Some(d) = diffusion::diffusion(omega) {
+            curves.push(figures::curve(
+                "diffusive 6D*τ",
+                &pp,
+                Stroke::Dashed,
+                &taus,
+                |t| 6.0 * d * t,
+            ));
+        }
+        let mut bounds = figures::log_bounds(&curves, 8.0);
+        if let Some(s) = summary {
+            let lagged = || s.lag.iter().zip(s.msd.iter().zip(&s.msd_err)).skip(1);
+            curves.push(Curve {
+                role: Role::Auto,
+                label: "Monte Carlo".into(),
+                params: p.clone(),
+                stroke: Stroke::Solid,
+                points: lagged().map(|(&t, (&m, _))| [t, m]).collect(),
+            });
+            bounds[0] = bounds[0].max(figures::decade(-4));
+            curves.push(Curve {
+                role: Role::Auto,
+                label: "Monte Carlo ± σ".into(),
+                params: p,
+                stroke: Stroke::Solid,
+                points: error_bars(lagged().map(|(&t, (&m, &e))| (t, m, e)), bounds[0]),
+            });
+        }
+        let crossover = if omega > 0.0 {
+            format!(", 1/ω_D = {}", short(1.0 / omega))
+        } else {
+            String::new()
+        };
+        Panel {
+            short_title: None,
+            note: None,
+            title: format!(
+                "MSD*(τ) at ξ* = {}{crossover}{}",
+                short(xi),
+                self.here_status()
+            ),
+            x: AxisSpec {
+                label: "τ".into(),
+                scale: Scale::Log,
+                bounds: [
+                    figures::decade(-2),
+                    figures::decade(top.log10().ceil() as i32),
+                ],
+            },
+            y: AxisSpec {
+                label: "MSD*".into(),
+                scale: Scale::Log,
+                bounds,
+            },
+            curves,
+            marks: Vec::new(),
+            now: None,
+        }
+    }
+
+    fn correlation_panel(&self, xi: f64, h: f64) -> Panel {
+        let pp: Vec<(&str, f64)> = vec![("xi", xi), ("h", h)];
+        let p = vec![("xi".to_string(), xi), ("h".to_string(), h)];
+        let st = Params::new(xi, h).ok().map(maxent::stationary);
+        let omega = st.as_ref().map_or(f64::NAN, diffusion::omega_d);
+        let lambda1 =
+            FokkerPlanck::new(xi, h, DEFAULT_CELLS).map_or(f64::NAN, |fp| fp.relaxation_rate());
+        let summary = self.runs.here_summary();
+        let top = summary.and_then(|s| s.lag.last().copied()).unwrap_or(50.0);
+        let taus = figures::linspace(0.0, top, LAG_SAMPLES);
+        let mut curves = vec![
+            figures::curve("e^(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
+                (-omega * t).exp()
+            }),
+            figures::curve("e^(−λ1 t)", &pp, Stroke::Dashed, &taus, |t| {
+                (-lambda1 * t).exp()
+            }),
+        ];
+        if let Some(s) = summary {
+            for (name, lags, values, errors) in [
+                ("velocity", &s.lag, &s.vacf, &s.vacf_err),
+                ("φ", &s.phi_acf_lag, &s.phi_acf, &s.phi_acf_err),
+            ] {
+                curves.push(Curve {
+                    role: Role::Auto,
+                    label: format!("Monte Carlo {name}"),
+                    params: p.clone(),
+                    stroke: Stroke::Solid,
+                    points: lags.iter().zip(values).map(|(&t, &c)| [t, c]).collect(),
+                });
+                curves.push(Curve {
+                    role: Role::Auto,
+                    label: format!("Monte Carlo {name} ± σ"),
+                    params: p.clone(),
+                    stroke: Stroke::Solid,
+                    points: error_bars(
+                        lags.iter()
+                            .zip(values.iter().zip(errors))
+                            .map(|(&t, (&c, &e))| (t, c, e)),
+                        f64::NEG_INFINITY,
+                    ),
+                });
+            }
+        }
+        let mut y = nice_bounds(&curves);
+        y[0] = y[0].max(-0.5);
+        Panel {
+            short_title: None,
+            note: None,
+            title: format!(
+                "autocorrelations at ξ* = {}{}",
+                short(xi),
+                self.here_status()
+            ),
+            x: linear("τ", [0.0, top]),
+            y: linear("C", y),
+            curves,
+            marks: Vec::new(),
+            now: None,
+        }
+    }
+}
+
+impl SceneView for Dynamics {
+    fn refresh(&mut self, k: &Knobs, _shared: &Shared, _inverse_tau: bool) {
+        if self.runs.refresh(k.xi, k.h).0 {
+            self.theory = Some(theory(k.h));
+            self.computes += 1;
+        }
+    }
+
+    fn runs(&mut self) -> Option<&mut Runs> {
+        Some(&mut self.runs)
+    }
+
+    fn charts(&self) -> usize {
+        4
+    }
+
+    fn computes(&self) -> Vec<(&'static str, u64)> {
+        vec![
+            ("theory", self.computes),
+            ("monte-carlo", self.runs.started()),
+        ]
+    }
+
+    fn data(&self, ctx: &Ctx) -> Vec<Panel> {
+        let (xi, h) = (ctx.knobs.xi, ctx.knobs.h);
+        vec![
+            self.rate_panel(h),
+            self.diffusion_panel(h),
+            self.msd_panel(xi, h),
+            self.correlation_panel(xi, h),
+        ]
+    }
+}
