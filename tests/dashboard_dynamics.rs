@@ -4,12 +4,12 @@
 
 mod common;
 
+use hcs::dashboard::App;
 use hcs::dashboard::render::frame;
 use hcs::dashboard::save::scene_data;
 use hcs::dashboard::scenes::Scene;
 use hcs::dashboard::scenes::dynamics::theory;
 use hcs::dashboard::scenes::simulation::{XI, spec};
-use hcs::dashboard::App;
 use hcs::monte_carlo::{self, Control, Shard};
 use hcs::snapshot::plain;
 use hcs_model::fokker_planck::{DEFAULT_CELLS, FokkerPlanck};

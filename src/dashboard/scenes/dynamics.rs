@@ -36,7 +36,7 @@ const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 /// Samples of the lag curves.
 const LAG_SAMPLES: usize = 100;
 
-/// The theory curves against ξ* at one h: [λ1, 1/τ*] and [D*].
+/// The theory curves against ξ* at one h: (λ1, 1/τ*) and (D*).
 pub fn theory(h: f64) -> [Vec<Curve>; 2] {
     let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
     let p = [("h", h)];
