@@ -18,12 +18,10 @@ use crate::dashboard::app::Knobs;
 use crate::dashboard::model::Shared;
 use crate::dashboard::render::Ctx;
 use crate::figures::{self, AxisSpec, Curve, Mark, Panel, linear, nice_bounds, short};
-use crate::monte_carlo::{self, Cancelled, Control, Spec, Summary, Tally};
+use crate::monte_carlo::{self, Cancelled, Control, Schedule, Spec, Summary, Tally};
 use hcs_model::fokker_planck::{self, FokkerPlanck};
 use hcs_model::params::Params;
 use hcs_model::{deterministic, maxent};
-use ratatui::buffer::Buffer;
-use ratatui::layout::Rect;
 use std::sync::Arc;
 use std::sync::mpsc::{Receiver, TryRecvError, channel};
 
@@ -33,8 +31,6 @@ pub const XI: [f64; 6] = [0.5, 0.9, 1.0, 1.1, 1.5, 2.0];
 pub const BLOCKS: usize = 8;
 /// Shortest and longest run in s (see [`s_max`]).
 pub const S_MAX: (f64, f64) = (40.0, 250.0);
-/// Relaxation times τ* per run: the stationary window starts at s_max/2 = 5τ*.
-const RELAX_TIMES: f64 = 10.0;
 /// Histogram bins.
 pub const HIST_BINS: usize = 40;
 /// Hard-sphere collisions per particle per unit s are ≥ 3/(8h) (the rate at c0 = 0, growing
@@ -56,18 +52,17 @@ pub const LIVE_EVENTS: f64 = 1e9;
 /// The theory curves' ξ* grid: [0, 2.5] in steps of 1/16.
 const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 
-/// The length of a run at (ξ*, h): 10 τ*, τ* the maximum-entropy relaxation time (2.26),
-/// within [`S_MAX`] = [40, 250].
-///
-/// The estimates average from s_max/2 = 5τ* on, where the start's excess over φ_s has
-/// decayed by e^{−5}; its share in the average is then ≲ e^{−5}τ*/(s_max/2) ≈ 10⁻³ of the
-/// initial excess. A fixed s_max = 40 was too short near ξ* = 1 (critical slowing down: τ* =
-/// 7.3 at h = 10⁻², 22.6 at h = 10⁻³): at h = 10⁻² it gave φ̄_s = 0.185 against the
-/// Fokker–Planck 0.168. The cap keeps a run responsive as h → 0 (τ* ∝ h^{−½} at ξ* = 1).
+/// The length of a run at (ξ*, h): the [`Schedule`]'s s_max (relaxation 10/λ, then a window
+/// of max(10/λ, 25), λ = min(λ1, 1/τ*) the slowest rate of the theories) within [`S_MAX`] =
+/// [40, 250]; the window starts at the schedule's s_r, at most s_max/2 ([`Spec`]'s default).
+/// The cap keeps a run responsive as h → 0 (λ ∝ h^½ at ξ* = 1), where the window may start
+/// before the run has relaxed: the points then say "not stationary" ([`Summary::stationary`]).
+/// A fixed s_max = 40 was too short near ξ* = 1: at h = 10⁻² it gave φ̄_s = 0.185 against the
+/// Fokker–Planck 0.168.
 pub fn s_max(xi: f64, h: f64) -> f64 {
-    let tau = Params::new(xi, h).map_or(f64::NAN, |p| maxent::stationary(p).tau());
-    // max/min, not clamp: a NaN τ* (invalid parameters) gives the shortest run.
-    (RELAX_TIMES * tau).max(S_MAX.0).min(S_MAX.1)
+    let s = Params::new(xi, h).map_or(f64::NAN, |p| Schedule::new(p).s_max);
+    // max/min, not clamp: a NaN (invalid parameters) gives the shortest run.
+    s.max(S_MAX.0).min(S_MAX.1)
 }
 
 /// The Monte Carlo run of the scene at (ξ*, h): [`BLOCKS`] blocks of particles chosen so a
@@ -80,7 +75,7 @@ pub fn spec(xi: f64, h: f64) -> Spec {
         .clamp(BLOCK_PARTICLES.0 as f64, BLOCK_PARTICLES.1 as f64) as u64;
     Spec {
         particles: per_block * BLOCKS as u64,
-        s_max,
+        s_max: Some(s_max),
         points: s_max.ceil() as usize,
         blocks: BLOCKS,
         hist_bins: HIST_BINS,
@@ -88,8 +83,9 @@ pub fn spec(xi: f64, h: f64) -> Spec {
     }
 }
 
-/// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far.
-struct Run {
+/// A running (or finished) Monte Carlo at some ξ* and one h: the blocks received so far (also
+/// the dynamics scene's).
+pub(super) struct Run {
     control: Arc<Control>,
     rx: Option<Receiver<(usize, Tally)>>,
     /// Per ξ*: the merged blocks and their summary (from two blocks on).
@@ -105,7 +101,7 @@ impl Run {
     ///
     /// # Errors
     /// A message when the runs are invalid (h = 0: the Monte Carlo needs h > 0).
-    fn start(xis: &[f64], h: f64, cap: f64) -> Result<Self, String> {
+    pub(super) fn start(xis: &[f64], h: f64, cap: f64) -> Result<Self, String> {
         let configs = xis
             .iter()
             .map(|&xi| spec(xi, h).validate())
@@ -146,7 +142,7 @@ impl Run {
     }
 
     /// Merges what arrived (`wait`: until the worker is done); returns whether anything did.
-    fn poll(&mut self, wait: bool) -> bool {
+    pub(super) fn poll(&mut self, wait: bool) -> bool {
         let mut changed = false;
         while let Some(rx) = &self.rx {
             let got = if wait {
@@ -182,12 +178,12 @@ impl Run {
     }
 
     /// True while the worker may still send blocks.
-    fn running(&self) -> bool {
+    pub(super) fn running(&self) -> bool {
         self.rx.is_some()
     }
 
     /// Blocks received over blocks asked for.
-    fn progress(&self) -> (usize, usize) {
+    pub(super) fn progress(&self) -> (usize, usize) {
         let got = self
             .tallies
             .iter()
@@ -198,16 +194,126 @@ impl Run {
     }
 
     /// How many ξ* were left out, over the work cap.
-    fn capped(&self) -> usize {
+    pub(super) fn capped(&self) -> usize {
         self.capped.iter().filter(|&&c| c).count()
     }
 
+    /// What a panel title says of a sweep (or why there is none): the blocks received, the ξ*
+    /// left out over the cap and the points that are not stationary.
+    pub(super) fn status(run: Option<&Result<Self, String>>) -> String {
+        match run {
+            None => String::new(),
+            Some(Err(e)) => format!("; {e}"),
+            Some(Ok(r)) => {
+                let (got, all) = r.progress();
+                let drifting = match r.points().filter(|(_, s)| !s.stationary).count() {
+                    0 => String::new(),
+                    n => format!(", {n} not stationary"),
+                };
+                match r.capped() {
+                    0 => format!(", MC {got}/{all}{drifting}"),
+                    n if n == r.xis.len() => ", MC capped".into(),
+                    n => format!(", MC {got}/{all}, {n} capped{drifting}"),
+                }
+            }
+        }
+    }
+
     /// (ξ*, summary) of the points with error bars so far.
-    fn points(&self) -> impl Iterator<Item = (f64, &Summary)> {
+    pub(super) fn points(&self) -> impl Iterator<Item = (f64, &Summary)> {
         self.xis
             .iter()
             .zip(&self.tallies)
             .filter_map(|(&xi, t)| Some((xi, t.as_ref()?.1.as_ref()?)))
+    }
+}
+
+/// The Monte Carlo of a scene: the sweep over [`XI`] at the current h and the run at the
+/// current ξ*, each restarted when its parameters change (the old one is cancelled as it is
+/// dropped), and dropped when the scene is hidden.
+#[derive(Default)]
+pub struct Runs {
+    /// h of the sweep.
+    h_key: Option<u64>,
+    /// (ξ*, h) of the run at the current ξ*.
+    xi_h_key: Option<[u64; 2]>,
+    /// The sweep, or why there is none.
+    pub(super) sweep: Option<Result<Run, String>>,
+    /// The run at the current ξ*, or why there is none.
+    pub(super) here: Option<Result<Run, String>>,
+    /// Runs started.
+    started: u64,
+    /// A headless frame: runs are capped at [`HEADLESS_EVENTS`], not [`LIVE_EVENTS`].
+    headless: bool,
+}
+
+impl Runs {
+    /// Restarts the runs whose parameters changed; returns whether h changed and whether
+    /// (ξ*, h) did (also after [`Runs::hide`], so a scene recomputes its curves then too).
+    pub(super) fn refresh(&mut self, xi: f64, h: f64) -> (bool, bool) {
+        let cap = if self.headless {
+            HEADLESS_EVENTS
+        } else {
+            LIVE_EVENTS
+        };
+        let h_changed = self.h_key != Some(h.to_bits());
+        if h_changed {
+            self.h_key = Some(h.to_bits());
+            self.sweep = Some(Run::start(&XI, h, cap));
+            self.started += 1;
+        }
+        let key = [xi.to_bits(), h.to_bits()];
+        let here_changed = self.xi_h_key != Some(key);
+        if here_changed {
+            self.xi_h_key = Some(key);
+            self.here = Some(Run::start(&[xi], h, cap));
+            self.started += 1;
+        }
+        (h_changed, here_changed)
+    }
+
+    /// Drops the runs (cancelling them) and forgets their parameters.
+    pub(super) fn hide(&mut self) {
+        *self = Self {
+            started: self.started,
+            headless: self.headless,
+            ..Self::default()
+        };
+    }
+
+    /// Caps the runs for a headless frame.
+    pub(super) fn headless(&mut self) {
+        self.headless = true;
+    }
+
+    /// Merges what arrived (`wait`: until the workers are done); returns whether anything did.
+    pub(super) fn poll(&mut self, wait: bool) -> bool {
+        let mut changed = false;
+        for run in [&mut self.sweep, &mut self.here]
+            .into_iter()
+            .flatten()
+            .flatten()
+        {
+            changed |= run.poll(wait);
+        }
+        changed
+    }
+
+    /// How many runs were started.
+    pub(super) fn started(&self) -> u64 {
+        self.started
+    }
+
+    /// The sweep's points with error bars so far.
+    pub(super) fn sweep_points(&self) -> Vec<(f64, &Summary)> {
+        let run = self.sweep.as_ref().and_then(|r| r.as_ref().ok());
+        run.map(|r| r.points().collect()).unwrap_or_default()
+    }
+
+    /// The summary of the run at the current ξ*, once it has error bars.
+    pub(super) fn here_summary(&self) -> Option<&Summary> {
+        let run = self.here.as_ref()?.as_ref().ok()?;
+        run.points().next().map(|(_, s)| s)
     }
 }
 
@@ -243,7 +349,10 @@ pub fn theory(h: f64) -> Vec<Curve> {
 
 /// Vertical segments (x, y − σ) – (x, y + σ), separated by NaN points (breaks); a lower end
 /// below `floor` is drawn from `floor` (the axis bottom of a log axis).
-fn error_bars(points: impl Iterator<Item = (f64, f64, f64)>, floor: f64) -> Vec<[f64; 2]> {
+pub(super) fn error_bars(
+    points: impl Iterator<Item = (f64, f64, f64)>,
+    floor: f64,
+) -> Vec<[f64; 2]> {
     points
         .flat_map(|(x, y, e)| [[x, (y - e).max(floor)], [x, y + e], [x, f64::NAN]])
         .collect()
@@ -252,41 +361,27 @@ fn error_bars(points: impl Iterator<Item = (f64, f64, f64)>, floor: f64) -> Vec<
 /// Simulation against theory at the current (ξ*, h).
 #[derive(Default)]
 pub struct Simulation {
-    /// h of the theory curves and of the sweep.
-    h_key: Option<u64>,
     theory: Vec<Curve>,
-    /// The Monte Carlo at [`XI`], or why there is none.
-    sweep: Option<Result<Run, String>>,
-    /// (ξ*, h) of the histogram run and of P_s.
-    xi_h_key: Option<[u64; 2]>,
-    /// The Monte Carlo at the current ξ* (its histogram).
-    hist: Option<Result<Run, String>>,
     stationary: Option<fokker_planck::Stationary>,
-    /// Computations of the theory curves, of P_s and Monte Carlo runs started.
-    computes: [u64; 3],
-    /// A headless frame: runs are capped at [`HEADLESS_EVENTS`], not [`LIVE_EVENTS`].
-    headless: bool,
+    /// The Monte Carlo at [`XI`] and at the current ξ* (its histogram).
+    runs: Runs,
+    /// Computations of the theory curves and of P_s.
+    computes: [u64; 2],
 }
 
 impl Simulation {
-    /// The work cap of each run: [`HEADLESS_EVENTS`] or [`LIVE_EVENTS`].
-    fn cap(&self) -> f64 {
-        if self.headless {
-            HEADLESS_EVENTS
-        } else {
-            LIVE_EVENTS
-        }
-    }
-
     /// φ̄_s against ξ*: the theories and the Monte Carlo points.
     fn sweep_panel(&self, h: f64) -> Panel {
         let mut curves = self.theory.clone();
-        let run = self.sweep.as_ref().and_then(|r| r.as_ref().ok());
-        let points: Vec<(f64, &Summary)> = run.map(|r| r.points().collect()).unwrap_or_default();
+        let points = self.runs.sweep_points();
         let marks: Vec<Mark> = points
             .iter()
             .map(|(xi, s)| Mark {
-                label: format!("Monte Carlo ξ* = {}", short(*xi)),
+                label: format!(
+                    "Monte Carlo ξ* = {}{}",
+                    short(*xi),
+                    if s.stationary { "" } else { ", not stationary" }
+                ),
                 x: *xi,
                 y: s.phi_mean,
                 symbol: None,
@@ -309,18 +404,7 @@ impl Simulation {
                 bounds[0],
             ),
         });
-        let status = match &self.sweep {
-            None => String::new(),
-            Some(Err(e)) => format!("; {e}"),
-            Some(Ok(r)) => {
-                let (got, all) = r.progress();
-                match r.capped() {
-                    0 => format!(", MC {got}/{all}"),
-                    n if n == r.xis.len() => ", MC capped".into(),
-                    n => format!(", MC {got}/{all}, {n} capped"),
-                }
-            }
-        };
+        let status = Run::status(self.runs.sweep.as_ref());
         Panel {
             short_title: None,
             note: figures::fokker_planck_note(h),
@@ -339,8 +423,7 @@ impl Simulation {
 
     /// P(φ) at the current ξ*: the Monte Carlo histogram over the Fokker–Planck P_s.
     fn hist_panel(&self, xi: f64, h: f64) -> Panel {
-        let run = self.hist.as_ref().and_then(|r| r.as_ref().ok());
-        let summary = run.and_then(|r| r.points().next().map(|(_, s)| s));
+        let summary = self.runs.here_summary();
         let top = monte_carlo::default_hist_max(xi, h);
         let p = vec![("xi".to_string(), xi), ("h".to_string(), h)];
         let mut curves = Vec::new();
@@ -382,7 +465,7 @@ impl Simulation {
                 ),
             });
         }
-        let title = match &self.hist {
+        let title = match &self.runs.here {
             Some(Err(e)) => e.clone(),
             Some(Ok(r)) if r.capped() > 0 => {
                 format!("P(φ) at ξ* = {}, h = {}: MC capped", short(xi), short(h))
@@ -390,6 +473,13 @@ impl Simulation {
             Some(Ok(r)) if r.running() => {
                 let (got, all) = r.progress();
                 format!("P(φ) at ξ* = {}, MC {got}/{all}", short(xi))
+            }
+            _ if summary.is_some_and(|s| !s.stationary) => {
+                format!(
+                    "P(φ) at ξ* = {}, h = {}: not stationary",
+                    short(xi),
+                    short(h)
+                )
             }
             _ => format!("P(φ) at ξ* = {}, h = {}", short(xi), short(h)),
         };
@@ -408,56 +498,21 @@ impl Simulation {
 
 impl SceneView for Simulation {
     fn refresh(&mut self, k: &Knobs, _shared: &Shared, _inverse_tau: bool) {
-        if self.h_key != Some(k.h.to_bits()) {
-            self.h_key = Some(k.h.to_bits());
+        let (h_changed, here_changed) = self.runs.refresh(k.xi, k.h);
+        if h_changed {
             self.theory = theory(k.h);
             self.computes[0] += 1;
-            // The old run (if any) is cancelled as it is dropped.
-            self.sweep = Some(Run::start(&XI, k.h, self.cap()));
-            self.computes[2] += 1;
         }
-        let key = [k.xi.to_bits(), k.h.to_bits()];
-        if self.xi_h_key != Some(key) {
-            self.xi_h_key = Some(key);
+        if here_changed {
             self.stationary = FokkerPlanck::new(k.xi, k.h, super::distribution::CELLS)
                 .ok()
                 .map(|fp| fp.stationary());
             self.computes[1] += 1;
-            self.hist = Some(Run::start(&[k.xi], k.h, self.cap()));
-            self.computes[2] += 1;
         }
     }
 
-    fn hide(&mut self) {
-        if self.sweep.is_some() || self.hist.is_some() {
-            *self = Self {
-                computes: self.computes,
-                headless: self.headless,
-                ..Self::default()
-            };
-        }
-    }
-
-    fn headless(&mut self) {
-        self.headless = true;
-    }
-
-    fn poll(&mut self, wait: bool) -> bool {
-        let mut changed = false;
-        for run in [&mut self.sweep, &mut self.hist]
-            .into_iter()
-            .flatten()
-            .flatten()
-        {
-            changed |= run.poll(wait);
-        }
-        changed
-    }
-
-    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
-        let panels = self.data(ctx);
-        let list: Vec<&Panel> = panels.iter().collect();
-        crate::chart::text::panels(&list, area, buf, &ctx.look(), page);
+    fn runs(&mut self) -> Option<&mut Runs> {
+        Some(&mut self.runs)
     }
 
     fn charts(&self) -> usize {
@@ -468,7 +523,7 @@ impl SceneView for Simulation {
         vec![
             ("theory", self.computes[0]),
             ("stationary", self.computes[1]),
-            ("monte-carlo", self.computes[2]),
+            ("monte-carlo", self.runs.started()),
         ]
     }
 
@@ -505,15 +560,17 @@ mod tests {
     }
 
     #[test]
-    fn runs_last_ten_relaxation_times_within_bounds() {
-        let tau = |xi, h| maxent::stationary(Params::new(xi, h).unwrap()).tau();
-        // Far from ξ* = 1 the floor; at the critical point 10 τ*, and the cap as h → 0.
-        assert_eq!(s_max(0.5, 1e-2), S_MAX.0);
-        assert_eq!(s_max(1.0, 1e-2), 10.0 * tau(1.0, 1e-2));
+    fn runs_follow_the_schedule_within_bounds() {
+        let schedule = |xi, h| Schedule::new(Params::new(xi, h).unwrap()).s_max;
+        // Fast relaxation (elastic bath, large h): the floor; at the critical point the
+        // schedule, and the cap as h → 0.
+        assert!(schedule(0.0, 0.5) < S_MAX.0);
+        assert_eq!(s_max(0.0, 0.5), S_MAX.0);
+        assert_eq!(s_max(1.0, 1e-2), schedule(1.0, 1e-2));
         assert!(s_max(1.0, 1e-2) > S_MAX.0);
         assert_eq!(s_max(1.0, 1e-5), S_MAX.1);
         let spec = spec(1.0, 1e-3);
-        assert!(spec.s_max / spec.points as f64 <= 1.0);
+        assert!(spec.s_max.unwrap() / spec.points as f64 <= 1.0);
     }
 
     #[test]
@@ -544,7 +601,7 @@ mod tests {
             let block = monte_carlo::run_tally_block(&config, 0, &Control::new()).unwrap();
             let candidates = block.blocks()[0].candidates as f64 * BLOCKS as f64;
             // At most this many part ends, which the tally does not count.
-            let ends = sp.particles as f64 * (sp.s_max * 0.5 * xi + sp.points as f64);
+            let ends = sp.particles as f64 * (sp.s_max.unwrap() * 0.5 * xi + sp.points as f64);
             let estimate = sp.events();
             assert!(
                 (candidates..3.0 * candidates + ends).contains(&estimate),
