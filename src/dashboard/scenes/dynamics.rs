@@ -43,10 +43,10 @@ pub fn theory(h: f64) -> [Vec<Curve>; 2] {
     let st = |xi| Params::new(xi, h).ok().map(maxent::stationary);
     [
         vec![
-            figures::curve("Fokker-Planck λ1", &p, Stroke::Solid, &xs, |xi| {
+            figures::curve("Fokker–Planck λ1, O(h)", &p, Stroke::Solid, &xs, |xi| {
                 FokkerPlanck::new(xi, h, DEFAULT_CELLS).map_or(f64::NAN, |fp| fp.relaxation_rate())
             }),
-            figures::curve("max-entropy 1/τ*", &p, Stroke::Dashed, &xs, |xi| {
+            figures::curve("max-entropy estimate 1/τ*", &p, Stroke::Dashed, &xs, |xi| {
                 st(xi).map_or(f64::NAN, |s| s.inv_tau())
             }),
         ],
@@ -267,10 +267,10 @@ impl Dynamics {
         let top = summary.and_then(|s| s.lag.last().copied()).unwrap_or(50.0);
         let taus = figures::linspace(0.0, top, LAG_SAMPLES);
         let mut curves = vec![
-            figures::curve("e^(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
+            figures::curve("exp(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
                 (-omega * t).exp()
             }),
-            figures::curve("e^(−λ1 t)", &pp, Stroke::Dashed, &taus, |t| {
+            figures::curve("exp(−λ1 t)", &pp, Stroke::Dashed, &taus, |t| {
                 (-lambda1 * t).exp()
             }),
         ];
