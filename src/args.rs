@@ -78,6 +78,68 @@ pub fn number(text: &str) -> Result<f64, String> {
     Ok(x)
 }
 
+/// The parser of every count flag: a non-negative integer, written plainly (`20000000`, with
+/// optional `_` separators) or in exponent notation when the value is exactly an integer
+/// (`2e7`, `1.5e3`; not `1.5`, `1e-3` or `2.5e0`). The decimal is read exactly (no float
+/// rounding), and a value beyond the flag's type is refused.
+///
+/// # Errors
+/// The reason, for clap to print after `invalid value '…' for '--flag <N>'`.
+pub fn count<T: TryFrom<u64>>(text: &str) -> Result<T, String> {
+    let bad = || format!("not a whole number (such as 4000, 2e7 or 1.5e3), got {text:?}");
+    let t = text.trim().replace('_', "");
+    let (mantissa, exponent) = match t.split_once(['e', 'E']) {
+        Some((m, e)) => (
+            m,
+            e.strip_prefix('+')
+                .unwrap_or(e)
+                .parse::<i64>()
+                .map_err(|_| bad())?,
+        ),
+        None => (t.as_str(), 0),
+    };
+    let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    if whole.is_empty() && fraction.is_empty()
+        || !whole
+            .bytes()
+            .chain(fraction.bytes())
+            .all(|b| b.is_ascii_digit())
+    {
+        return Err(bad());
+    }
+    // digits · 10^(exponent − fraction length), exactly.
+    let digits = format!("{whole}{fraction}");
+    let digits = digits.trim_start_matches('0');
+    let shift = exponent - fraction.len() as i64;
+    let (digits, zeros) = if shift >= 0 {
+        (digits, shift as u64)
+    } else {
+        let cut = (-shift) as usize;
+        let dropped = digits.len().min(cut);
+        let (keep, tail) = digits.split_at(digits.len() - dropped);
+        if tail.bytes().any(|b| b != b'0') {
+            return Err(format!(
+                "{text:?} is not a whole number: a count must be an exact integer"
+            ));
+        }
+        (keep, 0)
+    };
+    let too_big = || format!("{text:?} is too large for this count");
+    let mut value: u64 = 0;
+    for b in digits.bytes() {
+        value = value
+            .checked_mul(10)
+            .and_then(|v| v.checked_add(u64::from(b - b'0')))
+            .ok_or_else(too_big)?;
+    }
+    if value != 0 {
+        for _ in 0..zeros {
+            value = value.checked_mul(10).ok_or_else(too_big)?;
+        }
+    }
+    T::try_from(value).map_err(|_| too_big())
+}
+
 /// Bad input from the user: printed as one line on stderr, exit code 2.
 #[derive(Debug, Clone, PartialEq)]
 pub struct UsageError(pub String);
@@ -137,4 +199,28 @@ pub fn check(
 /// `Some(x)` for finite x, `None` (JSON null) for ±∞.
 pub fn finite(x: f64) -> Option<f64> {
     x.is_finite().then_some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_accept_exact_integers_in_any_notation() {
+        assert_eq!(count::<u64>("2e7"), Ok(20_000_000));
+        assert_eq!(count::<u64>("1.5e3"), Ok(1500));
+        assert_eq!(count::<u64>("4000"), Ok(4000));
+        assert_eq!(count::<u64>("10_000"), Ok(10_000));
+        assert_eq!(count::<u64>("1E+2"), Ok(100));
+        assert_eq!(count::<u64>("0e5"), Ok(0));
+        assert_eq!(count::<u64>("18446744073709551615"), Ok(u64::MAX));
+        assert_eq!(count::<u64>("2.50e1"), Ok(25));
+        for bad in [
+            "1.5", "1e-3", "2.5e0", "-1", "", "e5", "1e", "1e30", "nan", "inf", "0x10",
+        ] {
+            assert!(count::<u64>(bad).is_err(), "{bad}");
+        }
+        assert!(count::<u8>("1e3").is_err());
+        assert_eq!(count::<usize>("3.2e1"), Ok(32));
+    }
 }

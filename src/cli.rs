@@ -39,6 +39,9 @@ pub enum Command {
     Critical(commands::critical::CriticalArgs),
     /// Monte Carlo of the Boltzmann–Lorentz equation (or `hcs mc merge` of shards).
     Mc(crate::monte_carlo::cli::McArgs),
+    /// Event-driven molecular dynamics of the inelastic hard-sphere fluid with impurities (or
+    /// `hcs md merge` of shards).
+    Md(crate::md::cli::MdArgs),
     /// Speed against error for every computation and method, against the shipped references.
     Bench(BenchArgs),
     /// Print the frame the dashboard would draw (plain text unless colour is asked for).
@@ -134,6 +137,7 @@ pub fn main() -> ExitCode {
         Some(Command::Mc(args)) => {
             crate::monte_carlo::cli::run(args).map_err(|e| (e.code, e.message))
         }
+        Some(Command::Md(args)) => crate::md::cli::run(args),
         Some(Command::Bench(args)) => Ok(bench(args)),
         Some(Command::Snapshot(a)) => snapshot_scene(a)
             .and_then(|scene| {

@@ -112,6 +112,23 @@ pub fn human(d: Duration) -> String {
     }
 }
 
+/// The line of a long run: a bar of the fraction `done`/`total`, the percentage, `counted`
+/// (such as "120/10000 particles"), the collision rate `collisions`/elapsed and the time left.
+pub fn line(elapsed: Duration, done: f64, total: f64, counted: &str, collisions: f64) -> String {
+    let frac = done / total.max(1.0);
+    let width = 30;
+    let fill = ((frac * width as f64) as usize).min(width);
+    let rate = collisions / elapsed.as_secs_f64().max(1e-3);
+    let left = eta(elapsed, done, total)
+        .map_or_else(|| "ETA --".to_owned(), |d| format!("ETA {}", human(d)));
+    format!(
+        "[{}{}] {:5.1}%  {counted}  {rate:.2e} collisions/s  {left}",
+        "#".repeat(fill),
+        " ".repeat(width - fill),
+        100.0 * frac,
+    )
+}
+
 /// The time left when `done` of `total` took `elapsed`, if anything is done yet.
 pub fn eta(elapsed: Duration, done: f64, total: f64) -> Option<Duration> {
     (done > 0.0 && done <= total)

@@ -101,6 +101,48 @@ impl fmt::Display for ParamError {
 impl std::error::Error for ParamError {}
 
 impl ParamError {
+    /// `Ok` when `ok` holds and `value` is finite, else [`ParamError::OutOfRange`].
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] naming `name` and its range `allowed`.
+    pub fn need(
+        name: &'static str,
+        allowed: &'static str,
+        value: f64,
+        ok: bool,
+    ) -> Result<(), Self> {
+        if ok && value.is_finite() {
+            Ok(())
+        } else {
+            Err(Self::OutOfRange {
+                name,
+                allowed,
+                value,
+            })
+        }
+    }
+
+    /// `Ok` when `ok` holds, else [`ParamError::CountOutOfRange`].
+    ///
+    /// # Errors
+    /// [`ParamError::CountOutOfRange`] naming `name` and its range `allowed`.
+    pub fn need_count(
+        name: &'static str,
+        allowed: &'static str,
+        value: u64,
+        ok: bool,
+    ) -> Result<(), Self> {
+        if ok {
+            Ok(())
+        } else {
+            Err(Self::CountOutOfRange {
+                name,
+                allowed,
+                value,
+            })
+        }
+    }
+
     /// The parameter the error is about (the first one for a conflict).
     pub fn param(&self) -> &'static str {
         match self {

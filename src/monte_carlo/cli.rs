@@ -21,7 +21,6 @@ use serde::{Deserialize, Serialize};
 
 use super::{Cancelled, Config, Control, Shard, Spec, Start, Summary, Tally, run as simulate};
 use crate::budget::{Budget, JSON_F64};
-use crate::files::{ReadError, read_regular};
 use crate::provenance::{Layout, Provenance};
 
 /// Arguments of `hcs mc`.
@@ -44,7 +43,7 @@ pub struct McArgs {
     #[arg(long, value_enum, default_value_t = Start::Maxwellian)]
     pub start: Start,
     /// Number of impurities.
-    #[arg(long, default_value_t = 10_000)]
+    #[arg(long, default_value_t = 10_000, value_parser = crate::args::count::<u64>)]
     pub particles: u64,
     /// Length of the run in the paper's s, ≥ 1e-6.
     #[arg(long, default_value_t = 50.0, allow_negative_numbers = true,
@@ -55,19 +54,19 @@ pub struct McArgs {
     #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub s_relax: Option<f64>,
     /// Grid intervals on [0, s-max].
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = crate::args::count::<usize>)]
     pub points: usize,
     /// Blocks of particles for the error bars (and the unit of sharding).
-    #[arg(long, default_value_t = 32)]
+    #[arg(long, default_value_t = 32, value_parser = crate::args::count::<usize>)]
     pub blocks: usize,
     /// Seed of the random streams.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = crate::args::count::<u64>)]
     pub seed: u64,
     /// Run only shard i of n (0 ≤ i < n ≤ blocks/2); combine with `hcs mc merge`.
     #[arg(long, default_value = "0/1")]
     pub shard: String,
     /// Histogram bins of P(φ).
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, default_value_t = 200, value_parser = crate::args::count::<usize>)]
     pub hist_bins: usize,
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from ξ* and h].
     #[arg(long, allow_negative_numbers = true,
@@ -91,17 +90,7 @@ const MAX_EVENTS: f64 = 1e12;
 #[derive(Debug, Clone, Subcommand)]
 pub enum McCommand {
     /// Combine the JSON outputs of shards of one run exactly.
-    Merge {
-        /// The shards' JSON files.
-        #[arg(required = true)]
-        files: Vec<PathBuf>,
-        /// Merge parts made by different builds of hcs (their "hcs" objects differ): the output
-        /// then lists the builds under "mixed_builds".
-        #[arg(long)]
-        allow_mixed_builds: bool,
-        #[command(flatten)]
-        budget: Budget,
-    },
+    Merge(crate::merge::MergeArgs),
 }
 
 /// A failure of `hcs mc`, with the process exit code.
@@ -176,11 +165,7 @@ fn footprint(config: &Config, blocks: usize, threads: usize) -> f64 {
 /// if the run was cancelled.
 pub fn run(args: &McArgs) -> Result<String, McError> {
     match &args.command {
-        Some(McCommand::Merge {
-            files,
-            allow_mixed_builds,
-            budget,
-        }) => merge(files, *allow_mixed_builds, budget),
+        Some(McCommand::Merge(m)) => merge(&m.files, m.allow_mixed_builds, &m.budget),
         None => run_simulation(args),
     }
 }
@@ -262,58 +247,34 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
 /// Each file must be a regular file; the files' text in all, and after each file the
 /// [`footprint`] of the blocks read so far, must be within the budget.
 fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String, McError> {
-    let mut parts = Vec::with_capacity(files.len());
-    let mut builds: Vec<Option<Provenance>> = Vec::with_capacity(files.len());
-    let mut shards = Vec::with_capacity(files.len());
-    let mut read = 0.0;
     let mut blocks = 0;
-    for path in files {
-        let name = path.display();
-        let cap = (budget.max_memory - read).max(0.0).min(u64::MAX as f64) as u64;
-        let text = read_regular(path, cap).map_err(|e| match e {
-            ReadError::NotFound => bad(format!("files: {name}: no such file")),
-            ReadError::Refused(why) if why.starts_with("larger than") => bad(format!(
-                "files: {name}: {why}, with the other files above the limit of {} \
-                 (--max-memory)",
-                crate::budget::show(budget.max_memory)
-            )),
-            ReadError::Refused(why) => bad(format!("files: {name}: {why}")),
-        })?;
-        read += text.len() as f64;
-        let out: Output<Tally> = serde_json::from_str(&text)
-            .map_err(|e| bad(format!("files: {name}: not an `hcs mc` output: {e}")))?;
-        drop(text);
-        if !allow_mixed && let Some(first) = builds.first().filter(|&b| *b != out.hcs) {
-            return Err(bad(format!(
-                "files: {} was made by {} and {name} by {}: merge parts of one build, or pass \
-                 --allow-mixed-builds",
-                files[0].display(),
-                made_by(first.as_ref()),
-                made_by(out.hcs.as_ref())
-            )));
-        }
-        builds.push(out.hcs);
-        let tally = out.tally;
-        if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
-            return Err(bad(format!("files: {name}: invalid config")));
-        }
-        if tally.summary().is_some_and(|s| !s.is_finite()) {
-            return Err(bad(format!(
-                "files: {name}: its sums give non-finite estimates, which no run writes \
-                 (an edited or corrupt part?)"
-            )));
-        }
-        blocks += tally.blocks().len();
-        budget
-            .check(
+    let parts = crate::merge::read(
+        files,
+        allow_mixed,
+        budget,
+        "hcs mc",
+        |out: &Output<Tally>, name| {
+            let tally = &out.tally;
+            if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
+                return Err(format!("files: {name}: invalid config"));
+            }
+            if tally.summary().is_some_and(|s| !s.is_finite()) {
+                return Err(format!(
+                    "files: {name}: its sums give non-finite estimates, which no run writes \
+                     (an edited or corrupt part?)"
+                ));
+            }
+            blocks += tally.blocks().len();
+            budget.check(
                 "files: the merged blocks × (--points + --hist-bins)",
                 footprint(tally.config(), blocks, 0),
             )
-            .map_err(bad)?;
-        parts.push(tally);
-        shards.push(out.shard.and_then(|s| s.parse::<Shard>().ok()));
-    }
-    let tally = Tally::merge(parts).map_err(|e| {
+        },
+    )
+    .map_err(bad)?;
+    let (hcs, mixed) = crate::merge::stamp(&parts);
+    let shards: Vec<Option<Shard>> = parts.iter().map(crate::merge::Part::shard).collect();
+    let tally = Tally::merge(parts.into_iter().map(|p| p.tally).collect()).map_err(|e| {
         bad(format!(
             "files: {}",
             e.describe(|i| files[i].display().to_string())
@@ -322,78 +283,29 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
     if tally.blocks().len() < 2 {
         return Err(bad("files: the parts hold fewer than 2 blocks".into()));
     }
-    let mut distinct: Vec<Provenance> = Vec::new();
-    for b in builds.iter().flatten() {
-        if !distinct.contains(b) {
-            distinct.push(b.clone());
-        }
-    }
-    let out = match builds.first() {
-        Some(Some(one)) if builds.iter().all(|b| b.as_ref() == Some(one)) => {
-            render(&tally, None, one, None)?
-        }
-        _ => render(&tally, None, &Provenance::this_build(), Some(distinct))?,
-    };
-    if let Some(warning) = partial_warning(&tally, &shards) {
+    let out = render(&tally, None, &hcs, mixed)?;
+    let warning = crate::merge::partial_warning(
+        "blocks",
+        tally.config().blocks(),
+        tally.blocks().len(),
+        // The merged blocks are in index order.
+        |b| tally.blocks().binary_search_by_key(&b, |x| x.index).is_ok(),
+        &shards,
+    );
+    if let Some(warning) = warning {
         crate::term::warning(&warning);
     }
     Ok(out)
 }
 
-/// For a merge that lacks blocks: which shards i/n are missing (when every part is a shard of
-/// the same n), else which blocks; `None` for a complete merge.
-fn partial_warning(tally: &Tally, shards: &[Option<Shard>]) -> Option<String> {
-    let total = tally.config().blocks();
-    let present = tally.blocks().len();
-    if present == total {
-        return None;
+impl crate::merge::Part for Output<Tally> {
+    fn build(&self) -> Option<&Provenance> {
+        self.hcs.as_ref()
     }
-    let count = shards.first().copied().flatten().map(Shard::count);
-    let same_count = count.filter(|&n| shards.iter().all(|s| s.map(Shard::count) == Some(n)));
-    let missing_shards: Vec<String> = same_count
-        .map(|n| {
-            (0..n)
-                .filter(|&i| !shards.iter().any(|s| s.map(Shard::index) == Some(i)))
-                .map(|i| format!("{i}/{n}"))
-                .collect()
-        })
-        .unwrap_or_default();
-    let what = if missing_shards.is_empty() {
-        // The merged blocks are in index order.
-        let missing_blocks: Vec<String> = (0..total)
-            .filter(|&b| {
-                tally
-                    .blocks()
-                    .binary_search_by_key(&b, |x| x.index)
-                    .is_err()
-            })
-            .map(|b| b.to_string())
-            .collect();
-        format!("blocks {} are missing", listed(&missing_blocks))
-    } else {
-        format!("shards {} are missing", listed(&missing_shards))
-    };
-    Some(format!(
-        "partial merge: {what}; the output holds {present} of {total} blocks (\"complete\": false)"
-    ))
-}
 
-/// Up to ten items, comma-separated, then "… (N in all)".
-fn listed(items: &[String]) -> String {
-    const SHOWN: usize = 10;
-    if items.len() <= SHOWN {
-        items.join(", ")
-    } else {
-        format!("{}, … ({} in all)", items[..SHOWN].join(", "), items.len())
+    fn shard(&self) -> Option<Shard> {
+        self.shard.as_deref().and_then(|s| s.parse().ok())
     }
-}
-
-/// How a merge error names a part's build.
-fn made_by(build: Option<&Provenance>) -> String {
-    build.map_or_else(
-        || "a build that did not record itself (no \"hcs\" object)".to_owned(),
-        |b| format!("hcs {b}"),
-    )
 }
 
 /// The output object for `tally`, its `"hcs"` object `hcs` (the build that simulated it).
@@ -424,19 +336,12 @@ fn render(
 fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> T {
     let status = |elapsed: Duration| {
         let n = control.particles_done();
-        let frac = n as f64 / total.max(1) as f64;
-        let width = 30;
-        let fill = ((frac * width as f64) as usize).min(width);
-        let rate = control.collisions() as f64 / elapsed.as_secs_f64().max(1e-3);
-        let left = crate::progress::eta(elapsed, n as f64, total as f64).map_or_else(
-            || "ETA --".to_owned(),
-            |d| format!("ETA {}", crate::progress::human(d)),
-        );
-        format!(
-            "[{}{}] {:5.1}%  {n}/{total} particles  {rate:.2e} collisions/s  {left}",
-            "#".repeat(fill),
-            " ".repeat(width - fill),
-            100.0 * frac,
+        crate::progress::line(
+            elapsed,
+            n as f64,
+            total as f64,
+            &format!("{n}/{total} particles"),
+            control.collisions() as f64,
         )
     };
     crate::progress::while_working(status, || control.cancel(), work)

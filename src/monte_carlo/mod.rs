@@ -82,8 +82,6 @@ pub mod collision;
 pub mod observables;
 pub mod shard;
 
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-
 use hcs_model::params::{ParamError, Params};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -189,38 +187,8 @@ impl Spec {
     /// the first bad field by its CLI name (`h`, `xi`, `phi0`, `particles`, `s-max`, `s-relax`,
     /// `points`, `blocks`, `hist-bins`, `hist-max`).
     pub fn validate(&self) -> Result<Config, ParamError> {
-        fn need(
-            name: &'static str,
-            allowed: &'static str,
-            v: f64,
-            ok: bool,
-        ) -> Result<(), ParamError> {
-            if ok && v.is_finite() {
-                Ok(())
-            } else {
-                Err(ParamError::OutOfRange {
-                    name,
-                    allowed,
-                    value: v,
-                })
-            }
-        }
-        fn count(
-            name: &'static str,
-            allowed: &'static str,
-            v: u64,
-            ok: bool,
-        ) -> Result<(), ParamError> {
-            if ok {
-                Ok(())
-            } else {
-                Err(ParamError::CountOutOfRange {
-                    name,
-                    allowed,
-                    value: v,
-                })
-            }
-        }
+        let need = ParamError::need;
+        let count = ParamError::need_count;
         // h first: the model's own range for h, [0, 1), is wider than the Monte Carlo's.
         need(
             "h",
@@ -394,54 +362,7 @@ impl Config {
     }
 }
 
-/// Progress and cancellation shared with a running simulation (all atomics, so a UI or a
-/// progress bar can poll it from another thread while the run goes on).
-#[derive(Debug, Default)]
-pub struct Control {
-    cancel: AtomicBool,
-    particles: AtomicU64,
-    collisions: AtomicU64,
-}
-
-impl Control {
-    /// A fresh control: not cancelled, nothing done.
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Asks the run to stop; it returns [`Cancelled`] within one grid step of every particle
-    /// in flight.
-    pub fn cancel(&self) {
-        self.cancel.store(true, Ordering::Relaxed);
-    }
-
-    /// True once [`Control::cancel`] was called.
-    pub fn is_cancelled(&self) -> bool {
-        self.cancel.load(Ordering::Relaxed)
-    }
-
-    /// Particles finished so far.
-    pub fn particles_done(&self) -> u64 {
-        self.particles.load(Ordering::Relaxed)
-    }
-
-    /// Collisions of the finished particles so far.
-    pub fn collisions(&self) -> u64 {
-        self.collisions.load(Ordering::Relaxed)
-    }
-}
-
-/// The run was cancelled through its [`Control`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Cancelled;
-
-impl std::fmt::Display for Cancelled {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "the Monte Carlo run was cancelled")
-    }
-}
-
-impl std::error::Error for Cancelled {}
+pub use crate::control::{Cancelled, Control};
 
 /// The sums of some blocks of one run, in block order (see [`shard`] to merge parts).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -523,10 +444,8 @@ fn run_block(config: &Config, block: usize, control: &Control) -> Result<BlockTa
         let before = tally.collisions;
         let end = (next + group).min(particles.end);
         simulate(config, &dynamics, &layout, next..end, &mut tally, control)?;
-        control.particles.fetch_add(end - next, Ordering::Relaxed);
-        control
-            .collisions
-            .fetch_add(tally.collisions - before, Ordering::Relaxed);
+        control.add_done(end - next);
+        control.add_collisions(tally.collisions - before);
         next = end;
     }
     Ok(tally)

@@ -1,0 +1,132 @@
+//! Cell lists: the periodic cube cut into M³ cubic cells of side w = L/M ≥ the largest contact
+//! distance, so that a particle can touch only particles in its own and the 26 adjacent cells.
+//! Each cell holds a doubly linked list of its particles (flat arrays, O(1) insertion and
+//! removal, no allocation after construction). A particle's cell is its state, changed only at
+//! its cell-crossing events (the time it reaches the face it moves towards), never recomputed
+//! from its position, so round-off in a position cannot lose a particle from the lists.
+
+/// The "no particle" link.
+pub const NONE: u32 = u32::MAX;
+
+/// The cell grid and its lists.
+#[derive(Debug, Clone)]
+pub struct Cells {
+    /// Cells per side M ≥ 3.
+    pub m: usize,
+    /// Cell side w = L/M.
+    pub width: f64,
+    head: Vec<u32>,
+    next: Vec<u32>,
+    prev: Vec<u32>,
+    /// Each particle's cell coordinates.
+    pub coord: Vec<[u32; 3]>,
+}
+
+impl Cells {
+    /// M ≥ 3 cells per side of a box of side `side`, for `n` particles.
+    pub fn new(m: usize, side: f64, n: usize) -> Self {
+        Self {
+            m,
+            width: side / m as f64,
+            head: vec![NONE; m * m * m],
+            next: vec![NONE; n],
+            prev: vec![NONE; n],
+            coord: vec![[0; 3]; n],
+        }
+    }
+
+    /// The flat index of cell (x, y, z).
+    #[inline(always)]
+    pub fn index(&self, c: [u32; 3]) -> usize {
+        (c[0] as usize * self.m + c[1] as usize) * self.m + c[2] as usize
+    }
+
+    /// The cell of a position inside [0, L)³.
+    pub fn locate(&self, r: [f64; 3]) -> [u32; 3] {
+        r.map(|x| ((x / self.width) as usize).min(self.m - 1) as u32)
+    }
+
+    /// Puts particle `i` into cell `c`.
+    #[inline]
+    pub fn insert(&mut self, i: usize, c: [u32; 3]) {
+        let k = self.index(c);
+        let h = self.head[k];
+        self.next[i] = h;
+        self.prev[i] = NONE;
+        if h != NONE {
+            self.prev[h as usize] = i as u32;
+        }
+        self.head[k] = i as u32;
+        self.coord[i] = c;
+    }
+
+    /// Takes particle `i` out of its cell.
+    #[inline]
+    pub fn remove(&mut self, i: usize) {
+        let (p, n) = (self.prev[i], self.next[i]);
+        if p == NONE {
+            let k = self.index(self.coord[i]);
+            self.head[k] = n;
+        } else {
+            self.next[p as usize] = n;
+        }
+        if n != NONE {
+            self.prev[n as usize] = p;
+        }
+    }
+
+    /// The first particle of cell `k` (flat index), or [`NONE`].
+    #[inline(always)]
+    pub fn first(&self, k: usize) -> u32 {
+        self.head[k]
+    }
+
+    /// The particle after `i` in its cell, or [`NONE`].
+    #[inline(always)]
+    pub fn after(&self, i: usize) -> u32 {
+        self.next[i]
+    }
+
+    /// The coordinate c + d on the periodic grid, d ∈ {−1, 0, 1}.
+    #[inline(always)]
+    pub fn shift(&self, c: u32, d: i32) -> u32 {
+        let m = self.m as i32;
+        let x = c as i32 + d;
+        (if x < 0 {
+            x + m
+        } else if x >= m {
+            x - m
+        } else {
+            x
+        }) as u32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lists_follow_insertions_and_removals() {
+        let mut c = Cells::new(3, 3.0, 4);
+        for i in 0..4 {
+            c.insert(i, [1, 1, 1]);
+        }
+        c.remove(2);
+        c.remove(3);
+        c.insert(3, [0, 2, 1]);
+        let list = |c: &Cells, k: usize| {
+            let mut out = vec![];
+            let mut p = c.first(k);
+            while p != NONE {
+                out.push(p);
+                p = c.after(p as usize);
+            }
+            out
+        };
+        assert_eq!(list(&c, c.index([1, 1, 1])), vec![1, 0]);
+        assert_eq!(list(&c, c.index([0, 2, 1])), vec![3]);
+        assert_eq!(c.shift(0, -1), 2);
+        assert_eq!(c.shift(2, 1), 0);
+    }
+}

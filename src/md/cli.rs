@@ -1,0 +1,314 @@
+//! `hcs md`: the molecular dynamics from the command line, and `hcs md merge` for sharded runs.
+//!
+//! `hcs md --alpha A --mass-ratio M [--alpha0 A0] [--sigma-ratio R] [--n N] [--impurities K]
+//! [--density X] [--collisions C | --s-max S] [--replicas R] [--seed K] [--shard i/n] …`
+//! prints one JSON object: the [`Summary`] fields (`phi_mean`, `phi_mean_err`, `xi_measured`,
+//! `xi_theory`, `h`, `a2`, `a2_err`, `homogeneous`, `energy_fraction`, `collisions`, …), then
+//! `config`, `shard`, `complete`, `tally` (every block's sums, which `merge` needs) and `hcs`
+//! (the build, [`crate::provenance`]). `hcs md merge FILES…` prints the same object for the
+//! union of the parts; with all parts present it is identical to the unsharded run's output.
+//! Bad input: exit code 2, one line on stderr naming the flag, nothing on stdout; that includes
+//! a run estimated above `--max-events` or `--max-memory`. A progress line is drawn on stderr
+//! only when stderr is a terminal.
+
+use std::path::PathBuf;
+use std::time::Duration;
+
+use clap::{Args, Subcommand};
+use serde::{Deserialize, Serialize};
+
+use super::{Cancelled, Config, Control, Spec, Summary, Tally, run as simulate};
+use crate::budget::{Budget, JSON_F64};
+use crate::provenance::{Layout, Provenance};
+use crate::shard::Shard;
+
+/// Arguments of `hcs md`.
+#[derive(Debug, Clone, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct MdArgs {
+    /// `merge FILES…`: combine shards instead of running.
+    #[command(subcommand)]
+    pub command: Option<MdCommand>,
+    /// Fluid–fluid restitution α ∈ [0, 1].
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub alpha: Option<f64>,
+    /// Impurity mass over fluid mass m0/m ∈ [1e-3, 1e6].
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub mass_ratio: Option<f64>,
+    /// Impurity–fluid restitution α0 ∈ [0, 1].
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub alpha0: f64,
+    /// Diameter ratio σ0/σ ∈ [0.01, 100].
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub sigma_ratio: f64,
+    /// Fluid particles N.
+    #[arg(long, default_value_t = 4000, value_parser = crate::args::count::<u64>)]
+    pub n: u64,
+    /// Impurities K ∈ [1, N/2] [default: N/100, at least 1].
+    #[arg(long, value_parser = crate::args::count::<u64>)]
+    pub impurities: Option<u64>,
+    /// Fluid number density n σ³ ∈ (0, √2).
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub density: f64,
+    /// Collisions per replica, warm-up included [default: 2e6].
+    #[arg(long, conflicts_with = "s_max", value_parser = crate::args::count::<u64>)]
+    pub collisions: Option<u64>,
+    /// Length per replica in the paper's s (2.5), warm-up included, turned into collisions with
+    /// the Enskog collision rates.
+    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub s_max: Option<f64>,
+    /// Fraction of the collisions run before tallying, in [0, 0.9].
+    #[arg(long, default_value_t = 0.2, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub warmup: f64,
+    /// Blocks per replica for the error bars.
+    #[arg(long, default_value_t = 8, value_parser = crate::args::count::<usize>)]
+    pub blocks: usize,
+    /// Independent replicas, run in parallel (and the unit of sharding).
+    #[arg(long, default_value_t = 1, value_parser = crate::args::count::<usize>)]
+    pub replicas: usize,
+    /// Seed of the random starts.
+    #[arg(long, default_value_t = 1, value_parser = crate::args::count::<u64>)]
+    pub seed: u64,
+    /// Run only the replicas r ≡ i (mod n), 0 ≤ i < n ≤ replicas; combine with `hcs md merge`.
+    #[arg(long, default_value = "0/1")]
+    pub shard: String,
+    /// Histogram bins of P(φ).
+    #[arg(long, default_value_t = 50, value_parser = crate::args::count::<usize>)]
+    pub hist_bins: usize,
+    /// Upper end of the histogram, in [1e-100, 1e100] [default: from the theory's ξ* and h].
+    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub hist_max: Option<f64>,
+    /// Refuse a run (or shard) of more collisions than this in all, > 0 (1e11: about a day at
+    /// 10⁶ collisions a second; inf for no limit).
+    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = crate::args::number)]
+    pub max_events: f64,
+    #[command(flatten)]
+    pub budget: Budget,
+}
+
+/// The default of `--max-events`: 10¹¹ collisions.
+const MAX_EVENTS: f64 = 1e11;
+
+/// The default collisions per replica.
+const COLLISIONS: u64 = 2_000_000;
+
+/// Subcommands of `hcs md`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum MdCommand {
+    /// Combine the JSON outputs of shards of one run exactly.
+    Merge(crate::merge::MergeArgs),
+}
+
+/// A failure of `hcs md`: the exit code (2 bad input, 130 cancelled) and one line.
+pub type MdError = (u8, String);
+
+fn bad(message: String) -> MdError {
+    (2, message)
+}
+
+/// The JSON object printed by `hcs md` and `hcs md merge`.
+#[derive(Debug, Serialize, Deserialize)]
+struct Output<T> {
+    #[serde(flatten)]
+    summary: Summary,
+    config: Config,
+    shard: Option<String>,
+    complete: bool,
+    tally: T,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    mixed_builds: Option<Vec<Provenance>>,
+    #[serde(default, skip_serializing)]
+    hcs: Option<Provenance>,
+}
+
+impl crate::merge::Part for Output<Tally> {
+    fn build(&self) -> Option<&Provenance> {
+        self.hcs.as_ref()
+    }
+
+    fn shard(&self) -> Option<Shard> {
+        self.shard.as_deref().and_then(|s| s.parse().ok())
+    }
+}
+
+/// Bytes held and printed for `blocks` blocks of `config` with `boxes` boxes simulated at once
+/// (0 for a merge): each box ([`Config::box_bytes`]), the blocks' sums and their JSON (twice,
+/// as the buffer grows), the jackknife's leave-one-out estimates.
+fn footprint(config: &Config, blocks: usize, boxes: usize) -> f64 {
+    let bins = config.hist_bins() as f64;
+    let per_block = bins + 24.0;
+    let nb = blocks as f64;
+    boxes as f64 * config.box_bytes()
+        + 8.0 * 3.0 * nb * per_block
+        + 2.0 * (nb * per_block * JSON_F64 + 4.0 * bins * JSON_F64 + 4096.0)
+}
+
+/// Runs `hcs md` (or `hcs md merge`) and returns the JSON for stdout.
+///
+/// # Errors
+/// Code 2 and a message naming the flag (or file) for bad input; code 130 if cancelled.
+pub fn run(args: &MdArgs) -> Result<String, MdError> {
+    match &args.command {
+        Some(MdCommand::Merge(m)) => merge(&m.files, m.allow_mixed_builds, &m.budget),
+        None => run_simulation(args),
+    }
+}
+
+fn run_simulation(args: &MdArgs) -> Result<String, MdError> {
+    let missing = |name: &str| bad(format!("--{name} is missing"));
+    let mut spec = Spec::new(
+        args.alpha.ok_or_else(|| missing("alpha"))?,
+        args.mass_ratio.ok_or_else(|| missing("mass-ratio"))?,
+    );
+    spec.alpha0 = args.alpha0;
+    spec.sigma_ratio = args.sigma_ratio;
+    spec.fluid = args.n;
+    spec.impurities = args.impurities.unwrap_or((args.n / 100).max(1));
+    spec.density = args.density;
+    spec.warmup = args.warmup;
+    spec.blocks = args.blocks;
+    spec.replicas = args.replicas;
+    spec.seed = args.seed;
+    spec.hist_bins = args.hist_bins;
+    spec.hist_max = args.hist_max;
+    spec.collisions = args.collisions.unwrap_or(COLLISIONS);
+    let describe = |e| bad(crate::args::describe(&e));
+    if let Some(s_max) = args.s_max {
+        crate::args::check("s-max", "a finite number > 0", s_max, |s| s > 0.0)
+            .map_err(|e| bad(e.0))?;
+        // Validate the rest first: the rates need a valid config.
+        let config = spec.validate().map_err(describe)?;
+        let per_s = config.collision_rate() / config.nu_c();
+        let collisions = (s_max * per_s).ceil();
+        if collisions > 1e18 {
+            return Err(bad(format!(
+                "--s-max: {s_max} is about {collisions:.1e} collisions, beyond any run"
+            )));
+        }
+        spec.collisions = collisions as u64;
+    }
+    let config = spec.validate().map_err(describe)?;
+    let shard: Shard = args
+        .shard
+        .parse()
+        .map_err(|e| bad(format!("--shard: {e}")))?;
+    if shard.count() > config.replicas() {
+        return Err(bad(format!(
+            "--shard: n = {} is more than the replicas ({})",
+            shard.count(),
+            config.replicas()
+        )));
+    }
+    let replicas = shard.blocks(config.replicas()).count();
+    let boxes = replicas.min(rayon::current_num_threads());
+    args.budget
+        .check(
+            &format!("--n with {boxes} boxes at once, and --replicas × --blocks × --hist-bins,"),
+            footprint(&config, replicas * config.blocks(), boxes),
+        )
+        .map_err(bad)?;
+    if args.max_events.is_nan() || args.max_events <= 0.0 {
+        return Err(bad(format!(
+            "--max-events must be > 0 (inf for no limit), got {}",
+            args.max_events
+        )));
+    }
+    let events = config.collisions() as f64 * replicas as f64;
+    if events > args.max_events {
+        return Err(bad(format!(
+            "--max-events: this run is {events:.1e} collisions, above --max-events {:e}; lower \
+             --collisions, --s-max or --replicas, split it with --shard, or raise --max-events",
+            args.max_events
+        )));
+    }
+    let control = Control::new();
+    let total = events as u64;
+    let tally = with_progress(&control, total, || simulate(&config, shard, &control))
+        .map_err(|Cancelled| (130, Cancelled.to_string()))?;
+    let shard = (shard != Shard::ALL).then(|| shard.to_string());
+    Ok(render(&tally, shard, &Provenance::this_build(), None))
+}
+
+/// Merges the parts in `files` (see [`crate::merge`]); a partial merge prints `"complete":
+/// false` and warns which shards are missing.
+fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String, MdError> {
+    let mut blocks = 0;
+    let parts = crate::merge::read(
+        files,
+        allow_mixed,
+        budget,
+        "hcs md",
+        |out: &Output<Tally>, name| {
+            let config = out.tally.config();
+            if config.spec().validate().as_ref() != Ok(config) {
+                return Err(format!("files: {name}: invalid config"));
+            }
+            blocks += out.tally.blocks().len();
+            budget.check(
+                "files: the merged --replicas × --blocks × --hist-bins",
+                footprint(config, blocks, 0),
+            )
+        },
+    )
+    .map_err(bad)?;
+    let (hcs, mixed) = crate::merge::stamp(&parts);
+    let shards: Vec<Option<Shard>> = parts.iter().map(crate::merge::Part::shard).collect();
+    let tally = Tally::merge(parts.into_iter().map(|p| p.tally).collect()).map_err(|e| {
+        bad(format!(
+            "files: {}",
+            e.describe(|i| files[i].display().to_string())
+        ))
+    })?;
+    let out = render(&tally, None, &hcs, mixed);
+    let per = tally.config().blocks();
+    let held: std::collections::BTreeSet<usize> =
+        tally.blocks().iter().map(|b| b.index / per).collect();
+    let warning = crate::merge::partial_warning(
+        "replicas",
+        tally.config().replicas(),
+        held.len(),
+        |r| held.contains(&r),
+        &shards,
+    );
+    if let Some(warning) = warning {
+        crate::term::warning(&warning);
+    }
+    Ok(out)
+}
+
+/// The output object for `tally`, its `"hcs"` object `hcs`.
+fn render(
+    tally: &Tally,
+    shard: Option<String>,
+    hcs: &Provenance,
+    mixed_builds: Option<Vec<Provenance>>,
+) -> String {
+    let complete = tally.is_complete();
+    let out = Output {
+        summary: tally.summary(),
+        config: *tally.config(),
+        shard: shard.or_else(|| complete.then(|| Shard::ALL.to_string())),
+        complete,
+        tally,
+        mixed_builds,
+        hcs: None,
+    };
+    crate::provenance::json_with(&out, hcs, Layout::Compact)
+}
+
+/// Runs `work` with a progress line on stderr when stderr is a terminal: collisions done, the
+/// rate and the time left; Ctrl-C cancels the run.
+fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> T {
+    let status = |elapsed: Duration| {
+        let n = control.collisions() as f64;
+        let total = total as f64;
+        crate::progress::line(
+            elapsed,
+            n,
+            total,
+            &format!("{n:.3e}/{total:.3e} collisions"),
+            n,
+        )
+    };
+    crate::progress::while_working(status, || control.cancel(), work)
+}

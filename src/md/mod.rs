@@ -1,0 +1,593 @@
+//! Event-driven molecular dynamics of inelastic hard spheres with heavy impurities: the
+//! homogeneous cooling state (HCS) of a real fluid, in which the paper's assumptions (a
+//! Maxwellian fluid, molecular chaos, one impurity) are all measured instead of assumed.
+//!
+//! # Model
+//! N fluid spheres (mass m, diameter σ, restitution α) and K impurities (mass m0, diameter σ0,
+//! impurity–fluid restitution α0) in a periodic cube of side L at fluid number density n = N/L³.
+//! Impurities meet only fluid particles (each is a Lorentz impurity); units are m = σ = 1. The
+//! motion is free flight between instantaneous binary collisions ([`events`]: exact collision
+//! times, the collision rule, and the stable treatment of round-off overlaps of Bannerman et al.
+//! 2014). Cell lists ([`cells`]) limit the partners of a particle to 27 cells and an event
+//! calendar with lazy invalidation ([`calendar`]) orders the events; [`system`] holds the state
+//! and the event loop.
+//!
+//! # Scaled variables
+//! The fluid cools; the HCS is followed in the variables of the paper, velocities over the fluid's
+//! v_rms(t) = ⟨v²⟩^½. For hard spheres multiplying every velocity by λ changes nothing but the
+//! time scale (the trajectories are the same, run λ times faster), so the run multiplies every
+//! velocity by (3N/Σv²)^½ — fluid temperature back to m⟨v²⟩/3 = 1 — whenever it has drifted by a
+//! factor 4, and at the end of each block, and then predicts every event afresh
+//! ([`system::System::rebuild`]); at the same time it removes the centre-of-mass velocity, so
+//! the total momentum stays zero beyond round-off. Time is counted in τ = ∫v_rms dt, unchanged
+//! by a rescaling, and reported in the paper's s, ds = ν_c dt (2.5), with ν_c measured
+//! ([`observables`]).
+//!
+//! # Run
+//! Each replica starts from a random subset of the sites of an fcc lattice with Maxwellian
+//! velocities (T0 = T), runs `warmup` of its collisions untallied (the lattice melts, the HCS
+//! and the impurities' state form), then `blocks` blocks of equal collision counts; it samples
+//! its state every τ step of about N/2 collisions. Replicas are independent (their own random
+//! stream from (seed, replica)) and run in parallel (rayon); `--shard i/n` runs the replicas
+//! r ≡ i (mod n) and the exact merge concatenates blocks in index order, so a complete merge is
+//! bit for bit the unsharded run.
+
+pub mod calendar;
+pub mod cells;
+pub mod cli;
+pub mod events;
+pub mod observables;
+pub mod system;
+
+use hcs_model::params::ParamError;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::monte_carlo::bath::Stream;
+use crate::shard::Shard;
+pub use observables::{BlockTally, Summary};
+use system::{Physics, System};
+
+/// Close packing n σ³ = √2: densities at or above are refused.
+pub const CLOSE_PACKING: f64 = std::f64::consts::SQRT_2;
+
+/// Target fluid particles per cell: the cell side is max(largest contact distance,
+/// (CELL_OCCUPANCY/n)^⅓).
+pub const CELL_OCCUPANCY: f64 = 2.0;
+
+/// The fluid temperature drifts by at most this factor before the velocities are rescaled.
+const RESCALE_FACTOR: f64 = 4.0;
+
+/// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Spec {
+    /// Fluid restitution α ∈ [0, 1].
+    pub alpha: f64,
+    /// Impurity–fluid restitution α0 ∈ [0, 1].
+    pub alpha0: f64,
+    /// m0/m ∈ [1e-3, 1e6].
+    pub mass_ratio: f64,
+    /// σ0/σ ∈ [0.01, 100].
+    pub sigma_ratio: f64,
+    /// n σ³ ∈ (0, √2).
+    pub density: f64,
+    /// Fluid particles N ∈ [64, 10⁸].
+    pub fluid: u64,
+    /// Impurities K ∈ [1, N/2].
+    pub impurities: u64,
+    /// Collisions per replica (warm-up included) ≥ 1000.
+    pub collisions: u64,
+    /// The fraction of the collisions run before tallying, in [0, 0.9].
+    pub warmup: f64,
+    /// Blocks per replica ∈ [2, 10⁴] (each ≥ 1 collision... see validate).
+    pub blocks: usize,
+    /// Independent replicas ∈ [1, 10⁴].
+    pub replicas: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Histogram bins ∈ [1, 10⁵].
+    pub hist_bins: usize,
+    /// Upper end of the histogram; `None`: the Monte Carlo's default at the theory's ξ*, h.
+    pub hist_max: Option<f64>,
+}
+
+impl Spec {
+    /// The defaults of `hcs md` at (α, m0/m): α0 = 1, σ0/σ = 1, n σ³ = 0.05, N = 4000, K = 40,
+    /// 2·10⁶ collisions, warm-up 0.2, 8 blocks, 1 replica, seed 1, 50 bins.
+    pub fn new(alpha: f64, mass_ratio: f64) -> Self {
+        Self {
+            alpha,
+            alpha0: 1.0,
+            mass_ratio,
+            sigma_ratio: 1.0,
+            density: 0.05,
+            fluid: 4000,
+            impurities: 40,
+            collisions: 2_000_000,
+            warmup: 0.2,
+            blocks: 8,
+            replicas: 1,
+            seed: 1,
+            hist_bins: 50,
+            hist_max: None,
+        }
+    }
+
+    /// Validates every field.
+    ///
+    /// # Errors
+    /// [`ParamError::OutOfRange`] or [`ParamError::CountOutOfRange`] naming the flag.
+    pub fn validate(&self) -> Result<Config, ParamError> {
+        let need = ParamError::need;
+        let count = ParamError::need_count;
+        let unit = |x: f64| (0.0..=1.0).contains(&x);
+        need("alpha", "a number in [0, 1]", self.alpha, unit(self.alpha))?;
+        need(
+            "alpha0",
+            "a number in [0, 1]",
+            self.alpha0,
+            unit(self.alpha0),
+        )?;
+        need(
+            "mass-ratio",
+            "a number in [1e-3, 1e6]",
+            self.mass_ratio,
+            (1e-3..=1e6).contains(&self.mass_ratio),
+        )?;
+        need(
+            "sigma-ratio",
+            "a number in [0.01, 100]",
+            self.sigma_ratio,
+            (0.01..=100.0).contains(&self.sigma_ratio),
+        )?;
+        need(
+            "density",
+            "a number in (0, 1.4142) (below close packing √2)",
+            self.density,
+            self.density > 0.0 && self.density < CLOSE_PACKING,
+        )?;
+        count(
+            "n",
+            "an integer in [64, 100000000]",
+            self.fluid,
+            (64..=100_000_000).contains(&self.fluid),
+        )?;
+        count(
+            "impurities",
+            "an integer in [1, n/2]",
+            self.impurities,
+            self.impurities >= 1 && self.impurities <= self.fluid / 2,
+        )?;
+        need(
+            "warmup",
+            "a number in [0, 0.9]",
+            self.warmup,
+            (0.0..=0.9).contains(&self.warmup),
+        )?;
+        count(
+            "blocks",
+            "an integer in [2, 10000]",
+            self.blocks as u64,
+            (2..=10_000).contains(&self.blocks),
+        )?;
+        count(
+            "replicas",
+            "an integer in [1, 10000]",
+            self.replicas as u64,
+            (1..=10_000).contains(&self.replicas),
+        )?;
+        count(
+            "collisions",
+            "an integer ≥ 1000 · blocks",
+            self.collisions,
+            self.collisions >= 1000 * self.blocks as u64,
+        )?;
+        count(
+            "hist-bins",
+            "an integer in [1, 100000]",
+            self.hist_bins as u64,
+            (1..=100_000).contains(&self.hist_bins),
+        )?;
+        let h = 0.5 * (1.0 + self.alpha0) / (1.0 + self.mass_ratio);
+        let sigma_bar = 0.5 * (1.0 + self.sigma_ratio);
+        let config = Config {
+            spec: *self,
+            h,
+            side: (self.fluid as f64 / self.density).cbrt(),
+            hist_max: 0.0,
+        };
+        let (g, g0) = config.contact_theory();
+        let kappa = (g / g0) / (sigma_bar * sigma_bar);
+        let xi =
+            kappa * (1.0 - self.alpha) * (1.0 + self.alpha) / (4.0 * std::f64::consts::SQRT_2 * h);
+        let hist_max = self
+            .hist_max
+            .unwrap_or_else(|| crate::monte_carlo::default_hist_max(xi.min(1e6), h));
+        need(
+            "hist-max",
+            "a number in [1e-100, 1e100]",
+            hist_max,
+            (1e-100..=1e100).contains(&hist_max),
+        )?;
+        let config = Config { hist_max, ..config };
+        let contact = sigma_bar.max(1.0);
+        if config.cells() < 3 {
+            return Err(ParamError::OutOfRange {
+                name: "n",
+                allowed: "large enough for a box of 3 cells of the largest contact distance a side",
+                value: self.fluid as f64,
+            });
+        }
+        if config.lattice_spacing() < contact * (1.0 + 1e-9) {
+            return Err(ParamError::OutOfRange {
+                name: "density",
+                allowed: "low enough for the start lattice to hold the spheres apart at this \
+                          --sigma-ratio and --n",
+                value: self.density,
+            });
+        }
+        Ok(config)
+    }
+}
+
+/// A validated run (see [`Spec`]); serialised into every output so parts can be merged.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    #[serde(flatten)]
+    spec: Spec,
+    /// h = (1 + α0)/2 · m/(m + m0) (2.3).
+    h: f64,
+    /// Box side L/σ.
+    side: f64,
+    /// Upper end of the histogram.
+    hist_max: f64,
+}
+
+impl Config {
+    /// The spec (with the histogram's end filled in): validating it gives this config back.
+    pub fn spec(&self) -> Spec {
+        Spec {
+            hist_max: Some(self.hist_max),
+            ..self.spec
+        }
+    }
+
+    /// α.
+    pub fn alpha(&self) -> f64 {
+        self.spec.alpha
+    }
+
+    /// σ0/σ.
+    pub fn sigma_ratio(&self) -> f64 {
+        self.spec.sigma_ratio
+    }
+
+    /// n σ³.
+    pub fn density(&self) -> f64 {
+        self.spec.density
+    }
+
+    /// h (2.3).
+    pub fn h(&self) -> f64 {
+        self.h
+    }
+
+    /// N.
+    pub fn fluid(&self) -> usize {
+        self.spec.fluid as usize
+    }
+
+    /// K.
+    pub fn impurities(&self) -> usize {
+        self.spec.impurities as usize
+    }
+
+    /// Blocks per replica.
+    pub fn blocks(&self) -> usize {
+        self.spec.blocks
+    }
+
+    /// Replicas.
+    pub fn replicas(&self) -> usize {
+        self.spec.replicas
+    }
+
+    /// Collisions per replica, warm-up included.
+    pub fn collisions(&self) -> u64 {
+        self.spec.collisions
+    }
+
+    /// Histogram bins.
+    pub fn hist_bins(&self) -> usize {
+        self.spec.hist_bins
+    }
+
+    /// Histogram bin width.
+    pub fn bin_width(&self) -> f64 {
+        self.hist_max / self.spec.hist_bins as f64
+    }
+
+    /// The packing fraction η = (π/6) n σ³.
+    pub fn packing(&self) -> f64 {
+        std::f64::consts::PI / 6.0 * self.spec.density
+    }
+
+    /// The Enskog contact values (g, g0): Carnahan–Starling g = (1 − η/2)/(1 − η)³ and, for an
+    /// impurity at infinite dilution (Boublík–Mansoori–Carnahan–Starling),
+    /// g0 = 1/(1−η) + 3η/(1−η)² · x + 2η²/(1−η)³ · x², x = σ0/(σ + σ0).
+    pub fn contact_theory(&self) -> (f64, f64) {
+        let eta = self.packing();
+        let q = 1.0 - eta;
+        let x = self.spec.sigma_ratio / (1.0 + self.spec.sigma_ratio);
+        let g = (1.0 - 0.5 * eta) / (q * q * q);
+        let g0 = 1.0 / q + 3.0 * eta / (q * q) * x + 2.0 * eta * eta / (q * q * q) * x * x;
+        (g, g0)
+    }
+
+    /// Cells per side M = ⌊L / max(σ, σ̄, (CELL_OCCUPANCY/n)^⅓)⌋.
+    pub fn cells(&self) -> usize {
+        let sigma_bar = 0.5 * (1.0 + self.spec.sigma_ratio);
+        let w = sigma_bar
+            .max(1.0)
+            .max((CELL_OCCUPANCY / self.spec.density).cbrt());
+        (self.side / w).floor().min(1e4) as usize
+    }
+
+    /// Fcc cells per side of the start lattice: the fewest with 4M³ ≥ N + K sites.
+    fn lattice_cells(&self) -> usize {
+        let sites = (self.spec.fluid + self.spec.impurities) as f64;
+        let mut m = (sites / 4.0).cbrt().floor().max(1.0) as usize;
+        while 4 * m * m * m < (self.spec.fluid + self.spec.impurities) as usize {
+            m += 1;
+        }
+        m
+    }
+
+    /// The nearest-neighbour distance of the start lattice, a/√2.
+    fn lattice_spacing(&self) -> f64 {
+        self.side / self.lattice_cells() as f64 / std::f64::consts::SQRT_2
+    }
+
+    /// The physical constants of a box of this run.
+    pub fn physics(&self) -> Physics {
+        Physics {
+            fluid: self.fluid(),
+            impurities: self.impurities(),
+            alpha: self.spec.alpha,
+            alpha0: self.spec.alpha0,
+            mass0: self.spec.mass_ratio,
+            sigma0: self.spec.sigma_ratio,
+            side: self.side,
+            cells: self.cells(),
+        }
+    }
+
+    /// Predicted collisions per unit τ (Enskog, Maxwellian fluid at the impurities' T0 = T):
+    /// N/2 · n π σ² g √2 ⟨v⟩ + K n π σ̄² g0 ⟨v⟩ (1 + m/m0)^½, with ⟨v⟩/v_rms = (8/3π)^½.
+    pub fn collision_rate(&self) -> f64 {
+        let (g, g0) = self.contact_theory();
+        let pi = std::f64::consts::PI;
+        let mean = (8.0 / (3.0 * pi)).sqrt();
+        let sigma_bar = 0.5 * (1.0 + self.spec.sigma_ratio);
+        let n = self.spec.density;
+        0.5 * self.spec.fluid as f64 * n * pi * g * std::f64::consts::SQRT_2 * mean
+            + self.spec.impurities as f64
+                * n
+                * pi
+                * sigma_bar
+                * sigma_bar
+                * g0
+                * mean
+                * (1.0 + 1.0 / self.spec.mass_ratio).sqrt()
+    }
+
+    /// Predicted ν_c per unit τ (2.3, Enskog g0, Maxwellian ⟨v⟩).
+    pub fn nu_c(&self) -> f64 {
+        let (_, g0) = self.contact_theory();
+        let pi = std::f64::consts::PI;
+        let sigma_bar = 0.5 * (1.0 + self.spec.sigma_ratio);
+        8.0 / 3.0
+            * self.h
+            * self.spec.density
+            * pi
+            * sigma_bar
+            * sigma_bar
+            * g0
+            * (8.0 / (3.0 * pi)).sqrt()
+    }
+
+    /// Bytes held by one replica's box (particles, cells, calendar).
+    pub fn box_bytes(&self) -> f64 {
+        let n = (self.spec.fluid + self.spec.impurities) as f64;
+        let m = self.cells() as f64;
+        n * 160.0 + 4.0 * m * m * m + 2.0 * 12.0 * n
+    }
+
+    /// The replica of a block index.
+    pub fn replica_of(&self, block: usize) -> usize {
+        block / self.spec.blocks
+    }
+}
+
+/// The collisions that end the warm-up and each block of a replica: ⌊C·w⌋ then equal parts.
+fn cuts(config: &Config) -> Vec<u64> {
+    let c = config.spec.collisions;
+    let warm = (c as f64 * config.spec.warmup).floor() as u64;
+    let b = config.spec.blocks as u64;
+    let mut out = vec![warm];
+    out.extend((1..=b).map(|k| warm + ((c - warm) as u128 * k as u128 / b as u128) as u64));
+    out
+}
+
+/// The start of a replica: a random subset of an fcc lattice, Maxwellian velocities.
+fn start(config: &Config, replica: usize) -> System {
+    let physics = config.physics();
+    let total = physics.fluid + physics.impurities;
+    let mut rng = Stream::new(config.spec.seed, replica as u64);
+    let m = config.lattice_cells();
+    let a = physics.side / m as f64;
+    let basis = [
+        [0.0, 0.0, 0.0],
+        [0.5, 0.5, 0.0],
+        [0.5, 0.0, 0.5],
+        [0.0, 0.5, 0.5],
+    ];
+    let mut sites: Vec<[f64; 3]> = (0..m * m * m * 4)
+        .map(|s| {
+            let (cell, b) = (s / 4, s % 4);
+            let c = [cell / (m * m), cell / m % m, cell % m];
+            [0, 1, 2].map(|d| (c[d] as f64 + 0.25 + basis[b][d]) * a)
+        })
+        .collect();
+    // A partial Fisher–Yates shuffle picks the occupied sites.
+    let len = sites.len();
+    for i in 0..total {
+        let j = i + (rng.uniform() * (len - i) as f64) as usize;
+        sites.swap(i, j.min(len - 1));
+    }
+    sites.truncate(total);
+    let pos = sites
+        .into_iter()
+        .map(|r| r.map(|x| x % physics.side))
+        .collect();
+    let vel = (0..total)
+        .map(|i| {
+            let t = if i < physics.fluid {
+                1.0
+            } else {
+                1.0 / physics.mass0
+            };
+            rng.maxwellian(3.0 * t)
+        })
+        .collect();
+    let mut sys = System::new(physics, pos, vel);
+    sys.rebuild((3.0 * physics.fluid as f64 / sys.fluid_v2()).sqrt());
+    sys
+}
+
+pub use crate::control::{Cancelled, Control};
+
+/// The sums of some blocks of one run, in index order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Tally {
+    config: Config,
+    blocks: Vec<BlockTally>,
+}
+
+impl Tally {
+    /// The run's config.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The blocks present.
+    pub fn blocks(&self) -> &[BlockTally] {
+        &self.blocks
+    }
+
+    /// True when every block of every replica is present.
+    pub fn is_complete(&self) -> bool {
+        self.blocks.len() == self.config.spec.blocks * self.config.spec.replicas
+    }
+
+    /// The estimates ([`Summary`]).
+    pub fn summary(&self) -> Summary {
+        Summary::new(&self.blocks, &self.config)
+    }
+
+    /// Combines parts of one run exactly (the union of their blocks in index order).
+    ///
+    /// # Errors
+    /// [`crate::shard::MergeError`] for an empty list, differing configs, a repeated
+    /// block or a block that does not fit the config.
+    pub fn merge(parts: Vec<Tally>) -> Result<Tally, crate::shard::MergeError> {
+        let parts = parts.into_iter().map(|p| (p.config, p.blocks)).collect();
+        let (config, blocks) = crate::shard::merge_blocks(
+            parts,
+            |b: &BlockTally| b.index,
+            |c: &Config, b| {
+                b.index < c.spec.blocks * c.spec.replicas && b.hist.len() == c.spec.hist_bins
+            },
+        )?;
+        Ok(Tally { config, blocks })
+    }
+}
+
+/// Runs the replicas of `shard` in parallel on the current rayon pool.
+///
+/// # Errors
+/// [`Cancelled`] when `control` was cancelled before the run ended.
+pub fn run(config: &Config, shard: Shard, control: &Control) -> Result<Tally, Cancelled> {
+    let replicas: Vec<usize> = shard.blocks(config.spec.replicas).collect();
+    let blocks = replicas
+        .par_iter()
+        .map(|&r| run_replica(config, r, control))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Tally {
+        config: *config,
+        blocks: blocks.into_iter().flatten().collect(),
+    })
+}
+
+/// One replica: warm-up, then its blocks.
+///
+/// # Errors
+/// [`Cancelled`] when `control` was cancelled.
+pub fn run_replica(
+    config: &Config,
+    replica: usize,
+    control: &Control,
+) -> Result<Vec<BlockTally>, Cancelled> {
+    let mut sys = start(config, replica);
+    let physics = *sys.physics();
+    let dtau = 0.5 * physics.fluid as f64 / config.collision_rate();
+    let mut next_sample = dtau;
+    let target = 3.0 * physics.fluid as f64;
+    let cuts = cuts(config);
+    let mut done = 0u64;
+    let mut out = Vec::with_capacity(config.spec.blocks);
+    for (b, &end) in cuts.iter().enumerate() {
+        let mut tally = (b > 0)
+            .then(|| BlockTally::new(replica * config.spec.blocks + b - 1, config.spec.hist_bins));
+        let mut reported = done;
+        while done < end {
+            let t = sys.next_time();
+            let tau = sys.counts().tau;
+            if tau + sys.v_rms() * (t - sys.now()) >= next_sample {
+                let ts = sys.now() + (next_sample - tau) / sys.v_rms();
+                sys.advance_to(ts.clamp(sys.now(), t));
+                if let Some(tally) = tally.as_mut() {
+                    tally.sample(&sys, config.bin_width());
+                }
+                next_sample += dtau;
+                let drift = sys.fluid_v2() / target;
+                if !(1.0 / RESCALE_FACTOR..=RESCALE_FACTOR).contains(&drift) {
+                    sys.rebuild(drift.recip().sqrt());
+                }
+                continue;
+            }
+            if sys.step() {
+                done += 1;
+                if done - reported >= 1 << 14 {
+                    control.add_collisions(done - reported);
+                    reported = done;
+                    if control.is_cancelled() {
+                        return Err(Cancelled);
+                    }
+                }
+            }
+        }
+        control.add_collisions(done - reported);
+        let counts = sys.take_counts();
+        if let Some(mut tally) = tally {
+            tally.add_counts(&counts);
+            out.push(tally);
+        }
+        sys.rebuild((target / sys.fluid_v2()).sqrt());
+        next_sample -= counts.tau;
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,480 @@
+//! What the molecular dynamics measures: each block's sums, and the estimates with errors.
+//!
+//! The run samples its state at equal steps of τ = ∫v_rms dt (`sample`), where v_rms =
+//! ⟨v²⟩^½ of the fluid at that moment. All sampled quantities are ratios free of the
+//! temperature's scale, in the scaled variables c = v/v_rms of the paper's model:
+//!
+//! - φ = v0²/⟨v²⟩ for each impurity (c0², the paper's (2.1) without the average): φ̄ = ⟨φ⟩ over
+//!   impurities and samples, its width and the histogram P(φ). Equipartition (elastic, any α0 =
+//!   1 system) is m0⟨v0²⟩ = m⟨v²⟩, i.e. φ̄ = m/m0 = h/(1 − h);
+//! - the fluid's a2 = (3/5)⟨v⁴⟩/⟨v²⟩² − 1 (the Sonine coefficient; each sample's ratio over
+//!   the N fluid particles, averaged);
+//! - ⟨|v|⟩/v_rms, and the mean relative speeds ⟨|v1 − v2|⟩/v_rms of fluid pairs (particles 2j,
+//!   2j+1) and ⟨|v0 − v1|⟩/v_rms of impurity–fluid pairs (each impurity with 64 fluid particles
+//!   spread over the index range), which turn collision counts into contact values (below);
+//! - the homogeneity of the fluid: the longest modes k = 2π/L along the three axes, density
+//!   |Σ_j e^{ik x_j}|²/N (the structure factor S(k), ≤ 1 for a homogeneous hard-sphere fluid) and
+//!   the transverse momentum |Σ_j v_⊥j e^{ik x_j}|²/(N⟨v_⊥²⟩) (exactly 1 at equilibrium for any
+//!   density); the HCS is unstable to shear and clustering in boxes above a critical size, where
+//!   these grow with N;
+//! - the impurities' kinetic energy over the fluid's.
+//!
+//! Between samples the block counts fluid–fluid and impurity–fluid collisions, the fluid's
+//! fractional energy loss Σ ΔE/E in fluid–fluid collisions (the integral of the cooling rate ξ of
+//! (2.2), ξ = −∂_t ln⟨v²⟩), its gain from the impurities, and the elapsed τ. Then (rates per
+//! unit τ are rates per unit t over v_rms, n the fluid's number density, σ̄ = (σ + σ0)/2):
+//!
+//! ```text
+//! ξ/v_rms      = −Σ(ΔE/E)_ff / τ
+//! g            = (2 C_ff/(N τ)) / (n π σ² ⟨|v1 − v2|⟩/v_rms)      (Enskog: ν = n π σ² g ⟨|v1 − v2|⟩)
+//! g0           = (C_if/(K τ)) / (n π σ̄² ⟨|v0 − v1|⟩/v_rms)
+//! ν_c/v_rms    = (8/3) h n π σ̄² g0 ⟨|v|⟩/v_rms                    (2.3)
+//! ξ*           = ξ/ν_c,   s = (ν_c/v_rms) τ                        (2.5)
+//! ```
+//!
+//! A block is inhomogeneous when the mean of either mode over its samples exceeds
+//! [`HOMOGENEITY_LIMIT`]; in each replica the blocks from the first inhomogeneous one on are
+//! left out of every estimate (the HCS does not come back once it clusters), and the output
+//! says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
+//! kept, of all replicas; blocks in time of one replica are treated as independent, which holds
+//! when a block is long against the slowest relaxation time (the impurity's, of order one unit
+//! of s).
+
+use serde::{Deserialize, Serialize};
+
+use super::Config;
+use super::events::{dot, sub};
+use super::system::System;
+
+/// The mean longest-mode amplitude (density or transverse momentum, over its homogeneous
+/// value) above which a block is inhomogeneous. For a homogeneous state the per-sample values
+/// are sums of a few exponential variates of mean ≤ 1: a block mean of 5 from chance alone has
+/// probability below 10⁻⁴ even for a block of one sample.
+pub const HOMOGENEITY_LIMIT: f64 = 5.0;
+
+/// Fluid particles each impurity's relative speed is averaged over, per sample.
+const PARTNERS: usize = 64;
+
+/// The sums of one block of one replica.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BlockTally {
+    /// The block's index over the run: replica · blocks + block.
+    pub index: usize,
+    /// Samples of the state.
+    pub samples: u64,
+    /// Impurity samples (samples · K).
+    pub impurity_samples: u64,
+    /// Σ φ over impurity samples.
+    pub phi: f64,
+    /// Σ φ².
+    pub phi_sq: f64,
+    /// Counts of φ in the bins [i w, (i+1) w).
+    pub hist: Vec<u64>,
+    /// Impurity samples beyond the last bin.
+    pub hist_overflow: u64,
+    /// Σ over samples of ⟨v⁴⟩/⟨v²⟩² of the fluid.
+    pub fourth: f64,
+    /// Σ over samples of ⟨|v|⟩/v_rms.
+    pub speed: f64,
+    /// Σ over samples of ⟨|v1 − v2|⟩/v_rms (fluid pairs).
+    pub relative_fluid: f64,
+    /// Σ over samples of ⟨|v0 − v1|⟩/v_rms (impurity–fluid pairs).
+    pub relative_impurity: f64,
+    /// Σ over samples of the density mode (module docs).
+    pub density_mode: f64,
+    /// Σ over samples of the transverse momentum mode.
+    pub shear_mode: f64,
+    /// Σ over samples of the impurities' kinetic energy over the fluid's.
+    pub energy_fraction: f64,
+    /// ∫ v_rms dt over the block.
+    pub tau: f64,
+    /// Fluid–fluid collisions.
+    pub fluid_collisions: u64,
+    /// Impurity–fluid collisions.
+    pub impurity_collisions: u64,
+    /// Σ ΔE/E of the fluid in fluid–fluid collisions.
+    pub fluid_loss: f64,
+    /// Σ ΔE/E of the fluid in impurity–fluid collisions.
+    pub impurity_exchange: f64,
+}
+
+/// The number of scalar sums before the histogram in [`BlockTally::flat`].
+const SCALARS: usize = 17;
+
+impl BlockTally {
+    /// An empty block with `bins` histogram bins.
+    pub fn new(index: usize, bins: usize) -> Self {
+        Self {
+            index,
+            samples: 0,
+            impurity_samples: 0,
+            phi: 0.0,
+            phi_sq: 0.0,
+            hist: vec![0; bins],
+            hist_overflow: 0,
+            fourth: 0.0,
+            speed: 0.0,
+            relative_fluid: 0.0,
+            relative_impurity: 0.0,
+            density_mode: 0.0,
+            shear_mode: 0.0,
+            energy_fraction: 0.0,
+            tau: 0.0,
+            fluid_collisions: 0,
+            impurity_collisions: 0,
+            fluid_loss: 0.0,
+            impurity_exchange: 0.0,
+        }
+    }
+
+    /// Adds a sample of `sys`'s state, φ into bins of width `bin_width`.
+    pub fn sample(&mut self, sys: &System, bin_width: f64) {
+        let p = *sys.physics();
+        let (n, k) = (p.fluid, p.impurities);
+        let vel = sys.velocities();
+        let fluid = &vel[..n];
+        let (mut s1, mut s2, mut s4) = (0.0, 0.0, 0.0);
+        for v in fluid {
+            let v2 = dot(*v, *v);
+            s1 += v2.sqrt();
+            s2 += v2;
+            s4 += v2 * v2;
+        }
+        let nf = n as f64;
+        let mean2 = s2 / nf;
+        let v_rms = mean2.sqrt();
+        self.samples += 1;
+        self.fourth += s4 / nf / (mean2 * mean2);
+        self.speed += s1 / nf / v_rms;
+        let pairs = n / 2;
+        let rel: f64 = (0..pairs)
+            .map(|j| {
+                let d = sub(fluid[2 * j], fluid[2 * j + 1]);
+                dot(d, d).sqrt()
+            })
+            .sum();
+        self.relative_fluid += rel / pairs.max(1) as f64 / v_rms;
+        let partners = PARTNERS.min(n);
+        let mut rel0 = 0.0;
+        let mut e0 = 0.0;
+        for v0 in &vel[n..] {
+            let phi = dot(*v0, *v0) / mean2;
+            e0 += p.mass0 * dot(*v0, *v0);
+            self.impurity_samples += 1;
+            self.phi += phi;
+            self.phi_sq += phi * phi;
+            // φ ≥ 0 and finite: the cast is exact for the in-range bins.
+            match self.hist.get_mut((phi / bin_width) as usize) {
+                Some(c) => *c += 1,
+                None => self.hist_overflow += 1,
+            }
+            for q in 0..partners {
+                let d = sub(*v0, fluid[q * n / partners]);
+                rel0 += dot(d, d).sqrt();
+            }
+        }
+        if k > 0 {
+            self.relative_impurity += rel0 / (k * partners) as f64 / v_rms;
+        }
+        self.energy_fraction += e0 / s2;
+        let wave = std::f64::consts::TAU / p.side;
+        let (mut density, mut shear) = (0.0, 0.0);
+        for axis in 0..3 {
+            let (mut c, mut s) = (0.0, 0.0);
+            let mut cv = [0.0; 3];
+            let mut sv = [0.0; 3];
+            for (i, v) in fluid.iter().enumerate() {
+                let (sin, cos) = (wave * sys.position(i)[axis]).sin_cos();
+                c += cos;
+                s += sin;
+                for b in 0..3 {
+                    cv[b] += v[b] * cos;
+                    sv[b] += v[b] * sin;
+                }
+            }
+            density += (c * c + s * s) / nf;
+            for b in (0..3).filter(|&b| b != axis) {
+                shear += (cv[b] * cv[b] + sv[b] * sv[b]) / (s2 / 3.0);
+            }
+        }
+        self.density_mode += density / 3.0;
+        self.shear_mode += shear / 6.0;
+    }
+
+    /// Adds the counters of the block's stretch.
+    pub fn add_counts(&mut self, c: &super::system::Counts) {
+        self.tau += c.tau;
+        self.fluid_collisions += c.fluid;
+        self.impurity_collisions += c.impurity;
+        self.fluid_loss += c.fluid_loss;
+        self.impurity_exchange += c.impurity_exchange;
+    }
+
+    /// The sums as one vector (counts as f64, exact below 2⁵³), histogram last.
+    fn flat(&self) -> Vec<f64> {
+        let mut out = vec![
+            self.samples as f64,
+            self.impurity_samples as f64,
+            self.phi,
+            self.phi_sq,
+            self.hist_overflow as f64,
+            self.fourth,
+            self.speed,
+            self.relative_fluid,
+            self.relative_impurity,
+            self.density_mode,
+            self.shear_mode,
+            self.energy_fraction,
+            self.tau,
+            self.fluid_collisions as f64,
+            self.impurity_collisions as f64,
+            self.fluid_loss,
+            self.impurity_exchange,
+        ];
+        debug_assert_eq!(out.len(), SCALARS);
+        out.extend(self.hist.iter().map(|&c| c as f64));
+        out
+    }
+
+    /// The block's mean density and transverse-momentum modes (0 without samples).
+    pub fn modes(&self) -> (f64, f64) {
+        let n = self.samples.max(1) as f64;
+        (self.density_mode / n, self.shear_mode / n)
+    }
+
+    /// True when both modes are within [`HOMOGENEITY_LIMIT`].
+    pub fn is_homogeneous(&self) -> bool {
+        let (d, s) = self.modes();
+        d <= HOMOGENEITY_LIMIT && s <= HOMOGENEITY_LIMIT
+    }
+}
+
+/// An estimate and its standard error.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Estimate {
+    pub value: f64,
+    pub err: f64,
+}
+
+/// The estimates of a run (module docs), with jackknife errors over the blocks kept.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// True when no block of any replica was inhomogeneous.
+    pub homogeneous: bool,
+    /// Blocks summed into the estimates (homogeneous, before any inhomogeneous one of their
+    /// replica).
+    pub blocks_kept: usize,
+    /// Blocks present.
+    pub blocks: usize,
+    /// The largest block mean of the density mode (S(k) at k = 2π/L).
+    pub density_mode_max: f64,
+    /// The largest block mean of the transverse momentum mode.
+    pub shear_mode_max: f64,
+    /// Collisions in the blocks present (fluid–fluid + impurity–fluid; warm-up excluded).
+    pub collisions: u64,
+    /// Fluid–fluid collisions among them.
+    pub fluid_collisions: u64,
+    /// Impurity–fluid collisions among them.
+    pub impurity_collisions: u64,
+    /// φ̄ = ⟨v0²⟩/⟨v²⟩ (2.1); `None` when fewer than two blocks are kept.
+    pub phi_mean: Option<f64>,
+    pub phi_mean_err: Option<f64>,
+    /// (⟨φ²⟩ − φ̄²)^½, the width of P(φ).
+    pub phi_width: Option<f64>,
+    pub phi_width_err: Option<f64>,
+    /// The fluid's Sonine coefficient a2.
+    pub a2: Option<f64>,
+    pub a2_err: Option<f64>,
+    /// The first-order Sonine a2 of the HCS at α (van Noije & Ernst), for comparison.
+    pub a2_sonine: f64,
+    /// Measured ξ* = ξ/ν_c.
+    pub xi_measured: Option<f64>,
+    pub xi_measured_err: Option<f64>,
+    /// ξ* of (2.6) from α, h and the Enskog contact values g, g0 below.
+    pub xi_theory: f64,
+    /// h = (1 + α0)/2 · m/(m + m0) (2.3), fixed by the collision rule.
+    pub h: f64,
+    /// Cooling rate ξ σ/v_rms.
+    pub cooling_rate: Option<f64>,
+    pub cooling_rate_err: Option<f64>,
+    /// ν_c σ/v_rms (2.3) from the measured g0 and ⟨|v|⟩.
+    pub nu_c: Option<f64>,
+    pub nu_c_err: Option<f64>,
+    /// Measured fluid–fluid contact value g.
+    pub g_measured: Option<f64>,
+    pub g_measured_err: Option<f64>,
+    /// Measured impurity–fluid contact value g0.
+    pub g0_measured: Option<f64>,
+    pub g0_measured_err: Option<f64>,
+    /// Enskog (Carnahan–Starling) g at the packing fraction.
+    pub g_theory: f64,
+    /// Enskog (Boublík–Mansoori–Carnahan–Starling, infinite dilution) g0.
+    pub g0_theory: f64,
+    /// Impurities' kinetic energy over the fluid's.
+    pub energy_fraction: Option<f64>,
+    pub energy_fraction_err: Option<f64>,
+    /// The fluid's energy change from impurity collisions over its loss in its own, ≥ 0 when the
+    /// impurities heat it.
+    pub impurity_heating: Option<f64>,
+    /// The length of the blocks kept in s (2.5), per replica.
+    pub s: Option<f64>,
+    /// Histogram bin width of P(φ) (bins start at 0).
+    pub hist_bin_width: f64,
+    /// P(φ) on the bins.
+    pub hist_density: Vec<f64>,
+    pub hist_density_err: Vec<f64>,
+    /// Fraction of samples beyond the last bin.
+    pub hist_overflow: Option<f64>,
+}
+
+/// Number of estimates before the histogram in `estimates`.
+const ESTIMATES: usize = 12;
+
+/// The estimates from the flat sums `s` ([`BlockTally::flat`]) of `replicas` replicas.
+fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
+    let (samples, imp) = (s[0], s[1]);
+    let phi = s[2] / imp;
+    let width = (s[3] / imp - phi * phi).max(0.0).sqrt();
+    let a2 = 0.6 * s[5] / samples - 1.0;
+    let speed = s[6] / samples;
+    let (rel_f, rel_i) = (s[7] / samples, s[8] / samples);
+    let energy_fraction = s[11] / samples;
+    let tau = s[12];
+    let (cf, ci) = (s[13], s[14]);
+    let (loss, exch) = (s[15], s[16]);
+    let n = config.density();
+    let nf = config.fluid() as f64;
+    let k = config.impurities() as f64;
+    let pi = std::f64::consts::PI;
+    let sigma_bar = 0.5 * (1.0 + config.sigma_ratio());
+    let g = (2.0 * cf / (nf * tau)) / (n * pi * rel_f);
+    let g0 = (ci / (k * tau)) / (n * pi * sigma_bar * sigma_bar * rel_i);
+    let cooling = -loss / tau + 0.0;
+    let nu_c = 8.0 / 3.0 * config.h() * n * pi * sigma_bar * sigma_bar * g0 * speed;
+    let xi = cooling / nu_c;
+    let heating = exch / -loss;
+    let s_len = nu_c * tau / replicas;
+    let mut out = vec![
+        phi,
+        width,
+        a2,
+        xi,
+        cooling,
+        nu_c,
+        g,
+        g0,
+        energy_fraction,
+        heating,
+        s_len,
+        s[4] / imp,
+    ];
+    debug_assert_eq!(out.len(), ESTIMATES);
+    let per_bin = 1.0 / (imp * config.bin_width());
+    out.extend(s[SCALARS..].iter().map(|c| c * per_bin));
+    out
+}
+
+impl Summary {
+    /// The estimates over `blocks` (sorted by index) of a run of `config`.
+    pub fn new(blocks: &[BlockTally], config: &Config) -> Self {
+        let per = config.blocks();
+        // In each replica, the blocks before its first inhomogeneous one.
+        let mut kept = Vec::new();
+        let mut cut: Option<usize> = None;
+        for b in blocks {
+            let replica = b.index / per;
+            if cut == Some(replica) {
+                continue;
+            }
+            if b.is_homogeneous() {
+                kept.push(b.flat());
+            } else {
+                cut = Some(replica);
+            }
+        }
+        let replicas: std::collections::BTreeSet<usize> =
+            blocks.iter().map(|b| b.index / per).collect();
+        let nrep = replicas.len().max(1) as f64;
+        let bins = config.hist_bins();
+        let (est, err) = if kept.len() >= 2 {
+            let (e, r) = crate::jackknife::jackknife(&kept, |s| estimates(s, config, nrep));
+            (Some(e), Some(r))
+        } else {
+            (None, None)
+        };
+        let pick =
+            |v: &Option<Vec<f64>>, i: usize| v.as_ref().map(|v| v[i]).filter(|x| x.is_finite());
+        let e = |i| pick(&est, i);
+        let r = |i| pick(&err, i);
+        let hist = |v: &Option<Vec<f64>>| {
+            v.as_ref().map_or_else(
+                || vec![0.0; bins],
+                |v| {
+                    v[ESTIMATES..]
+                        .iter()
+                        .map(|x| if x.is_finite() { *x } else { 0.0 })
+                        .collect()
+                },
+            )
+        };
+        let alpha = config.alpha();
+        let (g, g0) = config.contact_theory();
+        let kappa = (g / g0) * (2.0 / (1.0 + config.sigma_ratio())).powi(2);
+        let xi_theory =
+            kappa * (1.0 - alpha) * (1.0 + alpha) / (4.0 * std::f64::consts::SQRT_2 * config.h());
+        let collisions = |f: fn(&BlockTally) -> u64| blocks.iter().map(f).sum::<u64>();
+        let (dmax, smax) = blocks
+            .iter()
+            .map(BlockTally::modes)
+            .fold((0.0_f64, 0.0_f64), |(a, b), (d, s)| (a.max(d), b.max(s)));
+        Self {
+            homogeneous: blocks.iter().all(BlockTally::is_homogeneous),
+            blocks_kept: kept.len(),
+            blocks: blocks.len(),
+            density_mode_max: dmax,
+            shear_mode_max: smax,
+            collisions: collisions(|b| b.fluid_collisions + b.impurity_collisions),
+            fluid_collisions: collisions(|b| b.fluid_collisions),
+            impurity_collisions: collisions(|b| b.impurity_collisions),
+            phi_mean: e(0),
+            phi_mean_err: r(0),
+            phi_width: e(1),
+            phi_width_err: r(1),
+            a2: e(2),
+            a2_err: r(2),
+            a2_sonine: sonine_a2(alpha),
+            xi_measured: e(3),
+            xi_measured_err: r(3),
+            xi_theory,
+            h: config.h(),
+            cooling_rate: e(4),
+            cooling_rate_err: r(4),
+            nu_c: e(5),
+            nu_c_err: r(5),
+            g_measured: e(6),
+            g_measured_err: r(6),
+            g0_measured: e(7),
+            g0_measured_err: r(7),
+            g_theory: g,
+            g0_theory: g0,
+            energy_fraction: e(8),
+            energy_fraction_err: r(8),
+            impurity_heating: e(9),
+            s: e(10),
+            hist_bin_width: config.bin_width(),
+            hist_density: hist(&est),
+            hist_density_err: hist(&err),
+            hist_overflow: e(11),
+        }
+    }
+}
+
+/// The first-order Sonine coefficient of the homogeneous cooling state of smooth inelastic
+/// spheres, a2 = 16(1 − α)(1 − 2α²)/(81 − 17α + 30α²(1 − α)) (van Noije & Ernst, Granular
+/// Matter 1, 57 (1998)).
+pub fn sonine_a2(alpha: f64) -> f64 {
+    // + 0 turns the −0 of α = 1 into 0.
+    16.0 * (1.0 - alpha) * (1.0 - 2.0 * alpha * alpha)
+        / (81.0 - 17.0 * alpha + 30.0 * alpha * alpha * (1.0 - alpha))
+        + 0.0
+}

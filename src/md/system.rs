@@ -1,0 +1,492 @@
+//! The state of one simulated box and its event loop.
+//!
+//! Particles 0..N are the fluid (mass 1, diameter 1), N..N+K the impurities (mass m0/m,
+//! diameter σ0/σ); impurities meet only fluid particles. The state is a structure of arrays:
+//! each particle's position at its own last-update time (positions are advanced lazily, only
+//! when a particle takes part in an event), velocity, collision count, cell, and its one
+//! scheduled event (a collision with a partner whose count is remembered, or the crossing of a
+//! cell face). Besides the scheduled event each particle remembers the earliest collision of its
+//! last neighbour scan, so that after crossing a face only the 9 newly adjacent cells are
+//! scanned (the remembered time is still a lower bound for the collisions with the old
+//! neighbours, and if its partner has collided since, the event is recognised as stale when it
+//! comes due, as every stale event is, and the particle is predicted afresh).
+//!
+//! No allocation happens per event; a full rebuild of the predictions (start, rescaling) is
+//! O(N).
+
+use super::calendar::Calendar;
+use super::cells::{Cells, NONE};
+use super::events::{collide, contact_time, dot, sub};
+
+/// The offsets of the 27 cells around a cell (itself included).
+const AROUND: [[i32; 3]; 27] = {
+    let mut out = [[0; 3]; 27];
+    let mut k = 0;
+    while k < 27 {
+        out[k] = [
+            (k / 9) as i32 - 1,
+            (k / 3 % 3) as i32 - 1,
+            (k % 3) as i32 - 1,
+        ];
+        k += 1;
+    }
+    out
+};
+
+/// What a particle's scheduled event is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Event {
+    /// A collision with this partner, valid while the partner's count is this.
+    Collision { partner: u32, count: u32 },
+    /// Crossing the cell face on `axis`, towards +1 or −1 (`up`).
+    Crossing { axis: u8, up: bool },
+}
+
+/// The physical constants of a box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Physics {
+    /// Fluid particles N.
+    pub fluid: usize,
+    /// Impurities K.
+    pub impurities: usize,
+    /// Fluid–fluid restitution α.
+    pub alpha: f64,
+    /// Impurity–fluid restitution α0.
+    pub alpha0: f64,
+    /// Impurity mass m0/m.
+    pub mass0: f64,
+    /// Impurity diameter σ0/σ.
+    pub sigma0: f64,
+    /// Box side L/σ.
+    pub side: f64,
+    /// Cells per side (≥ 3, with L/M ≥ the largest contact distance).
+    pub cells: usize,
+}
+
+/// Counters of what happened, for the observables (sums since the last [`System::take_counts`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Counts {
+    /// Fluid–fluid collisions.
+    pub fluid: u64,
+    /// Impurity–fluid collisions.
+    pub impurity: u64,
+    /// Σ ΔE/E_f over fluid–fluid collisions (E_f the fluid's kinetic energy just before): the
+    /// integral of −d ln T dt from fluid–fluid collisions (≤ 0).
+    pub fluid_loss: f64,
+    /// The same for the fluid's energy change in impurity–fluid collisions.
+    pub impurity_exchange: f64,
+    /// ∫ v_rms dt, v_rms = (Σ_fluid v²/N)^½: time in units of σ/v_rms, which does not change
+    /// when the velocities are rescaled.
+    pub tau: f64,
+}
+
+/// One box of hard spheres.
+#[derive(Debug, Clone)]
+pub struct System {
+    physics: Physics,
+    half: f64,
+    /// Contact distances squared: fluid–fluid, impurity–fluid.
+    d2: [f64; 2],
+    pos: Vec<[f64; 3]>,
+    vel: Vec<[f64; 3]>,
+    time: Vec<f64>,
+    count: Vec<u32>,
+    event: Vec<Event>,
+    memo_time: Vec<f64>,
+    memo_partner: Vec<u32>,
+    memo_count: Vec<u32>,
+    cells: Cells,
+    calendar: Calendar,
+    now: f64,
+    /// Σ_fluid v², kept up to date at every collision.
+    fluid_v2: f64,
+    v_rms: f64,
+    counts: Counts,
+}
+
+impl System {
+    /// A box with these positions (inside [0, L)³, not overlapping) and velocities.
+    ///
+    /// # Panics
+    /// If the lengths differ from N + K or the cell grid is below 3 per side.
+    pub fn new(physics: Physics, pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>) -> Self {
+        let n = physics.fluid + physics.impurities;
+        assert!(pos.len() == n && vel.len() == n && physics.cells >= 3);
+        let mut cells = Cells::new(physics.cells, physics.side, n);
+        for (i, &r) in pos.iter().enumerate() {
+            cells.insert(i, cells.locate(r));
+        }
+        let sigma_bar = 0.5 * (1.0 + physics.sigma0);
+        let mut sys = Self {
+            physics,
+            half: 0.5 * physics.side,
+            d2: [1.0, sigma_bar * sigma_bar],
+            pos,
+            vel,
+            time: vec![0.0; n],
+            count: vec![0; n],
+            event: vec![Event::Crossing { axis: 0, up: true }; n],
+            memo_time: vec![f64::INFINITY; n],
+            memo_partner: vec![NONE; n],
+            memo_count: vec![0; n],
+            cells,
+            calendar: Calendar::new(n),
+            now: 0.0,
+            fluid_v2: 0.0,
+            v_rms: 0.0,
+            counts: Counts::default(),
+        };
+        sys.rebuild(1.0);
+        sys
+    }
+
+    /// The constants of the box.
+    pub fn physics(&self) -> &Physics {
+        &self.physics
+    }
+
+    /// The counters since the last call, reset.
+    pub fn take_counts(&mut self) -> Counts {
+        std::mem::take(&mut self.counts)
+    }
+
+    /// The counters so far (not reset).
+    pub fn counts(&self) -> &Counts {
+        &self.counts
+    }
+
+    /// Σ_fluid v² as kept by the collisions (round-off aside, the sum over the velocities).
+    pub fn fluid_v2(&self) -> f64 {
+        self.fluid_v2
+    }
+
+    /// The velocities.
+    pub fn velocities(&self) -> &[[f64; 3]] {
+        &self.vel
+    }
+
+    /// Particle `i`'s position at the current time (not wrapped into the box: within one cell
+    /// side of it).
+    #[inline]
+    pub fn position(&self, i: usize) -> [f64; 3] {
+        self.position_at(i, self.now)
+    }
+
+    #[inline(always)]
+    fn position_at(&self, i: usize, t: f64) -> [f64; 3] {
+        let dt = t - self.time[i];
+        let (r, v) = (self.pos[i], self.vel[i]);
+        [r[0] + v[0] * dt, r[1] + v[1] * dt, r[2] + v[2] * dt]
+    }
+
+    /// Σ m v² over all particles (twice the kinetic energy).
+    pub fn energy2(&self) -> f64 {
+        self.vel
+            .iter()
+            .enumerate()
+            .map(|(i, v)| self.mass(i) * dot(*v, *v))
+            .sum()
+    }
+
+    /// The total momentum Σ m v.
+    pub fn momentum(&self) -> [f64; 3] {
+        let mut p = [0.0; 3];
+        for (i, v) in self.vel.iter().enumerate() {
+            let m = self.mass(i);
+            for a in 0..3 {
+                p[a] += m * v[a];
+            }
+        }
+        p
+    }
+
+    #[inline(always)]
+    fn mass(&self, i: usize) -> f64 {
+        if i < self.physics.fluid {
+            1.0
+        } else {
+            self.physics.mass0
+        }
+    }
+
+    /// The smallest distance squared between two particles that may touch (fluid–fluid σ²,
+    /// impurity–fluid σ̄²); `None` for two impurities.
+    #[inline(always)]
+    fn contact2(&self, i: usize, j: usize) -> Option<f64> {
+        let n = self.physics.fluid;
+        match (i < n, j < n) {
+            (true, true) => Some(self.d2[0]),
+            (false, false) => None,
+            _ => Some(self.d2[1]),
+        }
+    }
+
+    /// The minimum-image separation r_i − r_j at the current time.
+    #[inline(always)]
+    fn separation(&self, i: usize, j: usize) -> [f64; 3] {
+        self.wrap(sub(
+            self.position_at(i, self.now),
+            self.position_at(j, self.now),
+        ))
+    }
+
+    /// The periodic image of a difference of positions within half a box of 0.
+    #[inline(always)]
+    fn wrap(&self, mut r: [f64; 3]) -> [f64; 3] {
+        for x in &mut r {
+            if *x > self.half {
+                *x -= self.physics.side;
+            } else if *x < -self.half {
+                *x += self.physics.side;
+            }
+        }
+        r
+    }
+
+    /// The smallest distance between any two particles that may touch, over their contact
+    /// distance, minus 1: ≥ 0 when nothing overlaps (−1e-12 is round-off). O(N²): for tests.
+    pub fn worst_overlap(&self) -> f64 {
+        let n = self.pos.len();
+        let mut worst = f64::INFINITY;
+        for i in 0..n {
+            for j in i + 1..n {
+                if let Some(d2) = self.contact2(i, j) {
+                    let r = self.separation(i, j);
+                    worst = worst.min((dot(r, r) / d2).sqrt() - 1.0);
+                }
+            }
+        }
+        worst
+    }
+
+    /// Brings every particle to the current time, resets the clock to 0, multiplies every
+    /// velocity by `scale` after removing the centre-of-mass velocity, and predicts every
+    /// particle's events afresh.
+    pub fn rebuild(&mut self, scale: f64) {
+        let n = self.pos.len();
+        for i in 0..n {
+            self.pos[i] = self.position_at(i, self.now);
+            self.time[i] = 0.0;
+        }
+        self.now = 0.0;
+        let total: f64 = (0..n).map(|i| self.mass(i)).sum();
+        let p = self.momentum();
+        for v in &mut self.vel {
+            for a in 0..3 {
+                v[a] = (v[a] - p[a] / total) * scale;
+            }
+        }
+        self.fluid_v2 = self.vel[..self.physics.fluid]
+            .iter()
+            .map(|v| dot(*v, *v))
+            .sum();
+        self.v_rms = (self.fluid_v2 / self.physics.fluid as f64).sqrt();
+        for i in 0..n {
+            self.predict(i);
+        }
+    }
+
+    /// The time of the next event.
+    #[inline(always)]
+    pub fn next_time(&self) -> f64 {
+        self.calendar.next().1
+    }
+
+    /// The current time (since the last [`Self::rebuild`]).
+    pub fn now(&self) -> f64 {
+        self.now
+    }
+
+    /// The fluid's v_rms = (Σ_fluid v²/N)^½.
+    pub fn v_rms(&self) -> f64 {
+        self.v_rms
+    }
+
+    /// Moves the clock to `t` (no later than the next event), with no event.
+    pub fn advance_to(&mut self, t: f64) {
+        self.counts.tau += self.v_rms * (t - self.now);
+        self.now = t;
+    }
+
+    /// Processes the next event; true if it was a collision.
+    #[inline]
+    pub fn step(&mut self) -> bool {
+        let (i, t) = self.calendar.next();
+        self.advance_to(t);
+        match self.event[i] {
+            Event::Crossing { axis, up } => {
+                self.cross(i, axis as usize, up);
+                false
+            }
+            Event::Collision { partner, count } => {
+                let j = partner as usize;
+                if self.count[j] == count {
+                    self.collide(i, j);
+                    true
+                } else {
+                    self.sync(i);
+                    self.predict(i);
+                    false
+                }
+            }
+        }
+    }
+
+    /// Brings particle `i`'s stored position to the current time.
+    #[inline(always)]
+    fn sync(&mut self, i: usize) {
+        self.pos[i] = self.position_at(i, self.now);
+        self.time[i] = self.now;
+    }
+
+    fn collide(&mut self, i: usize, j: usize) {
+        self.sync(i);
+        self.sync(j);
+        let n = self.physics.fluid;
+        let r = self.separation(i, j);
+        let v = sub(self.vel[i], self.vel[j]);
+        let (alpha, mi, mj) = match (i < n, j < n) {
+            (true, true) => (self.physics.alpha, 1.0, 1.0),
+            (true, false) => (self.physics.alpha0, 1.0, self.physics.mass0),
+            _ => (self.physics.alpha0, self.physics.mass0, 1.0),
+        };
+        let (di, dj, de) = collide(r, v, alpha, mi, mj);
+        let energy = 0.5 * self.fluid_v2;
+        let before = self.fluid_part(i) + self.fluid_part(j);
+        for a in 0..3 {
+            self.vel[i][a] += di[a];
+            self.vel[j][a] += dj[a];
+        }
+        let after = self.fluid_part(i) + self.fluid_part(j);
+        self.fluid_v2 += after - before;
+        self.v_rms = (self.fluid_v2 / n as f64).sqrt();
+        if i < n && j < n {
+            self.counts.fluid += 1;
+            self.counts.fluid_loss += de / energy;
+        } else {
+            self.counts.impurity += 1;
+            self.counts.impurity_exchange += 0.5 * (after - before) / energy;
+        }
+        self.count[i] = self.count[i].wrapping_add(1);
+        self.count[j] = self.count[j].wrapping_add(1);
+        self.predict(i);
+        self.predict(j);
+    }
+
+    /// v² of particle `i` if it is a fluid particle, else 0.
+    #[inline(always)]
+    fn fluid_part(&self, i: usize) -> f64 {
+        if i < self.physics.fluid {
+            dot(self.vel[i], self.vel[i])
+        } else {
+            0.0
+        }
+    }
+
+    /// Particle `i` crosses the face of its cell on `axis`: it moves to the next cell (wrapping
+    /// its position by L at the box's faces) and scans the 9 cells that became adjacent.
+    fn cross(&mut self, i: usize, axis: usize, up: bool) {
+        self.sync(i);
+        let m = self.cells.m as u32;
+        let mut c = self.cells.coord[i];
+        self.cells.remove(i);
+        if up {
+            c[axis] += 1;
+            if c[axis] == m {
+                c[axis] = 0;
+                self.pos[i][axis] -= self.physics.side;
+            }
+        } else if c[axis] == 0 {
+            c[axis] = m - 1;
+            self.pos[i][axis] += self.physics.side;
+        } else {
+            c[axis] -= 1;
+        }
+        self.cells.insert(i, c);
+        let d = if up { 1 } else { -1 };
+        for k in 0..9_i32 {
+            let (p, q) = (k / 3 - 1, k % 3 - 1);
+            let mut offset = [0; 3];
+            offset[axis] = d;
+            offset[(axis + 1) % 3] = p;
+            offset[(axis + 2) % 3] = q;
+            self.scan_cell(i, offset);
+        }
+        self.schedule(i);
+    }
+
+    /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next face.
+    fn predict(&mut self, i: usize) {
+        self.memo_time[i] = f64::INFINITY;
+        self.memo_partner[i] = NONE;
+        for offset in AROUND {
+            self.scan_cell(i, offset);
+        }
+        self.schedule(i);
+    }
+
+    /// Lowers particle `i`'s remembered collision to the earliest one with the particles of the
+    /// cell at `offset` from its own.
+    #[inline(always)]
+    fn scan_cell(&mut self, i: usize, offset: [i32; 3]) {
+        let c = self.cells.coord[i];
+        let cell = self.cells.index([
+            self.cells.shift(c[0], offset[0]),
+            self.cells.shift(c[1], offset[1]),
+            self.cells.shift(c[2], offset[2]),
+        ]);
+        let ri = self.position_at(i, self.now);
+        let vi = self.vel[i];
+        let mut j = self.cells.first(cell);
+        while j != NONE {
+            let ju = j as usize;
+            if ju != i
+                && let Some(d2) = self.contact2(i, ju)
+            {
+                let r = self.wrap(sub(ri, self.position_at(ju, self.now)));
+                let t = self.now + contact_time(r, sub(vi, self.vel[ju]), d2);
+                if t < self.memo_time[i] {
+                    self.memo_time[i] = t;
+                    self.memo_partner[i] = j;
+                    self.memo_count[i] = self.count[ju];
+                }
+            }
+            j = self.cells.after(ju);
+        }
+    }
+
+    /// Schedules the earlier of particle `i`'s remembered collision and its next face crossing.
+    fn schedule(&mut self, i: usize) {
+        let w = self.cells.width;
+        let c = self.cells.coord[i];
+        let r = self.position_at(i, self.now);
+        let v = self.vel[i];
+        let mut best = (f64::INFINITY, 0u8, true);
+        for a in 0..3 {
+            let (dt, up) = if v[a] > 0.0 {
+                ((f64::from(c[a] + 1) * w - r[a]) / v[a], true)
+            } else if v[a] < 0.0 {
+                ((f64::from(c[a]) * w - r[a]) / v[a], false)
+            } else {
+                continue;
+            };
+            if dt < best.0 {
+                best = (dt.max(0.0), a as u8, up);
+            }
+        }
+        let crossing = self.now + best.0;
+        if self.memo_time[i] < crossing {
+            self.event[i] = Event::Collision {
+                partner: self.memo_partner[i],
+                count: self.memo_count[i],
+            };
+            self.calendar.set(i, self.memo_time[i]);
+        } else {
+            self.event[i] = Event::Crossing {
+                axis: best.1,
+                up: best.2,
+            };
+            self.calendar.set(i, crossing);
+        }
+    }
+}

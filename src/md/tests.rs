@@ -1,0 +1,82 @@
+//! Unit tests of the engine: conservation laws and the absence of overlaps.
+
+use super::*;
+
+fn small(alpha: f64, alpha0: f64, density: f64) -> Config {
+    let mut spec = Spec::new(alpha, 5.0);
+    spec.alpha0 = alpha0;
+    spec.fluid = 500;
+    spec.impurities = 5;
+    spec.density = density;
+    spec.collisions = 20_000;
+    spec.blocks = 2;
+    spec.validate().expect("valid")
+}
+
+fn run_events(sys: &mut System, collisions: u64) {
+    let mut done = 0;
+    while done < collisions {
+        done += u64::from(sys.step());
+    }
+}
+
+#[test]
+fn elastic_collisions_conserve_energy_and_momentum_to_round_off() {
+    for density in [0.05, 0.5] {
+        let config = small(1.0, 1.0, density);
+        let mut sys = start(&config, 0);
+        let e0 = sys.energy2();
+        run_events(&mut sys, 40_000);
+        let e1 = sys.energy2();
+        // Each collision rounds the energy by a few ulps of the pair's; 4·10⁴ of them, with
+        // random signs, move the total by ~√(4·10⁴) · 1e-16 = 2e-14 relative; the bound is 50×.
+        assert!(((e1 - e0) / e0).abs() < 1e-12, "{e0} {e1}");
+        let p = sys.momentum();
+        let scale = (e0 * 505.0).sqrt();
+        assert!(p.iter().all(|x| x.abs() < 1e-12 * scale), "{p:?}");
+        assert!(
+            (sys.fluid_v2()
+                - sys.velocities()[..500]
+                    .iter()
+                    .map(|v| events::dot(*v, *v))
+                    .sum::<f64>())
+            .abs()
+                < 1e-9 * e0
+        );
+    }
+}
+
+#[test]
+fn no_overlaps_after_many_inelastic_events() {
+    for density in [0.05, 0.8] {
+        let config = small(0.7, 0.5, density);
+        let mut sys = start(&config, 3);
+        for _ in 0..5 {
+            run_events(&mut sys, 4_000);
+            let scale = (3.0 * 500.0 / sys.fluid_v2()).sqrt();
+            sys.rebuild(scale);
+            let worst = sys.worst_overlap();
+            assert!(worst > -1e-10, "density {density}: overlap {worst}");
+            let p = sys.momentum();
+            assert!(p.iter().all(|x| x.abs() < 1e-9), "{p:?}");
+        }
+    }
+}
+
+#[test]
+fn inelastic_collisions_lose_the_energy_the_counters_say() {
+    let config = small(0.8, 0.9, 0.1);
+    let mut sys = start(&config, 1);
+    let before = sys.fluid_v2();
+    run_events(&mut sys, 2_000);
+    let c = *sys.counts();
+    // Σ ΔE/E over collisions is Σ ln(1 + ΔE/E) to first order: with 2000 collisions of relative
+    // size ~1e-3 the second order is ~2000 · 1e-6 / 2 = 1e-3 of the total.
+    let predicted = (c.fluid_loss + c.impurity_exchange).exp();
+    let measured = sys.fluid_v2() / before;
+    assert!(
+        (predicted / measured - 1.0).abs() < 2e-3,
+        "{predicted} {measured}"
+    );
+    assert!(c.fluid > 0 && c.impurity > 0);
+}

@@ -1,0 +1,156 @@
+//! Shards: independent parts of one run (blocks of a Monte Carlo, replicas of a molecular
+//! dynamics), run anywhere and merged exactly, and why a merge can fail.
+//!
+//! Shard i/n runs the units b ≡ i (mod n) of a run's units 0..count.
+
+use std::fmt;
+use std::str::FromStr;
+
+use serde::{Deserialize, Serialize};
+
+/// Shard `index` of `count` (written "i/n", 0 ≤ i < n).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Shard {
+    index: usize,
+    count: usize,
+}
+
+impl Shard {
+    /// The whole run, "0/1".
+    pub const ALL: Self = Self { index: 0, count: 1 };
+
+    /// Shard i of n, when 0 ≤ i < n.
+    pub fn new(index: usize, count: usize) -> Option<Self> {
+        (index < count).then_some(Self { index, count })
+    }
+
+    /// The shard's index i.
+    pub fn index(self) -> usize {
+        self.index
+    }
+
+    /// The number of shards n.
+    pub fn count(self) -> usize {
+        self.count
+    }
+
+    /// The blocks this shard runs, in increasing order.
+    pub fn blocks(self, blocks: usize) -> impl Iterator<Item = usize> {
+        (self.index..blocks).step_by(self.count)
+    }
+}
+
+impl fmt::Display for Shard {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.index, self.count)
+    }
+}
+
+impl FromStr for Shard {
+    type Err = String;
+
+    /// Parses "i/n" with 0 ≤ i < n.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let bad = || {
+            format!(
+                "shard must be i/n with 0 <= i < n, got {}",
+                crate::term::quote(s)
+            )
+        };
+        let (i, n) = s.split_once('/').ok_or_else(bad)?;
+        let i = i.trim().parse().map_err(|_| bad())?;
+        let n = n.trim().parse().map_err(|_| bad())?;
+        Self::new(i, n).ok_or_else(bad)
+    }
+}
+
+/// Why tallies cannot be merged. Parts are named by their position in the list given to
+/// the merge (from 0), so a caller can name their files.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum MergeError {
+    /// Nothing to merge.
+    Empty,
+    /// Part `part` comes from a different run than part 0 (parameters, sizes or seed differ).
+    Mismatch { part: usize },
+    /// Block `block` appears in parts `parts.0` and `parts.1`.
+    Duplicate { block: usize, parts: (usize, usize) },
+    /// Block `block` of part `part` does not fit its run (index, particle count or lengths).
+    Malformed { part: usize, block: usize },
+}
+
+impl MergeError {
+    /// The message, with each part named by `name(part)` (a file name, say).
+    pub fn describe(&self, name: impl Fn(usize) -> String) -> String {
+        match *self {
+            Self::Empty => "nothing to merge".into(),
+            Self::Mismatch { part } => format!(
+                "{} and {} come from different runs (config differs)",
+                name(0),
+                name(part)
+            ),
+            Self::Duplicate { block, parts } => format!(
+                "block {block} appears in both {} and {}",
+                name(parts.0),
+                name(parts.1)
+            ),
+            Self::Malformed { part, block } => {
+                format!(
+                    "{}: block {block} does not match its run's config",
+                    name(part)
+                )
+            }
+        }
+    }
+}
+
+impl fmt::Display for MergeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.describe(|i| format!("part {i}")))
+    }
+}
+
+impl std::error::Error for MergeError {}
+
+/// The union of the parts' blocks in index order: the exact merge of the parts (each a config
+/// and its blocks) of one run. Every part must have part 0's config and every block must pass
+/// `fits` (its index in range, its shape that of the config), and no index may repeat.
+///
+/// # Errors
+/// [`MergeError`], naming the parts by position.
+pub fn merge_blocks<C: PartialEq, B>(
+    parts: Vec<(C, Vec<B>)>,
+    index: impl Fn(&B) -> usize,
+    fits: impl Fn(&C, &B) -> bool,
+) -> Result<(C, Vec<B>), MergeError> {
+    if parts.is_empty() {
+        return Err(MergeError::Empty);
+    }
+    if let Some(part) = parts.iter().position(|p| p.0 != parts[0].0) {
+        return Err(MergeError::Mismatch { part });
+    }
+    for (part, (config, blocks)) in parts.iter().enumerate() {
+        if let Some(b) = blocks.iter().find(|b| !fits(config, b)) {
+            return Err(MergeError::Malformed {
+                part,
+                block: index(b),
+            });
+        }
+    }
+    let mut config = None;
+    let mut blocks: Vec<(usize, B)> = Vec::new();
+    for (i, (c, bs)) in parts.into_iter().enumerate() {
+        config.get_or_insert(c);
+        blocks.extend(bs.into_iter().map(|b| (i, b)));
+    }
+    blocks.sort_by_key(|(_, b)| index(b));
+    for pair in blocks.windows(2) {
+        if index(&pair[0].1) == index(&pair[1].1) {
+            return Err(MergeError::Duplicate {
+                block: index(&pair[0].1),
+                parts: (pair[0].0, pair[1].0),
+            });
+        }
+    }
+    let config = config.expect("at least one part");
+    Ok((config, blocks.into_iter().map(|(_, b)| b).collect()))
+}
