@@ -14,70 +14,60 @@
 pub struct Calendar {
     /// Leaf count, a power of two ≥ n.
     size: usize,
-    /// Event times of the leaves (+∞ for the padding).
-    time: Vec<f64>,
-    /// Inner nodes 1..size: the winning leaf below (node 0 unused).
-    winner: Vec<u32>,
+    /// Nodes 1..2·size: the earliest (time, particle) below; leaves at size.. (+∞ for the
+    /// padding). Each node carries its winner's time, so that a walk to the root reads one
+    /// sibling per level.
+    node: Vec<(f64, u32)>,
 }
 
 impl Calendar {
     /// A calendar of `n` ≥ 1 particles, all at +∞.
     pub fn new(n: usize) -> Self {
         let size = n.max(2).next_power_of_two();
+        let mut node = vec![(f64::INFINITY, 0u32); 2 * size];
+        for (i, leaf) in node[size..].iter_mut().enumerate() {
+            leaf.1 = i as u32;
+        }
         // All times equal: every node's winner is its leftmost leaf.
-        let mut winner = vec![0u32; size];
-        for node in (1..size).rev() {
-            let left = 2 * node;
-            winner[node] = if left >= size {
-                (left - size) as u32
-            } else {
-                winner[left]
-            };
+        for k in (1..size).rev() {
+            node[k] = node[2 * k];
         }
-        Self {
-            size,
-            time: vec![f64::INFINITY; size],
-            winner,
-        }
-    }
-
-    /// The leaf winning at child `c` of an inner node (a leaf itself below the last level).
-    #[inline(always)]
-    fn at(&self, c: usize) -> u32 {
-        if c >= self.size {
-            (c - self.size) as u32
-        } else {
-            self.winner[c]
-        }
+        Self { size, node }
     }
 
     /// Sets particle `i`'s event time to `t` and updates the path to the root.
     #[inline]
     pub fn set(&mut self, i: usize, t: f64) {
-        self.time[i] = t;
-        let mut node = (i + self.size) / 2;
-        while node >= 1 {
-            let a = self.at(2 * node);
-            let b = self.at(2 * node + 1);
-            self.winner[node] = if self.time[b as usize] < self.time[a as usize] {
-                b
-            } else {
-                a
-            };
-            node /= 2;
+        let mut k = i + self.size;
+        let mut carried = (t, i as u32);
+        self.node[k] = carried;
+        while k > 1 {
+            let sibling = self.node[k ^ 1];
+            // On a tie the left child wins, as the sibling order says.
+            if sibling.0 < carried.0 || (sibling.0 == carried.0 && k & 1 == 1) {
+                carried = sibling;
+            }
+            k /= 2;
+            // A node whose winner was and stays another particle is unchanged, and so is
+            // everything above it.
+            let old = self.node[k];
+            if old.1 == carried.1 && carried.1 as usize != i {
+                break;
+            }
+            self.node[k] = carried;
         }
     }
 
     /// The particle with the earliest event, and its time.
     #[inline(always)]
     pub fn next(&self) -> (usize, f64) {
-        let i = self.winner[1] as usize;
-        (i, self.time[i])
+        let (t, i) = self.node[1];
+        (i as usize, t)
     }
 
     /// Particle `i`'s scheduled time.
     pub fn time(&self, i: usize) -> f64 {
-        self.time[i]
+        self.node[i + self.size].0
     }
 }
 

@@ -53,7 +53,7 @@ pub const CLOSE_PACKING: f64 = std::f64::consts::SQRT_2;
 
 /// Target fluid particles per cell: the cell side is max(largest contact distance,
 /// (CELL_OCCUPANCY/n)^⅓).
-pub const CELL_OCCUPANCY: f64 = 2.0;
+pub const CELL_OCCUPANCY: f64 = 0.3;
 
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.
 const RESCALE_FACTOR: f64 = 4.0;
@@ -194,7 +194,6 @@ impl Spec {
             spec: *self,
             h,
             side: (self.fluid as f64 / self.density).cbrt(),
-            hist_max: 0.0,
         };
         let (g, g0) = config.contact_theory();
         let kappa = (g / g0) / (sigma_bar * sigma_bar);
@@ -209,7 +208,13 @@ impl Spec {
             hist_max,
             (1e-100..=1e100).contains(&hist_max),
         )?;
-        let config = Config { hist_max, ..config };
+        let config = Config {
+            spec: Spec {
+                hist_max: Some(hist_max),
+                ..*self
+            },
+            ..config
+        };
         let contact = sigma_bar.max(1.0);
         if config.cells() < 3 {
             return Err(ParamError::OutOfRange {
@@ -239,17 +244,12 @@ pub struct Config {
     h: f64,
     /// Box side L/σ.
     side: f64,
-    /// Upper end of the histogram.
-    hist_max: f64,
 }
 
 impl Config {
     /// The spec (with the histogram's end filled in): validating it gives this config back.
     pub fn spec(&self) -> Spec {
-        Spec {
-            hist_max: Some(self.hist_max),
-            ..self.spec
-        }
+        self.spec
     }
 
     /// α.
@@ -304,7 +304,8 @@ impl Config {
 
     /// Histogram bin width.
     pub fn bin_width(&self) -> f64 {
-        self.hist_max / self.spec.hist_bins as f64
+        // Always Some after validation.
+        self.spec.hist_max.unwrap_or(1.0) / self.spec.hist_bins as f64
     }
 
     /// The packing fraction η = (π/6) n σ³.
@@ -312,16 +313,29 @@ impl Config {
         std::f64::consts::PI / 6.0 * self.spec.density
     }
 
-    /// The Enskog contact values (g, g0): Carnahan–Starling g = (1 − η/2)/(1 − η)³ and, for an
-    /// impurity at infinite dilution (Boublík–Mansoori–Carnahan–Starling),
-    /// g0 = 1/(1−η) + 3η/(1−η)² · x + 2η²/(1−η)³ · x², x = σ0/(σ + σ0).
+    /// The Enskog contact values (g, g0) of the Boublík–Mansoori–Carnahan–Starling mixture of
+    /// the fluid (n, σ) and the impurities (K/L³, σ0):
+    ///
+    /// ```text
+    /// g_ij = 1/(1−ζ3) + 3ζ2/(1−ζ3)² · d_ij + 2ζ2²/(1−ζ3)³ · d_ij²,  d_ij = σiσj/(σi+σj),
+    /// ζk = (π/6) Σ_s n_s σ_s^k,
+    /// ```
+    ///
+    /// (Carnahan–Starling's (1 − η/2)/(1 − η)³ for the pure fluid). For g the fluid sees the
+    /// fluid and the impurities; for g0 the sum runs over the fluid alone, since impurities pass
+    /// through each other (both up to corrections of order K/N; measured at n σ³ = 0.2, K/N =
+    /// 0.05: g 1.3376 ± 0.0017 against 1.3403 and g0 1.324 ± 0.005 against 1.3206).
     pub fn contact_theory(&self) -> (f64, f64) {
-        let eta = self.packing();
-        let q = 1.0 - eta;
-        let x = self.spec.sigma_ratio / (1.0 + self.spec.sigma_ratio);
-        let g = (1.0 - 0.5 * eta) / (q * q * q);
-        let g0 = 1.0 / q + 3.0 * eta / (q * q) * x + 2.0 * eta * eta / (q * q * q) * x * x;
-        (g, g0)
+        let pi6 = std::f64::consts::PI / 6.0;
+        let n = self.spec.density;
+        let n0 = n * self.spec.impurities as f64 / self.spec.fluid as f64;
+        let s0 = self.spec.sigma_ratio;
+        let bmcsl = |n0: f64, d: f64| {
+            let z2 = pi6 * (n + n0 * s0 * s0);
+            let q = 1.0 - pi6 * (n + n0 * s0 * s0 * s0);
+            1.0 / q + 3.0 * z2 / (q * q) * d + 2.0 * z2 * z2 / (q * q * q) * d * d
+        };
+        (bmcsl(n0, 0.5), bmcsl(0.0, s0 / (1.0 + s0)))
     }
 
     /// Cells per side M = ⌊L / max(σ, σ̄, (CELL_OCCUPANCY/n)^⅓)⌋.
@@ -419,8 +433,9 @@ fn cuts(config: &Config) -> Vec<u64> {
     out
 }
 
-/// The start of a replica: a random subset of an fcc lattice, Maxwellian velocities.
-fn start(config: &Config, replica: usize) -> System {
+/// The start of replica `replica`: a random subset of the sites of an fcc lattice, Maxwellian
+/// velocities (T0 = T), zero total momentum, fluid temperature 1, every event predicted.
+pub fn start(config: &Config, replica: usize) -> System {
     let physics = config.physics();
     let total = physics.fluid + physics.impurities;
     let mut rng = Stream::new(config.spec.seed, replica as u64);

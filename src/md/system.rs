@@ -75,6 +75,10 @@ pub struct Counts {
     pub fluid_loss: f64,
     /// The same for the fluid's energy change in impurity–fluid collisions.
     pub impurity_exchange: f64,
+    /// Cell crossings.
+    pub crossings: u64,
+    /// Stale events (a partner had collided since the prediction).
+    pub stale: u64,
     /// ∫ v_rms dt, v_rms = (Σ_fluid v²/N)^½: time in units of σ/v_rms, which does not change
     /// when the velocities are rescaled.
     pub tau: f64,
@@ -315,6 +319,7 @@ impl System {
         self.advance_to(t);
         match self.event[i] {
             Event::Crossing { axis, up } => {
+                self.counts.crossings += 1;
                 self.cross(i, axis as usize, up);
                 false
             }
@@ -324,6 +329,7 @@ impl System {
                     self.collide(i, j);
                     true
                 } else {
+                    self.counts.stale += 1;
                     self.sync(i);
                     self.predict(i);
                     false
@@ -430,28 +436,45 @@ impl System {
     #[inline(always)]
     fn scan_cell(&mut self, i: usize, offset: [i32; 3]) {
         let c = self.cells.coord[i];
-        let cell = self.cells.index([
-            self.cells.shift(c[0], offset[0]),
-            self.cells.shift(c[1], offset[1]),
-            self.cells.shift(c[2], offset[2]),
-        ]);
+        let m = self.cells.m as i32;
+        let side = self.physics.side;
+        // The neighbour cell, and the shift that makes r_i − r_j the nearest image: a cell
+        // reached across the box's face lies one box length away.
+        let mut cell = [0u32; 3];
+        let mut shift = [0.0; 3];
+        for a in 0..3 {
+            let x = c[a] as i32 + offset[a];
+            (cell[a], shift[a]) = if x < 0 {
+                ((x + m) as u32, side)
+            } else if x >= m {
+                ((x - m) as u32, -side)
+            } else {
+                (x as u32, 0.0)
+            };
+        }
         let ri = self.position_at(i, self.now);
+        let ri = [ri[0] + shift[0], ri[1] + shift[1], ri[2] + shift[2]];
         let vi = self.vel[i];
-        let mut j = self.cells.first(cell);
+        let (mut best, mut partner) = (self.memo_time[i], NONE);
+        let mut j = self.cells.first(self.cells.index(cell));
         while j != NONE {
             let ju = j as usize;
             if ju != i
                 && let Some(d2) = self.contact2(i, ju)
             {
-                let r = self.wrap(sub(ri, self.position_at(ju, self.now)));
+                let r = sub(ri, self.position_at(ju, self.now));
                 let t = self.now + contact_time(r, sub(vi, self.vel[ju]), d2);
-                if t < self.memo_time[i] {
-                    self.memo_time[i] = t;
-                    self.memo_partner[i] = j;
-                    self.memo_count[i] = self.count[ju];
+                if t < best {
+                    best = t;
+                    partner = j;
                 }
             }
             j = self.cells.after(ju);
+        }
+        if partner != NONE {
+            self.memo_time[i] = best;
+            self.memo_partner[i] = partner;
+            self.memo_count[i] = self.count[partner as usize];
         }
     }
 

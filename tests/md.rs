@@ -1,0 +1,323 @@
+//! Validation of the molecular dynamics (src/md): the CLI contract, exact merges, seeded
+//! reproducibility, and the physics (equipartition, the fluid's a2, the impurity against the
+//! Monte Carlo).
+//!
+//! Statistical tests are seeded; each tolerance is 4 standard errors of the run's own
+//! (jackknife) error bar, and each also checks that the error bar is small enough for the test to
+//! mean something. The heavy runs are `#[ignore]`: `cargo test --release --test md -- --ignored
+//! --nocapture` (they print the numbers quoted in the README).
+
+mod common;
+
+use clap::Parser;
+use hcs::cli::{Cli, Command};
+use hcs::md::cli::{MdArgs, run as md};
+use hcs::md::{Config, Control, Spec, Summary, run};
+use hcs::shard::Shard;
+use serde_json::Value;
+
+fn parse(args: &[&str]) -> MdArgs {
+    let cli = Cli::try_parse_from(["hcs", "md"].iter().chain(args)).expect("parses");
+    let Some(Command::Md(a)) = cli.command else {
+        panic!("not md")
+    };
+    a
+}
+
+/// A small, quick run: N = 200 dilute spheres, 4 impurities, 4·10⁴ collisions.
+const SMALL: [&str; 14] = [
+    "--alpha",
+    "0.9",
+    "--mass-ratio",
+    "4",
+    "--n",
+    "200",
+    "--impurities",
+    "4",
+    "--collisions",
+    "4e4",
+    "--blocks",
+    "4",
+    "--density",
+    "0.1",
+];
+
+#[test]
+fn bad_input_names_the_flag() {
+    let base = ["md", "--alpha", "0.9", "--mass-ratio", "4"];
+    for (extra, flag) in [
+        (vec!["--alpha", "1.5"], "alpha"),
+        (vec!["--alpha0", "-0.1"], "alpha0"),
+        (vec!["--mass-ratio", "0"], "mass-ratio"),
+        (vec!["--sigma-ratio", "1e3"], "sigma-ratio"),
+        (vec!["--density", "1.5"], "density"),
+        (vec!["--density", "0"], "density"),
+        (vec!["--n", "10"], "n"),
+        (vec!["--impurities", "0"], "impurities"),
+        (vec!["--impurities", "2001"], "impurities"),
+        (vec!["--collisions", "100"], "collisions"),
+        (vec!["--collisions", "1.5e3"], "collisions"),
+        (vec!["--collisions", "2.5"], "collisions"),
+        (vec!["--s-max", "-1"], "s-max"),
+        (vec!["--s-max", "1", "--collisions", "1e5"], "collisions"),
+        (vec!["--warmup", "0.95"], "warmup"),
+        (vec!["--blocks", "1"], "blocks"),
+        (vec!["--replicas", "0"], "replicas"),
+        (vec!["--shard", "2/1"], "shard"),
+        (vec!["--shard", "0/3"], "shard"),
+        (vec!["--max-events", "1e3"], "max-events"),
+        (vec!["--max-events", "0"], "max-events"),
+        (vec!["--s-max", "1e300"], "s-max"),
+        (vec!["--max-memory", "1k"], "max-memory"),
+        (vec!["--n", "1e8", "--max-memory", "1G"], "max-memory"),
+    ] {
+        let args: Vec<&str> = base.iter().copied().chain(extra).collect();
+        common::assert_usage_error(&args, flag);
+    }
+}
+
+#[test]
+fn every_count_flag_takes_exact_exponent_notation() {
+    let a = parse(&[
+        "--alpha",
+        "1",
+        "--mass-ratio",
+        "2",
+        "--collisions",
+        "2e7",
+        "--n",
+        "1.5e3",
+    ]);
+    assert_eq!((a.collisions, a.n), (Some(20_000_000), 1500));
+    let cli = Cli::try_parse_from(["hcs", "mc", "--xi", "1", "--h", "0.1", "--particles", "1e4"])
+        .expect("hcs mc --particles 1e4 parses");
+    let Some(Command::Mc(mc)) = cli.command else {
+        panic!("not mc")
+    };
+    assert_eq!(mc.particles, 10_000);
+}
+
+#[test]
+fn output_fields_reproducibility_and_exact_merge() {
+    let mut args = SMALL.to_vec();
+    args.extend(["--replicas", "3", "--seed", "7"]);
+    let whole = md(&parse(&args)).expect("runs");
+    let v: Value = serde_json::from_str(&whole).expect("json");
+    for key in [
+        "phi_mean",
+        "phi_mean_err",
+        "xi_measured",
+        "xi_theory",
+        "h",
+        "a2",
+        "a2_err",
+        "homogeneous",
+        "energy_fraction",
+        "collisions",
+        "config",
+        "tally",
+        "hcs",
+    ] {
+        assert!(!v[key].is_null(), "missing {key}: {whole:.300}");
+    }
+    assert_eq!(v["complete"], true);
+    assert_eq!(v["h"], 0.2);
+    // Same seed, same bytes; another seed, other numbers.
+    assert_eq!(md(&parse(&args)).expect("runs"), whole);
+    let mut other = args.clone();
+    *other.last_mut().expect("seed") = "8";
+    assert_ne!(md(&parse(&other)).expect("runs"), whole);
+
+    let dir = std::env::temp_dir().join(format!("hcs-md-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut files = Vec::new();
+    for i in 0..3 {
+        let shard = format!("{i}/3");
+        let mut a = args.clone();
+        a.extend(["--shard", &shard]);
+        let part = md(&parse(&a)).expect("runs");
+        let path = dir.join(format!("part-{i}.json"));
+        std::fs::write(&path, part).expect("write");
+        files.push(path.display().to_string());
+    }
+    let mut merge = vec!["merge"];
+    merge.extend(files.iter().map(String::as_str));
+    assert_eq!(md(&parse(&merge)).expect("merges"), whole);
+    // A part twice is refused; two of three parts merge, incomplete.
+    let twice = ["merge", files[0].as_str(), files[0].as_str()];
+    assert_eq!(md(&parse(&twice)).unwrap_err().0, 2);
+    let partial: Value =
+        serde_json::from_str(&md(&parse(&["merge", &files[0], &files[2]])).expect("merges"))
+            .expect("json");
+    assert_eq!(partial["complete"], false);
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+/// A run of `spec` on all cores, summarised.
+fn summary(spec: &Spec) -> (Config, Summary) {
+    let config = spec.validate().expect("valid");
+    let tally = run(&config, Shard::ALL, &Control::new()).expect("runs");
+    (config, tally.summary())
+}
+
+/// Asserts |x − expected| ≤ 4 err and err ≤ `max_err` (so that the check means something).
+fn within(what: &str, x: Option<f64>, err: Option<f64>, expected: f64, max_err: f64) {
+    let (x, err) = (x.expect(what), err.expect(what));
+    println!("{what}: {x:.5} ± {err:.5} (expected {expected:.5})");
+    assert!(err <= max_err, "{what}: error bar {err} above {max_err}");
+    assert!(
+        (x - expected).abs() <= 4.0 * err,
+        "{what}: {x} ± {err}, expected {expected}"
+    );
+}
+
+/// Elastic: equipartition m0⟨v0²⟩ = m⟨v²⟩, i.e. φ̄ = m/m0, and a Maxwellian fluid (a2 = 0).
+fn elastic(fluid: u64, collisions: u64, replicas: usize) {
+    let mut spec = Spec::new(1.0, 4.0);
+    spec.fluid = fluid;
+    spec.impurities = fluid / 20;
+    spec.density = 0.2;
+    spec.collisions = collisions;
+    spec.replicas = replicas;
+    let (_, s) = summary(&spec);
+    assert!(s.homogeneous);
+    within("elastic φ̄", s.phi_mean, s.phi_mean_err, 0.25, 0.02);
+    within("elastic a2", s.a2, s.a2_err, 0.0, 0.01);
+    let g = s.g_theory;
+    within("elastic g", s.g_measured, s.g_measured_err, g, 0.02);
+}
+
+#[test]
+fn elastic_equipartition_quick() {
+    elastic(300, 60_000, 2);
+}
+
+#[test]
+#[ignore = "heavy: 4 × 4·10⁶ collisions"]
+fn elastic_equipartition() {
+    elastic(4000, 4_000_000, 4);
+}
+
+#[test]
+#[ignore = "heavy: 10⁷ collisions"]
+fn elastic_energy_is_conserved_over_1e7_collisions() {
+    let config = Spec::new(1.0, 4.0).validate().expect("valid");
+    let mut sys = hcs::md::start(&config, 0);
+    let e0 = sys.energy2();
+    let mut done = 0;
+    while done < 10_000_000 {
+        done += u64::from(sys.step());
+    }
+    let drift = sys.energy2() / e0 - 1.0;
+    println!("relative energy change over 10⁷ elastic collisions: {drift:e}");
+    // Each collision rounds the pair's energy by about one ulp with a random sign: a random walk
+    // of 10⁷ steps of ~1e-16 relative to a pair's energy, ~1e-16 · √10⁷ / N ≈ 1e-16 relative to
+    // the total. The bound, 1e-12, is 10⁴ times that, and 10⁴ times below what a bug in the
+    // collision rule (an error of ~1e-16 per collision, always of one sign) would leave.
+    assert!(drift.abs() < 1e-12, "{drift}");
+}
+
+/// The fluid's a2 at α against the first Sonine approximation (van Noije & Ernst).
+fn sonine(alpha: f64, fluid: u64, collisions: u64, replicas: usize) -> Summary {
+    let mut spec = Spec::new(alpha, 4.0);
+    spec.fluid = fluid;
+    spec.impurities = 1;
+    spec.density = 0.02;
+    spec.collisions = collisions;
+    spec.replicas = replicas;
+    let (_, s) = summary(&spec);
+    println!(
+        "α = {alpha}: a2 = {:?} ± {:?}, Sonine {:.5}, homogeneous {} (modes {:.2}, {:.2}), ξ* \
+         measured {:?} theory {:.4}",
+        s.a2,
+        s.a2_err,
+        s.a2_sonine,
+        s.homogeneous,
+        s.density_mode_max,
+        s.shear_mode_max,
+        s.xi_measured,
+        s.xi_theory
+    );
+    s
+}
+
+/// The accuracy of the first Sonine approximation for a2 of the HCS at α ≥ 0.7 that the tests
+/// hold it to: the neglected terms (a3, a2²) are of order 10⁻³ there.
+const SONINE_ACCURACY: f64 = 0.004;
+
+#[test]
+#[ignore = "heavy: a2 at three α"]
+fn a2_follows_the_sonine_approximation() {
+    for alpha in [0.9, 0.8, 0.7] {
+        let s = sonine(alpha, 1000, 4_000_000, 4);
+        assert!(s.homogeneous);
+        let (a2, err) = (s.a2.expect("a2"), s.a2_err.expect("err"));
+        assert!(err < 0.002);
+        assert!(
+            (a2 - s.a2_sonine).abs() <= 4.0 * err + SONINE_ACCURACY,
+            "α = {alpha}: a2 = {a2} ± {err}, Sonine {}",
+            s.a2_sonine
+        );
+    }
+}
+
+#[test]
+fn a2_at_alpha_0_8_quick() {
+    let s = sonine(0.8, 300, 150_000, 2);
+    let (a2, err) = (s.a2.expect("a2"), s.a2_err.expect("err"));
+    assert!(err < 0.01, "{err}");
+    assert!(
+        (a2 - s.a2_sonine).abs() <= 4.0 * err + SONINE_ACCURACY,
+        "{a2} ± {err}"
+    );
+}
+
+/// The impurity's φ̄ from MD against the Monte Carlo of the Boltzmann–Lorentz equation at the
+/// measured ξ* and h; prints both and returns (MD, MC) with errors.
+fn against_monte_carlo(alpha: f64, mass_ratio: f64, impurities: u64, collisions: u64) {
+    let mut spec = Spec::new(alpha, mass_ratio);
+    spec.fluid = 2000;
+    spec.impurities = impurities;
+    spec.density = 0.02;
+    spec.collisions = collisions;
+    spec.replicas = 4;
+    let (_, s) = summary(&spec);
+    let xi = s.xi_measured.expect("xi");
+    let mut mc = hcs::monte_carlo::Spec::new(xi, s.h);
+    mc.particles = 20_000;
+    mc.s_max = 60.0;
+    mc.start = hcs::monte_carlo::Start::Sharp;
+    mc.phi0 = s.phi_mean.expect("phi");
+    let tally = hcs::monte_carlo::run(
+        &mc.validate().expect("valid"),
+        Shard::ALL,
+        &hcs::monte_carlo::Control::new(),
+    )
+    .expect("runs");
+    let m = tally.summary().expect("summary");
+    println!(
+        "α = {alpha}, m0/m = {mass_ratio}: ξ* measured {xi:.4} ± {:.4} (theory {:.4}), h = {:.4}; \
+         MD φ̄ = {:.4} ± {:.4} (homogeneous {}, energy fraction {:.4}, s = {:.1}); MC φ̄ = {:.4} \
+         ± {:.4}; a2 = {:.4} ± {:.4}",
+        s.xi_measured_err.unwrap_or(f64::NAN),
+        s.xi_theory,
+        s.h,
+        s.phi_mean.unwrap_or(f64::NAN),
+        s.phi_mean_err.unwrap_or(f64::NAN),
+        s.homogeneous,
+        s.energy_fraction.unwrap_or(f64::NAN),
+        s.s.unwrap_or(f64::NAN),
+        m.phi_mean,
+        m.phi_mean_err,
+        s.a2.unwrap_or(f64::NAN),
+        s.a2_err.unwrap_or(f64::NAN),
+    );
+}
+
+#[test]
+#[ignore = "heavy: a finding to report, not a pass/fail check"]
+fn impurity_against_the_monte_carlo() {
+    // Normal phase: ξ* ≈ 0.4; ordered phase: ξ* ≈ 1.5.
+    against_monte_carlo(0.9, 10.0, 20, 4_000_000);
+    against_monte_carlo(0.9, 44.0, 2, 8_000_000);
+}
