@@ -131,11 +131,10 @@ impl BlockTally {
     pub fn sample(&mut self, sys: &System, bin_width: f64) {
         let p = *sys.physics();
         let (n, k) = (p.fluid, p.impurities);
-        let vel = sys.velocities();
-        let fluid = &vel[..n];
+        let v = |i| sys.velocity(i);
         let (mut s1, mut s2, mut s4) = (0.0, 0.0, 0.0);
-        for v in fluid {
-            let v2 = dot(*v, *v);
+        for i in 0..n {
+            let v2 = dot(v(i), v(i));
             s1 += v2.sqrt();
             s2 += v2;
             s4 += v2 * v2;
@@ -149,7 +148,7 @@ impl BlockTally {
         let pairs = n / 2;
         let rel: f64 = (0..pairs)
             .map(|j| {
-                let d = sub(fluid[2 * j], fluid[2 * j + 1]);
+                let d = sub(v(2 * j), v(2 * j + 1));
                 dot(d, d).sqrt()
             })
             .sum();
@@ -157,9 +156,9 @@ impl BlockTally {
         let partners = PARTNERS.min(n);
         let mut rel0 = 0.0;
         let mut e0 = 0.0;
-        for v0 in &vel[n..] {
-            let phi = dot(*v0, *v0) / mean2;
-            e0 += p.mass0 * dot(*v0, *v0);
+        for v0 in (n..n + k).map(v) {
+            let phi = dot(v0, v0) / mean2;
+            e0 += p.mass0 * dot(v0, v0);
             self.impurity_samples += 1;
             self.phi += phi;
             self.phi_sq += phi * phi;
@@ -169,7 +168,7 @@ impl BlockTally {
                 None => self.hist_overflow += 1,
             }
             for q in 0..partners {
-                let d = sub(*v0, fluid[q * n / partners]);
+                let d = sub(v0, v(q * n / partners));
                 rel0 += dot(d, d).sqrt();
             }
         }
@@ -183,13 +182,14 @@ impl BlockTally {
             let (mut c, mut s) = (0.0, 0.0);
             let mut cv = [0.0; 3];
             let mut sv = [0.0; 3];
-            for (i, v) in fluid.iter().enumerate() {
+            for i in 0..n {
+                let vi = v(i);
                 let (sin, cos) = (wave * sys.position(i)[axis]).sin_cos();
                 c += cos;
                 s += sin;
                 for b in 0..3 {
-                    cv[b] += v[b] * cos;
-                    sv[b] += v[b] * sin;
+                    cv[b] += vi[b] * cos;
+                    sv[b] += vi[b] * sin;
                 }
             }
             density += (c * c + s * s) / nf;

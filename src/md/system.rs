@@ -18,20 +18,16 @@ use super::calendar::Calendar;
 use super::cells::{Cells, NONE};
 use super::events::{collide, contact_time, dot, sub};
 
-/// The offsets of the 27 cells around a cell (itself included).
-const AROUND: [[i32; 3]; 27] = {
-    let mut out = [[0; 3]; 27];
-    let mut k = 0;
-    while k < 27 {
-        out[k] = [
-            (k / 9) as i32 - 1,
-            (k / 3 % 3) as i32 - 1,
-            (k % 3) as i32 - 1,
-        ];
-        k += 1;
-    }
-    out
-};
+/// A particle's dynamical state: its position `r` at its own time `t`, its velocity, and its
+/// collision count (64 bytes, one cache line: a neighbour scan reads one line a neighbour).
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Body {
+    r: [f64; 3],
+    t: f64,
+    v: [f64; 3],
+    count: u32,
+}
 
 /// What a particle's scheduled event is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -91,10 +87,8 @@ pub struct System {
     half: f64,
     /// Contact distances squared: fluid–fluid, impurity–fluid.
     d2: [f64; 2],
-    pos: Vec<[f64; 3]>,
-    vel: Vec<[f64; 3]>,
-    time: Vec<f64>,
-    count: Vec<u32>,
+    /// Position, time, velocity and collision count of each particle, one cache line each.
+    body: Vec<Body>,
     event: Vec<Event>,
     memo_time: Vec<f64>,
     memo_partner: Vec<u32>,
@@ -125,10 +119,16 @@ impl System {
             physics,
             half: 0.5 * physics.side,
             d2: [1.0, sigma_bar * sigma_bar],
-            pos,
-            vel,
-            time: vec![0.0; n],
-            count: vec![0; n],
+            body: pos
+                .iter()
+                .zip(&vel)
+                .map(|(&r, &v)| Body {
+                    r,
+                    t: 0.0,
+                    v,
+                    count: 0,
+                })
+                .collect(),
             event: vec![Event::Crossing { axis: 0, up: true }; n],
             memo_time: vec![f64::INFINITY; n],
             memo_partner: vec![NONE; n],
@@ -164,9 +164,10 @@ impl System {
         self.fluid_v2
     }
 
-    /// The velocities.
-    pub fn velocities(&self) -> &[[f64; 3]] {
-        &self.vel
+    /// Particle `i`'s velocity.
+    #[inline]
+    pub fn velocity(&self, i: usize) -> [f64; 3] {
+        self.body[i].v
     }
 
     /// Particle `i`'s position at the current time (not wrapped into the box: within one cell
@@ -178,25 +179,26 @@ impl System {
 
     #[inline(always)]
     fn position_at(&self, i: usize, t: f64) -> [f64; 3] {
-        let dt = t - self.time[i];
-        let (r, v) = (self.pos[i], self.vel[i]);
+        let b = &self.body[i];
+        let dt = t - b.t;
+        let (r, v) = (b.r, b.v);
         [r[0] + v[0] * dt, r[1] + v[1] * dt, r[2] + v[2] * dt]
     }
 
     /// Σ m v² over all particles (twice the kinetic energy).
     pub fn energy2(&self) -> f64 {
-        self.vel
+        self.body
             .iter()
             .enumerate()
-            .map(|(i, v)| self.mass(i) * dot(*v, *v))
+            .map(|(i, b)| self.mass(i) * dot(b.v, b.v))
             .sum()
     }
 
     /// The total momentum Σ m v.
     pub fn momentum(&self) -> [f64; 3] {
         let mut p = [0.0; 3];
-        for (i, v) in self.vel.iter().enumerate() {
-            let m = self.mass(i);
+        for (i, b) in self.body.iter().enumerate() {
+            let (m, v) = (self.mass(i), b.v);
             for a in 0..3 {
                 p[a] += m * v[a];
             }
@@ -250,7 +252,7 @@ impl System {
     /// The smallest distance between any two particles that may touch, over their contact
     /// distance, minus 1: ≥ 0 when nothing overlaps (−1e-12 is round-off). O(N²): for tests.
     pub fn worst_overlap(&self) -> f64 {
-        let n = self.pos.len();
+        let n = self.body.len();
         let mut worst = f64::INFINITY;
         for i in 0..n {
             for j in i + 1..n {
@@ -267,22 +269,23 @@ impl System {
     /// velocity by `scale` after removing the centre-of-mass velocity, and predicts every
     /// particle's events afresh.
     pub fn rebuild(&mut self, scale: f64) {
-        let n = self.pos.len();
+        let n = self.body.len();
         for i in 0..n {
-            self.pos[i] = self.position_at(i, self.now);
-            self.time[i] = 0.0;
+            self.body[i].r = self.position_at(i, self.now);
+            self.body[i].t = 0.0;
         }
         self.now = 0.0;
         let total: f64 = (0..n).map(|i| self.mass(i)).sum();
         let p = self.momentum();
-        for v in &mut self.vel {
+        for b in &mut self.body {
+            let v = &mut b.v;
             for a in 0..3 {
                 v[a] = (v[a] - p[a] / total) * scale;
             }
         }
-        self.fluid_v2 = self.vel[..self.physics.fluid]
+        self.fluid_v2 = self.body[..self.physics.fluid]
             .iter()
-            .map(|v| dot(*v, *v))
+            .map(|b| dot(b.v, b.v))
             .sum();
         self.v_rms = (self.fluid_v2 / self.physics.fluid as f64).sqrt();
         for i in 0..n {
@@ -325,7 +328,7 @@ impl System {
             }
             Event::Collision { partner, count } => {
                 let j = partner as usize;
-                if self.count[j] == count {
+                if self.body[j].count == count {
                     self.collide(i, j);
                     true
                 } else {
@@ -341,8 +344,8 @@ impl System {
     /// Brings particle `i`'s stored position to the current time.
     #[inline(always)]
     fn sync(&mut self, i: usize) {
-        self.pos[i] = self.position_at(i, self.now);
-        self.time[i] = self.now;
+        self.body[i].r = self.position_at(i, self.now);
+        self.body[i].t = self.now;
     }
 
     fn collide(&mut self, i: usize, j: usize) {
@@ -350,7 +353,7 @@ impl System {
         self.sync(j);
         let n = self.physics.fluid;
         let r = self.separation(i, j);
-        let v = sub(self.vel[i], self.vel[j]);
+        let v = sub(self.body[i].v, self.body[j].v);
         let (alpha, mi, mj) = match (i < n, j < n) {
             (true, true) => (self.physics.alpha, 1.0, 1.0),
             (true, false) => (self.physics.alpha0, 1.0, self.physics.mass0),
@@ -360,8 +363,8 @@ impl System {
         let energy = 0.5 * self.fluid_v2;
         let before = self.fluid_part(i) + self.fluid_part(j);
         for a in 0..3 {
-            self.vel[i][a] += di[a];
-            self.vel[j][a] += dj[a];
+            self.body[i].v[a] += di[a];
+            self.body[j].v[a] += dj[a];
         }
         let after = self.fluid_part(i) + self.fluid_part(j);
         self.fluid_v2 += after - before;
@@ -373,8 +376,8 @@ impl System {
             self.counts.impurity += 1;
             self.counts.impurity_exchange += 0.5 * (after - before) / energy;
         }
-        self.count[i] = self.count[i].wrapping_add(1);
-        self.count[j] = self.count[j].wrapping_add(1);
+        self.body[i].count = self.body[i].count.wrapping_add(1);
+        self.body[j].count = self.body[j].count.wrapping_add(1);
         self.predict(i);
         self.predict(j);
     }
@@ -383,7 +386,7 @@ impl System {
     #[inline(always)]
     fn fluid_part(&self, i: usize) -> f64 {
         if i < self.physics.fluid {
-            dot(self.vel[i], self.vel[i])
+            dot(self.body[i].v, self.body[i].v)
         } else {
             0.0
         }
@@ -400,24 +403,20 @@ impl System {
             c[axis] += 1;
             if c[axis] == m {
                 c[axis] = 0;
-                self.pos[i][axis] -= self.physics.side;
+                self.body[i].r[axis] -= self.physics.side;
             }
         } else if c[axis] == 0 {
             c[axis] = m - 1;
-            self.pos[i][axis] += self.physics.side;
+            self.body[i].r[axis] += self.physics.side;
         } else {
             c[axis] -= 1;
         }
         self.cells.insert(i, c);
         let d = if up { 1 } else { -1 };
-        for k in 0..9_i32 {
-            let (p, q) = (k / 3 - 1, k % 3 - 1);
-            let mut offset = [0; 3];
-            offset[axis] = d;
-            offset[(axis + 1) % 3] = p;
-            offset[(axis + 2) % 3] = q;
-            self.scan_cell(i, offset);
-        }
+        let mut lo = [-1; 3];
+        let mut hi = [1; 3];
+        (lo[axis], hi[axis]) = (d, d);
+        self.scan(i, lo, hi);
         self.schedule(i);
     }
 
@@ -425,56 +424,68 @@ impl System {
     fn predict(&mut self, i: usize) {
         self.memo_time[i] = f64::INFINITY;
         self.memo_partner[i] = NONE;
-        for offset in AROUND {
-            self.scan_cell(i, offset);
-        }
+        self.scan(i, [-1; 3], [1; 3]);
         self.schedule(i);
     }
 
     /// Lowers particle `i`'s remembered collision to the earliest one with the particles of the
-    /// cell at `offset` from its own.
+    /// cells at offsets lo..=hi (per axis, within −1..=1) from its own.
     #[inline(always)]
-    fn scan_cell(&mut self, i: usize, offset: [i32; 3]) {
+    fn scan(&mut self, i: usize, lo: [i32; 3], hi: [i32; 3]) {
         let c = self.cells.coord[i];
         let m = self.cells.m as i32;
         let side = self.physics.side;
-        // The neighbour cell, and the shift that makes r_i − r_j the nearest image: a cell
-        // reached across the box's face lies one box length away.
-        let mut cell = [0u32; 3];
-        let mut shift = [0.0; 3];
+        // Per axis, the neighbour cells' coordinates and the shift that makes r_i − r_j the
+        // nearest image: a cell reached across the box's face lies one box length away.
+        let mut axes = [[(0u32, 0.0); 3]; 3];
         for a in 0..3 {
-            let x = c[a] as i32 + offset[a];
-            (cell[a], shift[a]) = if x < 0 {
-                ((x + m) as u32, side)
-            } else if x >= m {
-                ((x - m) as u32, -side)
-            } else {
-                (x as u32, 0.0)
-            };
+            for (k, d) in (lo[a]..=hi[a]).enumerate() {
+                let x = c[a] as i32 + d;
+                axes[a][k] = if x < 0 {
+                    ((x + m) as u32, side)
+                } else if x >= m {
+                    ((x - m) as u32, -side)
+                } else {
+                    (x as u32, 0.0)
+                };
+            }
         }
+        let count = |a: usize| (hi[a] - lo[a] + 1) as usize;
         let ri = self.position_at(i, self.now);
-        let ri = [ri[0] + shift[0], ri[1] + shift[1], ri[2] + shift[2]];
-        let vi = self.vel[i];
+        let vi = self.body[i].v;
         let (mut best, mut partner) = (self.memo_time[i], NONE);
-        let mut j = self.cells.first(self.cells.index(cell));
-        while j != NONE {
-            let ju = j as usize;
-            if ju != i
-                && let Some(d2) = self.contact2(i, ju)
-            {
-                let r = sub(ri, self.position_at(ju, self.now));
-                let t = self.now + contact_time(r, sub(vi, self.vel[ju]), d2);
-                if t < best {
-                    best = t;
-                    partner = j;
+        for &(cx, sx) in &axes[0][..count(0)] {
+            for &(cy, sy) in &axes[1][..count(1)] {
+                for &(cz, sz) in &axes[2][..count(2)] {
+                    let r0 = [ri[0] + sx, ri[1] + sy, ri[2] + sz];
+                    let mut j = self.cells.first(self.cells.index([cx, cy, cz]));
+                    while j != NONE {
+                        let ju = j as usize;
+                        if ju != i
+                            && let Some(d2) = self.contact2(i, ju)
+                        {
+                            let b = &self.body[ju];
+                            let dt = self.now - b.t;
+                            let r = [
+                                r0[0] - (b.r[0] + b.v[0] * dt),
+                                r0[1] - (b.r[1] + b.v[1] * dt),
+                                r0[2] - (b.r[2] + b.v[2] * dt),
+                            ];
+                            let t = self.now + contact_time(r, sub(vi, b.v), d2);
+                            if t < best {
+                                best = t;
+                                partner = j;
+                            }
+                        }
+                        j = self.cells.after(ju);
+                    }
                 }
             }
-            j = self.cells.after(ju);
         }
         if partner != NONE {
             self.memo_time[i] = best;
             self.memo_partner[i] = partner;
-            self.memo_count[i] = self.count[partner as usize];
+            self.memo_count[i] = self.body[partner as usize].count;
         }
     }
 
@@ -483,7 +494,7 @@ impl System {
         let w = self.cells.width;
         let c = self.cells.coord[i];
         let r = self.position_at(i, self.now);
-        let v = self.vel[i];
+        let v = self.body[i].v;
         let mut best = (f64::INFINITY, 0u8, true);
         for a in 0..3 {
             let (dt, up) = if v[a] > 0.0 {

@@ -36,9 +36,8 @@ fn elastic_collisions_conserve_energy_and_momentum_to_round_off() {
         assert!(p.iter().all(|x| x.abs() < 1e-12 * scale), "{p:?}");
         assert!(
             (sys.fluid_v2()
-                - sys.velocities()[..500]
-                    .iter()
-                    .map(|v| events::dot(*v, *v))
+                - (0..500)
+                    .map(|i| events::dot(sys.velocity(i), sys.velocity(i)))
                     .sum::<f64>())
             .abs()
                 < 1e-9 * e0
