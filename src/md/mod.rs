@@ -55,6 +55,10 @@ pub const CLOSE_PACKING: f64 = std::f64::consts::SQRT_2;
 /// (CELL_OCCUPANCY/n)^⅓).
 pub const CELL_OCCUPANCY: f64 = 0.3;
 
+/// Samples (of about N/2 collisions each) between renumberings of the particles in the order
+/// of their cells ([`System::reorder`]).
+const REORDER_SAMPLES: u64 = 4;
+
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.
 const RESCALE_FACTOR: f64 = 4.0;
 
@@ -560,6 +564,7 @@ pub fn run_replica(
     let target = 3.0 * physics.fluid as f64;
     let cuts = cuts(config);
     let mut done = 0u64;
+    let mut samples = 0u64;
     let mut out = Vec::with_capacity(config.spec.blocks);
     for (b, &end) in cuts.iter().enumerate() {
         let mut tally = (b > 0)
@@ -575,7 +580,11 @@ pub fn run_replica(
                     tally.sample(&sys, config.bin_width());
                 }
                 next_sample += dtau;
+                samples += 1;
                 let drift = sys.fluid_v2() / target;
+                if samples.is_multiple_of(REORDER_SAMPLES) {
+                    sys.reorder();
+                }
                 if !(1.0 / RESCALE_FACTOR..=RESCALE_FACTOR).contains(&drift) {
                     sys.rebuild(drift.recip().sqrt());
                 }

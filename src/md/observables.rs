@@ -9,8 +9,8 @@
 //!   1 system) is m0⟨v0²⟩ = m⟨v²⟩, i.e. φ̄ = m/m0 = h/(1 − h);
 //! - the fluid's a2 = (3/5)⟨v⁴⟩/⟨v²⟩² − 1 (the Sonine coefficient; each sample's ratio over
 //!   the N fluid particles, averaged);
-//! - ⟨|v|⟩/v_rms, and the mean relative speeds ⟨|v1 − v2|⟩/v_rms of fluid pairs (particles 2j,
-//!   2j+1) and ⟨|v0 − v1|⟩/v_rms of impurity–fluid pairs (each impurity with 64 fluid particles
+//! - ⟨|v|⟩/v_rms, and the mean relative speeds ⟨|v1 − v2|⟩/v_rms of fluid pairs (particles j,
+//!   j + N/2: far apart in space, as the particles are numbered in the order of their cells) and ⟨|v0 − v1|⟩/v_rms of impurity–fluid pairs (each impurity with 64 fluid particles
 //!   spread over the index range), which turn collision counts into contact values (below);
 //! - the homogeneity of the fluid: the longest modes k = 2π/L along the three axes, density
 //!   |Σ_j e^{ik x_j}|²/N (the structure factor S(k), ≤ 1 for a homogeneous hard-sphere fluid) and
@@ -148,7 +148,7 @@ impl BlockTally {
         let pairs = n / 2;
         let rel: f64 = (0..pairs)
             .map(|j| {
-                let d = sub(v(2 * j), v(2 * j + 1));
+                let d = sub(v(j), v(j + pairs));
                 dot(d, d).sqrt()
             })
             .sum();

@@ -265,6 +265,27 @@ impl System {
         worst
     }
 
+    /// Renumbers the fluid particles, and the impurities among themselves, in the order of their
+    /// cells, so that particles close in space are close in memory (a neighbour scan then
+    /// reads few distinct cache lines; without it the cost per collision grows with N as the
+    /// state outgrows the caches), then rebuilds ([`Self::rebuild`] with scale 1). The physics is
+    /// unchanged: particles of one species are interchangeable.
+    pub fn reorder(&mut self) {
+        let n = self.physics.fluid;
+        let total = self.body.len();
+        let mut order: Vec<usize> = (0..total).collect();
+        let key = |i: &usize| (*i >= n, self.cells.index(self.cells.coord[*i]));
+        order.sort_by_key(key);
+        let body: Vec<Body> = order.iter().map(|&i| self.body[i]).collect();
+        let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord[i]).collect();
+        self.body = body;
+        self.cells = Cells::new(self.physics.cells, self.physics.side, total);
+        for (i, c) in coord.into_iter().enumerate() {
+            self.cells.insert(i, c);
+        }
+        self.rebuild(1.0);
+    }
+
     /// Brings every particle to the current time, resets the clock to 0, multiplies every
     /// velocity by `scale` after removing the centre-of-mass velocity, and predicts every
     /// particle's events afresh.
