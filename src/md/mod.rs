@@ -59,6 +59,10 @@ pub const CELL_OCCUPANCY: f64 = 0.3;
 /// of their cells ([`System::reorder`]).
 const REORDER_SAMPLES: u64 = 4;
 
+/// The fewest fluid particles for which the renumbering pays: smaller states stay in the cache
+/// anyway (measured: N = 10³ slower with it, N = 10⁴ 1.4× faster).
+const REORDER_MIN: usize = 5000;
+
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.
 const RESCALE_FACTOR: f64 = 4.0;
 
@@ -582,7 +586,7 @@ pub fn run_replica(
                 next_sample += dtau;
                 samples += 1;
                 let drift = sys.fluid_v2() / target;
-                if samples.is_multiple_of(REORDER_SAMPLES) {
+                if physics.fluid >= REORDER_MIN && samples.is_multiple_of(REORDER_SAMPLES) {
                     sys.reorder();
                 }
                 if !(1.0 / RESCALE_FACTOR..=RESCALE_FACTOR).contains(&drift) {
