@@ -224,7 +224,7 @@ fn run_simulation(args: &MdArgs) -> Result<String, MdError> {
     let control = Control::new();
     let total = events as u64;
     let tally = with_progress(&control, total, || simulate(&config, shard, &control))
-        .map_err(|Cancelled| (130, Cancelled.to_string()))?;
+        .map_err(|Cancelled| (130, "the molecular dynamics run was cancelled".into()))?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     Ok(render(&tally, shard, &Provenance::this_build(), None))
 }

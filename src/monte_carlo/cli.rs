@@ -229,7 +229,7 @@ fn run_simulation(args: &McArgs) -> Result<String, McError> {
     let tally = with_progress(&control, total, || simulate(&config, shard, &control)).map_err(
         |Cancelled| McError {
             code: 130,
-            message: Cancelled.to_string(),
+            message: "the Monte Carlo run was cancelled".into(),
         },
     )?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
