@@ -1,0 +1,547 @@
+//! The state of one simulated box and its event loop.
+//!
+//! Particles 0..N are the fluid (mass 1, diameter 1), N..N+K the impurities (mass m0/m,
+//! diameter σ0/σ); impurities meet only fluid particles. The state is a structure of arrays:
+//! each particle's position at its own last-update time (positions are advanced lazily, only
+//! when a particle takes part in an event), velocity, collision count, cell, and its one
+//! scheduled event (a collision with a partner whose count is remembered, or the crossing of a
+//! cell face). Besides the scheduled event each particle remembers the earliest collision of its
+//! last neighbour scan, so that after crossing a face only the 9 newly adjacent cells are
+//! scanned (the remembered time is still a lower bound for the collisions with the old
+//! neighbours, and if its partner has collided since, the event is recognised as stale when it
+//! comes due, as every stale event is, and the particle is predicted afresh).
+//!
+//! No allocation happens per event; a full rebuild of the predictions (start, rescaling) is
+//! O(N).
+
+use super::calendar::Calendar;
+use super::cells::{Cells, NONE};
+use super::events::{collide, contact_time, dot, sub};
+
+/// A particle's dynamical state: its position `r` at its own time `t`, its velocity, and its
+/// collision count (64 bytes, one cache line: a neighbour scan reads one line a neighbour).
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
+struct Body {
+    r: [f64; 3],
+    t: f64,
+    v: [f64; 3],
+    count: u32,
+}
+
+/// What a particle's scheduled event is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Event {
+    /// A collision with this partner, valid while the partner's count is this.
+    Collision { partner: u32, count: u32 },
+    /// Crossing the cell face on `axis`, towards +1 or −1 (`up`).
+    Crossing { axis: u8, up: bool },
+}
+
+/// The physical constants of a box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Physics {
+    /// Fluid particles N.
+    pub fluid: usize,
+    /// Impurities K.
+    pub impurities: usize,
+    /// Fluid–fluid restitution α.
+    pub alpha: f64,
+    /// Impurity–fluid restitution α0.
+    pub alpha0: f64,
+    /// Impurity mass m0/m.
+    pub mass0: f64,
+    /// Impurity diameter σ0/σ.
+    pub sigma0: f64,
+    /// Box side L/σ.
+    pub side: f64,
+    /// Cells per side (≥ 3, with L/M ≥ the largest contact distance).
+    pub cells: usize,
+}
+
+/// Counters of what happened, for the observables (sums since the last [`System::take_counts`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Counts {
+    /// Fluid–fluid collisions.
+    pub fluid: u64,
+    /// Impurity–fluid collisions.
+    pub impurity: u64,
+    /// Σ ΔE/E_f over fluid–fluid collisions (E_f the fluid's kinetic energy just before): the
+    /// integral of −d ln T dt from fluid–fluid collisions (≤ 0).
+    pub fluid_loss: f64,
+    /// The same for the fluid's energy change in impurity–fluid collisions.
+    pub impurity_exchange: f64,
+    /// Cell crossings.
+    pub crossings: u64,
+    /// Stale events (a partner had collided since the prediction).
+    pub stale: u64,
+    /// ∫ v_rms dt, v_rms = (Σ_fluid v²/N)^½: time in units of σ/v_rms, which does not change
+    /// when the velocities are rescaled.
+    pub tau: f64,
+}
+
+/// One box of hard spheres.
+#[derive(Debug, Clone)]
+pub struct System {
+    physics: Physics,
+    half: f64,
+    /// Contact distances squared: fluid–fluid, impurity–fluid.
+    d2: [f64; 2],
+    /// Position, time, velocity and collision count of each particle, one cache line each.
+    body: Vec<Body>,
+    event: Vec<Event>,
+    memo_time: Vec<f64>,
+    memo_partner: Vec<u32>,
+    memo_count: Vec<u32>,
+    cells: Cells,
+    calendar: Calendar,
+    now: f64,
+    /// Σ_fluid v², kept up to date at every collision.
+    fluid_v2: f64,
+    v_rms: f64,
+    counts: Counts,
+}
+
+impl System {
+    /// A box with these positions (inside [0, L)³, not overlapping) and velocities.
+    ///
+    /// # Panics
+    /// If the lengths differ from N + K or the cell grid is below 3 per side.
+    pub fn new(physics: Physics, pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>) -> Self {
+        let n = physics.fluid + physics.impurities;
+        assert!(pos.len() == n && vel.len() == n && physics.cells >= 3);
+        let mut cells = Cells::new(physics.cells, physics.side, n);
+        for (i, &r) in pos.iter().enumerate() {
+            cells.insert(i, cells.locate(r));
+        }
+        let sigma_bar = 0.5 * (1.0 + physics.sigma0);
+        let mut sys = Self {
+            physics,
+            half: 0.5 * physics.side,
+            d2: [1.0, sigma_bar * sigma_bar],
+            body: pos
+                .iter()
+                .zip(&vel)
+                .map(|(&r, &v)| Body {
+                    r,
+                    t: 0.0,
+                    v,
+                    count: 0,
+                })
+                .collect(),
+            event: vec![Event::Crossing { axis: 0, up: true }; n],
+            memo_time: vec![f64::INFINITY; n],
+            memo_partner: vec![NONE; n],
+            memo_count: vec![0; n],
+            cells,
+            calendar: Calendar::new(n),
+            now: 0.0,
+            fluid_v2: 0.0,
+            v_rms: 0.0,
+            counts: Counts::default(),
+        };
+        sys.rebuild(1.0);
+        sys
+    }
+
+    /// The constants of the box.
+    pub fn physics(&self) -> &Physics {
+        &self.physics
+    }
+
+    /// The counters since the last call, reset.
+    pub fn take_counts(&mut self) -> Counts {
+        std::mem::take(&mut self.counts)
+    }
+
+    /// The counters so far (not reset).
+    pub fn counts(&self) -> &Counts {
+        &self.counts
+    }
+
+    /// Σ_fluid v² as kept by the collisions (round-off aside, the sum over the velocities).
+    pub fn fluid_v2(&self) -> f64 {
+        self.fluid_v2
+    }
+
+    /// Particle `i`'s velocity.
+    #[inline]
+    pub fn velocity(&self, i: usize) -> [f64; 3] {
+        self.body[i].v
+    }
+
+    /// Particle `i`'s position at the current time (not wrapped into the box: within one cell
+    /// side of it).
+    #[inline]
+    pub fn position(&self, i: usize) -> [f64; 3] {
+        self.position_at(i, self.now)
+    }
+
+    #[inline(always)]
+    fn position_at(&self, i: usize, t: f64) -> [f64; 3] {
+        let b = &self.body[i];
+        let dt = t - b.t;
+        let (r, v) = (b.r, b.v);
+        [r[0] + v[0] * dt, r[1] + v[1] * dt, r[2] + v[2] * dt]
+    }
+
+    /// Σ m v² over all particles (twice the kinetic energy).
+    pub fn energy2(&self) -> f64 {
+        self.body
+            .iter()
+            .enumerate()
+            .map(|(i, b)| self.mass(i) * dot(b.v, b.v))
+            .sum()
+    }
+
+    /// The total momentum Σ m v.
+    pub fn momentum(&self) -> [f64; 3] {
+        let mut p = [0.0; 3];
+        for (i, b) in self.body.iter().enumerate() {
+            let (m, v) = (self.mass(i), b.v);
+            for a in 0..3 {
+                p[a] += m * v[a];
+            }
+        }
+        p
+    }
+
+    #[inline(always)]
+    fn mass(&self, i: usize) -> f64 {
+        if i < self.physics.fluid {
+            1.0
+        } else {
+            self.physics.mass0
+        }
+    }
+
+    /// The smallest distance squared between two particles that may touch (fluid–fluid σ²,
+    /// impurity–fluid σ̄²); `None` for two impurities.
+    #[inline(always)]
+    fn contact2(&self, i: usize, j: usize) -> Option<f64> {
+        let n = self.physics.fluid;
+        match (i < n, j < n) {
+            (true, true) => Some(self.d2[0]),
+            (false, false) => None,
+            _ => Some(self.d2[1]),
+        }
+    }
+
+    /// The minimum-image separation r_i − r_j at the current time.
+    #[inline(always)]
+    fn separation(&self, i: usize, j: usize) -> [f64; 3] {
+        self.wrap(sub(
+            self.position_at(i, self.now),
+            self.position_at(j, self.now),
+        ))
+    }
+
+    /// The periodic image of a difference of positions within half a box of 0.
+    #[inline(always)]
+    fn wrap(&self, mut r: [f64; 3]) -> [f64; 3] {
+        for x in &mut r {
+            if *x > self.half {
+                *x -= self.physics.side;
+            } else if *x < -self.half {
+                *x += self.physics.side;
+            }
+        }
+        r
+    }
+
+    /// The smallest distance between any two particles that may touch, over their contact
+    /// distance, minus 1: ≥ 0 when nothing overlaps (−1e-12 is round-off). O(N²): for tests.
+    pub fn worst_overlap(&self) -> f64 {
+        let n = self.body.len();
+        let mut worst = f64::INFINITY;
+        for i in 0..n {
+            for j in i + 1..n {
+                if let Some(d2) = self.contact2(i, j) {
+                    let r = self.separation(i, j);
+                    worst = worst.min((dot(r, r) / d2).sqrt() - 1.0);
+                }
+            }
+        }
+        worst
+    }
+
+    /// Renumbers the fluid particles, and the impurities among themselves, in the order of their
+    /// cells, so that particles close in space are close in memory (a neighbour scan then
+    /// reads few distinct cache lines; without it the cost per collision grows with N as the
+    /// state outgrows the caches), then rebuilds ([`Self::rebuild`] with scale 1). The physics is
+    /// unchanged: particles of one species are interchangeable.
+    pub fn reorder(&mut self) {
+        let n = self.physics.fluid;
+        let total = self.body.len();
+        let mut order: Vec<usize> = (0..total).collect();
+        let key = |i: &usize| (*i >= n, self.cells.index(self.cells.coord[*i]));
+        order.sort_by_key(key);
+        let body: Vec<Body> = order.iter().map(|&i| self.body[i]).collect();
+        let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord[i]).collect();
+        self.body = body;
+        self.cells = Cells::new(self.physics.cells, self.physics.side, total);
+        for (i, c) in coord.into_iter().enumerate() {
+            self.cells.insert(i, c);
+        }
+        self.rebuild(1.0);
+    }
+
+    /// Brings every particle to the current time, resets the clock to 0, multiplies every
+    /// velocity by `scale` after removing the centre-of-mass velocity, and predicts every
+    /// particle's events afresh.
+    pub fn rebuild(&mut self, scale: f64) {
+        let n = self.body.len();
+        for i in 0..n {
+            self.body[i].r = self.position_at(i, self.now);
+            self.body[i].t = 0.0;
+        }
+        self.now = 0.0;
+        let total: f64 = (0..n).map(|i| self.mass(i)).sum();
+        let p = self.momentum();
+        for b in &mut self.body {
+            let v = &mut b.v;
+            for a in 0..3 {
+                v[a] = (v[a] - p[a] / total) * scale;
+            }
+        }
+        self.fluid_v2 = self.body[..self.physics.fluid]
+            .iter()
+            .map(|b| dot(b.v, b.v))
+            .sum();
+        self.v_rms = (self.fluid_v2 / self.physics.fluid as f64).sqrt();
+        for i in 0..n {
+            self.predict(i);
+        }
+    }
+
+    /// The time of the next event.
+    #[inline(always)]
+    pub fn next_time(&self) -> f64 {
+        self.calendar.next().1
+    }
+
+    /// The current time (since the last [`Self::rebuild`]).
+    pub fn now(&self) -> f64 {
+        self.now
+    }
+
+    /// The fluid's v_rms = (Σ_fluid v²/N)^½.
+    pub fn v_rms(&self) -> f64 {
+        self.v_rms
+    }
+
+    /// Moves the clock to `t` (no later than the next event), with no event.
+    pub fn advance_to(&mut self, t: f64) {
+        self.counts.tau += self.v_rms * (t - self.now);
+        self.now = t;
+    }
+
+    /// Processes the next event; true if it was a collision.
+    #[inline]
+    pub fn step(&mut self) -> bool {
+        let (i, t) = self.calendar.next();
+        self.advance_to(t);
+        match self.event[i] {
+            Event::Crossing { axis, up } => {
+                self.counts.crossings += 1;
+                self.cross(i, axis as usize, up);
+                false
+            }
+            Event::Collision { partner, count } => {
+                let j = partner as usize;
+                if self.body[j].count == count {
+                    self.collide(i, j);
+                    true
+                } else {
+                    self.counts.stale += 1;
+                    self.sync(i);
+                    self.predict(i);
+                    false
+                }
+            }
+        }
+    }
+
+    /// Brings particle `i`'s stored position to the current time.
+    #[inline(always)]
+    fn sync(&mut self, i: usize) {
+        self.body[i].r = self.position_at(i, self.now);
+        self.body[i].t = self.now;
+    }
+
+    fn collide(&mut self, i: usize, j: usize) {
+        self.sync(i);
+        self.sync(j);
+        let n = self.physics.fluid;
+        let r = self.separation(i, j);
+        let v = sub(self.body[i].v, self.body[j].v);
+        let (alpha, mi, mj) = match (i < n, j < n) {
+            (true, true) => (self.physics.alpha, 1.0, 1.0),
+            (true, false) => (self.physics.alpha0, 1.0, self.physics.mass0),
+            _ => (self.physics.alpha0, self.physics.mass0, 1.0),
+        };
+        let (di, dj, de) = collide(r, v, alpha, mi, mj);
+        let energy = 0.5 * self.fluid_v2;
+        let before = self.fluid_part(i) + self.fluid_part(j);
+        for a in 0..3 {
+            self.body[i].v[a] += di[a];
+            self.body[j].v[a] += dj[a];
+        }
+        let after = self.fluid_part(i) + self.fluid_part(j);
+        self.fluid_v2 += after - before;
+        self.v_rms = (self.fluid_v2 / n as f64).sqrt();
+        if i < n && j < n {
+            self.counts.fluid += 1;
+            self.counts.fluid_loss += de / energy;
+        } else {
+            self.counts.impurity += 1;
+            self.counts.impurity_exchange += 0.5 * (after - before) / energy;
+        }
+        self.body[i].count = self.body[i].count.wrapping_add(1);
+        self.body[j].count = self.body[j].count.wrapping_add(1);
+        self.predict(i);
+        self.predict(j);
+    }
+
+    /// v² of particle `i` if it is a fluid particle, else 0.
+    #[inline(always)]
+    fn fluid_part(&self, i: usize) -> f64 {
+        if i < self.physics.fluid {
+            dot(self.body[i].v, self.body[i].v)
+        } else {
+            0.0
+        }
+    }
+
+    /// Particle `i` crosses the face of its cell on `axis`: it moves to the next cell (wrapping
+    /// its position by L at the box's faces) and scans the 9 cells that became adjacent.
+    fn cross(&mut self, i: usize, axis: usize, up: bool) {
+        self.sync(i);
+        let m = self.cells.m as u32;
+        let mut c = self.cells.coord[i];
+        self.cells.remove(i);
+        if up {
+            c[axis] += 1;
+            if c[axis] == m {
+                c[axis] = 0;
+                self.body[i].r[axis] -= self.physics.side;
+            }
+        } else if c[axis] == 0 {
+            c[axis] = m - 1;
+            self.body[i].r[axis] += self.physics.side;
+        } else {
+            c[axis] -= 1;
+        }
+        self.cells.insert(i, c);
+        let d = if up { 1 } else { -1 };
+        let mut lo = [-1; 3];
+        let mut hi = [1; 3];
+        (lo[axis], hi[axis]) = (d, d);
+        self.scan(i, lo, hi);
+        self.schedule(i);
+    }
+
+    /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next face.
+    fn predict(&mut self, i: usize) {
+        self.memo_time[i] = f64::INFINITY;
+        self.memo_partner[i] = NONE;
+        self.scan(i, [-1; 3], [1; 3]);
+        self.schedule(i);
+    }
+
+    /// Lowers particle `i`'s remembered collision to the earliest one with the particles of the
+    /// cells at offsets lo..=hi (per axis, within −1..=1) from its own.
+    #[inline(always)]
+    fn scan(&mut self, i: usize, lo: [i32; 3], hi: [i32; 3]) {
+        let c = self.cells.coord[i];
+        let m = self.cells.m as i32;
+        let side = self.physics.side;
+        // Per axis, the neighbour cells' coordinates and the shift that makes r_i − r_j the
+        // nearest image: a cell reached across the box's face lies one box length away.
+        let mut axes = [[(0u32, 0.0); 3]; 3];
+        for a in 0..3 {
+            for (k, d) in (lo[a]..=hi[a]).enumerate() {
+                let x = c[a] as i32 + d;
+                axes[a][k] = if x < 0 {
+                    ((x + m) as u32, side)
+                } else if x >= m {
+                    ((x - m) as u32, -side)
+                } else {
+                    (x as u32, 0.0)
+                };
+            }
+        }
+        let count = |a: usize| (hi[a] - lo[a] + 1) as usize;
+        let ri = self.position_at(i, self.now);
+        let vi = self.body[i].v;
+        let (mut best, mut partner) = (self.memo_time[i], NONE);
+        for &(cx, sx) in &axes[0][..count(0)] {
+            for &(cy, sy) in &axes[1][..count(1)] {
+                for &(cz, sz) in &axes[2][..count(2)] {
+                    let r0 = [ri[0] + sx, ri[1] + sy, ri[2] + sz];
+                    let mut j = self.cells.first(self.cells.index([cx, cy, cz]));
+                    while j != NONE {
+                        let ju = j as usize;
+                        if ju != i
+                            && let Some(d2) = self.contact2(i, ju)
+                        {
+                            let b = &self.body[ju];
+                            let dt = self.now - b.t;
+                            let r = [
+                                r0[0] - (b.r[0] + b.v[0] * dt),
+                                r0[1] - (b.r[1] + b.v[1] * dt),
+                                r0[2] - (b.r[2] + b.v[2] * dt),
+                            ];
+                            let t = self.now + contact_time(r, sub(vi, b.v), d2);
+                            if t < best {
+                                best = t;
+                                partner = j;
+                            }
+                        }
+                        j = self.cells.after(ju);
+                    }
+                }
+            }
+        }
+        if partner != NONE {
+            self.memo_time[i] = best;
+            self.memo_partner[i] = partner;
+            self.memo_count[i] = self.body[partner as usize].count;
+        }
+    }
+
+    /// Schedules the earlier of particle `i`'s remembered collision and its next face crossing.
+    fn schedule(&mut self, i: usize) {
+        let w = self.cells.width;
+        let c = self.cells.coord[i];
+        let r = self.position_at(i, self.now);
+        let v = self.body[i].v;
+        let mut best = (f64::INFINITY, 0u8, true);
+        for a in 0..3 {
+            let (dt, up) = if v[a] > 0.0 {
+                ((f64::from(c[a] + 1) * w - r[a]) / v[a], true)
+            } else if v[a] < 0.0 {
+                ((f64::from(c[a]) * w - r[a]) / v[a], false)
+            } else {
+                continue;
+            };
+            if dt < best.0 {
+                best = (dt.max(0.0), a as u8, up);
+            }
+        }
+        let crossing = self.now + best.0;
+        if self.memo_time[i] < crossing {
+            self.event[i] = Event::Collision {
+                partner: self.memo_partner[i],
+                count: self.memo_count[i],
+            };
+            self.calendar.set(i, self.memo_time[i]);
+        } else {
+            self.event[i] = Event::Crossing {
+                axis: best.1,
+                up: best.2,
+            };
+            self.calendar.set(i, crossing);
+        }
+    }
+}
