@@ -8,7 +8,7 @@ use hcs::dashboard::App;
 use hcs::dashboard::render::frame;
 use hcs::dashboard::save::scene_data;
 use hcs::dashboard::scenes::Scene;
-use hcs::dashboard::scenes::dynamics::theory;
+use hcs::dashboard::scenes::dynamics::{CRITICAL_H, theory};
 use hcs::dashboard::scenes::simulation::{XI, spec};
 use hcs::monte_carlo::{self, Control, Shard};
 use hcs::snapshot::plain;
@@ -30,6 +30,15 @@ fn snapshot_when_done() {
     insta::assert_snapshot!("dynamics_120x40", plain(&frame(&app, 120, 40)));
     let small = plain(&frame(&app, 60, 20));
     assert!(small.contains("relaxation rate"), "{small}");
+    // The rate against h at ξ* = 1: a point at every h of the critical runs, the bars at ± σ.
+    let panels = scene_data(&app).panels;
+    let critical = &panels[4];
+    let xs: Vec<f64> = critical.marks.iter().map(|m| m.x).collect();
+    assert_eq!(xs, CRITICAL_H);
+    let bars = &critical.curves.last().unwrap().points;
+    for (i, m) in critical.marks.iter().enumerate() {
+        assert!(bars[3 * i][1] < m.y && m.y < bars[3 * i + 1][1], "{:?}", m);
+    }
 }
 
 #[test]

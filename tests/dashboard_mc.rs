@@ -143,7 +143,8 @@ fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
 /// other scenes' refreshes start nothing.
 #[test]
 fn other_scenes_never_start_the_monte_carlo() {
-    for mc in [Scene::Simulation, Scene::Dynamics] {
+    // The sweep and the run at the current ξ*; the dynamics scene's runs at ξ* = 1 too.
+    for (mc, started) in [(Scene::Simulation, 2), (Scene::Dynamics, 3)] {
         let c = Collision::default();
         let k = preset_knobs(0, &c, 1.0);
         let mut app = App::new(k, c, vec![Theme::builtin_default()], 0, MarkerKind::Braille);
@@ -162,9 +163,9 @@ fn other_scenes_never_start_the_monte_carlo() {
         }
         assert_eq!(runs(&app), 0, "{mc:?}");
         app.open_scene(mc, None);
-        assert_eq!(runs(&app), 2, "the sweep and the run at the current ξ*");
+        assert_eq!(runs(&app), started, "{mc:?}");
         app.refresh();
-        assert_eq!(runs(&app), 2, "unchanged knobs: nothing restarts");
+        assert_eq!(runs(&app), started, "unchanged knobs: nothing restarts");
         app.open_scene(Scene::Explorer, None);
         assert!(
             !app.scenes[mc.index()].poll(true),

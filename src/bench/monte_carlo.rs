@@ -49,8 +49,8 @@ pub fn computations() -> Vec<Computation> {
         target: 2e-2,
         cases,
         methods: vec![
-            budget("N = 100", "100 impurities, s ≤ 50", 100),
-            budget("N = 1000", "1000 impurities, s ≤ 50", 1000),
+            budget("N = 100", "100 impurities, default schedule", 100),
+            budget("N = 1000", "1000 impurities, default schedule", 1000),
             Method::new(
                 "N = 10⁴",
                 "10⁴ impurities (hcs mc's default)",

@@ -10,7 +10,10 @@
 //! - MSD*(τ) at the current ξ*: the Monte Carlo over (4.11), with its ballistic τ² and
 //!   diffusive 6D*τ asymptotes, which cross at τ = 1/ω_D;
 //! - the autocorrelations at the current ξ*: the velocity's against e^{−ω_D τ} (Sec. IV) and
-//!   φ's against e^{−λ1 t}.
+//!   φ's against e^{−λ1 t};
+//! - the rate against h at the critical point ξ* = 1, log–log: λ1, 1/τ* and the critical
+//!   domain's √h law, with Monte Carlo runs at [`CRITICAL_H`] = 10⁻¹ … 3 × 10⁻³ (started
+//!   once, whatever the knobs).
 //!
 //! The runs are the simulation scene's ([`super::simulation::spec`]: the default schedule within
 //! [40, 250] in s, capped in work as there), run on worker threads and cancelled when the
@@ -36,6 +39,32 @@ const THEORY_XI: (f64, f64, usize) = (0.0, 2.5, 41);
 /// Samples of the lag curves.
 const LAG_SAMPLES: usize = 100;
 
+/// The h of the Monte Carlo runs at the critical point ξ* = 1 (rate against h). Not 10⁻³:
+/// its rate needs a window of ~2 × 2/λ1 = 120 after a relaxation of 10/λ1 = 300, beyond the
+/// scene's runs (s ≤ 250); `hcs mc --xi 1 --h 1e-3` has it (README).
+pub const CRITICAL_H: [f64; 4] = [0.1, 0.03, 0.01, 3e-3];
+
+/// The h range of the rate-against-h panel, in decades.
+const H_DECADES: (i32, i32) = (-4, 0);
+
+/// The rate against h at ξ* = 1: λ1 and 1/τ*, and the critical domain's √h law through λ1 at
+/// the smallest h (10⁻⁴).
+pub fn critical_theory() -> Vec<Curve> {
+    let hs = figures::logspace(f64::from(H_DECADES.0), -0.5, THEORY_XI.2);
+    let p = [("xi", 1.0)];
+    let lambda1 =
+        |h| FokkerPlanck::new(1.0, h, DEFAULT_CELLS).map_or(f64::NAN, |fp| fp.relaxation_rate());
+    let low = figures::decade(H_DECADES.0);
+    let scale = lambda1(low) / low.sqrt();
+    vec![
+        figures::curve("Fokker-Planck λ1", &p, Stroke::Solid, &hs, lambda1),
+        figures::curve("max-entropy 1/τ*", &p, Stroke::Dashed, &hs, |h| {
+            Params::new(1.0, h).map_or(f64::NAN, |p| maxent::stationary(p).inv_tau())
+        }),
+        figures::curve("∝ √h", &p, Stroke::Dotted, &hs, |h| scale * h.sqrt()),
+    ]
+}
+
 /// The theory curves against ξ* at one h: (λ1, 1/τ*) and (D*).
 pub fn theory(h: f64) -> [Vec<Curve>; 2] {
     let xs = figures::linspace(THEORY_XI.0, THEORY_XI.1, THEORY_XI.2);
@@ -59,14 +88,27 @@ pub fn theory(h: f64) -> [Vec<Curve>; 2] {
 }
 
 /// The Monte Carlo's relaxation and diffusion against the theories.
-#[derive(Default)]
 pub struct Dynamics {
     theory: Option<[Vec<Curve>; 2]>,
+    /// The rate against h at ξ* = 1 ([`critical_theory`]), computed once.
+    critical: Vec<Curve>,
     /// The Monte Carlo at the simulation scene's ξ* and at the current ξ* (its MSD and
     /// autocorrelations).
     runs: Runs,
     /// Computations of the theory curves.
     computes: u64,
+}
+
+impl Default for Dynamics {
+    fn default() -> Self {
+        let at: Vec<(f64, f64)> = CRITICAL_H.iter().map(|&h| (1.0, h)).collect();
+        Self {
+            theory: None,
+            critical: Vec::new(),
+            runs: Runs::with_fixed(&at),
+            computes: 0,
+        }
+    }
 }
 
 /// A value ± error at x, as a mark and an error bar.
@@ -77,6 +119,27 @@ struct Point {
     err: f64,
 }
 
+/// The error bars of `points` ("Monte Carlo ± σ"), lower ends clamped at `floor`, and their
+/// marks.
+fn monte_carlo(points: Vec<Point>, floor: f64, params: Vec<(String, f64)>) -> (Curve, Vec<Mark>) {
+    let bars = Curve {
+        role: Role::Auto,
+        label: "Monte Carlo ± σ".into(),
+        params,
+        stroke: Stroke::Solid,
+        points: error_bars(points.iter().map(|p| (p.x, p.y, p.err)), floor),
+    };
+    let marks = points
+        .into_iter()
+        .map(|p| Mark {
+            label: p.label,
+            x: p.x,
+            y: p.y,
+        })
+        .collect();
+    (bars, marks)
+}
+
 /// A panel against ξ*: `curves` and the Monte Carlo `points` with their error bars on a log
 /// axis.
 fn xi_panel(title: String, y: &str, mut curves: Vec<Curve>, points: Vec<Point>, h: f64) -> Panel {
@@ -85,13 +148,8 @@ fn xi_panel(title: String, y: &str, mut curves: Vec<Curve>, points: Vec<Point>, 
         bounds[0] = bounds[0].min(figures::decade(p.y.log10().floor() as i32));
         bounds[1] = bounds[1].max(figures::decade(p.y.log10().ceil() as i32));
     }
-    curves.push(Curve {
-        role: Role::Auto,
-        label: "Monte Carlo ± σ".into(),
-        params: vec![("h".into(), h)],
-        stroke: Stroke::Solid,
-        points: error_bars(points.iter().map(|p| (p.x, p.y, p.err)), bounds[0]),
-    });
+    let (bars, marks) = monte_carlo(points, bounds[0], vec![("h".into(), h)]);
+    curves.push(bars);
     Panel {
         short_title: None,
         note: None,
@@ -103,14 +161,7 @@ fn xi_panel(title: String, y: &str, mut curves: Vec<Curve>, points: Vec<Point>, 
             bounds,
         },
         curves,
-        marks: points
-            .into_iter()
-            .map(|p| Mark {
-                label: p.label,
-                x: p.x,
-                y: p.y,
-            })
-            .collect(),
+        marks,
         now: None,
     }
 }
@@ -152,6 +203,40 @@ impl Dynamics {
             Run::status(self.runs.sweep.as_ref())
         );
         xi_panel(title, "rate", curves, points, h)
+    }
+
+    /// The rate against h at ξ* = 1, log–log: the theories and the Monte Carlo at
+    /// [`CRITICAL_H`].
+    fn critical_panel(&self) -> Panel {
+        let run = self.runs.fixed.as_ref().and_then(|r| r.as_ref().ok());
+        let points: Vec<Point> = run
+            .into_iter()
+            .flat_map(|r| r.points_at())
+            .filter_map(|((_, h), s)| {
+                Some(Point {
+                    label: format!("Monte Carlo h = {}", short(h)),
+                    x: h,
+                    y: s.relaxation_rate?,
+                    err: s.relaxation_rate_err?,
+                })
+            })
+            .collect();
+        let mut curves = self.critical.clone();
+        let (bars, marks) = monte_carlo(points, figures::decade(-3), vec![("xi".into(), 1.0)]);
+        curves.push(bars);
+        Panel {
+            short_title: None,
+            note: None,
+            title: format!(
+                "rate(h) at ξ* = 1: √h{}",
+                Run::status(self.runs.fixed.as_ref())
+            ),
+            x: figures::log("h", H_DECADES.0, H_DECADES.1),
+            y: figures::log("rate", -3, 0),
+            curves,
+            marks,
+            now: None,
+        }
     }
 
     fn diffusion_panel(&self, h: f64) -> Panel {
@@ -266,10 +351,10 @@ impl Dynamics {
         let top = summary.and_then(|s| s.lag.last().copied()).unwrap_or(50.0);
         let taus = figures::linspace(0.0, top, LAG_SAMPLES);
         let mut curves = vec![
-            figures::curve("e^(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
+            figures::curve("exp(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
                 (-omega * t).exp()
             }),
-            figures::curve("e^(−λ1 t)", &pp, Stroke::Dashed, &taus, |t| {
+            figures::curve("exp(−λ1 t)", &pp, Stroke::Dashed, &taus, |t| {
                 (-lambda1 * t).exp()
             }),
         ];
@@ -324,6 +409,9 @@ impl SceneView for Dynamics {
             self.theory = Some(theory(k.h));
             self.computes += 1;
         }
+        if self.critical.is_empty() {
+            self.critical = critical_theory();
+        }
     }
 
     fn runs(&mut self) -> Option<&mut Runs> {
@@ -331,7 +419,7 @@ impl SceneView for Dynamics {
     }
 
     fn charts(&self) -> usize {
-        4
+        5
     }
 
     fn computes(&self) -> Vec<(&'static str, u64)> {
@@ -348,6 +436,7 @@ impl SceneView for Dynamics {
             self.diffusion_panel(h),
             self.msd_panel(xi, h),
             self.correlation_panel(xi, h),
+            self.critical_panel(),
         ]
     }
 }

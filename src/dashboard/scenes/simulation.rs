@@ -88,10 +88,11 @@ pub fn spec(xi: f64, h: f64) -> Spec {
 pub(super) struct Run {
     control: Arc<Control>,
     rx: Option<Receiver<(usize, Tally)>>,
-    /// Per ξ*: the merged blocks and their summary (from two blocks on).
+    /// Per run: the merged blocks and their summary (from two blocks on).
     tallies: Vec<Option<(Tally, Option<Summary>)>>,
-    xis: Vec<f64>,
-    /// Per ξ*: whether its run was left out, over the work cap.
+    /// Per run: (ξ*, h).
+    at: Vec<(f64, f64)>,
+    /// Per run: whether it was left out, over the work cap.
     capped: Vec<bool>,
 }
 
@@ -102,17 +103,30 @@ impl Run {
     /// # Errors
     /// A message when the runs are invalid (h = 0: the Monte Carlo needs h > 0).
     pub(super) fn start(xis: &[f64], h: f64, cap: f64) -> Result<Self, String> {
-        let configs = xis
+        let at: Vec<(f64, f64)> = xis.iter().map(|&xi| (xi, h)).collect();
+        Self::start_at(&at, cap)
+    }
+
+    /// As [`Run::start`], for runs at any (ξ*, h).
+    ///
+    /// # Errors
+    /// As [`Run::start`].
+    pub(super) fn start_at(at: &[(f64, f64)], cap: f64) -> Result<Self, String> {
+        let configs = at
             .iter()
-            .map(|&xi| spec(xi, h).validate())
-            .collect::<Result<Vec<_>, _>>()
-            .map_err(|_| {
-                format!(
-                    "h = {}: the Monte Carlo needs h > 0 (no noise at h = 0)",
-                    short(h)
-                )
-            })?;
-        let capped: Vec<bool> = xis.iter().map(|&xi| spec(xi, h).events() > cap).collect();
+            .map(|&(xi, h)| {
+                spec(xi, h).validate().map_err(|_| {
+                    format!(
+                        "h = {}: the Monte Carlo needs h > 0 (no noise at h = 0)",
+                        short(h)
+                    )
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let capped: Vec<bool> = at
+            .iter()
+            .map(|&(xi, h)| spec(xi, h).events() > cap)
+            .collect();
         let configs: Vec<_> = configs
             .into_iter()
             .zip(&capped)
@@ -135,8 +149,8 @@ impl Run {
         Ok(Self {
             control,
             rx: Some(rx),
-            tallies: vec![None; xis.len()],
-            xis: xis.to_vec(),
+            tallies: vec![None; at.len()],
+            at: at.to_vec(),
             capped,
         })
     }
@@ -190,7 +204,7 @@ impl Run {
             .flatten()
             .map(|(t, _)| t.blocks().len())
             .sum();
-        (got, BLOCKS * (self.xis.len() - self.capped()))
+        (got, BLOCKS * (self.at.len() - self.capped()))
     }
 
     /// How many ξ* were left out, over the work cap.
@@ -212,7 +226,7 @@ impl Run {
                 };
                 match r.capped() {
                     0 => format!(", MC {got}/{all}{drifting}"),
-                    n if n == r.xis.len() => ", MC capped".into(),
+                    n if n == r.at.len() => ", MC capped".into(),
                     n => format!(", MC {got}/{all}, {n} capped{drifting}"),
                 }
             }
@@ -221,10 +235,15 @@ impl Run {
 
     /// (ξ*, summary) of the points with error bars so far.
     pub(super) fn points(&self) -> impl Iterator<Item = (f64, &Summary)> {
-        self.xis
+        self.points_at().map(|((xi, _), s)| (xi, s))
+    }
+
+    /// ((ξ*, h), summary) of the runs with error bars so far.
+    pub(super) fn points_at(&self) -> impl Iterator<Item = ((f64, f64), &Summary)> {
+        self.at
             .iter()
             .zip(&self.tallies)
-            .filter_map(|(&xi, t)| Some((xi, t.as_ref()?.1.as_ref()?)))
+            .filter_map(|(&at, t)| Some((at, t.as_ref()?.1.as_ref()?)))
     }
 }
 
@@ -241,6 +260,10 @@ pub struct Runs {
     pub(super) sweep: Option<Result<Run, String>>,
     /// The run at the current ξ*, or why there is none.
     pub(super) here: Option<Result<Run, String>>,
+    /// The (ξ*, h) of runs that do not follow the knobs (none for the simulation scene).
+    fixed_at: Vec<(f64, f64)>,
+    /// Those runs, started with the first refresh while shown.
+    pub(super) fixed: Option<Result<Run, String>>,
     /// Runs started.
     started: u64,
     /// A headless frame: runs are capped at [`HEADLESS_EVENTS`], not [`LIVE_EVENTS`].
@@ -248,6 +271,14 @@ pub struct Runs {
 }
 
 impl Runs {
+    /// With runs at the fixed points `at` as well.
+    pub(super) fn with_fixed(at: &[(f64, f64)]) -> Self {
+        Self {
+            fixed_at: at.to_vec(),
+            ..Self::default()
+        }
+    }
+
     /// Restarts the runs whose parameters changed; returns whether h changed and whether
     /// (ξ*, h) did (also after [`Runs::hide`], so a scene recomputes its curves then too).
     pub(super) fn refresh(&mut self, xi: f64, h: f64) -> (bool, bool) {
@@ -269,12 +300,17 @@ impl Runs {
             self.here = Some(Run::start(&[xi], h, cap));
             self.started += 1;
         }
+        if self.fixed.is_none() && !self.fixed_at.is_empty() {
+            self.fixed = Some(Run::start_at(&self.fixed_at, cap));
+            self.started += 1;
+        }
         (h_changed, here_changed)
     }
 
     /// Drops the runs (cancelling them) and forgets their parameters.
     pub(super) fn hide(&mut self) {
         *self = Self {
+            fixed_at: std::mem::take(&mut self.fixed_at),
             started: self.started,
             headless: self.headless,
             ..Self::default()
@@ -289,7 +325,7 @@ impl Runs {
     /// Merges what arrived (`wait`: until the workers are done); returns whether anything did.
     pub(super) fn poll(&mut self, wait: bool) -> bool {
         let mut changed = false;
-        for run in [&mut self.sweep, &mut self.here]
+        for run in [&mut self.sweep, &mut self.here, &mut self.fixed]
             .into_iter()
             .flatten()
             .flatten()
