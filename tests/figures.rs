@@ -671,6 +671,29 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
     );
 }
 
+/// A figure with more panels than a small window holds pages with `c` in the tour, and the
+/// footer says so: nothing of it is out of reach at 80×24.
+#[test]
+fn the_tour_pages_a_figure_that_does_not_fit() {
+    use hcs::dashboard::gallery::{Mode, open_at};
+    use ratatui::crossterm::event::KeyCode as K;
+    let mut app = app_at(0.9, 1e-2);
+    open_at(&mut app, Mode::Tour, 5);
+    let view = |app: &App| hcs::snapshot::plain(&hcs::dashboard::render::frame(app, 80, 24));
+    let first = view(&app);
+    assert!(first.contains("Fig. 5 of 12"), "{first}");
+    assert!(first.contains("c: charts 1/"), "{first}");
+    press(&mut app, K::Char('c'));
+    let second = view(&app);
+    assert!(second.contains("c: charts 2/"), "{second}");
+    assert_ne!(first, second, "c shows the other charts");
+    press(&mut app, K::Right);
+    assert_eq!(
+        app.chart_page, 0,
+        "the next figure starts on its first page"
+    );
+}
+
 #[test]
 fn s_saves_into_the_working_directory() {
     // The key, with the save directory (the working directory) pointed at a temp dir: the

@@ -939,7 +939,7 @@ mod tests {
 
     #[test]
     fn seven_bit_labels_spell_out_the_symbols() {
-        assert_eq!(label("φ̄_s", false), "phi_s");
+        assert_eq!(label("φ̄_s", false), "phibar_s");
         assert_eq!(label("Monte Carlo ± σ", false), "Monte Carlo +- sigma");
         assert_eq!(label("Fokker–Planck, O(h)", false), "Fokker-Planck, O(h)");
     }

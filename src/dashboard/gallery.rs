@@ -51,6 +51,8 @@ pub enum Move {
     Close,
     /// Pause or resume the tour's timed advance.
     Pause,
+    /// The tour's next page of charts, when the window holds fewer than the figure's panels.
+    Charts,
 }
 
 /// The gallery's action for a key, if any.
@@ -64,6 +66,7 @@ pub fn key(g: Gallery, k: &KeyEvent) -> Option<Move> {
         (Mode::Tour, KeyCode::Left | KeyCode::Backspace) => Move::Step(-1),
         (Mode::Tour, KeyCode::Right | KeyCode::Enter) => Move::Step(1),
         (Mode::Tour, KeyCode::Char(' ')) => Move::Pause,
+        (Mode::Tour, KeyCode::Char('c')) => Move::Charts,
         _ => return None,
     })
 }
@@ -101,6 +104,7 @@ pub fn update(app: &mut App, m: Move) {
             app.gallery = Some(g);
             if g.mode == Mode::Tour {
                 app.open_scene(Scene::Figure, Some(g.selected));
+                app.chart_page = 0;
             }
         }
         Move::Open => {
@@ -110,6 +114,7 @@ pub fn update(app: &mut App, m: Move) {
         Move::Tour => open_at(app, Mode::Tour, g.selected),
         Move::Close => app.gallery = None,
         Move::Pause => super::demo::toggle(app, Instant::now()),
+        Move::Charts => app.chart_page = app.chart_page.wrapping_add(1),
     }
 }
 
@@ -206,7 +211,9 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     )))
     .centered()
     .render(head, buf);
-    app.scene_view().render(body, buf, ctx, 0);
+    let view = app.scene_view();
+    view.render(body, buf, ctx, app.chart_page);
+    let pages = super::scenes::page_hint(body, view.charts(), app.chart_page);
     let text = figures::text(g.selected).explanation;
     Paragraph::new(label(text, u))
         .style(th.style(Role::Text).add_modifier(Modifier::BOLD))
@@ -233,10 +240,11 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         Some(_) => "paused   Space resume".into(),
         None => String::new(),
     };
+    let pages = pages.map_or_else(String::new, |p| format!("  {}", p.trim()));
     let keys_text = if u {
-        format!("{advance}   → next   ← previous   Esc leave the tour")
+        format!("{advance}   → next   ← previous{pages}   Esc leave the tour")
     } else {
-        format!("{advance}   Right next   Left previous   Esc leave the tour")
+        format!("{advance}   Right next   Left previous{pages}   Esc leave the tour")
     };
     Paragraph::new(Line::from(Span::styled(
         label(&keys_text, u),
