@@ -171,3 +171,29 @@ fn other_scenes_never_start_the_monte_carlo() {
         );
     }
 }
+
+/// While the scene's runs fill in, the title bar says how far they are; a scene without runs
+/// says nothing of it.
+#[test]
+fn the_title_bar_shows_the_runs_progress() {
+    let app = app_at(1.1, 1e-3);
+    let bar = |app: &App| {
+        plain(&frame(app, 120, 40))
+            .lines()
+            .next()
+            .unwrap()
+            .to_string()
+    };
+    let shown = bar(&app);
+    let progress = shown
+        .split(" MC ")
+        .nth(1)
+        .and_then(|r| r.split_whitespace().next());
+    let (got, all) = progress
+        .and_then(|p| p.split_once('/'))
+        .map(|(g, a)| (g.parse::<usize>().unwrap(), a.parse::<usize>().unwrap()))
+        .unwrap_or_else(|| panic!("no 'MC got/all' in {shown:?}"));
+    assert!(got < all && all > 0, "{shown}");
+    let other = common::dashboard_at(Scene::Explorer, 1.1, 1e-3);
+    assert!(!bar(&other).contains(" MC "), "{}", bar(&other));
+}

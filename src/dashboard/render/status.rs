@@ -19,7 +19,15 @@ pub fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: Option<&
             .add_modifier(Modifier::BOLD | Modifier::REVERSED),
     )];
     const SUBTITLE: &str = " heavy impurity in a cooling granular fluid ";
-    let right = format!(" theme {}  ? help ", app.themes[app.theme_index].name);
+    // While the scene's Monte Carlo fills in, how far it is.
+    let running = app
+        .scene_view()
+        .progress()
+        .map_or_else(String::new, |(got, all)| format!(" MC {got}/{all} "));
+    let right = format!(
+        "{running} theme {}  ? help ",
+        app.themes[app.theme_index].name
+    );
     let list: usize = Scene::ALL
         .iter()
         .enumerate()

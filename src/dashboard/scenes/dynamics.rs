@@ -419,6 +419,10 @@ impl SceneView for Dynamics {
         Some(&mut self.runs)
     }
 
+    fn progress(&self) -> Option<(usize, usize)> {
+        self.runs.progress()
+    }
+
     fn charts(&self) -> usize {
         5
     }

@@ -43,6 +43,10 @@ pub trait SceneView {
     fn runs(&mut self) -> Option<&mut simulation::Runs> {
         None
     }
+    /// How far the scene's background runs are: blocks received and asked for, while any runs.
+    fn progress(&self) -> Option<(usize, usize)> {
+        None
+    }
     /// Called on every refresh while another scene is shown: stop background work (a scene
     /// with none has nothing to do).
     fn hide(&mut self) {

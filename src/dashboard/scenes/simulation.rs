@@ -271,6 +271,18 @@ pub struct Runs {
 }
 
 impl Runs {
+    /// Blocks received over blocks asked for, summed over the runs still going; `None` when
+    /// none is (the status line shows it while the scene fills in).
+    pub(super) fn progress(&self) -> Option<(usize, usize)> {
+        [&self.sweep, &self.here, &self.fixed]
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter(|run| run.running())
+            .map(Run::progress)
+            .reduce(|a, b| (a.0 + b.0, a.1 + b.1))
+    }
+
     /// With runs at the fixed points `at` as well.
     pub(super) fn with_fixed(at: &[(f64, f64)]) -> Self {
         Self {
@@ -549,6 +561,10 @@ impl SceneView for Simulation {
 
     fn runs(&mut self) -> Option<&mut Runs> {
         Some(&mut self.runs)
+    }
+
+    fn progress(&self) -> Option<(usize, usize)> {
+        self.runs.progress()
     }
 
     fn charts(&self) -> usize {
