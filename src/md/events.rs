@@ -40,7 +40,7 @@ pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// Time from now until the pair at separation `r` with relative velocity `v` touches at contact
 /// distance squared `d2`, or +∞ if it never does (module docs: 0 for an approaching overlapping
-/// pair, +∞ for a receding one).
+/// pair, +∞ for a receding one; +∞ for `d2` = −∞, a pair that cannot touch).
 #[inline(always)]
 pub(crate) fn contact_time(r: [f64; 3], v: [f64; 3], d2: f64) -> f64 {
     let b = dot(r, v);

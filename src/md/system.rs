@@ -96,15 +96,17 @@ pub(crate) struct Counts {
 pub struct System {
     physics: Physics,
     half: f64,
-    /// Contact distances squared: fluid–fluid, impurity–fluid.
-    d2: [f64; 2],
+    /// Contact distances squared, by species (fluid 0, impurity 1) of each of the pair: σ²,
+    /// σ̄², and −∞ for two impurities, which never meet ([`contact_time`] of −∞ is +∞).
+    d2: [[f64; 2]; 2],
     /// Position, time, velocity and collision count of each particle, one cache line each.
     body: Vec<Body>,
     plan: Vec<Plan>,
     cells: Cells,
-    /// For a cell coordinate x + d (x ∈ 0..M, d ∈ −1..=1) at index x + d + 1: the coordinate on
-    /// the periodic grid and the shift of a position seen across the box's face (±L or 0).
-    wrap_cell: Vec<(u32, f64)>,
+    /// Per axis, for a cell coordinate x + d (x ∈ 0..M, d ∈ −1..=1) at index x + d + 1: the
+    /// coordinate on the periodic grid times the axis's stride in the flat cell index, and the
+    /// shift of a position seen across the box's face (±L or 0).
+    wrap: [Vec<(usize, f64)>; 3],
     calendar: Calendar,
     now: f64,
     /// Σ_fluid v², kept up to date at every collision.
@@ -129,7 +131,10 @@ impl System {
         let mut sys = Self {
             physics,
             half: 0.5 * physics.side,
-            d2: [1.0, sigma_bar * sigma_bar],
+            d2: [
+                [1.0, sigma_bar * sigma_bar],
+                [sigma_bar * sigma_bar, f64::NEG_INFINITY],
+            ],
             body: pos
                 .iter()
                 .zip(&vel)
@@ -149,18 +154,21 @@ impl System {
                 };
                 n
             ],
-            wrap_cell: (-1..=physics.cells as i64)
-                .map(|x| {
-                    let m = physics.cells as i64;
-                    if x < 0 {
-                        ((x + m) as u32, physics.side)
-                    } else if x >= m {
-                        ((x - m) as u32, -physics.side)
-                    } else {
-                        (x as u32, 0.0)
-                    }
-                })
-                .collect(),
+            wrap: [physics.cells * physics.cells, physics.cells, 1].map(|stride| {
+                let m = physics.cells as i64;
+                (-1..=m)
+                    .map(|x| {
+                        let (x, shift) = if x < 0 {
+                            (x + m, physics.side)
+                        } else if x >= m {
+                            (x - m, -physics.side)
+                        } else {
+                            (x, 0.0)
+                        };
+                        (x as usize * stride, shift)
+                    })
+                    .collect()
+            }),
             cells,
             calendar: Calendar::new(n),
             now: 0.0,
@@ -243,16 +251,11 @@ impl System {
         }
     }
 
-    /// The smallest distance squared between two particles that may touch (fluid–fluid σ²,
-    /// impurity–fluid σ̄²); `None` for two impurities.
+    /// The contact distance squared of particle `i`, against a fluid particle and against an
+    /// impurity (fluid–fluid σ², impurity–fluid σ̄², two impurities −∞: they never meet).
     #[inline(always)]
-    fn contact2(&self, i: usize, j: usize) -> Option<f64> {
-        let n = self.physics.fluid;
-        match (i < n, j < n) {
-            (true, true) => Some(self.d2[0]),
-            (false, false) => None,
-            _ => Some(self.d2[1]),
-        }
+    fn contact2(&self, i: usize) -> [f64; 2] {
+        self.d2[usize::from(i >= self.physics.fluid)]
     }
 
     /// The minimum-image separation r_i − r_j at the current time.
@@ -285,7 +288,8 @@ impl System {
         let mut worst = f64::INFINITY;
         for i in 0..n {
             for j in i + 1..n {
-                if let Some(d2) = self.contact2(i, j) {
+                let d2 = self.contact2(i)[usize::from(j >= self.physics.fluid)];
+                if d2 > 0.0 {
                     let r = self.separation(i, j);
                     worst = worst.min((dot(r, r) / d2).sqrt() - 1.0);
                 }
@@ -463,11 +467,12 @@ impl System {
             c[axis] -= 1;
         }
         self.cells.insert(i, c);
-        let d = if up { 1 } else { -1 };
-        let mut lo = [-1; 3];
-        let mut hi = [1; 3];
-        (lo[axis], hi[axis]) = (d, d);
-        self.scan(i, lo, hi);
+        let layer = [self.wrap[axis][(c[axis] as i32 + if up { 2 } else { 0 }) as usize]];
+        match axis {
+            0 => self.scan(i, layer, self.row(1, c[1]), self.row(2, c[2])),
+            1 => self.scan(i, self.row(0, c[0]), layer, self.row(2, c[2])),
+            _ => self.scan(i, self.row(0, c[0]), self.row(1, c[1]), layer),
+        }
         self.schedule(i);
     }
 
@@ -475,33 +480,40 @@ impl System {
     fn predict(&mut self, i: usize) {
         self.plan[i].memo_time = f64::INFINITY;
         self.plan[i].memo_partner = NONE;
-        self.scan(i, [-1; 3], [1; 3]);
+        let c = self.cells.coord(i);
+        self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
         self.schedule(i);
     }
 
-    /// Lowers particle `i`'s remembered collision to the earliest one with the particles of the
-    /// cells at offsets lo..=hi (per axis, within −1..=1) from its own.
+    /// The cells at offsets −1, 0 and 1 from coordinate `x` on `axis`: their part of the flat
+    /// cell index and the shift of a position seen from them (see `wrap`).
     #[inline(always)]
-    fn scan(&mut self, i: usize, lo: [i32; 3], hi: [i32; 3]) {
-        let c = self.cells.coord(i);
-        let m = self.cells.m;
-        // Per axis, the neighbour cells' flat offsets and the shift that makes r_i − r_j the
-        // nearest image: a cell reached across the box's face lies one box length away.
-        let stride = [m * m, m, 1];
-        let mut axes = [[(0usize, 0.0); 3]; 3];
-        for a in 0..3 {
-            for (k, d) in (lo[a]..=hi[a]).enumerate() {
-                let (x, shift) = self.wrap_cell[(c[a] as i32 + d + 1) as usize];
-                axes[a][k] = (x as usize * stride[a], shift);
-            }
-        }
-        let count = |a: usize| (hi[a] - lo[a] + 1) as usize;
+    fn row(&self, axis: usize, x: u32) -> [(usize, f64); 3] {
+        let w = &self.wrap[axis];
+        let x = x as usize;
+        [w[x], w[x + 1], w[x + 2]]
+    }
+
+    /// Lowers particle `i`'s remembered collision to the earliest one with the particles of the
+    /// cells given per axis by [`Self::row`] entries (the block of cells they span). The counts
+    /// are constants (3 or 1), so the loops unroll. Particle `i` itself needs no test: its
+    /// separation from itself is exactly 0, and [`contact_time`] of a pair with r·v = 0 is +∞.
+    #[inline(always)]
+    fn scan<const X: usize, const Y: usize, const Z: usize>(
+        &mut self,
+        i: usize,
+        ax: [(usize, f64); X],
+        ay: [(usize, f64); Y],
+        az: [(usize, f64); Z],
+    ) {
+        let n = self.physics.fluid;
+        let d2 = self.contact2(i);
         let ri = self.position_at(i, self.now);
         let vi = self.body[i].v;
         let (mut best, mut partner) = (self.plan[i].memo_time, NONE);
-        for &(cx, sx) in &axes[0][..count(0)] {
-            for &(cy, sy) in &axes[1][..count(1)] {
-                for &(cz, sz) in &axes[2][..count(2)] {
+        for &(cx, sx) in &ax {
+            for &(cy, sy) in &ay {
+                for &(cz, sz) in &az {
                     let mut j = self.cells.first(cx + cy + cz);
                     if j == NONE {
                         continue;
@@ -509,21 +521,17 @@ impl System {
                     let r0 = [ri[0] + sx, ri[1] + sy, ri[2] + sz];
                     while j != NONE {
                         let ju = j as usize;
-                        if ju != i
-                            && let Some(d2) = self.contact2(i, ju)
-                        {
-                            let b = &self.body[ju];
-                            let dt = self.now - b.t;
-                            let r = [
-                                r0[0] - (b.r[0] + b.v[0] * dt),
-                                r0[1] - (b.r[1] + b.v[1] * dt),
-                                r0[2] - (b.r[2] + b.v[2] * dt),
-                            ];
-                            let t = self.now + contact_time(r, sub(vi, b.v), d2);
-                            if t < best {
-                                best = t;
-                                partner = j;
-                            }
+                        let b = &self.body[ju];
+                        let dt = self.now - b.t;
+                        let r = [
+                            r0[0] - (b.r[0] + b.v[0] * dt),
+                            r0[1] - (b.r[1] + b.v[1] * dt),
+                            r0[2] - (b.r[2] + b.v[2] * dt),
+                        ];
+                        let t = contact_time(r, sub(vi, b.v), d2[usize::from(ju >= n)]);
+                        if self.now + t < best {
+                            best = self.now + t;
+                            partner = j;
                         }
                         j = self.cells.after(ju);
                     }
