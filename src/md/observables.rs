@@ -40,6 +40,8 @@
 //! when a block is long against the slowest relaxation time (the impurity's, of order one unit
 //! of s).
 
+use std::f64::consts::TAU;
+
 use serde::{Deserialize, Serialize};
 
 use super::Config;
@@ -54,6 +56,62 @@ pub(crate) const HOMOGENEITY_LIMIT: f64 = 5.0;
 
 /// Fluid particles each impurity's relative speed is averaged over, per sample.
 const PARTNERS: usize = 64;
+
+/// sin θ and cos θ from a table at the [`PHASES`] angles a_j ≈ 2πj/[`PHASES`] and the Taylor
+/// series of the remainder y = θ − a_j − 2π·turns, |y| ≲ π/[`PHASES`] (sin to y⁷, cos to y⁸: the
+/// first terms left out are below 10⁻¹⁷), combined by the addition theorem: a quarter of the
+/// work of the library's `sin_cos`, for the 3N phases of every sample. Within 2 ulp of 1 of
+/// `sin_cos` for θ ∈ [−π, 3π] (the phases kx of positions within half a box of it; tested).
+/// Below −2π it falls back to `sin_cos`.
+struct Phases {
+    /// (sin, cos) at a_j = j · `step`.
+    table: [(f64, f64); PHASES],
+    /// 2π/[`PHASES`] rounded to 47 fractional bits, so that j · `step` is exact for |j| < 2⁹.
+    step: f64,
+    /// 2π − [`PHASES`] · `step`, to double precision.
+    turn_lo: f64,
+}
+
+/// Angles in the table of [`Phases`].
+const PHASES: usize = 64;
+
+impl Phases {
+    fn new() -> Self {
+        let per = PHASES as f64;
+        let step = (TAU / per * 2f64.powi(47)).floor() / 2f64.powi(47);
+        Self {
+            table: std::array::from_fn(|j| (step * j as f64).sin_cos()),
+            step,
+            // TAU − 64 · step is exact (Sterbenz); 2π − TAU = 2.449…·10⁻¹⁶.
+            turn_lo: (TAU - per * step) + 2.449_293_598_294_706_4e-16,
+        }
+    }
+
+    #[inline(always)]
+    fn sin_cos(&self, theta: f64) -> (f64, f64) {
+        let per = PHASES as f64;
+        let q = theta * (per / TAU);
+        // Also NaN, which the library's sin_cos turns into NaN.
+        if q.is_nan() || q <= -per {
+            return theta.sin_cos();
+        }
+        // k = ⌊q + ½⌋ + PHASES, by truncation of a positive number (saturating far above);
+        // j = k − PHASES = PHASES · turns + the table's index.
+        let k = (q + per + 0.5) as u64;
+        let turns = (k / PHASES as u64) as f64 - 1.0;
+        // θ − j·step is exact (j·step is, and is within a factor 2 of θ).
+        let y = (theta - (k as f64 - per) * self.step) - turns * self.turn_lo;
+        let y2 = y * y;
+        let sin_y = y * (1.0 - y2 / 6.0 * (1.0 - y2 / 20.0 * (1.0 - y2 / 42.0)));
+        // cos y − 1, so that the sums below add small corrections to the table's values.
+        let cos_y1 = -y2 / 2.0 * (1.0 - y2 / 12.0 * (1.0 - y2 / 30.0 * (1.0 - y2 / 56.0)));
+        let (s0, c0) = self.table[k as usize % PHASES];
+        (
+            s0 + (s0 * cos_y1 + c0 * sin_y),
+            c0 + (c0 * cos_y1 - s0 * sin_y),
+        )
+    }
+}
 
 /// The sums of one block of one replica.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -176,25 +234,29 @@ impl BlockTally {
             self.relative_impurity += rel0 / (k * partners) as f64 / v_rms;
         }
         self.energy_fraction += e0 / s2;
-        let wave = std::f64::consts::TAU / p.side;
-        let (mut density, mut shear) = (0.0, 0.0);
-        for axis in 0..3 {
-            let (mut c, mut s) = (0.0, 0.0);
-            let mut cv = [0.0; 3];
-            let mut sv = [0.0; 3];
-            for i in 0..n {
-                let vi = v(i);
-                let (sin, cos) = (wave * sys.position(i)[axis]).sin_cos();
-                c += cos;
-                s += sin;
+        let wave = TAU / p.side;
+        let phases = Phases::new();
+        // Per axis: Σ e^{ik x}, and Σ v_b e^{ik x} for each velocity component b.
+        let (mut c, mut s) = ([0.0; 3], [0.0; 3]);
+        let (mut cv, mut sv) = ([[0.0; 3]; 3], [[0.0; 3]; 3]);
+        for i in 0..n {
+            let (vi, ri) = (v(i), sys.position(i));
+            for axis in 0..3 {
+                let (sin, cos) = phases.sin_cos(wave * ri[axis]);
+                c[axis] += cos;
+                s[axis] += sin;
                 for b in 0..3 {
-                    cv[b] += vi[b] * cos;
-                    sv[b] += vi[b] * sin;
+                    cv[axis][b] += vi[b] * cos;
+                    sv[axis][b] += vi[b] * sin;
                 }
             }
-            density += (c * c + s * s) / nf;
+        }
+        let (mut density, mut shear) = (0.0, 0.0);
+        for axis in 0..3 {
+            density += (c[axis] * c[axis] + s[axis] * s[axis]) / nf;
             for b in (0..3).filter(|&b| b != axis) {
-                shear += (cv[b] * cv[b] + sv[b] * sv[b]) / (s2 / 3.0);
+                let (cv, sv) = (cv[axis][b], sv[axis][b]);
+                shear += (cv * cv + sv * sv) / (s2 / 3.0);
             }
         }
         self.density_mode += density / 3.0;
@@ -468,4 +530,24 @@ pub(crate) fn sonine_a2(alpha: f64) -> f64 {
     16.0 * (1.0 - alpha) * (1.0 - 2.0 * alpha * alpha)
         / (81.0 - 17.0 * alpha + 30.0 * alpha * alpha * (1.0 - alpha))
         + 0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn phases_agree_with_the_library_over_the_positions_of_a_box() {
+        let p = Phases::new();
+        let mut worst: f64 = 0.0;
+        for k in -250_000..=750_000 {
+            let theta = f64::from(k) * std::f64::consts::PI / 250_000.0 + 1e-7;
+            let (s, c) = p.sin_cos(theta);
+            let (s0, c0) = theta.sin_cos();
+            worst = worst.max((s - s0).abs()).max((c - c0).abs());
+        }
+        assert!(worst <= 2.0 * f64::EPSILON, "{worst:e}");
+        // Below −2π: the library's.
+        assert_eq!(p.sin_cos(-7.0), (-7.0f64).sin_cos());
+    }
 }
