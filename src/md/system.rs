@@ -6,11 +6,19 @@
 //! last-update time — positions are advanced lazily, only when a particle takes part in an
 //! event —, velocity, collision count), its plan (its one scheduled event: a collision with a
 //! partner whose count is remembered, or the crossing of a cell face), its cell link and its
-//! calendar entry. Besides the scheduled event each particle remembers the earliest collision of its
-//! last neighbour scan, so that after crossing a face only the 9 newly adjacent cells are
-//! scanned (the remembered time is still a lower bound for the collisions with the old
-//! neighbours, and if its partner has collided since, the event is recognised as stale when it
-//! comes due, as every stale event is, and the particle is predicted afresh).
+//! calendar entry.
+//!
+//! Besides the scheduled event each particle remembers the two earliest collisions its neighbour
+//! scans found since its last full prediction (of its 27 cells):
+//! - after crossing a face only the 9 newly adjacent cells are scanned: the remembered times
+//!   are still lower bounds for the collisions with the old neighbours;
+//! - when the earliest comes due and its partner has collided since (a stale event: the partner
+//!   has predicted afresh, and holds their pair itself), the second takes its place and no scan
+//!   is needed. The pairs beyond the second are then unknown, bounded below by its time; if the
+//!   second goes stale too, the particle is predicted afresh.
+//!
+//! So every pair's next collision is at or after the scheduled time of one of the two: the
+//! event loop cannot miss it.
 //!
 //! No allocation happens per event; a full rebuild of the predictions (start, rescaling) is
 //! O(N).
@@ -30,14 +38,30 @@ struct Body {
     count: u32,
 }
 
-/// A particle's plan: its scheduled event, and the earliest collision of its last neighbour
-/// scan (time, partner, the partner's count then), in one place (32 bytes).
+/// A particle's plan: its scheduled event, and the two earliest collisions its scans found
+/// (module docs), in one place (48 bytes).
 #[derive(Debug, Clone, Copy)]
 struct Plan {
-    memo_time: f64,
-    memo_partner: u32,
-    memo_count: u32,
+    memo: [Candidate; 2],
     event: Event,
+}
+
+/// A collision found by a scan: its time, the partner and the partner's count then. Partner
+/// [`NONE`] at a time t means no known collision: none before t, and none at all if t = +∞.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Candidate {
+    time: f64,
+    partner: u32,
+    count: u32,
+}
+
+impl Candidate {
+    /// No collision at all.
+    const NEVER: Self = Self {
+        time: f64::INFINITY,
+        partner: NONE,
+        count: 0,
+    };
 }
 
 /// What a particle's scheduled event is.
@@ -147,9 +171,7 @@ impl System {
                 .collect(),
             plan: vec![
                 Plan {
-                    memo_time: f64::INFINITY,
-                    memo_partner: NONE,
-                    memo_count: 0,
+                    memo: [Candidate::NEVER; 2],
                     event: Event::Crossing { axis: 0, up: true },
                 };
                 n
@@ -389,7 +411,20 @@ impl System {
                 } else {
                     self.counts.stale += 1;
                     self.sync(i);
-                    self.predict(i);
+                    let [_, second] = self.plan[i].memo;
+                    let known = second.partner != NONE
+                        && self.body[second.partner as usize].count == second.count;
+                    if known || second == Candidate::NEVER {
+                        // The second is the earliest left; beyond it nothing is known.
+                        let unknown = Candidate {
+                            partner: NONE,
+                            ..second
+                        };
+                        self.plan[i].memo = [second, unknown];
+                        self.schedule(i);
+                    } else {
+                        self.predict(i);
+                    }
                     false
                 }
             }
@@ -478,8 +513,7 @@ impl System {
 
     /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next face.
     fn predict(&mut self, i: usize) {
-        self.plan[i].memo_time = f64::INFINITY;
-        self.plan[i].memo_partner = NONE;
+        self.plan[i].memo = [Candidate::NEVER; 2];
         let c = self.cells.coord(i);
         self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
         self.schedule(i);
@@ -494,8 +528,8 @@ impl System {
         [w[x], w[x + 1], w[x + 2]]
     }
 
-    /// Lowers particle `i`'s remembered collision to the earliest one with the particles of the
-    /// cells given per axis by [`Self::row`] entries (the block of cells they span). The counts
+    /// Lowers particle `i`'s two remembered collisions to the two earliest of them and those with
+    /// the particles of the cells given per axis by [`Self::row`] entries (the block of cells they span). The counts
     /// are constants (3 or 1), so the loops unroll. Particle `i` itself needs no test: its
     /// separation from itself is exactly 0, and [`contact_time`] of a pair with r·v = 0 is +∞.
     #[inline(always)]
@@ -510,7 +544,7 @@ impl System {
         let d2 = self.contact2(i);
         let ri = self.position_at(i, self.now);
         let vi = self.body[i].v;
-        let (mut best, mut partner) = (self.plan[i].memo_time, NONE);
+        let [mut first, mut second] = self.plan[i].memo;
         for &(cx, sx) in &ax {
             for &(cy, sy) in &ay {
                 for &(cz, sz) in &az {
@@ -528,23 +562,25 @@ impl System {
                             r0[1] - (b.r[1] + b.v[1] * dt),
                             r0[2] - (b.r[2] + b.v[2] * dt),
                         ];
-                        let t = contact_time(r, sub(vi, b.v), d2[usize::from(ju >= n)]);
-                        if self.now + t < best {
-                            best = self.now + t;
-                            partner = j;
+                        let t = self.now + contact_time(r, sub(vi, b.v), d2[usize::from(ju >= n)]);
+                        if t < second.time {
+                            let found = Candidate {
+                                time: t,
+                                partner: j,
+                                count: b.count,
+                            };
+                            if t < first.time {
+                                (first, second) = (found, first);
+                            } else {
+                                second = found;
+                            }
                         }
                         j = self.cells.after(ju);
                     }
                 }
             }
         }
-        if partner != NONE {
-            let count = self.body[partner as usize].count;
-            let plan = &mut self.plan[i];
-            plan.memo_time = best;
-            plan.memo_partner = partner;
-            plan.memo_count = count;
-        }
+        self.plan[i].memo = [first, second];
     }
 
     /// Schedules the earlier of particle `i`'s remembered collision and its next face crossing.
@@ -568,12 +604,13 @@ impl System {
         }
         let crossing = self.now + best.0;
         let plan = &mut self.plan[i];
-        if plan.memo_time < crossing {
+        let [first, _] = plan.memo;
+        if first.time < crossing {
             plan.event = Event::Collision {
-                partner: plan.memo_partner,
-                count: plan.memo_count,
+                partner: first.partner,
+                count: first.count,
             };
-            let t = plan.memo_time;
+            let t = first.time;
             self.calendar.set(i, t);
         } else {
             plan.event = Event::Crossing {

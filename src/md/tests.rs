@@ -79,3 +79,25 @@ fn inelastic_collisions_lose_the_energy_the_counters_say() {
     );
     assert!(c.fluid > 0 && c.impurity > 0);
 }
+
+/// A missed collision lets a pair pass through each other: at high density many events happen
+/// while they overlap, so checking every pair after every event finds it. The run has stale
+/// events (partners that collided first), which take the second remembered collision.
+#[test]
+fn no_pair_overlaps_after_any_event() {
+    let mut spec = Spec::new(0.7, 5.0);
+    spec.alpha0 = 0.8;
+    spec.fluid = 100;
+    spec.impurities = 3;
+    spec.density = 0.8;
+    spec.collisions = 20_000;
+    spec.blocks = 2;
+    let config = spec.validate().expect("valid");
+    let mut sys = start(&config, 2);
+    for event in 0..6_000 {
+        sys.step();
+        let worst = sys.worst_overlap();
+        assert!(worst > -1e-10, "event {event}: overlap {worst}");
+    }
+    assert!(sys.counts().stale > 100, "{:?}", sys.counts());
+}
