@@ -4,9 +4,9 @@
 //! diameter σ0/σ); impurities meet only fluid particles. Each particle's state is a few
 //! records, each read whole (one cache line or less): its body (position at its own
 //! last-update time — positions are advanced lazily, only when a particle takes part in an
-//! event —, velocity, collision count), its plan (its one scheduled event: a collision with a
-//! partner whose count is remembered, or the crossing of a cell face), its cell link and its
-//! calendar entry.
+//! event —, velocity, collision count), its plan (the collisions it knows of and the times it
+//! reaches the next cell face on each axis: its one scheduled event is the earliest of them),
+//! its cell link and its calendar entry.
 //!
 //! Besides the scheduled event each particle remembers the two earliest collisions its neighbour
 //! scans found since its last full prediction (of its 27 cells):
@@ -38,12 +38,46 @@ struct Body {
     count: u32,
 }
 
-/// A particle's plan: its scheduled event, and the two earliest collisions its scans found
-/// (module docs), in one place (48 bytes).
+/// A particle's plan: the two earliest collisions its scans found (module docs) and the time
+/// it reaches the next face of its cell on each axis (+∞ at zero speed), in one place (56
+/// bytes). Its scheduled event is the earliest of the first collision and the three faces
+/// ([`Plan::event`]).
 #[derive(Debug, Clone, Copy)]
 struct Plan {
     memo: [Candidate; 2],
-    event: Event,
+    face: [f64; 3],
+}
+
+/// What a particle's scheduled event is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Event {
+    /// A collision with this partner, valid while the partner's count is this.
+    Collision { partner: u32, count: u32 },
+    /// Crossing the cell face on this axis.
+    Crossing { axis: usize },
+}
+
+impl Plan {
+    /// The earliest face crossing: its axis and time.
+    #[inline(always)]
+    fn crossing(&self) -> (usize, f64) {
+        let f = self.face;
+        let (a, t) = if f[1] < f[0] { (1, f[1]) } else { (0, f[0]) };
+        if f[2] < t { (2, f[2]) } else { (a, t) }
+    }
+
+    /// The scheduled event and its time: the first collision if it comes before the crossing.
+    #[inline(always)]
+    fn event(&self) -> (Event, f64) {
+        let (axis, t) = self.crossing();
+        let first = self.memo[0];
+        if first.time < t {
+            let (partner, count) = (first.partner, first.count);
+            (Event::Collision { partner, count }, first.time)
+        } else {
+            (Event::Crossing { axis }, t)
+        }
+    }
 }
 
 /// A collision found by a scan: its time, the partner and the partner's count then. Partner
@@ -62,15 +96,6 @@ impl Candidate {
         partner: NONE,
         count: 0,
     };
-}
-
-/// What a particle's scheduled event is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Event {
-    /// A collision with this partner, valid while the partner's count is this.
-    Collision { partner: u32, count: u32 },
-    /// Crossing the cell face on `axis`, towards +1 or −1 (`up`).
-    Crossing { axis: u8, up: bool },
 }
 
 /// The physical constants of a box.
@@ -172,7 +197,7 @@ impl System {
             plan: vec![
                 Plan {
                     memo: [Candidate::NEVER; 2],
-                    event: Event::Crossing { axis: 0, up: true },
+                    face: [f64::INFINITY; 3],
                 };
                 n
             ],
@@ -397,10 +422,10 @@ impl System {
     pub fn step(&mut self) -> bool {
         let (i, t) = self.calendar.next();
         self.advance_to(t);
-        match self.plan[i].event {
-            Event::Crossing { axis, up } => {
+        match self.plan[i].event().0 {
+            Event::Crossing { axis } => {
                 self.counts.crossings += 1;
-                self.cross(i, axis as usize, up);
+                self.cross(i, axis);
                 false
             }
             Event::Collision { partner, count } => {
@@ -482,11 +507,12 @@ impl System {
         }
     }
 
-    /// Particle `i` crosses the face of its cell on `axis`: it moves to the next cell (wrapping
-    /// its position by L at the box's faces) and scans the 9 cells that became adjacent.
-    fn cross(&mut self, i: usize, axis: usize, up: bool) {
-        self.sync(i);
+    /// Particle `i` crosses the face of its cell on `axis` (in the direction of its velocity):
+    /// it moves to the next cell (its stored position shifted by L at the box's faces), scans
+    /// the 9 cells that became adjacent, and its next face on that axis is one cell side on.
+    fn cross(&mut self, i: usize, axis: usize) {
         let m = self.cells.m as u32;
+        let up = self.body[i].v[axis] > 0.0;
         let mut c = self.cells.coord(i);
         self.cells.remove(i);
         if up {
@@ -502,6 +528,7 @@ impl System {
             c[axis] -= 1;
         }
         self.cells.insert(i, c);
+        self.plan[i].face[axis] += self.cells.width / self.body[i].v[axis].abs();
         let layer = [self.wrap[axis][(c[axis] as i32 + if up { 2 } else { 0 }) as usize]];
         match axis {
             0 => self.scan(i, layer, self.row(1, c[1]), self.row(2, c[2])),
@@ -511,10 +538,21 @@ impl System {
         self.schedule(i);
     }
 
-    /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next face.
+    /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next faces.
     fn predict(&mut self, i: usize) {
         self.plan[i].memo = [Candidate::NEVER; 2];
         let c = self.cells.coord(i);
+        let w = self.cells.width;
+        let (r, v) = (self.position_at(i, self.now), self.body[i].v);
+        for a in 0..3 {
+            // The face ahead; at zero speed none (the division's ±∞ or NaN are not used).
+            let face = f64::from(c[a] + u32::from(v[a] > 0.0)) * w;
+            self.plan[i].face[a] = if v[a] == 0.0 {
+                f64::INFINITY
+            } else {
+                self.now + ((face - r[a]) / v[a]).max(0.0)
+            };
+        }
         self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
         self.schedule(i);
     }
@@ -583,41 +621,10 @@ impl System {
         self.plan[i].memo = [first, second];
     }
 
-    /// Schedules the earlier of particle `i`'s remembered collision and its next face crossing.
+    /// Schedules particle `i`'s event ([`Plan::event`]).
+    #[inline(always)]
     fn schedule(&mut self, i: usize) {
-        let w = self.cells.width;
-        let c = self.cells.coord(i);
-        let r = self.position_at(i, self.now);
-        let v = self.body[i].v;
-        let mut best = (f64::INFINITY, 0u8, true);
-        for a in 0..3 {
-            let (dt, up) = if v[a] > 0.0 {
-                ((f64::from(c[a] + 1) * w - r[a]) / v[a], true)
-            } else if v[a] < 0.0 {
-                ((f64::from(c[a]) * w - r[a]) / v[a], false)
-            } else {
-                continue;
-            };
-            if dt < best.0 {
-                best = (dt.max(0.0), a as u8, up);
-            }
-        }
-        let crossing = self.now + best.0;
-        let plan = &mut self.plan[i];
-        let [first, _] = plan.memo;
-        if first.time < crossing {
-            plan.event = Event::Collision {
-                partner: first.partner,
-                count: first.count,
-            };
-            let t = first.time;
-            self.calendar.set(i, t);
-        } else {
-            plan.event = Event::Crossing {
-                axis: best.1,
-                up: best.2,
-            };
-            self.calendar.set(i, crossing);
-        }
+        let t = self.plan[i].event().1;
+        self.calendar.set(i, t);
     }
 }
