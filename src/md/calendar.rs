@@ -84,14 +84,15 @@ impl Calendar {
     #[inline]
     pub fn set(&mut self, i: usize, t: f64) {
         let old = self.entry[i].time;
-        self.live = self.live + usize::from(t < f64::INFINITY) - usize::from(old < f64::INFINITY);
+        if old == f64::INFINITY || t == f64::INFINITY {
+            self.live =
+                self.live + usize::from(t < f64::INFINITY) - usize::from(old < f64::INFINITY);
+        }
         self.unlink(i);
         self.entry[i].time = t;
         let s = self.file(i);
         let was_front = self.front.0 as usize == i || self.front.1 == f64::INFINITY;
-        if s == (self.current & (self.ring - 1)) as u32
-            && (t, i as u32) < (self.front.1, self.front.0)
-        {
+        if s == (self.current & (self.ring - 1)) as u32 && t < self.front.1 {
             self.front = (i as u32, t);
         } else if was_front {
             self.find_front();
@@ -172,12 +173,14 @@ impl Calendar {
         if t == f64::INFINITY {
             return NONE;
         }
-        // Truncation saturates (at 0 below the origin, at u64::MAX above): still monotone.
-        let b = ((t - self.origin) * self.rate) as u64;
-        let s = if b <= self.current {
+        // Truncation towards 0 saturates (at i64::MAX above): monotone, and every time before
+        // the next bucket lands in the current one. (The conversion to i64 is one instruction
+        // and a fix-up; to u64 it is several.)
+        let ahead = ((t - self.origin) * self.rate) as i64 - self.current as i64;
+        let s = if ahead <= 0 {
             self.current & (self.ring - 1)
-        } else if b - self.current < self.ring {
-            b & (self.ring - 1)
+        } else if (ahead as u64) < self.ring {
+            (self.current + ahead as u64) & (self.ring - 1)
         } else {
             self.ring
         } as u32;
@@ -206,16 +209,15 @@ impl Calendar {
             let mut j = self.head[(self.current & (self.ring - 1)) as usize];
             if j != NONE {
                 let e = self.entry[j as usize];
-                let mut best = (e.time, j);
+                self.front = (j, e.time);
                 j = e.next;
                 while j != NONE {
                     let e = self.entry[j as usize];
-                    if (e.time, j) < best {
-                        best = (e.time, j);
+                    if e.time < self.front.1 {
+                        self.front = (j, e.time);
                     }
                     j = e.next;
                 }
-                self.front = (best.1, best.0);
                 return;
             }
             self.current += 1;
