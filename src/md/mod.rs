@@ -55,7 +55,7 @@ pub(crate) const CLOSE_PACKING: f64 = std::f64::consts::SQRT_2;
 
 /// Target fluid particles per cell: the cell side is max(largest contact distance,
 /// (CELL_OCCUPANCY/n)^⅓).
-pub(crate) const CELL_OCCUPANCY: f64 = 0.3;
+pub(crate) const CELL_OCCUPANCY: f64 = 0.2;
 
 /// Samples (of about N/2 collisions each) between renumberings of the particles in the order
 /// of their cells ([`System::reorder`]).
