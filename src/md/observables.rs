@@ -16,7 +16,9 @@
 //!   |Σ_j e^{ik x_j}|²/N (the structure factor S(k), ≤ 1 for a homogeneous hard-sphere fluid) and
 //!   the transverse momentum |Σ_j v_⊥j e^{ik x_j}|²/(N⟨v_⊥²⟩) (exactly 1 at equilibrium for any
 //!   density); the HCS is unstable to shear and clustering in boxes above a critical size, where
-//!   these grow with N;
+//!   these grow with N. They change on the hydrodynamic time scale (many collisions per
+//!   particle), so they are taken at every [`MODE_STRIDE`]th sample of a block (its first, then
+//!   every [`MODE_STRIDE`]th: ⌈samples/[`MODE_STRIDE`]⌉ of them);
 //! - the impurities' kinetic energy over the fluid's.
 //!
 //! Between samples the block counts fluid–fluid and impurity–fluid collisions, the fluid's
@@ -53,6 +55,10 @@ use super::system::System;
 /// are sums of a few exponential variates of mean ≤ 1: a block mean of 5 from chance alone has
 /// probability below 10⁻⁴ even for a block of one sample.
 pub(crate) const HOMOGENEITY_LIMIT: f64 = 5.0;
+
+/// The longest modes are taken at every this many samples (module docs): between two of them
+/// each fluid particle collides about this many times.
+pub(crate) const MODE_STRIDE: u64 = 4;
 
 /// Fluid particles each impurity's relative speed is averaged over, per sample.
 const PARTNERS: usize = 64;
@@ -138,9 +144,9 @@ pub struct BlockTally {
     pub(crate) relative_fluid: f64,
     /// Σ over samples of ⟨|v0 − v1|⟩/v_rms (impurity–fluid pairs).
     pub(crate) relative_impurity: f64,
-    /// Σ over samples of the density mode (module docs).
+    /// Σ over the mode samples (module docs) of the density mode.
     pub(crate) density_mode: f64,
-    /// Σ over samples of the transverse momentum mode.
+    /// Σ over the mode samples of the transverse momentum mode.
     pub(crate) shear_mode: f64,
     /// Σ over samples of the impurities' kinetic energy over the fluid's.
     pub(crate) energy_fraction: f64,
@@ -200,6 +206,7 @@ impl BlockTally {
         let nf = n as f64;
         let mean2 = s2 / nf;
         let v_rms = mean2.sqrt();
+        let modes = self.samples.is_multiple_of(MODE_STRIDE);
         self.samples += 1;
         self.fourth += s4 / nf / (mean2 * mean2);
         self.speed += s1 / nf / v_rms;
@@ -234,13 +241,22 @@ impl BlockTally {
             self.relative_impurity += rel0 / (k * partners) as f64 / v_rms;
         }
         self.energy_fraction += e0 / s2;
-        let wave = TAU / p.side;
+        if modes {
+            self.sample_modes(sys, s2);
+        }
+    }
+
+    /// Adds a sample of the longest modes (module docs); `s2` = Σ_fluid v².
+    fn sample_modes(&mut self, sys: &System, s2: f64) {
+        let n = sys.physics().fluid;
+        let nf = n as f64;
+        let wave = TAU / sys.physics().side;
         let phases = Phases::new();
         // Per axis: Σ e^{ik x}, and Σ v_b e^{ik x} for each velocity component b.
         let (mut c, mut s) = ([0.0; 3], [0.0; 3]);
         let (mut cv, mut sv) = ([[0.0; 3]; 3], [[0.0; 3]; 3]);
         for i in 0..n {
-            let (vi, ri) = (v(i), sys.position(i));
+            let (vi, ri) = (sys.velocity(i), sys.position(i));
             for axis in 0..3 {
                 let (sin, cos) = phases.sin_cos(wave * ri[axis]);
                 c[axis] += cos;
@@ -300,7 +316,7 @@ impl BlockTally {
 
     /// The block's mean density and transverse-momentum modes (0 without samples).
     pub(crate) fn modes(&self) -> (f64, f64) {
-        let n = self.samples.max(1) as f64;
+        let n = self.samples.div_ceil(MODE_STRIDE).max(1) as f64;
         (self.density_mode / n, self.shear_mode / n)
     }
 
