@@ -146,6 +146,16 @@ impl Calendar {
         self.find_front();
     }
 
+    /// Renumbers the particles: particle `order[k]` becomes particle k, with its time; then
+    /// [`Self::retune`] at `now`. O(N + B).
+    pub(crate) fn renumber(&mut self, order: &[usize], now: f64) {
+        let times: Vec<f64> = order.iter().map(|&i| self.entry[i].time).collect();
+        for (e, t) in self.entry.iter_mut().zip(times) {
+            e.time = t;
+        }
+        self.retune(now);
+    }
+
     /// Takes particle `i` out of its list.
     #[inline(always)]
     fn unlink(&mut self, i: usize) {

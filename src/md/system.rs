@@ -348,22 +348,38 @@ impl System {
     /// Renumbers the fluid particles, and the impurities among themselves, in the order of their
     /// cells, so that particles close in space are close in memory (a neighbour scan then
     /// reads few distinct cache lines; without it the cost per collision grows with N as the
-    /// state outgrows the caches), then rebuilds ([`Self::rebuild`] with scale 1). The physics is
-    /// unchanged: particles of one species are interchangeable.
+    /// state outgrows the caches). The physics is unchanged: particles of one species are
+    /// interchangeable, and every plan and scheduled time is kept (partners renamed), so nothing
+    /// is predicted again. O(N log N).
     pub(crate) fn reorder(&mut self) {
         let n = self.physics.fluid;
         let total = self.body.len();
         let mut order: Vec<usize> = (0..total).collect();
         let key = |i: &usize| (*i >= n, self.cells.index(self.cells.coord(*i)));
         order.sort_by_key(key);
-        let body: Vec<Body> = order.iter().map(|&i| self.body[i]).collect();
+        let mut rank = vec![NONE; total];
+        for (new, &old) in order.iter().enumerate() {
+            rank[old] = new as u32;
+        }
+        self.body = order.iter().map(|&i| self.body[i]).collect();
+        self.plan = order
+            .iter()
+            .map(|&i| {
+                let mut plan = self.plan[i];
+                for c in &mut plan.memo {
+                    if c.partner != NONE {
+                        c.partner = rank[c.partner as usize];
+                    }
+                }
+                plan
+            })
+            .collect();
         let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord(i)).collect();
-        self.body = body;
         self.cells = Cells::new(self.physics.cells, self.physics.side, total);
         for (i, c) in coord.into_iter().enumerate() {
             self.cells.insert(i, c);
         }
-        self.rebuild(1.0);
+        self.calendar.renumber(&order, self.now);
     }
 
     /// Brings every particle to the current time, resets the clock to 0, multiplies every

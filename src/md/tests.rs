@@ -101,3 +101,26 @@ fn no_pair_overlaps_after_any_event() {
     }
     assert!(sys.counts().stale > 100, "{:?}", sys.counts());
 }
+
+/// Renumbering keeps every plan: the renumbered box goes on with the same collisions, so after
+/// as many more of them the multiset of speeds (and the clock) is the same to the bit.
+#[test]
+fn renumbering_changes_nothing_but_the_names() {
+    let config = small(0.8, 0.9, 0.3);
+    let mut sys = start(&config, 4);
+    run_events(&mut sys, 3_000);
+    let mut renumbered = sys.clone();
+    renumbered.reorder();
+    run_events(&mut sys, 5_000);
+    run_events(&mut renumbered, 5_000);
+    let speeds = |s: &System| {
+        let mut v: Vec<u64> = (0..505)
+            .map(|i| events::dot(s.velocity(i), s.velocity(i)).to_bits())
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    assert_eq!(sys.now().to_bits(), renumbered.now().to_bits());
+    assert_eq!(speeds(&sys), speeds(&renumbered));
+    assert!(renumbered.worst_overlap() > -1e-10);
+}
