@@ -41,6 +41,7 @@ fn chart(panel: &Panel, w: u16, h: u16) -> Buffer {
 
 fn panel(curves: Vec<Curve>) -> Panel {
     Panel {
+        equal_scale: false,
         short_title: None,
         note: None,
         title: "phi_s".into(),

@@ -75,6 +75,37 @@ pub struct Panel {
     /// nothing to plot, or where a theory drawn is outside its validity.
     #[serde(skip)]
     pub note: Option<String>,
+    /// One unit of y is drawn as long as one unit of x (a map: a square of the data is a
+    /// square on screen), the plot centred in its rectangle; false: the plot fills it.
+    #[serde(skip)]
+    pub equal_scale: bool,
+}
+
+/// A terminal cell's height over its width, about 2 in the usual fonts (a braille cell's 2×4
+/// dots are then equally spaced both ways).
+pub const CELL_ASPECT: f64 = 2.0;
+
+impl Panel {
+    /// The plot's height over its width when [`Panel::equal_scale`]: the span of y over the
+    /// span of x as plotted (decades on a log axis); `None` otherwise or for an empty span.
+    pub fn aspect(&self) -> Option<f64> {
+        let span = |a: &AxisSpec| match a.scale {
+            Scale::Linear => a.bounds[1] - a.bounds[0],
+            Scale::Log => (a.bounds[1] / a.bounds[0]).log10(),
+        };
+        let a = span(&self.y) / span(&self.x);
+        (self.equal_scale && a.is_finite() && a > 0.0).then_some(a)
+    }
+}
+
+/// The largest width × height within `width` × `height` whose height over width is `aspect`
+/// (all in one unit of length).
+pub(crate) fn fit(width: f64, height: f64, aspect: f64) -> (f64, f64) {
+    if height > width * aspect {
+        (width, width * aspect)
+    } else {
+        (height / aspect, height)
+    }
 }
 
 /// An axis: label, scale and bounds in data coordinates (whole decades on a log axis).

@@ -354,6 +354,9 @@ pub fn render(sheet: &Sheet) -> String {
 
 fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
     let [px, py, pw, ph] = plot_rect(cell);
+    // With equal scales, the largest plot of its aspect, centred.
+    let (fw, fh) = p.aspect().map_or((pw, ph), |a| super::fit(pw, ph, a));
+    let [px, py, pw, ph] = [px + (pw - fw) / 2.0, py + (ph - fh) / 2.0, fw, fh];
     let xm = AxisMap::new(p.x.scale, p.x.bounds, px, px + pw);
     let ym = AxisMap::new(p.y.scale, p.y.bounds, py + ph, py);
     let _ = writeln!(out, "<g class=\"panel\" data-panel=\"{index}\">");

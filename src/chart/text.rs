@@ -20,7 +20,7 @@ impl Look<'_> {
 }
 
 use super::grid::{grid, layout};
-use super::{AxisSpec, Panel, Role, Scale, Stroke};
+use super::{AxisSpec, CELL_ASPECT, Panel, Role, Scale, Stroke, fit};
 use crate::term::MarkerKind;
 use crate::theme::{Role as Ink, Theme};
 use ratatui::buffer::Buffer;
@@ -159,6 +159,9 @@ pub struct Plot<'a> {
     pub(crate) marks: Vec<(f64, f64, Option<char>)>,
     pub(crate) marker: Option<(f64, f64)>,
     pub(crate) note: Option<String>,
+    /// The plot's height over its width as drawn (one unit of y as long as one of x), or
+    /// `None`: the plot fills its rectangle.
+    pub(crate) aspect: Option<f64>,
 }
 
 /// `text` in at most `width` cells: as it is when it fits, else cut after the last whole clause
@@ -454,7 +457,7 @@ impl Plot<'_> {
             );
         let inner = block.inner(area);
         block.render(area, buf);
-        let Some((plot, label_w)) = self.geometry(inner, unicode) else {
+        let Some((plot, used, label_w)) = self.geometry(inner, unicode) else {
             return;
         };
         let marker = canvas_marker(ctx.marker);
@@ -479,7 +482,7 @@ impl Plot<'_> {
             })
             .render(plot, buf);
         self.render_glyphs(plot, buf, ctx);
-        self.render_axes(inner, plot, label_w, buf, ctx);
+        self.render_axes(used, plot, label_w, buf, ctx);
         self.render_marks(plot, buf, ctx);
         if let Some((mx, my)) = self.marker
             && mx.is_finite()
@@ -508,9 +511,10 @@ impl Plot<'_> {
         }
     }
 
-    /// The plotting rectangle inside the border's `inner` area and the width of the y labels,
-    /// or `None` when the area is too small to plot.
-    fn geometry(&self, inner: Rect, unicode: bool) -> Option<(Rect, u16)> {
+    /// The plotting rectangle inside the border's `inner` area, the area its axes and labels
+    /// take (`inner` itself unless the scales are equal) and the width of the y labels, or
+    /// `None` when the area is too small to plot.
+    fn geometry(&self, inner: Rect, unicode: bool) -> Option<(Rect, Rect, u16)> {
         if inner.width < 12 || inner.height < 4 {
             return None;
         }
@@ -520,13 +524,25 @@ impl Plot<'_> {
             .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
             .max()
             .unwrap_or(1) as u16;
-        let plot = Rect {
-            x: inner.x + label_w + 1,
-            y: inner.y,
-            width: inner.width.saturating_sub(label_w + 1),
-            height: inner.height - 2,
+        let (mut width, mut height) = (inner.width.saturating_sub(label_w + 1), inner.height - 2);
+        if let Some(a) = self.aspect {
+            let (w, h) = fit(f64::from(width), CELL_ASPECT * f64::from(height), a);
+            (width, height) = (w.round() as u16, (h / CELL_ASPECT).round() as u16);
+        }
+        let (used_w, used_h) = (width + label_w + 1, height + 2);
+        let used = Rect {
+            x: inner.x + inner.width.saturating_sub(used_w) / 2,
+            y: inner.y + inner.height.saturating_sub(used_h) / 2,
+            width: used_w,
+            height: used_h,
         };
-        (plot.width >= 4 && plot.height >= 2).then_some((plot, label_w))
+        let plot = Rect {
+            x: used.x + label_w + 1,
+            y: used.y,
+            width,
+            height,
+        };
+        (plot.width >= 4 && plot.height >= 2).then_some((plot, used, label_w))
     }
 
     /// The marks, over the curves whatever their marker (a mark on a cell another mark took
@@ -812,6 +828,7 @@ impl<'p> Plotted<'p> {
                 .as_ref()
                 .map(|m| (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale))),
             note: p.note.as_ref().map(|n| label(n, u)),
+            aspect: p.aspect(),
         }
     }
 
@@ -856,6 +873,58 @@ pub fn decade_bounds(log_values: impl Iterator<Item = f64>, max_decades: f64) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// With equal scales a square of the data is a square on screen: twice as many cells
+    /// across as down (to the nearest cell), the plot and its axes centred, in a wide area
+    /// and in a tall one.
+    #[test]
+    fn equal_scales_draw_a_square_as_a_square() {
+        let axis = |label: &str| AxisSpec {
+            label: label.into(),
+            scale: Scale::Linear,
+            bounds: [0.0, 20.0],
+        };
+        let panel = Panel {
+            x: axis("x"),
+            y: axis("y"),
+            equal_scale: true,
+            ..Panel::default()
+        };
+        let theme = Theme::builtin_default();
+        let look = Look {
+            theme: &theme,
+            marker: MarkerKind::Braille,
+        };
+        let plotted = Plotted::new(&panel);
+        let plot = plotted.plot(&look);
+        for inner in [Rect::new(3, 2, 120, 30), Rect::new(3, 2, 30, 60)] {
+            let (p, used, _) = plot.geometry(inner, true).unwrap();
+            assert!(p.width.abs_diff(2 * p.height) <= 1, "{p:?} in {inner:?}");
+            assert!(
+                p.width == inner.width - (used.width - p.width) || p.height == inner.height - 2
+            );
+            let (left, right) = (used.x - inner.x, inner.right() - used.right());
+            let (top, bottom) = (used.y - inner.y, inner.bottom() - used.bottom());
+            assert!(
+                left.abs_diff(right) <= 1 && top.abs_diff(bottom) <= 1,
+                "{used:?}"
+            );
+        }
+        let free = Panel {
+            equal_scale: false,
+            ..panel.clone()
+        };
+        let wide = Rect::new(0, 0, 120, 30);
+        let (p, used, _) = Plotted::new(&free)
+            .plot(&look)
+            .geometry(wide, true)
+            .unwrap();
+        assert_eq!(
+            (used, p.height),
+            (wide, 28),
+            "without equal scales the plot fills"
+        );
+    }
 
     #[test]
     fn titles_are_shortened_at_word_boundaries() {

@@ -28,6 +28,7 @@ pub(crate) const DELTAS: [(f64, Stroke); 5] = [
 fn panel(title: &str, x: super::AxisSpec, y_label: &str, curves: Vec<Curve>) -> Panel {
     let y = linear(y_label, nice_bounds(&curves));
     Panel {
+        equal_scale: false,
         short_title: None,
         note: None,
         title: title.into(),

@@ -63,6 +63,7 @@ fn h_axis() -> AxisSpec {
 
 fn panel(title: &str, x: AxisSpec, y: AxisSpec, curves: Vec<Curve>) -> Panel {
     Panel {
+        equal_scale: false,
         short_title: None,
         note: None,
         title: title.into(),

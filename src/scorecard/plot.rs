@@ -57,6 +57,7 @@ pub(crate) fn panel(title: &str, points: &[MethodPoint], target: f64) -> Panel {
         })
         .collect();
     Panel {
+        equal_scale: false,
         title: title.into(),
         short_title: None,
         x: AxisSpec {

@@ -107,6 +107,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
         });
     }
     Panel {
+        equal_scale: false,
         title: format!(
             "Free-energy decay from {} = {}",
             g.phi0,

@@ -132,6 +132,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
     let p = ctx.now;
     let overflow = d.msd.iter().all(|p| !p[1].is_finite());
     Panel {
+        equal_scale: false,
         title: "Mean square displacement MSD(s)".into(),
         short_title: Some("MSD(s)".into()),
         x: AxisSpec {

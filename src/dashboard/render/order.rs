@@ -104,6 +104,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
         )
     };
     Panel {
+        equal_scale: false,
         title: format!(
             "Order parameter {}(h), {} = {}",
             g.phi_s,

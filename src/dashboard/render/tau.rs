@@ -66,6 +66,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
         )
     };
     Panel {
+        equal_scale: false,
         title: format!(
             "{} {name}(h), {} = {}",
             if ctx.inverse_tau {

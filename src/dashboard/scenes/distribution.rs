@@ -139,6 +139,7 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
     );
     Ok(vec![
         Panel {
+            equal_scale: false,
             short_title: Some(format!("φP(φ, s), {}", figures::FOKKER_PLANCK)),
             note: figures::fokker_planck_note(h),
             title,
@@ -149,6 +150,7 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
             now: None,
         },
         Panel {
+            equal_scale: false,
             short_title: Some(format!("f0(v0), {}", figures::FOKKER_PLANCK)),
             note: figures::fokker_planck_note(h),
             title: format!(
@@ -191,6 +193,7 @@ impl Distribution {
     /// The Fokker–Planck panels: the result, or a placeholder saying why there is none yet.
     fn fp_panels(&self) -> Vec<Panel> {
         let placeholder = |title: String| Panel {
+            equal_scale: false,
             short_title: None,
             note: None,
             title,

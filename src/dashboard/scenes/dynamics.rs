@@ -163,6 +163,7 @@ fn xi_panel(
     let (bars, marks) = monte_carlo(points, bounds[0], vec![("h".into(), h)]);
     curves.push(bars);
     Panel {
+        equal_scale: false,
         short_title: None,
         note: None,
         title,
@@ -237,6 +238,7 @@ impl Dynamics {
         let (bars, marks) = monte_carlo(points, figures::decade(-3), vec![("xi".into(), 1.0)]);
         curves.push(bars);
         Panel {
+            equal_scale: false,
             short_title: None,
             note: None,
             title: format!(
@@ -326,6 +328,7 @@ impl Dynamics {
             String::new()
         };
         Panel {
+            equal_scale: false,
             short_title: None,
             note: None,
             title: format!(
@@ -399,6 +402,7 @@ impl Dynamics {
         let mut y = nice_bounds(&curves);
         y[0] = y[0].max(-0.5);
         Panel {
+            equal_scale: false,
             short_title: None,
             note: None,
             title: format!(

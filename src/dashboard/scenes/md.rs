@@ -450,6 +450,7 @@ impl MolecularDynamics {
             .collect();
         let speeds: Vec<String> = v.impurities.iter().map(|i| format!("{:.2}", i.2)).collect();
         Panel {
+            equal_scale: true,
             title: format!(
                 "Slab through the impurity (○), s = {:.1}: speed c0 = {}",
                 v.s,
@@ -528,6 +529,7 @@ impl MolecularDynamics {
         let s = self.summary.as_ref();
         let y = figures::nice_bounds(&curves);
         Panel {
+            equal_scale: false,
             title: format!(
                 "φ̄(s) from φ0 = {}: MD φ̄ = {} (s > {WARMUP_S}), ξ* = {}, h = {}",
                 real::label(phi0(&self.config)),
@@ -583,6 +585,7 @@ impl MolecularDynamics {
         };
         let y = figures::nice_bounds(&curves);
         Panel {
+            equal_scale: false,
             title: format!(
                 "Fluid a2(s), α = {}: MD a2 = {} (s > {WARMUP_S}){homogeneous}",
                 real::label(alpha),

@@ -428,6 +428,7 @@ impl Simulation {
         });
         let status = Run::status(self.runs.sweep.as_ref());
         Panel {
+            equal_scale: false,
             short_title: None,
             note: figures::fokker_planck_note(h),
             title: format!("φ̄_s(ξ*), h = {}{status}", real::label(h)),
@@ -510,6 +511,7 @@ impl Simulation {
             _ => format!("P(φ) at ξ* = {}, h = {}", real::label(xi), real::label(h)),
         };
         Panel {
+            equal_scale: false,
             short_title: None,
             note: figures::fokker_planck_note(h),
             title,
