@@ -934,8 +934,16 @@ fn presentation_mode_shows_one_chart_large_in_every_scene() {
             assert!(text(&app, 100, 30).contains("chart 2 of"));
         }
         press(&mut app, KeyCode::Char('z'));
-        assert!(text(&app, 100, 30).contains("Parameters"));
-        assert!(text(&app, 100, 30).contains("lock: ξ*"));
+        // The sliders are back, or for a scene with a run of its own the run's parameters.
+        let t = text(&app, 100, 30);
+        if *scene == Scene::MolecularDynamics {
+            assert!(
+                t.contains("MD run (fixed)") && !t.contains("lock: ξ*"),
+                "{t}"
+            );
+        } else {
+            assert!(t.contains("Parameters") && t.contains("lock: ξ*"), "{t}");
+        }
     }
 }
 
@@ -954,4 +962,81 @@ fn the_hint_line_fits_every_width_and_keeps_quit_and_help() {
         );
         assert_eq!(last, built.trim_end(), "{w}");
     }
+}
+
+/// On the molecular dynamics scene, which runs its own parameters, the keys that would move the
+/// knobs (or the focus, the lock, a preset, a reset, a typed value, a click on the panel) leave
+/// them as they are and the status line says why; the hint line leaves those keys out, and the
+/// parameter panel shows the run (its config's N and α) in place of the sliders. On another
+/// scene the same keys act again.
+#[test]
+fn knob_keys_do_not_act_on_the_md_scene_and_say_so() {
+    use hcs::dashboard::scenes::{Scene, md};
+    let mut app = app_at(0, MarkerKind::Braille);
+    app.open_scene(Scene::MolecularDynamics, None);
+    let before = app.knobs;
+    let focus = app.focus;
+    let s = md::spec();
+    for code in [
+        KeyCode::Right,
+        KeyCode::Left,
+        KeyCode::Char(']'),
+        KeyCode::Tab,
+        KeyCode::Down,
+        KeyCode::Char('e'),
+        KeyCode::Enter,
+        KeyCode::Char('l'),
+        KeyCode::Char('p'),
+        KeyCode::Char('r'),
+    ] {
+        app.message = None;
+        assert!(press(&mut app, code).redraw, "{code:?}");
+        assert_eq!(
+            (app.knobs, app.focus),
+            (before, focus),
+            "{code:?} moved the knobs"
+        );
+        assert!(app.entry.is_none() && app.preset.is_none(), "{code:?}");
+        let t = text(&app, 80, 24);
+        let status = t.lines().last().unwrap();
+        assert!(
+            status.contains("md runs its own fixed parameters"),
+            "{code:?}: {status}"
+        );
+    }
+    // A click on the panel's first row, where the ξ* slider is elsewhere.
+    let a = layout(Rect::new(0, 0, 120, 40)).unwrap();
+    let row = hcs::dashboard::render::controls::row(a.controls, Control::Xi);
+    let click = Event::Mouse(MouseEvent {
+        kind: MouseEventKind::Down(MouseButton::Left),
+        column: row.right() - 3,
+        row: row.y,
+        modifiers: KeyModifiers::NONE,
+    });
+    input::handle(&mut app, &click);
+    assert_eq!(app.knobs, before, "a click moved the knobs");
+    app.message = None;
+    let t = text(&app, 120, 40);
+    assert!(
+        t.contains("MD run (fixed)") && !t.contains("lock: ξ*"),
+        "{t}"
+    );
+    let n_row = t.lines().find(|l| l.starts_with("│ N ")).unwrap();
+    let n_row: String = n_row.chars().take(36).collect();
+    assert!(
+        n_row
+            .trim_end_matches(['│', ' '])
+            .ends_with(&format!(" {}", s.fluid)),
+        "{n_row}"
+    );
+    let hints = t.lines().last().unwrap();
+    assert!(hints.starts_with(" q quit  ? help"), "{hints}");
+    for word in ["select", "step", "coarse", "type", "lock", "preset"] {
+        assert!(!hints.contains(word), "{word} in {hints}");
+    }
+    // Back on scene 1 the same key steps ξ* again.
+    press(&mut app, KeyCode::Char('1'));
+    press(&mut app, KeyCode::Right);
+    assert!(app.knobs.xi > before.xi);
+    assert!(text(&app, 120, 40).contains("lock: ξ*"));
 }

@@ -125,7 +125,7 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             th.style(Role::Title).add_modifier(Modifier::BOLD),
         ))
         .title_bottom(Line::from(Span::styled(
-            super::keymap::hints(super::keymap::Modes::BROWSE)
+            super::keymap::hints(super::keymap::Modes::BROWSE, true)
                 .iter()
                 .map(|h| super::keymap::pair(h, u))
                 .collect::<String>(),

@@ -83,6 +83,19 @@ pub struct Row {
     pub bindings: &'static [Binding],
 }
 
+impl Row {
+    /// Whether every key of the row on the dashboard moves the knobs ([`Action::moves_knobs`]):
+    /// keys that do not act on a scene running parameters of its own.
+    pub(crate) fn moves_knobs(&self) -> bool {
+        let mut on = self
+            .bindings
+            .iter()
+            .filter(|b| b.modes.contains(Modes::DASHBOARD))
+            .peekable();
+        on.peek().is_some() && on.all(|b| b.action.moves_knobs())
+    }
+}
+
 const NONE: KeyModifiers = KeyModifiers::NONE;
 
 const fn key(code: KeyCode, modes: Modes, action: Action) -> Binding {
@@ -364,25 +377,27 @@ pub(crate) fn lookup(mode: Modes, k: &KeyEvent) -> Option<Action> {
     binding(mode, k).map(|b| b.action)
 }
 
-/// The help overlay's rows: (keys, what they do).
-pub(crate) fn help_rows(g: &Glyphs, unicode: bool) -> Vec<(&'static str, String)> {
+/// The help overlay's rows: (keys, what they do, whether they move the knobs).
+pub(crate) fn help_rows(g: &Glyphs, unicode: bool) -> Vec<(&'static str, String, bool)> {
     ROWS.iter()
         .filter_map(|r| {
             let (u, a) = r.keys?;
-            Some((if unicode { u } else { a }, (r.help)(g)))
+            Some((if unicode { u } else { a }, (r.help)(g), r.moves_knobs()))
         })
         .collect()
 }
 
 /// The hints of `mode` in table order, except that on the dashboard quit and then help come
-/// first (so that the shortest hint line still says how to quit and where the rest is).
-pub(crate) fn hints(mode: Modes) -> Vec<Hint> {
+/// first (so that the shortest hint line still says how to quit and where the rest is);
+/// without the rows that move the knobs unless `knobs`.
+pub(crate) fn hints(mode: Modes, knobs: bool) -> Vec<Hint> {
     let rank = |r: &Row| match r.bindings.first().map(|b| b.action) {
         Some(Action::Quit) => 0,
         Some(Action::ToggleHelp) => 1,
         _ => 2,
     };
     let mut rows: Vec<&Row> = ROWS.iter().collect();
+    rows.retain(|r| knobs || !r.moves_knobs());
     rows.sort_by_key(|r| rank(r));
     rows.into_iter()
         .flat_map(|r| r.hints)
@@ -407,7 +422,10 @@ mod tests {
                 );
             }
         }
-        let dashboard: Vec<&str> = hints(Modes::DASHBOARD).iter().map(|h| h.word).collect();
+        let dashboard: Vec<&str> = hints(Modes::DASHBOARD, true)
+            .iter()
+            .map(|h| h.word)
+            .collect();
         assert_eq!(&dashboard[..2], ["quit", "help"]);
     }
 

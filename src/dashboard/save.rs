@@ -39,13 +39,19 @@ pub(crate) fn scene_name(app: &App) -> String {
 pub fn scene_data(app: &App) -> SceneData {
     let theme = app.theme();
     let ctx = Ctx::of(app, &theme);
-    let k = &app.knobs;
+    // A scene with a run of its own is drawn at its run's parameters, not at the knobs.
+    let (xi, h, phi0) = ctx
+        .fixed
+        .as_ref()
+        .map_or((app.knobs.xi, app.knobs.h, app.knobs.phi0), |f| {
+            (f.point.st.xi, f.point.st.h, f.phi0)
+        });
     SceneData {
         scene: scene_name(app),
-        xi: k.xi,
-        h: k.h,
-        phi0: k.phi0,
-        delta: hcs_model::maxent::delta(k.xi, k.h),
+        xi,
+        h,
+        phi0,
+        delta: hcs_model::maxent::delta(xi, h),
         panels: app.scene_view().data(&ctx),
     }
 }

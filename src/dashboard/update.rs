@@ -63,6 +63,25 @@ pub enum Action {
     Resize(u16, u16),
 }
 
+impl Action {
+    /// Whether the action moves the knobs (or the focus among them, or the lock): what a scene
+    /// that runs parameters of its own ([`super::scenes::SceneView::fixed`]) does not follow.
+    pub(crate) fn moves_knobs(self) -> bool {
+        matches!(
+            self,
+            Action::Focus(_)
+                | Action::Select(_)
+                | Action::Step { .. }
+                | Action::StepControl(..)
+                | Action::Slide(..)
+                | Action::BeginEntry
+                | Action::ToggleLock
+                | Action::Reset
+                | Action::NextPreset
+        )
+    }
+}
+
 /// What an update asks of the world beyond the state, for the event loop to carry out.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Effect {
@@ -168,6 +187,17 @@ fn change(app: &mut App, action: Action, effect: &mut Option<Effect>) -> bool {
             // Any other key takes over: the demo pauses, the key acts.
             _ => super::demo::pause(app),
         }
+    }
+    // A scene with a run of its own: the knobs stay, and the status line says why.
+    if action.moves_knobs() && app.scene_view().fixed().is_some() {
+        app.say(
+            format!(
+                "{} runs its own fixed parameters; the knobs act on the other scenes",
+                app.scene.title()
+            ),
+            Tone::Warning,
+        );
+        return true;
     }
     if let Some(entry) = app.entry.as_mut() {
         match action {

@@ -3,7 +3,7 @@
 //! Row layout (inner width W): `▶ξ*    0.9000 ━━━━━●────── L`: focus mark, name, value in 7
 //! cells, the slider, and the lock mark `L` on the locked one of ξ* and α. The h slider starts
 //! with a `0` cell, the h = 0 end stop. The geometry functions here are shared with the mouse
-//! hit tests.
+//! hit tests. A scene with a run of its own shows the run's parameters instead.
 
 use super::Ctx;
 use crate::dashboard::Lock;
@@ -95,8 +95,23 @@ fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
     }
 }
 
-/// Draws the panel.
+/// The run's parameters as drawn, for a scene with a run of its own.
+pub(crate) fn fixed_rows(ctx: &Ctx) -> Option<(String, Vec<(String, String)>)> {
+    let f = ctx.fixed.as_ref()?;
+    let rows = f.params.iter();
+    Some((
+        ctx.text(f.title),
+        rows.map(|(n, v)| (ctx.text(n), ctx.text(v))).collect(),
+    ))
+}
+
+/// Draws the panel: the sliders, or, for a scene with a run of its own, the run's parameters
+/// in their place (the knobs do not act there).
 pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
+    if let Some((title, rows)) = fixed_rows(ctx) {
+        super::readouts::list(&title, &rows, area, buf, ctx);
+        return;
+    }
     let th = ctx.theme;
     let g = &ctx.glyphs;
     super::titled("Parameters", th).render(area, buf);

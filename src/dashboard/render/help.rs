@@ -8,8 +8,9 @@ use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 
-/// Every key, as (keys, what they do): the keymap's rows ([`crate::dashboard::keymap`]).
-pub(crate) fn keys(ctx: &Ctx) -> Vec<(&'static str, String)> {
+/// Every key, as (keys, what they do, whether they move the knobs): the keymap's rows
+/// ([`crate::dashboard::keymap`]).
+pub(crate) fn keys(ctx: &Ctx) -> Vec<(&'static str, String, bool)> {
     crate::dashboard::keymap::help_rows(&ctx.glyphs, ctx.unicode())
 }
 
@@ -19,12 +20,12 @@ pub(crate) fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let keys = keys(ctx);
     let key_w = keys
         .iter()
-        .map(|(k, _)| k.chars().count())
+        .map(|(k, ..)| k.chars().count())
         .max()
         .unwrap_or(0);
     let lines: Vec<Line> = keys
         .iter()
-        .map(|(k, what)| {
+        .map(|(k, what, _)| {
             Line::from(vec![
                 Span::styled(
                     format!(" {k:<key_w$}  "),
@@ -63,7 +64,9 @@ pub(crate) fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         .render(rect, buf);
 }
 
-/// The key panel under the readouts, when the window leaves room for it.
+/// The key panel under the readouts, when the window leaves room for it; on a scene with a
+/// run of its own, without the keys that move the knobs (they do not act there), which a last
+/// line says.
 pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     if area.height < 4 || area.width < 34 {
         return;
@@ -72,11 +75,12 @@ pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let block = super::titled("Keys", th);
     let inner = block.inner(area);
     block.render(area, buf);
-    for (i, (k, what)) in keys(ctx)
+    let fixed = ctx.fixed.is_some();
+    let rows = keys(ctx)
         .into_iter()
-        .enumerate()
-        .take(inner.height as usize)
-    {
+        .filter(|(.., knobs)| !(fixed && *knobs));
+    let note = fixed.then(|| ("", "knob keys: not here".to_string(), false));
+    for (i, (k, what, _)) in rows.chain(note).enumerate().take(inner.height as usize) {
         let line = Line::from(vec![
             Span::styled(format!(" {k:<11} "), th.style(Role::Focus)),
             Span::styled(what, th.style(Role::Muted)),

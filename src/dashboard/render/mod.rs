@@ -89,6 +89,8 @@ pub struct Ctx<'a> {
     pub(crate) knobs: &'a Knobs,
     pub(crate) now: &'a Current,
     pub(crate) inverse_tau: bool,
+    /// The current scene's own run, when it runs one instead of following the knobs.
+    pub(crate) fixed: Option<scenes::Fixed>,
 }
 
 impl<'a> Ctx<'a> {
@@ -101,12 +103,18 @@ impl<'a> Ctx<'a> {
             knobs: &app.knobs,
             now: app.shared.now(),
             inverse_tau: app.inverse_tau,
+            fixed: app.scene_view().fixed(),
         }
     }
 
     /// False in ASCII mode.
     pub(crate) fn unicode(&self) -> bool {
         self.marker != MarkerKind::Ascii
+    }
+
+    /// `text` as drawn: in ASCII mode with its symbols spelled out ([`crate::term::to_ascii`]).
+    pub(crate) fn text(&self, text: &str) -> String {
+        crate::chart::text::label(text, self.unicode())
     }
 
     /// What the chart renderer needs of this context.

@@ -10,8 +10,6 @@ use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
-use ratatui::text::{Line, Span};
-use ratatui::widgets::Widget;
 
 /// Width of the readouts column beside the chart.
 const SIDE: u16 = 30;
@@ -63,28 +61,19 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     if let Some(p) = panels.get(k) {
         Plotted::new(p).render(chart, buf, &ctx.look());
     }
+    let (title, params) = parameters(app, ctx);
     if let Some(side) = side {
-        let [params, values] =
-            Layout::vertical([Constraint::Length(4), Constraint::Length(readouts::HEIGHT)])
-                .areas(side);
-        let block = super::titled("Parameters", th);
-        let inner = block.inner(params);
-        block.render(params, buf);
-        for (i, (name, value)) in knobs(app, ctx).into_iter().enumerate().take(2) {
-            let pad = usize::from(inner.width)
-                .saturating_sub(name.chars().count() + value.chars().count() + 3);
-            let line = Line::from(vec![
-                Span::styled(format!(" {name}"), th.style(Role::Muted)),
-                Span::raw(" ".repeat(pad + 1)),
-                Span::styled(value, th.style(Role::Text).add_modifier(Modifier::BOLD)),
-            ]);
-            buf.set_line(inner.x, inner.y + i as u16, &line, inner.width);
-        }
+        let [block, values] = Layout::vertical([
+            Constraint::Length(params.len() as u16 + 2),
+            Constraint::Length(readouts::HEIGHT),
+        ])
+        .areas(side);
+        readouts::list(&title, &params, block, buf, ctx);
         readouts::render(values, buf, ctx, &app.collision);
     }
     if let Some(strip) = strip {
         let width = usize::from(strip.width);
-        let pairs = knobs(app, ctx)
+        let pairs = params
             .into_iter()
             .chain(readouts::values(ctx, &app.collision, width));
         let mut lines = [String::new(), String::new()];
@@ -111,11 +100,16 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     status::render(app, foot, buf, ctx);
 }
 
-/// ξ* and h as (name, value).
-fn knobs(app: &App, ctx: &Ctx) -> Vec<(String, String)> {
+/// The parameters panel's title and rows: ξ* and h as (name, value), or the run's parameters
+/// for a scene with a run of its own.
+fn parameters(app: &App, ctx: &Ctx) -> (String, Vec<(String, String)>) {
+    if let Some(fixed) = super::controls::fixed_rows(ctx) {
+        return fixed;
+    }
     let g = &ctx.glyphs;
-    vec![
+    let knobs = vec![
         (g.xi.to_string(), real::readout(app.knobs.xi, g.infinity)),
         ("h".to_string(), real::readout(app.knobs.h, g.infinity)),
-    ]
+    ];
+    ("Parameters".into(), knobs)
 }

@@ -140,9 +140,10 @@ fn demo_line(app: &App, ctx: &Ctx) -> Line<'static> {
 }
 
 /// The key hints in at most `width` cells: `q quit  ? help` first, then each key with what it
-/// does while the keys after it still fit alone, then the keys alone, as many as fit.
+/// does while the keys after it still fit alone, then the keys alone, as many as fit; on a
+/// scene with a run of its own, without the keys that move the knobs.
 pub fn hint_line(width: usize, ctx: &Ctx) -> String {
-    let hints = keymap::hints(Modes::DASHBOARD);
+    let hints = keymap::hints(Modes::DASHBOARD, ctx.fixed.is_none());
     let unicode = ctx.unicode();
     let pair = |h: &Hint| keymap::pair(h, unicode);
     let alone = |h: &Hint| format!(" {}", h.keys(unicode));

@@ -17,7 +17,9 @@
 //! ordered side of the transition, where φ̄_s ≈ 0.9 against φ0 = 1/12, and the normal phase
 //! at ξ* = 0.5 would give 0.17). Measured with `hcs md` at these parameters over 4×10⁶
 //! collisions: φ̄ = 0.98 ± 0.09, a2 = −0.0114 ± 0.0008, the impurity holds 1.2 % of the
-//! fluid's energy and the state stays homogeneous. The scene's knobs do not move it.
+//! fluid's energy and the state stays homogeneous. The knobs do not move it: the parameter panel
+//! shows the run's parameters in place of the sliders, the readouts the theory at its (ξ*, h)
+//! and what it has measured ([`SceneView::fixed`]).
 //!
 //! Time: s = (ν_c/v_rms) τ with the predicted ν_c ([`Config::nu_c`], Enskog g0 and a
 //! Maxwellian ⟨v⟩), τ = ∫v_rms dt. The run goes in chunks of one unit of s (in collisions,
@@ -30,12 +32,13 @@
 //! the frame depends on the seed only. Error bars: blocks of [`BLOCK_S`] after a warm-up of
 //! [`WARMUP_S`] ([`Summary`], jackknife).
 
-use super::SceneView;
+use super::{Fixed, SceneView};
 use crate::chart::{Role, Scale, Stroke};
 use crate::dashboard::app::Knobs;
 use crate::dashboard::job::Job;
-use crate::dashboard::memo::Shared;
+use crate::dashboard::memo::{Current, Shared};
 use crate::dashboard::render::Ctx;
+use crate::dashboard::render::readouts::Readout;
 use crate::figures::{self, AxisSpec, Curve, Mark, Panel, decade, linear};
 use crate::md::system::System;
 use crate::md::{BlockTally, Cancelled, Config, Control, Replica, Spec, Summary};
@@ -43,7 +46,7 @@ use crate::monte_carlo;
 use crate::real;
 use crate::shard::Shard;
 use hcs_model::fokker_planck::{DEFAULT_CELLS, FokkerPlanck, Initial};
-use hcs_model::params::Params;
+use hcs_model::params::{Collision, Params};
 use hcs_model::{maxent, relaxation};
 use std::time::{Duration, Instant};
 
@@ -333,6 +336,8 @@ fn binned(samples: &[Sample], value: impl Fn(&Sample) -> f64) -> Vec<[f64; 2]> {
 /// The molecular dynamics live, against the Monte Carlo and the theories (module docs).
 pub(crate) struct MolecularDynamics {
     config: Config,
+    /// The theory at the run's (ξ*, h) (2.6, 2.3).
+    point: Current,
     /// The run, from the first time the scene is shown (paused while it is hidden).
     run: Option<Job<Chunk>>,
     /// The Monte Carlo at the run's (ξ*, h), until it has answered.
@@ -355,6 +360,7 @@ impl Default for MolecularDynamics {
         let config = spec().validate().unwrap_or_else(|e| panic!("{e:?}"));
         Self {
             config,
+            point: Current::at(config.xi_theory(), config.h()),
             run: None,
             mc_job: None,
             mc: None,
@@ -630,6 +636,51 @@ impl SceneView for MolecularDynamics {
         vec![self.slab_panel(), self.phi_panel(), self.a2_panel()]
     }
 
+    /// The run's N, n σ³, α, m0/m and σ0/σ; the theory's h (2.3), ξ* (2.6), phase, φ_s, τ*
+    /// and δ there; the measured ξ* and φ̄ once two blocks are in.
+    fn fixed(&self) -> Option<Fixed> {
+        let c = &self.config;
+        let (g, g0) = c.contact_theory();
+        let s = self.summary.as_ref();
+        let measured = |value: fn(&Summary) -> (Option<f64>, Option<f64>)| {
+            let (v, e) = s.map_or((None, None), value);
+            Self::estimate(v, e)
+        };
+        Some(Fixed {
+            title: "MD run (fixed)",
+            params: vec![
+                ("N".into(), c.fluid().to_string()),
+                ("n σ³".into(), real::label(c.density())),
+                ("α".into(), real::label(c.alpha())),
+                ("m0/m".into(), real::label(c.spec().mass_ratio)),
+                ("σ0/σ".into(), real::label(c.sigma_ratio())),
+            ],
+            point: self.point,
+            collision: Collision {
+                alpha0: c.spec().alpha0,
+                sigma_ratio: c.sigma_ratio(),
+                g,
+                g0,
+            },
+            phi0: phi0(c),
+            theory: &[
+                Readout::H,
+                Readout::Xi,
+                Readout::Phase,
+                Readout::PhiS,
+                Readout::Tau,
+                Readout::Delta,
+            ],
+            measured: vec![
+                (
+                    "ξ* MD".into(),
+                    measured(|s| (s.xi_measured, s.xi_measured_err)),
+                ),
+                ("φ̄ MD".into(), measured(|s| (s.phi_mean, s.phi_mean_err))),
+            ],
+        })
+    }
+
     fn hide(&mut self) {
         if let Some(job) = &self.run {
             job.control().pause();
@@ -692,6 +743,84 @@ mod tests {
             config.blocks() as u64,
             (LIVE_S - WARMUP_S).div_ceil(BLOCK_S)
         );
+    }
+
+    /// The (name, value) rows of the left column of a frame `w` wide (parameter panel and
+    /// readouts), split at the first run of two spaces.
+    fn left_rows(app: &crate::dashboard::App, w: u16, h: u16) -> Vec<(String, String)> {
+        let frame = crate::dashboard::render::frame(app, w, h);
+        let panel = crate::dashboard::render::layout(frame.area)
+            .unwrap()
+            .readouts;
+        crate::snapshot::plain(&frame)
+            .lines()
+            .skip(1)
+            .map(|l| l.chars().take(usize::from(panel.width)).collect::<String>())
+            .filter_map(|l| {
+                let inner = l.trim_matches(['│', '|']).trim();
+                let (name, value) = inner.split_once("  ")?;
+                Some((name.trim().to_string(), value.trim().to_string()))
+            })
+            .collect()
+    }
+
+    /// The parameter panel and the readouts are the run's, whatever the knobs: its config's
+    /// N, n σ³, α, m0/m and σ0/σ, and the theory at its (ξ*, h) (to the readouts' four
+    /// significant digits); the frame's left column is the same at two far-apart knob
+    /// settings, and the exported parameters are the run's.
+    #[test]
+    fn the_panels_show_the_run_not_the_knobs() {
+        use crate::dashboard::{App, Lock, MarkerKind};
+        let config = spec().validate().unwrap();
+        let at = |xi: f64, h: f64| {
+            let knobs = Knobs {
+                xi,
+                h,
+                alpha: None,
+                phi0: 3.0,
+                lock: Lock::Xi,
+            };
+            let mut app = App::new(
+                knobs,
+                Collision::default(),
+                Vec::new(),
+                0,
+                MarkerKind::Braille,
+            );
+            app.open_scene(super::super::Scene::MolecularDynamics, None);
+            app
+        };
+        let (a, b) = (at(0.5, 1e-4), at(2.0, 0.3));
+        for (w, h) in [(80, 24), (120, 40), (160, 48)] {
+            assert_eq!(left_rows(&a, w, h), left_rows(&b, w, h), "{w}x{h}");
+        }
+        let rows = left_rows(&a, 80, 24);
+        let get = |name: &str| -> f64 {
+            let (_, v) = rows.iter().find(|(n, _)| n == name).unwrap_or_else(|| {
+                panic!("no {name} in {rows:?}");
+            });
+            v.parse().unwrap_or_else(|_| panic!("{name} = {v}"))
+        };
+        let s = config.spec();
+        assert_eq!(get("N"), s.fluid as f64);
+        assert_eq!(get("n σ³"), s.density);
+        assert_eq!(get("α"), s.alpha);
+        assert_eq!(get("m0/m"), s.mass_ratio);
+        assert_eq!(get("σ0/σ"), s.sigma_ratio);
+        let (xi, h) = (config.xi_theory(), config.h());
+        let phi = maxent::stationary(Params::new(xi, h).unwrap()).phi;
+        for (name, want) in [("h (2.3)", h), ("ξ* (2.6)", xi), ("φ_s", phi)] {
+            let got = get(name);
+            assert!((got / want - 1.0).abs() < 5e-4, "{name}: {got} vs {want}");
+        }
+        // The knobs' own readout would be φ_s at (0.5, 10⁻⁴), far from the run's.
+        let knob_phi = maxent::stationary(Params::new(0.5, 1e-4).unwrap()).phi;
+        assert!((get("φ_s") / knob_phi - 1.0).abs() > 0.5);
+        // Before the run has two blocks, what it measures is not yet known.
+        let measured = rows.iter().find(|(n, _)| n == "ξ* MD").unwrap();
+        assert_eq!(measured.1, "…");
+        let data = crate::dashboard::save::scene_data(&a);
+        assert_eq!((data.xi, data.h, data.phi0), (xi, h, phi0(&config)));
     }
 
     /// Both theory curves start at φ0 and end at their stationary values.

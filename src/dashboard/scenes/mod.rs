@@ -13,9 +13,11 @@ pub mod md;
 pub mod simulation;
 
 use super::app::Knobs;
-use super::memo::Shared;
+use super::memo::{Current, Shared};
 use super::render::Ctx;
+use super::render::readouts::Readout;
 pub use crate::chart::grid::{MIN_CHART, grid};
+use hcs_model::params::Collision;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 
@@ -39,6 +41,12 @@ pub trait SceneView {
     fn data(&self, ctx: &Ctx) -> Vec<crate::figures::Panel>;
     /// For a scene that shows one figure of the gallery: show Fig. `figure` instead.
     fn select(&mut self, _figure: u8) {}
+    /// For a scene that runs parameters of its own, not the knobs: what it runs (the parameter
+    /// panel, the readouts and the exported parameters show it, and the keys that move the
+    /// knobs say they do not act). By default `None`: the scene follows the knobs.
+    fn fixed(&self) -> Option<Fixed> {
+        None
+    }
     /// The scene's Monte Carlo runs, if it has any: the background work of the defaults of
     /// [`SceneView::hide`], [`SceneView::headless`] and [`SceneView::poll`].
     fn runs(&mut self) -> Option<&mut simulation::Runs> {
@@ -73,6 +81,24 @@ pub trait SceneView {
     fn poll(&mut self, wait: bool) -> bool {
         self.runs().is_some_and(|runs| runs.poll(wait))
     }
+}
+
+/// What a scene with a run of its own runs ([`SceneView::fixed`]), as drawn in place of the
+/// knobs. Names and values are written in Unicode; the panels transliterate them in ASCII mode.
+#[derive(Debug, Clone)]
+pub struct Fixed {
+    /// The parameter panel's title.
+    pub(crate) title: &'static str,
+    /// The run's parameters, as (name, value): the parameter panel's rows.
+    pub(crate) params: Vec<(String, String)>,
+    /// The theory at the run's (ξ*, h), its collision rule and the run's start φ0.
+    pub(crate) point: Current,
+    pub(crate) collision: Collision,
+    pub(crate) phi0: f64,
+    /// The readouts of the theory at `point` to show, in order, before `measured`.
+    pub(crate) theory: &'static [Readout],
+    /// What the run has measured so far, as (name, value).
+    pub(crate) measured: Vec<(String, String)>,
 }
 
 /// Frames a second of a live scene ([`SceneView::live`]).
