@@ -571,7 +571,17 @@ fn export_writes_every_scene() {
         );
         let v: Value = serde_json::from_slice(&out.stdout).unwrap();
         assert_eq!(v["scene"], name.as_str());
-        assert_eq!((v["xi"].as_f64(), v["h"].as_f64()), (Some(1.1), Some(1e-3)));
+        let (xi, h) = (v["xi"].as_f64().unwrap(), v["h"].as_f64().unwrap());
+        if name == "md" {
+            // Its own run, not the flags: h = m/(m + m0) (2.3 with its elastic impurity, α0 = 1)
+            // and φ0 = m/m0.
+            let s = hcs::dashboard::scenes::md::spec();
+            let want = 1.0 / (1.0 + s.mass_ratio);
+            assert!((h / want - 1.0).abs() < 1e-15 && xi != 1.1, "{xi} {h}");
+            assert_eq!(v["phi0"].as_f64(), Some(1.0 / s.mass_ratio));
+        } else {
+            assert_eq!((xi, h), (1.1, 1e-3), "{name}");
+        }
         assert!(!v["panels"].as_array().unwrap().is_empty(), "{name}");
     }
     let out = hcs(&["export", "--scene", "max-entropy", "--format", "csv"]);

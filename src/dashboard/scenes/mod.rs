@@ -1,5 +1,6 @@
 //! Scenes: what the chart area shows. The parameter panel, readouts and status line are
-//! common; a scene owns its charts and their caches.
+//! common (a scene that runs parameters of its own says what in [`SceneView::fixed`], and they
+//! show that); a scene owns its charts and their caches.
 //!
 //! Adding a scene is one new file implementing [`SceneView`] plus one arm of [`Scene`] (the
 //! variant, listed in [`Scene::ALL`], built in [`Scene::build`]); the number keys select
