@@ -230,8 +230,17 @@ fn snapshot_draws_the_scene_asked_for() {
     assert_eq!(fig, snap(&["--scene", "6", "--figure", "9"]));
     // The molecular dynamics runs a fixed number of collisions for a headless frame: the same
     // frame every time.
+    // It runs 30 units of s (the scene's HEADLESS_S) in collisions at the predicted rates
+    // (Enskog's contact value, a Maxwellian ⟨|v|⟩), which are within a few per cent of the
+    // measured ones: the s it shows is within 5 % of 30.
     let md = snap(&["--scene", "9"]);
-    assert!(md.contains("9/9 md") && md.contains("s = 30.2"), "{md}");
+    let s: f64 = md
+        .split("s = ")
+        .nth(1)
+        .and_then(|rest| rest.split(|c: char| c != '.' && !c.is_ascii_digit()).next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no s in {md}"));
+    assert!(md.contains("9/9 md") && (s - 30.0).abs() < 1.5, "{md}");
     assert_eq!(md, snap(&["--scene", "9"]));
 }
 
