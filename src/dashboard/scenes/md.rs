@@ -537,7 +537,7 @@ impl MolecularDynamics {
         Panel {
             equal_scale: false,
             title: format!(
-                "φ̄(s) from φ0 = {}: MD φ̄ = {} (s > {WARMUP_S}), ξ* = {}, h = {}",
+                "φ̄(s) from φ0 = {}: MD φ̄ = {} (s > {WARMUP_S}); Monte Carlo and theories at ξ* (2.6) = {}, h = {}",
                 real::label(phi0(&self.config)),
                 Self::estimate(s.and_then(|s| s.phi_mean), s.and_then(|s| s.phi_mean_err)),
                 real::label(xi),
