@@ -19,8 +19,8 @@
 
 use super::cells::NONE;
 
-/// The events a bucket holds on average, which sets Δ at each [`Calendar::retune`] (measured
-/// by instruction counts at N = 4000, n σ³ = 0.05, see docs/performance/md.md).
+/// The events a bucket holds on average, which sets Δ at each [`Calendar::retune`] (chosen by
+/// instruction counts: docs/performance/md.md).
 pub(crate) const EVENTS_PER_BUCKET: f64 = 2.0;
 
 /// The ring spans this many times the median time to the next event.

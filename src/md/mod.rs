@@ -62,8 +62,7 @@ pub(crate) const CELL_OCCUPANCY: f64 = 0.2;
 const REORDER_SAMPLES: u64 = 4;
 
 /// The fewest fluid particles for which the renumbering is done: below, the state stays in the
-/// caches well enough that its cost is not repaid (CPU time with it against without, n σ³ =
-/// 0.05: +6 % at N = 10⁴ and +8 % at 3.2·10⁴, even at 6.4·10⁴, −4 % at 10⁵; docs/performance/md.md).
+/// caches well enough that its cost is not repaid (docs/performance/md.md).
 const REORDER_MIN: usize = 60_000;
 
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.

@@ -65,8 +65,8 @@ const PARTNERS: usize = 64;
 
 /// sin θ and cos θ from a table at the [`PHASES`] angles a_j ≈ 2πj/[`PHASES`] and the Taylor
 /// series of the remainder y = θ − a_j − 2π·turns, |y| ≲ π/[`PHASES`] (sin to y⁷, cos to y⁸: the
-/// first terms left out are below 10⁻¹⁷), combined by the addition theorem: a quarter of the
-/// work of the library's `sin_cos`, for the 3N phases of every sample. Within 2 ulp of 1 of
+/// first terms left out are below 10⁻¹⁷), combined by the addition theorem: fewer instructions
+/// than the library's `sin_cos`, for the 3N phases of every mode sample. Within 2 ulp of 1 of
 /// `sin_cos` for θ ∈ [−π, 3π] (the phases kx of positions within half a box of it; tested).
 /// Below −2π it falls back to `sin_cos`.
 struct Phases {

@@ -49,10 +49,10 @@ struct Plan {
 }
 
 /// What a particle's scheduled event is.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 enum Event {
-    /// A collision with this partner, valid while the partner's count is this.
-    Collision { partner: u32, count: u32 },
+    /// This collision, valid while its partner's count is the one remembered.
+    Collision(Candidate),
     /// Crossing the cell face on this axis.
     Crossing { axis: usize },
 }
@@ -72,8 +72,7 @@ impl Plan {
         let (axis, t) = self.crossing();
         let first = self.memo[0];
         if first.time < t {
-            let (partner, count) = (first.partner, first.count);
-            (Event::Collision { partner, count }, first.time)
+            (Event::Collision(first), first.time)
         } else {
             (Event::Crossing { axis }, t)
         }
@@ -444,9 +443,9 @@ impl System {
                 self.cross(i, axis);
                 false
             }
-            Event::Collision { partner, count } => {
-                let j = partner as usize;
-                if self.body[j].count == count {
+            Event::Collision(first) => {
+                let j = first.partner as usize;
+                if self.body[j].count == first.count {
                     self.collide(i, j);
                     true
                 } else {
@@ -545,7 +544,7 @@ impl System {
         }
         self.cells.insert(i, c);
         self.plan[i].face[axis] += self.cells.width / self.body[i].v[axis].abs();
-        let layer = [self.wrap[axis][(c[axis] as i32 + if up { 2 } else { 0 }) as usize]];
+        let layer = [self.row(axis, c[axis])[if up { 2 } else { 0 }]];
         match axis {
             0 => self.scan(i, layer, self.row(1, c[1]), self.row(2, c[2])),
             1 => self.scan(i, self.row(0, c[0]), layer, self.row(2, c[2])),

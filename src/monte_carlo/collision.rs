@@ -117,8 +117,7 @@
 //! lone impurity (its ghost lane computed and dropped) runs only at the end of a group.
 //!
 //! The speed of this loop depends on its code layout: measure any change to it
-//! (`cargo bench --bench monte_carlo` and callgrind). How, the measurements behind each choice
-//! above, and the variants tried and dropped are in docs/performance/monte-carlo.md.
+//! (`cargo bench --bench monte_carlo` and callgrind; docs/performance/monte-carlo.md).
 
 use wide::f64x2;
 
