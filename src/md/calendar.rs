@@ -80,6 +80,13 @@ impl Calendar {
         }
     }
 
+    /// Bytes the calendar of `n` particles holds at most: the entries, and the heads of a ring
+    /// of at most 4N slots ([`Self::retune`]'s ring spans 2N buckets, rounded up to a power of
+    /// two).
+    pub(crate) fn bytes(n: usize) -> f64 {
+        (n * (size_of::<Entry>() + 4 * size_of::<u32>())) as f64
+    }
+
     /// Sets particle `i`'s event time to `t` (+∞: no event).
     #[inline]
     pub fn set(&mut self, i: usize, t: f64) {

@@ -46,6 +46,11 @@ impl Cells {
         }
     }
 
+    /// Bytes the lists of `n` particles on an `m`³ grid hold.
+    pub(crate) fn bytes(m: usize, n: usize) -> f64 {
+        (m.pow(3) * size_of::<u32>() + n * size_of::<Link>()) as f64
+    }
+
     /// The flat index of cell (x, y, z).
     #[inline(always)]
     pub(crate) fn index(&self, c: [u32; 3]) -> usize {

@@ -424,9 +424,8 @@ impl Config {
 
     /// Bytes held by one replica's box (particles, cells, calendar).
     pub(crate) fn box_bytes(&self) -> f64 {
-        let n = (self.spec.fluid + self.spec.impurities) as f64;
-        let m = self.cells() as f64;
-        n * 160.0 + 4.0 * m * m * m + 2.0 * 12.0 * n
+        let n = (self.spec.fluid + self.spec.impurities) as usize;
+        System::bytes(n, self.cells())
     }
 }
 

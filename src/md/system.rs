@@ -39,10 +39,11 @@ struct Body {
 }
 
 /// A particle's plan: the two earliest collisions its scans found (module docs) and the time
-/// it reaches the next face of its cell on each axis (+∞ at zero speed), in one place (56
-/// bytes). Its scheduled event is the earliest of the first collision and the three faces
-/// ([`Plan::event`]).
+/// it reaches the next face of its cell on each axis (+∞ at zero speed), in one cache line (56
+/// bytes aligned to 64: unaligned, most plans would straddle two lines). Its scheduled event is
+/// the earliest of the first collision and the three faces ([`Plan::event`]).
 #[derive(Debug, Clone, Copy)]
+#[repr(C, align(64))]
 struct Plan {
     memo: [Candidate; 2],
     face: [f64; 3],
@@ -224,6 +225,14 @@ impl System {
         };
         sys.rebuild(1.0);
         sys
+    }
+
+    /// Bytes a box of `n` particles on an `m`³ grid holds at most: the particles' records, the
+    /// cell grid, the calendar, and the copies of the records a renumbering makes.
+    pub(crate) fn bytes(n: usize, m: usize) -> f64 {
+        let records = size_of::<Body>() + size_of::<Plan>();
+        let renumbering = records + 3 * size_of::<usize>();
+        (n * (records + renumbering)) as f64 + Cells::bytes(m, n) + Calendar::bytes(n)
     }
 
     /// The constants of the box.
