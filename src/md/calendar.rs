@@ -157,9 +157,16 @@ impl Calendar {
     /// [`Self::retune`] at `now`. O(N + B).
     pub(crate) fn renumber(&mut self, order: &[usize], now: f64) {
         let times: Vec<f64> = order.iter().map(|&i| self.entry[i].time).collect();
-        for (e, t) in self.entry.iter_mut().zip(times) {
+        self.reset(&times, now);
+    }
+
+    /// Sets every particle's time, particle k's to `times[k]`; then [`Self::retune`] at `now`.
+    /// O(N + B).
+    pub(crate) fn reset(&mut self, times: &[f64], now: f64) {
+        for (e, &t) in self.entry.iter_mut().zip(times) {
             e.time = t;
         }
+        self.live = times.iter().filter(|t| t.is_finite()).count();
         self.retune(now);
     }
 

@@ -106,8 +106,7 @@ impl Replica {
         Ok(())
     }
 
-    /// Ends a block: its counters, then the fluid temperature back to 1 and every event
-    /// predicted afresh.
+    /// Ends a block: its counters, then the fluid temperature back to 1 ([`System::rebuild`]).
     pub(crate) fn end_block(&mut self) -> Counts {
         let counts = self.sys.take_counts();
         self.sys.rebuild((self.target / self.sys.fluid_v2()).sqrt());

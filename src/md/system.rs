@@ -20,8 +20,8 @@
 //! So every pair's next collision is at or after the scheduled time of one of the two: the
 //! event loop cannot miss it.
 //!
-//! No allocation happens per event; a full rebuild of the predictions (start, rescaling) is
-//! O(N).
+//! No allocation happens per event. The start predicts every particle (27 cells each); a
+//! rescaling of the velocities keeps every plan ([`System::rebuild`]). Both are O(N).
 
 use super::calendar::Calendar;
 use super::cells::{Cells, NONE};
@@ -223,6 +223,10 @@ impl System {
             v_rms: 0.0,
             counts: Counts::default(),
         };
+        for i in 0..n {
+            sys.predict(i);
+        }
+        sys.calendar.retune(0.0);
         sys.rebuild(1.0);
         sys
     }
@@ -353,6 +357,15 @@ impl System {
         worst
     }
 
+    #[cfg(test)]
+    /// Predicts every particle afresh, as at the start.
+    pub(crate) fn predict_all(&mut self) {
+        for i in 0..self.body.len() {
+            self.predict(i);
+        }
+        self.calendar.retune(self.now);
+    }
+
     /// Renumbers the fluid particles, and the impurities among themselves, in the order of their
     /// cells, so that particles close in space are close in memory (a neighbour scan then
     /// reads few distinct cache lines; without it the cost per collision grows with N as the
@@ -390,13 +403,16 @@ impl System {
         self.calendar.renumber(&order, self.now);
     }
 
-    /// Brings every particle to the current time, resets the clock to 0, multiplies every
-    /// velocity by `scale` after removing the centre-of-mass velocity, and predicts every
-    /// particle's events afresh.
+    /// Brings every particle to the current time, resets the clock to 0 and multiplies every
+    /// velocity by λ = `scale` after removing the centre-of-mass velocity V. Every plan is kept:
+    /// a pair's relative motion r_ij + v_ij t is unchanged by V and run λ times faster, so each
+    /// remembered collision (and each lower bound) t comes at (t − now)/λ on the new clock; the
+    /// face times, which depend on V, are computed afresh.
     pub(crate) fn rebuild(&mut self, scale: f64) {
         let n = self.body.len();
+        let now = self.now;
         for i in 0..n {
-            self.body[i].r = self.position_at(i, self.now);
+            self.body[i].r = self.position_at(i, now);
             self.body[i].t = 0.0;
         }
         self.now = 0.0;
@@ -414,9 +430,13 @@ impl System {
             .sum();
         self.v_rms = (self.fluid_v2 / self.physics.fluid as f64).sqrt();
         for i in 0..n {
-            self.predict(i);
+            for c in &mut self.plan[i].memo {
+                c.time = (c.time - now) / scale;
+            }
+            self.faces(i);
         }
-        self.calendar.retune(self.now);
+        let times: Vec<f64> = self.plan.iter().map(|p| p.event().1).collect();
+        self.calendar.reset(&times, 0.0);
     }
 
     /// The time of the next event.
@@ -565,6 +585,15 @@ impl System {
     /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next faces.
     fn predict(&mut self, i: usize) {
         self.plan[i].memo = [Candidate::NEVER; 2];
+        self.faces(i);
+        let c = self.cells.coord(i);
+        self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
+        self.schedule(i);
+    }
+
+    /// Computes the times particle `i` reaches the next face of its cell on each axis.
+    #[inline(always)]
+    fn faces(&mut self, i: usize) {
         let c = self.cells.coord(i);
         let w = self.cells.width;
         let (r, v) = (self.position_at(i, self.now), self.body[i].v);
@@ -577,8 +606,6 @@ impl System {
                 self.now + ((face - r[a]) / v[a]).max(0.0)
             };
         }
-        self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
-        self.schedule(i);
     }
 
     /// The cells at offsets −1, 0 and 1 from coordinate `x` on `axis`: their part of the flat

@@ -124,3 +124,29 @@ fn renumbering_changes_nothing_but_the_names() {
     assert_eq!(speeds(&sys), speeds(&renumbered));
     assert!(renumbered.worst_overlap() > -1e-10);
 }
+
+/// A rescaling keeps the plans, each collision time from now divided by λ: the box goes on with
+/// the collisions a box predicted afresh has, its velocities the same to round-off (amplified
+/// by the chaotic dynamics over some 8 collisions a particle, from 1e-16 to below 1e-8).
+#[test]
+fn rescaling_keeps_the_collisions_a_fresh_prediction_finds() {
+    let config = small(0.8, 0.9, 0.3);
+    let mut sys = start(&config, 5);
+    run_events(&mut sys, 3_000);
+    let lambda = 1.7;
+    sys.rebuild(lambda);
+    let mut fresh = sys.clone();
+    fresh.predict_all();
+    run_events(&mut sys, 2_000);
+    run_events(&mut fresh, 2_000);
+    assert!((sys.now() / fresh.now() - 1.0).abs() < 1e-8);
+    let v_rms = sys.v_rms();
+    for i in 0..505 {
+        let d = events::sub(sys.velocity(i), fresh.velocity(i));
+        assert!(
+            events::dot(d, d).sqrt() < 1e-8 * v_rms,
+            "particle {i}: {d:?}"
+        );
+    }
+    assert!(sys.worst_overlap() > -1e-10);
+}
