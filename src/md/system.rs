@@ -612,9 +612,9 @@ impl System {
     /// cell index and the shift of a position seen from them (see `wrap`).
     #[inline(always)]
     fn row(&self, axis: usize, x: u32) -> [(usize, f64); 3] {
-        let w = &self.wrap[axis];
         let x = x as usize;
-        [w[x], w[x + 1], w[x + 2]]
+        let w = &self.wrap[axis][x..x + 3];
+        [w[0], w[1], w[2]]
     }
 
     /// Lowers particle `i`'s two remembered collisions to the two earliest of them and those with
