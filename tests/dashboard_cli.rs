@@ -241,6 +241,12 @@ fn snapshot_draws_the_scene_asked_for() {
         .and_then(|x| x.parse().ok())
         .unwrap_or_else(|| panic!("no s in {md}"));
     assert!(md.contains("9/9 md") && (s - 30.0).abs() < 1.5, "{md}");
+    // Drawn once the Monte Carlo at the measured ξ* has answered.
+    let mc = md
+        .lines()
+        .find(|l| l.contains("ξ* MC"))
+        .unwrap_or_else(|| panic!("{md}"));
+    assert!(mc.contains(" (MD)"), "{mc}");
     assert_eq!(md, snap(&["--scene", "9"]));
 }
 

@@ -579,6 +579,21 @@ fn export_writes_every_scene() {
             let want = 1.0 / (1.0 + s.mass_ratio);
             assert!((h / want - 1.0).abs() < 1e-15 && xi != 1.1, "{xi} {h}");
             assert_eq!(v["phi0"].as_f64(), Some(1.0 / s.mass_ratio));
+            // `xi` is (2.6)'s, the theory curves'; the Monte Carlo's is the measured one.
+            let measured = v["xi_measured"].as_f64().expect("xi_measured");
+            let curves = v["panels"].as_array().unwrap().iter();
+            let curves: Vec<&Value> = curves
+                .flat_map(|p| p["curves"].as_array().unwrap())
+                .collect();
+            let at = |prefix: &str| {
+                let c = curves
+                    .iter()
+                    .find(|c| c["label"].as_str().unwrap().starts_with(prefix));
+                c.unwrap_or_else(|| panic!("no {prefix} in {curves:?}"))["params"]["xi"].as_f64()
+            };
+            assert_eq!(at("Monte Carlo, ξ* = "), Some(measured));
+            assert_eq!(at("max-entropy"), Some(xi));
+            assert!((measured / xi - 1.0).abs() > 1e-3, "{measured} {xi}");
         } else {
             assert_eq!((xi, h), (1.1, 1e-3), "{name}");
         }

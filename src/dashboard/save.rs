@@ -16,7 +16,13 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Clone, Serialize)]
 pub struct SceneData {
     pub scene: String,
+    /// The knobs' ξ*, or for a scene with a run of its own the theory's ξ* of that run ((2.6)
+    /// for the molecular dynamics).
     pub(crate) xi: f64,
+    /// The ξ* a scene's own run has measured, when it has one (the molecular dynamics' Monte
+    /// Carlo runs there).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) xi_measured: Option<f64>,
     pub(crate) h: f64,
     pub(crate) phi0: f64,
     /// δ = (ξ* − 1)/h^½ ([`hcs_model::maxent::delta`]: ±∞ at h = 0, undefined at the critical
@@ -49,6 +55,7 @@ pub fn scene_data(app: &App) -> SceneData {
     SceneData {
         scene: scene_name(app),
         xi,
+        xi_measured: ctx.fixed.as_ref().and_then(|f| f.xi_measured),
         h,
         phi0,
         delta: hcs_model::maxent::delta(xi, h),
@@ -59,10 +66,17 @@ pub fn scene_data(app: &App) -> SceneData {
 /// The scene's data as an SVG figure of `width` × `height` px: the scene's panels, titled by
 /// the scene, with the parameters as the caption.
 pub fn svg(data: &SceneData, width: u32, height: u32) -> String {
+    let xi = match data.xi_measured {
+        Some(m) => format!(
+            "the theory's ξ* = {} (measured {})",
+            real::label(data.xi),
+            real::label(m)
+        ),
+        None => format!("ξ* = {}", real::label(data.xi)),
+    };
     let caption = format!(
-        "Scene {} at ξ* = {}, h = {}, φ0 = {}, δ = {}.",
+        "Scene {} at {xi}, h = {}, φ0 = {}, δ = {}.",
         data.scene,
-        real::label(data.xi),
         real::label(data.h),
         real::label(data.phi0),
         real::label(data.delta)

@@ -7,8 +7,9 @@
 //!   title;
 //! - φ̄(s) from the start φ0 = m/m0 (the impurity at the fluid's temperature): the molecular
 //!   dynamics' φ = v0²/⟨v²⟩ averaged over log-spaced bins of s, the Monte Carlo of the
-//!   Boltzmann–Lorentz equation ([`crate::monte_carlo`]) at the same (ξ*, h) from a
-//!   Maxwellian φ0, the Fokker–Planck φ̄(s) (3.4) and the maximum-entropy relaxation (2.7);
+//!   Boltzmann–Lorentz equation ([`crate::monte_carlo`]) at the run's h and measured ξ* from a
+//!   Maxwellian φ0 ([`McXi`]), the Fokker–Planck φ̄(s) (3.4) and the maximum-entropy
+//!   relaxation (2.7) at (2.6)'s ξ*;
 //! - the fluid's Sonine coefficient a2(s) over the first-order Sonine a2 of the homogeneous
 //!   cooling state (van Noije & Ernst) and the Maxwellian a2 = 0 the theories assume.
 //!
@@ -21,15 +22,27 @@
 //! shows the run's parameters in place of the sliders, the readouts the theory at its (ξ*, h)
 //! and what it has measured ([`SceneView::fixed`]).
 //!
+//! The run measures its own ξ* ([`Summary::xi_measured`], from two blocks on): about 1.24 ±
+//! 0.03 over 3×10⁶ collisions, above (2.6)'s 1.164 because the σ/2 impurity's contact value
+//! g0 ≈ 1.04 is below Enskog's 1.114. The Monte Carlo is the Boltzmann–Lorentz equation at the
+//! run's parameters, so it runs at the measured ξ*: at (2.6)'s until there is one, then,
+//! after each block, again at the new value when it has moved by more than [`RESTART`] of its
+//! error bar from the one the Monte Carlo runs at (the one in flight is cancelled, so one
+//! runs at a time; a run of [`mc_spec`] is about 0.1 s of a core with the release build, and
+//! the live run to [`LIVE_S`] starts about 30). Its legend, the chart's title and the readout
+//! `ξ* MC` say which ξ* the curve drawn is at; the theory curves stay at (2.6)'s ξ*, what the
+//! theories predict from α with the Enskog contact values.
+//!
 //! Time: s = (ν_c/v_rms) τ with the predicted ν_c ([`Config::nu_c`], Enskog g0 and a
 //! Maxwellian ⟨v⟩), τ = ∫v_rms dt. The run goes in chunks of one unit of s (in collisions,
 //! at the predicted rates), at most [`PACE`] chunks a second, on a worker thread
 //! ([`Job`]); it pauses when the scene is hidden (the worker waits at its checkpoint between
 //! chunks, using no CPU, and goes on from there when the scene is shown again) and stops at
 //! [`LIVE_S`]. A headless frame (`hcs snapshot`,
-//! `hcs export`) runs [`HEADLESS_S`] chunks as fast as it can: the trajectory is the same
-//! whatever the chunks and pauses (samples at fixed τ, blocks at fixed collision counts), so
-//! the frame depends on the seed only. Error bars: blocks of [`BLOCK_S`] after a warm-up of
+//! `hcs export`) runs [`HEADLESS_S`] chunks as fast as it can, then waits for the Monte Carlo
+//! at the ξ* measured at its end: the trajectory is the same whatever the chunks and pauses
+//! (samples at fixed τ, blocks at fixed collision counts), and so is that ξ*, so the frame
+//! depends on the seed only. Error bars: blocks of [`BLOCK_S`] after a warm-up of
 //! [`WARMUP_S`] ([`Summary`], jackknife).
 
 use super::{Fixed, SceneView};
@@ -88,9 +101,48 @@ pub fn spec() -> Spec {
     }
 }
 
-/// The Monte Carlo at the run's (ξ*, h) from a Maxwellian φ0 = m/m0 over s ∈ [0, 100] on a
-/// grid of ds = 0.1 (about 6×10⁵ events).
-pub(crate) fn mc_spec(config: &Config) -> monte_carlo::Spec {
+/// The Monte Carlo restarts at a new measured ξ* when it has moved from the one it runs at by
+/// more than this fraction of its error bar.
+pub(crate) const RESTART: f64 = 0.25;
+
+/// The ξ* the Monte Carlo runs at: (2.6)'s with the Enskog contact values until the run has
+/// measured its own ([`Summary::xi_measured`]), then the measured one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct McXi {
+    pub(crate) xi: f64,
+    /// True when `xi` is the run's measured ξ*.
+    pub(crate) measured: bool,
+}
+
+impl McXi {
+    /// Where the Monte Carlo should run for `summary`, when it runs at `now`: (2.6)'s ξ* before
+    /// a measured one; the measured one, unless `now` is a measured ξ* within [`RESTART`] of
+    /// its error bar (the curve would not move).
+    fn wanted(config: &Config, summary: Option<&Summary>, now: Option<McXi>) -> Self {
+        let Some((xi, err)) = summary.and_then(|s| Some((s.xi_measured?, s.xi_measured_err)))
+        else {
+            return Self {
+                xi: config.xi_theory(),
+                measured: false,
+            };
+        };
+        match now {
+            Some(now) if now.measured && (now.xi - xi).abs() <= RESTART * err.unwrap_or(0.0) => now,
+            _ => Self { xi, measured: true },
+        }
+    }
+
+    /// The value and where it is from, as the legend and the readouts show it: "1.305 (MD)",
+    /// "1.164 (2.6)".
+    fn shown(&self) -> String {
+        let from = if self.measured { "MD" } else { "2.6" };
+        format!("{} ({from})", real::readout(self.xi, "∞"))
+    }
+}
+
+/// The Monte Carlo at ξ* = `xi` and the run's h from a Maxwellian φ0 = m/m0 over s ∈ [0, 100]
+/// on a grid of ds = 0.1 (about 6×10⁵ events).
+pub(crate) fn mc_spec(config: &Config, xi: f64) -> monte_carlo::Spec {
     monte_carlo::Spec {
         phi0: phi0(config),
         particles: 512,
@@ -98,7 +150,7 @@ pub(crate) fn mc_spec(config: &Config) -> monte_carlo::Spec {
         points: 1000,
         blocks: 8,
         hist_bins: 1,
-        ..monte_carlo::Spec::new(config.xi_theory(), config.h())
+        ..monte_carlo::Spec::new(xi, config.h())
     }
 }
 
@@ -340,9 +392,10 @@ pub(crate) struct MolecularDynamics {
     point: Current,
     /// The run, from the first time the scene is shown (paused while it is hidden).
     run: Option<Job<Chunk>>,
-    /// The Monte Carlo at the run's (ξ*, h), until it has answered.
-    mc_job: Option<Job<Option<monte_carlo::Summary>>>,
-    mc: Option<monte_carlo::Summary>,
+    /// The Monte Carlo running, at its ξ* and the run's h, until it has answered.
+    mc_job: Option<(McXi, Job<Option<monte_carlo::Summary>>)>,
+    /// Its last answer and the ξ* it ran at (`None` inside: the run was refused).
+    mc: Option<(McXi, Option<monte_carlo::Summary>)>,
     theory: Vec<Curve>,
     headless: bool,
     samples: Vec<Sample>,
@@ -383,11 +436,50 @@ impl MolecularDynamics {
         if let Some(b) = chunk.block {
             self.blocks.push(*b);
             self.summary = Some(Summary::new(&self.blocks, &self.config));
+            self.follow();
         }
     }
 
-    /// Starts the run the first time, resumes it after a pause; starts the Monte Carlo until it
-    /// has answered.
+    /// The ξ* of the Monte Carlo curve drawn and where it is from ("1.305 (MD)", "1.164
+    /// (2.6)"), or "…" before it has answered.
+    fn mc_readout(&self) -> String {
+        match &self.mc {
+            Some((at, Some(_))) => at.shown(),
+            _ => "…".into(),
+        }
+    }
+
+    /// The ξ* of the Monte Carlo running, else of the one drawn.
+    fn mc_xi(&self) -> Option<McXi> {
+        self.mc_job
+            .as_ref()
+            .map(|(at, _)| *at)
+            .or(self.mc.as_ref().map(|(at, _)| *at))
+    }
+
+    /// Starts the Monte Carlo at the ξ* the run has now ([`McXi::wanted`]) unless the one
+    /// running or drawn is there; a run in flight elsewhere is dropped (cancelled).
+    fn follow(&mut self) {
+        let now = self.mc_xi();
+        let want = McXi::wanted(&self.config, self.summary.as_ref(), now);
+        if now == Some(want) {
+            return;
+        }
+        let mc = mc_spec(&self.config, want.xi);
+        let job = Job::spawn(move |w| {
+            let summary = mc.validate().ok().and_then(|c| {
+                monte_carlo::run(&c, Shard::ALL, w.control())
+                    .ok()
+                    .and_then(|t| t.summary())
+            });
+            w.send(summary)
+        });
+        self.mc_job = Some((want, job));
+        self.computes[2] += 1;
+    }
+
+    /// Starts the run the first time, resumes it after a pause; starts the Monte Carlo at the
+    /// run's ξ* unless it is there ([`MolecularDynamics::follow`]).
     fn resume(&mut self) {
         match &self.run {
             Some(job) => job.control().resume(),
@@ -401,18 +493,7 @@ impl MolecularDynamics {
                 self.computes[1] += 1;
             }
         }
-        if self.mc.is_none() && self.mc_job.is_none() {
-            let mc = mc_spec(&self.config);
-            self.mc_job = Some(Job::spawn(move |w| {
-                let summary = mc.validate().ok().and_then(|c| {
-                    monte_carlo::run(&c, Shard::ALL, w.control())
-                        .ok()
-                        .and_then(|t| t.summary())
-                });
-                w.send(summary)
-            }));
-            self.computes[2] += 1;
-        }
+        self.follow();
     }
 
     /// The slab through the impurity.
@@ -508,19 +589,23 @@ impl MolecularDynamics {
             ..c.clone()
         };
         let (xi, h) = (self.config.xi_theory(), self.config.h());
-        let params = vec![("xi".to_string(), xi), ("h".to_string(), h)];
+        let params = |xi: f64| vec![("xi".to_string(), xi), ("h".to_string(), h)];
         let mut curves = vec![Curve {
             role: Role::Main,
             label: format!("MD, N = {}", self.config.fluid()),
-            params: params.clone(),
+            params: params(xi),
             stroke: Stroke::Solid,
             points: binned(&self.samples, |p| p.phi),
         }];
-        if let Some(mc) = &self.mc {
+        let drawn = self
+            .mc
+            .as_ref()
+            .and_then(|(at, mc)| Some((*at, mc.as_ref()?)));
+        if let Some((at, mc)) = drawn {
             curves.push(within(&Curve {
                 role: Role::Auto,
-                label: "Monte Carlo".into(),
-                params,
+                label: format!("Monte Carlo, ξ* = {}", at.shown()),
+                params: params(at.xi),
                 stroke: Stroke::Solid,
                 points: mc
                     .s
@@ -534,10 +619,17 @@ impl MolecularDynamics {
         curves.extend(self.theory.iter().map(within));
         let s = self.summary.as_ref();
         let y = figures::nice_bounds(&curves);
+        let at = match drawn {
+            Some((at, _)) if at.measured => format!(
+                "Monte Carlo at measured ξ* = {}, theories",
+                real::label(at.xi)
+            ),
+            _ => "Monte Carlo and theories".into(),
+        };
         Panel {
             equal_scale: false,
             title: format!(
-                "φ̄(s) from φ0 = {}: MD φ̄ = {} (s > {WARMUP_S}); Monte Carlo and theories at ξ* (2.6) = {}, h = {}",
+                "φ̄(s) from φ0 = {}: MD φ̄ = {} (s > {WARMUP_S}); {at} at ξ* (2.6) = {}, h = {}",
                 real::label(phi0(&self.config)),
                 Self::estimate(s.and_then(|s| s.phi_mean), s.and_then(|s| s.phi_mean_err)),
                 real::label(xi),
@@ -636,8 +728,9 @@ impl SceneView for MolecularDynamics {
         vec![self.slab_panel(), self.phi_panel(), self.a2_panel()]
     }
 
-    /// The run's N, n σ³, α, m0/m and σ0/σ; the theory's h (2.3), ξ* (2.6), phase, φ_s, τ*
-    /// and δ there; the measured ξ* and φ̄ once two blocks are in.
+    /// The run's N, n σ³, α, m0/m and σ0/σ; the theory's h (2.3), ξ* (2.6), phase, φ_s and τ*
+    /// there; the measured ξ* once two blocks are in, the ξ* of the Monte Carlo drawn, and the
+    /// measured φ̄ (the readouts' eight rows: δ, which follows from h and ξ*, is left out).
     fn fixed(&self) -> Option<Fixed> {
         let c = &self.config;
         let (g, g0) = c.contact_theory();
@@ -669,15 +762,16 @@ impl SceneView for MolecularDynamics {
                 Readout::Phase,
                 Readout::PhiS,
                 Readout::Tau,
-                Readout::Delta,
             ],
             measured: vec![
                 (
                     "ξ* MD".into(),
                     measured(|s| (s.xi_measured, s.xi_measured_err)),
                 ),
+                ("ξ* MC".into(), self.mc_readout()),
                 ("φ̄ MD".into(), measured(|s| (s.phi_mean, s.phi_mean_err))),
             ],
+            xi_measured: s.and_then(|s| s.xi_measured),
         })
     }
 
@@ -685,7 +779,8 @@ impl SceneView for MolecularDynamics {
         if let Some(job) = &self.run {
             job.control().pause();
         }
-        // The Monte Carlo is started again when the scene is shown.
+        // A Monte Carlo in flight is cancelled; it starts again, at the run's ξ* then, when
+        // the scene is shown.
         self.mc_job = None;
     }
 
@@ -693,23 +788,25 @@ impl SceneView for MolecularDynamics {
         self.headless = true;
     }
 
+    /// The run first, whose blocks may move the Monte Carlo to a new ξ*, then the Monte Carlo:
+    /// with `wait`, the one at the run's last ξ*.
     fn poll(&mut self, wait: bool) -> bool {
         let mut changed = false;
-        if let Some(job) = &mut self.mc_job {
-            let polled = job.poll(wait);
-            changed |= polled.changed();
-            if let Some(summary) = polled.got.into_iter().next() {
-                self.mc = summary;
-            }
-            if polled.ended {
-                self.mc_job = None;
-            }
-        }
         if let Some(job) = &mut self.run {
             let polled = job.poll(wait);
             changed |= polled.changed();
             for chunk in polled.got {
                 self.take(chunk);
+            }
+        }
+        if let Some((at, job)) = &mut self.mc_job {
+            let polled = job.poll(wait);
+            changed |= polled.changed();
+            if let Some(summary) = polled.got.into_iter().next() {
+                self.mc = Some((*at, summary));
+            }
+            if polled.ended {
+                self.mc_job = None;
             }
         }
         changed
@@ -904,24 +1001,41 @@ mod tests {
         assert_eq!(blocks.len() as u64, (HEADLESS_S - WARMUP_S) / BLOCK_S);
     }
 
-    /// The Monte Carlo curve is `hcs mc`'s φ̄(s) for the run's (ξ*, h) and φ0.
-    #[test]
-    fn the_monte_carlo_curve_is_that_of_hcs_mc() {
+    /// A headless scene: run to its end, Monte Carlo at the run's last ξ* received.
+    fn headless_scene() -> MolecularDynamics {
         let mut scene = MolecularDynamics::default();
         scene.headless();
         scene.resume();
+        // Before the run has measured ξ*, the Monte Carlo runs at (2.6)'s.
+        let theory = McXi {
+            xi: scene.config.xi_theory(),
+            measured: false,
+        };
+        assert_eq!(scene.mc_xi(), Some(theory));
         scene.poll(true);
-        let mc = mc_spec(&scene.config).validate().unwrap();
+        scene
+    }
+
+    /// Once the run has measured ξ*, the Monte Carlo curve is `hcs mc`'s φ̄(s) at that ξ*, the
+    /// run's h and φ0, and its legend, the chart's title and the readouts say so; it was
+    /// started twice (at (2.6)'s ξ*, then at the measured one) and is not started again while
+    /// ξ* stays.
+    #[test]
+    fn the_monte_carlo_curve_is_that_of_hcs_mc_at_the_measured_xi() {
+        let mut scene = headless_scene();
+        let xi = scene.summary.as_ref().unwrap().xi_measured.unwrap();
+        assert!((xi / scene.config.xi_theory() - 1.0).abs() > 1e-3, "{xi}");
+        let at = McXi { xi, measured: true };
+        assert!(scene.mc_job.is_none());
+        assert_eq!(scene.mc.as_ref().map(|m| m.0), Some(at));
+        let mc = mc_spec(&scene.config, xi).validate().unwrap();
         let want = monte_carlo::run(&mc, Shard::ALL, &Control::new())
             .unwrap()
             .summary()
             .unwrap();
         let panel = scene.phi_panel();
-        let curve = panel
-            .curves
-            .iter()
-            .find(|c| c.label == "Monte Carlo")
-            .unwrap();
+        let label = format!("Monte Carlo, ξ* = {} (MD)", real::readout(xi, "∞"));
+        let curve = panel.curves.iter().find(|c| c.label == label).unwrap();
         let expected: Vec<[f64; 2]> = want
             .s
             .iter()
@@ -930,6 +1044,82 @@ mod tests {
             .map(|(&s, &p)| [s, p])
             .collect();
         assert_eq!(curve.points, expected);
-        assert_eq!(mc_spec(&scene.config).phi0, 1.0 / 12.0);
+        assert!(curve.params.contains(&("xi".to_string(), xi)));
+        let title = format!(
+            "Monte Carlo at measured ξ* = {}, theories at ξ* (2.6)",
+            real::label(xi)
+        );
+        assert!(panel.title.contains(&title), "{}", panel.title);
+        let fixed = scene.fixed().unwrap();
+        let row = fixed.measured.iter().find(|(n, _)| n == "ξ* MC").unwrap();
+        assert_eq!(row.1, format!("{} (MD)", real::readout(xi, "∞")));
+        assert_eq!(fixed.xi_measured, Some(xi));
+        assert_eq!(mc_spec(&scene.config, xi).phi0, 1.0 / 12.0);
+        assert_eq!(scene.computes[2], 2);
+        // Nothing moved: shown again, polled again, nothing restarts.
+        scene.hide();
+        scene.resume();
+        scene.follow();
+        assert!(!scene.poll(false));
+        assert_eq!(scene.computes[2], 2);
+        assert!(scene.mc_job.is_none());
+    }
+
+    /// The Monte Carlo follows the measured ξ*: to it from (2.6)'s however close they are, then
+    /// only when it moves by more than [`RESTART`] of its error bar; a restart drops the run
+    /// in flight.
+    #[test]
+    fn the_monte_carlo_restarts_only_when_the_measured_xi_moves() {
+        let mut scene = headless_scene();
+        let config = scene.config;
+        let base = scene.summary.clone().unwrap();
+        let err = base.xi_measured_err.unwrap();
+        assert!(err > 0.0);
+        let with = |xi: Option<f64>| Summary {
+            xi_measured: xi,
+            ..base.clone()
+        };
+        let theory = McXi {
+            xi: config.xi_theory(),
+            measured: false,
+        };
+        assert_eq!(McXi::wanted(&config, None, None), theory);
+        assert_eq!(McXi::wanted(&config, Some(&with(None)), None), theory);
+        let near = config.xi_theory() + 1e-3 * err;
+        assert_eq!(
+            McXi::wanted(&config, Some(&with(Some(near))), Some(theory)),
+            McXi {
+                xi: near,
+                measured: true
+            }
+        );
+        let now = scene.mc_xi().unwrap();
+        let moved = |f: f64| with(Some(now.xi + f * err));
+        for (f, stays) in [
+            (0.9 * RESTART, true),
+            (-0.9 * RESTART, true),
+            (1.1 * RESTART, false),
+        ] {
+            let want = McXi::wanted(&config, Some(&moved(f)), Some(now));
+            assert_eq!(want == now, stays, "{f}: {want:?} against {now:?}");
+        }
+        // In the scene: a move within the bar starts nothing, beyond it one run at the new ξ*.
+        let starts = scene.computes[2];
+        scene.summary = Some(moved(0.9 * RESTART));
+        scene.follow();
+        assert_eq!((scene.computes[2], scene.mc_job.is_none()), (starts, true));
+        scene.summary = Some(moved(1.1 * RESTART));
+        scene.follow();
+        let first = Arc::clone(scene.mc_job.as_ref().unwrap().1.control());
+        scene.summary = Some(moved(3.0 * RESTART));
+        scene.follow();
+        assert_eq!(scene.computes[2], starts + 2);
+        assert!(first.is_cancelled(), "the run it replaced goes on");
+        scene.poll(true);
+        let at = scene.mc.as_ref().unwrap().0;
+        assert_eq!(at.xi, now.xi + 3.0 * RESTART * err);
+        let label = format!("Monte Carlo, ξ* = {}", at.shown());
+        let panel = scene.phi_panel();
+        assert!(panel.curves.iter().any(|c| c.label == label), "{label}");
     }
 }

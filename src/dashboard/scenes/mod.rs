@@ -100,6 +100,8 @@ pub struct Fixed {
     pub(crate) theory: &'static [Readout],
     /// What the run has measured so far, as (name, value).
     pub(crate) measured: Vec<(String, String)>,
+    /// The ξ* the run has measured, once it has one (`point` is at the theory's).
+    pub(crate) xi_measured: Option<f64>,
 }
 
 /// Frames a second of a live scene ([`SceneView::live`]).
