@@ -1,5 +1,6 @@
 //! A chart with exactly placed ticks: log axes as whole decades with decade labels, a legend
-//! in the emptiest corner, solid, dashed and dotted strokes, and a marker cell.
+//! in the emptiest corner (beside or below a map drawn with equal scales, where it leaves
+//! room), solid, dashed and dotted strokes, and a marker cell.
 //!
 //! ratatui's `Chart` has no log axes and spreads its labels evenly over the axis, which puts
 //! intermediate labels off their ticks; so the axes are drawn here and the curves on a
@@ -143,6 +144,20 @@ fn distinct_pens(series: &mut [Series]) {
             }
         }
     }
+}
+
+/// Where a chart goes inside its border ([`Plot::geometry`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Geometry {
+    /// The plotting rectangle.
+    plot: Rect,
+    /// The rectangle the plot, its axes and their labels take (the whole inner area unless the
+    /// scales are equal).
+    used: Rect,
+    /// The width of the y labels.
+    label_w: u16,
+    /// The legend's rectangle when it goes beside or below the plot; `None`: inside it.
+    legend: Option<Rect>,
 }
 
 /// A chart: title, axes, curves, an optional marker at the current parameters, and an
@@ -457,7 +472,13 @@ impl Plot<'_> {
             );
         let inner = block.inner(area);
         block.render(area, buf);
-        let Some((plot, used, label_w)) = self.geometry(inner, unicode) else {
+        let Some(Geometry {
+            plot,
+            used,
+            label_w,
+            legend,
+        }) = self.geometry(inner, unicode)
+        else {
             return;
         };
         let marker = canvas_marker(ctx.marker);
@@ -497,7 +518,7 @@ impl Plot<'_> {
                     .set_style(th.style(Ink::Marker).add_modifier(Modifier::BOLD));
             }
         }
-        self.render_legend(plot, buf, ctx);
+        self.render_legend(plot, legend, buf, ctx);
         if let Some(note) = &self.note {
             let w = note.chars().count() as u16 + 2;
             let x = plot.x + plot.width.saturating_sub(w) / 2;
@@ -511,28 +532,59 @@ impl Plot<'_> {
         }
     }
 
-    /// The plotting rectangle inside the border's `inner` area, the area its axes and labels
-    /// take (`inner` itself unless the scales are equal) and the width of the y labels, or
-    /// `None` when the area is too small to plot.
-    fn geometry(&self, inner: Rect, unicode: bool) -> Option<(Rect, Rect, u16)> {
+    /// Where the chart goes inside the border's `inner` area ([`Geometry`]), or `None` when the
+    /// area is too small to plot. With equal scales the plot and its axes are centred, with the
+    /// legend beside them where the plot leaves room across for it, else below where it leaves
+    /// room down (the plot and the legend centred together); else the legend goes inside.
+    fn geometry(&self, inner: Rect, unicode: bool) -> Option<Geometry> {
         if inner.width < 12 || inner.height < 4 {
             return None;
         }
-        let yt_probe = ticks(&self.y, inner.height.saturating_sub(2), unicode, false);
-        let label_w = yt_probe
-            .iter()
-            .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
-            .max()
-            .unwrap_or(1) as u16;
-        let (mut width, mut height) = (inner.width.saturating_sub(label_w + 1), inner.height - 2);
-        if let Some(a) = self.aspect {
-            let (w, h) = fit(f64::from(width), CELL_ASPECT * f64::from(height), a);
-            (width, height) = (w.round() as u16, (h / CELL_ASPECT).round() as u16);
+        // The widest y label of the ticks a plot `rows` tall has.
+        let label_w_at = |rows: u16| {
+            ticks(&self.y, rows, unicode, false)
+                .iter()
+                .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
+                .max()
+                .unwrap_or(1) as u16
+        };
+        // The plot's size beside labels `label_w` wide.
+        let size = |label_w: u16| {
+            let (width, height) = (inner.width.saturating_sub(label_w + 1), inner.height - 2);
+            self.aspect.map_or((width, height), |a| {
+                let (w, h) = fit(f64::from(width), CELL_ASPECT * f64::from(height), a);
+                (w.round() as u16, (h / CELL_ASPECT).round() as u16)
+            })
+        };
+        let mut label_w = label_w_at(inner.height - 2);
+        let (mut width, mut height) = size(label_w);
+        // A plot shorter than its area (equal scales) has ticks of its own, whose labels may be
+        // wider: the labels take the widest, the plot what is left (the widths only grow).
+        while height < inner.height - 2 {
+            let wider = label_w_at(height);
+            if wider <= label_w {
+                break;
+            }
+            label_w = wider;
+            (width, height) = size(label_w);
         }
         let (used_w, used_h) = (width + label_w + 1, height + 2);
+        let (spare_w, spare_h) = (
+            inner.width.saturating_sub(used_w),
+            inner.height.saturating_sub(used_h),
+        );
+        // The legend's size with its gap of one cell from the axes: across, or down.
+        let size = self.aspect.and(self.legend_size());
+        let beside = size.filter(|&(w, r)| w < spare_w && r <= used_h);
+        let below = size.filter(|&(w, r)| r < spare_h && w <= inner.width);
+        let (across, down) = match (beside, below) {
+            (Some((w, _)), _) => (w + 1, 0),
+            (None, Some((_, r))) => (0, r + 1),
+            (None, None) => (0, 0),
+        };
         let used = Rect {
-            x: inner.x + inner.width.saturating_sub(used_w) / 2,
-            y: inner.y + inner.height.saturating_sub(used_h) / 2,
+            x: inner.x + (spare_w - across) / 2,
+            y: inner.y + (spare_h - down) / 2,
             width: used_w,
             height: used_h,
         };
@@ -542,7 +594,27 @@ impl Plot<'_> {
             width,
             height,
         };
-        (plot.width >= 4 && plot.height >= 2).then_some((plot, used, label_w))
+        let legend = match (beside, below) {
+            (Some((w, r)), _) => Some(Rect::new(
+                used.right() + 1,
+                plot.y + plot.height.saturating_sub(r) / 2,
+                w,
+                r,
+            )),
+            (None, Some((w, r))) => Some(Rect::new(
+                (plot.x + plot.width.saturating_sub(w) / 2).min(inner.right() - w),
+                used.bottom() + 1,
+                w,
+                r,
+            )),
+            (None, None) => None,
+        };
+        (plot.width >= 4 && plot.height >= 2).then_some(Geometry {
+            plot,
+            used,
+            label_w,
+            legend,
+        })
     }
 
     /// The marks, over the curves whatever their marker (a mark on a cell another mark took
@@ -640,22 +712,17 @@ impl Plot<'_> {
         }
     }
 
-    /// The legend, in whichever corner of the plot (above the note's row) holds the fewest
-    /// painted cells.
-    fn render_legend(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
-        // The note takes the plot's last row.
-        let plot = Rect {
-            height: plot.height - u16::from(self.note.is_some() && plot.height > 1),
-            ..plot
-        };
-        let th = ctx.theme;
-        let unicode = ctx.unicode();
-        let entries: Vec<&Series> = self.series.iter().filter(|s| !s.name.is_empty()).collect();
-        let mut rows = entries.len() as u16;
+    /// The legend's entries: the named series.
+    fn legend_entries(&self) -> Vec<&Series<'_>> {
+        self.series.iter().filter(|s| !s.name.is_empty()).collect()
+    }
+
+    /// The legend's width (a sample of two cells, a space, the longest name) and rows (one a
+    /// named series, one for the current point), or `None` when it has none.
+    fn legend_size(&self) -> Option<(u16, u16)> {
+        let entries = self.legend_entries();
         let has_marker = self.marker.is_some();
-        if has_marker {
-            rows += 1;
-        }
+        let rows = entries.len() as u16 + u16::from(has_marker);
         let width = entries
             .iter()
             .map(|s| s.name.chars().count())
@@ -663,30 +730,29 @@ impl Plot<'_> {
             .unwrap_or(0)
             .max(if has_marker { 3 } else { 0 }) as u16
             + 3;
-        if rows == 0 || width + 2 > plot.width || rows > plot.height {
-            return;
-        }
-        let corners = [
-            (plot.right() - width, plot.y),
-            (plot.x + 1, plot.y),
-            (plot.right() - width, plot.bottom() - rows),
-            (plot.x + 1, plot.bottom() - rows),
-        ];
-        let busy = |(x, y): (u16, u16)| {
-            let mut n = 0;
-            for r in y..y + rows {
-                for c in x..x + width {
-                    if buf[(c, r)].symbol() != " " && buf[(c, r)].symbol() != "\u{2800}" {
-                        n += 1;
-                    }
-                }
-            }
-            n
+        (rows > 0).then_some((width, rows))
+    }
+
+    /// The legend: at `outside` when the geometry placed it beside or below the plot, else in
+    /// whichever corner of the plot (above the note's row) holds the fewest painted cells.
+    fn render_legend(&self, plot: Rect, outside: Option<Rect>, buf: &mut Buffer, ctx: &Look) {
+        // The note takes the plot's last row.
+        let plot = Rect {
+            height: plot.height - u16::from(self.note.is_some() && plot.height > 1),
+            ..plot
         };
-        let (x, y) = corners
-            .into_iter()
-            .min_by_key(|&c| busy(c))
-            .unwrap_or(corners[0]);
+        let th = ctx.theme;
+        let unicode = ctx.unicode();
+        let entries = self.legend_entries();
+        let has_marker = self.marker.is_some();
+        let Some((width, rows)) = self.legend_size() else {
+            return;
+        };
+        let (x, y) = match outside {
+            Some(r) => (r.x, r.y),
+            None if width + 2 > plot.width || rows > plot.height => return,
+            None => self.legend_corner(plot, width, rows, buf),
+        };
         let bg = th.style(Ink::Text);
         for (i, s) in entries.iter().enumerate() {
             let row = y + i as u16;
@@ -716,6 +782,32 @@ impl Plot<'_> {
             );
             buf.set_string(x + 3, row, "now", th.style(Ink::Text));
         }
+    }
+
+    /// The corner of `plot` where a legend of `width` × `rows` covers the fewest painted
+    /// cells.
+    fn legend_corner(&self, plot: Rect, width: u16, rows: u16, buf: &Buffer) -> (u16, u16) {
+        let corners = [
+            (plot.right() - width, plot.y),
+            (plot.x + 1, plot.y),
+            (plot.right() - width, plot.bottom() - rows),
+            (plot.x + 1, plot.bottom() - rows),
+        ];
+        let busy = |(x, y): (u16, u16)| {
+            let mut n = 0;
+            for r in y..y + rows {
+                for c in x..x + width {
+                    if buf[(c, r)].symbol() != " " && buf[(c, r)].symbol() != "\u{2800}" {
+                        n += 1;
+                    }
+                }
+            }
+            n
+        };
+        corners
+            .into_iter()
+            .min_by_key(|&c| busy(c))
+            .unwrap_or(corners[0])
     }
 }
 
@@ -874,31 +966,47 @@ pub fn decade_bounds(log_values: impl Iterator<Item = f64>, max_decades: f64) ->
 mod tests {
     use super::*;
 
+    /// An empty map of [0, `side`]² drawn with equal scales.
+    fn square(side: f64) -> Panel {
+        let axis = |label: &str| AxisSpec {
+            label: label.into(),
+            scale: Scale::Linear,
+            bounds: [0.0, side],
+        };
+        Panel {
+            x: axis("x"),
+            y: axis("y"),
+            equal_scale: true,
+            ..Panel::default()
+        }
+    }
+
+    /// `theme` with braille markers.
+    fn braille(theme: &Theme) -> Look<'_> {
+        Look {
+            theme,
+            marker: MarkerKind::Braille,
+        }
+    }
+
     /// With equal scales a square of the data is a square on screen: twice as many cells
     /// across as down (to the nearest cell), the plot and its axes centred, in a wide area
     /// and in a tall one.
     #[test]
     fn equal_scales_draw_a_square_as_a_square() {
-        let axis = |label: &str| AxisSpec {
-            label: label.into(),
-            scale: Scale::Linear,
-            bounds: [0.0, 20.0],
-        };
-        let panel = Panel {
-            x: axis("x"),
-            y: axis("y"),
-            equal_scale: true,
-            ..Panel::default()
-        };
+        let panel = square(20.0);
         let theme = Theme::builtin_default();
-        let look = Look {
-            theme: &theme,
-            marker: MarkerKind::Braille,
-        };
+        let look = braille(&theme);
         let plotted = Plotted::new(&panel);
         let plot = plotted.plot(&look);
         for inner in [Rect::new(3, 2, 120, 30), Rect::new(3, 2, 30, 60)] {
-            let (p, used, _) = plot.geometry(inner, true).unwrap();
+            let Geometry {
+                plot: p,
+                used,
+                legend,
+                ..
+            } = plot.geometry(inner, true).unwrap();
+            assert_eq!(legend, None, "no legend without curves");
             assert!(p.width.abs_diff(2 * p.height) <= 1, "{p:?} in {inner:?}");
             assert!(
                 p.width == inner.width - (used.width - p.width) || p.height == inner.height - 2
@@ -915,15 +1023,88 @@ mod tests {
             ..panel.clone()
         };
         let wide = Rect::new(0, 0, 120, 30);
-        let (p, used, _) = Plotted::new(&free)
+        let g = Plotted::new(&free)
             .plot(&look)
             .geometry(wide, true)
             .unwrap();
         assert_eq!(
-            (used, p.height),
+            (g.used, g.plot.height),
             (wide, 28),
             "without equal scales the plot fills"
         );
+    }
+
+    /// With equal scales the legend goes where the square leaves room: beside the plot in a
+    /// wide area, below it in a tall one, the plot as large as without a legend and the two
+    /// centred together, apart by one cell; inside the plot where there is no room outside.
+    #[test]
+    fn an_equal_scale_legend_goes_beside_or_below_the_plot_when_there_is_room() {
+        let curve = |label: &str| crate::chart::Curve {
+            role: Role::Auto,
+            label: label.into(),
+            params: Vec::new(),
+            stroke: Stroke::Solid,
+            points: vec![[1.0, 1.0], [2.0, 2.0]],
+        };
+        let bare = square(20.0);
+        let panel = Panel {
+            curves: vec![curve("a curve of some length"), curve("another")],
+            ..bare.clone()
+        };
+        let theme = Theme::builtin_default();
+        let look = braille(&theme);
+        let (with, without) = (Plotted::new(&panel), Plotted::new(&bare));
+        let (with, without) = (with.plot(&look), without.plot(&look));
+        // Legend: 3 + 22 cells across, 2 rows.
+        let (wide, tall, tight) = (
+            Rect::new(3, 2, 80, 20),
+            Rect::new(3, 2, 40, 40),
+            Rect::new(0, 0, 30, 14),
+        );
+        for (inner, beside) in [(wide, true), (tall, false)] {
+            let g = with.geometry(inner, true).unwrap();
+            let bare = without.geometry(inner, true).unwrap();
+            assert_eq!(g.plot.width, bare.plot.width);
+            assert_eq!(g.plot.height, bare.plot.height);
+            let l = g.legend.unwrap();
+            assert_eq!((l.width, l.height), (25, 2));
+            assert!(
+                inner.intersection(l) == l && !l.intersects(g.used),
+                "{l:?} {g:?}"
+            );
+            let (left, right, top, bottom) = if beside {
+                assert_eq!(l.x, g.used.right() + 1);
+                assert!(l.y >= g.plot.y && l.bottom() <= g.plot.bottom());
+                (g.used.x, l.right(), g.used.y, g.used.bottom())
+            } else {
+                assert_eq!(l.y, g.used.bottom() + 1);
+                (g.used.x, g.used.right(), g.used.y, l.bottom())
+            };
+            let centred = |a: u16, b: u16, lo: u16, hi: u16| (a - lo).abs_diff(hi - b) <= 1;
+            assert!(
+                centred(left, right, inner.x, inner.right())
+                    && centred(top, bottom, inner.y, inner.bottom()),
+                "{g:?} in {inner:?}"
+            );
+        }
+        assert_eq!(with.geometry(tight, true).unwrap().legend, None);
+    }
+
+    /// A square plot shorter than its area has ticks of its own (0, 2.5, … where the area's
+    /// height would give 0, 2, …): its y labels, however wide, stay inside the border.
+    #[test]
+    fn equal_scale_labels_fit_the_ticks_drawn() {
+        let panel = square(21.5);
+        let theme = Theme::builtin_default();
+        let look = braille(&theme);
+        for (w, h) in [(42, 38), (62, 46), (52, 22), (40, 60)] {
+            let area = Rect::new(0, 0, w, h);
+            let mut buf = Buffer::empty(area);
+            Plotted::new(&panel).render(area, &mut buf, &look);
+            for row in 1..h - 1 {
+                assert_eq!(buf[(0, row)].symbol(), "│", "{w}x{h}, row {row}");
+            }
+        }
     }
 
     #[test]

@@ -4,7 +4,8 @@
 //! - the box seen as a slab: the fluid particles within [`SLAB`]/2 of the impurity's height
 //!   (minimum image) projected on the x–y plane as dots, the impurity as a ring with its
 //!   velocity as a segment ([`ARROW`] σ per fluid v_rms) and its speed c0 = |v0|/v_rms in the
-//!   title;
+//!   title; drawn square, in the whole left column where the charts are laid out two by two
+//!   ([`SceneView::render`]);
 //! - φ̄(s) from the start φ0 = m/m0 (the impurity at the fluid's temperature): the molecular
 //!   dynamics' φ = v0²/⟨v²⟩ averaged over log-spaced bins of s, the Monte Carlo of the
 //!   Boltzmann–Lorentz equation ([`crate::monte_carlo`]) at the run's h and measured ξ* from a
@@ -46,6 +47,7 @@
 //! [`WARMUP_S`] ([`Summary`], jackknife).
 
 use super::{Fixed, SceneView};
+use crate::chart::text::Plotted;
 use crate::chart::{Role, Scale, Stroke};
 use crate::dashboard::app::Knobs;
 use crate::dashboard::job::Job;
@@ -61,6 +63,8 @@ use crate::shard::Shard;
 use hcs_model::fokker_planck::{DEFAULT_CELLS, FokkerPlanck, Initial};
 use hcs_model::params::{Collision, Params};
 use hcs_model::{maxent, relaxation};
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
 use std::time::{Duration, Instant};
 
 /// Thickness of the slab shown, in σ.
@@ -726,6 +730,33 @@ impl SceneView for MolecularDynamics {
 
     fn data(&self, _ctx: &Ctx) -> Vec<Panel> {
         vec![self.slab_panel(), self.phi_panel(), self.a2_panel()]
+    }
+
+    /// As every scene ([`crate::chart::text::panels`]), except where the three charts are laid
+    /// out two by two with the last cell empty (from 120×40 on): the slab then takes the whole
+    /// left column, where its square is as large as the column's width allows and its legend
+    /// goes below it, and φ̄(s) and a2(s) share the right one.
+    fn render(&self, area: Rect, buf: &mut Buffer, ctx: &Ctx, page: usize) {
+        let panels = self.data(ctx);
+        let list: Vec<&Panel> = panels.iter().collect();
+        let look = ctx.look();
+        match crate::chart::grid::layout(area, list.len()).as_deref() {
+            Some(&[slab, phi, a2]) if a2.x == slab.x && phi.y == slab.y => {
+                let column = Rect {
+                    height: area.bottom() - slab.y,
+                    ..slab
+                };
+                let under_phi = Rect {
+                    x: phi.x,
+                    width: phi.width,
+                    ..a2
+                };
+                for (panel, rect) in list.into_iter().zip([column, phi, under_phi]) {
+                    Plotted::new(panel).render(rect, buf, &look);
+                }
+            }
+            _ => crate::chart::text::panels(&list, area, buf, &look, page),
+        }
     }
 
     /// The run's N, n σ³, α, m0/m and σ0/σ; the theory's h (2.3), ξ* (2.6), phase, φ_s and τ*
