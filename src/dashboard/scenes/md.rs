@@ -120,9 +120,15 @@ pub(crate) struct McXi {
 
 impl McXi {
     /// Where the Monte Carlo should run for `summary`, when it runs at `now`: (2.6)'s ξ* before
-    /// a measured one; the measured one, unless `now` is a measured ξ* within [`RESTART`] of
-    /// its error bar (the curve would not move).
-    fn wanted(config: &Config, summary: Option<&Summary>, now: Option<McXi>) -> Self {
+    /// a measured one; the measured one, unless `now` is a measured ξ* within `tolerance` of
+    /// its error bar ([`RESTART`] live: the curve would not move; 0 for a headless frame,
+    /// drawn once at the run's last ξ*).
+    fn wanted(
+        config: &Config,
+        summary: Option<&Summary>,
+        now: Option<McXi>,
+        tolerance: f64,
+    ) -> Self {
         let Some((xi, err)) = summary.and_then(|s| Some((s.xi_measured?, s.xi_measured_err)))
         else {
             return Self {
@@ -131,7 +137,9 @@ impl McXi {
             };
         };
         match now {
-            Some(now) if now.measured && (now.xi - xi).abs() <= RESTART * err.unwrap_or(0.0) => now,
+            Some(now) if now.measured && (now.xi - xi).abs() <= tolerance * err.unwrap_or(0.0) => {
+                now
+            }
             _ => Self { xi, measured: true },
         }
     }
@@ -465,7 +473,8 @@ impl MolecularDynamics {
     /// running or drawn is there; a run in flight elsewhere is dropped (cancelled).
     fn follow(&mut self) {
         let now = self.mc_xi();
-        let want = McXi::wanted(&self.config, self.summary.as_ref(), now);
+        let tolerance = if self.headless { 0.0 } else { RESTART };
+        let want = McXi::wanted(&self.config, self.summary.as_ref(), now, tolerance);
         if now == Some(want) {
             return;
         }
@@ -1114,11 +1123,12 @@ mod tests {
             xi: config.xi_theory(),
             measured: false,
         };
-        assert_eq!(McXi::wanted(&config, None, None), theory);
-        assert_eq!(McXi::wanted(&config, Some(&with(None)), None), theory);
+        let wanted = |s: Option<&Summary>, now| McXi::wanted(&config, s, now, RESTART);
+        assert_eq!(wanted(None, None), theory);
+        assert_eq!(wanted(Some(&with(None)), None), theory);
         let near = config.xi_theory() + 1e-3 * err;
         assert_eq!(
-            McXi::wanted(&config, Some(&with(Some(near))), Some(theory)),
+            wanted(Some(&with(Some(near))), Some(theory)),
             McXi {
                 xi: near,
                 measured: true
@@ -1131,10 +1141,15 @@ mod tests {
             (-0.9 * RESTART, true),
             (1.1 * RESTART, false),
         ] {
-            let want = McXi::wanted(&config, Some(&moved(f)), Some(now));
+            let want = wanted(Some(&moved(f)), Some(now));
             assert_eq!(want == now, stays, "{f}: {want:?} against {now:?}");
+            // A headless frame follows every move.
+            let exact = McXi::wanted(&config, Some(&moved(f)), Some(now), 0.0);
+            assert_eq!(exact.xi, now.xi + f * err);
         }
-        // In the scene: a move within the bar starts nothing, beyond it one run at the new ξ*.
+        // In the live scene: a move within the bar starts nothing, beyond it one run at the new
+        // ξ*.
+        scene.headless = false;
         let starts = scene.computes[2];
         scene.summary = Some(moved(0.9 * RESTART));
         scene.follow();
