@@ -19,9 +19,9 @@
 //! velocity by (3N/Σv²)^½ — fluid temperature back to m⟨v²⟩/3 = 1 — whenever it has drifted by a
 //! factor 4, and at the end of each block, and divides every predicted collision time from
 //! now by the same λ ([`system::System::rebuild`]); at the same time it removes the
-//! centre-of-mass velocity, so the total momentum stays zero beyond round-off. Time is counted in τ = ∫v_rms dt, unchanged
-//! by a rescaling, and reported in the paper's s, ds = ν_c dt (2.5), with ν_c measured
-//! ([`observables`]).
+//! centre-of-mass velocity, so the total momentum stays zero beyond round-off. Time is counted
+//! in τ = ∫v_rms dt, unchanged by a rescaling, and reported in the paper's s, ds = ν_c dt
+//! (2.5), with ν_c measured ([`observables`]).
 //!
 //! # Run
 //! Each replica starts from a random subset of the sites of an fcc lattice with Maxwellian

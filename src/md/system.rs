@@ -232,10 +232,15 @@ impl System {
     }
 
     /// Bytes a box of `n` particles on an `m`³ grid holds at most: the particles' records, the
-    /// cell grid, the calendar, and the copies of the records a renumbering makes.
+    /// cell grid, the calendar, and what a renumbering holds besides (copies of the records,
+    /// the order, the ranks, the cells and the scheduled times).
     pub(crate) fn bytes(n: usize, m: usize) -> f64 {
         let records = size_of::<Body>() + size_of::<Plan>();
-        let renumbering = records + 3 * size_of::<usize>();
+        let renumbering = records
+            + size_of::<usize>()
+            + size_of::<u32>()
+            + size_of::<[u32; 3]>()
+            + size_of::<f64>();
         (n * (records + renumbering)) as f64 + Cells::bytes(m, n) + Calendar::bytes(n)
     }
 
