@@ -223,10 +223,7 @@ impl System {
             v_rms: 0.0,
             counts: Counts::default(),
         };
-        for i in 0..n {
-            sys.predict(i);
-        }
-        sys.calendar.retune(0.0);
+        sys.predict_all();
         sys.rebuild(1.0);
         sys
     }
@@ -362,8 +359,7 @@ impl System {
         worst
     }
 
-    #[cfg(test)]
-    /// Predicts every particle afresh, as at the start.
+    /// Predicts every particle afresh (27 cells each) and starts the calendar's buckets anew.
     pub(crate) fn predict_all(&mut self) {
         for i in 0..self.body.len() {
             self.predict(i);
