@@ -18,6 +18,8 @@
 //! particle is then predicted afresh ([`super::System`]).
 
 use super::cells::NONE;
+use super::pages::{Arrays, Heap};
+use bytemuck::{Pod, Zeroable};
 
 /// The events a bucket holds on average, which sets Δ at each [`Calendar::retune`] (chosen by
 /// instruction counts: docs/performance/md.md).
@@ -28,21 +30,24 @@ pub(crate) const HORIZON: f64 = 8.0;
 
 /// A particle's scheduled time (+∞: none), its bucket's slot (`ring` for the overflow list,
 /// [`NONE`] for none) and its neighbours in the slot's list, in one place (24 bytes).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+#[repr(C)]
 struct Entry {
     time: f64,
     slot: u32,
     next: u32,
     prev: u32,
+    /// The rest of the 24 bytes: padding made explicit, as [`super::pages`] requires.
+    pad: u32,
 }
 
 /// A bucketed calendar over `n` particles' event times.
 #[derive(Debug, Clone)]
-pub(crate) struct Calendar {
+pub(crate) struct Calendar<A: Arrays = Heap> {
     /// Each particle's entry.
-    entry: Vec<Entry>,
+    entry: A::Of<Entry>,
     /// The first particle of each slot of the ring, and of the overflow list (the last one).
-    head: Vec<u32>,
+    head: A::Of<u32>,
     /// Ring slots B, a power of two.
     ring: u64,
     /// Particles with a finite scheduled time.
@@ -57,20 +62,30 @@ pub(crate) struct Calendar {
 }
 
 impl Calendar {
+    /// Bytes the calendar of `n` particles holds at most: the entries, and the heads of a ring
+    /// of at most 4N slots ([`Self::retune`]'s ring spans 2N buckets, rounded up to a power of
+    /// two).
+    pub(crate) fn bytes(n: usize) -> f64 {
+        (n * (size_of::<Entry>() + 4 * size_of::<u32>())) as f64
+    }
+}
+
+impl<A: Arrays> Calendar<A> {
     /// A calendar of `n` ≥ 1 particles, none scheduled.
     pub(crate) fn new(n: usize) -> Self {
         let ring = 64;
         Self {
-            entry: vec![
+            entry: A::filled(
                 Entry {
                     time: f64::INFINITY,
                     slot: NONE,
                     next: NONE,
                     prev: NONE,
-                };
-                n
-            ],
-            head: vec![NONE; ring as usize + 1],
+                    pad: 0,
+                },
+                n,
+            ),
+            head: A::filled(NONE, ring as usize + 1),
             ring,
             live: 0,
             origin: 0.0,
@@ -78,13 +93,6 @@ impl Calendar {
             current: 0,
             front: (0, f64::INFINITY),
         }
-    }
-
-    /// Bytes the calendar of `n` particles holds at most: the entries, and the heads of a ring
-    /// of at most 4N slots ([`Self::retune`]'s ring spans 2N buckets, rounded up to a power of
-    /// two).
-    pub(crate) fn bytes(n: usize) -> f64 {
-        (n * (size_of::<Entry>() + 4 * size_of::<u32>())) as f64
     }
 
     /// Sets particle `i`'s event time to `t` (+∞: no event).
@@ -140,9 +148,12 @@ impl Calendar {
                     .next_power_of_two();
             }
         }
-        self.head.clear();
-        self.head.resize(self.ring as usize + 1, NONE);
-        for e in &mut self.entry {
+        if self.head.len() == self.ring as usize + 1 {
+            self.head.fill(NONE);
+        } else {
+            self.head = A::filled(NONE, self.ring as usize + 1);
+        }
+        for e in self.entry.iter_mut() {
             e.slot = NONE;
         }
         self.origin = now;
@@ -214,6 +225,7 @@ impl Calendar {
             slot: s,
             next: h,
             prev: NONE,
+            pad: 0,
         };
         if h != NONE {
             self.entry[h as usize].prev = i as u32;
@@ -264,7 +276,7 @@ mod tests {
     #[test]
     fn the_front_is_always_the_earliest() {
         let n = 13;
-        let mut c = Calendar::new(n);
+        let mut c = Calendar::<Heap>::new(n);
         let mut times = vec![f64::INFINITY; n];
         let mut x = 0.123_f64;
         let mut now = 0.0;

@@ -5,23 +5,27 @@
 //! its cell-crossing events (the time it reaches the face it moves towards), never recomputed
 //! from its position, so round-off in a position cannot lose a particle from the lists.
 
+use super::pages::{Arrays, Heap};
+use bytemuck::{Pod, Zeroable};
+
 /// The "no particle" link.
 pub(crate) const NONE: u32 = u32::MAX;
 
 /// The cell grid and its lists.
 #[derive(Debug, Clone)]
-pub(crate) struct Cells {
+pub(crate) struct Cells<A: Arrays = Heap> {
     /// Cells per side M ≥ 3.
     pub(crate) m: usize,
     /// Cell side w = L/M.
     pub(crate) width: f64,
-    head: Vec<u32>,
+    head: A::Of<u32>,
     /// Each particle's cell and list links, one place per particle.
-    link: Vec<Link>,
+    link: A::Of<Link>,
 }
 
 /// A particle's cell coordinates and its neighbours in the cell's list (20 bytes).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+#[repr(C)]
 struct Link {
     coord: [u32; 3],
     next: u32,
@@ -29,26 +33,28 @@ struct Link {
 }
 
 impl Cells {
+    /// Bytes the lists of `n` particles on an `m`³ grid hold.
+    pub(crate) fn bytes(m: usize, n: usize) -> f64 {
+        (m.pow(3) * size_of::<u32>() + n * size_of::<Link>()) as f64
+    }
+}
+
+impl<A: Arrays> Cells<A> {
     /// M ≥ 3 cells per side of a box of side `side`, for `n` particles.
     pub(crate) fn new(m: usize, side: f64, n: usize) -> Self {
         Self {
             m,
             width: side / m as f64,
-            head: vec![NONE; m * m * m],
-            link: vec![
+            head: A::filled(NONE, m * m * m),
+            link: A::filled(
                 Link {
                     coord: [0; 3],
                     next: NONE,
                     prev: NONE,
-                };
-                n
-            ],
+                },
+                n,
+            ),
         }
-    }
-
-    /// Bytes the lists of `n` particles on an `m`³ grid hold.
-    pub(crate) fn bytes(m: usize, n: usize) -> f64 {
-        (m.pow(3) * size_of::<u32>() + n * size_of::<Link>()) as f64
     }
 
     /// The flat index of cell (x, y, z).
@@ -133,7 +139,7 @@ mod tests {
 
     #[test]
     fn lists_follow_insertions_and_removals() {
-        let mut c = Cells::new(3, 3.0, 4);
+        let mut c = Cells::<Heap>::new(3, 3.0, 4);
         for i in 0..4 {
             c.insert(i, [1, 1, 1]);
         }

@@ -37,6 +37,7 @@ pub(crate) mod cells;
 pub mod cli;
 pub(crate) mod events;
 pub(crate) mod observables;
+pub mod pages;
 pub(crate) mod replica;
 pub mod system;
 
@@ -47,6 +48,7 @@ use serde::{Deserialize, Serialize};
 use crate::monte_carlo::bath::Stream;
 use crate::shard::Shard;
 pub use observables::{BlockTally, Summary};
+use pages::{Arrays, Heap, Huge};
 pub(crate) use replica::Replica;
 use system::{Physics, System};
 
@@ -64,6 +66,12 @@ const REORDER_SAMPLES: u64 = 4;
 /// The fewest fluid particles for which the renumbering is done: below, the state stays in the
 /// caches well enough that its cost is not repaid (docs/performance/md.md).
 const REORDER_MIN: usize = 60_000;
+
+/// The fewest fluid particles for which the box's arrays are kept in huge pages ([`pages`]): a
+/// state of about 170 bytes a particle that outgrows a last-level cache of tens of megabytes.
+/// Below, the few instructions more at each access to a mapped array are not repaid
+/// (docs/performance/md.md).
+const HUGE_MIN: usize = 200_000;
 
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.
 const RESCALE_FACTOR: f64 = 4.0;
@@ -444,6 +452,11 @@ fn cuts(config: &Config) -> Vec<u64> {
 /// The start of replica `replica`: a random subset of the sites of an fcc lattice, Maxwellian
 /// velocities (T0 = T), zero total momentum, fluid temperature 1, every event predicted.
 pub fn start(config: &Config, replica: usize) -> System {
+    start_in(config, replica)
+}
+
+/// [`start`] with the arrays in `A`.
+pub(crate) fn start_in<A: Arrays>(config: &Config, replica: usize) -> System<A> {
     let physics = config.physics();
     let total = physics.fluid + physics.impurities;
     let mut rng = Stream::new(config.spec.seed, replica as u64);
@@ -538,7 +551,20 @@ pub(crate) fn run_replica(
     replica: usize,
     control: &Control,
 ) -> Result<Vec<BlockTally>, Cancelled> {
-    let mut rep = Replica::new(config, replica);
+    if config.spec.fluid as usize >= HUGE_MIN {
+        run_replica_in::<Huge>(config, replica, control)
+    } else {
+        run_replica_in::<Heap>(config, replica, control)
+    }
+}
+
+/// [`run_replica`] with the arrays in `A`.
+fn run_replica_in<A: Arrays>(
+    config: &Config,
+    replica: usize,
+    control: &Control,
+) -> Result<Vec<BlockTally>, Cancelled> {
+    let mut rep = Replica::<A>::new(config, replica);
     let mut out = Vec::with_capacity(config.spec.blocks);
     for (b, &end) in cuts(config).iter().enumerate() {
         let mut tally = (b > 0)

@@ -48,6 +48,7 @@ use serde::{Deserialize, Serialize};
 
 use super::Config;
 use super::events::{dot, sub};
+use super::pages::Arrays;
 use super::system::System;
 
 /// The mean longest-mode amplitude (density or transverse momentum, over its homogeneous
@@ -192,7 +193,7 @@ impl BlockTally {
     }
 
     /// Adds a sample of `sys`'s state, φ into bins of width `bin_width`.
-    pub(crate) fn sample(&mut self, sys: &System, bin_width: f64) {
+    pub(crate) fn sample<A: Arrays>(&mut self, sys: &System<A>, bin_width: f64) {
         let p = *sys.physics();
         let (n, k) = (p.fluid, p.impurities);
         let v = |i| sys.velocity(i);
@@ -247,7 +248,7 @@ impl BlockTally {
     }
 
     /// Adds a sample of the longest modes (module docs); `s2` = Σ_fluid v².
-    fn sample_modes(&mut self, sys: &System, s2: f64) {
+    fn sample_modes<A: Arrays>(&mut self, sys: &System<A>, s2: f64) {
         let n = sys.physics().fluid;
         let nf = n as f64;
         let wave = TAU / sys.physics().side;

@@ -4,16 +4,17 @@
 //! the same trajectory whatever the chunks (samples are at fixed τ, blocks at fixed collision
 //! counts).
 
+use super::pages::{Arrays, Heap};
 use super::system::{Counts, System};
-use super::{Cancelled, Config, Control, REORDER_MIN, REORDER_SAMPLES, RESCALE_FACTOR, start};
+use super::{Cancelled, Config, Control, REORDER_MIN, REORDER_SAMPLES, RESCALE_FACTOR, start_in};
 
 /// Collisions between two looks at the control (progress and cancel).
 const REPORT_EVERY: u64 = 1 << 14;
 
 /// A box in its scaled variables, with its sampling clock.
 #[derive(Debug, Clone)]
-pub(crate) struct Replica {
-    sys: System,
+pub(crate) struct Replica<A: Arrays = Heap> {
+    sys: System<A>,
     /// τ between samples.
     dtau: f64,
     /// τ of the next sample, counted from the start of the current block.
@@ -26,10 +27,10 @@ pub(crate) struct Replica {
     tau_done: f64,
 }
 
-impl Replica {
-    /// Replica `replica` of `config` at its start ([`start`]).
+impl<A: Arrays> Replica<A> {
+    /// Replica `replica` of `config` at its start ([`super::start`]).
     pub(crate) fn new(config: &Config, replica: usize) -> Self {
-        let sys = start(config, replica);
+        let sys = start_in(config, replica);
         let fluid = sys.physics().fluid as f64;
         Self {
             dtau: 0.5 * fluid / config.collision_rate(),
@@ -43,7 +44,7 @@ impl Replica {
     }
 
     /// The box.
-    pub fn system(&self) -> &System {
+    pub fn system(&self) -> &System<A> {
         &self.sys
     }
 
@@ -66,7 +67,7 @@ impl Replica {
         &mut self,
         collisions: u64,
         control: &Control,
-        mut sample: impl FnMut(&System),
+        mut sample: impl FnMut(&System<A>),
     ) -> Result<(), Cancelled> {
         let end = self.collisions + collisions;
         let mut reported = self.collisions;

@@ -26,27 +26,33 @@
 use super::calendar::Calendar;
 use super::cells::{Cells, NONE};
 use super::events::{collide, contact_time, dot, sub};
+use super::pages::{Arrays, Heap};
+use bytemuck::{Pod, Zeroable};
 
 /// A particle's dynamical state: its position `r` at its own time `t`, its velocity, and its
 /// collision count (64 bytes, one cache line: a neighbour scan reads one line a neighbour).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
 #[repr(C, align(64))]
 struct Body {
     r: [f64; 3],
     t: f64,
     v: [f64; 3],
     count: u32,
+    /// The rest of the line: padding made explicit, as [`super::pages`] requires.
+    pad: u32,
 }
 
 /// A particle's plan: the two earliest collisions its scans found (module docs) and the time
 /// it reaches the next face of its cell on each axis (+∞ at zero speed), in one cache line (56
 /// bytes aligned to 64: unaligned, most plans would straddle two lines). Its scheduled event is
 /// the earliest of the first collision and the three faces ([`Plan::event`]).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
 #[repr(C, align(64))]
 struct Plan {
     memo: [Candidate; 2],
     face: [f64; 3],
+    /// The rest of the line: padding made explicit, as [`super::pages`] requires.
+    pad: u64,
 }
 
 /// What a particle's scheduled event is.
@@ -82,7 +88,8 @@ impl Plan {
 
 /// A collision found by a scan: its time, the partner and the partner's count then. Partner
 /// [`NONE`] at a time t means no known collision: none before t, and none at all if t = +∞.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+#[repr(C)]
 struct Candidate {
     time: f64,
     partner: u32,
@@ -142,21 +149,21 @@ pub(crate) struct Counts {
 
 /// One box of hard spheres.
 #[derive(Debug, Clone)]
-pub struct System {
+pub struct System<A: Arrays = Heap> {
     physics: Physics,
     half: f64,
     /// Contact distances squared, by species (fluid 0, impurity 1) of each of the pair: σ²,
     /// σ̄², and −∞ for two impurities, which never meet ([`contact_time`] of −∞ is +∞).
     d2: [[f64; 2]; 2],
     /// Position, time, velocity and collision count of each particle, one cache line each.
-    body: Vec<Body>,
-    plan: Vec<Plan>,
-    cells: Cells,
+    body: A::Of<Body>,
+    plan: A::Of<Plan>,
+    cells: Cells<A>,
     /// Per axis, for a cell coordinate x + d (x ∈ 0..M, d ∈ −1..=1) at index x + d + 1: the
     /// coordinate on the periodic grid times the axis's stride in the flat cell index, and the
     /// shift of a position seen across the box's face (±L or 0).
     wrap: [Vec<(usize, f64)>; 3],
-    calendar: Calendar,
+    calendar: Calendar<A>,
     now: f64,
     /// Σ_fluid v², kept up to date at every collision.
     fluid_v2: f64,
@@ -165,6 +172,21 @@ pub struct System {
 }
 
 impl System {
+    /// Bytes a box of `n` particles on an `m`³ grid holds at most: the particles' records, the
+    /// cell grid, the calendar, and what a renumbering holds besides (copies of the records,
+    /// the order, the ranks, the cells and the scheduled times).
+    pub(crate) fn bytes(n: usize, m: usize) -> f64 {
+        let records = size_of::<Body>() + size_of::<Plan>();
+        let renumbering = records
+            + size_of::<usize>()
+            + size_of::<u32>()
+            + size_of::<[u32; 3]>()
+            + size_of::<f64>();
+        (n * (records + renumbering)) as f64 + Cells::bytes(m, n) + Calendar::bytes(n)
+    }
+}
+
+impl<A: Arrays> System<A> {
     /// A box with these positions (inside [0, L)³, not overlapping) and velocities.
     ///
     /// # Panics
@@ -184,23 +206,21 @@ impl System {
                 [1.0, sigma_bar * sigma_bar],
                 [sigma_bar * sigma_bar, f64::NEG_INFINITY],
             ],
-            body: pos
-                .iter()
-                .zip(&vel)
-                .map(|(&r, &v)| Body {
-                    r,
-                    t: 0.0,
-                    v,
-                    count: 0,
-                })
-                .collect(),
-            plan: vec![
+            body: A::from_fn(n, |i| Body {
+                r: pos[i],
+                t: 0.0,
+                v: vel[i],
+                count: 0,
+                pad: 0,
+            }),
+            plan: A::filled(
                 Plan {
                     memo: [Candidate::NEVER; 2],
                     face: [f64::INFINITY; 3],
-                };
-                n
-            ],
+                    pad: 0,
+                },
+                n,
+            ),
             wrap: [physics.cells * physics.cells, physics.cells, 1].map(|stride| {
                 let m = physics.cells as i64;
                 (-1..=m)
@@ -226,19 +246,6 @@ impl System {
         sys.predict_all();
         sys.rebuild(1.0);
         sys
-    }
-
-    /// Bytes a box of `n` particles on an `m`³ grid holds at most: the particles' records, the
-    /// cell grid, the calendar, and what a renumbering holds besides (copies of the records,
-    /// the order, the ranks, the cells and the scheduled times).
-    pub(crate) fn bytes(n: usize, m: usize) -> f64 {
-        let records = size_of::<Body>() + size_of::<Plan>();
-        let renumbering = records
-            + size_of::<usize>()
-            + size_of::<u32>()
-            + size_of::<[u32; 3]>()
-            + size_of::<f64>();
-        (n * (records + renumbering)) as f64 + Cells::bytes(m, n) + Calendar::bytes(n)
     }
 
     /// The constants of the box.
@@ -383,19 +390,16 @@ impl System {
         for (new, &old) in order.iter().enumerate() {
             rank[old] = new as u32;
         }
-        self.body = order.iter().map(|&i| self.body[i]).collect();
-        self.plan = order
-            .iter()
-            .map(|&i| {
-                let mut plan = self.plan[i];
-                for c in &mut plan.memo {
-                    if c.partner != NONE {
-                        c.partner = rank[c.partner as usize];
-                    }
+        self.body = A::from_fn(total, |k| self.body[order[k]]);
+        self.plan = A::from_fn(total, |k| {
+            let mut plan = self.plan[order[k]];
+            for c in &mut plan.memo {
+                if c.partner != NONE {
+                    c.partner = rank[c.partner as usize];
                 }
-                plan
-            })
-            .collect();
+            }
+            plan
+        });
         let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord(i)).collect();
         self.cells = Cells::new(self.physics.cells, self.physics.side, total);
         for (i, c) in coord.into_iter().enumerate() {
@@ -419,7 +423,7 @@ impl System {
         self.now = 0.0;
         let total: f64 = (0..n).map(|i| self.mass(i)).sum();
         let p = self.momentum();
-        for b in &mut self.body {
+        for b in self.body.iter_mut() {
             let v = &mut b.v;
             for a in 0..3 {
                 v[a] = (v[a] - p[a] / total) * scale;
@@ -508,6 +512,9 @@ impl System {
         self.body[i].t = self.now;
     }
 
+    // Out of line, as `cross`: inlined into `step` they take more instructions a collision
+    // (docs/performance/md.md).
+    #[inline(never)]
     fn collide(&mut self, i: usize, j: usize) {
         self.sync(i);
         self.sync(j);
@@ -555,6 +562,7 @@ impl System {
     /// Particle `i` crosses the face of its cell on `axis` (in the direction of its velocity):
     /// it moves to the next cell (its stored position shifted by L at the box's faces), scans
     /// the 9 cells that became adjacent, and its next face on that axis is one cell side on.
+    #[inline(never)]
     fn cross(&mut self, i: usize, axis: usize) {
         let m = self.cells.m as u32;
         let up = self.body[i].v[axis] > 0.0;

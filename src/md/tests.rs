@@ -13,7 +13,7 @@ fn small(alpha: f64, alpha0: f64, density: f64) -> Config {
     spec.validate().expect("valid")
 }
 
-fn run_events(sys: &mut System, collisions: u64) {
+fn run_events<A: Arrays>(sys: &mut System<A>, collisions: u64) {
     let mut done = 0;
     while done < collisions {
         done += u64::from(sys.step());
@@ -149,4 +149,26 @@ fn rescaling_keeps_the_collisions_a_fresh_prediction_finds() {
         );
     }
     assert!(sys.worst_overlap() > -1e-10);
+}
+
+/// The place of the arrays changes nothing but where they are: a box in huge pages runs the
+/// same trajectory as on the heap, to the bit, renumberings and rescalings included.
+#[test]
+fn a_box_in_huge_pages_runs_the_same_trajectory() {
+    let config = small(0.8, 0.9, 0.3);
+    let mut heap = start_in::<Heap>(&config, 6);
+    let mut huge = start_in::<Huge>(&config, 6);
+    for _ in 0..3 {
+        run_events(&mut heap, 2_000);
+        run_events(&mut huge, 2_000);
+        heap.reorder();
+        huge.reorder();
+        heap.rebuild(1.3);
+        huge.rebuild(1.3);
+    }
+    assert_eq!(heap.now().to_bits(), huge.now().to_bits());
+    for i in 0..505 {
+        assert_eq!(heap.position(i), huge.position(i), "particle {i}");
+        assert_eq!(heap.velocity(i), huge.velocity(i), "particle {i}");
+    }
 }
