@@ -1,5 +1,5 @@
-//! One line of progress on stderr for long work (`hcs mc`, `hcs bench`): drawn only when stderr
-//! is a terminal, redrawn in place five times a second, cut to the terminal's width, and erased
+//! One line of progress on stderr for long work (`hcs mc`, `hcs md`, `hcs bench`): drawn only when
+//! stderr is a terminal, redrawn in place five times a second, cut to the terminal's width, and erased
 //! when the work ends, and on Ctrl-C (SIGINT) or SIGTERM, before the program stops. A second
 //! Ctrl-C stops the program at once.
 //!
@@ -96,10 +96,16 @@ fn width() -> usize {
     ratatui::crossterm::terminal::size().map_or(80, |(w, _)| usize::from(w))
 }
 
-/// `line` cut to fewer than `width` characters (the last column is left free, so that the line
-/// never wraps).
+/// Columns left free at the end of the line: the terminal's echo of Ctrl-C (`^C`) lands there,
+/// on the line that is then erased, instead of wrapping to the next one and leaving the line
+/// behind.
+const FREE_COLUMNS: usize = 3;
+
+/// `line` cut to `width` − [`FREE_COLUMNS`] characters.
 fn fit(line: &str, width: usize) -> String {
-    line.chars().take(width.saturating_sub(1)).collect()
+    line.chars()
+        .take(width.saturating_sub(FREE_COLUMNS))
+        .collect()
 }
 
 /// A duration for a person: `42 s`, `3 min 05 s`, `2 h 10 min`.
@@ -112,8 +118,9 @@ pub(crate) fn human(d: Duration) -> String {
     }
 }
 
-/// The line of a long run: a bar of the fraction `done`/`total`, the percentage, `counted`
-/// (such as "120/10000 particles"), the collision rate `collisions`/elapsed and the time left.
+/// The line of a long run: a bar of the fraction `done`/`total`, the percentage, the time left,
+/// `counted` (such as "120/10000 particles") and the collision rate `collisions`/elapsed, in
+/// that order, so that a narrow terminal cuts the least needed first.
 pub(crate) fn line(
     elapsed: Duration,
     done: f64,
@@ -128,7 +135,7 @@ pub(crate) fn line(
     let left = eta(elapsed, done, total)
         .map_or_else(|| "ETA --".to_owned(), |d| format!("ETA {}", human(d)));
     format!(
-        "[{}{}] {:5.1}%  {counted}  {rate:.2e} collisions/s  {left}",
+        "[{}{}] {:5.1}%  {left}  {counted}  {rate:.2e} collisions/s",
         "#".repeat(fill),
         " ".repeat(width - fill),
         100.0 * frac,
@@ -158,8 +165,22 @@ mod tests {
     }
 
     #[test]
-    fn a_line_never_reaches_the_last_column() {
-        assert_eq!(fit("φ_s by newton", 6), "φ_s b");
+    fn a_line_leaves_room_for_the_echo_of_ctrl_c() {
+        assert_eq!(fit("φ_s by newton", 8), "φ_s b");
         assert_eq!(fit("short", 80), "short");
+    }
+
+    #[test]
+    fn the_time_left_survives_an_80_column_terminal() {
+        // The longest counted part of the commands: hcs md's collisions.
+        let long = line(
+            Duration::from_secs(10),
+            1.393e6,
+            2e7,
+            "1.393e6/2.000e7 collisions",
+            1.393e6,
+        );
+        let cut = fit(&long, 80);
+        assert!(cut.contains("ETA 2 min 13 s"), "{cut}");
     }
 }

@@ -445,39 +445,67 @@ fn no_mouse_leaves_mouse_reporting_off() {
     assert_restored(&t);
 }
 
-/// `hcs mc` on a terminal: its progress bar on stderr shows the time left; Ctrl-C cancels the
-/// run (exit code 130, one error line) and erases the bar; stdout (a file) gets nothing.
-#[test]
-fn the_monte_carlo_bar_shows_the_time_left_and_is_erased_on_ctrl_c() {
+/// `hcs ARGS` on a terminal: its progress bar on stderr shows the time left and `counted`;
+/// Ctrl-C cancels the run (exit code 130, the error line `cancelled`) and erases the bar;
+/// stdout (a file) gets nothing.
+fn bar_shows_the_time_left_and_is_erased_on_ctrl_c(
+    name: &str,
+    args: &str,
+    counted: &str,
+    cancelled: &str,
+) {
     if !tmux_available() {
         return;
     }
-    let t = Tmux::new("mc-bar");
+    let t = Tmux::new(name);
     t.start();
-    let out = t.dir.join("mc.json");
+    let out = t.dir.join("out.json");
     t.keys(&[
-        &format!(
-            "{} mc --xi 0.5 --h 0.01 --particles 2000000 --s-max 50 > {}; echo HCS-EXIT=$?",
-            bin(),
-            out.display()
-        ),
+        &format!("{} {args} > {}; echo HCS-EXIT=$?", bin(), out.display()),
         "Enter",
     ]);
-    let screen = t.wait_for("ETA ");
-    assert!(screen.contains("particles"), "{screen}");
+    t.wait_for("ETA ");
+    // The first line has no rate yet ("ETA --"); a redraw (every 0.2 s) gives the time left.
+    std::thread::sleep(Duration::from_millis(700));
+    let screen = t.screen();
+    let eta = screen.split("ETA ").nth(1).unwrap_or_default();
+    assert!(
+        eta.starts_with(|c: char| c.is_ascii_digit()),
+        "no time left on the bar:\n{screen}"
+    );
+    assert!(screen.contains(counted), "{screen}");
     t.keys(&["C-c"]);
     // "HCS-EXIT=$?" is on the screen from the typed command: wait for the printed code.
     let screen = t.wait_for("HCS-EXIT=1");
     assert!(screen.contains("HCS-EXIT=130"), "{screen}");
-    assert!(
-        screen.contains("error: the Monte Carlo run was cancelled"),
-        "{screen}"
-    );
+    assert!(screen.contains(cancelled), "{screen}");
     assert!(
         !screen.contains("ETA "),
         "the bar was left behind:\n{screen}"
     );
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "");
+}
+
+#[test]
+fn the_monte_carlo_bar_shows_the_time_left_and_is_erased_on_ctrl_c() {
+    bar_shows_the_time_left_and_is_erased_on_ctrl_c(
+        "mc-bar",
+        "mc --xi 0.5 --h 0.01 --particles 2000000 --s-max 50",
+        "particles",
+        "error: the Monte Carlo run was cancelled",
+    );
+}
+
+/// The molecular dynamics' line is the longest (about 100 characters before it is cut to the
+/// terminal's width): the time left comes before the counts so that it is not the part cut.
+#[test]
+fn the_molecular_dynamics_bar_shows_the_time_left_and_is_erased_on_ctrl_c() {
+    bar_shows_the_time_left_and_is_erased_on_ctrl_c(
+        "md-bar",
+        "md --alpha 0.9 --mass-ratio 5 --n 4000 --collisions 2e8",
+        "collisions",
+        "error: the molecular dynamics run was cancelled",
+    );
 }
 
 #[test]
