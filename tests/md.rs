@@ -67,7 +67,8 @@ fn bad_input_names_the_flag() {
         (vec!["--shard", "0/3"], "shard"),
         (vec!["--max-events", "1e3"], "max-events"),
         (vec!["--max-events", "0"], "max-events"),
-        (vec!["--s-max", "1e300"], "s-max"),
+        (vec!["--s-max", "1e300"], "--s-max: 1e300 is about"),
+        (vec!["--s-max", "1e-3"], "--s-max: 0.001 is about"),
         (vec!["--max-memory", "1k"], "max-memory"),
         (vec!["--n", "1e8", "--max-memory", "1G"], "max-memory"),
     ] {

@@ -172,9 +172,16 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
         let config = spec.validate()?;
         let per_s = config.collision_rate() / config.nu_c();
         let collisions = (s_max * per_s).ceil();
-        if collisions > 1e18 {
+        let least = 1000 * config.blocks() as u64;
+        if collisions > 1e18 || collisions < least as f64 {
+            let bound = if collisions > 1e18 {
+                "beyond any run".to_string()
+            } else {
+                format!("fewer than 1000 · --blocks = {least}")
+            };
             return Err(Error::usage(format!(
-                "--s-max: {s_max} is about {collisions:.1e} collisions, beyond any run"
+                "--s-max: {} is about {collisions:.1e} collisions, {bound}",
+                crate::real::message(s_max)
             )));
         }
         spec.collisions = collisions as u64;
@@ -195,7 +202,10 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
     let boxes = replicas.min(rayon::current_num_threads());
     args.budget
         .check(
-            &format!("--n with {boxes} boxes at once, and --replicas × --blocks × --hist-bins,"),
+            &format!(
+                "--n with {boxes} {} at once, and --replicas × --blocks × --hist-bins,",
+                if boxes == 1 { "box" } else { "boxes" }
+            ),
             footprint(&config, replicas * config.blocks(), boxes),
         )
         .map_err(Error::usage)?;
