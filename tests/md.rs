@@ -154,6 +154,51 @@ fn output_fields_reproducibility_and_exact_merge() {
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 
+/// A state that stops being homogeneous says so and gives no φ̄ from its inhomogeneous stretch:
+/// a box above the critical size at α = 0.3 shears and clusters (its longest modes grow far
+/// beyond 5), and at α = 0 the fluid collapses inelastically (thousands of collisions in no
+/// time, no sample taken).
+#[test]
+fn an_inhomogeneous_state_says_so_and_gives_no_phi() {
+    for (alpha, density, n, collisions) in
+        [("0.3", "0.3", "1000", "2e5"), ("0", "0.1", "200", "4e4")]
+    {
+        let args = [
+            "--alpha",
+            alpha,
+            "--mass-ratio",
+            "4",
+            "--n",
+            n,
+            "--impurities",
+            "4",
+            "--density",
+            density,
+            "--collisions",
+            collisions,
+            "--blocks",
+            "4",
+        ];
+        let mut command = vec!["md"];
+        command.extend(args);
+        let out = common::hcs(&command);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        assert!(stderr.starts_with("warning: not homogeneous"), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("json");
+        let what = format!("α = {alpha}: {v:.400}");
+        assert_eq!(v["homogeneous"], false, "{what}");
+        assert!(v["blocks_kept"].as_u64() < v["blocks"].as_u64(), "{what}");
+        if v["blocks_kept"].as_u64() < Some(2) {
+            assert!(
+                v["phi_mean"].is_null() && v["xi_measured"].is_null(),
+                "{what}"
+            );
+        }
+    }
+}
+
 /// A run of `spec` on all cores, summarised.
 fn summary(spec: &Spec) -> (Config, Summary) {
     let config = spec.validate().expect("valid");

@@ -8,8 +8,8 @@
 //! (the build, [`crate::provenance`]). `hcs md merge FILES…` prints the same object for the
 //! union of the parts; with all parts present it is identical to the unsharded run's output.
 //! Bad input: exit code 2, one line on stderr naming the flag, nothing on stdout; that includes
-//! a run estimated above `--max-events` or `--max-memory`. A progress line is drawn on stderr
-//! only when stderr is a terminal.
+//! a run estimated above `--max-events` or `--max-memory`. A run that stopped being homogeneous
+//! says so on stderr too. A progress line is drawn on stderr only when stderr is a terminal.
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -286,8 +286,12 @@ fn render(
     mixed_builds: Option<Vec<Provenance>>,
 ) -> String {
     let complete = tally.is_complete();
+    let summary = tally.summary();
+    if let Some(warning) = summary.not_homogeneous() {
+        crate::term::warning(&warning);
+    }
     let out = Output {
-        summary: tally.summary(),
+        summary,
         config: *tally.config(),
         shard: shard.or_else(|| complete.then(|| Shard::ALL.to_string())),
         complete,

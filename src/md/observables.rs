@@ -35,7 +35,11 @@
 //! ```
 //!
 //! A block is inhomogeneous when the mean of either mode over its samples exceeds
-//! [`HOMOGENEITY_LIMIT`]; in each replica the blocks from the first inhomogeneous one on are
+//! [`HOMOGENEITY_LIMIT`], or when its collisions per unit τ exceed [`HOMOGENEITY_LIMIT`] times
+//! the Enskog rate of a homogeneous fluid ([`Config::collision_rate`]): a cluster colliding ever
+//! faster while the rest of the fluid stands still (inelastic collapse, seen at α ≤ 0.1 with N =
+//! 200 and 1000), where τ stops advancing and the block may hold no sample to measure the modes
+//! on. In each replica the blocks from the first inhomogeneous one on are
 //! left out of every estimate (the HCS does not come back once it clusters), and the output
 //! says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
 //! kept, of all replicas; blocks in time of one replica are treated as independent, which holds
@@ -320,10 +324,14 @@ impl BlockTally {
         (self.density_mode / n, self.shear_mode / n)
     }
 
-    /// True when both modes are within [`HOMOGENEITY_LIMIT`].
-    pub(crate) fn is_homogeneous(&self) -> bool {
+    /// True when both modes, and the collisions per unit τ over `rate` (the homogeneous
+    /// fluid's), are within [`HOMOGENEITY_LIMIT`] (module docs).
+    pub(crate) fn is_homogeneous(&self, rate: f64) -> bool {
         let (d, s) = self.modes();
-        d <= HOMOGENEITY_LIMIT && s <= HOMOGENEITY_LIMIT
+        let collisions = (self.fluid_collisions + self.impurity_collisions) as f64;
+        d <= HOMOGENEITY_LIMIT
+            && s <= HOMOGENEITY_LIMIT
+            && collisions <= HOMOGENEITY_LIMIT * rate * self.tau
     }
 }
 
@@ -452,12 +460,14 @@ impl Summary {
         // In each replica, the blocks before its first inhomogeneous one.
         let mut kept = Vec::new();
         let mut cut: Option<usize> = None;
+        let rate = config.collision_rate();
+        let homogeneous = |b: &BlockTally| b.is_homogeneous(rate);
         for b in blocks {
             let replica = b.index / per;
             if cut == Some(replica) {
                 continue;
             }
-            if b.is_homogeneous() {
+            if homogeneous(b) {
                 kept.push(b.flat());
             } else {
                 cut = Some(replica);
@@ -497,7 +507,7 @@ impl Summary {
             .map(BlockTally::modes)
             .fold((0.0_f64, 0.0_f64), |(a, b), (d, s)| (a.max(d), b.max(s)));
         Self {
-            homogeneous: blocks.iter().all(BlockTally::is_homogeneous),
+            homogeneous: blocks.iter().all(homogeneous),
             blocks_kept: kept.len(),
             blocks: blocks.len(),
             density_mode_max: dmax,
@@ -535,6 +545,28 @@ impl Summary {
             hist_density_err: hist(&err),
             hist_overflow: e(11),
         }
+    }
+}
+
+impl Summary {
+    /// The warning for a run that stopped being homogeneous: what grew, and how many blocks the
+    /// estimates are left with; `None` for a homogeneous run.
+    pub fn not_homogeneous(&self) -> Option<String> {
+        (!self.homogeneous).then(|| {
+            let left = if self.blocks_kept < 2 {
+                ": too few, φ̄, ξ* and a2 are null"
+            } else {
+                ""
+            };
+            format!(
+                "not homogeneous: clustering, shear or inelastic collapse (longest modes up to \
+                 {:.3} density, {:.3} shear; the limit is {HOMOGENEITY_LIMIT}, and \
+                 {HOMOGENEITY_LIMIT}× the homogeneous collision rate); the estimates are from the \
+                 {} of {} blocks before it{left}; a smaller --n or α nearer 1 stays homogeneous \
+                 longer",
+                self.density_mode_max, self.shear_mode_max, self.blocks_kept, self.blocks
+            )
+        })
     }
 }
 
