@@ -67,8 +67,15 @@ fn bad_input_names_the_flag() {
         (vec!["--shard", "0/3"], "shard"),
         (vec!["--max-events", "1e3"], "max-events"),
         (vec!["--max-events", "0"], "max-events"),
+        (vec!["--max-events", "-1e300"], "got -1e300"),
         (vec!["--s-max", "1e300"], "--s-max: 1e300 is about"),
         (vec!["--s-max", "1e-3"], "--s-max: 0.001 is about"),
+        // Blocks of 4·10⁴ collisions, a sample every 10⁵.
+        (
+            vec!["--n", "2e5", "--collisions", "4e5"],
+            "--collisions: 400000 is fewer",
+        ),
+        (vec!["--n", "2e5", "--s-max", "1"], "--s-max: 1 is about"),
         (vec!["--max-memory", "1k"], "max-memory"),
         (vec!["--n", "1e8", "--max-memory", "1G"], "max-memory"),
     ] {

@@ -51,7 +51,8 @@ pub struct MdArgs {
     /// Fluid number density n σ³ ∈ (0, √2).
     #[arg(long, default_value_t = 0.05, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) density: f64,
-    /// Collisions per replica, warm-up included [default: 2e6].
+    /// Collisions per replica, warm-up included: at least 1000 a block, and N/2 a block after
+    /// the warm-up (one sample of the state) [default: 2e6].
     #[arg(long, conflicts_with = "s_max", value_parser = crate::args::count::<u64>)]
     pub collisions: Option<u64>,
     /// Length per replica in the paper's s (2.5), warm-up included, turned into collisions with
@@ -172,12 +173,12 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
         let config = spec.validate()?;
         let per_s = config.collision_rate() / config.nu_c();
         let collisions = (s_max * per_s).ceil();
-        let least = 1000 * config.blocks() as u64;
+        let least = least_collisions(&config);
         if collisions > 1e18 || collisions < least as f64 {
             let bound = if collisions > 1e18 {
                 "beyond any run".to_string()
             } else {
-                format!("fewer than 1000 · --blocks = {least}")
+                too_few(least)
             };
             return Err(Error::usage(format!(
                 "--s-max: {} is about {collisions:.1e} collisions, {bound}",
@@ -209,10 +210,18 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
             footprint(&config, replicas * config.blocks(), boxes),
         )
         .map_err(Error::usage)?;
+    let least = least_collisions(&config);
+    if config.collisions() < least {
+        return Err(Error::usage(format!(
+            "--collisions: {} is {}",
+            config.collisions(),
+            too_few(least)
+        )));
+    }
     if args.max_events.is_nan() || args.max_events <= 0.0 {
         return Err(Error::usage(format!(
             "--max-events must be > 0 (inf for no limit), got {}",
-            args.max_events
+            crate::real::message(args.max_events)
         )));
     }
     let events = config.collisions() as f64 * replicas as f64;
@@ -229,6 +238,22 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
         .map_err(|Cancelled| Error::cancelled("molecular dynamics"))?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     Ok(render(&tally, shard, &Provenance::this_build(), None))
+}
+
+/// The fewest collisions per replica of `config`: 1000 a block, and enough for one sample of
+/// the state a block after the warm-up (samples are about N/2 collisions apart).
+fn least_collisions(config: &Config) -> u64 {
+    let blocks = config.blocks() as f64;
+    let sampled = 0.5 * config.fluid() as f64 * blocks / (1.0 - config.spec().warmup);
+    (1000.0 * blocks).max(sampled.ceil()) as u64
+}
+
+/// The end of the message for a run shorter than `least` collisions.
+fn too_few(least: u64) -> String {
+    format!(
+        "fewer than the {least} that give each of --blocks 1000 collisions and one sample of the \
+         state (every --n/2 collisions) after --warmup"
+    )
 }
 
 /// Merges the parts in `files` (see [`crate::merge`]); a partial merge prints `"complete":
