@@ -206,6 +206,35 @@ fn an_inhomogeneous_state_says_so_and_gives_no_phi() {
     }
 }
 
+/// Impurities that hold much of the fluid's energy are not the paper's lone impurity: the run
+/// says so on stderr (and gives its numbers on stdout); the small run of the other tests, whose
+/// impurities hold about 2 %, says nothing.
+#[test]
+fn impurities_holding_much_of_the_energy_are_reported() {
+    for (impurities, mass_ratio, warned) in [("4", "4", false), ("100", "100", true)] {
+        let mut args = vec!["md"];
+        for pair in SMALL.chunks(2) {
+            let value = match pair[0] {
+                "--impurities" => impurities,
+                "--mass-ratio" => mass_ratio,
+                _ => pair[1],
+            };
+            args.extend([pair[0], value]);
+        }
+        let out = common::hcs(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("json");
+        let fraction = v["energy_fraction"].as_f64().expect("measured");
+        assert_eq!(fraction > 0.05, warned, "{fraction}");
+        assert_eq!(
+            stderr.contains("of the fluid's energy (more than 5 %)"),
+            warned,
+            "{stderr}"
+        );
+    }
+}
+
 /// A run of `spec` on all cores, summarised.
 fn summary(spec: &Spec) -> (Config, Summary) {
     let config = spec.validate().expect("valid");

@@ -8,8 +8,8 @@
 //! (the build, [`crate::provenance`]). `hcs md merge FILES…` prints the same object for the
 //! union of the parts; with all parts present it is identical to the unsharded run's output.
 //! Bad input: exit code 2, one line on stderr naming the flag, nothing on stdout; that includes
-//! a run estimated above `--max-events` or `--max-memory`. A run that stopped being homogeneous
-//! says so on stderr too. A progress line is drawn on stderr only when stderr is a terminal.
+//! a run estimated above `--max-events` or `--max-memory`. A run that stopped being homogeneous,
+//! or whose impurities hold more than 5 % of the fluid's energy, says so on stderr too. A progress line is drawn on stderr only when stderr is a terminal.
 
 use std::path::PathBuf;
 use std::time::Duration;
@@ -312,7 +312,10 @@ fn render(
 ) -> String {
     let complete = tally.is_complete();
     let summary = tally.summary();
-    if let Some(warning) = summary.not_homogeneous() {
+    for warning in [summary.not_homogeneous(), summary.impurities_not_small()]
+        .into_iter()
+        .flatten()
+    {
         crate::term::warning(&warning);
     }
     let out = Output {

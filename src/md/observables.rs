@@ -60,6 +60,11 @@ use super::system::System;
 /// probability below 10⁻⁴ even for a block of one sample.
 pub(crate) const HOMOGENEITY_LIMIT: f64 = 5.0;
 
+/// The impurities' energy over the fluid's above which they are not a small perturbation of it
+/// and the run says so: at 0.016 (α = 0.9, m0/m = 10, K/N = 0.01) φ̄ is within its 2.6 % error
+/// of the Monte Carlo's, at 0.074 (α = 0.9, m0/m = 44, K/N = 10⁻³) 25 % below it (README).
+pub(crate) const ENERGY_FRACTION_SMALL: f64 = 0.05;
+
 /// The longest modes are taken at every this many samples (module docs): between two of them
 /// each fluid particle collides about this many times.
 pub(crate) const MODE_STRIDE: u64 = 4;
@@ -567,6 +572,26 @@ impl Summary {
                 self.density_mode_max, self.shear_mode_max, self.blocks_kept, self.blocks
             )
         })
+    }
+}
+
+impl Summary {
+    /// The warning for impurities that hold more than [`ENERGY_FRACTION_SMALL`] of the fluid's
+    /// energy; `None` when they hold less, or when it was not measured.
+    pub fn impurities_not_small(&self) -> Option<String> {
+        let fraction = self
+            .energy_fraction
+            .filter(|&f| f > ENERGY_FRACTION_SMALL)?;
+        let heating = self.impurity_heating.map_or_else(String::new, |h| {
+            format!(" and make up {:.1} % of its collisional loss", 100.0 * h)
+        });
+        Some(format!(
+            "the impurities hold {:.1} % of the fluid's energy (more than {} %){heating}: they \
+             are not a small perturbation of the fluid, and φ̄ is not a lone impurity's; lower \
+             --impurities",
+            100.0 * fraction,
+            100.0 * ENERGY_FRACTION_SMALL
+        ))
     }
 }
 
