@@ -52,6 +52,15 @@ fn bad_input_names_the_flag() {
         (vec!["--sigma-ratio", "1e3"], "sigma-ratio"),
         (vec!["--density", "1.5"], "density"),
         (vec!["--density", "0"], "density"),
+        // 4040 spheres need an fcc lattice of 11³ cells, 5324 sites: at most n σ³ = 1.0625.
+        (
+            vec!["--density", "1.0626"],
+            "--density: 1.0626 is above 1.0625, the densest",
+        ),
+        (
+            vec!["--density", "0.5", "--sigma-ratio", "5"],
+            "is above 0.0393",
+        ),
         (vec!["--n", "10"], "n"),
         (vec!["--impurities", "0"], "impurities"),
         (vec!["--impurities", "2001"], "impurities"),

@@ -231,11 +231,22 @@ impl Spec {
             });
         }
         if config.lattice_spacing() < contact * (1.0 + 1e-9) {
-            return Err(ParamError::OutOfRange {
+            // The spacing is (N/n)^⅓/(m√2): the densest n it allows, rounded down.
+            let m = config.lattice_cells();
+            let side = m as f64 * std::f64::consts::SQRT_2 * contact * (1.0 + 1e-9);
+            let densest = (self.fluid as f64 / side.powi(3) * 1e4).floor() / 1e4;
+            return Err(ParamError::Derived {
                 name: "density",
-                allowed: "low enough for the start lattice to hold the spheres apart at this \
-                          --sigma-ratio and --n",
-                value: self.density,
+                from: "density",
+                reason: format!(
+                    "{} is above {densest}, the densest at which the start (an fcc lattice of \
+                     {} sites for --n + --impurities = {}) holds spheres of --sigma-ratio {} \
+                     apart; --n + --impurities = 4k³ fills the lattice, up to close packing",
+                    crate::real::message(self.density),
+                    4 * m * m * m,
+                    self.fluid + self.impurities,
+                    crate::real::message(self.sigma_ratio)
+                ),
             });
         }
         Ok(config)

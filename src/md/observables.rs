@@ -564,7 +564,7 @@ impl Summary {
                 ""
             };
             format!(
-                "not homogeneous: clustering, shear or inelastic collapse (longest modes up to \
+                "not homogeneous: clustering, shear, inelastic collapse or jamming (longest modes up to \
                  {:.3} density, {:.3} shear; the limit is {HOMOGENEITY_LIMIT}, and \
                  {HOMOGENEITY_LIMIT}× the homogeneous collision rate); the estimates are from the \
                  {} of {} blocks before it{left}; a smaller --n or α nearer 1 stays homogeneous \
