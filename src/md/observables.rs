@@ -418,7 +418,8 @@ const ESTIMATES: usize = 12;
 fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
     let (samples, imp) = (s[0], s[1]);
     let phi = s[2] / imp;
-    let width = (s[3] / imp - phi * phi).max(0.0).sqrt();
+    // clamp, not max: no samples (0/0) stays NaN, and so null, instead of a width of 0.
+    let width = (s[3] / imp - phi * phi).clamp(0.0, f64::INFINITY).sqrt();
     let a2 = 0.6 * s[5] / samples - 1.0;
     let speed = s[6] / samples;
     let (rel_f, rel_i) = (s[7] / samples, s[8] / samples);
@@ -608,6 +609,21 @@ pub(crate) fn sonine_a2(alpha: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Blocks without a sample give no estimate at all, not a width of 0.
+    #[test]
+    fn blocks_without_samples_give_no_estimates() {
+        let config = super::super::Spec::new(0.9, 4.0).validate().expect("valid");
+        let bins = config.hist_bins();
+        let blocks = [BlockTally::new(0, bins), BlockTally::new(1, bins)];
+        let s = Summary::new(&blocks, &config);
+        assert_eq!(s.blocks_kept, 2);
+        assert_eq!(
+            (s.phi_mean, s.phi_width, s.phi_width_err),
+            (None, None, None)
+        );
+        assert_eq!((s.a2, s.xi_measured, s.energy_fraction), (None, None, None));
+    }
 
     #[test]
     fn phases_agree_with_the_library_over_the_positions_of_a_box() {
