@@ -8,8 +8,10 @@
 //! (the build, [`crate::provenance`]). `hcs md merge FILES…` prints the same object for the
 //! union of the parts; with all parts present it is identical to the unsharded run's output.
 //! Bad input: exit code 2, one line on stderr naming the flag, nothing on stdout; that includes
-//! a run estimated above `--max-events` or `--max-memory`. A run that stopped being homogeneous,
-//! or whose impurities hold more than 5 % of the fluid's energy, says so on stderr too. A progress line is drawn on stderr only when stderr is a terminal.
+//! a run estimated above `--max-events` or `--max-memory`, or too short for a sample of the
+//! state in every block. A run that stopped being homogeneous, or whose impurities hold more
+//! than 5 % of the fluid's energy, says so on stderr too. A progress line is drawn on stderr
+//! only when stderr is a terminal.
 
 use std::path::PathBuf;
 use std::time::Duration;

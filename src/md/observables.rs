@@ -36,12 +36,12 @@
 //!
 //! A block is inhomogeneous when the mean of either mode over its samples exceeds
 //! [`HOMOGENEITY_LIMIT`], or when its collisions per unit τ exceed [`HOMOGENEITY_LIMIT`] times
-//! the Enskog rate of a homogeneous fluid ([`Config::collision_rate`]): a cluster colliding ever
-//! faster while the rest of the fluid stands still (inelastic collapse, seen at α ≤ 0.1 with N =
-//! 200 and 1000), where τ stops advancing and the block may hold no sample to measure the modes
-//! on. In each replica the blocks from the first inhomogeneous one on are
-//! left out of every estimate (the HCS does not come back once it clusters), and the output
-//! says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
+//! the Enskog rate of a homogeneous fluid ([`Config::collision_rate`]): collisions that come
+//! ever faster, so that time and τ stop advancing and the block may hold no sample to measure
+//! the modes on (inelastic collapse, seen at α ≤ 0.1 with N = 200 and 1000; a jammed start at
+//! the start lattice's densest density). In each replica the blocks from the first
+//! inhomogeneous one on are left out of every estimate (the HCS does not come back once it
+//! clusters), and the output says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
 //! kept, of all replicas; blocks in time of one replica are treated as independent, which holds
 //! when a block is long against the slowest relaxation time (the impurity's, of order one unit
 //! of s).
@@ -418,7 +418,7 @@ const ESTIMATES: usize = 12;
 fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
     let (samples, imp) = (s[0], s[1]);
     let phi = s[2] / imp;
-    // clamp, not max: no samples (0/0) stays NaN, and so null, instead of a width of 0.
+    // clamp keeps the NaN of no samples (0/0), printed as null.
     let width = (s[3] / imp - phi * phi).clamp(0.0, f64::INFINITY).sqrt();
     let a2 = 0.6 * s[5] / samples - 1.0;
     let speed = s[6] / samples;
