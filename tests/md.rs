@@ -52,6 +52,15 @@ fn bad_input_names_the_flag() {
         (vec!["--sigma-ratio", "1e3"], "sigma-ratio"),
         (vec!["--density", "1.5"], "density"),
         (vec!["--density", "0"], "density"),
+        // 4040 spheres need an fcc lattice of 11³ cells, 5324 sites: at most n σ³ = 1.0625.
+        (
+            vec!["--density", "1.0626"],
+            "--density: 1.0626 is above 1.0625, the densest",
+        ),
+        (
+            vec!["--density", "0.5", "--sigma-ratio", "5"],
+            "is above 0.0393",
+        ),
         (vec!["--n", "10"], "n"),
         (vec!["--impurities", "0"], "impurities"),
         (vec!["--impurities", "2001"], "impurities"),
@@ -67,7 +76,15 @@ fn bad_input_names_the_flag() {
         (vec!["--shard", "0/3"], "shard"),
         (vec!["--max-events", "1e3"], "max-events"),
         (vec!["--max-events", "0"], "max-events"),
-        (vec!["--s-max", "1e300"], "s-max"),
+        (vec!["--max-events", "-1e300"], "got -1e300"),
+        (vec!["--s-max", "1e300"], "--s-max: 1e300 is about"),
+        (vec!["--s-max", "1e-3"], "--s-max: 0.001 is about"),
+        // Blocks of 4·10⁴ collisions, a sample every 10⁵.
+        (
+            vec!["--n", "2e5", "--collisions", "4e5"],
+            "--collisions: 400000 is fewer",
+        ),
+        (vec!["--n", "2e5", "--s-max", "1"], "--s-max: 1 is about"),
         (vec!["--max-memory", "1k"], "max-memory"),
         (vec!["--n", "1e8", "--max-memory", "1G"], "max-memory"),
     ] {
@@ -151,6 +168,80 @@ fn output_fields_reproducibility_and_exact_merge() {
             .expect("json");
     assert_eq!(partial["complete"], false);
     std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
+/// A state that stops being homogeneous says so and gives no φ̄ from its inhomogeneous stretch:
+/// a box above the critical size at α = 0.3 shears and clusters (its longest modes grow far
+/// beyond 5), and at α = 0 the fluid collapses inelastically (thousands of collisions in no
+/// time, no sample taken).
+#[test]
+fn an_inhomogeneous_state_says_so_and_gives_no_phi() {
+    for (alpha, density, n, collisions) in
+        [("0.3", "0.3", "1000", "2e5"), ("0", "0.1", "200", "4e4")]
+    {
+        let args = [
+            "--alpha",
+            alpha,
+            "--mass-ratio",
+            "4",
+            "--n",
+            n,
+            "--impurities",
+            "4",
+            "--density",
+            density,
+            "--collisions",
+            collisions,
+            "--blocks",
+            "4",
+        ];
+        let mut command = vec!["md"];
+        command.extend(args);
+        let out = common::hcs(&command);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        assert!(stderr.starts_with("warning: not homogeneous"), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("json");
+        let what = format!("α = {alpha}: {v:.400}");
+        assert_eq!(v["homogeneous"], false, "{what}");
+        assert!(v["blocks_kept"].as_u64() < v["blocks"].as_u64(), "{what}");
+        if v["blocks_kept"].as_u64() < Some(2) {
+            assert!(
+                v["phi_mean"].is_null() && v["xi_measured"].is_null(),
+                "{what}"
+            );
+        }
+    }
+}
+
+/// Impurities that hold much of the fluid's energy are not the paper's lone impurity: the run
+/// says so on stderr (and gives its numbers on stdout); the small run of the other tests, whose
+/// impurities hold about 2 %, says nothing.
+#[test]
+fn impurities_holding_much_of_the_energy_are_reported() {
+    for (impurities, mass_ratio, warned) in [("4", "4", false), ("100", "100", true)] {
+        let mut args = vec!["md"];
+        for pair in SMALL.chunks(2) {
+            let value = match pair[0] {
+                "--impurities" => impurities,
+                "--mass-ratio" => mass_ratio,
+                _ => pair[1],
+            };
+            args.extend([pair[0], value]);
+        }
+        let out = common::hcs(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("json");
+        let fraction = v["energy_fraction"].as_f64().expect("measured");
+        assert_eq!(fraction > 0.05, warned, "{fraction}");
+        assert_eq!(
+            stderr.contains("of the fluid's energy (more than 5 %)"),
+            warned,
+            "{stderr}"
+        );
+    }
 }
 
 /// A run of `spec` on all cores, summarised.

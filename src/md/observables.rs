@@ -35,9 +35,13 @@
 //! ```
 //!
 //! A block is inhomogeneous when the mean of either mode over its samples exceeds
-//! [`HOMOGENEITY_LIMIT`]; in each replica the blocks from the first inhomogeneous one on are
-//! left out of every estimate (the HCS does not come back once it clusters), and the output
-//! says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
+//! [`HOMOGENEITY_LIMIT`], or when its collisions per unit τ exceed [`HOMOGENEITY_LIMIT`] times
+//! the Enskog rate of a homogeneous fluid ([`Config::collision_rate`]): collisions that come
+//! ever faster, so that time and τ stop advancing and the block may hold no sample to measure
+//! the modes on (inelastic collapse, seen at α ≤ 0.1 with N = 200 and 1000; a jammed start at
+//! the start lattice's densest density). In each replica the blocks from the first
+//! inhomogeneous one on are left out of every estimate (the HCS does not come back once it
+//! clusters), and the output says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
 //! kept, of all replicas; blocks in time of one replica are treated as independent, which holds
 //! when a block is long against the slowest relaxation time (the impurity's, of order one unit
 //! of s).
@@ -56,6 +60,11 @@ use super::system::System;
 /// are sums of a few exponential variates of mean ≤ 1: a block mean of 5 from chance alone has
 /// probability below 10⁻⁴ even for a block of one sample.
 pub(crate) const HOMOGENEITY_LIMIT: f64 = 5.0;
+
+/// The impurities' energy over the fluid's above which they are not a small perturbation of it
+/// and the run says so: at 0.016 (α = 0.9, m0/m = 10, K/N = 0.01) φ̄ is within its 2.6 % error
+/// of the Monte Carlo's, at 0.074 (α = 0.9, m0/m = 44, K/N = 10⁻³) 25 % below it (README).
+pub(crate) const ENERGY_FRACTION_SMALL: f64 = 0.05;
 
 /// The longest modes are taken at every this many samples (module docs): between two of them
 /// each fluid particle collides about this many times.
@@ -321,10 +330,14 @@ impl BlockTally {
         (self.density_mode / n, self.shear_mode / n)
     }
 
-    /// True when both modes are within [`HOMOGENEITY_LIMIT`].
-    pub(crate) fn is_homogeneous(&self) -> bool {
+    /// True when both modes, and the collisions per unit τ over `rate` (the homogeneous
+    /// fluid's), are within [`HOMOGENEITY_LIMIT`] (module docs).
+    pub(crate) fn is_homogeneous(&self, rate: f64) -> bool {
         let (d, s) = self.modes();
-        d <= HOMOGENEITY_LIMIT && s <= HOMOGENEITY_LIMIT
+        let collisions = (self.fluid_collisions + self.impurity_collisions) as f64;
+        d <= HOMOGENEITY_LIMIT
+            && s <= HOMOGENEITY_LIMIT
+            && collisions <= HOMOGENEITY_LIMIT * rate * self.tau
     }
 }
 
@@ -406,7 +419,8 @@ const ESTIMATES: usize = 12;
 fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
     let (samples, imp) = (s[0], s[1]);
     let phi = s[2] / imp;
-    let width = (s[3] / imp - phi * phi).max(0.0).sqrt();
+    // clamp keeps the NaN of no samples (0/0), printed as null.
+    let width = (s[3] / imp - phi * phi).clamp(0.0, f64::INFINITY).sqrt();
     let a2 = 0.6 * s[5] / samples - 1.0;
     let speed = s[6] / samples;
     let (rel_f, rel_i) = (s[7] / samples, s[8] / samples);
@@ -453,12 +467,14 @@ impl Summary {
         // In each replica, the blocks before its first inhomogeneous one.
         let mut kept = Vec::new();
         let mut cut: Option<usize> = None;
+        let rate = config.collision_rate();
+        let homogeneous = |b: &BlockTally| b.is_homogeneous(rate);
         for b in blocks {
             let replica = b.index / per;
             if cut == Some(replica) {
                 continue;
             }
-            if b.is_homogeneous() {
+            if homogeneous(b) {
                 kept.push(b.flat());
             } else {
                 cut = Some(replica);
@@ -498,7 +514,7 @@ impl Summary {
             .map(BlockTally::modes)
             .fold((0.0_f64, 0.0_f64), |(a, b), (d, s)| (a.max(d), b.max(s)));
         Self {
-            homogeneous: blocks.iter().all(BlockTally::is_homogeneous),
+            homogeneous: blocks.iter().all(homogeneous),
             blocks_kept: kept.len(),
             blocks: blocks.len(),
             density_mode_max: dmax,
@@ -539,6 +555,48 @@ impl Summary {
     }
 }
 
+impl Summary {
+    /// The warning for a run that stopped being homogeneous: what grew, and how many blocks the
+    /// estimates are left with; `None` for a homogeneous run.
+    pub fn not_homogeneous(&self) -> Option<String> {
+        (!self.homogeneous).then(|| {
+            let left = if self.blocks_kept < 2 {
+                ": too few, φ̄, ξ* and a2 are null"
+            } else {
+                ""
+            };
+            format!(
+                "not homogeneous: clustering, shear, inelastic collapse or jamming (longest modes up to \
+                 {:.3} density, {:.3} shear; the limit is {HOMOGENEITY_LIMIT}, and \
+                 {HOMOGENEITY_LIMIT}× the homogeneous collision rate); the estimates are from the \
+                 {} of {} blocks before it{left}; a smaller --n or α nearer 1 stays homogeneous \
+                 longer",
+                self.density_mode_max, self.shear_mode_max, self.blocks_kept, self.blocks
+            )
+        })
+    }
+}
+
+impl Summary {
+    /// The warning for impurities that hold more than [`ENERGY_FRACTION_SMALL`] of the fluid's
+    /// energy; `None` when they hold less, or when it was not measured.
+    pub fn impurities_not_small(&self) -> Option<String> {
+        let fraction = self
+            .energy_fraction
+            .filter(|&f| f > ENERGY_FRACTION_SMALL)?;
+        let heating = self.impurity_heating.map_or_else(String::new, |h| {
+            format!(" and make up {:.1} % of its collisional loss", 100.0 * h)
+        });
+        Some(format!(
+            "the impurities hold {:.1} % of the fluid's energy (more than {} %){heating}: they \
+             are not a small perturbation of the fluid, and φ̄ is not a lone impurity's; lower \
+             --impurities",
+            100.0 * fraction,
+            100.0 * ENERGY_FRACTION_SMALL
+        ))
+    }
+}
+
 /// The first-order Sonine coefficient of the homogeneous cooling state of smooth inelastic
 /// spheres, a2 = 16(1 − α)(1 − 2α²)/(81 − 17α + 30α²(1 − α)) (van Noije & Ernst, Granular
 /// Matter 1, 57 (1998)).
@@ -552,6 +610,21 @@ pub(crate) fn sonine_a2(alpha: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Blocks without a sample give no estimate at all, not a width of 0.
+    #[test]
+    fn blocks_without_samples_give_no_estimates() {
+        let config = super::super::Spec::new(0.9, 4.0).validate().expect("valid");
+        let bins = config.hist_bins();
+        let blocks = [BlockTally::new(0, bins), BlockTally::new(1, bins)];
+        let s = Summary::new(&blocks, &config);
+        assert_eq!(s.blocks_kept, 2);
+        assert_eq!(
+            (s.phi_mean, s.phi_width, s.phi_width_err),
+            (None, None, None)
+        );
+        assert_eq!((s.a2, s.xi_measured, s.energy_fraction), (None, None, None));
+    }
 
     #[test]
     fn phases_agree_with_the_library_over_the_positions_of_a_box() {
