@@ -41,10 +41,10 @@
 //! the modes on (inelastic collapse, seen at α ≤ 0.1 with N = 200 and 1000; a jammed start at
 //! the start lattice's densest density). In each replica the blocks from the first
 //! inhomogeneous one on are left out of every estimate (the HCS does not come back once it
-//! clusters), and the output says so. Errors are delete-one-block jackknife errors ([`crate::jackknife`]) over the blocks
-//! kept, of all replicas; blocks in time of one replica are treated as independent, which holds
-//! when a block is long against the slowest relaxation time (the impurity's, of order one unit
-//! of s).
+//! clusters), and the output says so. Errors are delete-one-block jackknife errors
+//! ([`crate::jackknife`]) over the blocks kept, of all replicas; blocks in time of one replica
+//! are treated as independent, which holds when a block is long against the slowest relaxation
+//! time (the impurity's, of order one unit of s).
 
 use std::f64::consts::TAU;
 
@@ -553,9 +553,7 @@ impl Summary {
             hist_overflow: e(11),
         }
     }
-}
 
-impl Summary {
     /// The warning for a run that stopped being homogeneous: what grew, and how many blocks the
     /// estimates are left with; `None` for a homogeneous run.
     pub fn not_homogeneous(&self) -> Option<String> {
@@ -575,9 +573,7 @@ impl Summary {
             )
         })
     }
-}
 
-impl Summary {
     /// The warning for impurities that hold more than [`ENERGY_FRACTION_SMALL`] of the fluid's
     /// energy; `None` when they hold less, or when it was not measured.
     pub fn impurities_not_small(&self) -> Option<String> {
