@@ -44,7 +44,7 @@ pub struct MdArgs {
     /// Diameter ratio σ0/σ ∈ [0.01, 100].
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) sigma_ratio: f64,
-    /// Fluid particles N.
+    /// Fluid particles N ∈ [64, 100000000].
     #[arg(long, default_value_t = 4000, value_parser = crate::args::count::<u64>)]
     pub n: u64,
     /// Impurities K ∈ [1, N/2] [default: N/100, at least 1].
@@ -64,10 +64,10 @@ pub struct MdArgs {
     /// Fraction of the collisions run before tallying, in [0, 0.9].
     #[arg(long, default_value_t = 0.2, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) warmup: f64,
-    /// Blocks per replica for the error bars.
+    /// Blocks per replica for the error bars, in [2, 10000].
     #[arg(long, default_value_t = 8, value_parser = crate::args::count::<usize>)]
     pub(crate) blocks: usize,
-    /// Independent replicas, run in parallel (and the unit of sharding).
+    /// Independent replicas, run in parallel (and the unit of sharding), in [1, 10000].
     #[arg(long, default_value_t = 1, value_parser = crate::args::count::<usize>)]
     pub(crate) replicas: usize,
     /// Seed of the random starts.
@@ -76,7 +76,7 @@ pub struct MdArgs {
     /// Run only the replicas r ≡ i (mod n), 0 ≤ i < n ≤ replicas; combine with `hcs md merge`.
     #[arg(long, default_value = "0/1")]
     pub(crate) shard: String,
-    /// Histogram bins of P(φ).
+    /// Histogram bins of P(φ), in [1, 100000].
     #[arg(long, default_value_t = 50, value_parser = crate::args::count::<usize>)]
     pub(crate) hist_bins: usize,
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from the theory's ξ* and h].
