@@ -3,15 +3,18 @@
 //!
 //! Each measurement starts one elastic box (α = 1, one impurity of the fluid's mass: the system
 //! the peers simulate), lets it melt for N collisions, then times `System::step` over a fixed
-//! number of collisions. Criterion's throughput reads in collisions per second (wall clock); on
-//! a shared machine the benchmark also prints collisions per CPU-second of this thread
-//! (/proc/thread-self/schedstat), the figure the README compares.
+//! number of collisions, with the box's arrays where `hcs md` puts them at that N. Criterion's
+//! throughput reads in collisions per second (wall clock); on a shared machine the benchmark also
+//! prints collisions per CPU-second of this thread (/proc/thread-self/schedstat), the figure the
+//! README compares.
 use std::hint::black_box;
 use std::time::Instant;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use hcs::md::Spec;
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
+use hcs::md::pages::{Arrays, Heap, Huge};
 use hcs::md::system::System;
+use hcs::md::{HUGE_MIN, Spec};
 
 /// This thread's CPU time in seconds, where the kernel reports it.
 fn cpu_seconds() -> Option<f64> {
@@ -20,10 +23,49 @@ fn cpu_seconds() -> Option<f64> {
     Some(ns * 1e-9)
 }
 
-fn collisions(sys: &mut System, n: u64) {
+fn collisions<A: Arrays>(sys: &mut System<A>, n: u64) {
     let mut done = 0;
     while done < n {
         done += u64::from(sys.step());
+    }
+}
+
+/// One measurement of a box of `fluid` particles at `density`, its arrays in `A`.
+fn measure<A: Arrays>(
+    group: &mut BenchmarkGroup<'_, WallTime>,
+    name: &str,
+    fluid: u64,
+    density: f64,
+) {
+    let mut spec = Spec::new(1.0, 1.0);
+    spec.fluid = fluid;
+    spec.impurities = 1;
+    spec.density = density;
+    let config = spec.validate().expect("valid spec");
+    let mut sys = hcs::md::start_in::<A>(&config, 0);
+    collisions(&mut sys, fluid);
+    let per_iter = 100_000;
+    group.throughput(Throughput::Elements(per_iter));
+    let (mut cpu, mut count) = (0.0, 0u64);
+    group.bench_function(name, |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            let c0 = cpu_seconds();
+            for _ in 0..iters {
+                collisions(black_box(&mut sys), per_iter);
+            }
+            if let (Some(a), Some(b)) = (c0, cpu_seconds()) {
+                cpu += b - a;
+                count += iters * per_iter;
+            }
+            start.elapsed()
+        });
+    });
+    if cpu > 0.0 {
+        println!(
+            "md/{name}: {:.3e} collisions per CPU-second",
+            count as f64 / cpu
+        );
     }
 }
 
@@ -37,35 +79,11 @@ fn bench(c: &mut Criterion) {
         ("n32000_density0.05", 32_000, 0.05),
         ("n256000_density0.05", 256_000, 0.05),
     ] {
-        let mut spec = Spec::new(1.0, 1.0);
-        spec.fluid = fluid;
-        spec.impurities = 1;
-        spec.density = density;
-        let config = spec.validate().expect("valid spec");
-        let mut sys = hcs::md::start(&config, 0);
-        collisions(&mut sys, fluid);
-        let per_iter = 100_000;
-        group.throughput(Throughput::Elements(per_iter));
-        let (mut cpu, mut count) = (0.0, 0u64);
-        group.bench_function(name, |b| {
-            b.iter_custom(|iters| {
-                let start = Instant::now();
-                let c0 = cpu_seconds();
-                for _ in 0..iters {
-                    collisions(black_box(&mut sys), per_iter);
-                }
-                if let (Some(a), Some(b)) = (c0, cpu_seconds()) {
-                    cpu += b - a;
-                    count += iters * per_iter;
-                }
-                start.elapsed()
-            });
-        });
-        if cpu > 0.0 {
-            println!(
-                "md/{name}: {:.3e} collisions per CPU-second",
-                count as f64 / cpu
-            );
+        // The place of the arrays `hcs md` takes at this N.
+        if fluid as usize >= HUGE_MIN {
+            measure::<Huge>(&mut group, name, fluid, density);
+        } else {
+            measure::<Heap>(&mut group, name, fluid, density);
         }
     }
     group.finish();

@@ -71,7 +71,7 @@ const REORDER_MIN: usize = 60_000;
 /// state of about 170 bytes a particle that outgrows a last-level cache of tens of megabytes.
 /// Below, the few instructions more at each access to a mapped array are not repaid
 /// (docs/performance/md.md).
-const HUGE_MIN: usize = 200_000;
+pub const HUGE_MIN: usize = 200_000;
 
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.
 const RESCALE_FACTOR: f64 = 4.0;
@@ -466,8 +466,8 @@ pub fn start(config: &Config, replica: usize) -> System {
     start_in(config, replica)
 }
 
-/// [`start`] with the arrays in `A`.
-pub(crate) fn start_in<A: Arrays>(config: &Config, replica: usize) -> System<A> {
+/// [`start`] with the arrays in `A` (`hcs md` takes [`Huge`] from N = [`HUGE_MIN`] on).
+pub fn start_in<A: Arrays>(config: &Config, replica: usize) -> System<A> {
     let physics = config.physics();
     let total = physics.fluid + physics.impurities;
     let mut rng = Stream::new(config.spec.seed, replica as u64);
