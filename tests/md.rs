@@ -487,3 +487,45 @@ fn impurity_against_the_monte_carlo() {
     // m0/m = 15.6, and one such impurity among N = 4000 holds about 0.8 % of the fluid's energy.
     against_monte_carlo(&impurity_run(0.7, 15.6, 4000, 1, 10_000_000));
 }
+
+/// A run whose impurities had not relaxed by the end of the warm-up says so: in the ordered
+/// phase (α = 0.7, m0/m = 15.6, φ̄ ≈ 2) they start at the fluid's temperature, φ = m/m0 = 0.064,
+/// and a run of s = 6 with no warm-up averages the climb (its φ̄ drifts between the halves of its
+/// blocks by about 6 of its errors); the same run ten times longer, half of it warm-up, does not.
+#[test]
+fn a_run_that_had_not_relaxed_says_so() {
+    for (s_max, warmup, relaxed) in [("6", "0", false), ("60", "0.5", true)] {
+        let out = common::hcs(&[
+            "md",
+            "--alpha",
+            "0.7",
+            "--mass-ratio",
+            "15.6",
+            "--n",
+            "1000",
+            "--impurities",
+            "10",
+            "--blocks",
+            "16",
+            "--s-max",
+            s_max,
+            "--warmup",
+            warmup,
+        ]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{stderr}");
+        let v: Value = serde_json::from_slice(&out.stdout).expect("json");
+        let (drift, err) = (v["drift"].as_f64(), v["drift_err"].as_f64());
+        let what = format!("s = {s_max}: drift {drift:?} ± {err:?}");
+        assert_eq!(v["stationary"], relaxed, "{what}");
+        assert_eq!(
+            stderr.contains("warning: not stationary"),
+            !relaxed,
+            "{what}"
+        );
+        if !relaxed {
+            // The impurities climb: the later half is above the earlier one.
+            assert!(drift.expect("drift") > 0.0, "{what}");
+        }
+    }
+}

@@ -314,9 +314,13 @@ fn render(
 ) -> String {
     let complete = tally.is_complete();
     let summary = tally.summary();
-    for warning in [summary.not_homogeneous(), summary.impurities_not_small()]
-        .into_iter()
-        .flatten()
+    for warning in [
+        summary.not_homogeneous(),
+        summary.not_stationary(),
+        summary.impurities_not_small(),
+    ]
+    .into_iter()
+    .flatten()
     {
         crate::term::warning(&warning);
     }

@@ -45,6 +45,11 @@
 //! ([`crate::jackknife`]) over the blocks kept, of all replicas; blocks in time of one replica
 //! are treated as independent, which holds when a block is long against the slowest relaxation
 //! time (the impurity's, of order one unit of s).
+//!
+//! A run is stationary when φ̄ over the later half of each replica's kept blocks agrees with φ̄
+//! over the earlier half within [`STATIONARITY_Z`] jackknife errors of their difference, the
+//! test `hcs mc` applies to the halves of its window: an impurity that had not relaxed by the
+//! end of the warm-up leaves a drift, and a φ̄ that is biased by it.
 
 use std::f64::consts::TAU;
 
@@ -54,6 +59,7 @@ use super::Config;
 use super::events::{dot, sub};
 use super::pages::Arrays;
 use super::system::System;
+use crate::monte_carlo::observables::STATIONARITY_Z;
 
 /// The mean longest-mode amplitude (density or transverse momentum, over its homogeneous
 /// value) above which a block is inhomogeneous. For a homogeneous state the per-sample values
@@ -367,6 +373,13 @@ pub struct Summary {
     /// (⟨φ²⟩ − φ̄²)^½, the width of P(φ).
     pub phi_width: Option<f64>,
     pub phi_width_err: Option<f64>,
+    /// φ̄ of the later half of each replica's kept blocks minus φ̄ of the earlier half (module
+    /// docs), with its error.
+    pub drift: Option<f64>,
+    pub drift_err: Option<f64>,
+    /// Whether the halves agree, |drift| ≤ [`STATIONARITY_Z`] drift_err (true when there is no
+    /// drift to measure).
+    pub stationary: bool,
     /// The fluid's Sonine coefficient a2.
     pub a2: Option<f64>,
     pub a2_err: Option<f64>,
@@ -413,9 +426,15 @@ pub struct Summary {
 }
 
 /// Number of estimates before the histogram in `estimates`.
-const ESTIMATES: usize = 12;
+const ESTIMATES: usize = 13;
 
-/// The estimates from the flat sums `s` ([`BlockTally::flat`]) of `replicas` replicas.
+/// The sums after the scalars of [`BlockTally::flat`] that place a block in time
+/// ([`Summary::new`]): its impurity samples and Σφ if it is in the earlier half of its
+/// replica's kept blocks, then the same if it is in the later half (zeros in the other).
+const HALVES: usize = 4;
+
+/// The estimates from the flat sums `s` ([`BlockTally::flat`], with the [`HALVES`] after the
+/// scalars) of `replicas` replicas.
 fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
     let (samples, imp) = (s[0], s[1]);
     let phi = s[2] / imp;
@@ -428,6 +447,7 @@ fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
     let tau = s[12];
     let (cf, ci) = (s[13], s[14]);
     let (loss, exch) = (s[15], s[16]);
+    let halves = &s[SCALARS..SCALARS + HALVES];
     let n = config.density();
     let nf = config.fluid() as f64;
     let k = config.impurities() as f64;
@@ -453,10 +473,11 @@ fn estimates(s: &[f64], config: &Config, replicas: f64) -> Vec<f64> {
         heating,
         s_len,
         s[4] / imp,
+        halves[3] / halves[2] - halves[1] / halves[0],
     ];
     debug_assert_eq!(out.len(), ESTIMATES);
     let per_bin = 1.0 / (imp * config.bin_width());
-    out.extend(s[SCALARS..].iter().map(|c| c * per_bin));
+    out.extend(s[SCALARS + HALVES..].iter().map(|c| c * per_bin));
     out
 }
 
@@ -475,11 +496,34 @@ impl Summary {
                 continue;
             }
             if homogeneous(b) {
-                kept.push(b.flat());
+                kept.push((replica, b.flat()));
             } else {
                 cut = Some(replica);
             }
         }
+        // Each kept block's half of its replica's kept blocks in time (the middle one of an odd
+        // number goes to the earlier half).
+        let mut count = std::collections::BTreeMap::new();
+        for (replica, _) in &kept {
+            *count.entry(*replica).or_insert(0) += 1;
+        }
+        let mut rank = std::collections::BTreeMap::new();
+        let kept: Vec<Vec<f64>> = kept
+            .into_iter()
+            .map(|(replica, mut v)| {
+                let k = rank.entry(replica).or_insert(0);
+                let later = 2 * *k >= count[&replica];
+                *k += 1;
+                let (imp, phi) = (v[1], v[2]);
+                let halves = if later {
+                    [0.0, 0.0, imp, phi]
+                } else {
+                    [imp, phi, 0.0, 0.0]
+                };
+                v.splice(SCALARS..SCALARS, halves);
+                v
+            })
+            .collect();
         let replicas: std::collections::BTreeSet<usize> =
             blocks.iter().map(|b| b.index / per).collect();
         let nrep = replicas.len().max(1) as f64;
@@ -526,6 +570,12 @@ impl Summary {
             phi_mean_err: r(0),
             phi_width: e(1),
             phi_width_err: r(1),
+            drift: e(12),
+            drift_err: r(12),
+            stationary: match (e(12), r(12)) {
+                (Some(d), Some(err)) => d.abs() <= STATIONARITY_Z * err,
+                _ => true,
+            },
             a2: e(2),
             a2_err: r(2),
             a2_sonine: sonine_a2(alpha),
@@ -570,6 +620,20 @@ impl Summary {
                  {} of {} blocks before it{left}; a smaller --n or α nearer 1 stays homogeneous \
                  longer",
                 self.density_mode_max, self.shear_mode_max, self.blocks_kept, self.blocks
+            )
+        })
+    }
+
+    /// The warning for a run whose φ̄ still drifts between the halves of its blocks;
+    /// `None` for a stationary run.
+    pub fn not_stationary(&self) -> Option<String> {
+        let (drift, err) = (self.drift?, self.drift_err?);
+        (!self.stationary).then(|| {
+            format!(
+                "not stationary: φ̄ drifts by {drift:.2e} ± {err:.1e} between the earlier and the \
+                 later half of the blocks, more than {STATIONARITY_Z} standard errors: the \
+                 impurities had not relaxed and φ̄ is biased; lengthen --collisions (or --s-max) \
+                 or --warmup"
             )
         })
     }
