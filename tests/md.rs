@@ -160,6 +160,15 @@ fn output_fields_reproducibility_and_exact_merge() {
     let mut merge = vec!["merge"];
     merge.extend(files.iter().map(String::as_str));
     assert_eq!(md(&parse(&merge)).expect("merges"), whole);
+    // A part from a build before the stationarity check (no drift, drift_err, stationary)
+    // merges the same: the summary is recomputed from the blocks.
+    let mut old: Value =
+        serde_json::from_str(&std::fs::read_to_string(&files[0]).expect("read")).expect("json");
+    for key in ["drift", "drift_err", "stationary"] {
+        old.as_object_mut().expect("object").remove(key).expect(key);
+    }
+    std::fs::write(&files[0], old.to_string()).expect("write");
+    assert_eq!(md(&parse(&merge)).expect("merges"), whole);
     // A part twice is refused; two of three parts merge, incomplete.
     let twice = ["merge", files[0].as_str(), files[0].as_str()];
     assert_eq!(md(&parse(&twice)).unwrap_err().code, 2);

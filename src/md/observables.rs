@@ -378,7 +378,9 @@ pub struct Summary {
     pub drift: Option<f64>,
     pub drift_err: Option<f64>,
     /// Whether the halves agree, |drift| ≤ [`STATIONARITY_Z`] drift_err (true when there is no
-    /// drift to measure).
+    /// drift to measure). A part written by a build before this field reads as true: a merge
+    /// recomputes it from the blocks.
+    #[serde(default = "no_drift_seen")]
     pub stationary: bool,
     /// The fluid's Sonine coefficient a2.
     pub a2: Option<f64>,
@@ -423,6 +425,11 @@ pub struct Summary {
     pub hist_density_err: Vec<f64>,
     /// Fraction of samples beyond the last bin.
     pub(crate) hist_overflow: Option<f64>,
+}
+
+/// [`Summary::stationary`] of a part that does not say.
+fn no_drift_seen() -> bool {
+    true
 }
 
 /// Number of estimates before the histogram in `estimates`.
