@@ -1,7 +1,7 @@
-//! One line of progress on stderr for long work (`hcs mc`, `hcs md`, `hcs bench`): drawn only when
-//! stderr is a terminal, redrawn in place five times a second, cut to the terminal's width, and erased
-//! when the work ends, and on Ctrl-C (SIGINT) or SIGTERM, before the program stops. A second
-//! Ctrl-C stops the program at once.
+//! One line of progress on stderr for long work (`hcs mc`, `hcs md`, `hcs bench`): drawn only
+//! when stderr is a terminal, redrawn in place five times a second, cut to the terminal's width,
+//! and erased when the work ends, and on Ctrl-C (SIGINT) or SIGTERM, before the program stops. A
+//! second Ctrl-C stops the program at once.
 //!
 //! The line is written by hand rather than with a progress crate (indicatif): what the commands
 //! need is one redrawn line and an ETA, and the part a crate does not do — erasing the line when
