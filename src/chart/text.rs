@@ -527,16 +527,35 @@ impl Plot<'_> {
             }
         }
         self.render_legend(plot, legend, buf, ctx);
-        if let Some(note) = &self.note {
-            let w = note.chars().count() as u16 + 2;
+        let lines = self.note_lines(plot);
+        for (k, line) in lines.iter().enumerate() {
+            let w = line.chars().count() as u16 + 2;
             let x = plot.x + plot.width.saturating_sub(w) / 2;
             buf.set_stringn(
                 x,
-                plot.bottom() - 1,
-                format!(" {note} "),
+                plot.bottom() - (lines.len() - k) as u16,
+                format!(" {line} "),
                 usize::from(plot.width),
                 th.style(Ink::Warning),
             );
+        }
+    }
+
+    /// The note's lines at the foot of `plot`: the whole note when it fits the plot's width with
+    /// a space each side, else the note broken after each colon (a part still too wide is cut at
+    /// the plot's edge), when the plot has a row above them left; none without a note.
+    fn note_lines(&self, plot: Rect) -> Vec<&str> {
+        let Some(note) = &self.note else {
+            return Vec::new();
+        };
+        if note.chars().count() + 2 <= usize::from(plot.width) {
+            return vec![note];
+        }
+        let parts: Vec<&str> = note.split_inclusive(':').map(str::trim).collect();
+        if parts.len() < usize::from(plot.height) {
+            parts
+        } else {
+            vec![note]
         }
     }
 
@@ -763,11 +782,12 @@ impl Plot<'_> {
     }
 
     /// The legend: at `outside` when the geometry placed it beside or below the plot, else in
-    /// whichever corner of the plot (above the note's row) holds the fewest painted cells.
+    /// whichever corner of the plot (above the note's rows) holds the fewest painted cells.
     fn render_legend(&self, plot: Rect, outside: Option<Rect>, buf: &mut Buffer, ctx: &Look) {
-        // The note takes the plot's last row.
+        // The note takes the plot's last rows.
         let plot = Rect {
-            height: plot.height - u16::from(self.note.is_some() && plot.height > 1),
+            height: plot.height
+                - (self.note_lines(plot).len() as u16).min(plot.height.saturating_sub(1)),
             ..plot
         };
         let th = ctx.theme;
@@ -1132,6 +1152,36 @@ mod tests {
             "{g:?} {bare:?}"
         );
         assert_eq!(with.geometry(tight, true).unwrap().legend, None);
+    }
+
+    /// A note wider than its plot breaks after its colon, and every word of it shows, in the
+    /// plot's last rows; a note that fits stays on one row.
+    #[test]
+    fn a_note_too_wide_for_its_plot_breaks_after_its_colon() {
+        let note = "h > 0.01: Fokker–Planck off by > 1 %";
+        let panel = Panel {
+            note: Some(note.into()),
+            equal_scale: false,
+            ..square(20.0)
+        };
+        let theme = Theme::builtin_default();
+        let look = braille(&theme);
+        let plotted = Plotted::new(&panel);
+        let plot = plotted.plot(&look);
+        let text = |area: Rect| {
+            let mut buf = Buffer::empty(area);
+            plot.render(area, &mut buf, &look);
+            crate::snapshot::plain(&buf)
+        };
+        let narrow = text(Rect::new(0, 0, 38, 16));
+        for part in ["h > 0.01:", "Fokker–Planck off by > 1 %"] {
+            assert!(
+                narrow.lines().any(|l| l.contains(part)),
+                "{part} in\n{narrow}"
+            );
+        }
+        let wide = text(Rect::new(0, 0, 100, 30));
+        assert!(wide.lines().any(|l| l.contains(note)), "{wide}");
     }
 
     /// A square plot shorter than its area has ticks of its own (0, 2.5, … where the area's

@@ -193,7 +193,7 @@ pub static ROWS: [Row; 21] = [
     },
     Row {
         keys: Some(("l", "l")),
-        help: |g| format!("lock {}/{} as h moves", g.xi, g.alpha),
+        help: |g| format!("lock {} or {}", g.xi, g.alpha),
         hints: &[hint("l", "l", "lock")],
         bindings: &[char('l', D, Action::ToggleLock)],
     },
@@ -223,7 +223,7 @@ pub static ROWS: [Row; 21] = [
     },
     Row {
         keys: Some(("c z", "c z")),
-        help: |_| "page charts; one chart large".into(),
+        help: |_| "page charts; zoom one".into(),
         hints: &[hint("c", "c", "charts"), hint("z", "z", "present")],
         bindings: &[
             char('c', D, Action::NextCharts),
@@ -249,7 +249,7 @@ pub static ROWS: [Row; 21] = [
     },
     Row {
         keys: Some(("g T Space", "g T Space")),
-        help: |_| "gallery; tour; pause it".into(),
+        help: |_| "gallery; tour; pause".into(),
         hints: &[hint("g T", "g T", "figures")],
         bindings: &[
             char('g', D, Action::OpenGallery(Gallery::Browse)),

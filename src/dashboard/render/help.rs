@@ -64,11 +64,14 @@ pub(crate) fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         .render(rect, buf);
 }
 
-/// The key panel under the readouts, when the window leaves room for it; on a scene with a
-/// run of its own, without the keys that move the knobs (they do not act there), which a last
-/// line says.
+/// The width of the key panel's column of keys (a longer key pushes its text on).
+const KEY_COLUMN: usize = 11;
+
+/// The key panel under the readouts, in the wider side panel ([`super::PANEL_WIDTH`]) when the
+/// window leaves room for it; on a scene with a run of its own, without the keys that move the
+/// knobs (they do not act there), which a last line says.
 pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
-    if area.height < 4 || area.width < 34 {
+    if area.height < 4 || area.width < super::PANEL_WIDTH[1] {
         return;
     }
     let th = ctx.theme;
@@ -82,9 +85,30 @@ pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let note = fixed.then(|| ("", "knob keys: not here".to_string(), false));
     for (i, (k, what, _)) in rows.chain(note).enumerate().take(inner.height as usize) {
         let line = Line::from(vec![
-            Span::styled(format!(" {k:<11} "), th.style(Role::Focus)),
+            Span::styled(format!(" {k:<KEY_COLUMN$} "), th.style(Role::Focus)),
             Span::styled(what, th.style(Role::Muted)),
         ]);
         buf.set_line(inner.x, inner.y + i as u16, &line, inner.width);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::term::MarkerKind;
+
+    /// Every row of the key panel, its keys and what they do, fits the panel's width in both
+    /// glyph sets: nothing is cut at the panel's edge.
+    #[test]
+    fn every_key_fits_the_key_panel() {
+        let inner = usize::from(super::super::PANEL_WIDTH[1]) - 2;
+        for marker in [MarkerKind::Braille, MarkerKind::Ascii] {
+            let g = super::super::glyphs(marker);
+            let unicode = marker != MarkerKind::Ascii;
+            for (k, what, _) in crate::dashboard::keymap::help_rows(&g, unicode) {
+                let width = 2 + k.chars().count().max(KEY_COLUMN) + what.chars().count();
+                assert!(width <= inner, "{k} {what}: {width} columns of {inner}");
+            }
+        }
     }
 }

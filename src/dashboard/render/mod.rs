@@ -147,6 +147,13 @@ pub struct Areas {
     pub(crate) status: Rect,
 }
 
+/// The width of the side panel (controls, readouts, keys) in a window narrower than
+/// [`WIDE_WINDOW`] columns, and in a window of that width or more (where the key panel fits).
+pub(crate) const PANEL_WIDTH: [u16; 2] = [28, 36];
+
+/// The window width from which the side panel is the wider of [`PANEL_WIDTH`].
+const WIDE_WINDOW: u16 = 100;
+
 /// The geometry of the dashboard, or `None` below [`MIN_SIZE`].
 pub fn layout(area: Rect) -> Option<Areas> {
     if area.width < MIN_SIZE.0 || area.height < MIN_SIZE.1 {
@@ -158,7 +165,7 @@ pub fn layout(area: Rect) -> Option<Areas> {
         Constraint::Length(1),
     ])
     .areas(area);
-    let panel_w = if area.width < 100 { 28 } else { 36 };
+    let panel_w = PANEL_WIDTH[usize::from(area.width >= WIDE_WINDOW)];
     let [panel, scene] =
         Layout::horizontal([Constraint::Length(panel_w), Constraint::Fill(1)]).areas(body);
     let [controls, readouts, keys] = Layout::vertical([
