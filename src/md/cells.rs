@@ -1,20 +1,36 @@
 //! Cell lists: the periodic cube cut into M³ cubic cells of side w = L/M ≥ the largest contact
 //! distance, so that a particle can touch only particles in its own and the 26 adjacent cells.
-//! Each cell holds a singly linked list of its particles (flat arrays, no allocation after
-//! construction): insertion is O(1) and writes nothing of another particle's; removal walks the
-//! cell's list to the particle, O(occupancy) — cells hold a fraction of a particle on average
-//! ([`super::CELL_OCCUPANCY`]), so the particle is nearly always the first or the second. A
-//! particle's cell is its state, changed only at its cell-crossing events (the time it reaches
-//! the face it moves towards), never recomputed from its position, so round-off in a position
-//! cannot lose a particle from the lists.
+//! Each cell holds a singly linked list of its particles: the grid holds each cell's first
+//! particle, and each particle's record holds its cell and the next particle of its cell
+//! ([`Members`]; in [`super::System`] the particle's body, so that walking a list reads the line a
+//! neighbour scan reads anyway). Insertion is O(1) and writes nothing of another particle's;
+//! removal walks the cell's list to the particle, O(occupancy) — cells hold a fraction of a
+//! particle on average ([`super::CELL_OCCUPANCY`]), so the particle is nearly always the first or
+//! the second. No allocation after construction. A particle's cell is its state, changed only at
+//! its cell-crossing events (the time it reaches the face it moves towards), never recomputed
+//! from its position, so round-off in a position cannot lose a particle from the lists.
 
 use super::pages::{Arrays, Heap};
-use bytemuck::{Pod, Zeroable};
 
 /// The "no particle" link.
 pub(crate) const NONE: u32 = u32::MAX;
 
-/// The cell grid and its lists.
+/// Cells per side at most (a coordinate is kept in 16 bits).
+pub(crate) const MOST_PER_SIDE: usize = 1 << 16;
+
+/// Where the particles keep their cell and their link in its list.
+pub(crate) trait Members {
+    /// Particle `i`'s cell.
+    fn cell(&self, i: usize) -> [u32; 3];
+    /// The particle after `i` in its cell's list, or [`NONE`].
+    fn next(&self, i: usize) -> u32;
+    /// Sets particle `i`'s cell and the particle after it.
+    fn place(&mut self, i: usize, cell: [u32; 3], next: u32);
+    /// Sets the particle after `i`.
+    fn set_next(&mut self, i: usize, next: u32);
+}
+
+/// The cell grid: its size and the first particle of each cell.
 #[derive(Debug, Clone)]
 pub(crate) struct Cells<A: Arrays = Heap> {
     /// Cells per side M ≥ 3.
@@ -22,39 +38,26 @@ pub(crate) struct Cells<A: Arrays = Heap> {
     /// Cell side w = L/M.
     pub(crate) width: f64,
     head: A::Of<u32>,
-    /// Each particle's cell and list links, one place per particle.
-    link: A::Of<Link>,
-}
-
-/// A particle's cell coordinates and the next particle in the cell's list (16 bytes).
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-#[repr(C)]
-struct Link {
-    coord: [u32; 3],
-    next: u32,
 }
 
 impl Cells {
-    /// Bytes the lists of `n` particles on an `m`³ grid hold.
-    pub(crate) fn bytes(m: usize, n: usize) -> f64 {
-        (m.pow(3) * size_of::<u32>() + n * size_of::<Link>()) as f64
+    /// Bytes the grid of `m`³ cells holds.
+    pub(crate) fn bytes(m: usize) -> f64 {
+        (m.pow(3) * size_of::<u32>()) as f64
     }
 }
 
 impl<A: Arrays> Cells<A> {
-    /// M ≥ 3 cells per side of a box of side `side`, for `n` particles.
-    pub(crate) fn new(m: usize, side: f64, n: usize) -> Self {
+    /// M cells per side of a box of side `side`, all empty.
+    ///
+    /// # Panics
+    /// If M is above [`MOST_PER_SIDE`].
+    pub(crate) fn new(m: usize, side: f64) -> Self {
+        assert!(m <= MOST_PER_SIDE);
         Self {
             m,
             width: side / m as f64,
             head: A::filled(NONE, m * m * m),
-            link: A::filled(
-                Link {
-                    coord: [0; 3],
-                    next: NONE,
-                },
-                n,
-            ),
         }
     }
 
@@ -69,31 +72,28 @@ impl<A: Arrays> Cells<A> {
         r.map(|x| ((x / self.width) as usize).min(self.m - 1) as u32)
     }
 
-    /// Puts particle `i` into cell `c`.
-    #[inline]
-    pub(crate) fn insert(&mut self, i: usize, c: [u32; 3]) {
+    /// Puts particle `i` of `members` into cell `c`.
+    #[inline(always)]
+    pub(crate) fn insert<M: Members + ?Sized>(&mut self, members: &mut M, i: usize, c: [u32; 3]) {
         let k = self.index(c);
-        self.link[i] = Link {
-            coord: c,
-            next: self.head[k],
-        };
+        members.place(i, c, self.head[k]);
         self.head[k] = i as u32;
     }
 
-    /// Takes particle `i` out of its cell.
-    #[inline]
-    pub(crate) fn remove(&mut self, i: usize) {
-        let Link { coord, next } = self.link[i];
-        let k = self.index(coord);
+    /// Takes particle `i` of `members` out of its cell.
+    #[inline(always)]
+    pub(crate) fn remove<M: Members + ?Sized>(&mut self, members: &mut M, i: usize) {
+        let k = self.index(members.cell(i));
+        let next = members.next(i);
         let mut j = self.head[k];
         if j == i as u32 {
             self.head[k] = next;
             return;
         }
         loop {
-            let after = self.link[j as usize].next;
+            let after = members.next(j as usize);
             if after == i as u32 {
-                self.link[j as usize].next = next;
+                members.set_next(j as usize, next);
                 return;
             }
             j = after;
@@ -104,18 +104,6 @@ impl<A: Arrays> Cells<A> {
     #[inline(always)]
     pub(crate) fn first(&self, k: usize) -> u32 {
         self.head[k]
-    }
-
-    /// The particle after `i` in its cell, or [`NONE`].
-    #[inline(always)]
-    pub(crate) fn after(&self, i: usize) -> u32 {
-        self.link[i].next
-    }
-
-    /// Particle `i`'s cell coordinates.
-    #[inline(always)]
-    pub(crate) fn coord(&self, i: usize) -> [u32; 3] {
-        self.link[i].coord
     }
 
     #[cfg(test)]
@@ -138,26 +126,44 @@ impl<A: Arrays> Cells<A> {
 mod tests {
     use super::*;
 
+    /// Members kept apart: each particle's cell and link.
+    impl Members for Vec<([u32; 3], u32)> {
+        fn cell(&self, i: usize) -> [u32; 3] {
+            self[i].0
+        }
+        fn next(&self, i: usize) -> u32 {
+            self[i].1
+        }
+        fn place(&mut self, i: usize, cell: [u32; 3], next: u32) {
+            self[i] = (cell, next);
+        }
+        fn set_next(&mut self, i: usize, next: u32) {
+            self[i].1 = next;
+        }
+    }
+
     #[test]
     fn lists_follow_insertions_and_removals() {
-        let mut c = Cells::<Heap>::new(3, 3.0, 4);
+        let mut c = Cells::<Heap>::new(3, 3.0);
+        let mut members = vec![([0; 3], NONE); 4];
         for i in 0..4 {
-            c.insert(i, [1, 1, 1]);
+            c.insert(&mut members, i, [1, 1, 1]);
         }
-        c.remove(2);
-        c.remove(3);
-        c.insert(3, [0, 2, 1]);
-        let list = |c: &Cells, k: usize| {
+        c.remove(&mut members, 2);
+        c.remove(&mut members, 3);
+        c.insert(&mut members, 3, [0, 2, 1]);
+        let list = |k: usize| {
             let mut out = vec![];
             let mut p = c.first(k);
             while p != NONE {
                 out.push(p);
-                p = c.after(p as usize);
+                p = members.next(p as usize);
             }
             out
         };
-        assert_eq!(list(&c, c.index([1, 1, 1])), vec![1, 0]);
-        assert_eq!(list(&c, c.index([0, 2, 1])), vec![3]);
+        assert_eq!(list(c.index([1, 1, 1])), vec![1, 0]);
+        assert_eq!(list(c.index([0, 2, 1])), vec![3]);
+        assert_eq!(members.cell(3), [0, 2, 1]);
         assert_eq!(c.shift(0, -1), 2);
         assert_eq!(c.shift(2, 1), 0);
     }

@@ -76,7 +76,7 @@ const REORDER_SAMPLES: u64 = 4;
 const REORDER_MIN: usize = 60_000;
 
 /// The fewest fluid particles for which the box's arrays are kept in huge pages ([`pages`]): a
-/// state of about 170 bytes a particle that outgrows a last-level cache of tens of megabytes.
+/// state of about 180 bytes a particle that outgrows a last-level cache of tens of megabytes.
 /// Below, the few instructions more at each access to a mapped array are not repaid
 /// (docs/performance/md.md).
 pub const HUGE_MIN: usize = 200_000;

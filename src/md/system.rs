@@ -6,9 +6,9 @@
 //! last-update time — positions are advanced lazily, only when a particle takes part in an
 //! event —, velocity, collision count), its plan (the collisions it knows of and the times it
 //! reaches the next cell face on each axis: its one scheduled event is the earliest of them),
-//! its cell link and its calendar entry. Body and plan share one 128-byte block, two adjacent
-//! lines, which an event on the particle reads both of (and the processor's adjacent-line
-//! prefetch fetches as a pair).
+//! and its calendar entry. Body and plan share one 128-byte block, two adjacent lines, which an
+//! event on the particle reads both of (and the processor's adjacent-line prefetch fetches as a
+//! pair); they hold its place in the cell lists too ([`Members`]).
 //!
 //! Besides the scheduled event each particle remembers the two earliest collisions its neighbour
 //! scans found since its last full prediction (of its 27 cells):
@@ -26,13 +26,14 @@
 //! rescaling of the velocities keeps every plan ([`System::rebuild`]). Both are O(N).
 
 use super::calendar::Calendar;
-use super::cells::{Cells, NONE};
+use super::cells::{Cells, Members, NONE};
 use super::events::{collide, contact_time, dot, sub};
 use super::pages::{Arrays, Heap};
 use bytemuck::{Pod, Zeroable};
 
-/// A particle's dynamical state: its position `r` at its own time `t`, its velocity, and its
-/// collision count (64 bytes, one cache line: a neighbour scan reads one line a neighbour).
+/// A particle's dynamical state: its position `r` at its own time `t`, its velocity, its
+/// collision count, and the next particle of its cell's list (64 bytes, one cache line: a
+/// neighbour scan reads one line a neighbour).
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 #[repr(C, align(64))]
 struct Body {
@@ -40,21 +41,23 @@ struct Body {
     t: f64,
     v: [f64; 3],
     count: u32,
-    /// The rest of the line: padding made explicit, as [`super::pages`] requires.
-    pad: u32,
+    /// The next particle in its cell's list, or [`NONE`].
+    next: u32,
 }
 
-/// A particle's plan: the two earliest collisions its scans found (module docs) and the time
-/// it reaches the next face of its cell on each axis (+∞ at zero speed), in one cache line (56
-/// bytes aligned to 64: unaligned, most plans would straddle two lines). Its scheduled event is
-/// the earliest of the first collision and the three faces ([`Plan::event`]).
+/// A particle's plan: the two earliest collisions its scans found (module docs), the time it
+/// reaches the next face of its cell on each axis (+∞ at zero speed) and that cell, in one
+/// cache line (62 bytes aligned to 64). Its scheduled event is the earliest of the first
+/// collision and the three faces ([`Plan::event`]).
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 #[repr(C, align(64))]
 struct Plan {
     memo: [Candidate; 2],
     face: [f64; 3],
+    /// Its cell (below [`super::cells::MOST_PER_SIDE`] on each axis).
+    cell: [u16; 3],
     /// The rest of the line: padding made explicit, as [`super::pages`] requires.
-    pad: u64,
+    pad: u16,
 }
 
 /// A particle's body and plan, in two adjacent cache lines of one 128-byte block.
@@ -63,6 +66,32 @@ struct Plan {
 struct Particle {
     body: Body,
     plan: Plan,
+}
+
+/// The cell lists' links in the particles' records: the cell in the plan (read at every event
+/// of the particle), the link in the body (read with the position when a scan walks a list).
+impl Members for [Particle] {
+    #[inline(always)]
+    fn cell(&self, i: usize) -> [u32; 3] {
+        self[i].plan.cell.map(u32::from)
+    }
+
+    #[inline(always)]
+    fn next(&self, i: usize) -> u32 {
+        self[i].body.next
+    }
+
+    #[inline(always)]
+    fn place(&mut self, i: usize, cell: [u32; 3], next: u32) {
+        // Below MOST_PER_SIDE = 2¹⁶ (Cells::new): exact in 16 bits.
+        self[i].plan.cell = cell.map(|x| x as u16);
+        self[i].body.next = next;
+    }
+
+    #[inline(always)]
+    fn set_next(&mut self, i: usize, next: u32) {
+        self[i].body.next = next;
+    }
 }
 
 /// What a particle's scheduled event is.
@@ -183,15 +212,11 @@ pub struct System<A: Arrays = Heap> {
 impl System {
     /// Bytes a box of `n` particles on an `m`³ grid holds at most: the particles' records, the
     /// cell grid, the calendar, and what a renumbering holds besides (copies of the records,
-    /// the order, the ranks, the cells and the scheduled times).
+    /// the order, the ranks and the scheduled times).
     pub(crate) fn bytes(n: usize, m: usize) -> f64 {
         let records = size_of::<Particle>();
-        let renumbering = records
-            + size_of::<usize>()
-            + size_of::<u32>()
-            + size_of::<[u32; 3]>()
-            + size_of::<f64>();
-        (n * (records + renumbering)) as f64 + Cells::bytes(m, n) + Calendar::bytes(n)
+        let renumbering = records + size_of::<usize>() + size_of::<u32>() + size_of::<f64>();
+        (n * (records + renumbering)) as f64 + Cells::bytes(m) + Calendar::bytes(n)
     }
 }
 
@@ -203,10 +228,7 @@ impl<A: Arrays> System<A> {
     pub(crate) fn new(physics: Physics, pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>) -> Self {
         let n = physics.fluid + physics.impurities;
         assert!(pos.len() == n && vel.len() == n && physics.cells >= 3);
-        let mut cells = Cells::new(physics.cells, physics.side, n);
-        for (i, &r) in pos.iter().enumerate() {
-            cells.insert(i, cells.locate(r));
-        }
+        let cells = Cells::new(physics.cells, physics.side);
         let sigma_bar = 0.5 * (1.0 + physics.sigma0);
         let mut sys = Self {
             physics,
@@ -221,11 +243,12 @@ impl<A: Arrays> System<A> {
                     t: 0.0,
                     v: vel[i],
                     count: 0,
-                    pad: 0,
+                    next: NONE,
                 },
                 plan: Plan {
                     memo: [Candidate::NEVER; 2],
                     face: [f64::INFINITY; 3],
+                    cell: [0; 3],
                     pad: 0,
                 },
             }),
@@ -251,6 +274,9 @@ impl<A: Arrays> System<A> {
             v_rms: 0.0,
             counts: Counts::default(),
         };
+        for (i, &r) in pos.iter().enumerate() {
+            sys.cells.insert(&mut *sys.part, i, sys.cells.locate(r));
+        }
         sys.predict_all();
         sys.rebuild(1.0);
         sys
@@ -392,7 +418,7 @@ impl<A: Arrays> System<A> {
         let n = self.physics.fluid;
         let total = self.part.len();
         let mut order: Vec<usize> = (0..total).collect();
-        let key = |i: &usize| (*i >= n, self.cells.index(self.cells.coord(*i)));
+        let key = |i: &usize| (*i >= n, self.cells.index(self.part.cell(*i)));
         order.sort_by_key(key);
         let mut rank = vec![NONE; total];
         for (new, &old) in order.iter().enumerate() {
@@ -407,10 +433,11 @@ impl<A: Arrays> System<A> {
             }
             p
         });
-        let coord: Vec<[u32; 3]> = order.iter().map(|&i| self.cells.coord(i)).collect();
-        self.cells = Cells::new(self.physics.cells, self.physics.side, total);
-        for (i, c) in coord.into_iter().enumerate() {
-            self.cells.insert(i, c);
+        // Each record keeps its cell; the lists are made anew in the new order.
+        self.cells = Cells::new(self.physics.cells, self.physics.side);
+        for i in 0..total {
+            let c = self.part.cell(i);
+            self.cells.insert(&mut *self.part, i, c);
         }
         self.calendar.renumber(&order, self.now);
     }
@@ -573,8 +600,8 @@ impl<A: Arrays> System<A> {
     fn cross(&mut self, i: usize, axis: usize) {
         let m = self.cells.m as u32;
         let up = self.part[i].body.v[axis] > 0.0;
-        let mut c = self.cells.coord(i);
-        self.cells.remove(i);
+        let mut c = self.part.cell(i);
+        self.cells.remove(&mut *self.part, i);
         if up {
             c[axis] += 1;
             if c[axis] == m {
@@ -587,7 +614,7 @@ impl<A: Arrays> System<A> {
         } else {
             c[axis] -= 1;
         }
-        self.cells.insert(i, c);
+        self.cells.insert(&mut *self.part, i, c);
         self.part[i].plan.face[axis] += self.cells.width / self.part[i].body.v[axis].abs();
         let layer = [self.row(axis, c[axis])[if up { 2 } else { 0 }]];
         match axis {
@@ -602,7 +629,7 @@ impl<A: Arrays> System<A> {
     fn predict(&mut self, i: usize) {
         self.part[i].plan.memo = [Candidate::NEVER; 2];
         self.faces(i);
-        let c = self.cells.coord(i);
+        let c = self.part.cell(i);
         self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
         self.schedule(i);
     }
@@ -610,7 +637,7 @@ impl<A: Arrays> System<A> {
     /// Computes the times particle `i` reaches the next face of its cell on each axis.
     #[inline(always)]
     fn faces(&mut self, i: usize) {
-        let c = self.cells.coord(i);
+        let c = self.part.cell(i);
         let w = self.cells.width;
         let (r, v) = (self.position_at(i, self.now), self.part[i].body.v);
         for a in 0..3 {
@@ -680,7 +707,7 @@ impl<A: Arrays> System<A> {
                                 second = found;
                             }
                         }
-                        j = self.cells.after(ju);
+                        j = b.next;
                     }
                 }
             }
