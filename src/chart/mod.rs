@@ -11,6 +11,7 @@
 //! - [`ascii`]: the 7-bit transliteration of a drawn buffer.
 
 pub mod ascii;
+mod font;
 pub mod grid;
 pub mod svg;
 pub mod text;

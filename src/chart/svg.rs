@@ -239,6 +239,9 @@ fn colour(role: Role, i: usize) -> &'static str {
     }
 }
 
+/// The least gap between the titles of two panels side by side (px).
+const TITLE_GAP: f64 = 12.0;
+
 /// Margins of a panel's plot inside its cell: left, right, top, bottom (px).
 const MARGIN: [f64; 4] = [62.0, 14.0, 26.0, 44.0];
 
@@ -356,13 +359,15 @@ pub fn render(sheet: &Sheet) -> String {
 
 fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
     let [px, py, pw, ph] = plot_rect(cell);
-    // With equal scales, the largest plot of its aspect, centred.
-    // The title's room: the plot's width before an equal-scale fit narrows it. A title wider
-    // gives way to the short one when there is one.
+    // The title's room: centred over the plot, it may reach the cell's nearer edge, less a gap
+    // to the next cell's title. A title wider gives way to the short one when there is one.
+    let centre = px + pw / 2.0;
+    let room = 2.0 * (centre - cell[0]).min(cell[0] + cell[2] - centre) - TITLE_GAP;
     let title = match &p.short_title {
-        Some(short) if text_px(&p.title, LABEL_PX) > pw => short,
+        Some(short) if text_px(&p.title, LABEL_PX) > room => short,
         _ => &p.title,
     };
+    // With equal scales, the largest plot of its aspect, centred.
     let (fw, fh) = p.aspect().map_or((pw, ph), |a| super::fit(pw, ph, a));
     let [px, py, pw, ph] = [px + (pw - fw) / 2.0, py + (ph - fh) / 2.0, fw, fh];
     let xm = AxisMap::new(p.x.scale, p.x.bounds, px, px + pw);
@@ -506,10 +511,11 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         c(ph)
     );
     legend(out, p, &xm, &ym, [px, py, pw, ph]);
+    // The note over the curves, on a white halo (its outline painted first) that keeps it legible.
     if let Some(note) = &p.note {
         let _ = writeln!(
             out,
-            "<text class=\"note\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\">{}</text>",
+            "<text class=\"note\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\" paint-order=\"stroke\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\">{}</text>",
             c(px + pw / 2.0),
             c(py + ph - 8.0),
             rich(note)
@@ -518,9 +524,19 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
     out.push_str("</g>\n");
 }
 
-/// The width of `text` in a font of `font_px`, about half the font size a character.
+/// The width of `text` in a font of `font_px`, at most: the sum of its characters' advance
+/// widths in DejaVu Serif, the widest of the fonts named ([`super::font`]; a character it lacks
+/// counts as its widest). The marks of [`rich`]'s sub- and superscripts count too.
 fn text_px(text: &str, font_px: f64) -> f64 {
-    text.chars().count() as f64 * font_px * 0.5
+    use super::font::{ASCII, OTHERS, WIDEST};
+    let width = |c: char| match c {
+        ' '..='~' => ASCII[c as usize - 0x20],
+        _ => OTHERS
+            .binary_search_by_key(&c, |&(d, _)| d)
+            .map_or(WIDEST, |k| OTHERS[k].1),
+    };
+    let em: u32 = text.chars().map(|c| u32::from(width(c))).sum();
+    f64::from(em) * font_px / 1000.0
 }
 
 /// The legend: a sample of each labelled curve's stroke and its label, and the current point,
@@ -631,7 +647,8 @@ mod tests {
         assert!(minor.is_empty());
     }
 
-    /// A panel title wider than its plot gives way to its short title; one that fits stays.
+    /// A panel title wider than its room in the panel's cell gives way to its short title; one
+    /// that fits stays.
     #[test]
     fn a_title_too_wide_for_its_panel_gives_way_to_the_short_one() {
         let (long, short) = (
@@ -660,6 +677,19 @@ mod tests {
                 "{width}: {titles:?}"
             );
         }
+    }
+
+    /// Text widths come from the font table: a binary search needs it in code point order; a
+    /// combining mark adds nothing, a character the font lacks counts as the widest.
+    #[test]
+    fn text_widths_are_the_fonts_advance_widths() {
+        use crate::chart::font::{ASCII, OTHERS, WIDEST};
+        assert!(OTHERS.windows(2).all(|w| w[0].0 < w[1].0));
+        let em = |c: char| text_px(&c.to_string(), 1000.0);
+        assert_eq!(em('M'), f64::from(ASCII[usize::from(b'M' - b' ')]));
+        assert_eq!(text_px("φ\u{304}", 1000.0), em('φ'));
+        assert_eq!(em('\u{10ffff}'), f64::from(WIDEST));
+        assert_eq!(text_px("ab", 1000.0), em('a') + em('b'));
     }
 
     #[test]
