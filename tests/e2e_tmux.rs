@@ -81,15 +81,20 @@ impl Tmux {
 
     /// Waits (up to 15 s) until the screen contains `needle`.
     fn wait_for(&self, needle: &str) -> String {
+        self.wait_until(&format!("{needle:?}"), |s| s.contains(needle))
+    }
+
+    /// The screen once `ready` holds of it (polled; `what` names it if it never does).
+    fn wait_until(&self, what: &str, ready: impl Fn(&str) -> bool) -> String {
         let start = Instant::now();
         loop {
             let s = self.screen();
-            if s.contains(needle) {
+            if ready(&s) {
                 return s;
             }
             assert!(
                 start.elapsed() < Duration::from_secs(15),
-                "timed out waiting for {needle:?}; screen:\n{s}"
+                "timed out waiting for {what}; screen:\n{s}"
             );
             std::thread::sleep(Duration::from_millis(50));
         }
@@ -464,15 +469,12 @@ fn bar_shows_the_time_left_and_is_erased_on_ctrl_c(
         &format!("{} {args} > {}; echo HCS-EXIT=$?", bin(), out.display()),
         "Enter",
     ]);
-    t.wait_for("ETA ");
-    // The first line has no rate yet ("ETA --"); a redraw (every 0.2 s) gives the time left.
-    std::thread::sleep(Duration::from_millis(700));
-    let screen = t.screen();
-    let eta = screen.split("ETA ").nth(1).unwrap_or_default();
-    assert!(
-        eta.starts_with(|c: char| c.is_ascii_digit()),
-        "no time left on the bar:\n{screen}"
-    );
+    // The first line has no rate yet ("ETA --"); a redraw (every 0.2 s, once some of the run
+    // is done) gives the time left.
+    let screen = t.wait_until("the time left on the bar", |s| {
+        let eta = s.split("ETA ").nth(1).unwrap_or_default();
+        eta.starts_with(|c: char| c.is_ascii_digit())
+    });
     assert!(screen.contains(counted), "{screen}");
     t.keys(&["C-c"]);
     // "HCS-EXIT=$?" is on the screen from the typed command: wait for the printed code.

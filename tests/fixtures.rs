@@ -57,6 +57,7 @@ fn panel(curves: Vec<Curve>) -> Panel {
         },
         curves,
         marks: Vec::new(),
+        marks_label: None,
         now: None,
     }
 }

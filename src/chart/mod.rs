@@ -73,6 +73,9 @@ pub struct Panel {
     pub curves: Vec<Curve>,
     /// Points marked with circles (the paper's marks) or their own symbols.
     pub marks: Vec<Mark>,
+    /// What the marks drawn as circles are, as the legend lists them (`None`: not listed).
+    #[serde(skip)]
+    pub marks_label: Option<String>,
     /// The point at the current parameters (the dashboard's scenes only).
     pub now: Option<Mark>,
     /// Shown at the foot of the plot: why the current point is off the axes, why there is

@@ -539,8 +539,9 @@ fn text_px(text: &str, font_px: f64) -> f64 {
     f64::from(em) * font_px / 1000.0
 }
 
-/// The legend: a sample of each labelled curve's stroke and its label, and the current point,
-/// in the corner of the plot where the fewest curve points fall.
+/// The legend: a sample of each labelled curve's stroke and its label, the marks' circle when
+/// they are listed, and the current point, in the corner of the plot where the fewest curve
+/// points fall.
 fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4]) {
     let [px, py, pw, ph] = rect;
     let entries: Vec<(usize, &super::Curve)> = p
@@ -549,15 +550,18 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
         .enumerate()
         .filter(|(_, c)| !c.label.is_empty())
         .collect();
-    let rows = entries.len() + usize::from(p.now.is_some());
+    let marks = p.marks_label.as_deref();
+    let rows = entries.len() + usize::from(marks.is_some()) + usize::from(p.now.is_some());
     if rows == 0 {
         return;
     }
     let row_h = TICK_PX + 4.0;
-    // The widest label, and "now".
+    // The widest label, the marks' and "now".
     let text = entries
         .iter()
-        .map(|(_, c)| text_px(&c.label, TICK_PX))
+        .map(|(_, c)| c.label.as_str())
+        .chain(marks)
+        .map(|l| text_px(l, TICK_PX))
         .fold(text_px("now", TICK_PX), f64::max);
     let (lw, lh) = ((30.0 + text).min(pw), rows as f64 * row_h + 6.0);
     let corners = [
@@ -604,8 +608,20 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
             rich(&curve.label)
         );
     }
-    if p.now.is_some() {
+    if let Some(label) = marks {
         let y = ly + 3.0 + (entries.len() as f64 + 0.5) * row_h;
+        let _ = writeln!(
+            out,
+            "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"1.2\"/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">{}</text>",
+            c(lx + 14.0),
+            c(y),
+            c(lx + 28.0),
+            c(y + TICK_PX * 0.35),
+            rich(label)
+        );
+    }
+    if p.now.is_some() {
+        let y = ly + 3.0 + ((rows - 1) as f64 + 0.5) * row_h;
         let _ = writeln!(
             out,
             "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#000000\"/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">now</text>",

@@ -152,7 +152,7 @@ fn distinct_pens(series: &mut [Series]) {
 
 /// The most of an equal-scale plot's height given up to put its legend below it instead of
 /// inside it ([`Plot::geometry`]).
-const LEGEND_SHRINK: f64 = 0.2;
+const LEGEND_SHRINK: f64 = 0.25;
 
 /// Where a chart goes inside its border ([`Plot::geometry`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -180,6 +180,8 @@ pub struct Plot<'a> {
     pub series: Vec<Series<'a>>,
     /// Marked points (plotted coordinates): a circle, or their own symbol.
     pub(crate) marks: Vec<(f64, f64, Option<char>)>,
+    /// The legend's entry for the marks drawn as circles.
+    pub(crate) marks_label: Option<String>,
     pub(crate) marker: Option<(f64, f64)>,
     pub(crate) note: Option<String>,
     /// The plot's height over its width as drawn (one unit of y as long as one of x), or
@@ -765,18 +767,29 @@ impl Plot<'_> {
         self.series.iter().filter(|s| !s.name.is_empty()).collect()
     }
 
+    /// The legend's rows of symbols after the series, as (symbol, name): the marks drawn as
+    /// circles when they are listed, then the current point.
+    fn legend_symbols(&self, unicode: bool) -> Vec<(&'static str, &str)> {
+        let ring = if unicode { "○" } else { "o" };
+        let dot = if unicode { "●" } else { "O" };
+        let marks = self.marks_label.as_deref().map(|l| (ring, l));
+        let now = self.marker.map(|_| (dot, "now"));
+        marks.into_iter().chain(now).collect()
+    }
+
     /// The legend's width (a sample of two cells, a space, the longest name) and rows (one a
-    /// named series, one for the current point), or `None` when it has none.
+    /// named series, one each for the listed marks and the current point), or `None` when it
+    /// has none.
     fn legend_size(&self) -> Option<(u16, u16)> {
         let entries = self.legend_entries();
-        let has_marker = self.marker.is_some();
-        let rows = entries.len() as u16 + u16::from(has_marker);
+        let symbols = self.legend_symbols(true);
+        let rows = (entries.len() + symbols.len()) as u16;
         let width = entries
             .iter()
             .map(|s| s.name.chars().count())
+            .chain(symbols.iter().map(|(.., name)| name.chars().count()))
             .max()
-            .unwrap_or(0)
-            .max(if has_marker { 3 } else { 0 }) as u16
+            .unwrap_or(0) as u16
             + 3;
         (rows > 0).then_some((width, rows))
     }
@@ -793,7 +806,6 @@ impl Plot<'_> {
         let th = ctx.theme;
         let unicode = ctx.unicode();
         let entries = self.legend_entries();
-        let has_marker = self.marker.is_some();
         let Some((width, rows)) = self.legend_size() else {
             return;
         };
@@ -820,16 +832,16 @@ impl Plot<'_> {
                 th.style(Ink::Text),
             );
         }
-        if has_marker {
-            let row = y + entries.len() as u16;
+        for (i, (symbol, name)) in self.legend_symbols(unicode).into_iter().enumerate() {
+            let row = y + (entries.len() + i) as u16;
             buf.set_stringn(x, row, " ".repeat(width as usize), width as usize, bg);
             buf.set_string(
                 x,
                 row,
-                if unicode { "●" } else { "O" },
+                symbol,
                 th.style(Ink::Marker).add_modifier(Modifier::BOLD),
             );
-            buf.set_string(x + 3, row, "now", th.style(Ink::Text));
+            buf.set_stringn(x + 3, row, name, (width - 3) as usize, th.style(Ink::Text));
         }
     }
 
@@ -964,6 +976,7 @@ impl<'p> Plotted<'p> {
                 .iter()
                 .map(|m| (plotted(m.x, p.x.scale), plotted(m.y, p.y.scale), m.symbol))
                 .collect(),
+            marks_label: p.marks_label.as_ref().map(|l| label(l, u)),
             marker: p
                 .now
                 .as_ref()
@@ -1085,7 +1098,7 @@ mod tests {
 
     /// With equal scales the legend goes where the square leaves room: beside the plot in a
     /// wide area, below it in a tall one, the plot as large as without a legend and the two
-    /// centred together, apart by one cell; below a plot made shorter by at most a fifth when
+    /// centred together, apart by one cell; below a plot made shorter by at most a quarter when
     /// the plot fills its area; inside it where no such room can be made.
     #[test]
     fn an_equal_scale_legend_goes_beside_or_below_the_plot_when_there_is_room() {
@@ -1109,7 +1122,7 @@ mod tests {
         let (wide, tall, tight) = (
             Rect::new(3, 2, 80, 20),
             Rect::new(3, 2, 40, 40),
-            Rect::new(0, 0, 30, 14),
+            Rect::new(0, 0, 30, 10),
         );
         for (inner, beside) in [(wide, true), (tall, false)] {
             let g = with.geometry(inner, true).unwrap();
@@ -1137,7 +1150,7 @@ mod tests {
                 "{g:?} in {inner:?}"
             );
         }
-        // A square filling its area leaves no room: a plot a fifth shorter or less makes it.
+        // A square filling its area leaves no room: a plot a quarter shorter or less makes it.
         let snug = Rect::new(0, 0, 46, 22);
         let (g, bare) = (
             with.geometry(snug, true).unwrap(),
@@ -1152,6 +1165,46 @@ mod tests {
             "{g:?} {bare:?}"
         );
         assert_eq!(with.geometry(tight, true).unwrap().legend, None);
+    }
+
+    /// Marks drawn as circles are listed in the legend when the panel names them, after the
+    /// series; unnamed they are not.
+    #[test]
+    fn named_marks_have_a_legend_row() {
+        let curve = crate::chart::Curve {
+            role: Role::Auto,
+            label: "a curve".into(),
+            params: Vec::new(),
+            stroke: Stroke::Solid,
+            points: vec![[1.0, 1.0], [2.0, 2.0]],
+        };
+        let mark = crate::chart::Mark {
+            label: "one".into(),
+            x: 10.0,
+            y: 10.0,
+            symbol: None,
+        };
+        let theme = Theme::builtin_default();
+        let look = braille(&theme);
+        for named in [true, false] {
+            let panel = Panel {
+                curves: vec![curve.clone()],
+                marks: vec![mark.clone()],
+                marks_label: named.then(|| "impurity".into()),
+                equal_scale: false,
+                ..square(20.0)
+            };
+            let plotted = Plotted::new(&panel);
+            let area = Rect::new(0, 0, 60, 20);
+            let mut buf = Buffer::empty(area);
+            plotted.plot(&look).render(area, &mut buf, &look);
+            let text = crate::snapshot::plain(&buf);
+            let lines: Vec<&str> = text.lines().collect();
+            let series = lines.iter().position(|l| l.contains("━━ a curve"));
+            let ring = lines.iter().position(|l| l.contains("○  impurity"));
+            assert!(series.is_some(), "{text}");
+            assert_eq!(ring, named.then(|| series.unwrap() + 1), "{text}");
+        }
     }
 
     /// A note wider than its plot breaks after its colon, and every word of it shows, in the

@@ -36,6 +36,7 @@ fn panel(title: &str, x: super::AxisSpec, y_label: &str, curves: Vec<Curve>) -> 
         y,
         curves,
         marks: Vec::new(),
+        marks_label: None,
         now: None,
     }
 }

@@ -71,6 +71,7 @@ fn panel(title: &str, x: AxisSpec, y: AxisSpec, curves: Vec<Curve>) -> Panel {
         y,
         curves,
         marks: Vec::new(),
+        marks_label: None,
         now: None,
     }
 }

@@ -78,6 +78,7 @@ pub(crate) fn panel(title: &str, points: &[MethodPoint], target: f64) -> Panel {
             role: Role::Reference,
         }],
         marks,
+        marks_label: None,
         now: None,
         note: None,
     }

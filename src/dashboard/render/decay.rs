@@ -126,6 +126,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
         },
         curves,
         marks: Vec::new(),
+        marks_label: None,
         now: d.start.map(|[x, y]| Mark {
             label: "now".into(),
             x,

@@ -147,6 +147,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
         },
         curves,
         marks: Vec::new(),
+        marks_label: None,
         now: d
             .crossover_point
             .filter(|p| p[1].is_finite())

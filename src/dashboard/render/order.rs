@@ -124,6 +124,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
         },
         curves,
         marks: Vec::new(),
+        marks_label: None,
         now,
         note,
     }

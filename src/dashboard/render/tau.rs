@@ -100,6 +100,7 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
             },
         }],
         marks: Vec::new(),
+        marks_label: None,
         now,
         note,
     }

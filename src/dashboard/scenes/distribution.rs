@@ -147,6 +147,7 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
             x,
             curves: energy,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         },
         Panel {
@@ -161,6 +162,7 @@ pub fn relaxation(xi: f64, h: f64, phi0: f64) -> Relaxation {
             x: linear("v0", [0.0, v_max]),
             curves: velocity,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         },
     ])
@@ -201,6 +203,7 @@ impl Distribution {
             y: linear("φP", [0.0, 1.0]),
             curves: Vec::new(),
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         };
         match (&self.result, &self.pending) {

@@ -175,6 +175,7 @@ fn xi_panel(
         },
         curves,
         marks,
+        marks_label: None,
         now: None,
     }
 }
@@ -249,6 +250,7 @@ impl Dynamics {
             y: figures::log("rate", -3, 0),
             curves,
             marks,
+            marks_label: None,
             now: None,
         }
     }
@@ -351,6 +353,7 @@ impl Dynamics {
             },
             curves,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         }
     }
@@ -414,6 +417,7 @@ impl Dynamics {
             y: linear("C", y),
             curves,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         }
     }

@@ -552,7 +552,7 @@ impl MolecularDynamics {
         Panel {
             equal_scale: true,
             title: format!(
-                "Slab through the impurity (○), s = {:.1}: speed c0 = {}",
+                "Slab through the impurity, s = {:.1}: speed c0 = {}",
                 v.s,
                 speeds.join(", ")
             ),
@@ -561,6 +561,7 @@ impl MolecularDynamics {
             y: linear("y/σ", [0.0, side]),
             curves: vec![fluid, arrows],
             marks,
+            marks_label: Some("impurity".into()),
             now: None,
             note: None,
         }
@@ -657,6 +658,7 @@ impl MolecularDynamics {
             y: linear("φ̄", y),
             curves,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         }
     }
@@ -711,6 +713,7 @@ impl MolecularDynamics {
             y: linear("a2", y),
             curves,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         }
     }

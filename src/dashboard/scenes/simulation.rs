@@ -440,6 +440,7 @@ impl Simulation {
             },
             curves,
             marks,
+            marks_label: None,
             now: None,
         }
     }
@@ -519,6 +520,7 @@ impl Simulation {
             x: linear("φ", [0.0, top]),
             curves,
             marks: Vec::new(),
+            marks_label: None,
             now: None,
         }
     }
