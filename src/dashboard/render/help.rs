@@ -83,7 +83,16 @@ pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         .into_iter()
         .filter(|(.., knobs)| !(fixed && *knobs));
     let note = fixed.then(|| ("", "knob keys: not here".to_string(), false));
-    for (i, (k, what, _)) in rows.chain(note).enumerate().take(inner.height as usize) {
+    let mut rows: Vec<_> = rows.chain(note).collect();
+    let height = usize::from(inner.height);
+    if rows.len() > height {
+        // The last row that fits says how many are left out, and where they are.
+        let more = rows.len() - (height - 1);
+        rows.truncate(height - 1);
+        let ellipsis = if ctx.unicode() { "…" } else { "..." };
+        rows.push((ellipsis, format!("{more} more keys: ?"), false));
+    }
+    for (i, (k, what, _)) in rows.into_iter().enumerate() {
         let line = Line::from(vec![
             Span::styled(format!(" {k:<KEY_COLUMN$} "), th.style(Role::Focus)),
             Span::styled(what, th.style(Role::Muted)),
