@@ -153,6 +153,11 @@ pub struct Mark {
     pub(crate) symbol: Option<char>,
 }
 
+/// A note too wide for its plot in lines: broken after each colon.
+pub(crate) fn note_lines(note: &str) -> Vec<&str> {
+    note.split_inclusive(':').map(str::trim).collect()
+}
+
 /// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off): the bounds of a
 /// log axis.
 pub fn decade(e: i32) -> f64 {

@@ -15,7 +15,7 @@
 //! `data-curve` (indices into the panels) and each plot rectangle `class="plot"`, so a reader
 //! can map the path back to the data.
 
-use super::text::{linear_label, nice_step};
+use super::text::{linear_label, nice_step, shorten};
 use super::{Panel, Role, Scale, Stroke};
 use std::fmt::Write;
 
@@ -256,7 +256,8 @@ pub(crate) fn plot_rect(cell: [f64; 4]) -> [f64; 4] {
     ]
 }
 
-/// Cells (x, y, w, h) for `n` panels in `area`: one column for one panel, else two.
+/// Cells (x, y, w, h) for `n` panels in `area`: one column for one panel, else two (as
+/// [`layout_scale`] counts them).
 fn cells(n: usize, area: [f64; 4]) -> Vec<[f64; 4]> {
     let cols = if n <= 1 { 1 } else { 2 };
     let rows = n.div_ceil(cols).max(1);
@@ -273,12 +274,13 @@ fn cells(n: usize, area: [f64; 4]) -> Vec<[f64; 4]> {
         .collect()
 }
 
-/// `text` broken into lines of at most `chars` characters at spaces.
-fn wrap(text: &str, chars: usize) -> Vec<String> {
+/// `text` broken at spaces into lines at most `room` px wide in a font of `font_px` (a word
+/// wider stands alone).
+fn wrap(text: &str, room: f64, font_px: f64) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     let mut line = String::new();
     for word in text.split_whitespace() {
-        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > chars {
+        if !line.is_empty() && text_px(&format!("{line} {word}"), font_px) > room {
             lines.push(std::mem::take(&mut line));
         }
         if !line.is_empty() {
@@ -299,15 +301,46 @@ fn c(v: f64) -> String {
     if s == "-0" { "0".into() } else { s.into() }
 }
 
+/// The least cell a panel is laid out in (px): a smaller sheet is laid out larger, as much as
+/// this needs, and drawn scaled down to its size (its text with it), so that labels, legends
+/// and titles keep their room.
+const LEAST_CELL: [f64; 2] = [320.0, 200.0];
+
+/// The room the sheet's title and a two-line caption take (px), for [`layout_scale`].
+const FRAME_PX: f64 = TITLE_PX + 14.0 + 2.0 * (CAPTION_PX + 3.0) + 8.0;
+
+/// The factor ≥ 1 by which a sheet of `n` panels, `w` × `h` px, is laid out larger so that each
+/// panel's cell is at least [`LEAST_CELL`].
+fn layout_scale(n: usize, w: f64, h: f64) -> f64 {
+    let cols = if n <= 1 { 1 } else { 2 };
+    let rows = n.div_ceil(cols).max(1) as f64;
+    let across = LEAST_CELL[0] * cols as f64 / w;
+    // Solving k h − FRAME_PX ≥ rows · LEAST_CELL[1] for k.
+    let down = (rows * LEAST_CELL[1] + FRAME_PX) / h;
+    across.max(down).max(1.0)
+}
+
 /// The sheet as an SVG document.
 pub fn render(sheet: &Sheet) -> String {
-    let (w, h) = (f64::from(sheet.width), f64::from(sheet.height));
+    let k = layout_scale(
+        sheet.panels.len(),
+        f64::from(sheet.width),
+        f64::from(sheet.height),
+    );
+    // Whole pixels, as every coordinate is written to 0.01 px.
+    let (w, h) = (
+        (f64::from(sheet.width) * k).ceil(),
+        (f64::from(sheet.height) * k).ceil(),
+    );
     let mut out = String::new();
     let _ = writeln!(
         out,
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" \
          width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" {FONT}>",
-        sheet.width, sheet.height, sheet.width, sheet.height
+        sheet.width,
+        sheet.height,
+        c(w),
+        c(h)
     );
     let _ = writeln!(out, "<title>{}</title>", escape(sheet.title));
     let _ = writeln!(
@@ -325,8 +358,7 @@ pub fn render(sheet: &Sheet) -> String {
         );
         top += TITLE_PX + 8.0;
     }
-    let per_line = ((w - 20.0) / (0.48 * CAPTION_PX)).max(20.0) as usize;
-    let caption = wrap(sheet.caption, per_line);
+    let caption = wrap(sheet.caption, w - 20.0, CAPTION_PX);
     let caption_h = caption.len() as f64 * (CAPTION_PX + 3.0) + 8.0;
     let area = [0.0, top, w, (h - top - caption_h).max(40.0)];
     for (i, (panel, cell)) in sheet
@@ -367,6 +399,7 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         Some(short) if text_px(&p.title, LABEL_PX) > room => short,
         _ => &p.title,
     };
+    let title = fit_text(title, room, LABEL_PX);
     // With equal scales, the largest plot of its aspect, centred.
     let (fw, fh) = p.aspect().map_or((pw, ph), |a| super::fit(pw, ph, a));
     let [px, py, pw, ph] = [px + (pw - fw) / 2.0, py + (ph - fh) / 2.0, fw, fh];
@@ -387,7 +420,7 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         "<text class=\"panel-title\" x=\"{}\" y=\"{}\" font-size=\"{LABEL_PX}\" text-anchor=\"middle\">{}</text>",
         c(px + pw / 2.0),
         c(py - 9.0),
-        rich(title)
+        rich(&title)
     );
     // Ticks, inward on all four sides, labels left and below.
     let mut ticks = String::new();
@@ -511,17 +544,40 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         c(ph)
     );
     legend(out, p, &xm, &ym, [px, py, pw, ph]);
-    // The note over the curves, on a white halo (its outline painted first) that keeps it legible.
+    // The note over the curves, on a white halo (its outline painted first) that keeps it
+    // legible; broken after its colons when it is wider than the plot.
     if let Some(note) = &p.note {
-        let _ = writeln!(
-            out,
-            "<text class=\"note\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\" paint-order=\"stroke\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\">{}</text>",
-            c(px + pw / 2.0),
-            c(py + ph - 8.0),
-            rich(note)
-        );
+        let room = pw - 8.0;
+        let lines = if text_px(note, TICK_PX) > room {
+            super::note_lines(note)
+        } else {
+            vec![note.as_str()]
+        };
+        for (k, line) in lines.iter().enumerate() {
+            let up = (lines.len() - 1 - k) as f64 * (TICK_PX + 3.0);
+            let _ = writeln!(
+                out,
+                "<text class=\"note\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\" paint-order=\"stroke\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\">{}</text>",
+                c(px + pw / 2.0),
+                c(py + ph - 8.0 - up),
+                rich(&fit_text(line, room, TICK_PX))
+            );
+        }
     }
     out.push_str("</g>\n");
+}
+
+/// `text` as it is when it is at most `room` px wide in a font of `font_px`, else shortened
+/// ([`shorten`]: after a whole clause or word, with an ellipsis) to the most that is.
+fn fit_text(text: &str, room: f64, font_px: f64) -> String {
+    if text_px(text, font_px) <= room {
+        return text.to_string();
+    }
+    (1..text.chars().count())
+        .rev()
+        .map(|n| shorten(text, n, true))
+        .find(|s| text_px(s, font_px) <= room)
+        .unwrap_or_default()
 }
 
 /// The width of `text` in a font of `font_px`, at most: the sum of its characters' advance
@@ -563,7 +619,9 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
         .chain(marks)
         .map(|l| text_px(l, TICK_PX))
         .fold(text_px("now", TICK_PX), f64::max);
-    let (lw, lh) = ((30.0 + text).min(pw), rows as f64 * row_h + 6.0);
+    // Labels wider than the plot leaves them are shortened.
+    let room = text.min(pw - 30.0);
+    let (lw, lh) = (30.0 + room, rows as f64 * row_h + 6.0);
     let corners = [
         (px + pw - lw - 4.0, py + 4.0),
         (px + 4.0, py + 4.0),
@@ -605,7 +663,7 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
             colour(curve.role, *i),
             c(lx + 28.0),
             c(y + TICK_PX * 0.35),
-            rich(&curve.label)
+            rich(&fit_text(&curve.label, room, TICK_PX))
         );
     }
     if let Some(label) = marks {
@@ -617,7 +675,7 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
             c(y),
             c(lx + 28.0),
             c(y + TICK_PX * 0.35),
-            rich(label)
+            rich(&fit_text(label, room, TICK_PX))
         );
     }
     if p.now.is_some() {
@@ -695,6 +753,62 @@ mod tests {
         }
     }
 
+    /// A sheet too small for its panels is laid out larger and drawn scaled down to the size
+    /// asked (the viewBox larger than the width and height, in the same proportion to a pixel);
+    /// at the default size it is laid out as asked; a note wider than its plot is broken after
+    /// its colon.
+    #[test]
+    fn a_small_sheet_is_laid_out_larger_and_scaled() {
+        let panels = vec![
+            Panel {
+                note: Some("h > 0.01: Fokker–Planck off by more than one per cent here".into()),
+                ..Panel::default()
+            };
+            5
+        ];
+        let view = |width: u32, height: u32| {
+            let svg = render(&Sheet {
+                title: "t",
+                caption: "",
+                panels: &panels,
+                width,
+                height,
+            });
+            let head = svg
+                .lines()
+                .find(|l| l.starts_with("<svg"))
+                .unwrap()
+                .to_owned();
+            let num = |key: &str| -> f64 {
+                let at = head.find(key).unwrap() + key.len();
+                head[at..]
+                    .split(['"', ' '])
+                    .next()
+                    .unwrap()
+                    .parse()
+                    .unwrap()
+            };
+            let notes = svg.lines().filter(|l| l.contains("class=\"note\"")).count();
+            (
+                num("width=\""),
+                num("height=\""),
+                num("viewBox=\"0 0 "),
+                notes,
+            )
+        };
+        let (w, h, vw, notes) = view(500, 400);
+        assert_eq!((w, h), (500.0, 400.0));
+        assert!(
+            vw >= 2.0 * LEAST_CELL[0] && (vw / w - 1.0).abs() > 0.2,
+            "{vw}"
+        );
+        assert_eq!(notes, 10, "each note in two lines");
+        let (w, _, vw, _) = view(900, 675);
+        assert_eq!(vw, w);
+        let (_, _, _, notes) = view(2000, 1500);
+        assert_eq!(notes, 5, "each note in one line");
+    }
+
     /// Text widths come from the font table: a binary search needs it in code point order; a
     /// combining mark adds nothing, a character the font lacks counts as the widest.
     #[test]
@@ -710,6 +824,7 @@ mod tests {
 
     #[test]
     fn captions_wrap_at_spaces() {
-        assert_eq!(wrap("aa bb cc", 5), vec!["aa bb", "cc"]);
+        let room = text_px("aa bb", 10.0);
+        assert_eq!(wrap("aa bb cc", room, 10.0), vec!["aa bb", "cc"]);
     }
 }

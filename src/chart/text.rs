@@ -553,7 +553,7 @@ impl Plot<'_> {
         if note.chars().count() + 2 <= usize::from(plot.width) {
             return vec![note];
         }
-        let parts: Vec<&str> = note.split_inclusive(':').map(str::trim).collect();
+        let parts = super::note_lines(note);
         if parts.len() < usize::from(plot.height) {
             parts
         } else {
