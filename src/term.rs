@@ -48,18 +48,32 @@ pub(crate) fn color_from_env() -> bool {
 
 /// `text` in 7-bit ASCII: Greek letters by name (ξ → xi, φ → phi), mathematical signs by
 /// their ASCII forms (− → -, ≤ → <=, √ → sqrt, ² → ^2, … → ...), a combining macron as `bar`
-/// (η̄ → etabar), and `?` for anything else outside ASCII.
+/// (η̄ → etabar), and `?` for anything else outside ASCII. A name is kept apart from a letter
+/// next to it by a space (Δη → Delta eta, √h → sqrt h), so that words do not run together.
 pub(crate) fn to_ascii(text: &str) -> Cow<'_, str> {
     if text.is_ascii() {
         return Cow::Borrowed(text);
     }
+    let is_name = |s: &str| s.len() > 1 && s.bytes().all(|b| b.is_ascii_alphabetic());
     let mut out = String::with_capacity(text.len());
+    // The last thing written was a name (a letter after it gets a space).
+    let mut after_name = false;
     for c in text.chars() {
-        if c.is_ascii() {
-            out.push(c);
+        let piece = if c.is_ascii() {
+            c.encode_utf8(&mut [0; 4]).to_owned()
         } else {
-            out.push_str(ascii_of(c));
+            ascii_of(c).to_owned()
+        };
+        // The macron's `bar` is a suffix of the letter it marks; an accent's "" nothing.
+        let suffix = matches!(c, '\u{300}'..='\u{36f}');
+        let name = !c.is_ascii() && is_name(&piece);
+        let letter_first = piece.starts_with(|d: char| d.is_ascii_alphabetic());
+        let letter_before = out.ends_with(|d: char| d.is_ascii_alphabetic());
+        if !suffix && letter_first && ((name && letter_before) || after_name) {
+            out.push(' ');
         }
+        out.push_str(&piece);
+        after_name = name || (suffix && after_name);
     }
     Cow::Owned(out)
 }
@@ -317,6 +331,10 @@ mod tests {
         assert_eq!(
             to_ascii("ξ* = κ(1−α²)/(4√2 h) ∈ [0, 1e6], η̄_s, φ ≥ 0 …"),
             "xi* = kappa(1-alpha^2)/(4sqrt2 h) in [0, 1e6], etabar_s, phi >= 0 ..."
+        );
+        assert_eq!(
+            to_ascii("Δη_s, ∝ √h, n σ³, nσ, σ0, ξ*"),
+            "Delta eta_s, ~ sqrt h, n sigma^3, n sigma, sigma0, xi*"
         );
         assert!(to_ascii("漢字 ☃").is_ascii());
         assert!(matches!(to_ascii("plain"), Cow::Borrowed("plain")));

@@ -191,7 +191,8 @@ pub struct Plot<'a> {
 
 /// `text` in at most `width` cells: as it is when it fits, else cut after the last whole clause
 /// (up to a comma) that keeps at least half the width, or else the last whole word, with an
-/// ellipsis (`…`, or `...` in ASCII); a first word longer than the width is cut inside.
+/// ellipsis (`…`, or `...` in ASCII; after a number, a space before it where it fits); a first
+/// word longer than the width is cut inside.
 pub(crate) fn shorten(text: &str, width: usize, unicode: bool) -> String {
     if text.chars().count() <= width {
         return text.to_string();
@@ -214,7 +215,9 @@ pub(crate) fn shorten(text: &str, width: usize, unicode: bool) -> String {
             .to_string(),
         _ => cut.chars().take(room).collect(),
     };
-    format!("{head}{ellipsis}")
+    // After a number a space, where it fits, so that the ellipsis is not read as its digits.
+    let gap = head.ends_with(|c: char| c.is_ascii_digit()) && head.chars().count() < room;
+    format!("{head}{}{ellipsis}", if gap { " " } else { "" })
 }
 
 /// The label of 10^e: `10⁻³` with superscripts, or `1e-3` in ASCII.
@@ -1261,7 +1264,7 @@ mod tests {
         assert_eq!(shorten(t, 30, true), "Order parameter φ_s(h)…");
         assert_eq!(
             shorten("φP(φ, s) from φ0 = 1, λ1 = 0.091", 27, true),
-            "φP(φ, s) from φ0 = 1…"
+            "φP(φ, s) from φ0 = 1 …"
         );
         assert_eq!(shorten(t, 23, true), "Order parameter φ_s(h)…");
         assert_eq!(shorten(t, 22, true), "Order parameter…");
