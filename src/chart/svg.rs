@@ -239,6 +239,11 @@ fn colour(role: Role, i: usize) -> &'static str {
     }
 }
 
+/// How a mark is drawn (an open circle) and the current point (a filled one), on the plot and
+/// in the legend.
+const MARK_LOOK: &str = "r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"1.2\"";
+const NOW_LOOK: &str = "r=\"3.5\" fill=\"#000000\"";
+
 /// The least gap between the titles of two panels side by side (px).
 const TITLE_GAP: f64 = 12.0;
 
@@ -501,7 +506,7 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         if m.symbol.is_none() && x.is_finite() && y.is_finite() {
             let _ = writeln!(
                 out,
-                "<circle class=\"mark\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"1.2\"/>",
+                "<circle class=\"mark\" cx=\"{}\" cy=\"{}\" {MARK_LOOK}/>",
                 c(x),
                 c(y)
             );
@@ -512,7 +517,7 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         if x.is_finite() && y.is_finite() {
             let _ = writeln!(
                 out,
-                "<circle class=\"now\" cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#000000\"/>",
+                "<circle class=\"now\" cx=\"{}\" cy=\"{}\" {NOW_LOOK}/>",
                 c(x),
                 c(y)
             );
@@ -670,7 +675,7 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
         let y = ly + 3.0 + (entries.len() as f64 + 0.5) * row_h;
         let _ = writeln!(
             out,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"1.2\"/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">{}</text>",
+            "<circle cx=\"{}\" cy=\"{}\" {MARK_LOOK}/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">{}</text>",
             c(lx + 14.0),
             c(y),
             c(lx + 28.0),
@@ -682,7 +687,7 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
         let y = ly + 3.0 + ((rows - 1) as f64 + 0.5) * row_h;
         let _ = writeln!(
             out,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"3.5\" fill=\"#000000\"/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">now</text>",
+            "<circle cx=\"{}\" cy=\"{}\" {NOW_LOOK}/><text class=\"legend-entry\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\">now</text>",
             c(lx + 14.0),
             c(y),
             c(lx + 28.0),

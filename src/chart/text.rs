@@ -150,6 +150,16 @@ fn distinct_pens(series: &mut [Series]) {
     }
 }
 
+/// A mark's symbol (unless it has its own): a ring.
+fn ring_symbol(unicode: bool) -> &'static str {
+    if unicode { "○" } else { "o" }
+}
+
+/// The current point's symbol: a filled circle.
+fn now_symbol(unicode: bool) -> &'static str {
+    if unicode { "●" } else { "O" }
+}
+
 /// The most of an equal-scale plot's height given up to put its legend below it instead of
 /// inside it ([`Plot::geometry`]).
 const LEGEND_SHRINK: f64 = 0.25;
@@ -527,7 +537,7 @@ impl Plot<'_> {
             let col = plot.x + cell_of(mx, self.x.bounds, plot.width, false);
             let row = plot.y + cell_of(my, self.y.bounds, plot.height, true);
             if let Some(cell) = buf.cell_mut((col, row)) {
-                cell.set_symbol(if unicode { "●" } else { "O" })
+                cell.set_symbol(now_symbol(unicode))
                     .set_style(th.style(Ink::Marker).add_modifier(Modifier::BOLD));
             }
         }
@@ -673,7 +683,7 @@ impl Plot<'_> {
     /// The marks, over the curves whatever their marker (a mark on a cell another mark took
     /// is left out); the legend, drawn after, stays readable.
     fn render_marks(&self, plot: Rect, buf: &mut Buffer, ctx: &Look) {
-        let ring = if ctx.unicode() { '○' } else { 'o' };
+        let ring = ring_symbol(ctx.unicode());
         let style = ctx.theme.style(Ink::Marker).add_modifier(Modifier::BOLD);
         let inside = |v: f64, b: [f64; 2]| v.is_finite() && (b[0]..=b[1]).contains(&v);
         let mut taken = Vec::new();
@@ -687,8 +697,9 @@ impl Plot<'_> {
             );
             if !taken.contains(&cell) {
                 taken.push(cell);
+                let own = symbol.map(String::from);
                 buf[cell]
-                    .set_symbol(&symbol.unwrap_or(ring).to_string())
+                    .set_symbol(own.as_deref().unwrap_or(ring))
                     .set_style(style);
             }
         }
@@ -773,10 +784,11 @@ impl Plot<'_> {
     /// The legend's rows of symbols after the series, as (symbol, name): the marks drawn as
     /// circles when they are listed, then the current point.
     fn legend_symbols(&self, unicode: bool) -> Vec<(&'static str, &str)> {
-        let ring = if unicode { "○" } else { "o" };
-        let dot = if unicode { "●" } else { "O" };
-        let marks = self.marks_label.as_deref().map(|l| (ring, l));
-        let now = self.marker.map(|_| (dot, "now"));
+        let marks = self
+            .marks_label
+            .as_deref()
+            .map(|l| (ring_symbol(unicode), l));
+        let now = self.marker.map(|_| (now_symbol(unicode), "now"));
         marks.into_iter().chain(now).collect()
     }
 
