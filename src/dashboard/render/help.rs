@@ -69,7 +69,8 @@ const KEY_COLUMN: usize = 11;
 
 /// The key panel under the readouts, in the wider side panel ([`super::PANEL_WIDTH`]) when the
 /// window leaves room for it; on a scene with a run of its own, without the keys that move the
-/// knobs (they do not act there), which a last line says.
+/// knobs (they do not act there), which a last line says. When the rows do not all fit, the
+/// last one that does says how many more there are, and that `?` lists them.
 pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     if area.height < 4 || area.width < super::PANEL_WIDTH[1] {
         return;
