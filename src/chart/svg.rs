@@ -69,45 +69,63 @@ pub(crate) fn escape(s: &str) -> String {
     out
 }
 
-/// A label as SVG text content: `_x` (a run of letters and digits) as a subscript, `^x` or
-/// `^(…)` as a superscript, each a `<tspan>` shifted by `dy` and shifted back after.
+/// A piece of a label: text on the line, or raised or lowered at 75 % of the size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Piece<'a> {
+    Text(char),
+    Sub(&'a str),
+    Sup(&'a str),
+}
+
+/// A label's pieces: `_x` (a run of letters, digits and `*`) a subscript, `^x` or `^(…)` a
+/// superscript (without the parentheses); a `_` or `^` with nothing after it is text.
+fn pieces(label: &str) -> Vec<Piece<'_>> {
+    let mut out = Vec::new();
+    let mut rest = label;
+    while let Some(c) = rest.chars().next() {
+        let after = &rest[c.len_utf8()..];
+        let (run, next) = match c {
+            '^' if after.starts_with('(') => {
+                let end = after.find(')').unwrap_or(after.len());
+                (&after[1..end], &after[(end + 1).min(after.len())..])
+            }
+            '_' | '^' => {
+                let end = after
+                    .find(|d: char| !(d.is_alphanumeric() || d == '*'))
+                    .unwrap_or(after.len());
+                (&after[..end], &after[end..])
+            }
+            _ => ("", after),
+        };
+        out.push(match c {
+            _ if run.is_empty() => Piece::Text(c),
+            '_' => Piece::Sub(run),
+            _ => Piece::Sup(run),
+        });
+        rest = if run.is_empty() { after } else { next };
+    }
+    out
+}
+
+/// A label as SVG text content ([`pieces`]): each sub- or superscript a `<tspan>` shifted by
+/// `dy` and shifted back after.
 pub(crate) fn rich(label: &str) -> String {
-    let chars: Vec<char> = label.chars().collect();
     let mut out = String::new();
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i];
-        if (c == '_' || c == '^') && i + 1 < chars.len() {
-            let (run, next) = if chars[i + 1] == '(' && c == '^' {
-                let end = chars[i + 1..]
-                    .iter()
-                    .position(|&d| d == ')')
-                    .map_or(chars.len(), |p| i + 1 + p);
-                (chars[i + 2..end].iter().collect::<String>(), end + 1)
-            } else {
-                let end = chars[i + 1..]
-                    .iter()
-                    .position(|d| !(d.is_alphanumeric() || *d == '*'))
-                    .map_or(chars.len(), |p| i + 1 + p);
-                (chars[i + 1..end].iter().collect::<String>(), end)
-            };
-            if run.is_empty() {
-                out.push_str(&escape(&c.to_string()));
-                i += 1;
+    for piece in pieces(label) {
+        let (run, dy) = match piece {
+            Piece::Text(c) => {
+                out.push_str(&escape(c.encode_utf8(&mut [0; 4])));
                 continue;
             }
-            let dy = if c == '_' { 0.3 } else { -0.45 };
-            let _ = write!(
-                out,
-                "<tspan dy=\"{dy}em\" font-size=\"75%\">{}</tspan><tspan dy=\"{}em\">\u{200B}</tspan>",
-                escape(&run),
-                -dy
-            );
-            i = next;
-        } else {
-            out.push_str(&escape(&c.to_string()));
-            i += 1;
-        }
+            Piece::Sub(run) => (run, 0.3),
+            Piece::Sup(run) => (run, -0.45),
+        };
+        let _ = write!(
+            out,
+            "<tspan dy=\"{dy}em\" font-size=\"75%\">{}</tspan><tspan dy=\"{}em\">\u{200B}</tspan>",
+            escape(run),
+            -dy
+        );
     }
     out
 }
@@ -585,9 +603,9 @@ fn fit_text(text: &str, room: f64, font_px: f64) -> String {
         .unwrap_or_default()
 }
 
-/// The width of `text` in a font of `font_px`, at most: the sum of its characters' advance
-/// widths in DejaVu Serif, the widest of the fonts named ([`super::font`]; a character it lacks
-/// counts as its widest). The marks of [`rich`]'s sub- and superscripts count too.
+/// The width of label `text` as [`rich`] draws it in a font of `font_px`, at most: the sum of
+/// its characters' advance widths in DejaVu Serif, the widest of the fonts named
+/// ([`super::font`]; a character it lacks counts as its widest), sub- and superscripts at 75 %.
 fn text_px(text: &str, font_px: f64) -> f64 {
     use super::font::{ASCII, OTHERS, WIDEST};
     let width = |c: char| match c {
@@ -596,8 +614,15 @@ fn text_px(text: &str, font_px: f64) -> f64 {
             .binary_search_by_key(&c, |&(d, _)| d)
             .map_or(WIDEST, |k| OTHERS[k].1),
     };
-    let em: u32 = text.chars().map(|c| u32::from(width(c))).sum();
-    f64::from(em) * font_px / 1000.0
+    let em = |run: &str| -> f64 { run.chars().map(|c| f64::from(width(c))).sum() };
+    let total: f64 = pieces(text)
+        .into_iter()
+        .map(|p| match p {
+            Piece::Text(c) => f64::from(width(c)),
+            Piece::Sub(run) | Piece::Sup(run) => 0.75 * em(run),
+        })
+        .sum();
+    total * font_px / 1000.0
 }
 
 /// The legend: a sample of each labelled curve's stroke and its label, the marks' circle when
@@ -825,6 +850,20 @@ mod tests {
         assert_eq!(text_px("φ\u{304}", 1000.0), em('φ'));
         assert_eq!(em('\u{10ffff}'), f64::from(WIDEST));
         assert_eq!(text_px("ab", 1000.0), em('a') + em('b'));
+        // Sub- and superscripts at three quarters, their marks not drawn.
+        assert_eq!(
+            pieces("v_rms^(1/2) x_"),
+            [
+                Piece::Text('v'),
+                Piece::Sub("rms"),
+                Piece::Sup("1/2"),
+                Piece::Text(' '),
+                Piece::Text('x'),
+                Piece::Text('_'),
+            ]
+        );
+        let rms = em('r') + em('m') + em('s');
+        assert!((text_px("v_rms", 1000.0) - (em('v') + 0.75 * rms)).abs() < 1e-9);
     }
 
     #[test]
