@@ -279,11 +279,15 @@ pub(crate) fn plot_rect(cell: [f64; 4]) -> [f64; 4] {
     ]
 }
 
-/// Cells (x, y, w, h) for `n` panels in `area`: one column for one panel, else two (as
-/// [`layout_scale`] counts them).
-fn cells(n: usize, area: [f64; 4]) -> Vec<[f64; 4]> {
+/// The columns and rows of cells for `n` panels: one column for one panel, else two.
+fn grid(n: usize) -> (usize, usize) {
     let cols = if n <= 1 { 1 } else { 2 };
-    let rows = n.div_ceil(cols).max(1);
+    (cols, n.div_ceil(cols).max(1))
+}
+
+/// Cells (x, y, w, h) for `n` panels in `area` ([`grid`]).
+fn cells(n: usize, area: [f64; 4]) -> Vec<[f64; 4]> {
+    let (cols, rows) = grid(n);
     let (w, h) = (area[2] / cols as f64, area[3] / rows as f64);
     (0..n)
         .map(|i| {
@@ -335,11 +339,10 @@ const FRAME_PX: f64 = TITLE_PX + 14.0 + 2.0 * (CAPTION_PX + 3.0) + 8.0;
 /// The factor ≥ 1 by which a sheet of `n` panels, `w` × `h` px, is laid out larger so that each
 /// panel's cell is at least [`LEAST_CELL`].
 fn layout_scale(n: usize, w: f64, h: f64) -> f64 {
-    let cols = if n <= 1 { 1 } else { 2 };
-    let rows = n.div_ceil(cols).max(1) as f64;
+    let (cols, rows) = grid(n);
     let across = LEAST_CELL[0] * cols as f64 / w;
     // Solving k h − FRAME_PX ≥ rows · LEAST_CELL[1] for k.
-    let down = (rows * LEAST_CELL[1] + FRAME_PX) / h;
+    let down = (rows as f64 * LEAST_CELL[1] + FRAME_PX) / h;
     across.max(down).max(1.0)
 }
 

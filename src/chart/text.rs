@@ -541,8 +541,8 @@ impl Plot<'_> {
                     .set_style(th.style(Ink::Marker).add_modifier(Modifier::BOLD));
             }
         }
-        self.render_legend(plot, legend, buf, ctx);
         let lines = self.note_lines(plot);
+        self.render_legend(plot, lines.len() as u16, legend, buf, ctx);
         for (k, line) in lines.iter().enumerate() {
             let w = line.chars().count() as u16 + 2;
             let x = plot.x + plot.width.saturating_sub(w) / 2;
@@ -810,12 +810,17 @@ impl Plot<'_> {
     }
 
     /// The legend: at `outside` when the geometry placed it beside or below the plot, else in
-    /// whichever corner of the plot (above the note's rows) holds the fewest painted cells.
-    fn render_legend(&self, plot: Rect, outside: Option<Rect>, buf: &mut Buffer, ctx: &Look) {
-        // The note takes the plot's last rows.
+    /// whichever corner of the plot above the note's `note_rows` holds the fewest painted cells.
+    fn render_legend(
+        &self,
+        plot: Rect,
+        note_rows: u16,
+        outside: Option<Rect>,
+        buf: &mut Buffer,
+        ctx: &Look,
+    ) {
         let plot = Rect {
-            height: plot.height
-                - (self.note_lines(plot).len() as u16).min(plot.height.saturating_sub(1)),
+            height: plot.height - note_rows.min(plot.height.saturating_sub(1)),
             ..plot
         };
         let th = ctx.theme;
@@ -1058,6 +1063,17 @@ mod tests {
         }
     }
 
+    /// A solid curve named `label` through (1, 1) and (2, 2).
+    fn curve(label: &str) -> crate::chart::Curve {
+        crate::chart::Curve {
+            role: Role::Auto,
+            label: label.into(),
+            params: Vec::new(),
+            stroke: Stroke::Solid,
+            points: vec![[1.0, 1.0], [2.0, 2.0]],
+        }
+    }
+
     /// `theme` with braille markers.
     fn braille(theme: &Theme) -> Look<'_> {
         Look {
@@ -1117,13 +1133,6 @@ mod tests {
     /// the plot fills its area; inside it where no such room can be made.
     #[test]
     fn an_equal_scale_legend_goes_beside_or_below_the_plot_when_there_is_room() {
-        let curve = |label: &str| crate::chart::Curve {
-            role: Role::Auto,
-            label: label.into(),
-            params: Vec::new(),
-            stroke: Stroke::Solid,
-            points: vec![[1.0, 1.0], [2.0, 2.0]],
-        };
         let bare = square(20.0);
         let panel = Panel {
             curves: vec![curve("a curve of some length"), curve("another")],
@@ -1186,13 +1195,6 @@ mod tests {
     /// series; unnamed they are not.
     #[test]
     fn named_marks_have_a_legend_row() {
-        let curve = crate::chart::Curve {
-            role: Role::Auto,
-            label: "a curve".into(),
-            params: Vec::new(),
-            stroke: Stroke::Solid,
-            points: vec![[1.0, 1.0], [2.0, 2.0]],
-        };
         let mark = crate::chart::Mark {
             label: "one".into(),
             x: 10.0,
@@ -1203,7 +1205,7 @@ mod tests {
         let look = braille(&theme);
         for named in [true, false] {
             let panel = Panel {
-                curves: vec![curve.clone()],
+                curves: vec![curve("a curve")],
                 marks: vec![mark.clone()],
                 marks_label: named.then(|| "impurity".into()),
                 equal_scale: false,

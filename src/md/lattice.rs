@@ -36,10 +36,10 @@ impl Lattice {
     /// neighbours are at least σ = 1 apart and which leaves `fluid` sites clear of `impurities`
     /// sites at any places (4M³ ≥ N + K(1 + b), b = [`Self::cleared`]), for impurities at
     /// contact distance `reach` = σ̄ from the fluid; `None` when none is found with sites σ
-    /// apart. It is the coarsest when no site is cleared. Otherwise the search moves on from a lattice that is too coarse
-    /// to the one at which the fraction f = Kb/4M³ of the sites that the impurities may clear
-    /// would leave room, 4M³(1 − f) = N + K (to twice as many cells per side while f ≥ 1): a few
-    /// steps, each O(R²) for a reach of R half cells.
+    /// apart. It is the coarsest when no site is cleared. Otherwise the search moves on from a
+    /// lattice that is too coarse to the one at which the fraction f = Kb/4M³ of the sites that
+    /// the impurities may clear would leave room, 4M³(1 − f) = N + K (to twice as many cells per
+    /// side while f ≥ 1): a few steps, each O(R²) for a reach of R half cells.
     pub(crate) fn fitting(fluid: usize, impurities: usize, side: f64, reach: f64) -> Option<Self> {
         let total = fluid + impurities;
         let mut m = ((total as f64 / 4.0).cbrt().floor() as usize).max(1);
