@@ -1,5 +1,7 @@
-//! Cell lists: the periodic cube cut into M³ cubic cells of side w = L/M ≥ the largest contact
-//! distance, so that a particle can touch only particles in its own and the 26 adjacent cells.
+//! Cell lists: the periodic cube cut into M³ cubic cells of side w = L/M, at least the contact
+//! distance of the particles the grid holds with the particles that scan it, so that a particle
+//! can touch only particles in the 27 cells around its position ([`super::System`] keeps the
+//! fluid, and impurities much wider than it, in two such grids).
 //! Each cell holds a singly linked list of its particles: the grid holds each cell's first
 //! particle, and each particle's record holds its cell and the next particle of its cell
 //! ([`Members`]; in [`super::System`] the particle's body, so that walking a list reads the line a

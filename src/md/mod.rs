@@ -8,7 +8,8 @@
 //! Impurities meet only fluid particles (each is a Lorentz impurity); units are m = σ = 1. The
 //! motion is free flight between instantaneous binary collisions ([`events`]: exact collision
 //! times, the collision rule, and the stable treatment of round-off overlaps of Bannerman et al.
-//! 2014). Cell lists ([`cells`]) limit the partners of a particle to 27 cells and an event
+//! 2014). Cell lists ([`cells`]: one grid, or two when the impurities are much wider than the
+//! fluid's particles) limit the partners of a particle to 27 cells of each grid and an event
 //! calendar with lazy invalidation ([`calendar`]) orders the events; [`system`] holds the state
 //! and the event loop.
 //!
@@ -58,9 +59,12 @@ use system::{Physics, System};
 /// Close packing n σ³ = √2: densities at or above are refused.
 pub(crate) const CLOSE_PACKING: f64 = std::f64::consts::SQRT_2;
 
-/// Target fluid particles per cell: the cell side is max(largest contact distance,
-/// (CELL_OCCUPANCY/n)^⅓).
+/// Target fluid particles per cell: the fluid's cell side is max(σ, (CELL_OCCUPANCY/n)^⅓), and
+/// impurities whose contact distance σ̄ is wider get cells of their own ([`Config::nest`]).
 pub(crate) const CELL_OCCUPANCY: f64 = 0.2;
+
+/// Cells per side at most, of either grid.
+const MOST_CELLS: f64 = 1e4;
 
 /// The share of the fluid's kinetic energy, and of its excluded volume, that the default number
 /// of impurities keeps to by the theory ([`Config::default_impurities`]): below it MD and the
@@ -452,16 +456,34 @@ impl Config {
         }
     }
 
-    /// The least cell side max(σ, σ̄, (CELL_OCCUPANCY/n)^⅓).
-    fn cell_side(&self) -> f64 {
-        self.sigma_bar()
-            .max(1.0)
-            .max((CELL_OCCUPANCY / self.spec.density).cbrt())
+    /// The fluid's least cell side max(σ, (CELL_OCCUPANCY/n)^⅓).
+    fn fluid_cell_side(&self) -> f64 {
+        (CELL_OCCUPANCY / self.spec.density).cbrt().max(1.0)
     }
 
-    /// Cells per side M = ⌊L / [`Self::cell_side`]⌋.
+    /// The least cell side max(σ̄, the fluid's): of the impurities' cells.
+    fn cell_side(&self) -> f64 {
+        self.sigma_bar().max(self.fluid_cell_side())
+    }
+
+    /// Cells per side M = ⌊L / [`Self::cell_side`]⌋ of the impurities' grid (at most 10⁴).
     pub(crate) fn cells(&self) -> usize {
-        (self.side / self.cell_side()).floor().min(1e4) as usize
+        (self.side / self.cell_side()).floor().min(MOST_CELLS) as usize
+    }
+
+    /// The fluid's cells per side of an impurity's cell, k: the nearest whole number to the
+    /// impurity's cell side over the fluid's least one, kept to fluid cells at least σ wide and
+    /// the fluid's grid (kM per side) within 10⁴. k = 1 — both species in one grid — unless σ̄
+    /// is at least 1.5 times the fluid's cell side; above, the fluid's cells stay near
+    /// [`CELL_OCCUPANCY`] whatever σ̄ is ([`system`]).
+    pub(crate) fn nest(&self) -> usize {
+        let m = self.cells() as f64;
+        let side = self.side / m;
+        (side / self.fluid_cell_side())
+            .round()
+            .min(side.floor())
+            .min((MOST_CELLS / m).floor())
+            .max(1.0) as usize
     }
 
     /// The start lattice ([`Lattice::fitting`]), `None` when the density is too high for one.
@@ -501,7 +523,8 @@ impl Config {
             mass0: self.spec.mass_ratio,
             sigma0: self.spec.sigma_ratio,
             side: self.side,
-            cells: self.cells(),
+            cells: self.cells() * self.nest(),
+            nest: self.nest(),
         }
     }
 
@@ -542,7 +565,7 @@ impl Config {
     /// Bytes held by one replica's box (particles, cells, calendar).
     pub(crate) fn box_bytes(&self) -> f64 {
         let n = (self.spec.fluid + self.spec.impurities) as usize;
-        System::bytes(n, self.cells())
+        System::bytes(n, self.cells() * self.nest(), self.cells())
     }
 }
 
@@ -566,7 +589,12 @@ pub fn start(config: &Config, replica: usize) -> System {
 
 /// [`start`] with the arrays in `A` (`hcs md` takes [`Huge`] from N = [`HUGE_MIN`] on).
 pub fn start_in<A: Arrays>(config: &Config, replica: usize) -> System<A> {
-    let physics = config.physics();
+    start_on(config, replica, config.physics())
+}
+
+/// [`start_in`] on the cell grids of `physics` (the run's own, or for a test the same box on
+/// other grids).
+fn start_on<A: Arrays>(config: &Config, replica: usize, physics: Physics) -> System<A> {
     let total = physics.fluid + physics.impurities;
     let mut rng = Stream::new(config.spec.seed, replica as u64);
     let lattice = config

@@ -22,6 +22,15 @@
 //! So every pair's next collision is at or after the scheduled time of one of the two: the
 //! event loop cannot miss it.
 //!
+//! Impurities much wider than a fluid particle (σ̄ at least 1.5 times the fluid's cell side)
+//! are kept in a grid of their own, M³ cells of side ≥ σ̄, each cut into k³ of the fluid's cells
+//! (side ≥ σ, near [`super::CELL_OCCUPANCY`] particles), so that the fluid's neighbour scans
+//! stay as short as without them: a fluid particle scans its 27 fluid cells and the 27
+//! impurities' cells around its own, and the 9 of those newly adjacent when it enters another
+//! impurities' cell; an impurity scans the fluid's (3k)³ cells of its 27 and, at a crossing, the
+//! k·(3k)² of the 9 newly adjacent ([`super::Config::nest`]). With one grid for both, cells
+//! σ̄ wide hold (σ̄/σ)³ times as many fluid particles.
+//!
 //! No allocation happens per event. The start predicts every particle (27 cells each); a
 //! rescaling of the velocities keeps every plan ([`System::rebuild`]). Both are O(N).
 
@@ -161,8 +170,12 @@ pub(crate) struct Physics {
     pub(crate) sigma0: f64,
     /// Box side L/σ.
     pub(crate) side: f64,
-    /// Cells per side (≥ 3, with L/M ≥ the largest contact distance).
+    /// The fluid's cells per side, kM (L/(kM) ≥ σ).
     pub(crate) cells: usize,
+    /// The fluid's cells per side of an impurity's cell, k: at 1 the impurities are in the
+    /// fluid's grid (M ≥ 3, L/M ≥ σ̄); at k ≥ 2 in a grid of their own of M³ cells, each k³ of
+    /// the fluid's.
+    pub(crate) nest: usize,
 }
 
 /// Counters of what happened, for the observables (sums since the last [`System::take_counts`]).
@@ -196,11 +209,14 @@ pub struct System<A: Arrays = Heap> {
     d2: [[f64; 2]; 2],
     /// Each particle's body and plan.
     part: A::Of<Particle>,
+    /// The fluid's cells (and the impurities', at k = 1).
     cells: Cells<A>,
-    /// Per axis, for a cell coordinate x + d (x ∈ 0..M, d ∈ −1..=1) at index x + d + 1: the
-    /// coordinate on the periodic grid times the axis's stride in the flat cell index, and the
-    /// shift of a position seen across the box's face (±L or 0).
+    /// The impurities' own cells at k ≥ 2 (none at k = 1).
+    impurity_cells: Cells<A>,
+    /// The fluid's grid seen across the box's faces ([`wrap_table`]).
     wrap: [Vec<(usize, f64)>; 3],
+    /// The same for the impurities' own cells (empty at k = 1).
+    impurity_wrap: [Vec<(usize, f64)>; 3],
     calendar: Calendar<A>,
     now: f64,
     /// Σ_fluid v², kept up to date at every collision.
@@ -210,13 +226,17 @@ pub struct System<A: Arrays = Heap> {
 }
 
 impl System {
-    /// Bytes a box of `n` particles on an `m`³ grid holds at most: the particles' records, the
-    /// cell grid, the calendar, and what a renumbering holds besides (copies of the records,
-    /// the order, the ranks and the scheduled times).
-    pub(crate) fn bytes(n: usize, m: usize) -> f64 {
+    /// Bytes a box of `n` particles on a fluid grid of `m`³ cells and an impurities' grid of
+    /// `m0`³ holds at most: the particles' records, the cell grids, the calendar, and what a
+    /// renumbering holds besides (copies of the records, the order, the ranks and the scheduled
+    /// times).
+    pub(crate) fn bytes(n: usize, m: usize, m0: usize) -> f64 {
         let records = size_of::<Particle>();
         let renumbering = records + size_of::<usize>() + size_of::<u32>() + size_of::<f64>();
-        (n * (records + renumbering)) as f64 + Cells::bytes(m) + Calendar::bytes(n)
+        (n * (records + renumbering)) as f64
+            + Cells::bytes(m)
+            + Cells::bytes(m0)
+            + Calendar::bytes(n)
     }
 }
 
@@ -227,8 +247,10 @@ impl<A: Arrays> System<A> {
     /// If the lengths differ from N + K or the cell grid is below 3 per side.
     pub(crate) fn new(physics: Physics, pos: Vec<[f64; 3]>, vel: Vec<[f64; 3]>) -> Self {
         let n = physics.fluid + physics.impurities;
-        assert!(pos.len() == n && vel.len() == n && physics.cells >= 3);
+        let m0 = physics.cells / physics.nest;
+        assert!(pos.len() == n && vel.len() == n && m0 >= 3 && m0 * physics.nest == physics.cells);
         let cells = Cells::new(physics.cells, physics.side);
+        let apart = if physics.nest > 1 { m0 } else { 0 };
         let sigma_bar = 0.5 * (1.0 + physics.sigma0);
         let mut sys = Self {
             physics,
@@ -252,22 +274,10 @@ impl<A: Arrays> System<A> {
                     pad: 0,
                 },
             }),
-            wrap: [physics.cells * physics.cells, physics.cells, 1].map(|stride| {
-                let m = physics.cells as i64;
-                (-1..=m)
-                    .map(|x| {
-                        let (x, shift) = if x < 0 {
-                            (x + m, physics.side)
-                        } else if x >= m {
-                            (x - m, -physics.side)
-                        } else {
-                            (x, 0.0)
-                        };
-                        (x as usize * stride, shift)
-                    })
-                    .collect()
-            }),
+            wrap: wrap_table(physics.cells, physics.side),
+            impurity_wrap: wrap_table(apart, physics.side),
             cells,
+            impurity_cells: Cells::new(apart, physics.side),
             calendar: Calendar::new(n),
             now: 0.0,
             fluid_v2: 0.0,
@@ -275,7 +285,8 @@ impl<A: Arrays> System<A> {
             counts: Counts::default(),
         };
         for (i, &r) in pos.iter().enumerate() {
-            sys.cells.insert(&mut *sys.part, i, sys.cells.locate(r));
+            let c = sys.grid(i).locate(r);
+            sys.insert(i, c);
         }
         sys.predict_all();
         sys.rebuild(1.0);
@@ -360,6 +371,32 @@ impl<A: Arrays> System<A> {
         self.d2[usize::from(i >= self.physics.fluid)]
     }
 
+    /// Whether particle `i` is an impurity in a grid of its own (k ≥ 2).
+    #[inline(always)]
+    fn apart(&self, i: usize) -> bool {
+        self.physics.nest > 1 && i >= self.physics.fluid
+    }
+
+    /// The grid particle `i` is kept in.
+    #[inline(always)]
+    fn grid(&self, i: usize) -> &Cells<A> {
+        if self.apart(i) {
+            &self.impurity_cells
+        } else {
+            &self.cells
+        }
+    }
+
+    /// Puts particle `i` into cell `c` of its grid.
+    #[inline(always)]
+    fn insert(&mut self, i: usize, c: [u32; 3]) {
+        if self.apart(i) {
+            self.impurity_cells.insert(&mut *self.part, i, c);
+        } else {
+            self.cells.insert(&mut *self.part, i, c);
+        }
+    }
+
     /// The minimum-image separation r_i − r_j at the current time.
     #[inline(always)]
     fn separation(&self, i: usize, j: usize) -> [f64; 3] {
@@ -380,6 +417,27 @@ impl<A: Arrays> System<A> {
             }
         }
         r
+    }
+
+    #[cfg(test)]
+    /// A pair that will collide, if nothing happens first, before both of its particles' next
+    /// scheduled events (by more than 1e-9 (1 + the time), where a time predicted at another
+    /// event differs by round-off, ~1e-16): a collision the event loop would miss. O(N²): for
+    /// tests.
+    pub(crate) fn missed_pair(&self) -> Option<(usize, usize)> {
+        let n = self.part.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                let d2 = self.contact2(i)[usize::from(j >= self.physics.fluid)];
+                let v = sub(self.part[i].body.v, self.part[j].body.v);
+                let t = self.now + contact_time(self.separation(i, j), v, d2);
+                let due = self.calendar.time(i).min(self.calendar.time(j));
+                if t < due - 1e-9 * (1.0 + due.abs()) {
+                    return Some((i, j));
+                }
+            }
+        }
+        None
     }
 
     #[cfg(test)]
@@ -418,7 +476,7 @@ impl<A: Arrays> System<A> {
         let n = self.physics.fluid;
         let total = self.part.len();
         let mut order: Vec<usize> = (0..total).collect();
-        let key = |i: &usize| (*i >= n, self.cells.index(self.part.cell(*i)));
+        let key = |i: &usize| (*i >= n, self.grid(*i).index(self.part.cell(*i)));
         order.sort_by_key(key);
         let mut rank = vec![NONE; total];
         for (new, &old) in order.iter().enumerate() {
@@ -435,9 +493,10 @@ impl<A: Arrays> System<A> {
         });
         // Each record keeps its cell; the lists are made anew in the new order.
         self.cells = Cells::new(self.physics.cells, self.physics.side);
+        self.impurity_cells = Cells::new(self.impurity_cells.m, self.physics.side);
         for i in 0..total {
             let c = self.part.cell(i);
-            self.cells.insert(&mut *self.part, i, c);
+            self.insert(i, c);
         }
         self.calendar.renumber(&order, self.now);
     }
@@ -595,13 +654,55 @@ impl<A: Arrays> System<A> {
 
     /// Particle `i` crosses the face of its cell on `axis` (in the direction of its velocity):
     /// it moves to the next cell (its stored position shifted by L at the box's faces), scans
-    /// the 9 cells that became adjacent, and its next face on that axis is one cell side on.
+    /// the 9 cells that became adjacent, and its next face on that axis is one cell side on. A
+    /// fluid particle that enters another impurities' cell (k ≥ 2) scans the 9 impurities'
+    /// cells that became adjacent too.
     #[inline(never)]
     fn cross(&mut self, i: usize, axis: usize) {
-        let m = self.cells.m as u32;
+        if self.apart(i) {
+            return self.cross_apart(i, axis);
+        }
         let up = self.part[i].body.v[axis] > 0.0;
+        let c = self.move_on(i, axis, up);
+        self.part[i].plan.face[axis] += self.cells.width / self.part[i].body.v[axis].abs();
+        self.part[i].plan.memo = self.found_beyond(i, &self.cells, &self.wrap, c, axis, up);
+        let k = self.physics.nest as u32;
+        if k > 1 && c[axis] % k == if up { 0 } else { k - 1 } {
+            let (grid, wrap, c) = (&self.impurity_cells, &self.impurity_wrap, c.map(|x| x / k));
+            self.part[i].plan.memo = self.found_beyond(i, grid, wrap, c, axis, up);
+        }
+        self.schedule(i);
+    }
+
+    /// An impurity in its own grid crosses the face of its cell on `axis`: as [`Self::cross`],
+    /// the cells that became adjacent being the fluid's k × 3k × 3k of the impurities' 9.
+    #[inline(never)]
+    fn cross_apart(&mut self, i: usize, axis: usize) {
+        let up = self.part[i].body.v[axis] > 0.0;
+        let c = self.move_on(i, axis, up);
+        self.part[i].plan.face[axis] += self.impurity_cells.width / self.part[i].body.v[axis].abs();
+        let k = self.physics.nest as i64;
+        let mut from = c.map(|x| (i64::from(x) - 1) * k);
+        let mut len = [3 * k as usize; 3];
+        from[axis] = (i64::from(c[axis]) + if up { 1 } else { -1 }) * k;
+        len[axis] = k as usize;
+        self.part[i].plan.memo = self.found_in_block(i, from, len);
+        self.schedule(i);
+    }
+
+    /// Moves particle `i` to the next cell of its grid on `axis`, up or down (its stored
+    /// position shifted by L at the box's faces); returns the new cell.
+    #[inline(always)]
+    fn move_on(&mut self, i: usize, axis: usize, up: bool) -> [u32; 3] {
+        let apart = self.apart(i);
+        let grid = if apart {
+            &mut self.impurity_cells
+        } else {
+            &mut self.cells
+        };
+        let m = grid.m as u32;
         let mut c = self.part.cell(i);
-        self.cells.remove(&mut *self.part, i);
+        grid.remove(&mut *self.part, i);
         if up {
             c[axis] += 1;
             if c[axis] == m {
@@ -614,23 +715,32 @@ impl<A: Arrays> System<A> {
         } else {
             c[axis] -= 1;
         }
-        self.cells.insert(&mut *self.part, i, c);
-        self.part[i].plan.face[axis] += self.cells.width / self.part[i].body.v[axis].abs();
-        let layer = [self.row(axis, c[axis])[if up { 2 } else { 0 }]];
-        match axis {
-            0 => self.scan(i, layer, self.row(1, c[1]), self.row(2, c[2])),
-            1 => self.scan(i, self.row(0, c[0]), layer, self.row(2, c[2])),
-            _ => self.scan(i, self.row(0, c[0]), self.row(1, c[1]), layer),
-        }
-        self.schedule(i);
+        grid.insert(&mut *self.part, i, c);
+        c
     }
 
-    /// Predicts particle `i`'s events from scratch: all 27 cells around it and its next faces.
+    /// Predicts particle `i`'s events from scratch: all 27 cells around it (for a fluid particle
+    /// at k ≥ 2 also the 27 impurities' cells around it; for an impurity in its own grid the
+    /// fluid's (3k)³ cells of its 27) and its next faces.
     fn predict(&mut self, i: usize) {
         self.part[i].plan.memo = [Candidate::NEVER; 2];
         self.faces(i);
         let c = self.part.cell(i);
-        self.scan(i, self.row(0, c[0]), self.row(1, c[1]), self.row(2, c[2]));
+        let k = self.physics.nest as u32;
+        if self.apart(i) {
+            let k = i64::from(k);
+            let from = c.map(|x| (i64::from(x) - 1) * k);
+            self.part[i].plan.memo = self.found_in_block(i, from, [3 * k as usize; 3]);
+        } else {
+            let w = &self.wrap;
+            let (x, y, z) = (row(w, 0, c[0]), row(w, 1, c[1]), row(w, 2, c[2]));
+            self.part[i].plan.memo = self.found(i, &self.cells, x, y, z);
+            if k > 1 {
+                let (w, c) = (&self.impurity_wrap, c.map(|x| x / k));
+                let (x, y, z) = (row(w, 0, c[0]), row(w, 1, c[1]), row(w, 2, c[2]));
+                self.part[i].plan.memo = self.found(i, &self.impurity_cells, x, y, z);
+            }
+        }
         self.schedule(i);
     }
 
@@ -638,7 +748,7 @@ impl<A: Arrays> System<A> {
     #[inline(always)]
     fn faces(&mut self, i: usize) {
         let c = self.part.cell(i);
-        let w = self.cells.width;
+        let w = self.grid(i).width;
         let (r, v) = (self.position_at(i, self.now), self.part[i].body.v);
         for a in 0..3 {
             // The face ahead; at zero speed none (the division's ±∞ or NaN are not used).
@@ -651,68 +761,121 @@ impl<A: Arrays> System<A> {
         }
     }
 
-    /// The cells at offsets −1, 0 and 1 from coordinate `x` on `axis`: their part of the flat
-    /// cell index and the shift of a position seen from them (see `wrap`).
+    /// [`Self::found`] for the 9 cells of `grid` (with its `wrap` table) that became adjacent
+    /// when particle `i` entered cell `c` on `axis`, going up or down: the layer beyond `c`.
     #[inline(always)]
-    fn row(&self, axis: usize, x: u32) -> [(usize, f64); 3] {
-        let x = x as usize;
-        let w = &self.wrap[axis][x..x + 3];
-        [w[0], w[1], w[2]]
+    fn found_beyond(
+        &self,
+        i: usize,
+        grid: &Cells<A>,
+        wrap: &[Vec<(usize, f64)>; 3],
+        c: [u32; 3],
+        axis: usize,
+        up: bool,
+    ) -> [Candidate; 2] {
+        let layer = [row(wrap, axis, c[axis])[if up { 2 } else { 0 }]];
+        match axis {
+            0 => self.found(i, grid, layer, row(wrap, 1, c[1]), row(wrap, 2, c[2])),
+            1 => self.found(i, grid, row(wrap, 0, c[0]), layer, row(wrap, 2, c[2])),
+            _ => self.found(i, grid, row(wrap, 0, c[0]), row(wrap, 1, c[1]), layer),
+        }
     }
 
-    /// Lowers particle `i`'s two remembered collisions to the two earliest of them and those with
-    /// the particles of the cells given per axis by [`Self::row`] entries (the block of cells they span). The counts
-    /// are constants (3 or 1), so the loops unroll. Particle `i` itself needs no test: its
-    /// separation from itself is exactly 0, and [`contact_time`] of a pair with r·v = 0 is +∞.
+    /// Particle `i`'s two remembered collisions lowered to the two earliest of them and those
+    /// with the particles of the cells of `grid` given per axis by [`row`] entries (the block
+    /// of cells they span). The counts are constants (3 or 1), so the loops unroll.
+    /// Particle `i` itself needs no test: its separation from itself is exactly 0, and
+    /// [`contact_time`] of a pair with r·v = 0 is +∞.
     #[inline(always)]
-    fn scan<const X: usize, const Y: usize, const Z: usize>(
-        &mut self,
+    fn found<const X: usize, const Y: usize, const Z: usize>(
+        &self,
         i: usize,
+        grid: &Cells<A>,
         ax: [(usize, f64); X],
         ay: [(usize, f64); Y],
         az: [(usize, f64); Z],
-    ) {
-        let n = self.physics.fluid;
-        let d2 = self.contact2(i);
+    ) -> [Candidate; 2] {
         let ri = self.position_at(i, self.now);
-        let vi = self.part[i].body.v;
-        let [mut first, mut second] = self.part[i].plan.memo;
+        let mut best = self.part[i].plan.memo;
         for &(cx, sx) in &ax {
             for &(cy, sy) in &ay {
                 for &(cz, sz) in &az {
-                    let mut j = self.cells.first(cx + cy + cz);
-                    if j == NONE {
-                        continue;
-                    }
-                    let r0 = [ri[0] + sx, ri[1] + sy, ri[2] + sz];
-                    while j != NONE {
-                        let ju = j as usize;
-                        let b = &self.part[ju].body;
-                        let dt = self.now - b.t;
-                        let r = [
-                            r0[0] - (b.r[0] + b.v[0] * dt),
-                            r0[1] - (b.r[1] + b.v[1] * dt),
-                            r0[2] - (b.r[2] + b.v[2] * dt),
-                        ];
-                        let t = self.now + contact_time(r, sub(vi, b.v), d2[usize::from(ju >= n)]);
-                        if t < second.time {
-                            let found = Candidate {
-                                time: t,
-                                partner: j,
-                                count: b.count,
-                            };
-                            if t < first.time {
-                                (first, second) = (found, first);
-                            } else {
-                                second = found;
-                            }
-                        }
-                        j = b.next;
+                    let j = grid.first(cx + cy + cz);
+                    if j != NONE {
+                        self.lower(i, j, [ri[0] + sx, ri[1] + sy, ri[2] + sz], &mut best);
                     }
                 }
             }
         }
-        self.part[i].plan.memo = [first, second];
+        best
+    }
+
+    /// [`Self::found`] for the fluid's cells `from + 0..len` on each axis (coordinates within one
+    /// grid of 0..kM, seen across the box's faces beyond it): the block an impurity in its own
+    /// grid scans.
+    fn found_in_block(&self, i: usize, from: [i64; 3], len: [usize; 3]) -> [Candidate; 2] {
+        let (m, side) = (self.physics.cells as i64, self.physics.side);
+        let wrap = |x: i64| {
+            if x < 0 {
+                (x + m, side)
+            } else if x >= m {
+                (x - m, -side)
+            } else {
+                (x, 0.0)
+            }
+        };
+        let ri = self.position_at(i, self.now);
+        let mut best = self.part[i].plan.memo;
+        for x in from[0]..from[0] + len[0] as i64 {
+            let (x, sx) = wrap(x);
+            for y in from[1]..from[1] + len[1] as i64 {
+                let (y, sy) = wrap(y);
+                for z in from[2]..from[2] + len[2] as i64 {
+                    let (z, sz) = wrap(z);
+                    let j = self.cells.first(((x * m + y) * m + z) as usize);
+                    if j != NONE {
+                        self.lower(i, j, [ri[0] + sx, ri[1] + sy, ri[2] + sz], &mut best);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    /// Lowers `best`, particle `i`'s two earliest collisions, by those with the particles of
+    /// the cell list from `j` on, seen from `i` at `r0` (its position shifted by the cell's
+    /// image).
+    #[inline(always)]
+    fn lower(&self, i: usize, mut j: u32, r0: [f64; 3], best: &mut [Candidate; 2]) {
+        let n = self.physics.fluid;
+        let d2 = self.contact2(i);
+        let vi = self.part[i].body.v;
+        let [mut first, mut second] = *best;
+        while j != NONE {
+            let ju = j as usize;
+            let b = &self.part[ju].body;
+            let dt = self.now - b.t;
+            let r = [
+                r0[0] - (b.r[0] + b.v[0] * dt),
+                r0[1] - (b.r[1] + b.v[1] * dt),
+                r0[2] - (b.r[2] + b.v[2] * dt),
+            ];
+            let t = self.now + contact_time(r, sub(vi, b.v), d2[usize::from(ju >= n)]);
+            if t < second.time {
+                let found = Candidate {
+                    time: t,
+                    partner: j,
+                    count: b.count,
+                };
+                if t < first.time {
+                    (first, second) = (found, first);
+                } else {
+                    second = found;
+                }
+            }
+            j = b.next;
+        }
+        *best = [first, second];
     }
 
     /// Schedules particle `i`'s event ([`Plan::event`]).
@@ -721,4 +884,39 @@ impl<A: Arrays> System<A> {
         let t = self.part[i].plan.event().1;
         self.calendar.set(i, t);
     }
+}
+
+/// The cells at offsets −1, 0 and 1 from coordinate `x` on `axis`, from their grid's
+/// [`wrap_table`]: their parts of the flat cell index and the shifts of a position seen from
+/// them.
+#[inline(always)]
+fn row(wrap: &[Vec<(usize, f64)>; 3], axis: usize, x: u32) -> [(usize, f64); 3] {
+    let x = x as usize;
+    let w = &wrap[axis][x..x + 3];
+    [w[0], w[1], w[2]]
+}
+
+/// Per axis of a grid of `m` cells a side (strides m², m, 1 in the flat index), for a
+/// coordinate x + d (x ∈ 0..m, d ∈ −1..=1) at index x + d + 1: the coordinate on the periodic
+/// grid times the stride, and the shift of a position seen across the box's face (±L or 0).
+/// Empty at m = 0 (no grid).
+fn wrap_table(m: usize, side: f64) -> [Vec<(usize, f64)>; 3] {
+    if m == 0 {
+        return Default::default();
+    }
+    [m * m, m, 1].map(|stride| {
+        let m = m as i64;
+        (-1..=m)
+            .map(|x| {
+                let (x, shift) = if x < 0 {
+                    (x + m, side)
+                } else if x >= m {
+                    (x - m, -side)
+                } else {
+                    (x, 0.0)
+                };
+                (x as usize * stride, shift)
+            })
+            .collect()
+    })
 }

@@ -260,3 +260,82 @@ fn default_impurities_hold_one_percent_of_the_energy() {
         }
     }
 }
+
+/// A box whose impurities are far wider than the fluid's cells: `fluid` spheres at `density`
+/// and three impurities of σ0 = `sigma_ratio`, in a grid of their own (k ≥ 2). They are as
+/// heavy as a fluid particle, so that they cross their cells' faces often.
+fn nested(fluid: u64, density: f64, sigma_ratio: f64) -> Config {
+    let config = Spec {
+        sigma_ratio,
+        alpha0: 0.8,
+        mass_ratio: 1.0,
+        ..spec(0.7, fluid, 3, density)
+    }
+    .validate()
+    .expect("valid");
+    assert!(config.nest() >= 2, "k = {}", config.nest());
+    config
+}
+
+/// The same box with its impurities in the fluid's grid of M³ cells (k = 1), as every box was
+/// before the impurities had a grid of their own.
+fn one_grid(config: &Config) -> Physics {
+    Physics {
+        cells: config.cells(),
+        nest: 1,
+        ..config.physics()
+    }
+}
+
+/// Impurities in a grid of their own meet the fluid particles they meet in one grid with the
+/// fluid: from the same start the two boxes run the same collisions, their velocities the same
+/// to round-off (the times are predicted at other events, so they differ in the last bits, and
+/// the chaotic dynamics amplifies that about tenfold a collision a particle: to ~1e-9 over the
+/// 2 collisions a particle here; a missed collision would part the two at once).
+#[test]
+fn impurities_in_their_own_grid_meet_what_they_meet_in_one_grid() {
+    let config = nested(500, 0.05, 8.0);
+    let mut apart = start(&config, 8);
+    let mut one = start_on::<Heap>(&config, 8, one_grid(&config));
+    for _ in 0..2 {
+        run_events(&mut apart, 500);
+        run_events(&mut one, 500);
+        apart.rebuild(1.2);
+        one.rebuild(1.2);
+    }
+    assert!(apart.counts().impurity > 50, "{:?}", apart.counts());
+    let v_rms = apart.v_rms();
+    for i in 0..503 {
+        let d = events::sub(apart.velocity(i), one.velocity(i));
+        assert!(
+            events::dot(d, d).sqrt() < 1e-8 * v_rms,
+            "particle {i}: {d:?}"
+        );
+    }
+}
+
+/// With the impurities in a grid of their own no collision is missed, at low density (n σ³ =
+/// 0.05, σ0 = 8σ: k = 3) and in a dense box (n σ³ = 0.5, σ0 = 3σ: k = 2), where many events
+/// happen at contact: after every event every pair's collision is no earlier than one of its
+/// particles' next events, and nothing overlaps (checked at every 10th). The impurities' grid
+/// has 4 cells a side or more, so that a crossing brings new cells into reach.
+#[test]
+fn impurities_in_their_own_grid_miss_no_collision() {
+    for (fluid, density, sigma_ratio) in [(300, 0.05, 8.0), (300, 0.5, 3.0)] {
+        let config = nested(fluid, density, sigma_ratio);
+        assert!(config.cells() >= 4, "{}", config.cells());
+        let mut sys = start(&config, 9);
+        for event in 0..1_000 {
+            sys.step();
+            assert_eq!(sys.missed_pair(), None, "n σ³ {density}: event {event}");
+            if event % 10 == 0 {
+                let worst = sys.worst_overlap();
+                assert!(
+                    worst > -1e-10,
+                    "n σ³ {density}: event {event}: overlap {worst}"
+                );
+            }
+        }
+        assert!(sys.counts().impurity > 10, "{:?}", sys.counts());
+    }
+}
