@@ -466,16 +466,18 @@ impl Config {
         self.sigma_bar().max(self.fluid_cell_side())
     }
 
-    /// Cells per side M = ⌊L / [`Self::cell_side`]⌋ of the impurities' grid (at most 10⁴).
+    /// Cells per side M = ⌊L / [`Self::cell_side`]⌋, at most [`MOST_CELLS`]: of the one grid,
+    /// or of the impurities' own ([`Self::nest`]).
     pub(crate) fn cells(&self) -> usize {
         (self.side / self.cell_side()).floor().min(MOST_CELLS) as usize
     }
 
     /// The fluid's cells per side of an impurity's cell, k: the nearest whole number to the
-    /// impurity's cell side over the fluid's least one, kept to fluid cells at least σ wide and
-    /// the fluid's grid (kM per side) within 10⁴. k = 1 — both species in one grid — unless σ̄
-    /// is at least 1.5 times the fluid's cell side; above, the fluid's cells stay near
-    /// [`CELL_OCCUPANCY`] whatever σ̄ is ([`system`]).
+    /// impurities' cell side L/M (≥ σ̄) over the fluid's least one, kept to fluid cells at least
+    /// σ wide and a fluid grid of at most [`MOST_CELLS`] a side. So k = 1 — both species in one
+    /// grid — unless L/M is at least 1.5 times the fluid's least cell side (σ̄ is nearly as
+    /// much: L/M < σ̄ (M + 1)/M); above, the fluid's cells stay near [`CELL_OCCUPANCY`]
+    /// particles whatever σ̄ is ([`system`]).
     pub(crate) fn nest(&self) -> usize {
         let m = self.cells() as f64;
         let side = self.side / m;

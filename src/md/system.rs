@@ -22,7 +22,7 @@
 //! So every pair's next collision is at or after the scheduled time of one of the two: the
 //! event loop cannot miss it.
 //!
-//! Impurities much wider than a fluid particle (σ̄ at least 1.5 times the fluid's cell side)
+//! Impurities much wider than a fluid particle (cells σ̄ wide at least 1.5 times the fluid's)
 //! are kept in a grid of their own, M³ cells of side ≥ σ̄, each cut into k³ of the fluid's cells
 //! (side ≥ σ, near [`super::CELL_OCCUPANCY`] particles), so that the fluid's neighbour scans
 //! stay as short as without them: a fluid particle scans its 27 fluid cells and the 27
