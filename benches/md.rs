@@ -1,8 +1,9 @@
 //! Molecular dynamics throughput: collisions per second of one box on one core, at the
 //! densities of the side-by-side with Smallenburg's EDMD (scripts/md-peers) and over N.
 //!
-//! Each measurement starts one elastic box (α = 1, one impurity of the fluid's mass: the system
-//! the peers simulate), lets it melt for N collisions, then times `System::step` over a fixed
+//! Each measurement starts one elastic box (α = 1, one impurity of the fluid's mass and size: the
+//! system the peers simulate; and one of an impurity 10σ across, in a grid of its own), lets it
+//! melt for N collisions, then times `System::step` over a fixed
 //! number of collisions, with the box's arrays where `hcs md` puts them at that N. Criterion's
 //! throughput reads in collisions per second (wall clock); on a shared machine the benchmark also
 //! prints collisions per CPU-second of this thread (/proc/thread-self/schedstat), the figure the
@@ -30,17 +31,20 @@ fn collisions<A: Arrays>(sys: &mut System<A>, n: u64) {
     }
 }
 
-/// One measurement of a box of `fluid` particles at `density`, its arrays in `A`.
+/// One measurement of a box of `fluid` particles at `density` and an impurity `sigma_ratio` σ
+/// across, its arrays in `A`.
 fn measure<A: Arrays>(
     group: &mut BenchmarkGroup<'_, WallTime>,
     name: &str,
     fluid: u64,
     density: f64,
+    sigma_ratio: f64,
 ) {
     let mut spec = Spec::new(1.0, 1.0);
     spec.fluid = fluid;
     spec.impurities = 1;
     spec.density = density;
+    spec.sigma_ratio = sigma_ratio;
     let config = spec.validate().expect("valid spec");
     let mut sys = hcs::md::start_in::<A>(&config, 0);
     collisions(&mut sys, fluid);
@@ -72,18 +76,24 @@ fn measure<A: Arrays>(
 fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("md");
     group.sample_size(10);
-    for (name, fluid, density) in [
-        ("n4000_density0.05", 4000, 0.05),
-        ("n4000_packing0.25", 4000, 0.25 * 6.0 / std::f64::consts::PI),
-        ("n1000_density0.05", 1000, 0.05),
-        ("n32000_density0.05", 32_000, 0.05),
-        ("n256000_density0.05", 256_000, 0.05),
+    for (name, fluid, density, sigma_ratio) in [
+        ("n4000_density0.05", 4000, 0.05, 1.0),
+        (
+            "n4000_packing0.25",
+            4000,
+            0.25 * 6.0 / std::f64::consts::PI,
+            1.0,
+        ),
+        ("n1000_density0.05", 1000, 0.05, 1.0),
+        ("n32000_density0.05", 32_000, 0.05, 1.0),
+        ("n256000_density0.05", 256_000, 0.05, 1.0),
+        ("n4000_density0.05_sigma0_10", 4000, 0.05, 10.0),
     ] {
         // The place of the arrays `hcs md` takes at this N.
         if fluid as usize >= HUGE_MIN {
-            measure::<Huge>(&mut group, name, fluid, density);
+            measure::<Huge>(&mut group, name, fluid, density, sigma_ratio);
         } else {
-            measure::<Heap>(&mut group, name, fluid, density);
+            measure::<Heap>(&mut group, name, fluid, density, sigma_ratio);
         }
     }
     group.finish();

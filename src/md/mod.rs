@@ -98,7 +98,7 @@ pub struct Spec {
     /// m0/m ∈ [1e-3, 1e6].
     pub mass_ratio: f64,
     /// σ0/σ ∈ [0.01, 100].
-    pub(crate) sigma_ratio: f64,
+    pub sigma_ratio: f64,
     /// n σ³ ∈ (0, √2).
     pub density: f64,
     /// Fluid particles N ∈ [64, 10⁸].
