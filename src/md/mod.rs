@@ -567,7 +567,8 @@ impl Config {
     /// Bytes held by one replica's box (particles, cells, calendar).
     pub(crate) fn box_bytes(&self) -> f64 {
         let n = (self.spec.fluid + self.spec.impurities) as usize;
-        System::bytes(n, self.cells() * self.nest(), self.cells())
+        let (m, k) = (self.cells(), self.nest());
+        System::bytes(n, m * k, if k > 1 { m } else { 0 })
     }
 }
 
