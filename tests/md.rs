@@ -241,6 +241,22 @@ fn an_inhomogeneous_state_says_so_and_gives_no_phi() {
     }
 }
 
+/// An impurity much wider than the fluid's particles makes a hole in it, but the fluid stays
+/// homogeneous: elastic, one impurity 20σ across in 4000 particles at n σ³ = 0.05 (its hole
+/// alone would put the density mode near 10, twice the limit, were the impurity not counted as
+/// the fluid it keeps out).
+#[test]
+fn a_wide_impurity_is_not_an_inhomogeneity() {
+    let mut spec = Spec::new(1.0, 10.0);
+    spec.sigma_ratio = 20.0;
+    spec.impurities = 1;
+    spec.collisions = 100_000;
+    spec.blocks = 2;
+    let (_, s) = summary(&spec);
+    assert!(s.homogeneous, "density mode {}", s.density_mode_max);
+    assert!(s.phi_mean.is_some(), "{s:?}");
+}
+
 /// Impurities that hold much of the fluid's energy are not the paper's lone impurity: the run
 /// says so on stderr (and gives its numbers on stdout); the small run of the other tests, whose
 /// impurities hold about 2 %, says nothing.

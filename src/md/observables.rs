@@ -13,7 +13,10 @@
 //!   j + N/2: far apart in space, as the particles are numbered in the order of their cells) and ⟨|v0 − v1|⟩/v_rms of impurity–fluid pairs (each impurity with 64 fluid particles
 //!   spread over the index range), which turn collision counts into contact values (below);
 //! - the homogeneity of the fluid: the longest modes k = 2π/L along the three axes, density
-//!   |Σ_j e^{ik x_j}|²/N (the structure factor S(k), ≤ 1 for a homogeneous hard-sphere fluid) and
+//!   |Σ_j e^{ik x_j} + ĥ Σ_0 e^{ik x_0}|²/N (the structure factor S(k), ≤ 1 for a homogeneous
+//!   hard-sphere fluid; each impurity at x_0 fills the hole it makes in the fluid, ĥ = n (4π/3)
+//!   σ̄³ · 3(sin y − y cos y)/y³ at y = kσ̄ — without it one impurity 20σ across in 4000
+//!   particles at n σ³ = 0.05 alone gives S(k) ≈ 10) and
 //!   the transverse momentum |Σ_j v_⊥j e^{ik x_j}|²/(N⟨v_⊥²⟩) (exactly 1 at equilibrium for any
 //!   density); the HCS is unstable to shear and clustering in boxes above a critical size, where
 //!   these grow with N. They change on the hydrodynamic time scale (many collisions per
@@ -60,6 +63,21 @@ use super::events::{dot, sub};
 use super::pages::Arrays;
 use super::system::System;
 use crate::monte_carlo::observables::STATIONARITY_Z;
+
+/// The fluid an impurity keeps out of the density mode at wave number `k` (module docs): n (4π/3)
+/// σ̄³ F(kσ̄), F(y) = 3(sin y − y cos y)/y³ (the sphere's form factor), by its series 1 − y²/10 +
+/// y⁴/280 below y = 0.1 (error below y⁶/15120 < 1e-10, where the difference loses digits).
+fn hole(p: &super::system::Physics, k: f64) -> f64 {
+    let sigma_bar = 0.5 * (1.0 + p.sigma0);
+    let y = k * sigma_bar;
+    let form = if y < 0.1 {
+        1.0 - y * y / 10.0 + y.powi(4) / 280.0
+    } else {
+        3.0 * (y.sin() - y * y.cos()) / y.powi(3)
+    };
+    let n = p.fluid as f64 / p.side.powi(3);
+    n * 4.0 / 3.0 * std::f64::consts::PI * sigma_bar.powi(3) * form
+}
 
 /// The mean longest-mode amplitude (density or transverse momentum, over its homogeneous
 /// value) above which a block is inhomogeneous. For a homogeneous state the per-sample values
@@ -281,6 +299,15 @@ impl BlockTally {
                     cv[axis][b] += vi[b] * cos;
                     sv[axis][b] += vi[b] * sin;
                 }
+            }
+        }
+        let hole = hole(sys.physics(), wave);
+        for i in n..n + sys.physics().impurities {
+            let ri = sys.position(i);
+            for axis in 0..3 {
+                let (sin, cos) = phases.sin_cos(wave * ri[axis]);
+                c[axis] += hole * cos;
+                s[axis] += hole * sin;
             }
         }
         let (mut density, mut shear) = (0.0, 0.0);
