@@ -15,8 +15,8 @@
 //! - the homogeneity of the fluid: the longest modes k = 2π/L along the three axes, density
 //!   |Σ_j e^{ik x_j} + ĥ Σ_0 e^{ik x_0}|²/N (the structure factor S(k), ≤ 1 for a homogeneous
 //!   hard-sphere fluid; each impurity at x_0 fills the hole it makes in the fluid, ĥ = n (4π/3)
-//!   σ̄³ · 3(sin y − y cos y)/y³ at y = kσ̄ — without it one impurity 20σ across in 4000
-//!   particles at n σ³ = 0.05 alone gives S(k) ≈ 10) and
+//!   σ̄³ · 3(sin y − y cos y)/y³ at y = kσ̄, so that a wide impurity's hole is not a cluster)
+//!   and
 //!   the transverse momentum |Σ_j v_⊥j e^{ik x_j}|²/(N⟨v_⊥²⟩) (exactly 1 at equilibrium for any
 //!   density); the HCS is unstable to shear and clustering in boxes above a critical size, where
 //!   these grow with N. They change on the hydrodynamic time scale (many collisions per
