@@ -815,15 +815,7 @@ impl<A: Arrays> System<A> {
     /// grid scans.
     fn found_in_block(&self, i: usize, from: [i64; 3], len: [usize; 3]) -> [Candidate; 2] {
         let (m, side) = (self.physics.cells as i64, self.physics.side);
-        let wrap = |x: i64| {
-            if x < 0 {
-                (x + m, side)
-            } else if x >= m {
-                (x - m, -side)
-            } else {
-                (x, 0.0)
-            }
-        };
+        let wrap = |x| periodic(x, m, side);
         let ri = self.position_at(i, self.now);
         let mut best = self.part[i].plan.memo;
         for x in from[0]..from[0] + len[0] as i64 {
@@ -908,15 +900,22 @@ fn wrap_table(m: usize, side: f64) -> [Vec<(usize, f64)>; 3] {
         let m = m as i64;
         (-1..=m)
             .map(|x| {
-                let (x, shift) = if x < 0 {
-                    (x + m, side)
-                } else if x >= m {
-                    (x - m, -side)
-                } else {
-                    (x, 0.0)
-                };
+                let (x, shift) = periodic(x, m, side);
                 (x as usize * stride, shift)
             })
             .collect()
     })
+}
+
+/// Cell coordinate `x` ∈ −m..2m on the periodic grid of `m` cells a side, and the shift of a
+/// position seen across the box's face from there (+L below 0, −L at m and above, else 0).
+#[inline(always)]
+fn periodic(x: i64, m: i64, side: f64) -> (i64, f64) {
+    if x < 0 {
+        (x + m, side)
+    } else if x >= m {
+        (x - m, -side)
+    } else {
+        (x, 0.0)
+    }
 }

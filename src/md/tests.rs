@@ -147,14 +147,7 @@ fn rescaling_keeps_the_collisions_a_fresh_prediction_finds() {
     run_events(&mut sys, 2_000);
     run_events(&mut fresh, 2_000);
     assert!((sys.now() / fresh.now() - 1.0).abs() < 1e-8);
-    let v_rms = sys.v_rms();
-    for i in 0..505 {
-        let d = events::sub(sys.velocity(i), fresh.velocity(i));
-        assert!(
-            events::dot(d, d).sqrt() < 1e-8 * v_rms,
-            "particle {i}: {d:?}"
-        );
-    }
+    same_velocities(&sys, &fresh, 505);
     assert!(sys.worst_overlap() > -1e-10);
 }
 
@@ -304,9 +297,14 @@ fn impurities_in_their_own_grid_meet_what_they_meet_in_one_grid() {
         one.rebuild(1.2);
     }
     assert!(apart.counts().impurity > 50, "{:?}", apart.counts());
-    let v_rms = apart.v_rms();
-    for i in 0..503 {
-        let d = events::sub(apart.velocity(i), one.velocity(i));
+    same_velocities(&apart, &one, 503);
+}
+
+/// Asserts that particles 0..`n` of two boxes have the same velocities within 1e-8 v_rms.
+fn same_velocities(a: &System, b: &System, n: usize) {
+    let v_rms = a.v_rms();
+    for i in 0..n {
+        let d = events::sub(a.velocity(i), b.velocity(i));
         assert!(
             events::dot(d, d).sqrt() < 1e-8 * v_rms,
             "particle {i}: {d:?}"
