@@ -92,6 +92,11 @@ fn bad_input_names_the_flag() {
         (vec!["--shard", "2/1"], "shard"),
         (vec!["--shard", "0/3"], "shard"),
         (vec!["--max-events", "1e3"], "max-events"),
+        // Crossings of the cells, ∝ n^(−2/3) a collision, count as events.
+        (
+            vec!["--density", "1e-12"],
+            "--max-events: this run is about",
+        ),
         (vec!["--max-events", "0"], "max-events"),
         (vec!["--max-events", "-1e300"], "got -1e300"),
         (vec!["--s-max", "1e300"], "--s-max: 1e300 is about"),
@@ -208,8 +213,9 @@ fn an_inhomogeneous_state_says_so_and_gives_no_phi() {
         let args = [
             "--alpha",
             alpha,
+            // Light enough (m0/(N m) ≤ 1 %) that the one line on stderr is the finding.
             "--mass-ratio",
-            "4",
+            "2",
             "--n",
             n,
             "--impurities",
@@ -595,4 +601,31 @@ fn a_default_impurity_that_holds_much_of_the_energy_says_so() {
     );
     let v: Value = serde_json::from_slice(&out.stdout).expect("json");
     assert_eq!(v["config"]["impurities"], 1);
+}
+
+/// An impurity heavier than 1 % of the whole fluid makes the fluid recoil (the total momentum is
+/// zero): the run says so, with the ratio m0/(N m).
+#[test]
+fn an_impurity_that_outweighs_the_fluid_says_so() {
+    let out = common::hcs(&[
+        "md",
+        "--alpha",
+        "0.9",
+        "--mass-ratio",
+        "1e4",
+        "--n",
+        "500",
+        "--impurities",
+        "1",
+        "--collisions",
+        "2e4",
+        "--blocks",
+        "2",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("warning: an impurity's mass is 20.00 times the whole fluid's"),
+        "{stderr}"
+    );
 }

@@ -84,16 +84,18 @@ pub struct MdArgs {
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from the theory's ξ* and h].
     #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) hist_max: Option<f64>,
-    /// Refuse a run (or shard) of more collisions than this in all, > 0 (1e11: about a day at
-    /// 10⁶ collisions a second; inf for no limit).
+    /// Refuse a run (or shard) estimated at more events than this in all (collisions and the
+    /// cells' face crossings, which dominate at low density), > 0 (5e11: about a day at 6·10⁶
+    /// events a second; inf for no limit).
     #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) max_events: f64,
     #[command(flatten)]
     pub(crate) budget: Budget,
 }
 
-/// The default of `--max-events`: 10¹¹ collisions.
-const MAX_EVENTS: f64 = 1e11;
+/// The default of `--max-events`: 5·10¹¹ events ([`Config::events_per_collision`] per
+/// collision).
+const MAX_EVENTS: f64 = 5e11;
 
 /// The default collisions per replica.
 const COLLISIONS: u64 = 2_000_000;
@@ -240,29 +242,55 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
             crate::real::message(args.max_events)
         )));
     }
-    let events = config.collisions() as f64 * replicas as f64;
+    let collisions = config.collisions() as f64 * replicas as f64;
+    let per_collision = config.events_per_collision();
+    let events = collisions * per_collision;
     if events > args.max_events {
         return Err(Error::usage(format!(
-            "--max-events: this run is {events:.1e} collisions, above --max-events {:e}; lower \
-             --collisions, --s-max or --replicas, split it with --shard, or raise --max-events",
+            "--max-events: this run is about {events:.1e} events ({collisions:.1e} collisions \
+             and {:.2e} cell crossings each), above --max-events {:e}; lower --collisions, \
+             --s-max or --replicas, raise --density, split it with --shard, or raise \
+             --max-events",
+            per_collision - 1.0,
             args.max_events
         )));
     }
     let share = config.energy_fraction_theory();
     if args.impurities.is_none() && share > super::DEFAULT_SHARE {
         crate::term::warning(&format!(
-            "one impurity holds about {:.1} % of the fluid's energy by the theory, more than the \
+            "one impurity holds about {} % of the fluid's energy by the theory, more than the \
              {} % the default keeps to: a larger --n lowers it",
-            100.0 * share,
+            percent(share),
+            100.0 * super::DEFAULT_SHARE
+        ));
+    }
+    let weight = config.impurity_weight();
+    if weight > super::DEFAULT_SHARE {
+        crate::term::warning(&format!(
+            "an impurity's mass is {} times the whole fluid's (m0/(N m), more than {} %): the \
+             fluid recoils from it (the total momentum is zero), so φ̄ is a finite system's (off \
+             by about m0/(N m) relative) and the fluid's mean flow enters a2 and ξ*; a larger \
+             --n lowers it",
+            crate::real::readout(weight, "∞"),
             100.0 * super::DEFAULT_SHARE
         ));
     }
     let control = Control::new();
-    let total = events as u64;
+    let total = collisions as u64;
     let tally = with_progress(&control, total, || simulate(&config, shard, &control))
         .map_err(|Cancelled| Error::cancelled("molecular dynamics"))?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     Ok(render(&tally, shard, &Provenance::this_build(), None))
+}
+
+/// A share as a percentage for a message: one decimal, in exponent form from 10⁴ % on.
+fn percent(share: f64) -> String {
+    let p = 100.0 * share;
+    if p < 1e4 {
+        format!("{p:.1}")
+    } else {
+        format!("{p:.1e}")
+    }
 }
 
 /// The fewest collisions per replica of `config`: 1000 a block, and enough for one sample of

@@ -435,6 +435,16 @@ impl Config {
         self.spec.impurities as f64 / self.spec.fluid as f64 * self.temperature_ratio()
     }
 
+    /// An impurity's mass over the whole fluid's, m0/(N m). With the total momentum zero the
+    /// fluid recoils from each impurity: at equipartition ⟨m_i v_i²⟩ = 3T (1 − m_i/M) (M the
+    /// total mass), so φ̄ = (m/m0)(1 − m0/M)/(1 − m/M), below m/m0 by about m0/(N m); and the
+    /// fluid's mean velocity, −Σ m0 v0/(N m), holds a share R ≈ K (m0/m)² φ/N² of its kinetic
+    /// energy, which lowers the a2 of its velocities (those of a Maxwellian moving at that
+    /// velocity) by (2/5) R².
+    pub(crate) fn impurity_weight(&self) -> f64 {
+        self.spec.mass_ratio / self.spec.fluid as f64
+    }
+
     /// The impurities a run has when none are asked for: the most, up to N/100 and at least 1,
     /// that hold by the theory at most [`DEFAULT_SHARE`] of the fluid's kinetic energy and
     /// exclude at most that share of the volume the fluid excludes:
@@ -547,6 +557,20 @@ impl Config {
                 * g0
                 * mean
                 * (1.0 + 1.0 / self.spec.mass_ratio).sqrt()
+    }
+
+    /// Predicted events per collision: 1 + the face crossings of the cells per collision. A
+    /// Maxwellian particle at v_rms crosses 3⟨|v_x|⟩/w = 3 (2/3π)^½ v_rms/w faces of cells w
+    /// wide per unit time (an impurity at its speed (T0 m/T m0)^½ v_rms = φ_s^½ v_rms, in its
+    /// own cells), against [`Self::collision_rate`]: about 3λ/w crossings a collision, λ the
+    /// mean free path (8 at n σ³ = 0.05, where w = 1.6σ; ∝ n^(−2/3) below).
+    pub(crate) fn events_per_collision(&self) -> f64 {
+        let across = 3.0 * (2.0 / (3.0 * std::f64::consts::PI)).sqrt();
+        let (m, k) = (self.cells() as f64, self.nest() as f64);
+        let fluid = self.spec.fluid as f64 * m * k / self.side;
+        let phi = self.temperature_ratio() / self.spec.mass_ratio;
+        let impurity = self.spec.impurities as f64 * phi.sqrt() * m / self.side;
+        1.0 + across * (fluid + impurity) / self.collision_rate()
     }
 
     /// Predicted ν_c per unit τ (2.3, Enskog g0, Maxwellian ⟨v⟩).

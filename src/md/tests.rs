@@ -337,3 +337,26 @@ fn impurities_in_their_own_grid_miss_no_collision() {
         assert!(sys.counts().impurity > 10, "{:?}", sys.counts());
     }
 }
+
+#[test]
+fn the_crossings_a_collision_are_as_estimated() {
+    // Elastic, so the fluid stays Maxwellian at T0 = T, as the estimate assumes; at n σ³ =
+    // 0.002 the crossings are about 70 a collision.
+    for (density, collisions) in [(0.05, 20_000), (0.002, 5_000)] {
+        let config = Spec {
+            alpha0: 1.0,
+            ..spec(1.0, 500, 5, density)
+        }
+        .validate()
+        .expect("valid");
+        let mut sys = start(&config, 0);
+        run_events(&mut sys, collisions);
+        let counts = sys.counts();
+        let measured = counts.crossings as f64 / (counts.fluid + counts.impurity) as f64;
+        let estimated = config.events_per_collision() - 1.0;
+        assert!(
+            (measured / estimated - 1.0).abs() < 0.1,
+            "n σ³ = {density}: {measured} crossings a collision, estimated {estimated}"
+        );
+    }
+}
