@@ -68,7 +68,9 @@ const MOST_CELLS: f64 = 1e4;
 
 /// The share of the fluid's kinetic energy, and of its excluded volume, that the default number
 /// of impurities keeps to by the theory ([`Config::default_impurities`]): below it MD and the
-/// Monte Carlo agree within their joint error (README, the validation of `hcs md`).
+/// Monte Carlo agree within their joint error (README, the validation of `hcs md`). A run whose
+/// impurity weighs more than this share of the whole fluid is warned of
+/// ([`Config::impurity_weight`]).
 pub const DEFAULT_SHARE: f64 = 0.01;
 
 /// Samples (of about N/2 collisions each) between renumberings of the particles in the order
@@ -563,7 +565,8 @@ impl Config {
     /// Maxwellian particle at v_rms crosses 3⟨|v_x|⟩/w = 3 (2/3π)^½ v_rms/w faces of cells w
     /// wide per unit time (an impurity at its speed (T0 m/T m0)^½ v_rms = φ_s^½ v_rms, in its
     /// own cells), against [`Self::collision_rate`]: about 3λ/w crossings a collision, λ the
-    /// mean free path (8 at n σ³ = 0.05, where w = 1.6σ; ∝ n^(−2/3) below).
+    /// mean free path (8 at n σ³ = 0.05, where w = 1.6σ; ∝ n^(−2/3) below). Within 1 % of the
+    /// crossings counted in elastic runs at n σ³ = 0.05 and 0.002 (tests).
     pub(crate) fn events_per_collision(&self) -> f64 {
         let across = 3.0 * (2.0 / (3.0 * std::f64::consts::PI)).sqrt();
         let (m, k) = (self.cells() as f64, self.nest() as f64);
