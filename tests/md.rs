@@ -310,7 +310,8 @@ fn within(what: &str, x: Option<f64>, err: Option<f64>, expected: f64, max_err: 
     );
 }
 
-/// Elastic: equipartition m0⟨v0²⟩ = m⟨v²⟩, i.e. φ̄ = m/m0, and a Maxwellian fluid (a2 = 0).
+/// Elastic: equipartition m0⟨v0²⟩ = m⟨v²⟩ at zero total momentum, i.e. φ̄ = m/m0 but for the
+/// recoil of a finite box ([`Config::equipartition`]), and a Maxwellian fluid (a2 = 0).
 fn elastic(fluid: u64, collisions: u64, replicas: usize) {
     let mut spec = Spec::new(1.0, 4.0);
     spec.fluid = fluid;
@@ -318,9 +319,10 @@ fn elastic(fluid: u64, collisions: u64, replicas: usize) {
     spec.density = 0.2;
     spec.collisions = collisions;
     spec.replicas = replicas;
-    let (_, s) = summary(&spec);
+    let (config, s) = summary(&spec);
     assert!(s.homogeneous);
-    within("elastic φ̄", s.phi_mean, s.phi_mean_err, 0.25, 0.02);
+    let phi = config.equipartition();
+    within("elastic φ̄", s.phi_mean, s.phi_mean_err, phi, 0.02);
     within("elastic a2", s.a2, s.a2_err, 0.0, 0.01);
     let g = s.g_theory;
     within("elastic g", s.g_measured, s.g_measured_err, g, 0.02);

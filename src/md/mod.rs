@@ -438,13 +438,21 @@ impl Config {
     }
 
     /// An impurity's mass over the whole fluid's, m0/(N m). With the total momentum zero the
-    /// fluid recoils from each impurity: at equipartition ⟨m_i v_i²⟩ = 3T (1 − m_i/M) (M the
-    /// total mass), so φ̄ = (m/m0)(1 − m0/M)/(1 − m/M), below m/m0 by about m0/(N m); and the
-    /// fluid's mean velocity, −Σ m0 v0/(N m), holds a share R ≈ K (m0/m)² φ/N² of its kinetic
-    /// energy, which lowers the a2 of its velocities (those of a Maxwellian moving at that
-    /// velocity) by (2/5) R².
+    /// fluid recoils from each impurity: at equipartition φ̄ is below m/m0 by about m0/(N m)
+    /// ([`Self::equipartition`]); and the fluid's mean velocity, −Σ m0 v0/(N m), holds a share
+    /// R ≈ K (m0/m)² φ/N² of its kinetic energy, which lowers the a2 of its velocities (those
+    /// of a Maxwellian moving at that velocity) by (2/5) R².
     pub(crate) fn impurity_weight(&self) -> f64 {
         self.spec.mass_ratio / self.spec.fluid as f64
+    }
+
+    /// φ̄ at equipartition (α = α0 = 1) in this box, whose total momentum is zero: each particle's
+    /// ⟨m_i v_i²⟩ is 3T (1 − m_i/M), M = N m + K m0 the total mass, so φ̄ = (m/m0)(1 − m0/M)/(1 −
+    /// m/M), which is m/m0 as N → ∞.
+    pub fn equipartition(&self) -> f64 {
+        let m0 = self.spec.mass_ratio;
+        let total = self.spec.fluid as f64 + self.spec.impurities as f64 * m0;
+        (1.0 - m0 / total) / (1.0 - 1.0 / total) / m0
     }
 
     /// The impurities a run has when none are asked for: the most, up to N/100 and at least 1,

@@ -6,7 +6,8 @@
 //!
 //! - φ = v0²/⟨v²⟩ for each impurity (c0², the paper's (2.1) without the average): φ̄ = ⟨φ⟩ over
 //!   impurities and samples, its width and the histogram P(φ). Equipartition (elastic, any α0 =
-//!   1 system) is m0⟨v0²⟩ = m⟨v²⟩, i.e. φ̄ = m/m0 = h/(1 − h);
+//!   1 system) is m0⟨v0²⟩ = m⟨v²⟩, i.e. φ̄ = m/m0 = h/(1 − h), less the recoil of a box at
+//!   zero total momentum ([`super::Config::equipartition`]);
 //! - the fluid's a2 = (3/5)⟨v⁴⟩/⟨v²⟩² − 1 (the Sonine coefficient; each sample's ratio over
 //!   the N fluid particles, averaged);
 //! - ⟨|v|⟩/v_rms, and the mean relative speeds ⟨|v1 − v2|⟩/v_rms of fluid pairs (particles j,

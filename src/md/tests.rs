@@ -360,3 +360,22 @@ fn the_crossings_a_collision_are_as_estimated() {
         );
     }
 }
+
+#[test]
+fn equipartition_in_a_box_at_zero_momentum() {
+    let mut spec = Spec::new(1.0, 1.0);
+    spec.impurities = 40;
+    // Equal masses share the recoil equally: φ̄ = 1 exactly.
+    assert_eq!(spec.validate().expect("valid").equipartition(), 1.0);
+    // Heavier impurities recoil less: below m/m0 by about m0/(N m) + …, m/m0 as N → ∞.
+    spec.mass_ratio = 4.0;
+    let at = |fluid: u64| {
+        Spec { fluid, ..spec }
+            .validate()
+            .expect("valid")
+            .equipartition()
+    };
+    // N = 4000, K = 40: M = 4160 m, (1 − 4/4160)/(1 − 1/4160)/4 = 4156/(4 · 4159) = 1039/4159.
+    assert!((at(4000) - 1039.0 / 4159.0).abs() < 1e-15, "{}", at(4000));
+    assert!((at(4_000_000) - 0.25).abs() < 2e-7, "{}", at(4_000_000));
+}
