@@ -146,6 +146,35 @@ pub(crate) fn flag(name: &str) -> String {
     format!("--{}", name.replace('_', "-"))
 }
 
+/// The flags of the parameters `inputs` holds ([`flag`] of each field given), in the order of
+/// [`ParamArgs`].
+pub(crate) fn given(inputs: &Inputs) -> Vec<String> {
+    let Inputs {
+        xi,
+        h,
+        alpha,
+        mass_ratio,
+        alpha0,
+        sigma_ratio,
+        g,
+        g0,
+    } = inputs;
+    [
+        ("xi", xi),
+        ("h", h),
+        ("alpha", alpha),
+        ("mass_ratio", mass_ratio),
+        ("alpha0", alpha0),
+        ("sigma_ratio", sigma_ratio),
+        ("g", g),
+        ("g0", g0),
+    ]
+    .into_iter()
+    .filter(|(_, v)| v.is_some())
+    .map(|(name, _)| flag(name))
+    .collect()
+}
+
 /// A [`ParamError`] in the words of the command line: each parameter named by its [`flag`].
 pub(crate) fn describe(e: &ParamError) -> String {
     match e {

@@ -272,13 +272,19 @@ impl Theme {
             None => Err(ThemeError {
                 file: name.to_string(),
                 line: None,
-                reason: format!(
-                    "no such theme (builtins: {}; user themes: {})",
-                    BUILTIN.map(|(n, _)| n).join(", "),
-                    themes_dir.map_or("none".into(), |d| d.join("*.toml").display().to_string())
-                ),
+                reason: Self::unknown(themes_dir),
             }),
         }
+    }
+
+    /// Why a name is no theme, with the names there are: "no such theme (auto; builtins: …;
+    /// user themes: `<themes_dir>/*.toml`)".
+    pub(crate) fn unknown(themes_dir: Option<&Path>) -> String {
+        format!(
+            "no such theme ({AUTO}; builtins: {}; user themes: {})",
+            BUILTIN.map(|(n, _)| n).join(", "),
+            themes_dir.map_or("none".into(), |d| d.join("*.toml").display().to_string())
+        )
     }
 
     /// Names of every theme available: the builtins, then user themes in `themes_dir` (sorted).

@@ -272,3 +272,88 @@ fn bad_input_is_one_line_and_exit_code_2() {
         );
     }
 }
+
+/// Asserts the bad-input contract for `args` (exit code 2, nothing on stdout, one line on
+/// stderr) and returns that line.
+fn refused(xdg: &PathBuf, args: &[&str]) -> String {
+    let o = hcs(xdg, args);
+    let err = String::from_utf8_lossy(&o.stderr).trim_end().to_owned();
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(o.stdout.is_empty(), "{args:?}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    err
+}
+
+/// A `--theme` that names no theme is bad input (exit code 2, one line naming the flag and the
+/// names there are), for `hcs snapshot` and plain `hcs` alike; the same name saved
+/// in the settings is only a warning, and the default theme is drawn.
+#[test]
+fn unknown_theme_flag_is_refused_but_a_saved_one_warns() {
+    let x = scratch("unknown-theme");
+    for args in [&["snapshot", "--theme", "nope"][..], &["--theme", "nope"]] {
+        let err = refused(&x, args);
+        assert!(
+            err.contains("--theme")
+                && err.contains("nope")
+                && err.contains("auto; builtins: default, light"),
+            "{args:?}: {err}"
+        );
+    }
+    let cfg = x.join("hcs").join("config.toml");
+    std::fs::write(&cfg, "theme = \"nope\"\n").unwrap();
+    let o = hcs(&x, &["snapshot"]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).starts_with("warning: theme nope: no such theme"));
+    assert!(stdout(&o).contains("theme default"));
+}
+
+/// The molecular dynamics scene runs its own parameters: a parameter flag with it would be
+/// ignored, so it is refused by name, for `hcs snapshot --scene 9` and `hcs export --scene md`.
+#[test]
+fn parameter_flags_are_refused_for_the_md_scene() {
+    let x = scratch("md-params");
+    for (args, flags) in [
+        (
+            &["snapshot", "--scene", "9", "--xi", "2", "--h", "0.1"][..],
+            "--xi, --h:",
+        ),
+        (
+            &["snapshot", "--scene", "9", "--mass-ratio", "3"],
+            "--mass-ratio:",
+        ),
+        (
+            &[
+                "export", "--scene", "md", "--xi", "1", "--h", "0.1", "--format", "json",
+            ],
+            "--xi, --h:",
+        ),
+        (
+            &[
+                "export", "--scene", "md", "--alpha", "0.9", "--alpha0", "1", "--format", "csv",
+            ],
+            "--alpha, --alpha0:",
+        ),
+        (
+            &[
+                "export",
+                "--scene",
+                "md",
+                "--sigma-ratio",
+                "2",
+                "--g",
+                "1",
+                "--g0",
+                "1",
+                "--format",
+                "csv",
+            ],
+            "--sigma-ratio, --g, --g0:",
+        ),
+    ] {
+        let err = refused(&x, args);
+        assert!(
+            err.starts_with(&format!("error: {flags}")) && err.contains("md scene runs its own"),
+            "{args:?}: {err}"
+        );
+    }
+}

@@ -59,8 +59,9 @@ fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
 /// Runs `hcs export`.
 ///
 /// # Errors
-/// A usage [`Error`] for an unknown scene, parameters outside the model's domain, or `--size`
-/// with a data format.
+/// A usage [`Error`] for an unknown scene, parameters outside the model's domain, parameter
+/// flags for a scene that runs its own ([`super::start::refuse_fixed`]), or `--size` with a
+/// data format.
 pub fn run(args: &ExportArgs) -> Result<String, Error> {
     if args.size.is_some() && args.format != Format::Svg {
         return Err(Error::usage(
@@ -82,6 +83,7 @@ pub fn run(args: &ExportArgs) -> Result<String, Error> {
         0,
         MarkerKind::Braille,
     );
+    super::start::refuse_fixed(&app, scene, &args.params.inputs())?;
     app.headless();
     app.open_scene(scene, figure);
     app.poll_background(true);

@@ -84,6 +84,24 @@ pub(crate) fn starting_knobs(
     Ok((knobs, r.collision))
 }
 
+/// Refuses parameter flags for a headless frame of `scene` when that scene runs parameters of
+/// its own ([`super::scenes::SceneView::fixed`]: the molecular dynamics), which they would not
+/// move.
+///
+/// # Errors
+/// A usage [`Error`] naming the flags given.
+pub(crate) fn refuse_fixed(app: &App, scene: Scene, inputs: &Inputs) -> Result<(), Error> {
+    let flags = crate::args::given(inputs);
+    if flags.is_empty() || app.scenes[scene.index()].fixed().is_none() {
+        return Ok(());
+    }
+    Err(Error::usage(format!(
+        "{}: the {} scene runs its own fixed parameters; the parameter flags act on the other scenes",
+        flags.join(", "),
+        scene.title()
+    )))
+}
+
 /// The themes available, and which one to start with.
 struct Themes {
     themes: Vec<Theme>,
@@ -96,12 +114,28 @@ struct Themes {
 
 /// Every theme available, the index of the one asked for (the flag, else the saved one, else
 /// [`AUTO`]: `light` on a light terminal background, else `default`; the terminal is asked only
-/// when `tty`), and the messages of any that failed.
-fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Themes {
+/// when `tty`), and the messages of any that failed. A saved theme that is missing or broken,
+/// and a flag's theme that is broken, are reported and the default theme is used.
+///
+/// # Errors
+/// A usage [`Error`] naming `--theme` when the flag names no theme at all (neither [`AUTO`], a
+/// builtin nor a user theme's file), with the names there are.
+fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Result<Themes, Error> {
     let dir = config_dir().map(|d| d.join("themes"));
+    let available = Theme::available(dir.as_deref());
+    if let Some(name) = asked
+        && name != AUTO
+        && !available.iter().any(|n| n == name)
+    {
+        return Err(Error::usage(format!(
+            "--theme {}: {}",
+            crate::term::quote(name),
+            Theme::unknown(dir.as_deref())
+        )));
+    }
     let mut msgs = Vec::new();
     let mut themes = Vec::new();
-    for name in Theme::available(dir.as_deref()) {
+    for name in available {
         match Theme::load(&name, dir.as_deref()) {
             Ok(t) => themes.push(t),
             Err(e) => msgs.push(format!("{e}; skipped")),
@@ -126,12 +160,12 @@ fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Themes {
             }
             0
         });
-    Themes {
+    Ok(Themes {
         themes,
         index,
         auto,
         msgs,
-    }
+    })
 }
 
 /// The marker: the flag, else ASCII when the terminal or locale needs it, else the saved one.
@@ -155,7 +189,7 @@ fn build(
         index,
         auto,
         msgs,
-    } = themes(args.theme.as_deref(), saved.theme.as_deref(), tty);
+    } = themes(args.theme.as_deref(), saved.theme.as_deref(), tty)?;
     let mut app = App::new(knobs, collision, themes, index, marker(args, saved));
     app.auto_theme = auto;
     app.color = use_color(args.drawing.color, tty);
@@ -185,7 +219,8 @@ fn settings_of(app: &App) -> Settings {
 /// `hcs snapshot` (and plain `hcs` when stdout is not a terminal): prints the frame.
 ///
 /// # Errors
-/// A usage [`Error`] for parameters outside the model's domain.
+/// A usage [`Error`] for parameters outside the model's domain, a `--theme` that names no
+/// theme, or parameter flags for a scene that runs its own ([`refuse_fixed`]).
 pub fn snapshot(
     inputs: &Inputs,
     args: &DashArgs,
@@ -199,6 +234,9 @@ pub fn snapshot(
     } = open_settings(args, false)?;
     let tty = std::io::stdout().is_terminal();
     let (mut app, msgs) = build(inputs, args, &saved, tty)?;
+    if let Some((scene, _)) = scene {
+        refuse_fixed(&app, scene, inputs)?;
+    }
     for m in warnings.into_iter().chain(msgs) {
         crate::term::warning(&m);
     }
