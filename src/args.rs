@@ -3,34 +3,36 @@
 use crate::error::Error;
 use crate::real::message;
 use clap::Args;
-use hcs_model::params::{Inputs, ParamError, Resolved};
+use hcs_model::params::{
+    H_DOMAIN, Inputs, POSITIVE, ParamError, RESTITUTION_DOMAIN, Resolved, XI_DOMAIN,
+};
 
 /// The model parameters, in any of the ways the paper allows: ξ* or α; h or m0/m.
 #[derive(Debug, Clone, Default, Args)]
 pub(crate) struct ParamArgs {
     /// Control parameter ξ* ∈ [0, 1e6]: fluid cooling rate over impurity collision rate.
-    #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = number_in(XI_DOMAIN.allowed))]
     pub(crate) xi: Option<f64>,
     /// Field h ∈ [0, 1): (1+α0)/2 · m/(m+m0).
-    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = number_in(H_DOMAIN.allowed))]
     pub(crate) h: Option<f64>,
     /// Fluid restitution α ∈ [0, 1], in place of --xi: ξ* = κ(1−α²)/(4√2 h).
-    #[arg(long, value_name = "A", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "A", allow_negative_numbers = true, value_parser = number_in(RESTITUTION_DOMAIN.allowed))]
     pub(crate) alpha: Option<f64>,
     /// Mass ratio m0/m > 0, in place of --h.
-    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = number_in(POSITIVE))]
     pub(crate) mass_ratio: Option<f64>,
     /// Impurity restitution α0 ∈ [0, 1] (default 1).
-    #[arg(long, value_name = "A0", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "A0", allow_negative_numbers = true, value_parser = number_in(RESTITUTION_DOMAIN.allowed))]
     pub(crate) alpha0: Option<f64>,
     /// Diameter ratio σ0/σ > 0 (default 1).
-    #[arg(long, value_name = "R", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "R", allow_negative_numbers = true, value_parser = number_in(POSITIVE))]
     pub(crate) sigma_ratio: Option<f64>,
     /// Fluid–fluid contact value g > 0 (default 1).
-    #[arg(long, value_name = "G", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "G", allow_negative_numbers = true, value_parser = number_in(POSITIVE))]
     pub(crate) g: Option<f64>,
     /// Fluid–impurity contact value g0 > 0 (default 1).
-    #[arg(long, value_name = "G0", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "G0", allow_negative_numbers = true, value_parser = number_in(POSITIVE))]
     pub(crate) g0: Option<f64>,
 }
 
@@ -78,17 +80,46 @@ pub(crate) fn number(text: &str) -> Result<f64, String> {
     Ok(x)
 }
 
-/// The parser of every count flag: a non-negative integer, written plainly (`20000000`, with
-/// optional `_` separators) or in exponent notation when the value is exactly an integer
-/// (`2e7`, `1.5e3`; not `1.5`, `1e-3` or `2.5e0`). The decimal is read exactly (no float
+/// The parser of a floating-point flag whose range is `allowed` (in the words of a
+/// [`ParamError`], "a finite number in [0, 1e6]"): [`number`], with a text that is not a number
+/// refused with that range too. The range itself is checked where the value is used (a
+/// [`ParamError`]), so that a number out of it reads the same from any interface.
+pub(crate) fn number_in(
+    allowed: &'static str,
+) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync + 'static {
+    move |text| number(text).map_err(|why| format!("{why}; it must be {allowed}"))
+}
+
+/// The parser of a count that must lie in `[lo, hi]`: [`count`], with any failure (not a whole
+/// number, out of range) read as "must be a whole number in [lo, hi] (`what`)" (clap quotes
+/// the text before it).
+///
+/// # Errors
+/// The reason, for clap to print after `invalid value '…' for '…'`.
+pub(crate) fn count_in<T: TryFrom<u64>>(
+    text: &str,
+    lo: u64,
+    hi: u64,
+    what: &str,
+) -> Result<T, String> {
+    count::<u64>(text)
+        .ok()
+        .filter(|n| (lo..=hi).contains(n))
+        .and_then(|n| T::try_from(n).ok())
+        .ok_or_else(|| format!("must be a whole number in [{lo}, {hi}] ({what})"))
+}
+
+/// The parser of every count: a non-negative integer, written plainly (`20000000`) or in
+/// exponent notation when the value is exactly an integer (`2e7`, `1.5e3`; not `1.5`, `1e-3`
+/// or `2.5e0`). As for every other number ([`number`], Rust's own parsers), nothing else is
+/// taken: no sign, no `_` separators, no spaces. The decimal is read exactly (no float
 /// rounding), and a value beyond the flag's type is refused.
 ///
 /// # Errors
 /// The reason, for clap to print after `invalid value '…' for '--flag <N>'`.
 pub(crate) fn count<T: TryFrom<u64>>(text: &str) -> Result<T, String> {
     let bad = || format!("not a whole number (such as 4000, 2e7 or 1.5e3), got {text:?}");
-    let t = text.trim().replace('_', "");
-    let (mantissa, exponent) = match t.split_once(['e', 'E']) {
+    let (mantissa, exponent) = match text.split_once(['e', 'E']) {
         Some((m, e)) => (
             m,
             e.strip_prefix('+')
@@ -96,7 +127,7 @@ pub(crate) fn count<T: TryFrom<u64>>(text: &str) -> Result<T, String> {
                 .parse::<i64>()
                 .map_err(|_| bad())?,
         ),
-        None => (t.as_str(), 0),
+        None => (text, 0),
     };
     let (whole, fraction) = mantissa.split_once('.').unwrap_or((mantissa, ""));
     if whole.is_empty() && fraction.is_empty()
@@ -242,13 +273,13 @@ mod tests {
         assert_eq!(count::<u64>("2e7"), Ok(20_000_000));
         assert_eq!(count::<u64>("1.5e3"), Ok(1500));
         assert_eq!(count::<u64>("4000"), Ok(4000));
-        assert_eq!(count::<u64>("10_000"), Ok(10_000));
         assert_eq!(count::<u64>("1E+2"), Ok(100));
         assert_eq!(count::<u64>("0e5"), Ok(0));
         assert_eq!(count::<u64>("18446744073709551615"), Ok(u64::MAX));
         assert_eq!(count::<u64>("2.50e1"), Ok(25));
         for bad in [
-            "1.5", "1e-3", "2.5e0", "-1", "", "e5", "1e", "1e30", "nan", "inf", "0x10",
+            "1.5", "1e-3", "2.5e0", "-1", "", "e5", "1e", "1e30", "nan", "inf", "0x10", "1_000",
+            " 100", "100 ", "+5", "1e 3",
         ] {
             assert!(count::<u64>(bad).is_err(), "{bad}");
         }

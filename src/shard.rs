@@ -49,7 +49,7 @@ impl fmt::Display for Shard {
 impl FromStr for Shard {
     type Err = String;
 
-    /// Parses "i/n" with 0 ≤ i < n.
+    /// Parses "i/n" with 0 ≤ i < n, each a count ([`crate::args::count`]).
     fn from_str(s: &str) -> Result<Self, String> {
         let bad = || {
             format!(
@@ -58,8 +58,8 @@ impl FromStr for Shard {
             )
         };
         let (i, n) = s.split_once('/').ok_or_else(bad)?;
-        let i = i.trim().parse().map_err(|_| bad())?;
-        let n = n.trim().parse().map_err(|_| bad())?;
+        let i = crate::args::count(i).map_err(|_| bad())?;
+        let n = crate::args::count(n).map_err(|_| bad())?;
         Self::new(i, n).ok_or_else(bad)
     }
 }

@@ -191,6 +191,20 @@ fn bad_input_messages_name_what_the_user_gave() {
             "invalid value '1e-400' for '--h <H>': nonzero, but below the smallest double",
         ),
         (&["--xi", "-1e-330", "--h", "0.1"], "'--xi <X>'"),
+        // A text that is no number: the flag and its range, as for a number out of it.
+        (
+            &["--xi", "", "--h", "0.1"],
+            "invalid value '' for '--xi <X>': not a number (such as 0.5, -1e-3, inf); \
+             it must be a finite number in [0, 1e6]",
+        ),
+        (
+            &["--xi", "1", "--h", "x"],
+            "'--h <H>': not a number (such as 0.5, -1e-3, inf); it must be a finite number in [0, 1)",
+        ),
+        (
+            &["--xi", "1", "--h", "0.1", "--g0", "one"],
+            "'--g0 <G0>': not a number (such as 0.5, -1e-3, inf); it must be a finite number > 0",
+        ),
         (
             &["--xi", "1", "--h", "0.1", "--s", "1,1e-999"],
             "'--s <S1,S2,...>'",

@@ -150,6 +150,34 @@ fn every_float_flag_refuses_a_literal_that_underflows() {
     );
 }
 
+/// Every count flag of every command (and every other whole-number argument) is read by one
+/// parser: a malformed number is refused as it is for a float flag, naming the flag — no `_`
+/// separators, no spaces, no sign — while exact exponent notation is a count like any other.
+#[test]
+fn every_count_flag_refuses_what_no_number_parser_takes() {
+    use std::any::TypeId;
+    let mut seen = 0;
+    for (path, c) in commands() {
+        for arg in c.get_arguments() {
+            let Some(long) = arg.get_long() else { continue };
+            let t = arg.get_value_parser().type_id();
+            if t != TypeId::of::<u64>() && t != TypeId::of::<usize>() && t != TypeId::of::<u8>() {
+                continue;
+            }
+            seen += 1;
+            let flag = format!("--{long}");
+            for bad in ["1_000", " 100", "100 ", "+5", "1.5"] {
+                let stderr = usage_error(&with(&path, &[&format!("{flag}={bad}")]));
+                assert!(
+                    stderr.contains(&format!("invalid value '{bad}' for '{flag}")),
+                    "{path:?} {flag} {bad:?}: {stderr}"
+                );
+            }
+        }
+    }
+    assert!(seen >= 14, "{seen} count flags");
+}
+
 /// A value that starts with '-' reaches its flag's own check, which names the flag and says
 /// what is wrong, instead of "unexpected argument '-1'".
 #[test]
@@ -214,13 +242,14 @@ fn errors_exit_2_whatever_stderr_is() {
     }
 }
 
-/// A warning (here: a theme that is not available) still exits 0 with the output when stderr
-/// cannot be written.
+/// A warning (here: a saved theme that is not available) still exits 0 with the output when
+/// stderr cannot be written.
 #[test]
 fn warnings_exit_0_whatever_stderr_is() {
     let xdg = std::env::temp_dir().join(format!("hcs-safety-{}", std::process::id()));
-    std::fs::create_dir_all(&xdg).unwrap();
-    let args = ["snapshot", "--xi", "1", "--h", "0.1", "--theme", "nosuch"];
+    std::fs::create_dir_all(xdg.join("hcs")).unwrap();
+    std::fs::write(xdg.join("hcs").join("config.toml"), "theme = \"nosuch\"\n").unwrap();
+    let args = ["snapshot", "--xi", "1", "--h", "0.1"];
     let normal = command(&args)
         .env("XDG_CONFIG_HOME", &xdg)
         .output()

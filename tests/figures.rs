@@ -556,6 +556,29 @@ fn bad_input_exits_2_with_a_message() {
     }
 }
 
+/// The figure's number is read as any count is and refused with its range, 1 to 12, whatever
+/// is wrong with it (a fraction, a word, out of range), for `hcs figure N` and `hcs snapshot
+/// --figure N` alike; an exact integer in exponent form is a number like any other.
+#[test]
+fn figure_numbers_are_counts_refused_with_their_range() {
+    let range = "must be a whole number in [1, 12] (the number of one of the paper's figures)";
+    for n in ["1.5", "13", "0", "-1", "x", "", "1_0", " 5"] {
+        for args in [&["figure", n][..], &["snapshot", "--figure", n]] {
+            let out = hcs(args);
+            let stderr = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{args:?}");
+            assert!(out.stdout.is_empty(), "{args:?}");
+            assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+            assert!(
+                stderr.contains(&format!("invalid value '{n}'")) && stderr.contains(range),
+                "{args:?}: {stderr}"
+            );
+        }
+    }
+    let csv = |n: &str| hcs(&["figure", n, "--format", "csv"]).stdout;
+    assert_eq!(csv("1.2e1"), csv("12"));
+}
+
 #[test]
 fn export_writes_every_scene() {
     let names = hcs::dashboard::export::scene_names();

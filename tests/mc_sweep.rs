@@ -80,6 +80,16 @@ fn one_object_a_line_per_point() {
     }
 }
 
+/// COUNT is read as every count flag is ([`hcs`'s `args::count`]): `3e0` is 3 points, the
+/// same sweep as `3`.
+#[test]
+fn count_takes_exact_exponent_notation() {
+    assert_eq!(
+        lines(&with_xi("0:0.5:3e0")).expect("runs").len(),
+        lines(&SMALL).expect("runs").len()
+    );
+}
+
 /// The shards' lines, together, are the whole sweep's, bit for bit.
 #[test]
 fn shards_split_the_points() {
@@ -114,6 +124,10 @@ fn bad_ranges_are_refused_before_any_point_runs() {
         ("0.5:inf:3", "STOP"),
         ("1:2:1", "COUNT = 1"),
         ("-1:1:3", "xi"),
+        // COUNT is a count like any other: exact exponent notation only, no `_`.
+        ("0.5:1.5:2.5", "COUNT must be a whole number in [1, 10000]"),
+        ("0.5:1.5:1_0", "COUNT must be a whole number in [1, 10000]"),
+        ("0.5:1.5:1e-1", "COUNT must be a whole number in [1, 10000]"),
     ] {
         let err = lines(&with_xi(range)).expect_err(range);
         assert_eq!(err.code, 2, "{range}");

@@ -85,6 +85,10 @@ pub const H_DOMAIN: Domain = Domain {
 /// The domain of a coefficient of restitution (α, α0): [0, 1].
 pub const RESTITUTION_DOMAIN: Domain = Domain::closed(0.0, 1.0, "a finite number in [0, 1]");
 
+/// The range of a parameter that must be positive (m0/m, σ0/σ, g, g0), in the words of a
+/// [`ParamError`].
+pub const POSITIVE: &str = "a finite number > 0";
+
 /// A parameter that was missing, out of range or in conflict with another. Parameters are
 /// named by their field in [`Inputs`] (`xi`, `h`, `alpha`, `mass_ratio`, `alpha0`,
 /// `sigma_ratio`, `g`, `g0`; `kappa` for the derived κ); a user interface spells them its own
@@ -346,7 +350,7 @@ impl Collision {
     /// from the constant of g, g0, σ0/σ whose factor in κ is the largest (in magnitude of its
     /// logarithm).
     pub fn new(alpha0: f64, sigma_ratio: f64, g: f64, g0: f64) -> Result<Self, ParamError> {
-        let positive = "a finite number > 0";
+        let positive = POSITIVE;
         let collision = Self {
             alpha0: RESTITUTION_DOMAIN.check("alpha0", alpha0)?,
             sigma_ratio: check("sigma_ratio", positive, sigma_ratio, sigma_ratio > 0.0)?,
@@ -544,7 +548,7 @@ impl Inputs {
                 h
             }
             (None, Some(m)) => {
-                let m = check("mass_ratio", "a finite number > 0", m, m > 0.0)?;
+                let m = check("mass_ratio", POSITIVE, m, m > 0.0)?;
                 // h < 1 needs 1 + m0/m > 1 in floating point at α0 = 1: m0/m > 2⁻⁵³.
                 check(
                     "mass_ratio",

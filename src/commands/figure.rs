@@ -24,8 +24,8 @@ pub enum Format {
 #[derive(Debug, Clone, Args)]
 pub struct FigureArgs {
     /// The figure's number, 1 … 12.
-    #[arg(value_name = "N", allow_negative_numbers = true)]
-    pub(crate) number: i64,
+    #[arg(value_name = "N", allow_negative_numbers = true, value_parser = figure_number)]
+    pub(crate) number: u8,
     /// Size of the picture, WxH: cells as text (default 120x40), px with --format svg
     /// (default 720x540).
     #[arg(long, value_name = "WxH")]
@@ -91,21 +91,30 @@ pub fn svg(f: &Figure, size: Size) -> String {
     })
 }
 
+/// Parses the number of one of the paper's figures, 1 ..= [`figures::COUNT`] (`hcs figure N`,
+/// `hcs snapshot --figure N`), as any count is read ([`crate::args::count_in`]).
+///
+/// # Errors
+/// The reason, naming the range, for clap to print after `invalid value '…' for '<N>'`.
+pub(crate) fn figure_number(text: &str) -> Result<u8, String> {
+    crate::args::count_in(
+        text,
+        1,
+        u64::from(figures::COUNT),
+        "the number of one of the paper's figures",
+    )
+}
+
 /// Runs `hcs figure`.
 ///
 /// # Errors
-/// A usage [`Error`] when N is not in 1 ..= 12.
+/// A usage [`Error`] when N names no figure (which its parser, [`figure_number`], refuses).
 pub fn run(args: &FigureArgs) -> Result<String, Error> {
-    let f = u8::try_from(args.number)
-        .ok()
-        .and_then(figures::paper)
-        .ok_or_else(|| {
-            Error::usage(format!(
-                "the paper has Figs. 1 to {}, got {}",
-                figures::COUNT,
-                args.number
-            ))
-        })?;
+    let n = args.number;
+    let f = figures::paper(n).ok_or_else(|| {
+        let why = figure_number(&n.to_string()).err().unwrap_or_default();
+        Error::usage(format!("<N> {why}"))
+    })?;
     Ok(match args.format {
         Some(Format::Svg) => svg(&f, args.size.unwrap_or(SVG_SIZE)),
         Some(format) => series(&f, format),

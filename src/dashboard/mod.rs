@@ -76,10 +76,10 @@ pub struct SnapshotArgs {
     /// 3 deterministic limit, 4 critical scaling, 5 distributions, 6 a figure, 7 Monte Carlo,
     /// 8 its dynamics, 9 the molecular dynamics (7, 8 and 9 wait for their simulations to
     /// finish, a few seconds).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=9))]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = scene_number)]
     pub(crate) scene: Option<u8>,
     /// With --scene 6: the paper's figure to draw, 1-12 (default 1).
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u8).range(1..=12))]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = crate::commands::figure::figure_number)]
     pub(crate) figure: Option<u8>,
 }
 
@@ -98,6 +98,13 @@ pub struct DemoArgs {
     pub(crate) looping: bool,
     #[command(flatten)]
     pub(crate) dash: DashArgs,
+}
+
+/// Parses `--scene` of `hcs snapshot`: a scene's number key, 1 ..= the number of scenes, as any
+/// count is read ([`crate::args::count_in`]).
+fn scene_number(text: &str) -> Result<u8, String> {
+    let scenes = scenes::Scene::ALL.len() as u64;
+    crate::args::count_in(text, 1, scenes, "a scene, by its number key")
 }
 
 /// Parses `--interval`: a number of seconds in [`demo::INTERVAL_RANGE`].

@@ -233,12 +233,13 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
             .ok_or_else(|| bad_range(&format!("{name} is not a finite number")))
     };
     let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
-    let count: usize = count
-        .trim()
-        .parse()
-        .ok()
-        .filter(|n| (1..=SWEEP_POINTS).contains(n))
-        .ok_or_else(|| bad_range("COUNT must be an integer in [1, 10000]"))?;
+    let count: usize = crate::args::count_in(
+        count.trim(),
+        1,
+        SWEEP_POINTS as u64,
+        "the points of the sweep",
+    )
+    .map_err(|why| bad_range(&format!("COUNT {why}")))?;
     if count == 1 && start != stop {
         return Err(bad_range("with COUNT = 1, START and STOP must be equal"));
     }
