@@ -76,13 +76,24 @@ pub(crate) fn show(bytes: f64) -> String {
     }
 }
 
-/// Parses `--max-memory`: a number > 0 with an optional k, M, G or T (×10³ … ×10¹²; a trailing
-/// B is allowed), or inf.
+/// The smallest `--max-memory`: one byte (a limit below it would refuse every command, and
+/// [`show`] would print it as "0 B").
+pub(crate) const MIN_MEMORY: f64 = 1.0;
+
+/// Parses `--max-memory`: a number of bytes ≥ [`MIN_MEMORY`] with an optional k, M, G or T
+/// (×10³ … ×10¹²; a trailing B is allowed), or inf.
 ///
 /// # Errors
 /// A message with the allowed forms.
 pub(crate) fn parse(s: &str) -> Result<f64, String> {
-    let bad = || format!("expected bytes > 0 such as 2G, 500M or 1e9 (or inf), got {s:?}");
+    let bad = || {
+        format!(
+            "expected at least {} such as 2G, 500M or 1e9 (or inf), got {}",
+            show(MIN_MEMORY),
+            crate::term::quote(s)
+        )
+    };
+    let enough = |v: f64| if v >= MIN_MEMORY { Ok(v) } else { Err(bad()) };
     // The number itself through the parser of every float flag: a literal that underflows is
     // refused as such, not read as 0.
     let number = |t: &str| match crate::args::number(t) {
@@ -91,8 +102,7 @@ pub(crate) fn parse(s: &str) -> Result<f64, String> {
     };
     let t = s.trim();
     if t.parse::<f64>().is_ok() {
-        let v = number(t)?;
-        return if v > 0.0 { Ok(v) } else { Err(bad()) };
+        return enough(number(t)?);
     }
     let t = t.strip_suffix(['B', 'b']).unwrap_or(t);
     let (num, scale) = match t.char_indices().last() {
@@ -108,8 +118,7 @@ pub(crate) fn parse(s: &str) -> Result<f64, String> {
         }
         _ => (t, 1.0),
     };
-    let v = number(num.trim())? * scale;
-    if v > 0.0 { Ok(v) } else { Err(bad()) }
+    enough(number(num.trim())? * scale)
 }
 
 /// Bytes of a JSON number as `serde_json` writes an f64 (at most 24 characters), with its
@@ -135,7 +144,11 @@ mod tests {
         assert_eq!(parse("1e9"), Ok(1e9));
         assert_eq!(parse("1.5k"), Ok(1500.0));
         assert_eq!(parse("inf"), Ok(f64::INFINITY));
-        for bad in ["0", "-1G", "nan", "2X", "G", "", "1e400x"] {
+        assert_eq!(parse("1"), Ok(1.0));
+        assert_eq!(parse("0.001k"), Ok(1.0));
+        for bad in [
+            "0", "0.5", "0.999", "0.5k_", "9e-4k", "-1G", "nan", "2X", "G", "", "1e400x",
+        ] {
             assert!(parse(bad).is_err(), "{bad}");
         }
     }

@@ -191,6 +191,15 @@ fn bad_input_messages_name_what_the_user_gave() {
             "invalid value '1e-400' for '--h <H>': nonzero, but below the smallest double",
         ),
         (&["--xi", "-1e-330", "--h", "0.1"], "'--xi <X>'"),
+        // A memory limit below one byte is refused with the range, as 0 is, not taken as "0 B".
+        (
+            &["--xi", "1", "--h", "0.1", "--s", "1", "--max-memory", "0.5"],
+            "invalid value '0.5' for '--max-memory <BYTES>': expected at least 1 B",
+        ),
+        (
+            &["--xi", "1", "--h", "0.1", "--s", "1", "--max-memory", "0"],
+            "invalid value '0' for '--max-memory <BYTES>': expected at least 1 B",
+        ),
         // A text that is no number: the flag and its range, as for a number out of it.
         (
             &["--xi", "", "--h", "0.1"],
