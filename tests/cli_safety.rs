@@ -302,6 +302,21 @@ fn an_unwritable_stdout_is_an_error_and_a_closed_pipe_is_not() {
     let out = child.wait_with_output().unwrap();
     assert!(out.status.success(), "| head: {:?}", out.status);
     assert!(out.stderr.is_empty());
+    // A reader that stops part-way through a long output (`| head -c1`: the write then fails
+    // with EPIPE): exit 0 and nothing on stderr, as the README says.
+    let dir = std::env::temp_dir().join(format!("hcs-epipe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (status, err) = (dir.join("status"), dir.join("stderr"));
+    let head = sh(&format!(
+        "{{ {} figure 5 --format csv 2>{}; echo $? >{}; }} | head -c1",
+        bin(),
+        err.display(),
+        status.display()
+    ));
+    assert_eq!(head.stdout.len(), 1);
+    assert_eq!(std::fs::read_to_string(&status).unwrap().trim(), "0");
+    assert_eq!(std::fs::read_to_string(&err).unwrap(), "");
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// User text in messages is cut: clap's own echo of a value, and the commands' messages.
