@@ -272,11 +272,20 @@ impl Drawing {
     }
 }
 
-/// A terminal size `WxH` (for `hcs snapshot --size`).
+/// A size `WxH` (`--size`): terminal cells for a text frame or picture, px for an SVG figure;
+/// each side a whole number in 1 ..= [`Size::MAX`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Size {
     pub width: u16,
     pub height: u16,
+}
+
+impl Size {
+    /// The largest width or height, in cells or px.
+    pub const MAX: u16 = 1000;
+    /// Why a `--size` is refused with a data format (csv, json): only a picture has a size.
+    pub(crate) const NOT_FOR_DATA: &str =
+        "--size sets the size of a picture (text, or --format svg); csv and json have no size";
 }
 
 impl std::str::FromStr for Size {
@@ -286,11 +295,8 @@ impl std::str::FromStr for Size {
             .split_once(['x', 'X'])
             .ok_or_else(|| format!("expected WxH such as 120x40, got {}", quote(s)))?;
         let parse = |v: &str| {
-            v.trim()
-                .parse::<u16>()
-                .ok()
-                .filter(|&n| (1..=1000).contains(&n))
-                .ok_or_else(|| format!("{} is not a size in 1..=1000", quote(v)))
+            crate::args::count_in(v, 1, u64::from(Self::MAX), "cells for text, px for SVG")
+                .map_err(|why| format!("{} {why}", quote(v)))
         };
         Ok(Self {
             width: parse(w)?,

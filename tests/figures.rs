@@ -556,6 +556,50 @@ fn bad_input_exits_2_with_a_message() {
     }
 }
 
+/// `--size` follows one rule for `hcs figure` and `hcs export`: a picture (text, SVG) has one,
+/// each side 1 to 1000 (cells or px); csv and json have none, and a size given with them is
+/// refused rather than ignored.
+#[test]
+fn size_is_for_pictures_and_capped_at_1000() {
+    let no_size =
+        "--size sets the size of a picture (text, or --format svg); csv and json have no size";
+    for args in [
+        &["figure", "5", "--format", "csv", "--size", "10x10"][..],
+        &["figure", "5", "--format", "json", "--size", "100x100"],
+        &[
+            "export", "--scene", "kinetic", "--format", "csv", "--size", "100x100",
+        ],
+        &[
+            "export", "--scene", "kinetic", "--format", "json", "--size", "100x100",
+        ],
+    ] {
+        let out = hcs(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        assert_eq!(stderr.trim_end(), format!("error: {no_size}"), "{args:?}");
+    }
+    let cap = "\"1001\" must be a whole number in [1, 1000] (cells for text, px for SVG)";
+    for args in [
+        &["figure", "5", "--format", "svg", "--size", "1001x900"][..],
+        &["figure", "5", "--size", "80x1001"],
+        &[
+            "export", "--scene", "kinetic", "--format", "svg", "--size", "1001x900",
+        ],
+    ] {
+        let out = hcs(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(
+            stderr.contains("'--size <WxH>'") && stderr.contains(cap),
+            "{args:?}: {stderr}"
+        );
+    }
+    let svg = hcs(&["figure", "5", "--format", "svg", "--size", "1000x1000"]);
+    assert!(svg.status.success());
+    assert!(String::from_utf8_lossy(&svg.stdout).contains("width=\"1000\""));
+}
+
 /// The figure's number is read as any count is and refused with its range, 1 to 12, whatever
 /// is wrong with it (a fraction, a word, out of range), for `hcs figure N` and `hcs snapshot
 /// --figure N` alike; an exact integer in exponent form is a number like any other.
@@ -584,9 +628,13 @@ fn export_writes_every_scene() {
     let names = hcs::dashboard::export::scene_names();
     assert_eq!(names.len(), 8 + 12);
     for name in &names {
-        let out = hcs(&[
-            "export", "--scene", name, "--format", "json", "--xi", "1.1", "--h", "1e-3",
-        ]);
+        // The md scene runs its own parameters, and refuses the flags (tests/dashboard_cli.rs).
+        let params: &[&str] = if name == "md" {
+            &[]
+        } else {
+            &["--xi", "1.1", "--h", "1e-3"]
+        };
+        let out = hcs(&[&["export", "--scene", name, "--format", "json"], params].concat());
         assert!(
             out.status.success(),
             "{name}: {}",

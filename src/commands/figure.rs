@@ -108,8 +108,12 @@ pub(crate) fn figure_number(text: &str) -> Result<u8, String> {
 /// Runs `hcs figure`.
 ///
 /// # Errors
-/// A usage [`Error`] when N names no figure (which its parser, [`figure_number`], refuses).
+/// A usage [`Error`] when N names no figure (which its parser, [`figure_number`], refuses), or
+/// for `--size` with a data format (csv, json).
 pub fn run(args: &FigureArgs) -> Result<String, Error> {
+    if args.size.is_some() && matches!(args.format, Some(Format::Csv | Format::Json)) {
+        return Err(Error::usage(Size::NOT_FOR_DATA));
+    }
     let n = args.number;
     let f = figures::paper(n).ok_or_else(|| {
         let why = figure_number(&n.to_string()).err().unwrap_or_default();

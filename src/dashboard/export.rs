@@ -64,9 +64,7 @@ fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
 /// data format.
 pub fn run(args: &ExportArgs) -> Result<String, Error> {
     if args.size.is_some() && args.format != Format::Svg {
-        return Err(Error::usage(
-            "--size sets the figure of --format svg; csv and json have no size",
-        ));
+        return Err(Error::usage(Size::NOT_FOR_DATA));
     }
     let (scene, figure) = parse_scene(&args.scene).ok_or_else(|| {
         Error::usage(format!(
