@@ -127,8 +127,13 @@ fn the_fokker_planck_state_below_its_domain_is_a_usage_error() {
         ("0.99", "1e-307"),
         ("1.5", "1e-40"),
         ("1.5", "1e-8"),
+        // h = 0 too: the Fokker–Planck equation has no noise there, and its keys were left
+        // out silently; the deterministic limit is `--xi` alone.
+        ("1.5", "0"),
+        ("0.5", "-0.0"),
     ] {
-        assert_usage_error(&["kinetic", "--xi", xi, "--h", h], "--h");
+        let stderr = usage_error(&["kinetic", "--xi", xi, "--h", h]);
+        assert!(stderr.contains("--h must be in [1e-7, 1)"), "{h}: {stderr}");
     }
     let v = json(&["kinetic", "--xi", "1.5", "--h", "1e-7"]);
     let rate = v["fp_relaxation_rate"].as_f64().unwrap();
@@ -178,9 +183,4 @@ fn the_fokker_planck_validity_and_its_warning() {
     // Without h there is no Fokker–Planck number, so no validity.
     let v = json(&["kinetic", "--xi", "1.5"]);
     assert!(v.get("fp_validity").is_none(), "{v}");
-    assert!(
-        json(&["kinetic", "--xi", "1.5", "--h", "0"])
-            .get("fp_validity")
-            .is_none()
-    );
 }

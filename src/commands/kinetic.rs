@@ -1,11 +1,13 @@
 //! `hcs kinetic`: the kinetic theory (Sec. V, App. B) as JSON — the friction and noise functions
 //! at a list of φ, or the stationary state at (ξ*, h): the deterministic limit φ̄_0s (3.10) and,
-//! at h > 0, the Fokker–Planck stationary mean, width and relaxation rate (3.4).
+//! with `--h`, the Fokker–Planck stationary mean, width and relaxation rate (3.4), which need
+//! h ∈ [[`fokker_planck::H_MIN`], 1).
 
 use crate::args::check;
 use crate::error::Error;
 use clap::Args;
 use hcs_model::fokker_planck::{self, FokkerPlanck};
+use hcs_model::params::{H_DOMAIN, XI_DOMAIN};
 use hcs_model::{deterministic, kinetic};
 use serde::Serialize;
 
@@ -32,12 +34,12 @@ pub struct KineticArgs {
     /// Control parameter ξ* ∈ [0, 1e6]: report φ̄_0s(ξ*) (3.10).
     #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) xi: Option<f64>,
-    /// Field h ∈ [0, 1) with --xi: add the Fokker–Planck stationary state at h > 0.
+    /// Field h ∈ [1e-7, 1) with --xi: add the Fokker–Planck stationary state there.
     #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
     pub(crate) h: Option<f64>,
 }
 
-/// The stationary state of the kinetic theory at (ξ*, h): φ̄_0s, and at h > 0 the
+/// The stationary state of the kinetic theory at (ξ*, h): φ̄_0s, and with h the
 /// Fokker–Planck stationary mean, width (infinite where ∫φ²P_s diverges, h ≥ 0.6) and relaxation
 /// rate (the smallest nonzero eigenvalue, converged in the grid).
 #[derive(Debug, Serialize)]
@@ -55,7 +57,7 @@ pub(crate) struct KineticState {
     pub(crate) fp_phi_width: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) fp_relaxation_rate: Option<f64>,
-    /// Where the Fokker–Planck numbers hold (with them, at h > 0).
+    /// Where the Fokker–Planck numbers hold (with them).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) fp_validity: Option<Validity>,
 }
@@ -128,17 +130,8 @@ pub(crate) fn evaluate(args: &KineticArgs) -> Result<KineticOutput, Error> {
         ));
     }
     if let Some(xi) = args.xi {
-        let xi = check("xi", "a finite number in [0, 1e6]", xi, |x| {
-            (0.0..=1e6).contains(&x)
-        })?;
-        let h = args
-            .h
-            .map(|h| {
-                check("h", "a finite number in [0, 1)", h, |h| {
-                    (0.0..1.0).contains(&h)
-                })
-            })
-            .transpose()?;
+        let xi = XI_DOMAIN.check("xi", xi)?;
+        let h = args.h.map(|h| H_DOMAIN.check("h", h)).transpose()?;
         let mut state = KineticState {
             xi,
             phi_0s: deterministic::phi_0s(xi),
@@ -148,7 +141,9 @@ pub(crate) fn evaluate(args: &KineticArgs) -> Result<KineticOutput, Error> {
             fp_relaxation_rate: None,
             fp_validity: None,
         };
-        if let Some(h) = h.filter(|&h| h > 0.0) {
+        // Every h given is the Fokker–Planck solver's, which refuses one below H_MIN (h = 0
+        // included: the deterministic limit φ̄_0s is the answer without --h).
+        if let Some(h) = h {
             let fp = FokkerPlanck::new(xi, h, fokker_planck::DEFAULT_CELLS)?;
             let stationary = fp.stationary();
             state.fp_phi_mean = Some(stationary.mean);

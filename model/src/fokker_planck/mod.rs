@@ -163,7 +163,7 @@ fn params(xi: f64, h: f64, cells: usize) -> Result<MaxEntropy, ParamError> {
     if p.h() == 0.0 {
         return Err(ParamError::OutOfRange {
             name: "h",
-            allowed: "in (0, 1) for the Fokker-Planck equation (at h = 0 it has no noise)",
+            allowed: "in [1e-7, 1) for the Fokker-Planck equation (at h = 0 it has no noise)",
             value: h,
         });
     }
