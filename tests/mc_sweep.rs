@@ -80,7 +80,7 @@ fn one_object_a_line_per_point() {
     }
 }
 
-/// COUNT is read as every count flag is ([`hcs`'s `args::count`]): `3e0` is 3 points, the
+/// COUNT is read as every count flag is (the one parser of counts): `3e0` is 3 points, the
 /// same sweep as `3`.
 #[test]
 fn count_takes_exact_exponent_notation() {

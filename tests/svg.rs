@@ -388,10 +388,14 @@ fn every_figure_polyline_is_within_half_a_pixel_of_its_curve() {
 #[test]
 fn every_scene_is_an_svg_of_its_data() {
     for name in hcs::dashboard::export::scene_names() {
+        // The md scene runs its own parameters, and refuses the flags (tests/dashboard_cli.rs).
+        let params: &[&str] = if name == "md" {
+            &[]
+        } else {
+            &["--xi", "1.1", "--h", "1e-2"]
+        };
         let run = |format: &str| {
-            let out = hcs(&[
-                "export", "--scene", &name, "--xi", "1.1", "--h", "1e-2", "--format", format,
-            ]);
+            let out = hcs(&[&["export", "--scene", &name, "--format", format], params].concat());
             assert!(out.status.success(), "{name} {format}");
             String::from_utf8(out.stdout).unwrap()
         };
