@@ -83,7 +83,7 @@ fn a_run_that_has_not_relaxed_says_so() {
         ..Spec::new(1.0, 0.01)
     });
     eprintln!("drift {} ± {}", s.drift, s.drift_err);
-    assert!(!s.stationary);
+    assert_eq!(s.stationary, Some(false));
     assert!(s.drift < 0.0, "it relaxes from above: {}", s.drift);
     assert!(s.not_stationary().is_some_and(|w| w.contains("--s-max")));
 }
@@ -111,7 +111,7 @@ fn the_default_run_is_stationary_at_the_critical_point() {
         s.s_relax,
         s.s.last().unwrap()
     );
-    assert!(s.stationary);
+    assert_eq!(s.stationary, Some(true));
     assert!(s.phi_mean_err < 0.005 * fp, "error bar {}", s.phi_mean_err);
     assert!(
         (s.phi_mean - fp).abs() <= 4.0 * s.phi_mean_err + FP_TRUNCATION_CRITICAL_H001,
@@ -155,7 +155,12 @@ fn rate_run(xi: f64, h: f64, particles: u64, seed: u64) -> (f64, f64) {
         spec.phi0 = 2.0;
     }
     let s = summary(&spec);
-    assert!(s.stationary, "ξ* = {xi}, h = {h}: {:?}", s.not_stationary());
+    assert_eq!(
+        s.stationary,
+        Some(true),
+        "ξ* = {xi}, h = {h}: {:?}",
+        s.not_stationary()
+    );
     let rate = s
         .relaxation_rate
         .expect("ρ falls to e^-2 within half the window");

@@ -852,3 +852,66 @@ fn merge_reads_only_regular_files_within_the_budget() {
     );
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
+
+/// A shard gives no stationarity verdict (`"stationary": null`) and no warning: its few blocks'
+/// jackknife error is too uncertain for the test (here 2 blocks of shard 3/4 drifted by 4.7 of
+/// their own standard errors, a false alarm in a Slurm array's logs); the merge, over all
+/// blocks, judges, and equals the unsharded run byte for byte.
+#[test]
+fn a_shard_leaves_the_stationarity_verdict_to_the_merge() {
+    let run = [
+        "--xi",
+        "1.2",
+        "--h",
+        "0.05",
+        "--particles",
+        "1000",
+        "--blocks",
+        "8",
+    ];
+    let args = |extra: &[&str]| -> Vec<String> {
+        ["mc"]
+            .iter()
+            .chain(&run)
+            .chain(&["--seed", "5"])
+            .chain(extra)
+            .map(|s| s.to_string())
+            .collect()
+    };
+    let hcs = |args: &[String]| {
+        let out = common::hcs(&args.iter().map(String::as_str).collect::<Vec<_>>());
+        assert_eq!(out.status.code(), Some(0));
+        (
+            out.stdout,
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    };
+    let dir = std::env::temp_dir().join(format!("hcs-mc-verdict-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let mut files = Vec::new();
+    for i in 0..4 {
+        let (part, stderr) = hcs(&args(&["--shard", &format!("{i}/4")]));
+        assert!(stderr.is_empty(), "shard {i}/4: {stderr}");
+        let v: Value = serde_json::from_slice(&part).expect("json");
+        assert_eq!(v["stationary"], Value::Null, "shard {i}/4");
+        assert!(
+            v["drift"].is_f64() && v["drift_err"].is_f64(),
+            "shard {i}/4"
+        );
+        let path = dir.join(format!("part-{i}.json"));
+        std::fs::write(&path, part).expect("write");
+        files.push(path.display().to_string());
+    }
+    let (whole, stderr) = hcs(&args(&[]));
+    assert!(stderr.is_empty(), "{stderr}");
+    let v: Value = serde_json::from_slice(&whole).expect("json");
+    assert_eq!(v["stationary"], true);
+    let merge: Vec<String> = ["mc".to_string(), "merge".to_string()]
+        .into_iter()
+        .chain(files)
+        .collect();
+    let (merged, stderr) = hcs(&merge);
+    assert!(stderr.is_empty(), "{stderr}");
+    assert_eq!(merged, whole);
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}

@@ -395,9 +395,11 @@ pub use crate::control::{Cancelled, Control};
 pub type Tally = crate::shard::Tally<Config>;
 
 impl Tally {
-    /// The estimates with errors; `None` with fewer than two blocks (no error bar yet).
+    /// The estimates with errors; `None` with fewer than two blocks (no error bar yet). The
+    /// stationarity verdict only when every block is present ([`Summary::stationary`]).
     pub fn summary(&self) -> Option<Summary> {
-        (self.blocks().len() >= 2).then(|| Summary::new(self.blocks(), &self.config().layout()))
+        (self.blocks().len() >= 2)
+            .then(|| Summary::new(self.blocks(), &self.config().layout(), self.is_complete()))
     }
 }
 

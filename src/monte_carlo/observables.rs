@@ -15,7 +15,8 @@
 //! - the stationarity test: the drift δ = φ̄(second half) − φ̄(first half) of the window
 //!   (samples k_r ≤ k < k_m and k_m ≤ k ≤ K, k_m = k_r + ⌈(L+1)/2⌉) with its jackknife error
 //!   (which counts the halves' correlation through the same particles); the run is
-//!   [`Summary::stationary`] when |δ| ≤ [`STATIONARITY_Z`] σ_δ. A transient left in the window
+//!   [`Summary::stationary`] when |δ| ≤ [`STATIONARITY_Z`] σ_δ, judged only over all of a
+//!   run's blocks (a shard's few blocks leave it to the merge). A transient left in the window
 //!   sits mostly in its first half, so δ ≈ −2 × the bias of φ̄_s and σ_δ ≈ 2σ(φ̄_s): the test
 //!   flags a bias above about 3σ(φ̄_s), and a stationary run fails it with probability 0.3 %;
 //! - the velocity autocorrelation C(τ_j) = ⟨c0(s_r + τ_j)·c0(s_r)⟩/⟨c0²(s_r)⟩, τ_j = j Δs;
@@ -325,8 +326,11 @@ pub struct Summary {
     /// Its standard error.
     pub drift_err: f64,
     /// Whether the window's halves agree, |drift| ≤ [`STATIONARITY_Z`] drift_err: false means
-    /// the run had not relaxed and φ̄_s (and what else the window gives) is biased.
-    pub stationary: bool,
+    /// the run had not relaxed and φ̄_s (and what else the window gives) is biased. `None`
+    /// (JSON `null`) for some of a run's blocks (a shard, a partial merge, a run still
+    /// arriving): the verdict is the whole run's, since a few blocks' jackknife error is itself
+    /// too uncertain for the test (two blocks fail it about one time in five).
+    pub stationary: Option<bool>,
     /// Δφ_s = (⟨φ²⟩_s − φ̄_s²)^½, the width of P(φ).
     pub phi_width: f64,
     /// Its standard error.
@@ -421,10 +425,16 @@ impl Summary {
             .all(|x| x.is_finite())
     }
 
-    /// For a run that is not [`Summary::stationary`], the sentence that says so.
+    /// True for a run judged not [`Summary::stationary`] (false where there is no verdict).
+    pub fn drifted(&self) -> bool {
+        self.stationary == Some(false)
+    }
+
+    /// For a run that is not [`Summary::stationary`], the sentence that says so; `None` too
+    /// where there is no verdict.
     pub fn not_stationary(&self) -> Option<String> {
         let end = self.s.last().copied().unwrap_or(self.s_relax);
-        (!self.stationary).then(|| {
+        self.drifted().then(|| {
             format!(
                 "not stationary: φ̄ drifts by {:.2e} ± {:.1e} between the halves of the window \
                  [{}, {end}], more than {STATIONARITY_Z} standard errors: the run had not \
@@ -434,11 +444,12 @@ impl Summary {
         })
     }
 
-    /// The estimates over `blocks` (at least two, all of the same shape) on `layout`.
+    /// The estimates over `blocks` (at least two, all of the same shape) on `layout`; with a
+    /// stationarity verdict only when they are `complete`, all of the run's blocks.
     ///
     /// # Panics
     /// If fewer than two blocks are given (the caller guarantees two or more).
-    pub(crate) fn new(blocks: &[BlockTally], layout: &Layout) -> Self {
+    pub(crate) fn new(blocks: &[BlockTally], layout: &Layout, complete: bool) -> Self {
         assert!(blocks.len() >= 2, "a jackknife needs two blocks or more");
         let all = Sums::of(blocks);
         let phi_mean = all.phi[layout.relax..].iter().sum::<f64>()
@@ -485,7 +496,7 @@ impl Summary {
             phi_mean_err: err[0],
             drift: est[4],
             drift_err: err[4],
-            stationary: est[4].abs() <= STATIONARITY_Z * err[4],
+            stationary: complete.then(|| est[4].abs() <= STATIONARITY_Z * err[4]),
             phi_width: est[1],
             phi_width_err: err[1],
             collision_rate: est[2],

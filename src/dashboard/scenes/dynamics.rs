@@ -182,7 +182,7 @@ fn xi_panel(
 
 /// The label of a Monte Carlo point at ξ*.
 fn label(xi: f64, s: &Summary) -> String {
-    let drift = if s.stationary { "" } else { ", not stationary" };
+    let drift = if s.drifted() { ", not stationary" } else { "" };
     format!("Monte Carlo ξ* = {}{drift}", real::label(xi))
 }
 
@@ -275,7 +275,7 @@ impl Dynamics {
                 let (got, all) = r.progress();
                 format!(", MC {got}/{all}")
             }
-            _ if self.runs.here_summary().is_some_and(|s| !s.stationary) => {
+            _ if self.runs.here_summary().is_some_and(Summary::drifted) => {
                 ": not stationary".into()
             }
             _ => String::new(),

@@ -200,7 +200,7 @@ impl Run {
             Some(Err(e)) => format!("; {e}"),
             Some(Ok(r)) => {
                 let (got, all) = r.progress();
-                let drifting = match r.points().filter(|(_, s)| !s.stationary).count() {
+                let drifting = match r.points().filter(|(_, s)| s.drifted()).count() {
                     0 => String::new(),
                     n => format!(", {n} not stationary"),
                 };
@@ -402,7 +402,7 @@ impl Simulation {
                 label: format!(
                     "Monte Carlo ξ* = {}{}",
                     real::label(*xi),
-                    if s.stationary { "" } else { ", not stationary" }
+                    if s.drifted() { ", not stationary" } else { "" }
                 ),
                 x: *xi,
                 y: s.phi_mean,
@@ -502,7 +502,7 @@ impl Simulation {
                 let (got, all) = r.progress();
                 format!("P(φ) at ξ* = {}, MC {got}/{all}", real::label(xi))
             }
-            _ if summary.is_some_and(|s| !s.stationary) => {
+            _ if summary.is_some_and(Summary::drifted) => {
                 format!(
                     "P(φ) at ξ* = {}, h = {}: not stationary",
                     real::label(xi),
