@@ -128,3 +128,35 @@ fn bad_ranges_are_refused_before_any_point_runs() {
     let err = lines(&with_xi("0:2e6:3")).expect_err("ξ* = 2e6 is out of range");
     assert!(err.message.contains("2000000"), "{}", err.message);
 }
+
+/// Each "not stationary" warning of a sweep names its point: a window too short to relax
+/// leaves the points ξ* = 0.5 and 1 drifting (with the default seed), and their warnings say so.
+#[test]
+fn a_sweep_warning_names_its_point() {
+    let out = common::hcs(&[
+        "mc",
+        "sweep",
+        "--xi",
+        "0.5:1.5:3",
+        "--h",
+        "0.05",
+        "--particles",
+        "200",
+        "--blocks",
+        "4",
+        "--s-max",
+        "5",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let named: Vec<&str> = stderr
+        .lines()
+        .map(|w| {
+            assert!(w.starts_with("warning: not stationary: "), "{w}");
+            w.rsplit_once(" (at the point ξ* = ")
+                .and_then(|(_, xi)| xi.strip_suffix(')'))
+                .unwrap_or_else(|| panic!("names no point: {w}"))
+        })
+        .collect();
+    assert_eq!(named, ["0.5", "1"], "{stderr}");
+}

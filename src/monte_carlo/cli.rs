@@ -247,7 +247,8 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
 
 /// Runs `hcs mc sweep`: validates every point first (bad input: nothing is run), then runs the
 /// points of its shard in turn and gives `emit` each point's line, the `hcs mc` object with
-/// `"sweep"` (the point's index, the number of points and the range).
+/// `"sweep"` (the point's index, the number of points and the range). A point's "not
+/// stationary" warning ends naming its ξ*, as its errors do.
 ///
 /// # Errors
 /// As [`run`]: code 2 for bad input (naming the flag, and the point's ξ*), 130 when cancelled;
@@ -266,7 +267,7 @@ pub fn sweep(
         .iter()
         .map(|&p| {
             checked(xis[p], args.h, &args.run, Shard::ALL)
-                .map_err(|e| e.map(|m| format!("{m} (at the point ξ* = {})", xis[p])))
+                .map_err(|e| e.map(|m| format!("{m}{}", at_point(xis[p]))))
         })
         .collect::<Result<Vec<_>, _>>()?;
     let provenance = Provenance::this_build();
@@ -280,6 +281,11 @@ pub fn sweep(
         emit(render(&tally, None, &provenance, None, Some(point))?)?;
     }
     Ok(())
+}
+
+/// What a sweep's error or warning adds to say which point it is about.
+fn at_point(xi: f64) -> String {
+    format!(" (at the point ξ* = {xi})")
 }
 
 fn run_simulation(args: &McArgs) -> Result<String, Error> {
@@ -442,7 +448,10 @@ fn render(
         .summary()
         .ok_or_else(|| Error::usage("blocks: fewer than 2 blocks, no error bars"))?;
     if let Some(warning) = summary.not_stationary() {
-        crate::term::warning(&warning);
+        let at = sweep
+            .as_ref()
+            .map_or(String::new(), |_| at_point(tally.config().spec().xi));
+        crate::term::warning(&format!("{warning}{at}"));
     }
     let complete = tally.is_complete();
     let out = Output {
