@@ -73,7 +73,8 @@ pub struct Panel {
     pub curves: Vec<Curve>,
     /// Points marked with circles (the paper's marks) or their own symbols.
     pub marks: Vec<Mark>,
-    /// What the marks drawn as circles are, as the legend lists them (`None`: not listed).
+    /// What the marks drawn as circles are, as the legend lists them, with a circle (`None`: not
+    /// listed). A curve of the same name (the marks' error bars) is listed in that row only.
     #[serde(skip)]
     pub marks_label: Option<String>,
     /// The point at the current parameters (the dashboard's scenes only).
@@ -86,6 +87,13 @@ pub struct Panel {
     /// square on screen), the plot centred in its rectangle; false: the plot fills it.
     #[serde(skip)]
     pub equal_scale: bool,
+}
+
+/// Whether a legend lists a curve named `name` in a row of its own: it is named, and not as
+/// the marks are ([`Panel::marks_label`]: their error bars, which the marks' row stands for,
+/// with the glyph drawn for them).
+pub(crate) fn listed_apart(name: &str, marks_label: Option<&str>) -> bool {
+    !name.is_empty() && Some(name) != marks_label
 }
 
 /// A terminal cell's height over its width, about 2 in the usual fonts (a braille cell's 2×4

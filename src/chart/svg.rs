@@ -628,8 +628,8 @@ fn text_px(text: &str, font_px: f64) -> f64 {
     total * font_px / 1000.0
 }
 
-/// The legend: a sample of each labelled curve's stroke and its label, the marks' circle when
-/// they are listed, and the current point, in the corner of the plot where the fewest curve
+/// The legend: a sample of each labelled curve's stroke and its label (not the marks' error
+/// bars, [`super::listed_apart`]), the marks' circle when they are listed, and the current point, in the corner of the plot where the fewest curve
 /// points fall.
 fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4]) {
     let [px, py, pw, ph] = rect;
@@ -637,7 +637,7 @@ fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4
         .curves
         .iter()
         .enumerate()
-        .filter(|(_, c)| !c.label.is_empty())
+        .filter(|(_, c)| super::listed_apart(&c.label, p.marks_label.as_deref()))
         .collect();
     let marks = p.marks_label.as_deref();
     let rows = entries.len() + usize::from(marks.is_some()) + usize::from(p.now.is_some());
@@ -752,6 +752,45 @@ mod tests {
         let (major, minor) = wide.ticks(9);
         assert_eq!(major.len(), 7);
         assert!(minor.is_empty());
+    }
+
+    /// Marks and the curve of their error bars, named alike, are one legend row, the marks'
+    /// circle (not also the bars' stroke).
+    #[test]
+    fn marks_and_their_error_bars_are_one_legend_row() {
+        let name = "Monte Carlo ± σ";
+        let panels = [Panel {
+            x: crate::figures::linear("x", [0.0, 2.0]),
+            y: crate::figures::linear("y", [0.0, 2.0]),
+            curves: vec![super::super::Curve {
+                label: name.into(),
+                params: Vec::new(),
+                stroke: super::super::Stroke::Solid,
+                points: vec![[1.0, 0.5], [1.0, 1.5]],
+                role: super::super::Role::Auto,
+            }],
+            marks: vec![super::super::Mark {
+                label: "one".into(),
+                x: 1.0,
+                y: 1.0,
+                symbol: None,
+            }],
+            marks_label: Some(name.into()),
+            ..Panel::default()
+        }];
+        let svg = render(&Sheet {
+            title: "",
+            caption: "",
+            panels: &panels,
+            width: 800,
+            height: 600,
+        });
+        let rows: Vec<&str> = svg
+            .lines()
+            .filter(|l| l.contains("legend-entry") && l.contains(name))
+            .collect();
+        assert_eq!(rows.len(), 1, "{svg}");
+        assert!(rows[0].starts_with("<circle"), "{}", rows[0]);
     }
 
     /// A panel title wider than its room in the panel's cell gives way to its short title; one

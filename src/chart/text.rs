@@ -190,7 +190,8 @@ pub struct Plot<'a> {
     pub series: Vec<Series<'a>>,
     /// Marked points (plotted coordinates): a circle, or their own symbol.
     pub(crate) marks: Vec<(f64, f64, Option<char>)>,
-    /// The legend's entry for the marks drawn as circles.
+    /// The legend's entry for the marks drawn as circles (which stands for a series of the
+    /// same name too, [`Plot::legend_entries`]).
     pub(crate) marks_label: Option<String>,
     pub(crate) marker: Option<(f64, f64)>,
     pub(crate) note: Option<String>,
@@ -776,9 +777,13 @@ impl Plot<'_> {
         }
     }
 
-    /// The legend's entries: the named series.
+    /// The legend's entries: the named series, but for one named as the marks are (their error
+    /// bars), which the marks' row lists with the glyph drawn for them.
     fn legend_entries(&self) -> Vec<&Series<'_>> {
-        self.series.iter().filter(|s| !s.name.is_empty()).collect()
+        self.series
+            .iter()
+            .filter(|s| super::listed_apart(&s.name, self.marks_label.as_deref()))
+            .collect()
     }
 
     /// The legend's rows of symbols after the series, as (symbol, name): the marks drawn as
@@ -1192,7 +1197,9 @@ mod tests {
     }
 
     /// Marks drawn as circles are listed in the legend when the panel names them, after the
-    /// series; unnamed they are not.
+    /// series; unnamed they are not. A series named as they are (their error bars) is that one
+    /// row, showing the circle drawn, not the bars' stroke (scene 7 listed its Monte Carlo
+    /// points as `━·` while drawing ○).
     #[test]
     fn named_marks_have_a_legend_row() {
         let mark = crate::chart::Mark {
@@ -1203,9 +1210,11 @@ mod tests {
         };
         let theme = Theme::builtin_default();
         let look = braille(&theme);
-        for named in [true, false] {
+        for (named, bars) in [(true, false), (false, false), (true, true)] {
+            let mut curves = vec![curve("a curve")];
+            curves.extend(bars.then(|| curve("impurity")));
             let panel = Panel {
-                curves: vec![curve("a curve")],
+                curves,
                 marks: vec![mark.clone()],
                 marks_label: named.then(|| "impurity".into()),
                 equal_scale: false,
@@ -1221,6 +1230,8 @@ mod tests {
             let ring = lines.iter().position(|l| l.contains("○  impurity"));
             assert!(series.is_some(), "{text}");
             assert_eq!(ring, named.then(|| series.unwrap() + 1), "{text}");
+            let rows = lines.iter().filter(|l| l.contains("impurity")).count();
+            assert_eq!(rows, usize::from(named), "{text}");
         }
     }
 

@@ -9,8 +9,9 @@
 //!   within the window;
 //! - MSD*(τ) at the current ξ*: the Monte Carlo over (4.11), with its ballistic τ² and
 //!   diffusive 6D*τ asymptotes, which cross at τ = 1/ω_D;
-//! - the autocorrelations at the current ξ*: the velocity's against e^{−ω_D τ} (Sec. IV) and
-//!   φ's against e^{−λ1 t};
+//! - the autocorrelations at the current ξ*: the velocity's against e^{−ω_D τ} (4.3) and
+//!   φ's against e^{−λ1 τ} (3.4's slowest mode), both over the lag τ in the paper's time s
+//!   (its s′ in (4.3); not its critical-domain τ = h^{1/2} s);
 //! - the rate against h at the critical point ξ* = 1, log–log: λ1, 1/τ* and the critical
 //!   domain's √h law, with Monte Carlo runs at [`CRITICAL_H`] = 10⁻¹ … 3 × 10⁻³ (started
 //!   once, whatever the knobs).
@@ -21,7 +22,7 @@
 //! how far they are.
 
 use super::SceneView;
-use super::simulation::{Run, Runs, error_bars};
+use super::simulation::{MC_POINTS, Run, Runs, error_bars};
 use crate::chart::{Role, Scale, Stroke};
 use crate::dashboard::app::Knobs;
 use crate::dashboard::memo::Shared;
@@ -120,8 +121,8 @@ struct Estimate {
     err: f64,
 }
 
-/// The error bars of `points` ("Monte Carlo ± σ"), lower ends clamped at `floor`, and their
-/// marks.
+/// The error bars of `points` ([`MC_POINTS`]), lower ends clamped at `floor`, and their
+/// marks (a panel lists both under that name: `marks_label`).
 fn monte_carlo(
     points: Vec<Estimate>,
     floor: f64,
@@ -129,7 +130,7 @@ fn monte_carlo(
 ) -> (Curve, Vec<Mark>) {
     let bars = Curve {
         role: Role::Auto,
-        label: "Monte Carlo ± σ".into(),
+        label: MC_POINTS.into(),
         params,
         stroke: Stroke::Solid,
         points: error_bars(points.iter().map(|p| (p.x, p.y, p.err)), floor),
@@ -175,7 +176,7 @@ fn xi_panel(
         },
         curves,
         marks,
-        marks_label: None,
+        marks_label: Some(MC_POINTS.into()),
         now: None,
     }
 }
@@ -250,7 +251,7 @@ impl Dynamics {
             y: figures::log("rate", -3, 0),
             curves,
             marks,
-            marks_label: None,
+            marks_label: Some(MC_POINTS.into()),
             now: None,
         }
     }
@@ -372,7 +373,7 @@ impl Dynamics {
             figures::curve("exp(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
                 (-omega * t).exp()
             }),
-            figures::curve("exp(−λ1 t)", &pp, Stroke::Dashed, &taus, |t| {
+            figures::curve("exp(−λ1 τ)", &pp, Stroke::Dashed, &taus, |t| {
                 (-lambda1 * t).exp()
             }),
         ];

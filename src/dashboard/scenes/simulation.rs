@@ -369,6 +369,10 @@ pub fn theory(h: f64) -> Vec<Curve> {
     ]
 }
 
+/// The legend's name of Monte Carlo points with their error bars: the marks' and the bars'
+/// (listed once, with the marks' circle: [`crate::chart::Panel::marks_label`]).
+pub(super) const MC_POINTS: &str = "Monte Carlo ± σ";
+
 /// Vertical segments (x, y − σ) – (x, y + σ), separated by NaN points (breaks); a lower end
 /// below `floor` is drawn from `floor` (the axis bottom of a log axis).
 pub(super) fn error_bars(
@@ -418,7 +422,7 @@ impl Simulation {
         }
         curves.push(Curve {
             role: crate::chart::Role::Auto,
-            label: "Monte Carlo ± σ".into(),
+            label: MC_POINTS.into(),
             params: vec![("h".into(), h)],
             stroke: Stroke::Solid,
             points: error_bars(
@@ -440,7 +444,7 @@ impl Simulation {
             },
             curves,
             marks,
-            marks_label: None,
+            marks_label: Some(MC_POINTS.into()),
             now: None,
         }
     }
