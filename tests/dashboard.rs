@@ -1040,3 +1040,24 @@ fn knob_keys_do_not_act_on_the_md_scene_and_say_so() {
     assert!(app.knobs.xi > before.xi);
     assert!(text(&app, 120, 40).contains("lock: ξ*"));
 }
+
+/// A status message wider than the window is cut after a whole word and ends in "…" (at 80×24
+/// the saved files' message was clipped mid-name: "… and ./hcs-max-entro").
+#[test]
+fn a_status_message_too_wide_is_cut_with_an_ellipsis() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let saved = "saved ./hcs-max-entropy-004.json, ./hcs-max-entropy-004.svg and \
+                 ./hcs-max-entropy-004.txt";
+    app.message = Some((saved.into(), hcs::dashboard::app::Tone::Info));
+    let t = text(&app, 80, 24);
+    let status = t.lines().last().unwrap().trim_end();
+    assert!(status.ends_with('…'), "{status}");
+    assert!(status.chars().count() <= 80, "{status}");
+    assert!(
+        status.starts_with(" saved ./hcs-max-entropy-004.json, ./hcs-max-entropy-004.svg"),
+        "{status}"
+    );
+    // One that fits is shown whole.
+    let t = text(&app, 120, 40);
+    assert_eq!(t.lines().last().unwrap().trim_end(), format!(" {saved}"));
+}

@@ -75,7 +75,8 @@ pub(crate) fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: O
     }
 }
 
-/// The status line: the current message, or what the keys do (how to quit and to get help first,
+/// The status line: the current message (cut to the width with an ellipsis,
+/// [`crate::chart::text::shorten`]), or what the keys do (how to quit and to get help first,
 /// so that a narrow window still shows them).
 pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
@@ -99,7 +100,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 Tone::Warning => th.style(Role::Warning).add_modifier(Modifier::BOLD),
                 Tone::Info => th.style(Role::Ok),
             };
-            Line::from(Span::styled(format!(" {text}"), style))
+            // Cut to the width after a whole word, ending in "…", rather than clipped.
+            let fitted = crate::chart::text::shorten(
+                &format!(" {text}"),
+                usize::from(area.width),
+                ctx.unicode(),
+            );
+            Line::from(Span::styled(fitted, style))
         }
         (None, None) => Line::from(Span::styled(
             hint_line(usize::from(area.width), ctx),
