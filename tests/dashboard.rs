@@ -1061,3 +1061,19 @@ fn a_status_message_too_wide_is_cut_with_an_ellipsis() {
     let t = text(&app, 120, 40);
     assert_eq!(t.lines().last().unwrap().trim_end(), format!(" {saved}"));
 }
+
+/// Each scene keeps its own chart page: `c` on scene 8 turns scene 8's, scene 9 then opens on
+/// its first chart, and scene 8 comes back on the page it was left at.
+#[test]
+fn each_scene_keeps_its_own_chart_page() {
+    let mut app = app_at(0, MarkerKind::Braille);
+    let title = |app: &App| text(app, 100, 30).lines().next().unwrap().to_string();
+    press(&mut app, KeyCode::Char('8'));
+    assert!(title(&app).contains("charts 1/"), "{}", title(&app));
+    press(&mut app, KeyCode::Char('c'));
+    assert!(title(&app).contains("charts 2/"), "{}", title(&app));
+    press(&mut app, KeyCode::Char('9'));
+    assert!(title(&app).contains("charts 1/"), "{}", title(&app));
+    press(&mut app, KeyCode::Char('8'));
+    assert!(title(&app).contains("charts 2/"), "{}", title(&app));
+}

@@ -727,7 +727,8 @@ fn the_tour_pages_a_figure_that_does_not_fit() {
     assert_ne!(first, second, "c shows the other charts");
     press(&mut app, K::Right);
     assert_eq!(
-        app.chart_page, 0,
+        app.chart_page(),
+        0,
         "the next figure starts on its first page"
     );
 }

@@ -96,9 +96,10 @@ pub struct App {
     pub(crate) marker: MarkerKind,
     /// Show 1/τ* instead of τ* (Fig. 7).
     pub(crate) inverse_tau: bool,
-    /// First chart shown when the window holds fewer than all of them (`c` pages); in
-    /// presentation mode, the chart shown.
-    pub chart_page: usize,
+    /// Each scene's first chart shown when the window holds fewer than all of them (`c`
+    /// pages); in presentation mode, the chart shown ([`App::chart_page`]). A scene keeps its
+    /// own: leaving one and coming back finds it as it was, another starts at its own.
+    chart_pages: [usize; Scene::ALL.len()],
     /// Presentation mode (`z`): one chart over the whole window.
     pub present: bool,
     pub scene: Scene,
@@ -149,7 +150,7 @@ impl App {
             color: true,
             marker,
             inverse_tau: false,
-            chart_page: 0,
+            chart_pages: [0; Scene::ALL.len()],
             present: false,
             scene: Scene::ALL[0],
             scenes: Scene::ALL.iter().map(|s| s.build()).collect(),
@@ -217,6 +218,22 @@ impl App {
         }
         self.scene = scene;
         self.refresh();
+    }
+
+    /// The current scene's chart page ([`App::chart_pages`]).
+    pub fn chart_page(&self) -> usize {
+        self.chart_pages[self.scene.index()]
+    }
+
+    /// The current scene's chart page, to turn (`c`) or reset.
+    pub(crate) fn chart_page_mut(&mut self) -> &mut usize {
+        &mut self.chart_pages[self.scene.index()]
+    }
+
+    /// Turns the current scene's chart page (`c`).
+    pub(crate) fn next_charts(&mut self) {
+        let page = self.chart_page_mut();
+        *page = page.wrapping_add(1);
     }
 
     /// Sets a status message.

@@ -87,7 +87,7 @@ pub fn update(app: &mut App, m: Move) {
             app.gallery = Some(g);
             if g.mode == Mode::Tour {
                 app.open_scene(Scene::Figure, Some(g.selected));
-                app.chart_page = 0;
+                *app.chart_page_mut() = 0;
             }
         }
         Move::Open => {
@@ -97,7 +97,7 @@ pub fn update(app: &mut App, m: Move) {
         Move::Tour => open_at(app, Mode::Tour, g.selected),
         Move::Close => app.gallery = None,
         Move::Pause => super::demo::toggle(app, Instant::now()),
-        Move::Charts => app.chart_page = app.chart_page.wrapping_add(1),
+        Move::Charts => app.next_charts(),
     }
 }
 
@@ -194,8 +194,8 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     .centered()
     .render(head, buf);
     let view = app.scene_view();
-    view.render(body, buf, ctx, app.chart_page);
-    let pages = super::scenes::page_hint(body, view.charts(), app.chart_page);
+    view.render(body, buf, ctx, app.chart_page());
+    let pages = super::scenes::page_hint(body, view.charts(), app.chart_page());
     let text = figures::text(g.selected).explanation;
     Paragraph::new(label(text, u))
         .style(th.style(Role::Text).add_modifier(Modifier::BOLD))

@@ -304,7 +304,7 @@ fn change(app: &mut App, action: Action, effect: &mut Option<Effect>) -> bool {
         }
         Action::ToggleHelp => app.help = !app.help,
         Action::ToggleInverseTau => app.inverse_tau = !app.inverse_tau,
-        Action::NextCharts => app.chart_page = app.chart_page.wrapping_add(1),
+        Action::NextCharts => app.next_charts(),
         Action::TogglePresent => app.present = !app.present,
         Action::Scene(i) => match super::scenes::Scene::ALL.get(i) {
             Some(&s) => app.scene = s,

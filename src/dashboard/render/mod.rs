@@ -226,12 +226,13 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer) {
             overlays(app, area, buf, &ctx);
         }
         Some(a) => {
-            let pages = scenes::page_hint(a.scene, app.scene_view().charts(), app.chart_page);
+            let pages = scenes::page_hint(a.scene, app.scene_view().charts(), app.chart_page());
             status::title(app, a.title, buf, &ctx, pages.as_deref());
             controls::render(app, a.controls, buf, &ctx);
             readouts::render(a.readouts, buf, &ctx, &app.collision);
             help::hints(a.keys, buf, &ctx);
-            app.scene_view().render(a.scene, buf, &ctx, app.chart_page);
+            app.scene_view()
+                .render(a.scene, buf, &ctx, app.chart_page());
             status::render(app, a.status, buf, &ctx);
             overlays(app, area, buf, &ctx);
         }

@@ -18,7 +18,7 @@ const SIDE_FROM: u16 = 90;
 
 /// The chart of the scene that presentation mode shows: `page` counts charts (wrapping).
 pub(crate) fn chart_index(app: &App) -> usize {
-    app.chart_page % app.scene_view().charts().max(1)
+    app.chart_page() % app.scene_view().charts().max(1)
 }
 
 /// Draws presentation mode over `area`.
