@@ -1,6 +1,6 @@
 //! The simulation scene: it draws at small and large sizes, its theory curves are the model's
-//! functions, its Monte Carlo points are `hcs mc`'s results for the same runs, and hiding the
-//! scene or changing h cancels the worker.
+//! functions, its Monte Carlo points are `hcs mc`'s results for the same runs, changing h
+//! cancels the worker and hiding the scene pauses it.
 
 mod common;
 
@@ -116,10 +116,12 @@ fn at_h_zero_a_message_replaces_the_monte_carlo() {
     assert!(text.contains("h > 0"), "{text}");
 }
 
-/// Changing h restarts the sweep, and hiding the scene drops its runs (the worker's own
-/// cancellation is a unit test of the scene's module).
+/// Changing h restarts the sweep; hiding the scene pauses its runs (no work while hidden) and
+/// keeps what they received: shown again at the same parameters they go on where they stopped
+/// (they used to restart from scratch). The worker's own cancellation is a unit test of the
+/// scene's module.
 #[test]
-fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
+fn changing_h_restarts_the_monte_carlo_and_hiding_the_scene_pauses_it() {
     let mut app = app_at(1.1, 1e-3);
     let progress = |app: &App| panels(app)[0].title.clone();
     assert!(progress(&app).contains("MC 0/"), "{}", progress(&app));
@@ -127,14 +129,27 @@ fn changing_h_or_hiding_the_scene_restarts_the_monte_carlo() {
     set(&mut app.knobs, &c, Knob::H, 2e-3).unwrap();
     app.refresh();
     assert!(progress(&app).contains("h = 2e-3, MC 0/"));
+    // Blocks received (of the runs still going, which are all of them here).
+    let received = |app: &App| app.scenes[Scene::Simulation.index()].progress().unwrap().0;
+    while received(&app) < 2 {
+        app.scenes[Scene::Simulation.index()].poll(false);
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
     app.open_scene(Scene::MaxEntropy, None);
-    // poll(true) waits for a running worker to send or end: false means no run exists.
-    assert!(
-        !app.scenes[Scene::Simulation.index()].poll(true),
-        "nothing runs when hidden"
-    );
+    let runs = |app: &mut App| {
+        app.scenes[Scene::Simulation.index()]
+            .runs()
+            .unwrap()
+            .working()
+    };
+    assert!(!runs(&mut app), "nothing runs when hidden");
+    app.scenes[Scene::Simulation.index()].poll(true);
+    let kept = received(&app);
+    assert!(kept >= 2, "{}", progress(&app));
     app.open_scene(Scene::Simulation, None);
-    assert!(progress(&app).contains("MC 0/"), "restarts from scratch");
+    assert!(runs(&mut app), "shown again, it goes on");
+    assert!(received(&app) >= kept, "{}: kept {kept}", progress(&app));
+    assert!(progress(&app).contains("h = 2e-3"), "{}", progress(&app));
 }
 
 /// Only the shown scene runs the Monte Carlo (the simulation scene and the dynamics scene):
@@ -166,7 +181,7 @@ fn other_scenes_never_start_the_monte_carlo() {
         assert_eq!(runs(&app), started, "unchanged knobs: nothing restarts");
         app.open_scene(Scene::MaxEntropy, None);
         assert!(
-            !app.scenes[mc.index()].poll(true),
+            !app.scenes[mc.index()].runs().unwrap().working(),
             "nothing runs when hidden"
         );
     }

@@ -17,9 +17,9 @@
 //!   once, whatever the knobs).
 //!
 //! The runs are the simulation scene's ([`super::simulation::spec`]: the default schedule within
-//! [40, 250] in s, capped in work as there), run on worker threads and cancelled when the
-//! parameters change, when the scene is hidden and when it is dropped; the panel titles say
-//! how far they are.
+//! [40, 250] in s, capped in work as there), run on worker threads, cancelled when the
+//! parameters change and when the scene is dropped, paused (and kept) while it is hidden; the
+//! panel titles say how far they are.
 
 use super::SceneView;
 use super::simulation::{MC_POINTS, Run, Runs, error_bars};

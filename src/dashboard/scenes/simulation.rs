@@ -8,8 +8,9 @@
 //! change): block b of every ξ* in turn, each sent back as a [`Tally`] and merged with
 //! [`Tally::merge`], so all points get error bars after two rounds and the merged result is
 //! that of `hcs mc` with the same [`spec`]. A run is cancelled (its job dropped) when its
-//! parameters change and when the scene is hidden ([`SceneView::hide`]); only this scene and
-//! the dynamics scene start it, and only while shown.
+//! parameters change, and paused when the scene is hidden ([`SceneView::hide`]: no work then,
+//! and what it received is kept for when the scene is shown again); only this scene and the
+//! dynamics scene start it, and only while shown.
 
 use super::SceneView;
 use crate::chart::{Scale, Stroke};
@@ -149,9 +150,10 @@ impl Run {
         })
     }
 
-    /// Merges what arrived (`wait`: until the worker is done); returns whether anything did.
+    /// Merges what arrived (`wait`: until the worker is done, unless it is paused: then what
+    /// has arrived); returns whether anything did.
     pub(super) fn poll(&mut self, wait: bool) -> bool {
-        let polled = self.job.poll(wait);
+        let polled = self.job.poll(wait && !self.job.control().is_paused());
         let changed = polled.changed();
         for (i, block) in polled.got {
             let merged = match self.tallies[i].take() {
@@ -229,7 +231,8 @@ impl Run {
 
 /// The Monte Carlo of a scene: the sweep over [`XI`] at the current h and the run at the
 /// current ξ*, each restarted when its parameters change (the old one is cancelled as it is
-/// dropped), and dropped when the scene is hidden.
+/// dropped), and paused when the scene is hidden: what it received is kept, and it goes on
+/// where it stopped when the scene is shown again at the same parameters.
 #[derive(Default)]
 pub struct Runs {
     /// h of the sweep.
@@ -254,10 +257,7 @@ impl Runs {
     /// Blocks received over blocks asked for, summed over the runs still going; `None` when
     /// none is (the status line shows it while the scene fills in).
     pub(super) fn progress(&self) -> Option<(usize, usize)> {
-        [&self.sweep, &self.here, &self.fixed]
-            .into_iter()
-            .flatten()
-            .flatten()
+        self.all()
             .filter(|run| run.running())
             .map(Run::progress)
             .reduce(|a, b| (a.0 + b.0, a.1 + b.1))
@@ -271,9 +271,12 @@ impl Runs {
         }
     }
 
-    /// Restarts the runs whose parameters changed; returns whether h changed and whether
-    /// (ξ*, h) did (also after [`Runs::hide`], so a scene recomputes its curves then too).
+    /// Resumes the runs paused by [`Runs::hide`] and restarts those whose parameters changed;
+    /// returns whether h changed and whether (ξ*, h) did.
     pub(super) fn refresh(&mut self, xi: f64, h: f64) -> (bool, bool) {
+        for run in self.all() {
+            run.job.control().resume();
+        }
         let cap = if self.headless {
             HEADLESS_EVENTS
         } else {
@@ -299,14 +302,26 @@ impl Runs {
         (h_changed, here_changed)
     }
 
-    /// Drops the runs (cancelling them) and forgets their parameters.
+    /// Pauses the runs: each worker stops before its next block (the block under way is
+    /// finished and kept), and nothing is lost; [`Runs::refresh`] resumes them.
     pub(super) fn hide(&mut self) {
-        *self = Self {
-            fixed_at: std::mem::take(&mut self.fixed_at),
-            started: self.started,
-            headless: self.headless,
-            ..Self::default()
-        };
+        for run in self.all() {
+            run.job.control().pause();
+        }
+    }
+
+    /// The runs there are.
+    fn all(&self) -> impl Iterator<Item = &Run> {
+        [&self.sweep, &self.here, &self.fixed]
+            .into_iter()
+            .flatten()
+            .flatten()
+    }
+
+    /// True while a run's worker may compute: not done and not paused.
+    pub fn working(&self) -> bool {
+        self.all()
+            .any(|run| run.running() && !run.job.control().is_paused())
     }
 
     /// Caps the runs for a headless frame.
