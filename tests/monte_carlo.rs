@@ -875,7 +875,7 @@ fn a_shard_leaves_the_stationarity_verdict_to_the_merge() {
             .chain(&run)
             .chain(&["--seed", "5"])
             .chain(extra)
-            .map(|s| s.to_string())
+            .map(ToString::to_string)
             .collect()
     };
     let hcs = |args: &[String]| {

@@ -765,9 +765,9 @@ mod tests {
             curves: vec![super::super::Curve {
                 label: name.into(),
                 params: Vec::new(),
-                stroke: super::super::Stroke::Solid,
+                stroke: Stroke::Solid,
                 points: vec![[1.0, 0.5], [1.0, 1.5]],
-                role: super::super::Role::Auto,
+                role: Role::Auto,
             }],
             marks: vec![super::super::Mark {
                 label: "one".into(),
