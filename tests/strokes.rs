@@ -83,7 +83,8 @@ fn without_colour_every_curve_and_legend_entry_has_its_own_stroke() {
             for (what, panel) in &panels {
                 let plotted = Plotted::new(panel);
                 let plot = plotted.plot(&look);
-                let named: Vec<_> = plot.series.iter().filter(|s| !s.name.is_empty()).collect();
+                // The legend's stroke rows (the marks' error bars are the marks' row, ○).
+                let named = plot.legend_entries();
                 let mut samples: Vec<String> =
                     named.iter().map(|s| s.sample(look.unicode())).collect();
                 samples.sort_unstable();

@@ -779,7 +779,7 @@ impl Plot<'_> {
 
     /// The legend's entries: the named series, but for one named as the marks are (their error
     /// bars), which the marks' row lists with the glyph drawn for them.
-    fn legend_entries(&self) -> Vec<&Series<'_>> {
+    pub fn legend_entries(&self) -> Vec<&Series<'_>> {
         self.series
             .iter()
             .filter(|s| super::listed_apart(&s.name, self.marks_label.as_deref()))
