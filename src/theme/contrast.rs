@@ -1,7 +1,7 @@
 //! WCAG 2.x contrast of every builtin theme against its own background: ≥ 4.5 : 1 for text
 //! (ordinary, muted, titles, notices), ≥ 3 : 1 for what is not text but must be seen (curves,
-//! asymptotes, the marker, the focus mark, the filled slider, the lock mark). Borders and the
-//! empty slider track are decoration and not held to it.
+//! asymptotes, the marker, the focus mark, the slider and its empty track, the lock mark, the
+//! panels' borders: what a projector must still show).
 //!
 //! The 16 ANSI colours are taken as xterm's default palette and the 256-colour indices as
 //! xterm's cube and grey ramp. A `reset` background is the terminal's own: black for `default`
@@ -92,14 +92,16 @@ const TEXT: [Role; 5] = [
     Role::Warning,
     Role::Ok,
 ];
-const GRAPHICS: [Role; 7] = [
+const GRAPHICS: [Role; 9] = [
     Role::Curve,
     Role::Curve2,
     Role::Asymptote,
     Role::Marker,
     Role::Focus,
     Role::Slider,
+    Role::Track,
     Role::Lock,
+    Role::Border,
 ];
 
 #[test]
