@@ -861,3 +861,36 @@ fn only_the_distribution_scene_runs_the_fokker_planck_solver() {
     assert!(app.poll_background(true));
     assert!(!app.poll_background(false), "nothing more to take in");
 }
+
+/// A text figure too small for all its panels says how many it shows, on its title row, and a
+/// caption too long for its three rows ends in an ellipsis: nothing is left out silently.
+#[test]
+fn a_text_figure_cut_to_its_size_says_so() {
+    let first = |size: &str| {
+        let out = hcs(&["figure", "5", "--size", size]);
+        assert!(out.status.success(), "{size}");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let small = first("80x24");
+    assert!(
+        small
+            .lines()
+            .next()
+            .unwrap_or("")
+            .contains("(2 of 3 panels; a larger --size for all)"),
+        "{small}"
+    );
+    let tiny = first("59x19");
+    assert!(
+        tiny.lines()
+            .next()
+            .unwrap_or("")
+            .contains("(1 of 3 panels;"),
+        "{tiny}"
+    );
+    let caption = tiny.lines().rfind(|l| !l.trim().is_empty()).unwrap_or("");
+    assert!(caption.trim_end().ends_with('…'), "{tiny}");
+    let large = first("120x40");
+    assert!(!large.contains("panels;"), "{large}");
+    assert!(large.contains("h = 0 (solid line)."), "{large}");
+}
