@@ -180,9 +180,13 @@ impl Scene {
     }
 }
 
-/// When only some of `n` charts fit in `area`: the text saying which page shows and that `c`
-/// shows the next (for the title bar).
+/// When only some of `n` charts fit in `area` (as [`crate::chart::text::panels`] draws them:
+/// all by the layout where they fit, else a page of the grid): the text saying which page shows
+/// and that `c` shows the next (for the title bar).
 pub(crate) fn page_hint(area: Rect, n: usize, page: usize) -> Option<String> {
+    if crate::chart::grid::layout(area, n).is_some() {
+        return None;
+    }
     let shown = grid(area, n, page);
     let first = shown.first()?.0;
     (shown.len() < n).then(|| {
