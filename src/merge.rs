@@ -138,6 +138,8 @@ pub(crate) fn partial_warning(
             .map(|b| b.to_string())
             .collect();
         format!("{unit} {} are missing", listed(&missing))
+    } else if let [one] = missing_shards.as_slice() {
+        format!("shard {one} is missing")
     } else {
         format!("shards {} are missing", listed(&missing_shards))
     };

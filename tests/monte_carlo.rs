@@ -527,6 +527,11 @@ fn partial_merge_warns_naming_the_missing_shards() {
         "{stderr}"
     );
     assert!(stderr.contains("2 of 6 blocks"), "{stderr}");
+    let (_, stderr) = merge(&[&files[0], &files[1]]);
+    assert!(
+        stderr.starts_with("warning: partial merge: shard 2/3 is missing;"),
+        "{stderr}"
+    );
     let (complete, stderr) = merge(&[&files[2], &files[0], &files[1]]);
     assert_eq!(complete, true);
     assert!(stderr.is_empty(), "{stderr}");
