@@ -629,8 +629,8 @@ fn text_px(text: &str, font_px: f64) -> f64 {
 }
 
 /// The legend: a sample of each labelled curve's stroke and its label (not the marks' error
-/// bars, [`super::listed_apart`]), the marks' circle when they are listed, and the current point, in the corner of the plot where the fewest curve
-/// points fall.
+/// bars, [`super::listed_apart`]), the marks' circle when they are listed, and the current
+/// point, in the corner of the plot where the fewest curve points fall.
 fn legend(out: &mut String, p: &Panel, xm: &AxisMap, ym: &AxisMap, rect: [f64; 4]) {
     let [px, py, pw, ph] = rect;
     let entries: Vec<(usize, &super::Curve)> = p
