@@ -343,12 +343,7 @@ fn the_crossings_a_collision_are_as_estimated() {
     // Elastic, so the fluid stays Maxwellian at T0 = T, as the estimate assumes; at n σ³ =
     // 0.002 the crossings are about 70 a collision.
     for (density, collisions) in [(0.05, 20_000), (0.002, 5_000)] {
-        let config = Spec {
-            alpha0: 1.0,
-            ..spec(1.0, 500, 5, density)
-        }
-        .validate()
-        .expect("valid");
+        let config = small(1.0, 1.0, density);
         let mut sys = start(&config, 0);
         run_events(&mut sys, collisions);
         let counts = sys.counts();
