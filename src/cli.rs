@@ -362,13 +362,60 @@ fn completions(shell: clap_complete::Shell) -> String {
     trim_newline(String::from_utf8_lossy(&script).into_owned())
 }
 
-/// The man page (roff), from the clap definitions.
+/// The man page (roff), from the clap definitions: hcs(1) with a section COMMANDS that gives
+/// every command (`hcs md merge` too) its synopsis, description and options, so that the one
+/// page `hcs man` prints documents the whole program (clap_mangen's own page would list
+/// `hcs-eval(1)` and the like, pages that nothing installs).
 fn man() -> String {
+    let mut cli = Cli::command();
+    cli.build();
+    let top = clap_mangen::Man::new(cli.clone());
     let mut page = Vec::new();
-    clap_mangen::Man::new(Cli::command())
-        .render(&mut page)
-        .expect("writing into memory cannot fail");
+    let written: std::io::Result<()> = (|| {
+        top.render_title(&mut page)?;
+        top.render_name_section(&mut page)?;
+        top.render_synopsis_section(&mut page)?;
+        top.render_description_section(&mut page)?;
+        top.render_options_section(&mut page)?;
+        page.extend_from_slice(b".SH COMMANDS\n");
+        for command in commands(&cli) {
+            let man = clap_mangen::Man::new(command.clone());
+            let mut part = Vec::new();
+            man.render_synopsis_section(&mut part)?;
+            man.render_description_section(&mut part)?;
+            man.render_options_section(&mut part)?;
+            let name = command.get_bin_name().unwrap_or(command.get_name());
+            page.extend_from_slice(&subsection(name, &String::from_utf8_lossy(&part)).into_bytes());
+        }
+        top.render_version_section(&mut page)
+    })();
+    written.expect("writing into memory cannot fail");
     trim_newline(String::from_utf8_lossy(&page).into_owned())
+}
+
+/// Every command below `cli`, depth first in the order of `hcs --help`, without clap's `help`.
+fn commands(cli: &clap::Command) -> Vec<&clap::Command> {
+    cli.get_subcommands()
+        .filter(|c| c.get_name() != "help" && !c.is_hide_set())
+        .flat_map(|c| std::iter::once(c).chain(commands(c)))
+        .collect()
+}
+
+/// A command's sections of its own page (`.SH SYNOPSIS`, `.SH DESCRIPTION`, `.SH OPTIONS`, …)
+/// as one subsection `.SS name` of hcs(1): the synopsis first, then paragraphs.
+fn subsection(name: &str, sections: &str) -> String {
+    let mut out = format!(".SS \"{name}\"\n");
+    for line in sections.lines() {
+        match line.strip_prefix(".SH ") {
+            Some("SYNOPSIS") => {}
+            Some(_) => out.push_str(".PP\n"),
+            None => {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+    }
+    out
 }
 
 /// A snapshot without its final newline (`print` adds one).

@@ -83,9 +83,45 @@ fn every_shell_gets_a_script() {
     assert!(stderr.contains("tcsh"), "{stderr}");
 }
 
+/// The one page documents every command `hcs --help` lists (and `hcs mc sweep`, `hcs md merge`
+/// below them) in a subsection of its own, with its flags, and refers to no other page.
 #[test]
-fn man_page_is_roff() {
+fn man_page_is_roff_and_documents_every_command() {
     let page = stdout_of(&["man"]);
     assert!(page.lines().any(|l| l.starts_with(".TH")), "{page}");
-    assert!(page.contains("completions"), "lists the subcommands");
+    let help = stdout_of(&["--help"]);
+    let listed: Vec<&str> = help
+        .lines()
+        .skip_while(|l| !l.starts_with("Commands:"))
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .filter_map(|l| l.split_whitespace().next())
+        .filter(|&name| name != "help")
+        .collect();
+    assert!(listed.len() >= 10, "{help}");
+    for name in listed
+        .iter()
+        .copied()
+        .chain(["mc sweep", "mc merge", "md merge"])
+    {
+        let heading = format!(".SS \"hcs {name}\"");
+        let start = page
+            .find(&heading)
+            .unwrap_or_else(|| panic!("no {heading}"));
+        let section = &page[start + heading.len()..];
+        let section = &section[..section.find("\n.S").unwrap_or(section.len())];
+        assert!(
+            section.contains("help"),
+            "{name}: no options in its subsection"
+        );
+    }
+    assert!(
+        page.contains("\\-\\-collisions"),
+        "hcs md's flags are on the page"
+    );
+    assert!(
+        !page.contains("(1)"),
+        "a page that refers to another: {:?}",
+        page.lines().find(|l| l.contains("(1)"))
+    );
 }
