@@ -104,9 +104,32 @@ fn infinite_and_undefined_at_the_critical_point() {
     }
     assert!(v["expansion_coefficient"].is_null());
     assert_eq!(v["phi_s"], 0.0);
-    assert!(v.get("mass_ratio").is_none(), "m0/m is infinite at h = 0");
+    assert_eq!(v["mass_ratio"], "inf", "m0/m is infinite at h = 0");
+    assert_eq!(
+        v["energy_ratio"], "inf",
+        "ε0/ε diverges as h → 0 for ξ* ≥ 1"
+    );
     // D* is infinite in the whole ordered phase at h = 0.
     assert_eq!(eval_json(&["--xi", "1.5", "--h", "0"])["diffusion"], "inf");
+}
+
+/// At h = 0 in the normal phase ε0/ε is the limit h → 0 of (m0/m) φ_s (2.3, 2.9), which the
+/// values at small h approach: (1+α0)/[2(1−ξ*)].
+#[test]
+fn the_energy_ratio_at_h_zero_is_the_limit() {
+    for alpha0 in ["1", "0.5"] {
+        let at = |h: &str| eval_json(&["--xi", "0.6", "--h", h, "--alpha0", alpha0]);
+        let limit = at("0")["energy_ratio"].as_f64().unwrap();
+        let a0: f64 = alpha0.parse().unwrap();
+        assert_eq!(limit, 0.5 * (1.0 + a0) / (1.0 - 0.6));
+        assert_eq!(at("0")["mass_ratio"], "inf");
+        // φ_s = h/(1−ξ*) + O(h²) (2.9), so the ratio approaches the limit linearly in h.
+        let near = at("1e-6")["energy_ratio"].as_f64().unwrap();
+        assert!(
+            (near - limit).abs() < 1e-4 * limit,
+            "{near} against {limit}"
+        );
+    }
 }
 
 #[test]

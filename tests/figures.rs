@@ -64,7 +64,7 @@ fn maxent_series_are_the_model_functions() {
         let xi_of = |h| col.xi_from_alpha(a, h).unwrap();
         check(c, |h| st(xi_of(h), h).phi);
         check(&f3.panels[1].curves[i], |h| {
-            st(xi_of(h), h).energy_ratio(col.mass_ratio_from_h(h).unwrap())
+            st(xi_of(h), h).energy_ratio(col.mass_ratio_from_h(h).unwrap(), col.alpha0)
         });
     }
     for c in &fig(4).panels[0].curves {

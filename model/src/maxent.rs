@@ -372,16 +372,15 @@ impl Stationary {
         u * u / self.stiffness()
     }
 
-    /// The mean energy ratio ε0/ε = (m0/m) φ_s (Sec. II.A, Fig. 3).
-    pub fn energy_ratio(&self, mass_ratio: f64) -> f64 {
-        mass_ratio * self.phi
-    }
-
-    /// The limit h → 0 of ε0/ε = (m0/m) φ_s with m0/m = (1+α0)/(2h) − 1 (2.3): (1+α0)/[2(1−ξ*)]
-    /// for ξ* < 1, where φ_s → h/(1−ξ*) (2.9; the temperature ratio T0/T of (3.13)), and +∞ for
-    /// ξ* ≥ 1, where φ_s stays finite or vanishes only as h^½.
-    pub fn energy_ratio_limit(&self, alpha0: f64) -> f64 {
-        if self.xi < 1.0 {
+    /// The mean energy ratio ε0/ε = (m0/m) φ_s (Sec. II.A, Fig. 3) for impurities of mass ratio
+    /// `mass_ratio` and restitution `alpha0`. For m0/m = +∞ (h = 0) it is the limit h → 0 with
+    /// m0/m = (1+α0)/(2h) − 1 (2.3): (1+α0)/[2(1−ξ*)] for ξ* < 1, where φ_s → h/(1−ξ*) (2.9;
+    /// the temperature ratio T0/T of (3.13)), and +∞ for ξ* ≥ 1, where φ_s stays finite or
+    /// vanishes only as h^½.
+    pub fn energy_ratio(&self, mass_ratio: f64, alpha0: f64) -> f64 {
+        if mass_ratio < f64::INFINITY {
+            mass_ratio * self.phi
+        } else if self.xi < 1.0 {
             0.5 * (1.0 + alpha0) / (1.0 - self.xi)
         } else {
             f64::INFINITY

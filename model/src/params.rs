@@ -440,8 +440,13 @@ impl Collision {
         0.5 * (1.0 + self.alpha0) / (1.0 + mass_ratio)
     }
 
-    /// m0/m = (1 + α0)/(2h) − 1, when it is positive and finite (2.3).
+    /// m0/m = (1 + α0)/(2h) − 1 (2.3), when it is positive and finite, and +∞ at h = 0 (the
+    /// infinitely heavy impurity of that limit); `None` where no mass ratio gives h (h ≥
+    /// (1 + α0)/2) or where it overflows (h below about 1e-308).
     pub fn mass_ratio_from_h(self, h: f64) -> Option<f64> {
+        if h == 0.0 {
+            return Some(f64::INFINITY);
+        }
         let m = (0.5 * (1.0 + self.alpha0) - h) / h;
         (m.is_finite() && m > 0.0).then_some(m)
     }
@@ -495,7 +500,7 @@ pub struct Resolved {
     pub collision: Collision,
     /// α, when it was given.
     pub alpha: Option<f64>,
-    /// m0/m, when given or derivable from h (positive and finite).
+    /// m0/m, when given or derivable from h ([`Collision::mass_ratio_from_h`]: +∞ at h = 0).
     pub mass_ratio: Option<f64>,
 }
 

@@ -65,9 +65,17 @@ pub(crate) struct Evaluation {
     pub(crate) diffusion: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) alpha: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// m0/m: `"inf"` at h = 0.
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        serialize_with = "crate::real::json_opt"
+    )]
     pub(crate) mass_ratio: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// ε0/ε: at h = 0 the limit h → 0, `"inf"` for ξ* ≥ 1.
+    #[serde(
+        skip_serializing_if = "Option::is_none",
+        serialize_with = "crate::real::json_opt"
+    )]
     pub(crate) energy_ratio: Option<f64>,
     /// With `--s`: the relaxation and the diffusion at each time, in the order given.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -103,7 +111,9 @@ pub(crate) fn evaluate(args: &EvalArgs) -> Result<Evaluation, Error> {
         .map_err(Error::usage)?;
     let st = maxent::stationary(resolved.params);
     let omega = diffusion::omega_d(&st);
-    let energy_ratio = resolved.mass_ratio.map(|m| st.energy_ratio(m));
+    let energy_ratio = resolved
+        .mass_ratio
+        .map(|m| st.energy_ratio(m, resolved.collision.alpha0));
     overflow_check(args, &resolved, &st, omega, energy_ratio)?;
     for &s in &args.s {
         if !diffusion::msd(omega, s).is_finite() {
@@ -170,7 +180,7 @@ fn overflow_check(
     // not finite.
     let overflow = if h > 0.0 && h < half && resolved.mass_ratio.is_none() {
         Some("m0/m = (1+α0)/(2h) − 1")
-    } else if energy_ratio.is_some_and(|e| !e.is_finite()) {
+    } else if h > 0.0 && energy_ratio.is_some_and(|e| !e.is_finite()) {
         Some("ε0/ε = (m0/m) φ_s")
     } else if omega > 0.0 && diffusion::diffusion(omega).is_some_and(|d| !d.is_finite()) {
         Some("D* = 1/(3ω_D)")

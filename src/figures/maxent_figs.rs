@@ -199,7 +199,7 @@ fn fig3_point(alpha: f64, h: f64) -> (f64, f64) {
         .unwrap_or_else(|| panic!("Fig. 3 has h > 0"));
     let m = c.mass_ratio_from_h(h).unwrap_or(f64::NAN);
     let s = st(xi, h);
-    (s.phi, s.energy_ratio(m))
+    (s.phi, s.energy_ratio(m, c.alpha0))
 }
 
 fn fig3(samples: usize) -> Figure {

@@ -61,11 +61,7 @@ fn value(
     let (xi, h) = (st.xi, st.h);
     let num = |v: f64| real::readout(v, g.infinity);
     // m0/m (2.3): at h = 0, ∞; "-" where no mass ratio gives h.
-    let mass_ratio = if h == 0.0 {
-        Some(f64::INFINITY)
-    } else {
-        collision.mass_ratio_from_h(h)
-    };
+    let mass_ratio = collision.mass_ratio_from_h(h);
     let shown = |v: Option<f64>| v.map_or_else(|| "-".to_string(), num);
     match r {
         Readout::H => ("h (2.3)".into(), num(h)),
@@ -85,11 +81,7 @@ fn value(
         // ε0/ε: at h = 0 the limit h → 0.
         Readout::EnergyRatio => (
             g.eps_ratio.into(),
-            shown(if h == 0.0 {
-                Some(st.energy_ratio_limit(collision.alpha0))
-            } else {
-                mass_ratio.map(|m| st.energy_ratio(m))
-            }),
+            shown(mass_ratio.map(|m| st.energy_ratio(m, collision.alpha0))),
         ),
     }
 }
