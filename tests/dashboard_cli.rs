@@ -173,7 +173,20 @@ fn broken_user_theme_names_file_and_line_then_falls_back() {
     assert!(o.status.success());
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains(&format!("{}:3", file.display())), "{err}");
+    assert_eq!(
+        err.lines().count(),
+        1,
+        "one warning, which says what is used: {err}"
+    );
+    assert!(err.ends_with("; using the default theme\n"), "{err}");
     assert!(stdout(&o).contains("theme default"));
+    // Not asked for, it is skipped, again with one warning.
+    let o = hcs(&x, &["snapshot", "--theme", "light"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.lines().count() == 1 && err.ends_with("; skipped\n"),
+        "{err}"
+    );
     // A valid partial theme is listed and used.
     std::fs::write(&file, "[colors]\ncurve = \"#ff8800\"\n").unwrap();
     let o = hcs(

@@ -133,14 +133,6 @@ fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Result<Themes,
             Theme::unknown(dir.as_deref())
         )));
     }
-    let mut msgs = Vec::new();
-    let mut themes = Vec::new();
-    for name in available {
-        match Theme::load(&name, dir.as_deref()) {
-            Ok(t) => themes.push(t),
-            Err(e) => msgs.push(format!("{e}; skipped")),
-        }
-    }
     let mut want = asked.or(saved).unwrap_or(AUTO);
     let auto = want == AUTO;
     if auto {
@@ -149,14 +141,26 @@ fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Result<Themes,
             _ => "default",
         };
     }
+    let fallback = "; using the default theme";
+    let mut msgs = Vec::new();
+    let mut themes = Vec::new();
+    for name in &available {
+        match Theme::load(name, dir.as_deref()) {
+            Ok(t) => themes.push(t),
+            // One message a broken theme: the one asked for says what is used instead.
+            Err(e) if name == want => msgs.push(format!("{e}{fallback}")),
+            Err(e) => msgs.push(format!("{e}; skipped")),
+        }
+    }
     let index = themes
         .iter()
         .position(|t| t.name == want)
         .unwrap_or_else(|| {
-            let fallback = "; using the default theme";
-            match Theme::load(want, dir.as_deref()) {
-                Err(e) => msgs.push(format!("{e}{fallback}")),
-                Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
+            if !available.iter().any(|n| n == want) {
+                match Theme::load(want, dir.as_deref()) {
+                    Err(e) => msgs.push(format!("{e}{fallback}")),
+                    Ok(_) => msgs.push(format!("theme {want} is not available{fallback}")),
+                }
             }
             0
         });
