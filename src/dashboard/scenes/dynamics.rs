@@ -7,11 +7,11 @@
 //!   transition (critical slowing down);
 //! - D* against ξ*: (4.7) and the Monte Carlo's MSD slope where the velocity has decorrelated
 //!   within the window;
-//! - MSD*(τ) at the current ξ*: the Monte Carlo over (4.11), with its ballistic τ² and
-//!   diffusive 6D*τ asymptotes, which cross at τ = 1/ω_D;
-//! - the autocorrelations at the current ξ*: the velocity's against e^{−ω_D τ} (4.3) and
-//!   φ's against e^{−λ1 τ} (3.4's slowest mode), both over the lag τ in the paper's time s
-//!   (its s′ in (4.3); not its critical-domain τ = h^{1/2} s);
+//! - MSD*(s) at the current ξ*: the Monte Carlo over (4.11), with its ballistic s² and
+//!   diffusive 6D*s asymptotes (4.12), which cross at s = 1/ω_D;
+//! - the autocorrelations at the current ξ*: the velocity's against e^{−ω_D s} (4.3) and
+//!   φ's against e^{−λ1 s} (3.4's slowest mode), both over the lag s in the paper's time
+//!   (2.5), as (4.6) and (4.11) write it (the s′ of (4.3));
 //! - the rate against h at the critical point ξ* = 1, log–log: λ1, 1/τ* and the critical
 //!   domain's √h law, with Monte Carlo runs at [`CRITICAL_H`] = 10⁻¹ … 3 × 10⁻³ (started
 //!   once, whatever the knobs).
@@ -263,7 +263,7 @@ impl Dynamics {
             .as_ref()
             .map(|t| t[1].clone())
             .unwrap_or_default();
-        let title = format!("D*(ξ*), h = {}, MC where C(τ) decorrelates", real::label(h));
+        let title = format!("D*(ξ*), h = {}, MC where C(s) decorrelates", real::label(h));
         xi_panel(title, "D*", curves, points, h)
     }
 
@@ -295,11 +295,11 @@ impl Dynamics {
             figures::curve("MSD (4.11)", &pp, Stroke::Solid, &taus, |t| {
                 diffusion::msd(omega, t)
             }),
-            figures::curve("ballistic τ²", &pp, Stroke::Dotted, &taus, |t| t * t),
+            figures::curve("ballistic s²", &pp, Stroke::Dotted, &taus, |t| t * t),
         ];
         if let Some(d) = diffusion::diffusion(omega) {
             curves.push(figures::curve(
-                "diffusive 6D*τ",
+                "diffusive 6D*s",
                 &pp,
                 Stroke::Dashed,
                 &taus,
@@ -335,12 +335,12 @@ impl Dynamics {
             short_title: None,
             note: None,
             title: format!(
-                "MSD*(τ) at ξ* = {}{crossover}{}",
+                "MSD*(s) at ξ* = {}{crossover}{}",
                 real::label(xi),
                 self.here_status()
             ),
             x: AxisSpec {
-                label: "τ".into(),
+                label: "s".into(),
                 scale: Scale::Log,
                 bounds: [
                     figures::decade(-2),
@@ -370,10 +370,10 @@ impl Dynamics {
         let top = summary.and_then(|s| s.lag.last().copied()).unwrap_or(50.0);
         let taus = figures::linspace(0.0, top, LAG_SAMPLES);
         let mut curves = vec![
-            figures::curve("exp(−ω_D τ)", &pp, Stroke::Solid, &taus, |t| {
+            figures::curve("exp(−ω_D s)", &pp, Stroke::Solid, &taus, |t| {
                 (-omega * t).exp()
             }),
-            figures::curve("exp(−λ1 τ)", &pp, Stroke::Dashed, &taus, |t| {
+            figures::curve("exp(−λ1 s)", &pp, Stroke::Dashed, &taus, |t| {
                 (-lambda1 * t).exp()
             }),
         ];
@@ -414,7 +414,7 @@ impl Dynamics {
                 real::label(xi),
                 self.here_status()
             ),
-            x: linear("τ", [0.0, top]),
+            x: linear("s", [0.0, top]),
             y: linear("C", y),
             curves,
             marks: Vec::new(),
