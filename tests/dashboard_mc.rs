@@ -212,3 +212,21 @@ fn the_title_bar_shows_the_runs_progress() {
     let other = common::dashboard_at(Scene::MaxEntropy, 1.1, 1e-3);
     assert!(!bar(&other).contains(" MC "), "{}", bar(&other));
 }
+
+/// The title bar's `MC received/asked` counts every run of the scene until the last ends: as
+/// one run finishes (the P(φ) run at the current ξ* usually before the sweep) neither number
+/// drops, which would read as a restart.
+#[test]
+fn the_runs_progress_never_goes_back() {
+    let mut app = app_at(1.1, 0.3);
+    let scene = Scene::Simulation.index();
+    let mut last = (0, 0);
+    while let Some(now) = app.scenes[scene].progress() {
+        assert!(now.0 >= last.0 && now.1 >= last.1, "{last:?} then {now:?}");
+        assert!(now.0 <= now.1, "{now:?}");
+        last = now;
+        app.scenes[scene].poll(false);
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    assert!(last.1 > 0, "the runs were seen going");
+}

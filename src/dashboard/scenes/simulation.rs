@@ -254,13 +254,15 @@ pub struct Runs {
 }
 
 impl Runs {
-    /// Blocks received over blocks asked for, summed over the runs still going; `None` when
-    /// none is (the status line shows it while the scene fills in).
+    /// Blocks received over blocks asked for, summed over every run (the finished ones too, so
+    /// that the total does not drop as one ends); `None` when none is still going (the status
+    /// line shows it while the scene fills in).
     pub(super) fn progress(&self) -> Option<(usize, usize)> {
-        self.all()
-            .filter(|run| run.running())
-            .map(Run::progress)
-            .reduce(|a, b| (a.0 + b.0, a.1 + b.1))
+        self.all().any(Run::running).then(|| {
+            self.all()
+                .map(Run::progress)
+                .fold((0, 0), |a, b| (a.0 + b.0, a.1 + b.1))
+        })
     }
 
     /// With runs at the fixed points `at` as well.
