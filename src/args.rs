@@ -90,6 +90,36 @@ pub(crate) fn number_in(
     move |text| number(text).map_err(|why| format!("{why}; it must be {allowed}"))
 }
 
+/// The parser of a count whose range is `allowed` (in the words of a [`ParamError`], "an
+/// integer in [2, 10000]"): [`count`], with a text that is not such a count refused with that
+/// range too. As for [`number_in`], the range itself is checked where the value is used.
+pub(crate) fn count_of<T: TryFrom<u64> + 'static>(
+    allowed: &'static str,
+) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static {
+    move |text| count(text).map_err(|why| format!("{why}; it must be {allowed}"))
+}
+
+/// The range of a seed: any `u64`.
+pub(crate) const SEED: &str = "an integer in [0, 18446744073709551615]";
+
+/// The range of `--max-events` (of `hcs md` and `hcs mc`).
+pub(crate) const MAX_EVENTS: &str = "> 0 (inf for no limit)";
+
+/// Checks `--max-events`, whose range is [`MAX_EVENTS`] (+∞ included).
+///
+/// # Errors
+/// A usage [`Error`] "--max-events must be > 0 (inf for no limit), got {value}".
+pub(crate) fn max_events(value: f64) -> Result<f64, Error> {
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::usage(format!(
+            "--max-events must be {MAX_EVENTS}, got {}",
+            message(value)
+        )))
+    }
+}
+
 /// The parser of a count that must lie in `[lo, hi]`: [`count`], with any failure (not a whole
 /// number, out of range) read as "must be a whole number in [lo, hi] (`what`)" (clap quotes
 /// the text before it).
@@ -285,5 +315,36 @@ mod tests {
         }
         assert!(count::<u8>("1e3").is_err());
         assert_eq!(count::<usize>("3.2e1"), Ok(32));
+    }
+
+    #[test]
+    fn a_count_of_a_range_says_the_range_when_refused() {
+        let blocks = count_of::<usize>("an integer in [2, 10000]");
+        assert_eq!(blocks("32"), Ok(32));
+        // Only the type's limit is checked here; the range is checked where it is used.
+        assert_eq!(blocks("0"), Ok(0));
+        for bad in ["1e30", "x", "1.5", " 3"] {
+            let why = blocks(bad).unwrap_err();
+            assert!(
+                why.ends_with("; it must be an integer in [2, 10000]"),
+                "{why}"
+            );
+            assert!(why.starts_with(&count::<usize>(bad).unwrap_err()), "{why}");
+        }
+    }
+
+    #[test]
+    fn the_seed_range_is_that_of_a_u64() {
+        assert_eq!(SEED, format!("an integer in [0, {}]", u64::MAX));
+        assert_eq!(count_of::<u64>(SEED)("18446744073709551615"), Ok(u64::MAX));
+    }
+
+    #[test]
+    fn max_events_takes_any_positive_number_and_infinity() {
+        assert_eq!(max_events(1.0).ok(), Some(1.0));
+        assert_eq!(max_events(f64::INFINITY).ok(), Some(f64::INFINITY));
+        for bad in [0.0, -1.0, f64::NAN, f64::NEG_INFINITY] {
+            assert!(max_events(bad).is_err(), "{bad}");
+        }
     }
 }

@@ -174,3 +174,10 @@ fn a_sweep_warning_names_its_point() {
         .collect();
     assert_eq!(named, ["0.5", "1"], "{stderr}");
 }
+
+#[test]
+fn every_number_and_count_flag_says_its_range_for_a_bad_text_as_for_a_value_out_of_it() {
+    let base = ["mc", "sweep", "--xi", "0:1:3", "--h", "0.1"];
+    common::assert_ranges(&base, &common::MC_RUN_FLAGS);
+    common::assert_one_range(&["mc", "sweep", "--xi", "0:1:3"], "--h", &["x"], Some("0"));
+}

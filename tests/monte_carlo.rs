@@ -920,3 +920,10 @@ fn a_shard_leaves_the_stationarity_verdict_to_the_merge() {
     assert_eq!(merged, whole);
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
+
+#[test]
+fn every_number_and_count_flag_says_its_range_for_a_bad_text_as_for_a_value_out_of_it() {
+    common::assert_ranges(&["mc", "--xi", "1", "--h", "0.1"], &common::MC_RUN_FLAGS);
+    common::assert_one_range(&["mc", "--h", "0.1"], "--xi", &["x"], Some("-1"));
+    common::assert_one_range(&["mc", "--xi", "1"], "--h", &["x"], Some("0"));
+}

@@ -23,9 +23,11 @@ use clap::{Args, Subcommand};
 use serde::{Deserialize, Serialize};
 
 use super::{Cancelled, Config, Control, Shard, Spec, Start, Summary, Tally, run as simulate};
+use crate::args::{count_of, number_in};
 use crate::budget::{Budget, JSON_F64};
 use crate::error::Error;
 use crate::provenance::{Layout, Provenance};
+use hcs_model::params::XI_DOMAIN;
 
 /// Arguments of `hcs mc`.
 #[derive(Debug, Clone, Args)]
@@ -35,10 +37,10 @@ pub struct McArgs {
     #[command(subcommand)]
     pub command: Option<McCommand>,
     /// Control parameter ξ* ∈ [0, 1e6].
-    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = number_in(XI_DOMAIN.allowed))]
     pub(crate) xi: Option<f64>,
     /// Field h ∈ (0, 1).
-    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = number_in(super::range::H))]
     pub(crate) h: Option<f64>,
     /// Run only shard i of n (0 ≤ i < n ≤ blocks/2); combine with `hcs mc merge`.
     #[arg(long, default_value = "0/1")]
@@ -51,41 +53,39 @@ pub struct McArgs {
 #[derive(Debug, Clone, Args)]
 pub struct RunFlags {
     /// Initial ⟨c0²⟩ of the start, in (0, 1e100].
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = number_in(super::range::PHI0))]
     pub(crate) phi0: f64,
     /// Initial distribution: maxwellian (⟨c0²⟩ = phi0) or sharp (|c0|² = phi0).
     #[arg(long, default_value = "maxwellian", value_parser = start_parser())]
     pub(crate) start: Start,
     /// Number of impurities.
-    #[arg(long, default_value_t = 10_000, value_parser = crate::args::count::<u64>)]
+    #[arg(long, default_value_t = 10_000, value_parser = count_of::<u64>(super::range::PARTICLES))]
     pub particles: u64,
     /// Length of the run in the paper's s, ≥ 1e-6 [default: s-relax + max(10/λ, 25), λ the
     /// slowest relaxation rate of the theories, min(Fokker–Planck λ1, 1/τ*)].
-    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, allow_negative_numbers = true, value_parser = number_in(super::range::S_MAX))]
     pub(crate) s_max: Option<f64>,
     /// Start of the stationary window [default: 10/λ, at most s-max/2].
-    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, allow_negative_numbers = true, value_parser = number_in(super::range::S_RELAX))]
     pub(crate) s_relax: Option<f64>,
     /// Grid intervals on [0, s-max].
-    #[arg(long, default_value_t = 200, value_parser = crate::args::count::<usize>)]
+    #[arg(long, default_value_t = 200, value_parser = count_of::<usize>(super::range::POINTS))]
     pub(crate) points: usize,
     /// Blocks of particles for the error bars (and the unit of sharding).
-    #[arg(long, default_value_t = 32, value_parser = crate::args::count::<usize>)]
+    #[arg(long, default_value_t = 32, value_parser = count_of::<usize>(super::range::BLOCKS))]
     pub(crate) blocks: usize,
     /// Seed of the random streams.
-    #[arg(long, default_value_t = 1, value_parser = crate::args::count::<u64>)]
+    #[arg(long, default_value_t = 1, value_parser = count_of::<u64>(crate::args::SEED))]
     pub(crate) seed: u64,
     /// Histogram bins of P(φ).
-    #[arg(long, default_value_t = 200, value_parser = crate::args::count::<usize>)]
+    #[arg(long, default_value_t = 200, value_parser = count_of::<usize>(super::range::HIST_BINS))]
     pub(crate) hist_bins: usize,
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from ξ* and h].
-    #[arg(long, allow_negative_numbers = true,
-    value_parser = crate::args::number
-)]
+    #[arg(long, allow_negative_numbers = true, value_parser = number_in(super::range::HIST_MAX.allowed))]
     pub(crate) hist_max: Option<f64>,
     /// Refuse a run (or shard) estimated above this many events, > 0 (1e12: about 14 core-hours;
     /// inf for no limit).
-    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = number_in(crate::args::MAX_EVENTS))]
     pub(crate) max_events: f64,
     #[command(flatten)]
     pub(crate) budget: Budget,
@@ -113,7 +113,7 @@ pub struct SweepArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub(crate) xi: String,
     /// Field h ∈ (0, 1).
-    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, allow_negative_numbers = true, value_parser = number_in(super::range::H))]
     pub(crate) h: f64,
     /// Run only the points p ≡ i (mod n), 0 ≤ i < n (a Slurm array task per point: n = COUNT);
     /// concatenate the shards' lines to get the sweep.
@@ -338,12 +338,7 @@ fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<Config, Er
             footprint(&config, blocks, threads),
         )
         .map_err(Error::usage)?;
-    if flags.max_events.is_nan() || flags.max_events <= 0.0 {
-        return Err(Error::usage(format!(
-            "--max-events must be > 0 (inf for no limit), got {}",
-            flags.max_events
-        )));
-    }
+    crate::args::max_events(flags.max_events)?;
     let events = spec.events() * total as f64 / spec.particles as f64;
     if events > flags.max_events {
         return Err(Error::usage(format!(

@@ -118,10 +118,43 @@ pub const PHI0_MAX: f64 = 1e100;
 /// collision rate and D* (divided by the window's length) are finite.
 pub(crate) const S_MAX_MIN: f64 = 1e-6;
 
-/// The range of the histogram's upper end: with bins of width hist_max/bins the densities
-/// count/(samples · width) stay finite and nonzero for any accepted run, so no sample's mass is
-/// lost to underflow or overflow (φ above hist_max goes to the overflow count).
-pub(crate) const HIST_MAX_RANGE: (f64, f64) = (1e-100, 1e100);
+/// The ranges of the fields of a [`Spec`], in the words of [`Spec::validate`]'s errors: each
+/// is both what the check says and what `hcs mc`'s flag says when its text is not a number.
+pub(crate) mod range {
+    use hcs_model::params::Domain;
+
+    /// The range of the histogram's upper end: with bins of width hist_max/bins the densities
+    /// count/(samples · width) stay finite and nonzero for any accepted run, so no sample's mass is
+    /// lost to underflow or overflow (φ above hist_max goes to the overflow count). `hcs md`'s
+    /// histogram has the same.
+    pub(crate) const HIST_MAX: Domain =
+        Domain::closed(1e-100, 1e100, "a finite number in [1e-100, 1e100]");
+
+    /// The range of h, in the words of [`super::Spec::validate`]'s errors (and of `--h`'s): the model's
+    /// [`hcs_model::params::H_DOMAIN`] without h = 0.
+    pub(crate) const H: &str = "a finite number in (0, 1) for the Monte Carlo";
+
+    /// The range of φ0: (0, [`super::PHI0_MAX`]].
+    pub(crate) const PHI0: &str = "a number in (0, 1e100]";
+
+    /// The range of s_max: at least [`super::S_MAX_MIN`].
+    pub(crate) const S_MAX: &str = "a finite number ≥ 1e-6";
+
+    /// The range of s_relax.
+    pub(crate) const S_RELAX: &str = "a finite number in [0, s-max)";
+
+    /// The range of the grid intervals K.
+    pub(crate) const POINTS: &str = "an integer in [2, 100000]";
+
+    /// The range of the blocks.
+    pub(crate) const BLOCKS: &str = "an integer in [2, 10000]";
+
+    /// The range of the particles N.
+    pub(crate) const PARTICLES: &str = "an integer >= blocks";
+
+    /// The range of the histogram's bins.
+    pub(crate) const HIST_BINS: &str = "an integer in [1, 100000]";
+}
 
 /// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -149,7 +182,7 @@ pub struct Spec {
     pub seed: u64,
     /// Histogram bins ∈ [1, 10⁵].
     pub hist_bins: usize,
-    /// Upper end of the histogram, in [`HIST_MAX_RANGE`]; `None`: [`default_hist_max`].
+    /// Upper end of the histogram, in [`range::HIST_MAX`]; `None`: [`default_hist_max`].
     pub hist_max: Option<f64>,
 }
 
@@ -212,60 +245,50 @@ impl Spec {
         let need = ParamError::need;
         let count = ParamError::need_count;
         // h first: the model's own range for h, [0, 1), is wider than the Monte Carlo's.
-        need(
-            "h",
-            "a finite number in (0, 1) for the Monte Carlo",
-            self.h,
-            self.h > 0.0 && self.h < 1.0,
-        )?;
+        need("h", range::H, self.h, self.h > 0.0 && self.h < 1.0)?;
         let params = Params::new(self.xi, self.h)?;
         need(
             "phi0",
-            "a number in (0, 1e100]",
+            range::PHI0,
             self.phi0,
             self.phi0 > 0.0 && self.phi0 <= PHI0_MAX,
         )?;
         let (s_max, s_relax) = self.window(params);
-        need("s-max", "a finite number ≥ 1e-6", s_max, s_max >= S_MAX_MIN)?;
+        need("s-max", range::S_MAX, s_max, s_max >= S_MAX_MIN)?;
         need(
             "s-relax",
-            "a finite number in [0, s-max)",
+            range::S_RELAX,
             s_relax,
             (0.0..s_max).contains(&s_relax),
         )?;
         count(
             "points",
-            "an integer in [2, 100000]",
+            range::POINTS,
             self.points as u64,
             (2..=100_000).contains(&self.points),
         )?;
         count(
             "blocks",
-            "an integer in [2, 10000]",
+            range::BLOCKS,
             self.blocks as u64,
             (2..=10_000).contains(&self.blocks),
         )?;
         count(
             "particles",
-            "an integer >= blocks",
+            range::PARTICLES,
             self.particles,
             self.particles >= self.blocks as u64,
         )?;
         count(
             "hist-bins",
-            "an integer in [1, 100000]",
+            range::HIST_BINS,
             self.hist_bins as u64,
             (1..=100_000).contains(&self.hist_bins),
         )?;
         let hist_max = self
             .hist_max
             .unwrap_or_else(|| default_hist_max(params.xi(), params.h()));
-        need(
-            "hist-max",
-            "a finite number in [1e-100, 1e100]",
-            hist_max,
-            (HIST_MAX_RANGE.0..=HIST_MAX_RANGE.1).contains(&hist_max),
-        )?;
+        range::HIST_MAX.check("hist-max", hist_max)?;
         let ds = s_max / self.points as f64;
         let relax = ((s_relax / ds).round() as usize).min(self.points - 1);
         Ok(Config {
@@ -288,12 +311,12 @@ impl Spec {
 /// The default upper end of the histogram: 5 × a scale of φ_s that needs no solver,
 /// max(h/(1−h), h/max(1−ξ*, √h), 1.6(ξ*² − 1)) (equipartition (2.8a) at ξ* = 0; the normal
 /// phase h/(1−ξ*) (2.8b) capped by the critical √h; the ordered phase φ_0s ≤ 1.6(ξ*² − 1),
-/// since γ*(φ) ≥ 1 and grows like 0.81 φ^½), within [`HIST_MAX_RANGE`] (the clamp acts only at
+/// since γ*(φ) ≥ 1 and grows like 0.81 φ^½), within [`range::HIST_MAX`] (the clamp acts only at
 /// h < 2·10⁻¹⁰¹). The run keeps the overflow count.
 pub(crate) fn default_hist_max(xi: f64, h: f64) -> f64 {
     let normal = h / (1.0 - xi).max(h.sqrt());
     let ordered = 1.6 * (xi * xi - 1.0);
-    (5.0 * (h / (1.0 - h)).max(normal).max(ordered)).clamp(HIST_MAX_RANGE.0, HIST_MAX_RANGE.1)
+    (5.0 * (h / (1.0 - h)).max(normal).max(ordered)).clamp(range::HIST_MAX.min, range::HIST_MAX.max)
 }
 
 /// A validated run (see [`Spec`]); serialised into every output so parts can be merged.

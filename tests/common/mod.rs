@@ -71,3 +71,85 @@ pub fn dashboard_at(scene: hcs::dashboard::scenes::Scene, xi: f64, h: f64) -> hc
     app.open_scene(scene, None);
     app
 }
+
+/// Asserts that `flag` (after `base`) says one range for a text that is not its kind of value and
+/// for a value out of range, and returns that range. Each of `bad` (a text that does not parse:
+/// "x", and "1e30" for a count) is refused with the bad-input contract, naming the flag, as
+/// "invalid value 'BAD' for 'FLAG …': WHY; it must be RANGE" (BAD may be a list ending in the
+/// bad value); then `out_of_range`, when given
+/// (a number that parses but is outside the range), is refused as "FLAG must be RANGE, got …"
+/// with the same RANGE: the parser and the check read one text.
+pub fn assert_one_range(
+    base: &[&str],
+    flag: &str,
+    bad: &[&str],
+    out_of_range: Option<&str>,
+) -> String {
+    let with = |value: &str| -> Vec<String> {
+        base.iter()
+            .copied()
+            .chain([flag, value])
+            .map(str::to_owned)
+            .collect()
+    };
+    let run = |value: &str| {
+        let args = with(value);
+        usage_error(&args.iter().map(String::as_str).collect::<Vec<_>>())
+    };
+    let mut ranges = bad.iter().map(|&text| {
+        let parse = run(text);
+        // In a list ("1,x"), clap quotes the value that failed, here the last.
+        let value = text.rsplit(',').next().unwrap_or(text);
+        assert!(
+            parse.contains(&format!("invalid value '{value}' for '{flag} ")),
+            "{flag} {text}: {parse} does not name the flag"
+        );
+        let (_, range) = parse
+            .split_once("; it must be ")
+            .unwrap_or_else(|| panic!("{flag} {text}: {parse} does not give the range"));
+        range.to_owned()
+    });
+    let range = ranges.next().expect("a bad text");
+    for other in ranges {
+        assert_eq!(other, range, "{flag}: two ranges");
+    }
+    if let Some(value) = out_of_range {
+        let check = run(value);
+        assert!(
+            check.contains(&format!("{flag} must be {range}, got ")),
+            "{flag} {value}: {check} does not say the range of a bad text, {range:?}"
+        );
+    }
+    range
+}
+
+/// A row of a table of flags for [`assert_ranges`]: the flag, whether it is a count, and a value
+/// out of its range (`None`: there is none, as for a seed, any u64).
+pub type RangeRow = (&'static str, bool, Option<&'static str>);
+
+/// The flags of a run of `hcs mc` and `hcs mc sweep` (their shared `RunFlags`) with a value out
+/// of range at ξ* = 1, h = 0.1: each fails before any simulation.
+pub const MC_RUN_FLAGS: [RangeRow; 10] = [
+    ("--phi0", false, Some("0")),
+    ("--s-max", false, Some("0")),
+    ("--s-relax", false, Some("-1")),
+    ("--hist-max", false, Some("0")),
+    ("--max-events", false, Some("0")),
+    ("--particles", true, Some("1")),
+    ("--points", true, Some("1")),
+    ("--blocks", true, Some("1")),
+    ("--hist-bins", true, Some("0")),
+    ("--seed", true, None),
+];
+
+/// [`assert_one_range`] for each row after `base`, with the bad text "x", and "1e30" too for a
+/// count; a seed's range is any u64.
+pub fn assert_ranges(base: &[&str], rows: &[RangeRow]) {
+    for &(flag, count, out) in rows {
+        let bad: &[&str] = if count { &["x", "1e30"] } else { &["x"] };
+        let range = assert_one_range(base, flag, bad, out);
+        if flag == "--seed" {
+            assert_eq!(range, format!("an integer in [0, {}]", u64::MAX));
+        }
+    }
+}
