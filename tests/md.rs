@@ -631,3 +631,30 @@ fn an_impurity_that_outweighs_the_fluid_says_so() {
         "{stderr}"
     );
 }
+
+#[test]
+fn every_number_and_count_flag_says_its_range_for_a_bad_text_as_for_a_value_out_of_it() {
+    let base = ["md", "--alpha", "0.9", "--mass-ratio", "5"];
+    // Each fails before any simulation.
+    common::assert_ranges(
+        &base,
+        &[
+            ("--alpha0", false, Some("2")),
+            ("--sigma-ratio", false, Some("0")),
+            ("--density", false, Some("0")),
+            ("--s-max", false, Some("0")),
+            ("--warmup", false, Some("1")),
+            ("--hist-max", false, Some("0")),
+            ("--max-events", false, Some("0")),
+            ("--n", true, Some("0")),
+            ("--impurities", true, Some("0")),
+            ("--collisions", true, Some("0")),
+            ("--blocks", true, Some("0")),
+            ("--replicas", true, Some("0")),
+            ("--hist-bins", true, Some("0")),
+            ("--seed", true, None),
+        ],
+    );
+    common::assert_one_range(&["md", "--mass-ratio", "5"], "--alpha", &["x"], Some("2"));
+    common::assert_one_range(&["md", "--alpha", "0.9"], "--mass-ratio", &["x"], Some("0"));
+}

@@ -20,10 +20,12 @@ use clap::{Args, Subcommand};
 use serde::{Deserialize, Serialize};
 
 use super::{Cancelled, Config, Control, Spec, Summary, Tally, run as simulate};
+use crate::args::{count_of, number_in};
 use crate::budget::{Budget, JSON_F64};
 use crate::error::Error;
 use crate::provenance::{Layout, Provenance};
 use crate::shard::Shard;
+use hcs_model::params::{POSITIVE, RESTITUTION_DOMAIN};
 
 /// Arguments of `hcs md`.
 #[derive(Debug, Clone, Args)]
@@ -33,61 +35,61 @@ pub struct MdArgs {
     #[command(subcommand)]
     pub(crate) command: Option<MdCommand>,
     /// Fluid–fluid restitution α ∈ [0, 1].
-    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = number_in(RESTITUTION_DOMAIN.allowed))]
     pub(crate) alpha: Option<f64>,
     /// Impurity mass over fluid mass m0/m ∈ [1e-3, 1e6].
-    #[arg(long, required = true, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, required = true, allow_negative_numbers = true, value_parser = number_in(super::range::MASS_RATIO.allowed))]
     pub(crate) mass_ratio: Option<f64>,
     /// Impurity–fluid restitution α0 ∈ [0, 1].
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = number_in(RESTITUTION_DOMAIN.allowed))]
     pub(crate) alpha0: f64,
     /// Diameter ratio σ0/σ ∈ [0.01, 100].
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, value_parser = number_in(super::range::SIGMA_RATIO.allowed))]
     pub(crate) sigma_ratio: f64,
     /// Fluid particles N ∈ [64, 100000000].
-    #[arg(long, default_value_t = 4000, value_parser = crate::args::count::<u64>)]
+    #[arg(long, default_value_t = 4000, value_parser = count_of::<u64>(super::range::FLUID))]
     pub n: u64,
     /// Impurities K ∈ [1, N/2] [default: the most, up to N/100 and at least 1, that hold at
     /// most 1 % of the fluid's energy by the theory and exclude at most 1 % of the volume the
     /// fluid excludes (K σ̄³ ≤ 0.01 N σ³)].
-    #[arg(long, value_parser = crate::args::count::<u64>)]
+    #[arg(long, value_parser = count_of::<u64>(super::range::IMPURITIES))]
     pub(crate) impurities: Option<u64>,
     /// Fluid number density n σ³ ∈ (0, √2).
-    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true, value_parser = number_in(super::range::DENSITY))]
     pub(crate) density: f64,
     /// Collisions per replica, warm-up included: at least 1000 a block, and N/2 a block after
     /// the warm-up (one sample of the state) [default: 2e6].
-    #[arg(long, conflicts_with = "s_max", value_parser = crate::args::count::<u64>)]
+    #[arg(long, conflicts_with = "s_max", value_parser = count_of::<u64>(super::range::COLLISIONS))]
     pub collisions: Option<u64>,
     /// Length per replica in the paper's s (2.5), warm-up included, turned into collisions with
     /// the Enskog collision rates.
-    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, allow_negative_numbers = true, value_parser = number_in(POSITIVE))]
     pub(crate) s_max: Option<f64>,
     /// Fraction of the collisions run before tallying, in [0, 0.9].
-    #[arg(long, default_value_t = 0.2, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = 0.2, allow_negative_numbers = true, value_parser = number_in(super::range::WARMUP.allowed))]
     pub(crate) warmup: f64,
     /// Blocks per replica for the error bars, in [2, 10000].
-    #[arg(long, default_value_t = 8, value_parser = crate::args::count::<usize>)]
+    #[arg(long, default_value_t = 8, value_parser = count_of::<usize>(super::range::BLOCKS))]
     pub(crate) blocks: usize,
     /// Independent replicas, run in parallel (and the unit of sharding), in [1, 10000].
-    #[arg(long, default_value_t = 1, value_parser = crate::args::count::<usize>)]
+    #[arg(long, default_value_t = 1, value_parser = count_of::<usize>(super::range::REPLICAS))]
     pub(crate) replicas: usize,
     /// Seed of the random starts.
-    #[arg(long, default_value_t = 1, value_parser = crate::args::count::<u64>)]
+    #[arg(long, default_value_t = 1, value_parser = count_of::<u64>(crate::args::SEED))]
     pub(crate) seed: u64,
     /// Run only the replicas r ≡ i (mod n), 0 ≤ i < n ≤ replicas; combine with `hcs md merge`.
     #[arg(long, default_value = "0/1")]
     pub(crate) shard: String,
     /// Histogram bins of P(φ), in [1, 100000].
-    #[arg(long, default_value_t = 50, value_parser = crate::args::count::<usize>)]
+    #[arg(long, default_value_t = 50, value_parser = count_of::<usize>(super::range::HIST_BINS))]
     pub(crate) hist_bins: usize,
     /// Upper end of the histogram, in [1e-100, 1e100] [default: from the theory's ξ* and h].
-    #[arg(long, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, allow_negative_numbers = true, value_parser = number_in(crate::monte_carlo::range::HIST_MAX.allowed))]
     pub(crate) hist_max: Option<f64>,
     /// Refuse a run (or shard) estimated at more events than this in all (collisions and the
     /// cells' face crossings, which dominate at low density), > 0 (5e11: about a day at 6·10⁶
     /// events a second; inf for no limit).
-    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = number_in(crate::args::MAX_EVENTS))]
     pub(crate) max_events: f64,
     #[command(flatten)]
     pub(crate) budget: Budget,
@@ -186,7 +188,7 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
         }
     }
     if let Some(s_max) = args.s_max {
-        crate::args::check("s-max", "a finite number > 0", s_max, |s| s > 0.0)?;
+        crate::args::check("s-max", POSITIVE, s_max, |s| s > 0.0)?;
         // Validate the rest first: the rates need a valid config.
         let config = spec.validate()?;
         let per_s = config.collision_rate() / config.nu_c();
@@ -236,12 +238,7 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
             too_few(least)
         )));
     }
-    if args.max_events.is_nan() || args.max_events <= 0.0 {
-        return Err(Error::usage(format!(
-            "--max-events must be > 0 (inf for no limit), got {}",
-            crate::real::message(args.max_events)
-        )));
-    }
+    crate::args::max_events(args.max_events)?;
     let collisions = config.collisions() as f64 * replicas as f64;
     let per_collision = config.events_per_collision();
     let events = collisions * per_collision;

@@ -44,11 +44,12 @@ pub mod pages;
 pub(crate) mod replica;
 pub mod system;
 
-use hcs_model::params::{ParamError, Params};
+use hcs_model::params::{ParamError, Params, RESTITUTION_DOMAIN};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::monte_carlo::bath::Stream;
+use crate::monte_carlo::range::HIST_MAX;
 use crate::shard::Shard;
 use lattice::Lattice;
 pub use observables::{BlockTally, Summary};
@@ -89,6 +90,42 @@ pub const HUGE_MIN: usize = 200_000;
 
 /// The fluid temperature drifts by at most this factor before the velocities are rescaled.
 const RESCALE_FACTOR: f64 = 4.0;
+
+/// The ranges of the fields of a [`Spec`], in the words of [`Spec::validate`]'s errors: each
+/// is both what the check says and what `hcs md`'s flag says when its text is not a number.
+pub(crate) mod range {
+    use hcs_model::params::Domain;
+
+    /// The range of m0/m, in the words of [`super::Spec::validate`]'s errors (and of `--mass-ratio`'s).
+    pub(crate) const MASS_RATIO: Domain = Domain::closed(1e-3, 1e6, "a number in [1e-3, 1e6]");
+
+    /// The range of σ0/σ.
+    pub(crate) const SIGMA_RATIO: Domain = Domain::closed(0.01, 100.0, "a number in [0.01, 100]");
+
+    /// The range of n σ³: (0, [`super::CLOSE_PACKING`]).
+    pub(crate) const DENSITY: &str = "a number in (0, 1.4142) (below close packing √2)";
+
+    /// The range of N.
+    pub(crate) const FLUID: &str = "an integer in [64, 100000000]";
+
+    /// The range of K.
+    pub(crate) const IMPURITIES: &str = "an integer in [1, n/2]";
+
+    /// The range of the warm-up's fraction of the collisions.
+    pub(crate) const WARMUP: Domain = Domain::closed(0.0, 0.9, "a number in [0, 0.9]");
+
+    /// The range of the blocks per replica.
+    pub(crate) const BLOCKS: &str = "an integer in [2, 10000]";
+
+    /// The range of the replicas.
+    pub(crate) const REPLICAS: &str = "an integer in [1, 10000]";
+
+    /// The range of the collisions per replica.
+    pub(crate) const COLLISIONS: &str = "an integer ≥ 1000 · blocks";
+
+    /// The range of the histogram's bins.
+    pub(crate) const HIST_BINS: &str = "an integer in [1, 100000]";
+}
 
 /// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -152,71 +189,50 @@ impl Spec {
     pub fn validate(&self) -> Result<Config, ParamError> {
         let need = ParamError::need;
         let count = ParamError::need_count;
-        let unit = |x: f64| (0.0..=1.0).contains(&x);
-        need("alpha", "a number in [0, 1]", self.alpha, unit(self.alpha))?;
-        need(
-            "alpha0",
-            "a number in [0, 1]",
-            self.alpha0,
-            unit(self.alpha0),
-        )?;
-        need(
-            "mass-ratio",
-            "a number in [1e-3, 1e6]",
-            self.mass_ratio,
-            (1e-3..=1e6).contains(&self.mass_ratio),
-        )?;
-        need(
-            "sigma-ratio",
-            "a number in [0.01, 100]",
-            self.sigma_ratio,
-            (0.01..=100.0).contains(&self.sigma_ratio),
-        )?;
+        RESTITUTION_DOMAIN.check("alpha", self.alpha)?;
+        RESTITUTION_DOMAIN.check("alpha0", self.alpha0)?;
+        range::MASS_RATIO.check("mass-ratio", self.mass_ratio)?;
+        range::SIGMA_RATIO.check("sigma-ratio", self.sigma_ratio)?;
         need(
             "density",
-            "a number in (0, 1.4142) (below close packing √2)",
+            range::DENSITY,
             self.density,
             self.density > 0.0 && self.density < CLOSE_PACKING,
         )?;
         count(
             "n",
-            "an integer in [64, 100000000]",
+            range::FLUID,
             self.fluid,
             (64..=100_000_000).contains(&self.fluid),
         )?;
         count(
             "impurities",
-            "an integer in [1, n/2]",
+            range::IMPURITIES,
             self.impurities,
             self.impurities >= 1 && self.impurities <= self.fluid / 2,
         )?;
-        need(
-            "warmup",
-            "a number in [0, 0.9]",
-            self.warmup,
-            (0.0..=0.9).contains(&self.warmup),
-        )?;
+        range::WARMUP.check("warmup", self.warmup)?;
         count(
             "blocks",
-            "an integer in [2, 10000]",
+            range::BLOCKS,
             self.blocks as u64,
             (2..=10_000).contains(&self.blocks),
         )?;
         count(
             "replicas",
-            "an integer in [1, 10000]",
+            range::REPLICAS,
             self.replicas as u64,
             (1..=10_000).contains(&self.replicas),
         )?;
         count(
             "collisions",
-            "an integer ≥ 1000 · blocks",
+            range::COLLISIONS,
             self.collisions,
             self.collisions >= 1000 * self.blocks as u64,
         )?;
         count(
             "hist-bins",
-            "an integer in [1, 100000]",
+            range::HIST_BINS,
             self.hist_bins as u64,
             (1..=100_000).contains(&self.hist_bins),
         )?;
@@ -230,12 +246,7 @@ impl Spec {
         let hist_max = self
             .hist_max
             .unwrap_or_else(|| crate::monte_carlo::default_hist_max(xi.min(1e6), h));
-        need(
-            "hist-max",
-            "a number in [1e-100, 1e100]",
-            hist_max,
-            (1e-100..=1e100).contains(&hist_max),
-        )?;
+        HIST_MAX.check("hist-max", hist_max)?;
         let config = Config {
             spec: Spec {
                 hist_max: Some(hist_max),
