@@ -181,3 +181,20 @@ fn every_number_and_count_flag_says_its_range_for_a_bad_text_as_for_a_value_out_
     common::assert_ranges(&base, &common::MC_RUN_FLAGS);
     common::assert_one_range(&["mc", "sweep", "--xi", "0:1:3"], "--h", &["x"], Some("0"));
 }
+
+#[test]
+fn a_range_with_spaces_is_refused_as_any_number_with_spaces() {
+    for range in [
+        "0.5:1.5: 3",
+        " 0.5:1.5:3",
+        "0.5 :1.5:3",
+        "0.5:1.5:3 ",
+        "0.5:\t1.5:3",
+    ] {
+        let stderr = common::usage_error(&["mc", "sweep", "--xi", range, "--h", "0.1"]);
+        assert!(
+            stderr.contains("--xi: expected START:STOP:COUNT such as 0.5:1.5:11, without spaces"),
+            "{range:?}: {stderr}"
+        );
+    }
+}

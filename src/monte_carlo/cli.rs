@@ -222,24 +222,25 @@ pub fn run(args: &McArgs) -> Result<String, Error> {
 fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
     let shown = crate::term::quote(range);
     let bad_range = |why: &str| Error::usage(format!("--xi: {why}, got {shown}"));
+    let form = "expected START:STOP:COUNT such as 0.5:1.5:11";
+    if range.chars().any(char::is_whitespace) {
+        // As in every other number ([`crate::args::number`], [`crate::args::count`]).
+        return Err(bad_range(&format!("{form}, without spaces")));
+    }
     let parts: Vec<&str> = range.split(':').collect();
     let [start, stop, count] = parts[..] else {
-        return Err(bad_range("expected START:STOP:COUNT such as 0.5:1.5:11"));
+        return Err(bad_range(form));
     };
     let number = |text: &str, name: &str| {
-        crate::args::number(text.trim())
+        crate::args::number(text)
             .ok()
             .filter(|x| x.is_finite())
             .ok_or_else(|| bad_range(&format!("{name} is not a finite number")))
     };
     let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
-    let count: usize = crate::args::count_in(
-        count.trim(),
-        1,
-        SWEEP_POINTS as u64,
-        "the points of the sweep",
-    )
-    .map_err(|why| bad_range(&format!("COUNT {why}")))?;
+    let count: usize =
+        crate::args::count_in(count, 1, SWEEP_POINTS as u64, "the points of the sweep")
+            .map_err(|why| bad_range(&format!("COUNT {why}")))?;
     if count == 1 && start != stop {
         return Err(bad_range("with COUNT = 1, START and STOP must be equal"));
     }
