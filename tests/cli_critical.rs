@@ -65,3 +65,9 @@ fn bad_input_exits_2_with_one_line() {
         assert_usage_error(args, flag);
     }
 }
+
+#[test]
+fn every_number_flag_says_its_range_for_a_bad_text_as_for_a_value_out_of_it() {
+    common::assert_one_range(&["critical"], "--delta", &["x", "1,x"], Some("nan"));
+    common::assert_one_range(&["critical", "--delta", "1"], "--x", &["x"], Some("-1"));
+}

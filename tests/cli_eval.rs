@@ -366,3 +366,24 @@ fn the_trajectory_starts_at_phi0_at_the_edges_of_the_domain() {
     }
     assert_eq!(v["trajectory"][0]["phi"].as_f64(), Some(5e-324));
 }
+
+#[test]
+fn every_number_flag_says_its_range_for_a_bad_text_as_for_a_value_out_of_it() {
+    let base = ["eval", "--xi", "1", "--h", "0.1"];
+    for (flag, out) in [
+        ("--phi0", "-1"),
+        ("--s", "-1"),
+        ("--sigma-ratio", "0"),
+        ("--g", "0"),
+        ("--g0", "0"),
+        ("--alpha0", "2"),
+    ] {
+        common::assert_one_range(&base, flag, &["x"], Some(out));
+    }
+    common::assert_one_range(&["eval", "--h", "0.1"], "--xi", &["x"], Some("-1"));
+    common::assert_one_range(&["eval", "--xi", "1"], "--h", &["x"], Some("1"));
+    common::assert_one_range(&["eval", "--h", "0.1"], "--alpha", &["x"], Some("2"));
+    common::assert_one_range(&["eval", "--xi", "1"], "--mass-ratio", &["x"], Some("0"));
+    // In a list, each value.
+    common::assert_one_range(&base, "--s", &["1,x"], Some("1,-1"));
+}

@@ -18,6 +18,13 @@ use serde::Serialize;
 /// here; +∞ itself is the limit (n7, n13), written "inf".
 const DELTA_MAX: f64 = 1e307;
 
+/// The range of `--delta`: at most [`DELTA_MAX`], or ±∞.
+const DELTA: &str = "a list of numbers ≤ 1e307 or ±inf (η̄_s ≈ δ/γ*′(0) = δ/0.3 exceeds the \
+                     largest double from δ ≈ 5.4e307)";
+
+/// The range of `--x`.
+const X: &str = "a list of finite numbers ≥ 0";
+
 /// Arguments of `hcs critical`.
 #[derive(Debug, Clone, Args)]
 pub struct CriticalArgs {
@@ -28,7 +35,7 @@ pub struct CriticalArgs {
         value_delimiter = ',',
         allow_negative_numbers = true,
         required = true,
-        value_parser = crate::args::number
+        value_parser = crate::args::number_in(DELTA)
     )]
     pub(crate) delta: Vec<f64>,
     /// Points x ≥ 0 (x = φ/φ̄_s) at which to give P*_s(x), comma-separated.
@@ -37,7 +44,7 @@ pub struct CriticalArgs {
         value_name = "X1,X2,...",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        value_parser = crate::args::number
+        value_parser = crate::args::number_in(X)
     )]
     pub(crate) x: Vec<f64>,
     #[command(flatten)]
@@ -73,13 +80,12 @@ pub(crate) fn evaluate(args: &CriticalArgs) -> Result<Vec<CriticalPoint>, Error>
         .find(|&&d| d.is_nan() || (d.is_finite() && d > DELTA_MAX))
     {
         return Err(Error::usage(format!(
-            "--delta must be a list of numbers ≤ 1e307 or ±inf (η̄_s ≈ δ/γ*′(0) = δ/0.3 exceeds the \
-             largest double from δ ≈ 5.4e307), got {}",
+            "--delta must be {DELTA}, got {}",
             message(bad)
         )));
     }
     for &x in &args.x {
-        check("x", "a list of finite numbers ≥ 0", x, |x| x >= 0.0)?;
+        check("x", X, x, |x| x >= 0.0)?;
     }
     let (nd, nx) = (args.delta.len() as f64, args.x.len() as f64);
     args.budget

@@ -9,6 +9,12 @@ use hcs_model::params::Resolved;
 use hcs_model::{diffusion, maxent, relaxation};
 use serde::Serialize;
 
+/// The range of `--phi0`.
+const PHI0: &str = "a finite number ≥ 0";
+
+/// The range of `--s`.
+const TIMES: &str = "a list of finite numbers ≥ 0";
+
 /// Arguments of `hcs eval`.
 #[derive(Debug, Clone, Args)]
 pub struct EvalArgs {
@@ -21,7 +27,7 @@ pub struct EvalArgs {
         value_name = "P",
         default_value_t = 1.0,
         allow_negative_numbers = true,
-        value_parser = crate::args::number
+        value_parser = crate::args::number_in(PHI0)
     )]
     pub(crate) phi0: f64,
     /// Times s ≥ 0 at which to report the trajectory, comma-separated: the paper's dimensionless
@@ -31,7 +37,7 @@ pub struct EvalArgs {
         value_name = "S1,S2,...",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        value_parser = crate::args::number
+        value_parser = crate::args::number_in(TIMES)
     )]
     pub(crate) s: Vec<f64>,
     #[command(flatten)]
@@ -91,9 +97,9 @@ pub(crate) struct TrajectoryPoint {
 /// A usage [`Error`] naming the first bad parameter.
 pub(crate) fn evaluate(args: &EvalArgs) -> Result<Evaluation, Error> {
     let resolved = args.params.resolve()?;
-    check("phi0", "a finite number ≥ 0", args.phi0, |p| p >= 0.0)?;
+    check("phi0", PHI0, args.phi0, |p| p >= 0.0)?;
     for &s in &args.s {
-        check("s", "a list of finite numbers ≥ 0", s, |s| s >= 0.0)?;
+        check("s", TIMES, s, |s| s >= 0.0)?;
     }
     args.budget
         .check(

@@ -15,6 +15,10 @@ use serde::Serialize;
 /// φ², is the first to exceed the largest double, from φ ≈ 8.2e153).
 const PHI_MAX: f64 = 1e153;
 
+/// The range of `--phi`: [0, [`PHI_MAX`]].
+const PHI: &str =
+    "a list of numbers in [0, 1e153] (B(φ) exceeds the largest double from φ ≈ 8.2e153)";
+
 /// Arguments of `hcs kinetic`: either `--phi LIST`, or `--xi X [--h H]`.
 #[derive(Debug, Clone, Args)]
 pub struct KineticArgs {
@@ -26,16 +30,16 @@ pub struct KineticArgs {
         value_delimiter = ',',
         allow_negative_numbers = true,
         conflicts_with = "xi",
-        value_parser = crate::args::number
+        value_parser = crate::args::number_in(PHI)
     )]
     pub(crate) phi: Vec<f64>,
     #[command(flatten)]
     pub(crate) budget: crate::budget::Budget,
     /// Control parameter ξ* ∈ [0, 1e6]: report φ̄_0s(ξ*) (3.10).
-    #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number_in(XI_DOMAIN.allowed))]
     pub(crate) xi: Option<f64>,
     /// Field h ∈ [1e-7, 1) with --xi: add the Fokker–Planck stationary state there.
-    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number_in(H_DOMAIN.allowed))]
     pub(crate) h: Option<f64>,
 }
 
@@ -168,13 +172,7 @@ pub(crate) fn evaluate(args: &KineticArgs) -> Result<KineticOutput, Error> {
         .phi
         .iter()
         .map(|&phi| {
-            check(
-                "phi",
-                "a list of numbers in [0, 1e153] (B(φ) exceeds the largest double from φ ≈ 8.2e153)",
-                phi,
-                |p| (0.0..=PHI_MAX).contains(&p),
-            )
-                .map(kinetic::KineticPoint::at)
+            check("phi", PHI, phi, |p| (0.0..=PHI_MAX).contains(&p)).map(kinetic::KineticPoint::at)
         })
         .collect::<Result<_, _>>()?;
     Ok(KineticOutput::Functions(points))
