@@ -178,6 +178,45 @@ fn every_count_flag_refuses_what_no_number_parser_takes() {
     assert!(seen >= 14, "{seen} count flags");
 }
 
+/// Every number and count flag of every command says its range when its text is not a number
+/// ("x"; for a count also "1e30", beyond any), as it does for a number out of the range (each
+/// command's tests compare the two: tests/md.rs, tests/monte_carlo.rs, …).
+#[test]
+fn every_number_and_count_flag_says_its_range_for_a_bad_text() {
+    use std::any::TypeId;
+    let mut seen = 0;
+    let mut silent = Vec::new();
+    for (path, c) in commands() {
+        for arg in c.get_arguments() {
+            let Some(long) = arg.get_long() else { continue };
+            let t = arg.get_value_parser().type_id();
+            let count =
+                t == TypeId::of::<u64>() || t == TypeId::of::<usize>() || t == TypeId::of::<u8>();
+            if !count && t != TypeId::of::<f64>() {
+                continue;
+            }
+            seen += 1;
+            let flag = format!("--{long}");
+            for bad in ["x", "1e30"].into_iter().take(if count { 2 } else { 1 }) {
+                let stderr = usage_error(&with(&path, &[&format!("{flag}={bad}")]));
+                // A size has its own form, which says its least value.
+                let range = if long == "max-memory" {
+                    "expected at least 1 B"
+                } else {
+                    "must be "
+                };
+                if !(stderr.contains(&format!("invalid value '{bad}' for '{flag}"))
+                    && stderr.contains(range))
+                {
+                    silent.push(format!("{path:?} {flag} {bad:?}: {stderr}"));
+                }
+            }
+        }
+    }
+    assert!(silent.is_empty(), "no range:\n{}", silent.join("\n"));
+    assert!(seen >= 34, "{seen} number and count flags");
+}
+
 /// A value that starts with '-' reaches its flag's own check, which names the flag and says
 /// what is wrong, instead of "unexpected argument '-1'".
 #[test]
@@ -457,6 +496,12 @@ fn demo_refuses_bad_flags_and_a_missing_terminal() {
     assert_usage_error(&["demo", "--interval", "0"], "--interval");
     assert_usage_error(&["demo", "--interval", "nan"], "--interval");
     assert_usage_error(&["demo", "--h", "1.5"], "--h");
+    // A text that is no number says the range, as a number out of it does.
+    common::assert_one_range(&["demo"], "--h", &["x"], Some("1.5"));
+    let range = |stderr: String| stderr.split_once("must be ").map(|(_, r)| r.to_owned());
+    let bad = range(usage_error(&["demo", "--interval", "x"]));
+    assert_eq!(bad, range(usage_error(&["demo", "--interval", "0"])));
+    assert_eq!(bad.as_deref(), Some("in [1, 3600] seconds"));
     // stdout is a pipe here: the demo needs a terminal and says so.
     let stderr = usage_error(&["demo"]);
     assert!(stderr.contains("needs a terminal"), "{stderr}");

@@ -87,7 +87,7 @@ pub struct SnapshotArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct DemoArgs {
     /// Field h ∈ [0, 1) of the sweep (default 1e-2).
-    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number_in(hcs_model::params::H_DOMAIN.allowed))]
     pub(crate) h: Option<f64>,
     /// Seconds between the figures of the tour, in [1, 3600]; the sweep takes a step every
     /// 1/32 of it (default 8).
@@ -110,10 +110,11 @@ fn scene_number(text: &str) -> Result<u8, String> {
 /// Parses `--interval`: a number of seconds in [`demo::INTERVAL_RANGE`].
 fn demo_interval(text: &str) -> Result<f64, String> {
     let (lo, hi) = demo::INTERVAL_RANGE;
-    let s = crate::args::number(text)?;
+    let range = || format!("in [{lo}, {hi}] seconds");
+    let s = crate::args::number(text).map_err(|why| format!("{why}; it must be {}", range()))?;
     if (lo..=hi).contains(&s) {
         Ok(s)
     } else {
-        Err(format!("must be in [{lo}, {hi}] seconds"))
+        Err(format!("must be {}", range()))
     }
 }
