@@ -189,5 +189,9 @@ fn the_fokker_planck_validity_and_its_warning() {
 fn every_number_flag_says_its_range_for_a_bad_text_as_for_a_value_out_of_it() {
     common::assert_one_range(&["kinetic"], "--phi", &["x", "1,x"], Some("1,-1"));
     common::assert_one_range(&["kinetic"], "--xi", &["x"], Some("-1"));
-    common::assert_one_range(&["kinetic", "--xi", "1"], "--h", &["x"], Some("1"));
+    let h = common::assert_one_range(&["kinetic", "--xi", "1"], "--h", &["x"], Some("1"));
+    assert!(
+        h.contains("[1e-7, 1)"),
+        "the solver's range, as the help says: {h}"
+    );
 }

@@ -7,7 +7,7 @@ use crate::args::check;
 use crate::error::Error;
 use clap::Args;
 use hcs_model::fokker_planck::{self, FokkerPlanck};
-use hcs_model::params::{H_DOMAIN, XI_DOMAIN};
+use hcs_model::params::XI_DOMAIN;
 use hcs_model::{deterministic, kinetic};
 use serde::Serialize;
 
@@ -39,7 +39,7 @@ pub struct KineticArgs {
     #[arg(long, value_name = "X", allow_negative_numbers = true, value_parser = crate::args::number_in(XI_DOMAIN.allowed))]
     pub(crate) xi: Option<f64>,
     /// Field h ∈ [1e-7, 1) with --xi: add the Fokker–Planck stationary state there.
-    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number_in(H_DOMAIN.allowed))]
+    #[arg(long, value_name = "H", allow_negative_numbers = true, value_parser = crate::args::number_in(fokker_planck::H_RANGE.allowed))]
     pub(crate) h: Option<f64>,
 }
 
@@ -135,7 +135,17 @@ pub(crate) fn evaluate(args: &KineticArgs) -> Result<KineticOutput, Error> {
     }
     if let Some(xi) = args.xi {
         let xi = XI_DOMAIN.check("xi", xi)?;
-        let h = args.h.map(|h| H_DOMAIN.check("h", h)).transpose()?;
+        // Below H_MIN the solver's own error says why; above, the range says it.
+        let h = args
+            .h
+            .map(|h| {
+                if (0.0..fokker_planck::H_MIN).contains(&h) {
+                    Ok(h)
+                } else {
+                    fokker_planck::H_RANGE.check("h", h)
+                }
+            })
+            .transpose()?;
         let mut state = KineticState {
             xi,
             phi_0s: deterministic::phi_0s(xi),

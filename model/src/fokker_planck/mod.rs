@@ -43,7 +43,7 @@ pub use evolution::{Initial, STEP, Snapshot};
 pub use grid::Grid;
 
 use crate::kinetic::KineticPoint;
-use crate::params::{ParamError, Params};
+use crate::params::{Domain, ParamError, Params};
 use serde::Serialize;
 
 /// Default number of cells: the stationary mean and width to ≤ 1e−13 relative (measured against
@@ -157,6 +157,15 @@ pub const MEAN_ACCURACY: f64 = 0.01;
 /// for ξ* ≥ 1e5 (above [`RATE_ACCURACY`]), at 1e−12 by 1e−7, and below ~1e−28 λ1 collapses ∝ h
 /// and the width freezes at ~1e−14 φ_0s; below ~1e−304 the grid leaves [1e−304, 1e304].
 pub const H_MIN: f64 = 1e-7;
+
+/// The h the solver accepts: [[`H_MIN`], 1). Below it (h = 0 included) [`FokkerPlanck::new`]
+/// says why in its error.
+pub const H_RANGE: Domain = Domain {
+    min: H_MIN,
+    max: 1.0,
+    max_open: true,
+    allowed: "a finite number in [1e-7, 1) for the Fokker-Planck solver",
+};
 
 fn params(xi: f64, h: f64, cells: usize) -> Result<MaxEntropy, ParamError> {
     let p = Params::new(xi, h)?;
@@ -379,4 +388,16 @@ pub fn relaxation_rate(xi: f64, h: f64) -> Result<f64, ParamError> {
 /// As [`FokkerPlanck::new`].
 pub fn stationary_mean(xi: f64, h: f64) -> Result<f64, ParamError> {
     Ok(FokkerPlanck::new(xi, h, DEFAULT_CELLS)?.stationary_mean())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_solvers_range_says_its_interval() {
+        assert_eq!(H_RANGE.interval(), "[1e-7, 1)");
+        assert!(H_RANGE.allowed.contains(&H_RANGE.interval()));
+        assert!(H_RANGE.contains(H_MIN) && !H_RANGE.contains(1.0));
+    }
 }
