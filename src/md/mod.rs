@@ -97,13 +97,15 @@ pub(crate) mod range {
     use hcs_model::params::Domain;
 
     /// The range of m0/m, in the words of [`super::Spec::validate`]'s errors (and of `--mass-ratio`'s).
-    pub(crate) const MASS_RATIO: Domain = Domain::closed(1e-3, 1e6, "a number in [1e-3, 1e6]");
+    pub(crate) const MASS_RATIO: Domain =
+        Domain::closed(1e-3, 1e6, "a finite number in [1e-3, 1e6]");
 
     /// The range of σ0/σ.
-    pub(crate) const SIGMA_RATIO: Domain = Domain::closed(0.01, 100.0, "a number in [0.01, 100]");
+    pub(crate) const SIGMA_RATIO: Domain =
+        Domain::closed(0.01, 100.0, "a finite number in [0.01, 100]");
 
     /// The range of n σ³: (0, [`super::CLOSE_PACKING`]).
-    pub(crate) const DENSITY: &str = "a number in (0, 1.4142) (below close packing √2)";
+    pub(crate) const DENSITY: &str = "a finite number in (0, 1.4142) (below close packing √2)";
 
     /// The range of N.
     pub(crate) const FLUID: &str = "an integer in [64, 100000000]";
@@ -112,7 +114,7 @@ pub(crate) mod range {
     pub(crate) const IMPURITIES: &str = "an integer in [1, n/2]";
 
     /// The range of the warm-up's fraction of the collisions.
-    pub(crate) const WARMUP: Domain = Domain::closed(0.0, 0.9, "a number in [0, 0.9]");
+    pub(crate) const WARMUP: Domain = Domain::closed(0.0, 0.9, "a finite number in [0, 0.9]");
 
     /// The range of the blocks per replica.
     pub(crate) const BLOCKS: &str = "an integer in [2, 10000]";

@@ -135,7 +135,7 @@ pub(crate) mod range {
     pub(crate) const H: &str = "a finite number in (0, 1) for the Monte Carlo";
 
     /// The range of φ0: (0, [`super::PHI0_MAX`]].
-    pub(crate) const PHI0: &str = "a number in (0, 1e100]";
+    pub(crate) const PHI0: &str = "a finite number in (0, 1e100]";
 
     /// The range of s_max: at least [`super::S_MAX_MIN`].
     pub(crate) const S_MAX: &str = "a finite number ≥ 1e-6";
@@ -150,7 +150,7 @@ pub(crate) mod range {
     pub(crate) const BLOCKS: &str = "an integer in [2, 10000]";
 
     /// The range of the particles N.
-    pub(crate) const PARTICLES: &str = "an integer >= blocks";
+    pub(crate) const PARTICLES: &str = "an integer ≥ blocks";
 
     /// The range of the histogram's bins.
     pub(crate) const HIST_BINS: &str = "an integer in [1, 100000]";
