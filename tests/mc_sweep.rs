@@ -138,9 +138,9 @@ fn bad_ranges_are_refused_before_any_point_runs() {
         );
         assert!(!err.message.contains('\n'));
     }
-    // A bad point late in the range stops the sweep before the first point runs.
+    // An end of the range outside ξ*'s domain stops the sweep before the first point runs.
     let err = lines(&with_xi("0:2e6:3")).expect_err("ξ* = 2e6 is out of range");
-    assert!(err.message.contains("2000000"), "{}", err.message);
+    assert!(err.message.contains("STOP must be"), "{}", err.message);
 }
 
 /// Each "not stationary" warning of a sweep names its point: a window too short to relax
@@ -195,6 +195,24 @@ fn a_range_with_spaces_is_refused_as_any_number_with_spaces() {
         assert!(
             stderr.contains("--xi: expected START:STOP:COUNT such as 0.5:1.5:11, without spaces"),
             "{range:?}: {stderr}"
+        );
+    }
+}
+
+/// START and STOP are values of ξ*: one that is no number, or is outside ξ*'s domain, is refused
+/// with that domain, before any point is checked.
+#[test]
+fn a_range_end_outside_the_domain_of_xi_says_the_domain() {
+    for (range, end) in [
+        ("a:1:3", "START"),
+        ("0:nan:3", "STOP"),
+        ("2e6:1:3", "START"),
+        ("0:-1:2", "STOP"),
+    ] {
+        let stderr = common::usage_error(&["mc", "sweep", "--xi", range, "--h", "0.1"]);
+        assert!(
+            stderr.contains(&format!("--xi: {end} must be a finite number in [0, 1e6]")),
+            "{range}: {stderr}"
         );
     }
 }

@@ -234,8 +234,8 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
     let number = |text: &str, name: &str| {
         crate::args::number(text)
             .ok()
-            .filter(|x| x.is_finite())
-            .ok_or_else(|| bad_range(&format!("{name} is not a finite number")))
+            .filter(|&x| XI_DOMAIN.contains(x))
+            .ok_or_else(|| bad_range(&format!("{name} must be {}", XI_DOMAIN.allowed)))
     };
     let (start, stop) = (number(start, "START")?, number(stop, "STOP")?);
     let count: usize =
