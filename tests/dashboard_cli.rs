@@ -370,3 +370,29 @@ fn parameter_flags_are_refused_for_the_md_scene() {
         );
     }
 }
+
+/// At the edge of the doubles (h = 1e-308, where φ_s and τ* reach 1e±154, and the smallest
+/// subnormal 5e-324) every scene draws its frame and exits 0: the charts used to loop over 2³¹
+/// decades of an axis at ±∞ (a hang that ignored q) and to panic on a NaN bound.
+#[test]
+fn every_scene_draws_at_the_edge_of_the_doubles() {
+    let x = scratch("edges");
+    for h in ["1e-308", "5e-324"] {
+        for xi in ["0.5", "1", "1.1"] {
+            for scene in 1..=8 {
+                let scene = scene.to_string();
+                let args = [
+                    "snapshot", "--xi", xi, "--h", h, "--scene", &scene, "--size", "120x40",
+                ];
+                let o = hcs(&x, &args);
+                assert_eq!(
+                    o.status.code(),
+                    Some(0),
+                    "{args:?}: {}",
+                    String::from_utf8_lossy(&o.stderr)
+                );
+                assert_eq!(stdout(&o).lines().count(), 40, "{args:?}");
+            }
+        }
+    }
+}

@@ -15,7 +15,7 @@
 //! `data-curve` (indices into the panels) and each plot rectangle `class="plot"`, so a reader
 //! can map the path back to the data.
 
-use super::text::{linear_label, nice_step, shorten};
+use super::text::{linear_label, listable, nice_step, shorten};
 use super::{Panel, Role, Scale, Stroke};
 use std::fmt::Write;
 
@@ -193,10 +193,9 @@ impl AxisMap {
     /// Major ticks (plotted coordinate, label) and minor ticks (plotted coordinate).
     fn ticks(&self, max_labels: usize) -> (Vec<(f64, String)>, Vec<f64>) {
         let span = self.hi - self.lo;
-        if span.is_nan() || span <= 0.0 {
-            return (Vec::new(), Vec::new());
-        }
+        let none = (Vec::new(), Vec::new());
         match self.scale {
+            Scale::Log if !listable(self.lo, self.hi, 1.0) => none,
             Scale::Log => {
                 let (a, b) = (self.lo.ceil() as i32, self.hi.floor() as i32);
                 let stride = [1, 2, 3, 4, 5, 10, 20, 50, 100]
@@ -227,6 +226,9 @@ impl AxisMap {
             }
             Scale::Linear => {
                 let step = nice_step(span, max_labels.saturating_sub(1).max(1));
+                if !listable(self.lo, self.hi, step) {
+                    return none;
+                }
                 let first = (self.lo / step - 1e-9).ceil() as i64;
                 let last = (self.hi / step + 1e-9).floor() as i64;
                 let major = (first..=last)
@@ -752,6 +754,24 @@ mod tests {
         let (major, minor) = wide.ticks(9);
         assert_eq!(major.len(), 7);
         assert!(minor.is_empty());
+    }
+
+    /// Bounds that are not finite and positive in extent (a panel at the edge of the doubles)
+    /// give no ticks, at once, on either scale.
+    #[test]
+    fn degenerate_axes_get_no_ticks() {
+        for scale in [Scale::Log, Scale::Linear] {
+            for (lo, hi) in [(f64::NEG_INFINITY, 0.0), (0.0, f64::NAN), (1.0, 0.0)] {
+                let m = AxisMap {
+                    scale,
+                    lo,
+                    hi,
+                    from: 0.0,
+                    to: 300.0,
+                };
+                assert_eq!(m.ticks(9), (Vec::new(), Vec::new()), "{lo} {hi}");
+            }
+        }
     }
 
     /// Marks and the curve of their error bars, named alike, are one legend row, the marks'

@@ -306,12 +306,30 @@ pub fn nice_step(span: f64, max_ticks: usize) -> f64 {
         .unwrap_or(first)
 }
 
+/// The most ticks an axis lists. An axis whose plotted extent is not finite and positive, or
+/// would need more decades (log) or steps (linear) than this, gets none: a panel at the edge
+/// of the doubles (h near 1e-308, bounds at ±∞ or ±1e308) would otherwise loop over 2³¹
+/// decades.
+const MOST_TICKS: f64 = 1e4;
+
+/// Whether the ticks every `step` over the plotted range `lo..hi` are few enough to list
+/// ([`MOST_TICKS`]); false for a range that is not finite and positive.
+pub(crate) fn listable(lo: f64, hi: f64, step: f64) -> bool {
+    let span = hi - lo;
+    span.is_finite() && span > 0.0 && step > 0.0 && span / step <= MOST_TICKS
+}
+
 /// Ticks of an axis: (plotted coordinate, label), with a label stride chosen so that labels of
 /// width `room(label)` fit in `cells` cells.
 fn ticks(axis: &Axis, cells: u16, unicode: bool, along_x: bool) -> Vec<(f64, Option<String>)> {
     let [lo, hi] = axis.bounds;
     let span = hi - lo;
-    if span.is_nan() || span <= 0.0 || cells < 2 {
+    // Decades on a log axis; on a linear one the step is checked below.
+    let extent = match axis.scale {
+        Scale::Log => listable(lo, hi, 1.0),
+        Scale::Linear => listable(lo, hi, span),
+    };
+    if cells < 2 || !extent {
         return Vec::new();
     }
     let per_unit = f64::from(cells) / span;
@@ -341,6 +359,9 @@ fn ticks(axis: &Axis, cells: u16, unicode: bool, along_x: bool) -> Vec<(f64, Opt
                 (cells / 2).max(1)
             };
             let step = nice_step(span, max_ticks as usize);
+            if !listable(lo, hi, step) {
+                return Vec::new();
+            }
             let first = (lo / step).ceil() as i64;
             let last = (hi / step + 1e-9).floor() as i64;
             (first..=last)
@@ -368,6 +389,10 @@ fn clip(
     xb: [f64; 2],
     yb: [f64; 2],
 ) -> Option<((f64, f64), (f64, f64))> {
+    // A box with a NaN or reversed side (a degenerate panel's bounds) holds nothing.
+    if !(xb[0] <= xb[1] && yb[0] <= yb[1]) {
+        return None;
+    }
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let (mut t0, mut t1) = (0.0f64, 1.0f64);
     for (p, q) in [
@@ -1316,6 +1341,36 @@ mod tests {
         assert_eq!(nice_step(30.0, 4), 10.0);
         assert_eq!(nice_step(5.0, 4), 2.5);
         assert_eq!(nice_step(60.0, 4), 20.0);
+    }
+
+    /// An axis with bounds at ±∞, NaN, reversed or ±1e308 apart (a panel at the edge of the
+    /// doubles) gets no ticks, at once; an axis of all the doubles' decades still gets them.
+    #[test]
+    fn degenerate_axes_get_no_ticks() {
+        let axis = |bounds, scale| Axis {
+            title: String::new(),
+            bounds,
+            scale,
+        };
+        for scale in [Scale::Log, Scale::Linear] {
+            for bounds in [
+                [f64::NEG_INFINITY, 0.0],
+                [0.0, f64::INFINITY],
+                [f64::NAN, 1.0],
+                [1.0, 0.0],
+            ] {
+                assert!(
+                    ticks(&axis(bounds, scale), 80, true, true).is_empty(),
+                    "{bounds:?}"
+                );
+            }
+        }
+        // 2·10³⁰⁰ decades are not listed; as a linear range the same bounds are a few steps.
+        assert!(ticks(&axis([-1e300, 1e300], Scale::Log), 80, true, true).is_empty());
+        let linear = ticks(&axis([-1e300, 1e300], Scale::Linear), 80, true, true);
+        assert!((2..=11).contains(&linear.len()), "{linear:?}");
+        let all = ticks(&axis([-324.0, 308.0], Scale::Log), 80, true, true);
+        assert_eq!(all.len(), 633);
     }
 
     /// Every linear tick label reads back as its tick's value (to a millionth of the spacing),
