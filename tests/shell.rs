@@ -95,6 +95,8 @@ fn man_page_is_roff_and_documents_every_command() {
         .skip_while(|l| !l.starts_with("Commands:"))
         .skip(1)
         .take_while(|l| l.starts_with("  "))
+        // A command's line starts two spaces in; a wrapped description, further.
+        .filter(|l| !l.starts_with("   "))
         .filter_map(|l| l.split_whitespace().next())
         .filter(|&name| name != "help")
         .collect();
