@@ -100,7 +100,8 @@ pub(crate) fn parse(s: &str) -> Result<f64, String> {
         Err(e) if t.parse::<f64>().is_ok() => Err(e),
         other => other.map_err(|_| bad()),
     };
-    let t = s.trim();
+    // As every other number: no spaces ([`crate::args::number`]).
+    let t = s;
     if t.parse::<f64>().is_ok() {
         return enough(number(t)?);
     }
@@ -118,7 +119,7 @@ pub(crate) fn parse(s: &str) -> Result<f64, String> {
         }
         _ => (t, 1.0),
     };
-    enough(number(num.trim())? * scale)
+    enough(number(num)? * scale)
 }
 
 /// Bytes of a JSON number as `serde_json` writes an f64 (at most 24 characters), with its
@@ -147,7 +148,8 @@ mod tests {
         assert_eq!(parse("1"), Ok(1.0));
         assert_eq!(parse("0.001k"), Ok(1.0));
         for bad in [
-            "0", "0.5", "0.999", "0.5k_", "9e-4k", "-1G", "nan", "2X", "G", "", "1e400x",
+            "0", "0.5", "0.999", "0.5k_", "9e-4k", "-1G", "nan", "2X", "G", "", "1e400x", " 1",
+            "1 ", "2 G",
         ] {
             assert!(parse(bad).is_err(), "{bad}");
         }
