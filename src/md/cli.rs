@@ -51,7 +51,7 @@ pub struct MdArgs {
     pub n: u64,
     /// Impurities K ∈ [1, N/2] [default: the most, up to N/100 and at least 1, that hold at
     /// most 1 % of the fluid's energy by the theory and exclude at most 1 % of the volume the
-    /// fluid excludes (K σ̄³ ≤ 0.01 N σ³)].
+    /// fluid excludes (K ((σ+σ0)/2)³ ≤ 0.01 N σ³)].
     #[arg(long, value_parser = count_of::<u64>(super::range::IMPURITIES))]
     pub(crate) impurities: Option<u64>,
     /// Fluid number density n σ³ ∈ (0, √2).
