@@ -396,3 +396,22 @@ fn every_scene_draws_at_the_edge_of_the_doubles() {
         }
     }
 }
+
+/// A user file that shadows a builtin theme (`themes/light.toml`) and is broken leaves the
+/// builtin in its place: a teacher asking for the light theme gets it, told once of the file.
+#[test]
+fn a_broken_user_file_of_a_builtin_name_leaves_the_builtin() {
+    let x = scratch("shadow");
+    let file = x.join("hcs").join("themes").join("light.toml");
+    std::fs::write(&file, "[colors]\ncurve = \"nope\"\n").unwrap();
+    let o = hcs(&x, &["snapshot", "--theme", "light"]);
+    assert!(o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains(&format!("{}:2", file.display()))
+            && err.ends_with("; using the builtin light\n"),
+        "{err}"
+    );
+    assert!(stdout(&o).contains("theme light"), "{}", stdout(&o));
+}

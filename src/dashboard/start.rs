@@ -147,6 +147,11 @@ fn themes(asked: Option<&str>, saved: Option<&str>, tty: bool) -> Result<Themes,
     for name in &available {
         match Theme::load(name, dir.as_deref()) {
             Ok(t) => themes.push(t),
+            // A broken user file that shadows a builtin leaves the builtin in its place.
+            Err(e) if let Ok(builtin) = Theme::load(name, None) => {
+                msgs.push(format!("{e}; using the builtin {name}"));
+                themes.push(builtin);
+            }
             // One message a broken theme: the one asked for says what is used instead.
             Err(e) if name == want => msgs.push(format!("{e}{fallback}")),
             Err(e) => msgs.push(format!("{e}; skipped")),
