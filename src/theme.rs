@@ -278,12 +278,17 @@ impl Theme {
     }
 
     /// Why a name is no theme, with the names there are: "no such theme (auto; builtins: …;
-    /// user themes: `<themes_dir>/*.toml`)".
+    /// user themes: mine, talk in `<themes_dir>`)", or "none in `<themes_dir>`".
     pub(crate) fn unknown(themes_dir: Option<&Path>) -> String {
+        let user = Self::available(themes_dir).split_off(BUILTIN.len());
+        let user = match (themes_dir, user.is_empty()) {
+            (None, _) => "none".to_string(),
+            (Some(d), true) => format!("none in {}", d.display()),
+            (Some(d), false) => format!("{} in {}", user.join(", "), d.display()),
+        };
         format!(
-            "no such theme ({AUTO}; builtins: {}; user themes: {})",
+            "no such theme ({AUTO}; builtins: {}; user themes: {user})",
             BUILTIN.map(|(n, _)| n).join(", "),
-            themes_dir.map_or("none".into(), |d| d.join("*.toml").display().to_string())
         )
     }
 

@@ -303,12 +303,20 @@ fn refused(xdg: &PathBuf, args: &[&str]) -> String {
 #[test]
 fn unknown_theme_flag_is_refused_but_a_saved_one_warns() {
     let x = scratch("unknown-theme");
+    let themes = x.join("hcs").join("themes");
+    let none = refused(&x, &["--theme", "nope"]);
+    assert!(
+        none.contains(&format!("user themes: none in {}", themes.display())),
+        "{none}"
+    );
+    std::fs::write(themes.join("talk.toml"), "base = \"light\"\n").unwrap();
     for args in [&["snapshot", "--theme", "nope"][..], &["--theme", "nope"]] {
         let err = refused(&x, args);
         assert!(
             err.contains("--theme")
                 && err.contains("nope")
-                && err.contains("auto; builtins: default, light"),
+                && err.contains("auto; builtins: default, light")
+                && err.contains(&format!("user themes: talk in {}", themes.display())),
             "{args:?}: {err}"
         );
     }
