@@ -18,7 +18,8 @@ use std::process::ExitCode;
 /// With no command, opens the interactive dashboard (or prints a snapshot of it when stdout is
 /// not a terminal).
 #[derive(Debug, Parser)]
-#[command(name = "hcs", version = crate::provenance::LONG_VERSION, about, long_about = None)]
+#[command(name = "hcs", version = crate::provenance::LONG_VERSION, about, long_about = None,
+    after_long_help = after_help())]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -355,6 +356,96 @@ fn snapshot_scene(
     }
 }
 
+/// What every command's exit status means: (status, meaning).
+const EXIT_STATUS: &[(&str, &str)] = &[
+    (
+        "0",
+        "success (also when a reader of stdout, such as head, stops early)",
+    ),
+    (
+        "1",
+        "the input was good but the work could not be done or written: stdout closed or full, \
+         or the terminal could not be drawn on",
+    ),
+    (
+        "2",
+        "bad input: one line on stderr naming the flag (or file) and its range, nothing on \
+         stdout (a run estimated above --max-events or --max-memory included); nothing was \
+         computed",
+    ),
+    (
+        "128 + N",
+        "ended by signal N: 130 for Ctrl-C (SIGINT), 143 for SIGTERM, 129 for a lost terminal \
+         (SIGHUP)",
+    ),
+];
+
+/// The environment `hcs` reads: (variable, what it does).
+const ENVIRONMENT: &[(&str, &str)] = &[
+    (
+        "NO_COLOR",
+        "set and non-empty: no colours, unless --color always",
+    ),
+    (
+        "TERM",
+        "dumb: ASCII drawing and no colours (unless --color always); linux: ASCII drawing",
+    ),
+    (
+        "LC_ALL, LC_CTYPE, LANG",
+        "the first one set and non-empty: a locale that is not UTF-8 draws in ASCII",
+    ),
+    (
+        "COLORFGBG",
+        "the background colour (fg;bg), for --theme auto when the terminal does not answer",
+    ),
+    (
+        "XDG_CONFIG_HOME",
+        "an absolute path: the settings and user themes are in $XDG_CONFIG_HOME/hcs",
+    ),
+    (
+        "RAYON_NUM_THREADS",
+        "the threads of hcs mc and hcs md (default: one a core)",
+    ),
+];
+
+/// The end of `hcs --help`: [`EXIT_STATUS`] and [`ENVIRONMENT`], as the man page has them.
+fn after_help() -> String {
+    let list = |rows: &[(&str, &str)]| {
+        rows.iter()
+            .map(|(name, what)| format!("  {name}\n          {what}"))
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    format!(
+        "Exit status:\n{}\n\nEnvironment:\n{}",
+        list(EXIT_STATUS),
+        list(ENVIRONMENT)
+    )
+}
+
+/// [`EXIT_STATUS`] and [`ENVIRONMENT`] as the man page's sections.
+fn man_sections() -> String {
+    let section = |title: &str, rows: &[(&str, &str)]| {
+        let items: String = rows
+            .iter()
+            .map(|(name, what)| format!(".TP\n\\fB{}\\fR\n{}\n", roff(name), roff(what)))
+            .collect();
+        format!(".SH {title}\n{items}")
+    };
+    section("EXIT STATUS", EXIT_STATUS) + &section("ENVIRONMENT", ENVIRONMENT)
+}
+
+/// Text as roff reads it literally: backslashes and hyphens escaped, a leading `.` or `'`
+/// guarded.
+fn roff(text: &str) -> String {
+    let escaped = text.replace('\\', "\\e").replace('-', "\\-");
+    if escaped.starts_with(['.', '\'']) {
+        format!("\\&{escaped}")
+    } else {
+        escaped
+    }
+}
+
 /// The completion script for `shell`, from the clap definitions.
 fn completions(shell: clap_complete::Shell) -> String {
     let mut script = Vec::new();
@@ -373,6 +464,8 @@ fn man() -> String {
     let mut page = Vec::new();
     let written: std::io::Result<()> = (|| {
         top.render_title(&mut page)?;
+        // No hyphenation: the page is full of paths and flags that a hyphen would change.
+        page.extend_from_slice(b".nh\n");
         top.render_name_section(&mut page)?;
         top.render_synopsis_section(&mut page)?;
         top.render_description_section(&mut page)?;
@@ -387,6 +480,7 @@ fn man() -> String {
             let name = command.get_bin_name().unwrap_or(command.get_name());
             page.extend_from_slice(&subsection(name, &String::from_utf8_lossy(&part)).into_bytes());
         }
+        page.extend_from_slice(man_sections().as_bytes());
         top.render_version_section(&mut page)
     })();
     written.expect("writing into memory cannot fail");

@@ -121,6 +121,19 @@ fn man_page_is_roff_and_documents_every_command() {
         page.contains("\\-\\-collisions"),
         "hcs md's flags are on the page"
     );
+    // The exit statuses and the environment, as `hcs --help` ends with them.
+    for (section, heading) in [
+        (".SH EXIT STATUS", "Exit status:"),
+        (".SH ENVIRONMENT", "Environment:"),
+    ] {
+        assert!(
+            page.contains(section) && help.contains(heading),
+            "{section}"
+        );
+    }
+    for name in ["NO_COLOR", "XDG_CONFIG_HOME", "RAYON_NUM_THREADS", "130"] {
+        assert!(page.contains(name) && help.contains(name), "{name}");
+    }
     assert!(
         !page.contains("(1)"),
         "a page that refers to another: {:?}",
