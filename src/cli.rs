@@ -365,13 +365,13 @@ const EXIT_STATUS: &[(&str, &str)] = &[
     (
         "1",
         "the input was good but the work could not be done or written: stdout closed or full, \
-         or the terminal could not be drawn on",
+         or the terminal failed while in use",
     ),
     (
         "2",
         "bad input: one line on stderr naming the flag (or file) and its range, nothing on \
-         stdout (a run estimated above --max-events or --max-memory included); nothing was \
-         computed",
+         stdout (a run estimated above --max-events or --max-memory, and a command that needs \
+         a terminal run without one, included); nothing was computed",
     ),
     (
         "128 + N",

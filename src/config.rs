@@ -22,7 +22,7 @@
 use crate::dashboard::control::Control;
 use crate::files::{ReadError, TEXT_CAP, read_regular};
 use crate::term::MarkerKind;
-use hcs_model::params::show;
+use hcs_model::params::{ParamError, Params, show};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -84,6 +84,12 @@ impl Settings {
                         d.interval(),
                         show(v)
                     ));
+                }
+                // The model refuses a subnormal h inside the domain ([`Params::new`]).
+                Some(v) if c == Control::H => {
+                    if let Err(ParamError::OutOfRange { allowed, .. }) = Params::new(0.0, v) {
+                        return Err(format!("h must be {allowed}, got {}", show(v)));
+                    }
                 }
                 _ => {}
             }

@@ -291,8 +291,9 @@ fn no_number_overflows_on_accepted_input() {
         assert!(v[key].is_f64(), "{key} = {}", v[key]);
     }
     for (args, flag) in [
-        (&["--xi", "1.5", "--h", "1e-309"][..], "--h: m0/m"),
-        (&["--xi", "1", "--h", "5e-324"], "--h: m0/m"),
+        // A subnormal h, where m0/m = 1/h overflows too, is refused before.
+        (&["--xi", "1.5", "--h", "1e-309"][..], "--h must be 0 or"),
+        (&["--xi", "1", "--h", "5e-324"], "--h must be 0 or"),
         (&["--xi", "1e6", "--h", "1e-300"], "--h: ε0/ε"),
         (
             &["--xi", "1e6", "--mass-ratio", "1e300"],

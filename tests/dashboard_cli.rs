@@ -379,13 +379,13 @@ fn parameter_flags_are_refused_for_the_md_scene() {
     }
 }
 
-/// At the edge of the doubles (h = 1e-308, where φ_s and τ* reach 1e±154, and the smallest
-/// subnormal 5e-324) every scene draws its frame and exits 0: the charts used to loop over 2³¹
-/// decades of an axis at ±∞ (a hang that ignored q) and to panic on a NaN bound.
+/// At the edge of the doubles (h = 1e-305, where φ_s and τ* reach 1e±152, and the smallest
+/// normal double) every scene draws its frame and exits 0: the charts used to loop over 2³¹
+/// decades of an axis at ±∞ (a hang that ignored q). A subnormal h is refused by name.
 #[test]
 fn every_scene_draws_at_the_edge_of_the_doubles() {
     let x = scratch("edges");
-    for h in ["1e-308", "5e-324"] {
+    for h in ["1e-305", "2.2250738585072014e-308"] {
         for xi in ["0.5", "1", "1.1"] {
             for scene in 1..=8 {
                 let scene = scene.to_string();
@@ -402,6 +402,15 @@ fn every_scene_draws_at_the_edge_of_the_doubles() {
                 assert_eq!(stdout(&o).lines().count(), 40, "{args:?}");
             }
         }
+    }
+    for h in ["1e-308", "5e-324"] {
+        let o = hcs(&x, &["snapshot", "--xi", "0.5", "--h", h]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{h}: {err}");
+        assert!(
+            o.stdout.is_empty() && err.starts_with("error: --h must be 0 or"),
+            "{h}: {err}"
+        );
     }
 }
 

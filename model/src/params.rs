@@ -82,6 +82,12 @@ pub const H_DOMAIN: Domain = Domain {
     allowed: "a finite number in [0, 1)",
 };
 
+/// Why an h in [`H_DOMAIN`] below the smallest normal double (2.2e-308) is refused: a subnormal
+/// carries fewer digits than the accuracy targets need (φ_s ≈ h/(1−ξ*) at h = 1e-323 has two
+/// bits; τ* came out 2.000 instead of 1.429 at ξ* = 0.3). h = 0, the limit, is kept.
+pub const H_SUBNORMAL: &str = "0 or a finite number in [2.2250738585072014e-308, 1) (below, a \
+                               subnormal double holds too few digits of h)";
+
 /// The domain of a coefficient of restitution (α, α0): [0, 1].
 pub const RESTITUTION_DOMAIN: Domain = Domain::closed(0.0, 1.0, "a finite number in [0, 1]");
 
@@ -298,6 +304,13 @@ impl Params {
     pub fn new(xi: f64, h: f64) -> Result<Self, ParamError> {
         let xi = XI_DOMAIN.check("xi", xi)?;
         let h = H_DOMAIN.check("h", h)?;
+        if h != 0.0 && !h.is_normal() {
+            return Err(ParamError::OutOfRange {
+                name: "h",
+                allowed: H_SUBNORMAL,
+                value: h,
+            });
+        }
         // −0.0 passes the range checks; store +0 so that sign-sensitive code never sees it.
         Ok(Self {
             xi: xi + 0.0,
@@ -648,6 +661,22 @@ mod tests {
                 Params::new(xi, h).unwrap_err().param(),
                 name,
                 "xi={xi} h={h}"
+            );
+        }
+    }
+
+    /// h = 0 and the smallest normal h are accepted; a subnormal h is refused by name, with the
+    /// threshold written as the double it is.
+    #[test]
+    fn a_subnormal_h_is_refused() {
+        assert!(Params::new(0.3, 0.0).is_ok());
+        assert!(Params::new(0.3, f64::MIN_POSITIVE).is_ok());
+        for h in [f64::MIN_POSITIVE / 2.0, 1e-320, 5e-324] {
+            let e = Params::new(0.3, h).unwrap_err();
+            assert_eq!(e.param(), "h");
+            assert!(
+                H_SUBNORMAL.contains(&format!("{:e}", f64::MIN_POSITIVE)),
+                "{e}"
             );
         }
     }

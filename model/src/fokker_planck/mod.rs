@@ -168,22 +168,20 @@ pub const H_RANGE: Domain = Domain {
 };
 
 fn params(xi: f64, h: f64, cells: usize) -> Result<MaxEntropy, ParamError> {
+    // The solver's range before the model's, which would name its own for a subnormal h.
+    if (0.0..H_MIN).contains(&h) {
+        return Err(ParamError::OutOfRange {
+            name: "h",
+            allowed: if h == 0.0 {
+                "in [1e-7, 1) for the Fokker-Planck equation (at h = 0 it has no noise)"
+            } else {
+                "in [1e-7, 1) for the Fokker-Planck solver (below, its log grid cannot resolve \
+                 the ordered peak of width ~√h: λ1 and the width lose accuracy)"
+            },
+            value: h,
+        });
+    }
     let p = Params::new(xi, h)?;
-    if p.h() == 0.0 {
-        return Err(ParamError::OutOfRange {
-            name: "h",
-            allowed: "in [1e-7, 1) for the Fokker-Planck equation (at h = 0 it has no noise)",
-            value: h,
-        });
-    }
-    if p.h() < H_MIN {
-        return Err(ParamError::OutOfRange {
-            name: "h",
-            allowed: "in [1e-7, 1) for the Fokker-Planck solver (below, its log grid cannot \
-                      resolve the ordered peak of width ~√h: λ1 and the width lose accuracy)",
-            value: h,
-        });
-    }
     if cells < MIN_CELLS {
         return Err(ParamError::OutOfRange {
             name: "cells",
