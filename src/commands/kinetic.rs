@@ -135,17 +135,7 @@ pub(crate) fn evaluate(args: &KineticArgs) -> Result<KineticOutput, Error> {
     }
     if let Some(xi) = args.xi {
         let xi = XI_DOMAIN.check("xi", xi)?;
-        // Below H_MIN the solver's own error says why; above, the range says it.
-        let h = args
-            .h
-            .map(|h| {
-                if (0.0..fokker_planck::H_MIN).contains(&h) {
-                    Ok(h)
-                } else {
-                    fokker_planck::H_RANGE.check("h", h)
-                }
-            })
-            .transpose()?;
+        let h = args.h;
         let mut state = KineticState {
             xi,
             phi_0s: deterministic::phi_0s(xi),
@@ -155,8 +145,8 @@ pub(crate) fn evaluate(args: &KineticArgs) -> Result<KineticOutput, Error> {
             fp_relaxation_rate: None,
             fp_validity: None,
         };
-        // Every h given is the Fokker–Planck solver's, which refuses one below H_MIN (h = 0
-        // included: the deterministic limit φ̄_0s is the answer without --h).
+        // Every h given is the Fokker–Planck solver's, which refuses one outside its H_RANGE
+        // (h = 0 included: the deterministic limit φ̄_0s is the answer without --h).
         if let Some(h) = h {
             let fp = FokkerPlanck::new(xi, h, fokker_planck::DEFAULT_CELLS)?;
             let stationary = fp.stationary();

@@ -159,7 +159,7 @@ pub const MEAN_ACCURACY: f64 = 0.01;
 pub const H_MIN: f64 = 1e-7;
 
 /// The h the solver accepts: [[`H_MIN`], 1). Below it (h = 0 included) [`FokkerPlanck::new`]
-/// says why in its error.
+/// says why in its error; elsewhere outside it, it names this range.
 pub const H_RANGE: Domain = Domain {
     min: H_MIN,
     max: 1.0,
@@ -181,7 +181,7 @@ fn params(xi: f64, h: f64, cells: usize) -> Result<MaxEntropy, ParamError> {
             value: h,
         });
     }
-    let p = Params::new(xi, h)?;
+    let p = Params::new(xi, H_RANGE.check("h", h)?)?;
     if cells < MIN_CELLS {
         return Err(ParamError::OutOfRange {
             name: "cells",
