@@ -18,8 +18,7 @@ use std::process::ExitCode;
 /// With no command, opens the interactive dashboard (or prints a snapshot of it when stdout is
 /// not a terminal).
 #[derive(Debug, Parser)]
-#[command(name = "hcs", version = crate::provenance::LONG_VERSION, about, long_about = None,
-    after_long_help = after_help())]
+#[command(name = "hcs", version = crate::provenance::LONG_VERSION, about, long_about = None)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -93,7 +92,7 @@ pub(crate) fn main() -> ExitCode {
     } else {
         clap::ColorChoice::Never
     };
-    let command = Cli::command().color(color);
+    let command = command().color(color);
     let args = match prepare(&command, std::env::args_os().collect()) {
         Ok(args) => args,
         Err(e) => return fail(&e),
@@ -408,7 +407,17 @@ const ENVIRONMENT: &[(&str, &str)] = &[
     ),
 ];
 
-/// The end of `hcs --help`: [`EXIT_STATUS`] and [`ENVIRONMENT`], as the man page has them.
+/// The program's commands as clap parses them: [`Cli`], with [`after_help`] at the end of
+/// every command's `--help`.
+fn command() -> clap::Command {
+    fn ending(c: clap::Command) -> clap::Command {
+        c.after_long_help(after_help()).mut_subcommands(ending)
+    }
+    ending(Cli::command())
+}
+
+/// The end of every command's `--help`: [`EXIT_STATUS`] and [`ENVIRONMENT`], as the man page
+/// has them.
 fn after_help() -> String {
     let list = |rows: &[(&str, &str)]| {
         rows.iter()

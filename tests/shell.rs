@@ -84,7 +84,8 @@ fn every_shell_gets_a_script() {
 }
 
 /// The one page documents every command `hcs --help` lists (and `hcs mc sweep`, `hcs md merge`
-/// below them) in a subsection of its own, with its flags, and refers to no other page.
+/// below them) in a subsection of its own, with its flags, and refers to no other page; every
+/// command's `--help` ends with the exit statuses and the environment, as the page does.
 #[test]
 fn man_page_is_roff_and_documents_every_command() {
     let page = stdout_of(&["man"]);
@@ -115,6 +116,13 @@ fn man_page_is_roff_and_documents_every_command() {
         assert!(
             section.contains("help"),
             "{name}: no options in its subsection"
+        );
+        // Each command's own --help ends as `hcs --help` does.
+        let args: Vec<&str> = name.split(' ').chain(["--help"]).collect();
+        let own = stdout_of(&args);
+        assert!(
+            own.contains("Exit status:") && own.contains("Environment:"),
+            "hcs {name} --help: no exit statuses or environment"
         );
     }
     assert!(
