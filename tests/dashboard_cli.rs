@@ -54,7 +54,8 @@ fn snapshot_is_the_frame_and_plain_hcs_prints_it_when_piped() {
     );
 }
 
-/// The h and ξ* value fields keep their exponents at any size (the mantissa gives up digits).
+/// The h and ξ* value fields keep their exponents at any size (the mantissa gives up digits),
+/// and a value next to 1 does not read 1.
 #[test]
 fn slider_values_keep_their_exponent() {
     let x = scratch("exponent");
@@ -62,6 +63,9 @@ fn slider_values_keep_their_exponent() {
         (&["--xi", "0.5", "--h", "1e-10"][..], "h     1.0e-10"),
         (&["--xi", "0.5", "--h", "1e-305"], "h      1e-305"),
         (&["--xi", "1e-300", "--h", "0.01"], "1e-300"),
+        (&["--xi", "0.5", "--h", "0.999999999"], "h      1−1e-9"),
+        (&["--xi", "0.9999999", "--h", "0.01"], "ξ*     1−1e-7"),
+        (&["--xi", "1", "--h", "0.01"], "ξ*      1.000"),
     ] {
         for size in ["60x20", "120x40", "300x100"] {
             let o = hcs(
@@ -431,4 +435,37 @@ fn a_broken_user_file_of_a_builtin_name_leaves_the_builtin() {
         "{err}"
     );
     assert!(stdout(&o).contains("theme light"), "{}", stdout(&o));
+}
+
+/// A scene's panel that has nothing to draw says why in its note, in the JSON export too: the
+/// Fokker–Planck relaxation below the solver's h.
+#[test]
+fn an_export_says_why_a_panel_is_empty() {
+    let x = scratch("note");
+    let o = hcs(
+        &x,
+        &[
+            "export",
+            "--scene",
+            "distribution",
+            "--xi",
+            "1.2",
+            "--h",
+            "3e-8",
+            "--format",
+            "json",
+        ],
+    );
+    assert!(o.status.success());
+    let data: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let panels = data["panels"].as_array().unwrap();
+    let empty = panels
+        .iter()
+        .find(|p| p["curves"].as_array().is_some_and(Vec::is_empty))
+        .expect("the Fokker–Planck panel is empty at h = 3e-8");
+    let note = empty["note"].as_str().unwrap_or_default();
+    assert!(
+        note.contains("[1e-7, 1)") && note.contains("3e-8"),
+        "{empty}"
+    );
 }

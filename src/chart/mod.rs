@@ -80,8 +80,9 @@ pub struct Panel {
     /// The point at the current parameters (the dashboard's scenes only).
     pub now: Option<Mark>,
     /// Shown at the foot of the plot: why the current point is off the axes, why there is
-    /// nothing to plot, or where a theory drawn is outside its validity.
-    #[serde(skip)]
+    /// nothing to plot, or where a theory drawn is outside its validity (in the JSON too, when
+    /// there is one).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
     /// One unit of y is drawn as long as one unit of x (a map: a square of the data is a
     /// square on screen), the plot centred in its rectangle; false: the plot fills it.
@@ -161,9 +162,31 @@ pub struct Mark {
     pub(crate) symbol: Option<char>,
 }
 
-/// A note too wide for its plot in lines: broken after each colon.
-pub(crate) fn note_lines(note: &str) -> Vec<&str> {
-    note.split_inclusive(':').map(str::trim).collect()
+/// A note in lines that `fits`: the note, or, when it is too wide, the note broken after each
+/// colon, and a part that still does not fit broken between words (a single word too wide
+/// stays whole, for the renderer to cut).
+pub(crate) fn note_lines(note: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
+    if fits(note) {
+        return vec![note.to_string()];
+    }
+    let mut lines = Vec::new();
+    for part in note.split_inclusive(':').map(str::trim) {
+        let mut line = String::new();
+        for word in part.split_whitespace() {
+            let longer = if line.is_empty() {
+                word.to_string()
+            } else {
+                format!("{line} {word}")
+            };
+            if fits(&longer) || line.is_empty() {
+                line = longer;
+            } else {
+                lines.push(std::mem::replace(&mut line, word.to_string()));
+            }
+        }
+        lines.push(line);
+    }
+    lines
 }
 
 /// The double nearest 10^`e` (parsed from `1e{e}`; `powf` may be an ulp off): the bounds of a
@@ -210,4 +233,33 @@ fn scale_name<S: Serializer>(s: &Scale, ser: S) -> Result<S::Ok, S::Error> {
 /// Parameters as a JSON object, the values by [`crate::real`] (Fig. 12's δ = −∞ is `"-inf"`).
 fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S::Error> {
     ser.collect_map(params.iter().map(|(k, v)| (k, crate::real::Real(*v))))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A note is one line when it fits, else broken after colons, then between words.
+    #[test]
+    fn notes_break_after_colons_then_between_words() {
+        let within = |cells: usize| move |line: &str| line.chars().count() <= cells;
+        let note = "h > 0.1: Fokker–Planck off by > 1 %";
+        assert_eq!(note_lines(note, within(40)), [note]);
+        assert_eq!(
+            note_lines(note, within(30)),
+            ["h > 0.1:", "Fokker–Planck off by > 1 %"]
+        );
+        assert_eq!(
+            note_lines(note, within(14)),
+            ["h > 0.1:", "Fokker–Planck", "off by > 1 %"]
+        );
+        // A word wider than the room stays whole, on its own line.
+        assert_eq!(
+            note_lines("see Fokker–Planck", within(5)),
+            ["see", "Fokker–Planck"]
+        );
+        for lines in [3, 10, 25, 60].map(|c| note_lines(note, within(c))) {
+            assert_eq!(lines.join(" "), note, "no word lost or added");
+        }
+    }
 }

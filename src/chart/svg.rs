@@ -573,14 +573,10 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
     );
     legend(out, p, &xm, &ym, [px, py, pw, ph]);
     // The note over the curves, on a white halo (its outline painted first) that keeps it
-    // legible; broken after its colons when it is wider than the plot.
+    // legible; in lines ([`super::note_lines`]) when it is wider than the plot.
     if let Some(note) = &p.note {
         let room = pw - 8.0;
-        let lines = if text_px(note, TICK_PX) > room {
-            super::note_lines(note)
-        } else {
-            vec![note.as_str()]
-        };
+        let lines = super::note_lines(note, |line| text_px(line, TICK_PX) <= room);
         for (k, line) in lines.iter().enumerate() {
             let up = (lines.len() - 1 - k) as f64 * (TICK_PX + 3.0);
             let _ = writeln!(

@@ -582,21 +582,20 @@ impl Plot<'_> {
         }
     }
 
-    /// The note's lines at the foot of `plot`: the whole note when it fits the plot's width with
-    /// a space each side, else the note broken after each colon (a part still too wide is cut at
-    /// the plot's edge), when the plot has a row above them left; none without a note.
-    fn note_lines(&self, plot: Rect) -> Vec<&str> {
+    /// The note's lines at the foot of `plot`, each fitting the plot's width with a space each
+    /// side ([`super::note_lines`]; a word still too wide is cut at the plot's edge), when the
+    /// plot has a row above them left, else the note on one line, cut; none without a note.
+    fn note_lines(&self, plot: Rect) -> Vec<String> {
         let Some(note) = &self.note else {
             return Vec::new();
         };
-        if note.chars().count() + 2 <= usize::from(plot.width) {
-            return vec![note];
-        }
-        let parts = super::note_lines(note);
+        let parts = super::note_lines(note, |line| {
+            line.chars().count() + 2 <= usize::from(plot.width)
+        });
         if parts.len() < usize::from(plot.height) {
             parts
         } else {
-            vec![note]
+            vec![note.clone()]
         }
     }
 

@@ -173,7 +173,7 @@ pub(crate) fn overlay(f: &mut Figure, at: &Live) {
         10 => p.now = now(phi, kinetic::b(phi)),
         11 => p.now = now(delta, critical::eta_s(delta)),
         12 if !DELTAS.iter().any(|&(d, _)| d == delta) => {
-            let label = format!("now δ = {}", real::label(delta));
+            let label = format!("now δ = {}", real::readout(delta, "∞"));
             p.curves
                 .push(p_star_curve(delta, Stroke::Solid, label, SAMPLES));
             p.y.bounds = nice_bounds(&p.curves);

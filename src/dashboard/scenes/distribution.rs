@@ -192,13 +192,14 @@ impl Default for Distribution {
 }
 
 impl Distribution {
-    /// The Fokker–Planck panels: the result, or a placeholder saying why there is none yet.
+    /// The Fokker–Planck panels: the result, or a placeholder saying in its note why there is
+    /// none yet.
     fn fp_panels(&self) -> Vec<Panel> {
-        let placeholder = |title: String| Panel {
+        let placeholder = |why: String| Panel {
             equal_scale: false,
             short_title: None,
-            note: None,
-            title,
+            note: Some(why),
+            title: figures::FOKKER_PLANCK.into(),
             x: linear("φ", [0.0, 1.0]),
             y: linear("φP", [0.0, 1.0]),
             curves: Vec::new(),
@@ -276,6 +277,25 @@ mod tests {
             .windows(2)
             .map(|w| 0.5 * (w[1][0] / w[0][0]).ln() * (w[0][1] + w[1][1]))
             .sum()
+    }
+
+    /// A relaxation refused (h below the solver's range) draws an empty panel whose note, not its
+    /// title (cut to the panel's width), gives the reason.
+    #[test]
+    fn a_refused_relaxation_says_why_in_its_note() {
+        let refused = relaxation(1.2, 3e-8, 1.0);
+        let why = refused
+            .clone()
+            .expect_err("h = 3e-8 is below the solver's range");
+        let scene = Distribution {
+            result: Some(refused),
+            ..Distribution::default()
+        };
+        let panels = scene.fp_panels();
+        assert_eq!(panels.len(), 1);
+        assert_eq!(panels[0].title, figures::FOKKER_PLANCK);
+        assert_eq!(panels[0].note.as_deref(), Some(why.as_str()));
+        assert!(why.contains("1e-7"), "{why}");
     }
 
     #[test]
