@@ -119,12 +119,31 @@ fn fig11(samples: usize) -> Figure {
     )
 }
 
+/// P*_s(x) at δ over [`X_RANGE`]: `samples` evenly spaced x, and, where the peak at x = 1 is
+/// less than four spacings wide (its relative width Δη_s/η̄_s falls as 1/δ: from δ ≈ 15 at
+/// 401 samples, never for Fig. 12's own δ), as many again within eight widths of it, so that
+/// no peak is stepped over.
 fn p_star_curve(delta: f64, stroke: Stroke, label: String, samples: usize) -> Curve {
-    let xs = linspace(X_RANGE[0], X_RANGE[1], samples);
+    let mut xs = linspace(X_RANGE[0], X_RANGE[1], samples);
+    let spacing = (X_RANGE[1] - X_RANGE[0]) / (samples - 1) as f64;
+    let w = critical::width(delta) / critical::eta_s(delta);
+    if w > 0.0 && w < 4.0 * spacing {
+        let near = linspace(1.0 - 8.0 * w, 1.0 + 8.0 * w, samples);
+        xs.extend(
+            near.into_iter()
+                .filter(|x| (X_RANGE[0]..=X_RANGE[1]).contains(x)),
+        );
+        xs.sort_by(f64::total_cmp);
+        xs.dedup();
+    }
     curve(label, &[("delta", delta)], stroke, &xs, |x| {
         critical::p_star(delta, x)
     })
 }
+
+/// How much higher than Fig. 12's own curves the curve at the current δ may peak for the y
+/// axis to grow to it; above that the axis stays the figure's and a note gives the peak.
+const NOW_PEAK_MOST: f64 = 4.0;
 
 fn fig12(samples: usize) -> Figure {
     let curves = DELTAS
@@ -173,11 +192,62 @@ pub(crate) fn overlay(f: &mut Figure, at: &Live) {
         10 => p.now = now(phi, kinetic::b(phi)),
         11 => p.now = now(delta, critical::eta_s(delta)),
         12 if !DELTAS.iter().any(|&(d, _)| d == delta) => {
-            let label = format!("now δ = {}", real::readout(delta, "∞"));
-            p.curves
-                .push(p_star_curve(delta, Stroke::Solid, label, SAMPLES));
-            p.y.bounds = nice_bounds(&p.curves);
+            let shown = real::readout(delta, "∞");
+            let now = p_star_curve(delta, Stroke::Solid, format!("now δ = {shown}"), SAMPLES);
+            let top = |c: &Curve| c.points.iter().map(|p| p[1]).fold(0.0, f64::max);
+            let paper = p.curves.iter().map(top).fold(0.0, f64::max);
+            let peak = critical::p_star(delta, 1.0).max(top(&now));
+            p.curves.push(now);
+            if peak <= NOW_PEAK_MOST * paper {
+                p.y.bounds = nice_bounds(&p.curves);
+            } else if peak.is_finite() {
+                p.note = Some(format!(
+                    "now δ = {shown}: its peak, P*_s = {} at x ≈ 1, is above the axis",
+                    real::readout(peak, "∞")
+                ));
+            } else {
+                p.note = Some(format!("now δ = {shown}: a Dirac mass at x = 1"));
+            }
         }
         _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Fig. 12 with the curve at the current δ: the peak at x = 1 is sampled however narrow it
+    /// is; the y axis grows to it up to [`NOW_PEAK_MOST`] times the figure's own curves, and
+    /// past that stays the figure's with a note giving the peak; δ = +∞ is named a Dirac mass.
+    #[test]
+    fn the_current_delta_keeps_its_peak_and_the_figure_its_axis() {
+        let at = |xi: f64, h: f64| {
+            let mut f = paper(12, SAMPLES);
+            overlay(&mut f, &Live { xi, h, phi0: 1.0 });
+            f.panels.remove(0)
+        };
+        let figure_top = paper(12, SAMPLES).panels[0].y.bounds[1];
+        for (xi, h) in [(1.01, 1e-4), (1.2, 3e-8), (2.0, 1e-12f64)] {
+            let delta = (xi - 1.0) / h.sqrt();
+            let p = at(xi, h);
+            let now = p.curves.last().unwrap();
+            let sampled = now.points.iter().map(|q| q[1]).fold(0.0, f64::max);
+            let peak = critical::p_star(delta, 1.0);
+            assert!(sampled > 0.9 * peak, "δ = {delta}: {sampled} of {peak}");
+            let paper_top = p.curves[..DELTAS.len()]
+                .iter()
+                .flat_map(|c| c.points.iter().map(|q| q[1]))
+                .fold(0.0, f64::max);
+            if peak <= NOW_PEAK_MOST * paper_top {
+                assert!(p.y.bounds[1] >= peak && p.note.is_none(), "δ = {delta}");
+            } else {
+                assert_eq!(p.y.bounds[1], figure_top, "δ = {delta}");
+                let note = p.note.unwrap_or_default();
+                assert!(note.contains("above the axis"), "δ = {delta}: {note}");
+            }
+        }
+        let dirac = at(1.2, 0.0);
+        assert!(dirac.note.unwrap_or_default().contains("Dirac"));
     }
 }
