@@ -11,6 +11,7 @@ use crate::error::Error;
 use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::ffi::OsString;
 use std::io::{IsTerminal, Write};
+use std::ops::ControlFlow;
 use std::process::ExitCode;
 
 /// hcs — the HCS Explorer: a heavy impurity in a cooling granular fluid (Santos & Dufty).
@@ -584,7 +585,8 @@ fn json(value: &impl serde::Serialize) -> String {
 }
 
 /// `hcs mc sweep`: each point's line is written as soon as it is done (NDJSON), so that a
-/// partial sweep is still usable; errors as [`print()`]'s, or the sweep's own.
+/// partial sweep is still usable, and the sweep ends at the first line its reader no longer
+/// takes (`| head -1`: no point is run for nobody); errors as [`print()`]'s, or the sweep's own.
 fn mc_sweep(args: &crate::monte_carlo::cli::SweepArgs) -> ExitCode {
     let mut out = None;
     let outcome = crate::monte_carlo::cli::sweep(args, |line| {
@@ -606,16 +608,16 @@ fn fail(e: &Error) -> ExitCode {
     ExitCode::from(e.code)
 }
 
-/// Writes `text` and a newline to `out`; a closed pipe is not an error.
-fn write_line(out: &mut std::fs::File, text: &str) -> Result<(), Error> {
+/// Writes `text` and a newline to `out`; a closed pipe is not an error, but the end of the
+/// output (`Break`: nothing more will be read).
+fn write_line(out: &mut std::fs::File, text: &str) -> Result<ControlFlow<()>, Error> {
     match out
         .write_all(text.as_bytes())
         .and_then(|()| out.write_all(b"\n"))
     {
-        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
-            Err(Error::failure(format!("writing the output: {e}")))
-        }
-        _ => Ok(()),
+        Ok(()) => Ok(ControlFlow::Continue(())),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(ControlFlow::Break(())),
+        Err(e) => Err(Error::failure(format!("writing the output: {e}"))),
     }
 }
 
@@ -624,7 +626,7 @@ fn write_line(out: &mut std::fs::File, text: &str) -> Result<(), Error> {
 fn print(text: &str) -> ExitCode {
     let written = output().and_then(|mut out| write_line(&mut out, text));
     match written {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(_) => ExitCode::SUCCESS,
         Err(e) => fail(&e),
     }
 }

@@ -5,6 +5,7 @@ mod common;
 use hcs::error::Error;
 use hcs::monte_carlo::cli::{McCommand, SweepArgs, sweep};
 use serde_json::Value;
+use std::ops::ControlFlow;
 
 fn sweep_args(args: &[&str]) -> SweepArgs {
     let all: Vec<&str> = ["sweep"].into_iter().chain(args.iter().copied()).collect();
@@ -19,7 +20,7 @@ fn lines(args: &[&str]) -> Result<Vec<String>, Error> {
     let mut out = Vec::new();
     sweep(&sweep_args(args), |line| {
         out.push(line);
-        Ok(())
+        Ok(ControlFlow::Continue(()))
     })?;
     Ok(out)
 }
@@ -215,4 +216,17 @@ fn a_range_end_outside_the_domain_of_xi_says_the_domain() {
             "{range}: {stderr}"
         );
     }
+}
+
+/// A sweep ends at the first line its output no longer takes (`| head -1`): no point after it
+/// is run.
+#[test]
+fn a_sweep_ends_when_its_reader_is_gone() {
+    let mut emitted = 0;
+    sweep(&sweep_args(&SMALL), |_| {
+        emitted += 1;
+        Ok(ControlFlow::Break(()))
+    })
+    .expect("a closed output is not an error");
+    assert_eq!(emitted, 1);
 }

@@ -16,6 +16,7 @@
 //! line on stderr naming the parameter, nothing on stdout; that includes a run estimated above
 //! `--max-events`. A progress bar is drawn on stderr only when stderr is a terminal.
 
+use std::ops::ControlFlow;
 use std::path::PathBuf;
 use std::time::Duration;
 
@@ -210,7 +211,7 @@ pub fn run(args: &McArgs) -> Result<String, Error> {
             let mut lines = Vec::new();
             sweep(sweep_args, |line| {
                 lines.push(line);
-                Ok(())
+                Ok(ControlFlow::Continue(()))
             })?;
             Ok(lines.join("\n"))
         }
@@ -249,15 +250,16 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
 
 /// Runs `hcs mc sweep`: validates every point first (bad input: nothing is run), then runs the
 /// points of its shard in turn and gives `emit` each point's line, the `hcs mc` object with
-/// `"sweep"` (the point's index, the number of points and the range). A point's "not
-/// stationary" warning ends naming its ξ*, as its errors do.
+/// `"sweep"` (the point's index, the number of points and the range), until `emit` says
+/// `Break` (the output's reader is gone). A point's "not stationary" warning ends naming its
+/// ξ*, as its errors do.
 ///
 /// # Errors
 /// As [`run`]: code 2 for bad input (naming the flag, and the point's ξ*), 130 when cancelled;
 /// `emit`'s own error.
 pub fn sweep(
     args: &SweepArgs,
-    mut emit: impl FnMut(String) -> Result<(), Error>,
+    mut emit: impl FnMut(String) -> Result<ControlFlow<()>, Error>,
 ) -> Result<(), Error> {
     let xis = sweep_points(&args.xi)?;
     let shard: Shard = args
@@ -280,7 +282,9 @@ pub fn sweep(
             points: xis.len(),
             xi: args.xi.clone(),
         };
-        emit(render(&tally, None, &provenance, None, Some(point))?)?;
+        if emit(render(&tally, None, &provenance, None, Some(point))?)?.is_break() {
+            break;
+        }
     }
     Ok(())
 }
