@@ -175,6 +175,11 @@ fn shown_keys(table: &toml::Table) -> String {
     keys.join(", ")
 }
 
+/// `text` is TOML without a single key: empty, blank or comments only.
+fn has_no_key(text: &str) -> bool {
+    toml::from_str::<toml::Table>(text).is_ok_and(|t| t.is_empty())
+}
+
 /// The settings in `text` and the keys not of [`Settings`] (with their values).
 fn parse(text: &str) -> Result<(Settings, toml::Table), String> {
     let at = |e: toml::de::Error| {
@@ -227,6 +232,11 @@ impl Store {
                 });
             }
             Err(ReadError::Refused(why)) => why,
+            // A file named by the flag that holds no key (empty, or comments) could be anything
+            // the user made; only hcs's own default path is taken as a fresh settings file.
+            Ok(text) if origin == Origin::Flag && has_no_key(&text) => {
+                "a file with no setting in it".to_string()
+            }
             Ok(text) => match parse(&text) {
                 Ok((settings, unknown)) => {
                     let mut warnings = Vec::new();
@@ -520,7 +530,8 @@ mod tests {
     }
 
     /// Another program's TOML (keys, none of them ours) given as `--config` is refused, not
-    /// taken over; an empty file is a fresh settings file.
+    /// taken over, and so is a file with no key at all (empty, or comments), which only at
+    /// the default path is a fresh settings file.
     #[test]
     fn a_toml_file_of_another_program_is_refused() {
         let p = scratch("cargo");
@@ -536,8 +547,21 @@ mod tests {
             cargo,
             "left as it was"
         );
-        std::fs::write(&p, "").unwrap();
-        assert!(Store::open(p, Origin::Flag, true).is_ok());
+        for blank in ["", "\n", "# my notes\n"] {
+            std::fs::write(&p, blank).unwrap();
+            let e = Store::open(p.clone(), Origin::Flag, true).err().unwrap();
+            assert!(e.contains("no setting in it"), "{blank:?}: {e}");
+            assert_eq!(
+                std::fs::read_to_string(&p).unwrap(),
+                blank,
+                "left as it was"
+            );
+            let fresh = Store::open(p.clone(), Origin::Default, true).unwrap();
+            assert!(
+                fresh.store.is_some() && fresh.warnings.is_empty(),
+                "{blank:?}"
+            );
+        }
     }
 
     #[test]
