@@ -20,6 +20,42 @@ const REDRAW: Duration = Duration::from_millis(200);
 /// How often the drawing thread looks at the work and the signals.
 const TICK: Duration = Duration::from_millis(50);
 
+/// The estimated CPU time from which a run says so when it starts, where no progress line
+/// shows it (stderr not a terminal: a batch job's log, a script): 10 core-minutes.
+const LONG_RUN: Duration = Duration::from_secs(600);
+
+/// A run's estimated CPU time, for a message: `40 core-seconds`, `25 core-minutes`, `13
+/// core-hours` (two significant digits at most; the estimate is rough).
+pub(crate) fn core_time(core_seconds: f64) -> String {
+    let (value, unit) = match core_seconds {
+        s if s < 120.0 => (s, "seconds"),
+        s if s < 7200.0 => (s / 60.0, "minutes"),
+        s => (s / 3600.0, "hours"),
+    };
+    let shown = if value < 10.0 {
+        format!("{value:.1}")
+    } else if value < 1e4 {
+        let step = 10f64.powi(value.log10().floor() as i32 - 1);
+        format!("{:.0}", (value / step).round() * step)
+    } else {
+        format!("{value:.1e}")
+    };
+    format!("{shown} core-{unit}")
+}
+
+/// On a stderr that is not a terminal, a warning when a run is estimated above [`LONG_RUN`]:
+/// `what` (such as "9.1e11 events") and its [`core_time`], so that a batch job's log says at
+/// once what is coming (on a terminal the progress line's ETA does).
+pub(crate) fn warn_if_long(what: &str, core_seconds: f64) {
+    if core_seconds > LONG_RUN.as_secs_f64() && !std::io::stderr().is_terminal() {
+        crate::term::warning(&format!(
+            "this run is estimated at {what}, about {}; no progress is shown (stderr is not a \
+             terminal)",
+            core_time(core_seconds)
+        ));
+    }
+}
+
 /// Runs `work` on this thread while another redraws `status(elapsed)` on stderr, if stderr is a
 /// terminal (otherwise `work` runs alone, and signals keep their default action).
 ///
@@ -152,6 +188,21 @@ pub(crate) fn eta(elapsed: Duration, done: f64, total: f64) -> Option<Duration> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn core_times_in_the_unit_that_reads() {
+        for (seconds, shown) in [
+            (42.0, "42 core-seconds"),
+            (5.0, "5.0 core-seconds"),
+            (1500.0, "25 core-minutes"),
+            (600.0, "10 core-minutes"),
+            (4.55e4, "13 core-hours"),
+            (3600.0 * 123.4, "120 core-hours"),
+            (3600.0 * 4.2e4, "4.2e4 core-hours"),
+        ] {
+            assert_eq!(core_time(seconds), shown, "{seconds}");
+        }
+    }
 
     #[test]
     fn durations_and_eta() {

@@ -506,3 +506,38 @@ fn demo_refuses_bad_flags_and_a_missing_terminal() {
     let stderr = usage_error(&["demo"]);
     assert!(stderr.contains("needs a terminal"), "{stderr}");
 }
+
+/// A run estimated above ten core-minutes says so on a stderr that is not a terminal (a batch
+/// job's log) before it starts; the run is killed once it has.
+#[test]
+fn a_long_run_says_so_when_no_progress_line_shows_it() {
+    use std::io::{BufRead, BufReader};
+    for args in [
+        &["mc", "--xi", "1e6", "--h", "0.05", "--particles", "4000"][..],
+        &[
+            "md",
+            "--alpha",
+            "0.9",
+            "--mass-ratio",
+            "5",
+            "--collisions",
+            "1e10",
+        ],
+    ] {
+        let mut child = command(args)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut first = String::new();
+        BufReader::new(child.stderr.take().unwrap())
+            .read_line(&mut first)
+            .unwrap();
+        child.kill().unwrap();
+        child.wait().unwrap();
+        assert!(
+            first.starts_with("warning: this run is estimated at") && first.contains("core-hours"),
+            "{args:?}: {first}"
+        );
+    }
+}

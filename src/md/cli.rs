@@ -87,8 +87,8 @@ pub struct MdArgs {
     #[arg(long, allow_negative_numbers = true, value_parser = number_in(crate::monte_carlo::range::HIST_MAX.allowed))]
     pub(crate) hist_max: Option<f64>,
     /// Refuse a run (or shard) estimated at more events than this in all (collisions and the
-    /// cells' face crossings, which dominate at low density), > 0 (5e11: about a day at 6·10⁶
-    /// events a second; inf for no limit).
+    /// cells' face crossings, which dominate at low density), > 0 (5e11: about 35 core-hours at
+    /// 4·10⁶ events a second; inf for no limit).
     #[arg(long, default_value_t = MAX_EVENTS, allow_negative_numbers = true, value_parser = number_in(crate::args::MAX_EVENTS))]
     pub(crate) max_events: f64,
     #[command(flatten)]
@@ -98,6 +98,11 @@ pub struct MdArgs {
 /// The default of `--max-events`: 5·10¹¹ events ([`Config::events_per_collision`] per
 /// collision).
 const MAX_EVENTS: f64 = 5e11;
+
+/// Events (collisions and face crossings) one core runs in a second, about (N = 4000 at
+/// n σ³ = 0.05, docs/performance/md.md; fewer in boxes beyond the caches): the estimate of a
+/// run's CPU time.
+const EVENTS_PER_CORE_SECOND: f64 = 4e6;
 
 /// The default collisions per replica.
 const COLLISIONS: u64 = 2_000_000;
@@ -252,6 +257,10 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
             args.max_events
         )));
     }
+    crate::progress::warn_if_long(
+        &format!("{events:.1e} events ({collisions:.1e} collisions)"),
+        events / EVENTS_PER_CORE_SECOND,
+    );
     let share = config.energy_fraction_theory();
     if args.impurities.is_none() && share > super::DEFAULT_SHARE {
         crate::term::warning(&format!(

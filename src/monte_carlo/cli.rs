@@ -92,6 +92,10 @@ pub struct RunFlags {
     pub(crate) budget: Budget,
 }
 
+/// Events one core runs in a second, about (the README's speed table: ≥ 2×10⁷ collisions a
+/// second): the estimate of a run's CPU time.
+const EVENTS_PER_CORE_SECOND: f64 = 2e7;
+
 /// The default of `--max-events`: 10¹² events, about 14 core-hours at 2×10⁷ a second. A run
 /// costs ∝ particles · s_max · (1/h + ξ*) ([`Spec::events`]); without a limit a typo such as
 /// `--h 1e-10` would run silently for years when stderr is not a terminal.
@@ -274,8 +278,9 @@ pub fn sweep(
                 .map_err(|e| e.map(|m| format!("{m}{}", at_point(xis[p]))))
         })
         .collect::<Result<Vec<_>, _>>()?;
+    warn_if_long(configs.iter().map(|(_, events)| events).sum());
     let provenance = Provenance::this_build();
-    for (&p, config) in mine.iter().zip(&configs) {
+    for (&p, (config, _)) in mine.iter().zip(&configs) {
         let tally = run_checked(config, Shard::ALL)?;
         let point = SweepPoint {
             point: p,
@@ -302,15 +307,16 @@ fn run_simulation(args: &McArgs) -> Result<String, Error> {
         .shard
         .parse()
         .map_err(|e| Error::usage(format!("--shard: {e}")))?;
-    let config = checked(xi, h, &args.run, shard)?;
+    let (config, events) = checked(xi, h, &args.run, shard)?;
+    warn_if_long(events);
     let tally = run_checked(&config, shard)?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     render(&tally, shard, &Provenance::this_build(), None, None)
 }
 
 /// The run at (ξ*, h) with `flags`, validated, and its `shard` checked against the blocks, the
-/// memory budget and `--max-events`.
-fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<Config, Error> {
+/// memory budget and `--max-events`; with the shard's estimated events.
+fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<(Config, f64), Error> {
     let spec = Spec {
         xi,
         h,
@@ -347,14 +353,22 @@ fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<Config, Er
     let events = spec.events() * total as f64 / spec.particles as f64;
     if events > flags.max_events {
         return Err(Error::usage(format!(
-            "--max-events: this run is estimated at {events:.1e} events (~{:.1e} core-hours), \
-             above --max-events {:e}; lower --particles or --s-max, raise --h, split it with \
-             --shard, or raise --max-events",
-            events / 2e7 / 3600.0,
+            "--max-events: this run is estimated at {events:.1e} events (about {}), above \
+             --max-events {:e}; lower --particles or --s-max, raise --h, split it with --shard, \
+             or raise --max-events",
+            crate::progress::core_time(events / EVENTS_PER_CORE_SECOND),
             flags.max_events
         )));
     }
-    Ok(config)
+    Ok((config, events))
+}
+
+/// [`crate::progress::warn_if_long`] for a run (or sweep) of `events` in all.
+fn warn_if_long(events: f64) {
+    crate::progress::warn_if_long(
+        &format!("{events:.1e} events"),
+        events / EVENTS_PER_CORE_SECOND,
+    );
 }
 
 /// Runs the blocks of `shard` with the progress bar; Ctrl-C cancels (code 130).
