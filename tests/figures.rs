@@ -156,6 +156,32 @@ fn log_axes_where_the_paper_has_them() {
     }
 }
 
+/// No curve of a figure runs along the top or bottom of its frame from end to end, where the
+/// frame hides it (Fig. 3's equipartition line ε0/ε = 1 at α = 1 did).
+#[test]
+fn no_curve_lies_along_its_frame() {
+    for n in 1..=12 {
+        for p in &fig(n).panels {
+            for c in &p.curves {
+                let ys: Vec<f64> = c
+                    .points
+                    .iter()
+                    .map(|q| q[1])
+                    .filter(|y| y.is_finite())
+                    .collect();
+                for bound in p.y.bounds {
+                    assert!(
+                        ys.is_empty() || ys.iter().any(|&y| y != bound),
+                        "Fig. {n}, {}: {} along the frame at {bound}",
+                        p.title,
+                        c.label
+                    );
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn fig2_intercepts_give_phi_s() {
     let f = fig(2);

@@ -229,7 +229,9 @@ fn fig3(samples: usize) -> Figure {
     };
     let phi = series(|p| p.0);
     let energy = series(|p| p.1);
-    let (yp, ye) = (log_bounds(&phi, 12.0), log_bounds(&energy, 12.0));
+    let (yp, mut ye) = (log_bounds(&phi, 12.0), log_bounds(&energy, 12.0));
+    // A decade below equipartition, so that α = 1's line ε0/ε = 1 is inside the frame, not on it.
+    ye[0] = ye[0].min(0.1);
     super::figure(
         3,
         vec![
