@@ -109,9 +109,19 @@ fn shards_split_the_points() {
     let mut merged: Vec<String> = parts.concat();
     merged.sort_by_key(point);
     assert_eq!(merged, whole);
-    // More shards than points: the extra shards run nothing.
+    // More shards than points: the extra shards run nothing, and say so (a job array sized
+    // for a longer sweep).
     let args: Vec<&str> = SMALL.iter().copied().chain(["--shard", "5/8"]).collect();
     assert!(lines(&args).expect("runs").is_empty());
+    let cli: Vec<&str> = ["mc", "sweep"].into_iter().chain(args).collect();
+    let out = common::hcs(&cli);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success() && out.stdout.is_empty(), "{stderr}");
+    assert!(
+        stderr.starts_with("warning: --shard 5/8: none of the 3 points")
+            && stderr.lines().count() == 1,
+        "{stderr}"
+    );
 }
 
 /// Bad input: code 2, one line naming the flag, and no point run.

@@ -252,8 +252,8 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
     Ok(crate::figures::linspace(start, stop, count))
 }
 
-/// Runs `hcs mc sweep`: validates every point first (bad input: nothing is run), then runs the
-/// points of its shard in turn and gives `emit` each point's line, the `hcs mc` object with
+/// Runs `hcs mc sweep`: validates every point first (bad input: nothing is run; a shard with no
+/// point is warned of), then runs the points of its shard in turn and gives `emit` each point's line, the `hcs mc` object with
 /// `"sweep"` (the point's index, the number of points and the range), until `emit` says
 /// `Break` (the output's reader is gone). A point's "not stationary" warning ends naming its
 /// ξ*, as its errors do.
@@ -271,6 +271,17 @@ pub fn sweep(
         .parse()
         .map_err(|e| Error::usage(format!("--shard: {e}")))?;
     let mine: Vec<usize> = shard.blocks(xis.len()).collect();
+    if mine.is_empty() {
+        // Not an error: one job array may serve sweeps of different lengths.
+        crate::term::warning(&format!(
+            "--shard {shard}: none of the {} points falls to this shard (shards {} to {} of {} \
+             have none); it prints nothing",
+            xis.len(),
+            xis.len(),
+            shard.count() - 1,
+            shard.count()
+        ));
+    }
     let configs = mine
         .iter()
         .map(|&p| {
