@@ -411,6 +411,28 @@ fn every_scene_is_an_svg_of_its_data() {
     }
 }
 
+/// A scene's caption gives a computed δ as a readout, not to all its digits.
+#[test]
+fn a_scene_caption_rounds_what_it_computes() {
+    let out = hcs(&[
+        "export",
+        "--scene",
+        "distribution",
+        "--xi",
+        "1e6",
+        "--h",
+        "0.99",
+        "--format",
+        "svg",
+    ]);
+    let svg = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        svg.contains("h = 0.99, φ0 = 1, δ = 1.005e6."),
+        "{}",
+        &svg[..svg.len().min(2000)]
+    );
+}
+
 #[test]
 fn svg_is_refused_nowhere_and_sized_as_asked() {
     let out = hcs(&["figure", "1", "--format", "svg", "--size", "400x300"]);

@@ -64,13 +64,14 @@ pub fn scene_data(app: &App) -> SceneData {
 }
 
 /// The scene's data as an SVG figure of `width` × `height` px: the scene's panels, titled by
-/// the scene, with the parameters as the caption.
+/// the scene, with the parameters as the caption (those given as [`real::label`]s, those
+/// computed or measured, δ and the measured ξ*, as [`real::readout`]s).
 pub fn svg(data: &SceneData, width: u32, height: u32) -> String {
     let xi = match data.xi_measured {
         Some(m) => format!(
             "the theory's ξ* = {} (measured {})",
             real::label(data.xi),
-            real::label(m)
+            real::readout(m, "∞")
         ),
         None => format!("ξ* = {}", real::label(data.xi)),
     };
@@ -79,7 +80,7 @@ pub fn svg(data: &SceneData, width: u32, height: u32) -> String {
         data.scene,
         real::label(data.h),
         real::label(data.phi0),
-        real::label(data.delta)
+        real::readout(data.delta, "∞")
     );
     crate::chart::svg::render(&Sheet {
         title: &format!("hcs: {}", data.scene),
