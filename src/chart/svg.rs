@@ -572,19 +572,20 @@ fn draw_panel(out: &mut String, p: &Panel, index: usize, cell: [f64; 4]) {
         c(ph)
     );
     legend(out, p, &xm, &ym, [px, py, pw, ph]);
-    // The note over the curves, on a white halo (its outline painted first) that keeps it
-    // legible; in lines ([`super::note_lines`]) when it is wider than the plot.
+    // The note over the curves, on a white halo that keeps it legible (the same text outlined
+    // in white, drawn first as an element of its own: renderers without `paint-order`, such as
+    // librsvg before 2.50, would paint a single element's outline over its letters); in lines
+    // ([`super::note_lines`]) when it is wider than the plot.
     if let Some(note) = &p.note {
         let room = pw - 8.0;
         let lines = super::note_lines(note, |line| text_px(line, TICK_PX) <= room);
         for (k, line) in lines.iter().enumerate() {
             let up = (lines.len() - 1 - k) as f64 * (TICK_PX + 3.0);
+            let (x, y) = (c(px + pw / 2.0), c(py + ph - 8.0 - up));
+            let text = rich(&fit_text(line, room, TICK_PX));
             let _ = writeln!(
                 out,
-                "<text class=\"note\" x=\"{}\" y=\"{}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\" paint-order=\"stroke\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\">{}</text>",
-                c(px + pw / 2.0),
-                c(py + ph - 8.0 - up),
-                rich(&fit_text(line, room, TICK_PX))
+                "<text class=\"note-halo\" x=\"{x}\" y=\"{y}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\" fill=\"#ffffff\" stroke=\"#ffffff\" stroke-width=\"3\" stroke-linejoin=\"round\" aria-hidden=\"true\">{text}</text>\n<text class=\"note\" x=\"{x}\" y=\"{y}\" font-size=\"{TICK_PX}\" text-anchor=\"middle\">{text}</text>",
             );
         }
     }
