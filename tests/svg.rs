@@ -286,7 +286,7 @@ fn every_figure_is_an_svg_of_its_data() {
     for n in 1..=12u8 {
         let f = hcs::figures::paper(n).unwrap();
         let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
-        let drawn = svg(&f, SVG_SIZE);
+        let drawn = svg(&f, SVG_SIZE, true);
         let worst = check(&format!("Fig. {n}"), &drawn, &data);
         ticks += check_ticks(&format!("Fig. {n}"), &drawn, &data);
         // Fewer and more ticks: a small figure and a large one.
@@ -294,7 +294,7 @@ fn every_figure_is_an_svg_of_its_data() {
             let size = hcs::term::Size { width, height };
             ticks += check_ticks(
                 &format!("Fig. {n} at {width}x{height}"),
-                &svg(&f, size),
+                &svg(&f, size, true),
                 &data,
             );
         }
@@ -332,7 +332,7 @@ fn every_figure_polyline_is_within_half_a_pixel_of_its_curve() {
     for n in 1..=12u8 {
         let f = paper(n).unwrap();
         let fine = sampled(n, 2 * SAMPLES - 1).unwrap();
-        let doc_text = svg(&f, SVG_SIZE);
+        let doc_text = svg(&f, SVG_SIZE, true);
         let doc = roxmltree::Document::parse(&doc_text).unwrap();
         let data: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
         let mut worst = (0.0f64, String::new());
@@ -431,6 +431,41 @@ fn a_scene_caption_rounds_what_it_computes() {
         "{}",
         &svg[..svg.len().min(2000)]
     );
+}
+
+/// `--bare`: the panels alone, their curves as framed, without the heading and the caption
+/// (the document's <title> keeps the heading); refused for text, csv and json.
+#[test]
+fn a_bare_svg_is_the_panels_alone() {
+    for args in [
+        &["figure", "3", "--format", "svg"][..],
+        &["export", "--scene", "kinetic", "--format", "svg"],
+    ] {
+        let framed = String::from_utf8(hcs(args).stdout).unwrap();
+        let out = hcs(&[args, &["--bare"]].concat());
+        assert!(out.status.success(), "{args:?}");
+        let bare = String::from_utf8(out.stdout).unwrap();
+        let doc = roxmltree::Document::parse(&bare).unwrap();
+        let class = |c: &str| {
+            doc.descendants()
+                .filter(|n| n.attribute("class") == Some(c))
+                .count()
+        };
+        assert_eq!((class("title"), class("caption")), (0, 0), "{args:?}");
+        assert!(class("curve") > 0 && class("panel-title") > 0, "{args:?}");
+        let count = |svg: &str| svg.matches("class=\"curve\"").count();
+        assert_eq!(count(&bare), count(&framed), "{args:?}");
+        let title = doc.descendants().find(|n| n.has_tag_name("title")).unwrap();
+        assert!(!text_of(title).is_empty(), "{args:?}");
+    }
+    for args in [
+        &["figure", "3", "--bare"][..],
+        &["figure", "3", "--format", "csv", "--bare"],
+        &["export", "--scene", "kinetic", "--format", "json", "--bare"],
+    ] {
+        let stderr = common::usage_error(args);
+        assert!(stderr.contains("--bare"), "{args:?}: {stderr}");
+    }
 }
 
 #[test]

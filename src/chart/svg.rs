@@ -23,6 +23,9 @@ use std::fmt::Write;
 pub struct Sheet<'a> {
     pub(crate) title: &'a str,
     pub(crate) caption: &'a str,
+    /// The title drawn above the panels and the caption below them; without, the panels alone
+    /// (for a paper, whose own caption says them), the document's `<title>` still the title.
+    pub(crate) framed: bool,
     pub(crate) panels: &'a [Panel],
     pub(crate) width: u32,
     pub(crate) height: u32,
@@ -376,7 +379,7 @@ pub fn render(sheet: &Sheet) -> String {
         "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>"
     );
     let mut top = 6.0;
-    if !sheet.title.is_empty() {
+    if sheet.framed && !sheet.title.is_empty() {
         let _ = writeln!(
             out,
             "<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"{TITLE_PX}\" text-anchor=\"middle\" font-weight=\"bold\">{}</text>",
@@ -386,7 +389,11 @@ pub fn render(sheet: &Sheet) -> String {
         );
         top += TITLE_PX + 8.0;
     }
-    let caption = wrap(sheet.caption, w - 20.0, CAPTION_PX);
+    let caption = if sheet.framed {
+        wrap(sheet.caption, w - 20.0, CAPTION_PX)
+    } else {
+        Vec::new()
+    };
     let caption_h = caption.len() as f64 * (CAPTION_PX + 3.0) + 8.0;
     let area = [0.0, top, w, (h - top - caption_h).max(40.0)];
     for (i, (panel, cell)) in sheet
@@ -798,6 +805,7 @@ mod tests {
         let svg = render(&Sheet {
             title: "",
             caption: "",
+            framed: true,
             panels: &panels,
             width: 800,
             height: 600,
@@ -827,6 +835,7 @@ mod tests {
             let svg = render(&Sheet {
                 title: "",
                 caption: "",
+                framed: true,
                 panels: &panels,
                 width,
                 height: 300,
@@ -859,6 +868,7 @@ mod tests {
             let svg = render(&Sheet {
                 title: "t",
                 caption: "",
+                framed: true,
                 panels: &panels,
                 width,
                 height,

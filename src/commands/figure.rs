@@ -36,6 +36,33 @@ pub struct FigureArgs {
     /// figure as SVG instead.
     #[arg(long, value_enum)]
     pub(crate) format: Option<Format>,
+    #[command(flatten)]
+    pub(crate) framing: Framing,
+}
+
+/// How `hcs figure` and `hcs export` frame an SVG.
+#[derive(Debug, Clone, Copy, Args)]
+pub struct Framing {
+    /// With --format svg: the panels alone, without the heading above them and the caption
+    /// below (for a paper, whose own caption says them; the SVG's <title> keeps the heading).
+    #[arg(long)]
+    pub(crate) bare: bool,
+}
+
+impl Framing {
+    /// Refuses `--bare` for an output that is not an SVG.
+    ///
+    /// # Errors
+    /// A usage [`Error`] naming `--bare`.
+    pub(crate) fn check(self, svg: bool) -> Result<Self, Error> {
+        if self.bare && !svg {
+            return Err(Error::usage(
+                "--bare leaves out an SVG's heading and caption (--format svg); text, csv and \
+                 json have none to leave out",
+            ));
+        }
+        Ok(self)
+    }
 }
 
 /// The default picture size.
@@ -71,20 +98,22 @@ pub const SVG_SIZE: Size = Size {
     height: 540,
 };
 
-/// The figure's series in `format` (SVG at [`SVG_SIZE`]).
+/// The figure's series in `format` (SVG at [`SVG_SIZE`], framed).
 pub fn series(f: &Figure, format: Format) -> String {
     match format {
         Format::Csv => table::csv(&format!("fig{}", f.number), &f.panels),
         Format::Json => table::json(f),
-        Format::Svg => svg(f, SVG_SIZE),
+        Format::Svg => svg(f, SVG_SIZE, true),
     }
 }
 
-/// The figure as SVG at `size` px: "Fig. N. title", its panels and its caption.
-pub fn svg(f: &Figure, size: Size) -> String {
+/// The figure as SVG at `size` px: "Fig. N. title", its panels and its caption, or with
+/// `framed` false its panels alone.
+pub fn svg(f: &Figure, size: Size, framed: bool) -> String {
     crate::chart::svg::render(&Sheet {
         title: &format!("Fig. {}. {}", f.number, f.title),
         caption: &f.caption,
+        framed,
         panels: &f.panels,
         width: u32::from(size.width),
         height: u32::from(size.height),
@@ -108,19 +137,20 @@ pub(crate) fn figure_number(text: &str) -> Result<u8, String> {
 /// Runs `hcs figure`.
 ///
 /// # Errors
-/// A usage [`Error`] when N names no figure (which its parser, [`figure_number`], refuses), or
-/// for `--size` with a data format (csv, json).
+/// A usage [`Error`] when N names no figure (which its parser, [`figure_number`], refuses), for
+/// `--size` with a data format (csv, json), or for `--bare` without `--format svg`.
 pub fn run(args: &FigureArgs) -> Result<String, Error> {
     if args.size.is_some() && matches!(args.format, Some(Format::Csv | Format::Json)) {
         return Err(Error::usage(Size::NOT_FOR_DATA));
     }
+    let framing = args.framing.check(args.format == Some(Format::Svg))?;
     let n = args.number;
     let f = figures::paper(n).ok_or_else(|| {
         let why = figure_number(&n.to_string()).err().unwrap_or_default();
         Error::usage(format!("<N> {why}"))
     })?;
     Ok(match args.format {
-        Some(Format::Svg) => svg(&f, args.size.unwrap_or(SVG_SIZE)),
+        Some(Format::Svg) => svg(&f, args.size.unwrap_or(SVG_SIZE), !framing.bare),
         Some(format) => series(&f, format),
         None => {
             let tty = std::io::IsTerminal::is_terminal(&std::io::stdout());

@@ -30,6 +30,8 @@ pub struct ExportArgs {
     /// With --format svg: the figure's size in px, WxH (default 900x675).
     #[arg(long, value_name = "WxH")]
     pub(crate) size: Option<Size>,
+    #[command(flatten)]
+    pub(crate) framing: crate::commands::figure::Framing,
 }
 
 /// Every scene name `--scene` takes.
@@ -66,6 +68,7 @@ pub fn run(args: &ExportArgs) -> Result<String, Error> {
     if args.size.is_some() && args.format != Format::Svg {
         return Err(Error::usage(Size::NOT_FOR_DATA));
     }
+    let framing = args.framing.check(args.format == Format::Svg)?;
     let (scene, figure) = parse_scene(&args.scene).ok_or_else(|| {
         Error::usage(format!(
             "--scene must be one of {}, got {}",
@@ -93,7 +96,7 @@ pub fn run(args: &ExportArgs) -> Result<String, Error> {
             let (w, h) = args
                 .size
                 .map_or(SVG_SIZE, |s| (u32::from(s.width), u32::from(s.height)));
-            svg(&data, w, h)
+            svg(&data, w, h, !framing.bare)
         }
     })
 }

@@ -64,9 +64,9 @@ pub fn scene_data(app: &App) -> SceneData {
 }
 
 /// The scene's data as an SVG figure of `width` × `height` px: the scene's panels, titled by
-/// the scene, with the parameters as the caption (those given as [`real::label`]s, those
+/// the scene, with the parameters as the caption (without both unless `framed`) (those given as [`real::label`]s, those
 /// computed or measured, δ and the measured ξ*, as [`real::readout`]s).
-pub fn svg(data: &SceneData, width: u32, height: u32) -> String {
+pub fn svg(data: &SceneData, width: u32, height: u32, framed: bool) -> String {
     let xi = match data.xi_measured {
         Some(m) => format!(
             "the theory's ξ* = {} (measured {})",
@@ -85,6 +85,7 @@ pub fn svg(data: &SceneData, width: u32, height: u32) -> String {
     crate::chart::svg::render(&Sheet {
         title: &format!("hcs: {}", data.scene),
         caption: &caption,
+        framed,
         panels: &data.panels,
         width,
         height,
@@ -128,7 +129,7 @@ pub fn save(app: &App, frame: &str, dir: &Path) -> io::Result<[PathBuf; 3]> {
     let name = scene_name(app);
     let data = scene_data(app);
     let json = table::json(&data);
-    let svg = svg(&data, SVG_SIZE.0, SVG_SIZE.1);
+    let svg = svg(&data, SVG_SIZE.0, SVG_SIZE.1, true);
     let files = [
         ("json", json.as_bytes()),
         ("svg", svg.as_bytes()),

@@ -151,6 +151,7 @@ pub fn render_svg(rows: &[Measurement]) -> String {
     crate::chart::svg::render(&crate::chart::svg::Sheet {
         title: "hcs bench: speed against error",
         caption: &caption,
+        framed: true,
         panels: &panels,
         width: 900,
         height: 120 + 300 * rows_of_panels,
