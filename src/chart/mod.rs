@@ -163,27 +163,34 @@ pub struct Mark {
 }
 
 /// A note in lines that `fits`: the note, or, when it is too wide, the note broken after each
-/// colon, and a part that still does not fit broken between words (a single word too wide
-/// stays whole, for the renderer to cut).
+/// colon, and a part that still does not fit broken between words ([`wrap_words`]).
 pub(crate) fn note_lines(note: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
     if fits(note) {
         return vec![note.to_string()];
     }
+    note.split_inclusive(':')
+        .flat_map(|part| wrap_words(part, &fits))
+        .collect()
+}
+
+/// `text` broken between words into lines that `fits`, each as long as it can be (a word too
+/// wide stands alone, for the renderer to cut); no line for a text without words.
+pub(crate) fn wrap_words(text: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
     let mut lines = Vec::new();
-    for part in note.split_inclusive(':').map(str::trim) {
-        let mut line = String::new();
-        for word in part.split_whitespace() {
-            let longer = if line.is_empty() {
-                word.to_string()
-            } else {
-                format!("{line} {word}")
-            };
-            if fits(&longer) || line.is_empty() {
-                line = longer;
-            } else {
-                lines.push(std::mem::replace(&mut line, word.to_string()));
-            }
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if line.is_empty() {
+            line.push_str(word);
+            continue;
         }
+        let longer = format!("{line} {word}");
+        if fits(&longer) {
+            line = longer;
+        } else {
+            lines.push(std::mem::replace(&mut line, word.to_string()));
+        }
+    }
+    if !line.is_empty() {
         lines.push(line);
     }
     lines

@@ -309,21 +309,7 @@ fn cells(n: usize, area: [f64; 4]) -> Vec<[f64; 4]> {
 /// `text` broken at spaces into lines at most `room` px wide in a font of `font_px` (a word
 /// wider stands alone).
 fn wrap(text: &str, room: f64, font_px: f64) -> Vec<String> {
-    let mut lines: Vec<String> = Vec::new();
-    let mut line = String::new();
-    for word in text.split_whitespace() {
-        if !line.is_empty() && text_px(&format!("{line} {word}"), font_px) > room {
-            lines.push(std::mem::take(&mut line));
-        }
-        if !line.is_empty() {
-            line.push(' ');
-        }
-        line.push_str(word);
-    }
-    if !line.is_empty() {
-        lines.push(line);
-    }
-    lines
+    super::wrap_words(text, |line| text_px(line, font_px) <= room)
 }
 
 /// A pixel coordinate as written.
