@@ -1,15 +1,16 @@
 //! Merging the JSON parts of a sharded run (`hcs mc merge`, `hcs md merge`): reading the files
-//! within the memory budget, checking that they come from one build, naming the build of the
-//! result, and the warning for a partial merge.
+//! within the memory budget, checking that each is what a run writes and that they come from
+//! one build, naming the build of the result, and the warning for a partial merge.
 
 use std::path::PathBuf;
 
+use serde::Deserialize;
 use serde::de::DeserializeOwned;
 
 use crate::budget::Budget;
 use crate::files::{ReadError, read_regular};
 use crate::provenance::Provenance;
-use crate::shard::Shard;
+use crate::shard::{Blocks, Shard, Tally};
 
 /// The arguments of `merge FILES…`.
 #[derive(Debug, Clone, clap::Args)]
@@ -25,29 +26,101 @@ pub struct MergeArgs {
     pub(crate) budget: Budget,
 }
 
-/// The JSON output of a shard, as read back.
-pub(crate) trait Part: DeserializeOwned {
+/// The JSON output of a shard (of a run with config `C` and estimates `S`), as a merge reads
+/// it back.
+#[derive(Deserialize)]
+#[serde(bound(
+    deserialize = "S: Deserialize<'de>, C: Deserialize<'de>, C::Block: Deserialize<'de>"
+))]
+pub(crate) struct Part<S, C: Blocks> {
+    /// The estimates it printed: read so that a part lacking them is refused, never used (a
+    /// merge computes its own from the blocks).
+    #[serde(flatten)]
+    _estimates: S,
+    config: C,
+    shard: Option<String>,
+    complete: bool,
+    tally: Tally<C>,
+    /// The build that made it; `None` when the file has no `"hcs"` object.
+    #[serde(default)]
+    hcs: Option<Provenance>,
+}
+
+impl<S, C: Blocks> Part<S, C> {
     /// The build that made it (its `"hcs"` object), if it has one.
-    fn build(&self) -> Option<&Provenance>;
+    pub(crate) fn build(&self) -> Option<&Provenance> {
+        self.hcs.as_ref()
+    }
+
     /// Its `"shard"`, if it is one.
-    fn shard(&self) -> Option<Shard>;
+    pub(crate) fn shard(&self) -> Option<Shard> {
+        self.shard.as_deref().and_then(|s| s.parse().ok())
+    }
+
+    /// Its sums.
+    pub(crate) fn tally(&self) -> &Tally<C> {
+        &self.tally
+    }
+
+    /// Its sums, taken out.
+    pub(crate) fn into_tally(self) -> Tally<C> {
+        self.tally
+    }
+
+    /// Checks that it is what a run writes: a valid config ([`Blocks::validated`] gives it
+    /// back), the same as its tally's, its tally passing [`Tally::check`] as its shard, and
+    /// `"complete"` saying whether it holds every block.
+    fn check(&self) -> Result<(), String> {
+        let config = self.tally.config();
+        match config.validated() {
+            Err(e) => return Err(format!("invalid config: {e}")),
+            Ok(v) if v != *config => {
+                return Err(format!(
+                    "invalid config: {}, where its settings give the second",
+                    crate::shard::config_differences(config, &v).join(", ")
+                ));
+            }
+            Ok(_) => {}
+        }
+        if self.config != *config {
+            return Err(format!(
+                "its config and its tally's differ: {}",
+                crate::shard::config_differences(&self.config, config).join(", ")
+            ));
+        }
+        self.tally.check(self.shard.as_deref())?;
+        if self.complete != self.tally.is_complete() {
+            return Err(format!(
+                "it says \"complete\": {}, but it holds {} of its run's {} blocks",
+                self.complete,
+                self.tally.blocks().len(),
+                config.total()
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Reads and parses `files` as outputs of `command` (such as "hcs mc"), one after the other:
-/// each must be a regular file, the texts together within `budget`, all from one build unless
-/// `allow_mixed`; `accept(part, name)` checks each part as it comes (its config, the budget of
-/// what is merged so far).
+/// each must be a regular file, the texts together within `budget`, all from one
+/// build unless `allow_mixed`, each what a run writes ([`Part::check`]: its tally passes
+/// [`Tally::check`], so that every array has the length its config implies);
+/// `accept(part, name)` then checks each part as it comes (its estimates, the budget of what
+/// is merged so far).
 ///
 /// # Errors
 /// One line naming the file (prefixed `files: `).
-pub(crate) fn read<P: Part>(
+pub(crate) fn read<S: DeserializeOwned, C: Blocks + DeserializeOwned>(
     files: &[PathBuf],
     allow_mixed: bool,
     budget: &Budget,
     command: &str,
-    mut accept: impl FnMut(&P, &str) -> Result<(), String>,
-) -> Result<Vec<P>, String> {
-    let mut parts: Vec<P> = Vec::with_capacity(files.len());
+    mut accept: impl FnMut(&Part<S, C>, &str) -> Result<(), String>,
+) -> Result<Vec<Part<S, C>>, String>
+where
+    C::Block: DeserializeOwned,
+{
+    let mut parts: Vec<Part<S, C>> = Vec::with_capacity(files.len());
     let mut read = 0.0;
     for path in files {
         let name = path.display().to_string();
@@ -62,9 +135,11 @@ pub(crate) fn read<P: Part>(
             ReadError::Refused(why) => format!("files: {name}: {why}"),
         })?;
         read += text.len() as f64;
-        let part: P = serde_json::from_str(&text)
+        let part: Part<S, C> = serde_json::from_str(&text)
             .map_err(|e| format!("files: {name}: not an `{command}` output: {e}"))?;
         drop(text);
+        part.check()
+            .map_err(|why| format!("files: {name}: {why}"))?;
         if !allow_mixed
             && let Some(first) = parts.first()
             && first.build() != part.build()
@@ -85,7 +160,7 @@ pub(crate) fn read<P: Part>(
 
 /// The build a merge names: the parts' one build, or, for parts of several builds (or parts
 /// without a build), this build and the list of the parts' builds, each once, in file order.
-pub(crate) fn stamp<P: Part>(parts: &[P]) -> (Provenance, Option<Vec<Provenance>>) {
+pub(crate) fn stamp<S, C: Blocks>(parts: &[Part<S, C>]) -> (Provenance, Option<Vec<Provenance>>) {
     match parts.first().and_then(Part::build) {
         Some(one) if parts.iter().all(|p| p.build() == Some(one)) => (one.clone(), None),
         _ => {
@@ -149,7 +224,7 @@ pub(crate) fn partial_warning(
 }
 
 /// Up to ten items, comma-separated, then "… (N in all)".
-fn listed(items: &[String]) -> String {
+pub(crate) fn listed(items: &[String]) -> String {
     const SHOWN: usize = 10;
     if items.len() <= SHOWN {
         items.join(", ")

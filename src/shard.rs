@@ -6,6 +6,7 @@
 use std::fmt;
 use std::str::FromStr;
 
+use hcs_model::params::ParamError;
 use serde::{Deserialize, Serialize};
 
 /// Shard `index` of `count` (written "i/n", 0 ≤ i < n).
@@ -74,31 +75,26 @@ pub enum MergeError {
     Mismatch { part: usize },
     /// Block `block` appears in parts `parts.0` and `parts.1`.
     Duplicate { block: usize, parts: (usize, usize) },
-    /// Block `block` of part `part` does not fit its run (index, particle count or lengths).
-    Malformed { part: usize, block: usize },
+    /// Part `part`'s blocks do not fit its run: `why` ([`Tally::check`]).
+    Malformed { part: usize, why: String },
 }
 
 impl MergeError {
     /// The message, with each part named by `name(part)` (a file name, say).
     pub(crate) fn describe(&self, name: impl Fn(usize) -> String) -> String {
-        match *self {
+        match self {
             Self::Empty => "nothing to merge".into(),
             Self::Mismatch { part } => format!(
                 "{} and {} come from different runs (config differs)",
                 name(0),
-                name(part)
+                name(*part)
             ),
             Self::Duplicate { block, parts } => format!(
                 "block {block} appears in both {} and {}",
                 name(parts.0),
                 name(parts.1)
             ),
-            Self::Malformed { part, block } => {
-                format!(
-                    "{}: block {block} does not match its run's config",
-                    name(part)
-                )
-            }
+            Self::Malformed { part, why } => format!("{}: {why}", name(*part)),
         }
     }
 }
@@ -111,17 +107,86 @@ impl fmt::Display for MergeError {
 
 impl std::error::Error for MergeError {}
 
-/// A run's configuration as its shards see it: how many blocks the whole run has, and which
-/// blocks could come from it.
-pub trait Blocks: PartialEq {
+/// A run's configuration as its shards see it: how many blocks the whole run has, how they
+/// group into the units a shard runs, and which blocks could come from it.
+pub trait Blocks: PartialEq + Serialize {
     /// The sums of one block.
     type Block;
+    /// The unit of sharding in the user's words ("block", "replica"): shard i/n runs the units
+    /// u ≡ i (mod n), each unit the [`Blocks::total`]/[`Blocks::units`] consecutive blocks
+    /// from u·(total/units).
+    const UNIT: &'static str;
     /// The number of blocks of the whole run.
     fn total(&self) -> usize;
+    /// The number of units of the whole run, a divisor of [`Blocks::total`].
+    fn units(&self) -> usize;
     /// A block's index in 0..[`Blocks::total`].
     fn index(block: &Self::Block) -> usize;
-    /// Whether `block` fits this config (its index in range, its shape that of the config).
-    fn fits(&self, block: &Self::Block) -> bool;
+    /// The config that validating this one's settings gives: itself for a config a run wrote.
+    ///
+    /// # Errors
+    /// The settings' [`ParamError`].
+    fn validated(&self) -> Result<Self, ParamError>
+    where
+        Self: Sized;
+    /// The run's settings as a JSON object, each named as the user set it; two configs differ
+    /// exactly where their settings do.
+    fn settings(&self) -> serde_json::Value;
+    /// What is wrong with `block`, whose index is in range, for this config (an array's
+    /// length, a count that its other counts contradict, a negative sum of squares), as a
+    /// sentence that names it ([`Blocks::block_name`]); `None` when it fits.
+    fn misfit(&self, block: &Self::Block) -> Option<String>;
+
+    /// The blocks in one unit.
+    fn per_unit(&self) -> usize {
+        self.total() / self.units().max(1)
+    }
+
+    /// How a message names block `index`: "block 5", with its unit when a unit holds several
+    /// blocks ("block 9 (replica 2)").
+    fn block_name(&self, index: usize) -> String {
+        match self.per_unit() {
+            1 => format!("block {index}"),
+            per => format!("block {index} ({} {})", Self::UNIT, index / per),
+        }
+    }
+
+    /// How a message names the unit that holds block `index`: "block 5", "replica 2".
+    fn unit_name(&self, index: usize) -> String {
+        format!("{} {}", Self::UNIT, index / self.per_unit().max(1))
+    }
+}
+
+/// Where the configs `a` and `b` differ, as [`differences`] gives it: in their settings, or,
+/// where those agree, in the configs' own fields (those that follow from the settings).
+pub(crate) fn config_differences<C: Blocks>(a: &C, b: &C) -> Vec<String> {
+    let settings = differences(&a.settings(), &b.settings());
+    if !settings.is_empty() {
+        return settings;
+    }
+    let json = |c: &C| serde_json::to_value(c).unwrap_or_default();
+    differences(&json(a), &json(b))
+}
+
+/// Where the settings `a` and `b` ([`Blocks::settings`]) differ: "name a against b" for each
+/// field that differs, by name ("none" for a field one of them lacks); empty when they are
+/// equal.
+pub(crate) fn differences(a: &serde_json::Value, b: &serde_json::Value) -> Vec<String> {
+    use serde_json::Value;
+    let (Value::Object(a), Value::Object(b)) = (a, b) else {
+        return if a == b {
+            Vec::new()
+        } else {
+            vec![format!("{a} against {b}")]
+        };
+    };
+    let show = |v: Option<&Value>| v.map_or_else(|| "none".to_owned(), Value::to_string);
+    let only_b = b.keys().filter(|k| !a.contains_key(*k));
+    a.keys()
+        .chain(only_b)
+        .filter(|k| a.get(*k) != b.get(*k))
+        .map(|k| format!("{k} {} against {}", show(a.get(k)), show(b.get(k))))
+        .collect()
 }
 
 /// The sums of some blocks of one run, in index order: what a shard writes and a merge
@@ -158,9 +223,99 @@ impl<C: Blocks> Tally<C> {
         self.blocks.len() == self.config.total()
     }
 
+    /// Checks that the blocks are ones a run of this config writes, as a shard `shard` (its
+    /// `"shard"` as written; `None` for a partial merge): each index in range and larger than
+    /// the one before, each block fitting the config ([`Blocks::misfit`]), every unit present
+    /// whole, and with a shard exactly the units that shard runs. A tally that passes has
+    /// every array of the length the estimates index, so that neither [`Self::merge`] nor the
+    /// estimates fail on it.
+    ///
+    /// # Errors
+    /// One sentence saying what is wrong, naming the block or unit.
+    pub fn check(&self, shard: Option<&str>) -> Result<(), String> {
+        let (total, per) = (self.config.total(), self.config.per_unit());
+        let mut last: Option<usize> = None;
+        for b in &self.blocks {
+            let i = C::index(b);
+            if i >= total {
+                return Err(format!(
+                    "block {i} is beyond its run's {total} blocks (0 to {})",
+                    total - 1
+                ));
+            }
+            match last {
+                Some(j) if j == i => {
+                    return Err(format!("{} appears twice", self.config.block_name(i)));
+                }
+                Some(j) if j > i => {
+                    return Err(format!("its blocks are not in index order ({i} after {j})"));
+                }
+                _ => {}
+            }
+            if let Some(why) = self.config.misfit(b) {
+                return Err(why);
+            }
+            last = Some(i);
+        }
+        if let Some(unit) = self
+            .blocks
+            .chunk_by(|a, b| C::index(a) / per == C::index(b) / per)
+            .find(|unit| unit.len() != per)
+        {
+            return Err(format!(
+                "it holds {} of the {per} blocks of {}: a part holds whole {}s",
+                unit.len(),
+                self.config.unit_name(C::index(&unit[0])),
+                C::UNIT
+            ));
+        }
+        let Some(text) = shard else { return Ok(()) };
+        let shard: Shard = text.parse().map_err(|_| {
+            format!(
+                "its shard {} is not i/n with 0 <= i < n",
+                crate::term::quote(text)
+            )
+        })?;
+        let n = self.config.units();
+        if shard.count() > n {
+            return Err(format!(
+                "its shard {shard} cuts its run's {n} {}s into more shards than there are",
+                C::UNIT
+            ));
+        }
+        let runs: Vec<usize> = shard.blocks(n).collect();
+        let units = self.units_held();
+        if units != runs {
+            let list = |u: &[usize]| {
+                let shown: Vec<String> = u.iter().map(usize::to_string).collect();
+                if shown.is_empty() {
+                    "none".to_owned()
+                } else {
+                    crate::merge::listed(&shown)
+                }
+            };
+            return Err(format!(
+                "it says shard {shard}, which runs {}s {}, but it holds {}",
+                C::UNIT,
+                list(&runs),
+                list(&units)
+            ));
+        }
+        Ok(())
+    }
+
+    /// The units that some block belongs to, in increasing order (the blocks are in index
+    /// order).
+    fn units_held(&self) -> Vec<usize> {
+        let per = self.config.per_unit();
+        let mut units: Vec<usize> = self.blocks.iter().map(|b| C::index(b) / per).collect();
+        units.dedup();
+        units
+    }
+
     /// Combines parts of one run exactly: the union of their blocks in index order. With every
     /// block present the result equals the unsharded run bit for bit. Every part must have part
-    /// 0's config, every block must fit it, and no index may repeat.
+    /// 0's config and pass [`Self::check`], and no index may repeat.
     ///
     /// # Errors
     /// [`MergeError`], naming the parts by position.
@@ -172,12 +327,8 @@ impl<C: Blocks> Tally<C> {
             return Err(MergeError::Mismatch { part });
         }
         for (part, p) in parts.iter().enumerate() {
-            if let Some(b) = p.blocks.iter().find(|b| !p.config.fits(b)) {
-                return Err(MergeError::Malformed {
-                    part,
-                    block: C::index(b),
-                });
-            }
+            p.check(None)
+                .map_err(|why| MergeError::Malformed { part, why })?;
         }
         let mut config = None;
         let mut blocks: Vec<(usize, C::Block)> = Vec::new();

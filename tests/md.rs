@@ -201,6 +201,129 @@ fn output_fields_reproducibility_and_exact_merge() {
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 
+/// The 3 shards of the `SMALL` run of 3 replicas (seed 7) written to part-i.json in a fresh
+/// temporary directory (named by `tag`): the directory and the files' paths.
+fn shard_files(tag: &str) -> (std::path::PathBuf, Vec<String>) {
+    let dir = std::env::temp_dir().join(format!("hcs-md-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let files = (0..3)
+        .map(|i| {
+            let shard = format!("{i}/3");
+            let mut args = SMALL.to_vec();
+            args.extend(["--replicas", "3", "--seed", "7", "--shard", &shard]);
+            let path = dir.join(format!("part-{i}.json"));
+            std::fs::write(&path, md(&parse(&args)).expect("runs")).expect("write");
+            path.display().to_string()
+        })
+        .collect();
+    (dir, files)
+}
+
+/// Merge refuses a part that is not what a run writes, by the bad-input contract, naming the
+/// file and what is wrong: the histogram shortened, emptied and lengthened, a count that the
+/// others contradict, a string where a number goes, a replica not whole or another shard's,
+/// and a config that its tally belies.
+#[test]
+fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
+    let (dir, files) = shard_files("malformed");
+    let mut edits = common::Edits::of(&files[1]);
+    let hist = edits
+        .at("/tally/blocks/0/hist")
+        .as_array()
+        .expect("an array")
+        .clone();
+    let n = hist.len();
+    let says = |len: usize| {
+        format!("block 4 (replica 1)'s hist has {len} values, its config asks for {n}")
+    };
+    edits.block("hist", Value::from(hist[..n - 1].to_vec()), &says(n - 1));
+    edits.block("hist", Value::from(Vec::<Value>::new()), &says(0));
+    edits.block(
+        "hist",
+        Value::from([&hist[..], &hist[..1]].concat()),
+        &says(n + 1),
+    );
+    let samples = edits
+        .at("/tally/blocks/0/samples")
+        .as_u64()
+        .expect("a count");
+    edits.block(
+        "samples",
+        Value::from(samples + 1),
+        &format!(
+            "block 4 (replica 1) has {} impurity_samples, its {} samples of 4 impurities make",
+            4 * samples,
+            samples + 1
+        ),
+    );
+    let overflow = edits
+        .at("/tally/blocks/0/hist_overflow")
+        .as_u64()
+        .expect("a count");
+    edits.block(
+        "hist_overflow",
+        Value::from(overflow + 1),
+        "block 4 (replica 1)'s hist and hist_overflow count",
+    );
+    edits.block(
+        "tau",
+        Value::from(-1.0),
+        "block 4 (replica 1)'s tau is -1, below 0",
+    );
+    edits.block(
+        "phi",
+        Value::from("x"),
+        "not an `hcs md` output: invalid type: string",
+    );
+    edits.block(
+        "samples",
+        Value::from(1.5),
+        "not an `hcs md` output: invalid type: floating point",
+    );
+    edits.block(
+        "index",
+        Value::from(99),
+        "block 99 is beyond its run's 12 blocks",
+    );
+    edits.block(
+        "index",
+        Value::from(0),
+        "it holds 1 of the 4 blocks of replica 0: a part holds whole replicas",
+    );
+    let blocks = edits
+        .at("/tally/blocks")
+        .as_array()
+        .expect("blocks")
+        .clone();
+    edits.edit(
+        "/tally/blocks",
+        Value::from(blocks[1..].to_vec()),
+        "it holds 3 of the 4 blocks of replica 1",
+    );
+    edits.edit(
+        "/tally/blocks",
+        Value::from([&blocks[..1], &blocks[..]].concat()),
+        "block 4 (replica 1) appears twice",
+    );
+    edits.edit(
+        "/shard",
+        Value::from("2/3"),
+        "it says shard 2/3, which runs replicas 2, but it holds 1",
+    );
+    edits.edit(
+        "/config/seed",
+        Value::from(8),
+        "its config and its tally's differ: seed 8 against 7",
+    );
+    edits.edit(
+        "/tally/config/alpha",
+        Value::from(2.0),
+        "invalid config: alpha must be",
+    );
+    edits.assert_refused("md", &files[0], &dir);
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
 /// A state that stops being homogeneous says so and gives no φ̄ from its inhomogeneous stretch:
 /// a box above the critical size at α = 0.3 shears and clusters (its longest modes grow far
 /// beyond 5), and at α = 0 the fluid collapses inelastically (thousands of collisions in no

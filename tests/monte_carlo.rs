@@ -555,6 +555,145 @@ fn merge_refuses_a_part_with_non_finite_estimates() {
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 
+/// Merge refuses a part that is not what a run writes, by the bad-input contract, naming the
+/// file and what is wrong, before any estimate is computed from it (a block's array shortened
+/// once panicked in the estimates): each array of a block shortened, emptied and lengthened, a
+/// count that the others contradict, a string where a number goes, blocks out of order,
+/// repeated or of another shard, and a config or "complete" that its tally belies.
+#[test]
+fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
+    let (dir, files) = shard_files("malformed", 2);
+    let mut edits = common::Edits::of(&files[1]);
+    for field in ["phi", "vacf", "phi_acf", "msd", "hist"] {
+        let pointer = format!("/tally/blocks/0/{field}");
+        let values = edits.at(&pointer).as_array().expect("an array").clone();
+        let n = values.len();
+        let says =
+            |len: usize| format!("block 1's {field} has {len} values, its config asks for {n}");
+        edits.edit(
+            &pointer,
+            Value::from(values[..n - 1].to_vec()),
+            &says(n - 1),
+        );
+        edits.edit(&pointer, Value::from(Vec::<Value>::new()), &says(0));
+        let mut longer = values.clone();
+        longer.push(values[0].clone());
+        edits.edit(&pointer, Value::from(longer), &says(n + 1));
+    }
+    let particles = edits
+        .at("/tally/blocks/0/particles")
+        .as_u64()
+        .expect("a count");
+    edits.block(
+        "particles",
+        Value::from(particles + 1),
+        &format!(
+            "block 1 sums {} particles, its config puts {particles} in it",
+            particles + 1
+        ),
+    );
+    let overflow = edits
+        .at("/tally/blocks/0/hist_overflow")
+        .as_u64()
+        .expect("a count");
+    edits.block(
+        "hist_overflow",
+        Value::from(overflow + 1),
+        "block 1's hist and hist_overflow count",
+    );
+    edits.block(
+        "collisions",
+        Value::from(0),
+        "block 1 has more stationary_collisions",
+    );
+    edits.block("candidates", Value::from(0), "block 1 has more collisions");
+    edits.block(
+        "phi/0",
+        Value::from(-1.0),
+        "block 1's phi[0] is -1, below 0",
+    );
+    edits.block(
+        "particles",
+        Value::from("7"),
+        "not an `hcs mc` output: invalid type: string",
+    );
+    edits.block(
+        "phi/3",
+        Value::from("x"),
+        "not an `hcs mc` output: invalid type: string",
+    );
+    edits.block(
+        "phi_sq",
+        Value::Null,
+        "not an `hcs mc` output: invalid type: null",
+    );
+    edits.block(
+        "index",
+        Value::from(99),
+        "block 99 is beyond its run's 6 blocks",
+    );
+    edits.block(
+        "index",
+        Value::from(0),
+        "it says shard 1/2, which runs blocks 1, 3, 5, but it holds 0, 3, 5",
+    );
+    let blocks = edits
+        .at("/tally/blocks")
+        .as_array()
+        .expect("blocks")
+        .clone();
+    let reversed: Vec<Value> = blocks.iter().rev().cloned().collect();
+    edits.edit(
+        "/tally/blocks",
+        Value::from(reversed),
+        "its blocks are not in index order (3 after 5)",
+    );
+    let repeated: Vec<Value> = [&blocks[..1], &blocks[..]].concat();
+    edits.edit(
+        "/tally/blocks",
+        Value::from(repeated),
+        "block 1 appears twice",
+    );
+    edits.edit(
+        "/tally/blocks",
+        Value::from(blocks[1..].to_vec()),
+        "it says shard 1/2, which runs blocks 1, 3, 5, but it holds 3, 5",
+    );
+    edits.edit("/shard", Value::from("1/x"), "its shard \"1/x\" is not i/n");
+    edits.edit(
+        "/shard",
+        Value::from("0/2"),
+        "it says shard 0/2, which runs blocks 0, 2, 4, but it holds 1, 3, 5",
+    );
+    edits.edit(
+        "/config/seed",
+        Value::from(8),
+        "its config and its tally's differ: seed 8 against 1",
+    );
+    edits.edit(
+        "/tally/config/seed",
+        Value::from(8),
+        "its config and its tally's differ: seed 1 against 8",
+    );
+    edits.edit(
+        "/config/h",
+        Value::from(2.0),
+        "its config and its tally's differ: h 2.0 against 0.1",
+    );
+    edits.edit(
+        "/tally/config/xi",
+        Value::from(-1.0),
+        "invalid config: xi must be",
+    );
+    edits.edit(
+        "/complete",
+        Value::from(true),
+        "it says \"complete\": true, but it holds 3 of its run's 6 blocks",
+    );
+    edits.assert_refused("mc", &files[0], &dir);
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
 /// Merge refuses parts of different runs.
 #[test]
 fn merge_refuses_other_runs() {

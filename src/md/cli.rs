@@ -6,7 +6,9 @@
 //! `xi_theory`, `h`, `a2`, `a2_err`, `homogeneous`, `energy_fraction`, `collisions`, …), then
 //! `config`, `shard`, `complete`, `tally` (every block's sums, which `merge` needs) and `hcs`
 //! (the build, [`crate::provenance`]). `hcs md merge FILES…` prints the same object for the
-//! union of the parts; with all parts present it is identical to the unsharded run's output.
+//! union of the parts, each of which must be what a run writes, whole replicas
+//! ([`crate::merge::read`]); with all parts present it is identical to the unsharded run's
+//! output.
 //! Bad input: exit code 2, one line on stderr naming the flag, nothing on stdout; that includes
 //! a run estimated above `--max-events` or `--max-memory`, or too short for a sample of the
 //! state in every block. A run that stopped being homogeneous, or whose impurities hold more
@@ -17,12 +19,13 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use clap::{Args, Subcommand};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::{Cancelled, Config, Control, Spec, Summary, Tally, run as simulate};
 use crate::args::{count_of, number_in};
 use crate::budget::{Budget, JSON_F64};
 use crate::error::Error;
+use crate::merge::Part;
 use crate::provenance::{Layout, Provenance};
 use crate::shard::Shard;
 use hcs_model::params::{POSITIVE, RESTITUTION_DOMAIN};
@@ -109,8 +112,9 @@ pub(crate) enum MdCommand {
     Merge(crate::merge::MergeArgs),
 }
 
-/// The JSON object printed by `hcs md` and `hcs md merge`.
-#[derive(Debug, Serialize, Deserialize)]
+/// The JSON object printed by `hcs md` and `hcs md merge`, followed by its `"hcs"` object
+/// ([`render`]); a merge reads it back as a [`crate::merge::Part`].
+#[derive(Debug, Serialize)]
 struct Output<T> {
     #[serde(flatten)]
     summary: Summary,
@@ -118,20 +122,8 @@ struct Output<T> {
     shard: Option<String>,
     complete: bool,
     tally: T,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     mixed_builds: Option<Vec<Provenance>>,
-    #[serde(default, skip_serializing)]
-    hcs: Option<Provenance>,
-}
-
-impl crate::merge::Part for Output<Tally> {
-    fn build(&self) -> Option<&Provenance> {
-        self.hcs.as_ref()
-    }
-
-    fn shard(&self) -> Option<Shard> {
-        self.shard.as_deref().and_then(|s| s.parse().ok())
-    }
 }
 
 /// Bytes held and printed for `blocks` blocks of `config` with `boxes` boxes simulated at once
@@ -315,12 +307,9 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
         allow_mixed,
         budget,
         "hcs md",
-        |out: &Output<Tally>, name| {
-            let config = out.tally.config();
-            if config.spec().validate().as_ref() != Ok(config) {
-                return Err(format!("files: {name}: invalid config"));
-            }
-            blocks += out.tally.blocks().len();
+        |out: &Part<Summary, Config>, _name| {
+            let config = out.tally().config();
+            blocks += out.tally().blocks().len();
             budget.check(
                 "files: the merged --replicas × --blocks × --hist-bins",
                 footprint(config, blocks, 0),
@@ -329,8 +318,8 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
     )
     .map_err(Error::usage)?;
     let (hcs, mixed) = crate::merge::stamp(&parts);
-    let shards: Vec<Option<Shard>> = parts.iter().map(crate::merge::Part::shard).collect();
-    let tally = Tally::merge(parts.into_iter().map(|p| p.tally).collect()).map_err(|e| {
+    let shards: Vec<Option<Shard>> = parts.iter().map(Part::shard).collect();
+    let tally = Tally::merge(parts.into_iter().map(Part::into_tally).collect()).map_err(|e| {
         Error::usage(format!(
             "files: {}",
             e.describe(|i| files[i].display().to_string())
@@ -379,7 +368,6 @@ fn render(
         complete,
         tally,
         mixed_builds,
-        hcs: None,
     };
     crate::provenance::json_with(&out, hcs, Layout::Compact)
 }

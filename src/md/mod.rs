@@ -679,17 +679,37 @@ pub type Tally = crate::shard::Tally<Config>;
 
 impl crate::shard::Blocks for Config {
     type Block = BlockTally;
+    const UNIT: &'static str = "replica";
 
     fn total(&self) -> usize {
         self.spec.blocks * self.spec.replicas
+    }
+
+    fn units(&self) -> usize {
+        self.spec.replicas
     }
 
     fn index(block: &BlockTally) -> usize {
         block.index
     }
 
-    fn fits(&self, b: &BlockTally) -> bool {
-        b.index < self.total() && b.hist.len() == self.spec.hist_bins
+    fn validated(&self) -> Result<Self, ParamError> {
+        self.spec.validate()
+    }
+
+    /// The spec's fields (the box side and h follow from them).
+    fn settings(&self) -> serde_json::Value {
+        serde_json::to_value(self.spec).unwrap_or_default()
+    }
+
+    /// Its histogram's length and the counts and sums that follow from it
+    /// ([`BlockTally::misfit`]).
+    fn misfit(&self, b: &BlockTally) -> Option<String> {
+        b.misfit(
+            &self.block_name(b.index),
+            self.spec.hist_bins,
+            self.spec.impurities,
+        )
     }
 }
 

@@ -332,6 +332,53 @@ impl BlockTally {
         self.impurity_exchange += c.impurity_exchange;
     }
 
+    /// What is wrong with this block as the block `name` of a run with `bins` bins and
+    /// `impurities` impurities, as a sentence naming it: another histogram length, impurity
+    /// samples other than samples × impurities, a histogram that does not count each impurity
+    /// sample once, or a negative sum of non-negative terms; `None` when it fits.
+    pub(crate) fn misfit(&self, name: &str, bins: usize, impurities: u64) -> Option<String> {
+        if self.hist.len() != bins {
+            return Some(format!(
+                "{name}'s hist has {} values, its config asks for {bins}",
+                self.hist.len()
+            ));
+        }
+        let samples = u128::from(self.samples) * u128::from(impurities);
+        if u128::from(self.impurity_samples) != samples {
+            return Some(format!(
+                "{name} has {} impurity_samples, its {} samples of {impurities} impurities make \
+                 {samples}",
+                self.impurity_samples, self.samples
+            ));
+        }
+        let counted =
+            self.hist.iter().map(|&c| u128::from(c)).sum::<u128>() + u128::from(self.hist_overflow);
+        if counted != samples {
+            return Some(format!(
+                "{name}'s hist and hist_overflow count {counted} samples, its impurity_samples \
+                 are {samples}"
+            ));
+        }
+        let non_negative = [
+            ("phi", self.phi),
+            ("phi_sq", self.phi_sq),
+            ("fourth", self.fourth),
+            ("speed", self.speed),
+            ("relative_fluid", self.relative_fluid),
+            ("relative_impurity", self.relative_impurity),
+            ("density_mode", self.density_mode),
+            ("shear_mode", self.shear_mode),
+            ("energy_fraction", self.energy_fraction),
+            ("tau", self.tau),
+        ];
+        non_negative
+            .into_iter()
+            .find(|(_, x)| *x < 0.0)
+            .map(|(field, x)| {
+                format!("{name}'s {field} is {x}, below 0 for a sum of non-negative terms")
+            })
+    }
+
     /// The sums as one vector (counts as f64, exact below 2⁵³), histogram last.
     fn flat(&self) -> Vec<f64> {
         let mut out = vec![

@@ -10,8 +10,8 @@
 //! stderr too. `hcs mc sweep --xi START:STOP:COUNT --h H [flags]` prints that object for each
 //! point on one line (NDJSON), as each finishes, with `sweep` (see [`sweep`]). `hcs mc merge FILES…` prints the same
 //! object for the union of the parts, which must come from one build (`--allow-mixed-builds`
-//! to merge anyway); with all parts present it is identical to the unsharded run's output;
-//! with parts missing it still
+//! to merge anyway) and each be what a run writes ([`crate::merge::read`]); with all parts
+//! present it is identical to the unsharded run's output; with parts missing it still
 //! prints the object (`"complete": false`) and warns on stderr which shards are missing. Bad input: exit code 2, one
 //! line on stderr naming the parameter, nothing on stdout; that includes a run estimated above
 //! `--max-events`. A progress bar is drawn on stderr only when stderr is a terminal.
@@ -20,12 +20,13 @@ use std::path::PathBuf;
 use std::time::Duration;
 
 use clap::{Args, Subcommand};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::{Cancelled, Config, Control, Shard, Spec, Start, Summary, Tally, run as simulate};
 use crate::args::{count_of, number_in};
 use crate::budget::{Budget, JSON_F64};
 use crate::error::Error;
+use crate::merge::Part;
 use crate::provenance::{Layout, Provenance};
 use hcs_model::params::XI_DOMAIN;
 
@@ -136,9 +137,9 @@ fn start_parser() -> impl clap::builder::TypedValueParser<Value = Start> {
     })
 }
 
-/// The JSON object printed by `hcs mc` and `hcs mc merge` (`T`: the tally, borrowed when
-/// printing, owned when reading a part), followed by its `"hcs"` object ([`render`]).
-#[derive(Debug, Serialize, Deserialize)]
+/// The JSON object printed by `hcs mc` and `hcs mc merge` (`T`: the tally), followed by its
+/// `"hcs"` object ([`render`]); a merge reads it back as a [`crate::merge::Part`].
+#[derive(Debug, Serialize)]
 struct Output<T> {
     #[serde(flatten)]
     summary: Summary,
@@ -149,22 +150,17 @@ struct Output<T> {
     tally: T,
     /// A merge of parts from different builds (`--allow-mixed-builds`): each build once, in
     /// the order of the files.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     mixed_builds: Option<Vec<Provenance>>,
     /// A point of `hcs mc sweep`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none")]
     sweep: Option<SweepPoint>,
-    /// What the theories predict for the run (computed when printing, not read back).
-    #[serde(default, skip_deserializing)]
+    /// What the theories predict for the run.
     theory: Option<super::Theory>,
-    /// The build that made a part, as read from its file; `None` when the file has no `"hcs"`
-    /// object. Written by [`render`], not here.
-    #[serde(default, skip_serializing)]
-    hcs: Option<Provenance>,
 }
 
 /// Where a line of `hcs mc sweep` sits in its sweep.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize)]
 struct SweepPoint {
     /// Its index p, from 0.
     point: usize,
@@ -378,11 +374,8 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
         allow_mixed,
         budget,
         "hcs mc",
-        |out: &Output<Tally>, name| {
-            let tally = &out.tally;
-            if tally.config().spec().validate().as_ref() != Ok(tally.config()) {
-                return Err(format!("files: {name}: invalid config"));
-            }
+        |out: &Part<Summary, Config>, name| {
+            let tally = out.tally();
             if tally.summary().is_some_and(|s| !s.is_finite()) {
                 return Err(format!(
                     "files: {name}: its sums give non-finite estimates, which no run writes \
@@ -398,8 +391,8 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
     )
     .map_err(Error::usage)?;
     let (hcs, mixed) = crate::merge::stamp(&parts);
-    let shards: Vec<Option<Shard>> = parts.iter().map(crate::merge::Part::shard).collect();
-    let tally = Tally::merge(parts.into_iter().map(|p| p.tally).collect()).map_err(|e| {
+    let shards: Vec<Option<Shard>> = parts.iter().map(Part::shard).collect();
+    let tally = Tally::merge(parts.into_iter().map(Part::into_tally).collect()).map_err(|e| {
         Error::usage(format!(
             "files: {}",
             e.describe(|i| files[i].display().to_string())
@@ -421,16 +414,6 @@ fn merge(files: &[PathBuf], allow_mixed: bool, budget: &Budget) -> Result<String
         crate::term::warning(&warning);
     }
     Ok(out)
-}
-
-impl crate::merge::Part for Output<Tally> {
-    fn build(&self) -> Option<&Provenance> {
-        self.hcs.as_ref()
-    }
-
-    fn shard(&self) -> Option<Shard> {
-        self.shard.as_deref().and_then(|s| s.parse().ok())
-    }
 }
 
 /// The output object for `tally`, its `"hcs"` object `hcs` (the build that simulated it).
@@ -460,7 +443,6 @@ fn render(
         tally,
         mixed_builds,
         sweep,
-        hcs: None,
     };
     Ok(crate::provenance::json_with(&out, hcs, Layout::Compact))
 }

@@ -157,7 +157,7 @@ pub(crate) mod range {
 }
 
 /// What a caller asks for; [`Spec::validate`] turns it into a [`Config`].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Spec {
     /// ξ* ∈ [0, 10⁶].
     pub xi: f64,

@@ -146,14 +146,77 @@ impl BlockTally {
         }
     }
 
-    /// True when the vectors have the lengths of a run on `layout` with `bins` bins.
-    pub(crate) fn has_shape(&self, layout: &Layout, bins: usize) -> bool {
+    /// What is wrong with this block as the block `name` of `particles` particles of a run on
+    /// `layout` with `bins` bins, as a sentence naming it: an array's length other than the
+    /// run's, another particle count, more stationary collisions than collisions or more
+    /// collisions than candidates, a histogram that does not count each particle's L + 1
+    /// stationary samples once, or a negative sum of squares (φ, φ², the φ autocorrelation's
+    /// products of φ's, the MSD); `None` when it fits.
+    pub(crate) fn misfit(
+        &self,
+        name: &str,
+        layout: &Layout,
+        bins: usize,
+        particles: u64,
+    ) -> Option<String> {
         let (points, lags) = (layout.points, layout.lags());
-        self.phi.len() == points + 1
-            && self.vacf.len() == lags + 1
-            && self.phi_acf.len() == layout.acf().0
-            && self.msd.len() == lags + 1
-            && self.hist.len() == bins
+        let lengths = [
+            ("phi", self.phi.len(), points + 1),
+            ("vacf", self.vacf.len(), lags + 1),
+            ("phi_acf", self.phi_acf.len(), layout.acf().0),
+            ("msd", self.msd.len(), lags + 1),
+            ("hist", self.hist.len(), bins),
+        ];
+        if let Some((field, len, want)) = lengths.into_iter().find(|&(_, len, want)| len != want) {
+            return Some(format!(
+                "{name}'s {field} has {len} values, its config asks for {want}"
+            ));
+        }
+        if self.particles != particles {
+            return Some(format!(
+                "{name} sums {} particles, its config puts {particles} in it",
+                self.particles
+            ));
+        }
+        if self.stationary_collisions > self.collisions {
+            return Some(format!(
+                "{name} has more stationary_collisions ({}) than collisions ({})",
+                self.stationary_collisions, self.collisions
+            ));
+        }
+        if self.collisions > self.candidates {
+            return Some(format!(
+                "{name} has more collisions ({}) than candidates ({})",
+                self.collisions, self.candidates
+            ));
+        }
+        let samples = u128::from(particles) * (lags as u128 + 1);
+        let counted =
+            self.hist.iter().map(|&c| u128::from(c)).sum::<u128>() + u128::from(self.hist_overflow);
+        if counted != samples {
+            return Some(format!(
+                "{name}'s hist and hist_overflow count {counted} samples, its {particles} \
+                 particles at {} stationary times make {samples}",
+                lags + 1
+            ));
+        }
+        let squares = [
+            ("phi", &self.phi[..]),
+            ("phi_sq", std::slice::from_ref(&self.phi_sq)),
+            ("phi_acf", &self.phi_acf[..]),
+            ("msd", &self.msd[..]),
+        ];
+        squares.into_iter().find_map(|(field, sums)| {
+            let (k, x) = sums.iter().enumerate().find(|(_, x)| **x < 0.0)?;
+            let at = if field == "phi_sq" {
+                field.to_owned()
+            } else {
+                format!("{field}[{k}]")
+            };
+            Some(format!(
+                "{name}'s {at} is {x}, below 0 for a sum of squares"
+            ))
+        })
     }
 }
 

@@ -7,12 +7,19 @@
 //! [`crate::shard::Tally::merge`] of all n shards reproduces its output exactly.
 
 use super::{BlockTally, Config};
+use crate::shard::Blocks;
 pub use crate::shard::{MergeError, Shard};
+use hcs_model::params::ParamError;
 
-impl crate::shard::Blocks for Config {
+impl Blocks for Config {
     type Block = BlockTally;
+    const UNIT: &'static str = "block";
 
     fn total(&self) -> usize {
+        self.blocks()
+    }
+
+    fn units(&self) -> usize {
         self.blocks()
     }
 
@@ -20,10 +27,23 @@ impl crate::shard::Blocks for Config {
         block.index
     }
 
-    /// Its index in range, its particle count and its lengths.
-    fn fits(&self, b: &BlockTally) -> bool {
-        b.index < self.blocks()
-            && b.particles == self.block_particles(b.index).count() as u64
-            && b.has_shape(&self.layout(), self.hist_bins())
+    fn validated(&self) -> Result<Self, ParamError> {
+        self.spec().validate()
+    }
+
+    /// The settings as the flags name them ([`Config::spec`]: s_relax, not the grid index).
+    fn settings(&self) -> serde_json::Value {
+        serde_json::to_value(self.spec()).unwrap_or_default()
+    }
+
+    /// Its lengths, its particle count and the counts and sums that follow from it
+    /// ([`BlockTally::misfit`]).
+    fn misfit(&self, b: &BlockTally) -> Option<String> {
+        b.misfit(
+            &self.block_name(b.index),
+            &self.layout(),
+            self.hist_bins(),
+            self.block_particles(b.index).count() as u64,
+        )
     }
 }

@@ -153,3 +153,60 @@ pub fn assert_ranges(base: &[&str], rows: &[RangeRow]) {
         }
     }
 }
+
+/// A part's JSON and edits of it, each of which `hcs COMMAND merge` must refuse
+/// ([`Edits::assert_refused`]).
+pub struct Edits {
+    part: serde_json::Value,
+    /// The JSON pointer of the value each replaces, the replacement, and what the refusal
+    /// says.
+    edits: Vec<(String, serde_json::Value, String)>,
+}
+
+impl Edits {
+    /// No edits yet of the part in the file `path`.
+    pub fn of(path: &str) -> Self {
+        let text = std::fs::read_to_string(path).expect("read");
+        Self {
+            part: serde_json::from_str(&text).expect("json"),
+            edits: Vec::new(),
+        }
+    }
+
+    /// The part's value at `pointer`.
+    pub fn at(&self, pointer: &str) -> serde_json::Value {
+        self.part.pointer(pointer).expect(pointer).clone()
+    }
+
+    /// Adds the edit that replaces the value at `pointer` with `value`, whose refusal says
+    /// `says`.
+    pub fn edit(&mut self, pointer: &str, value: serde_json::Value, says: &str) {
+        self.edits
+            .push((pointer.to_owned(), value, says.to_owned()));
+    }
+
+    /// [`Edits::edit`] of `field` of the part's first block.
+    pub fn block(&mut self, field: &str, value: serde_json::Value, says: &str) {
+        self.edit(&format!("/tally/blocks/0/{field}"), value, says);
+    }
+
+    /// Asserts that `hcs COMMAND merge FIRST bad.json` refuses the part with each edit made
+    /// (written to bad.json in `dir`) by the bad-input contract ([`usage_error`]), its line
+    /// "files: <bad.json's path>: " and then what the edit says.
+    pub fn assert_refused(&self, command: &str, first: &str, dir: &std::path::Path) {
+        let bad = dir.join("bad.json");
+        let name = bad.display().to_string();
+        for (pointer, value, says) in &self.edits {
+            let mut edited = self.part.clone();
+            *edited
+                .pointer_mut(pointer)
+                .unwrap_or_else(|| panic!("{pointer} is not in the part")) = value.clone();
+            std::fs::write(&bad, edited.to_string()).expect("write");
+            let stderr = usage_error(&[command, "merge", first, &name]);
+            assert!(
+                stderr.contains(&format!("files: {name}: {says}")),
+                "{pointer}: {stderr}"
+            );
+        }
+    }
+}
