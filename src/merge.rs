@@ -102,7 +102,7 @@ impl<S, C: Blocks> Part<S, C> {
 }
 
 /// Reads and parses `files` as outputs of `command` (such as "hcs mc"), one after the other:
-/// each must be a regular file, the texts together within `budget`, all from one
+/// each must be a regular file, given once, the texts together within `budget`, all from one
 /// build unless `allow_mixed`, each what a run writes ([`Part::check`]: its tally passes
 /// [`Tally::check`], so that every array has the length its config implies);
 /// `accept(part, name)` then checks each part as it comes (its estimates, the budget of what
@@ -121,6 +121,7 @@ where
     C::Block: DeserializeOwned,
 {
     let mut parts: Vec<Part<S, C>> = Vec::with_capacity(files.len());
+    let mut seen: Vec<(PathBuf, &PathBuf)> = Vec::with_capacity(files.len());
     let mut read = 0.0;
     for path in files {
         let name = path.display().to_string();
@@ -134,6 +135,16 @@ where
             ),
             ReadError::Refused(why) => format!("files: {name}: {why}"),
         })?;
+        if let Ok(real) = std::fs::canonicalize(path) {
+            if let Some((_, first)) = seen.iter().find(|(r, _)| *r == real) {
+                return Err(if *first == path {
+                    format!("files: {name} is given twice")
+                } else {
+                    format!("files: {} and {name} are the same file", first.display())
+                });
+            }
+            seen.push((real, path));
+        }
         read += text.len() as f64;
         let part: Part<S, C> = serde_json::from_str(&text)
             .map_err(|e| format!("files: {name}: not an `{command}` output: {e}"))?;

@@ -71,10 +71,16 @@ impl FromStr for Shard {
 pub enum MergeError {
     /// Nothing to merge.
     Empty,
-    /// Part `part` comes from a different run than part 0 (parameters, sizes or seed differ).
-    Mismatch { part: usize },
-    /// Block `block` appears in parts `parts.0` and `parts.1`.
-    Duplicate { block: usize, parts: (usize, usize) },
+    /// Part `part` comes from a different run than part 0: `differences` says where their
+    /// configs differ and how ("seed 7 against 8"; by their settings, or by the fields that
+    /// follow from them where the settings agree).
+    Mismatch {
+        part: usize,
+        differences: Vec<String>,
+    },
+    /// The unit of sharding `unit` ("block 4", "replica 1": [`Blocks::unit_name`]) appears in
+    /// parts `parts.0` and `parts.1`.
+    Duplicate { unit: String, parts: (usize, usize) },
     /// Part `part`'s blocks do not fit its run: `why` ([`Tally::check`]).
     Malformed { part: usize, why: String },
 }
@@ -84,13 +90,18 @@ impl MergeError {
     pub(crate) fn describe(&self, name: impl Fn(usize) -> String) -> String {
         match self {
             Self::Empty => "nothing to merge".into(),
-            Self::Mismatch { part } => format!(
-                "{} and {} come from different runs (config differs)",
+            Self::Mismatch { part, differences } => format!(
+                "{} and {} come from different runs: {}",
                 name(0),
-                name(*part)
+                name(*part),
+                if differences.is_empty() {
+                    "their configs differ".to_owned()
+                } else {
+                    differences.join(", ")
+                }
             ),
-            Self::Duplicate { block, parts } => format!(
-                "block {block} appears in both {} and {}",
+            Self::Duplicate { unit, parts } => format!(
+                "{unit} appears in both {} and {}",
                 name(parts.0),
                 name(parts.1)
             ),
@@ -324,7 +335,10 @@ impl<C: Blocks> Tally<C> {
             return Err(MergeError::Empty);
         }
         if let Some(part) = parts.iter().position(|p| p.config != parts[0].config) {
-            return Err(MergeError::Mismatch { part });
+            return Err(MergeError::Mismatch {
+                part,
+                differences: config_differences(&parts[0].config, &parts[part].config),
+            });
         }
         for (part, p) in parts.iter().enumerate() {
             p.check(None)
@@ -337,15 +351,15 @@ impl<C: Blocks> Tally<C> {
             blocks.extend(p.blocks.into_iter().map(|b| (i, b)));
         }
         blocks.sort_by_key(|(_, b)| C::index(b));
+        let config = config.expect("at least one part");
         for pair in blocks.windows(2) {
             if C::index(&pair[0].1) == C::index(&pair[1].1) {
                 return Err(MergeError::Duplicate {
-                    block: C::index(&pair[0].1),
+                    unit: config.unit_name(C::index(&pair[0].1)),
                     parts: (pair[0].0, pair[1].0),
                 });
             }
         }
-        let config = config.expect("at least one part");
         Ok(Self::new(
             config,
             blocks.into_iter().map(|(_, b)| b).collect(),

@@ -324,6 +324,25 @@ fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
 
+/// Merge errors say what is wrong in the user's terms: a file given twice, a replica (the unit
+/// of `--shard`) in two parts, and parts of different runs with the settings that differ.
+#[test]
+fn merge_errors_name_the_files_and_the_replica() {
+    let (dir, files) = shard_files("names");
+    let other = dir.join("other.json").display().to_string();
+    let mut args = SMALL.to_vec();
+    args.extend(["--replicas", "3", "--seed", "8", "--shard", "1/3"]);
+    std::fs::write(&other, md(&parse(&args)).expect("runs")).expect("write");
+    common::assert_merge_names(
+        "md",
+        [&files[0], &files[1], &other],
+        &dir,
+        "replica 1",
+        "seed 7 against 8",
+    );
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
+
 /// A state that stops being homogeneous says so and gives no φ̄ from its inhomogeneous stretch:
 /// a box above the critical size at α = 0.3 shears and clusters (its longest modes grow far
 /// beyond 5), and at α = 0 the fluid collapses inelastically (thousands of collisions in no

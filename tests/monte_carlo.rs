@@ -789,15 +789,11 @@ fn small_h_ordered_phase() {
     within("ordered phase phi_s", y, e, reference("phi_0s"), 0.01);
 }
 
-/// Merge errors name the files: a block in two parts, and parts of different runs.
+/// Merge errors name the files and what is wrong: a file given twice, a block in two parts,
+/// and parts of different runs, with the settings that differ.
 #[test]
 fn merge_errors_name_the_files() {
     let (dir, files) = shard_files("names", 2);
-    let stderr = common::usage_error(&["mc", "merge", &files[0], &files[1], &files[0]]);
-    assert!(
-        stderr.contains("appears in both") && stderr.matches("part-0.json").count() == 2,
-        "{stderr}"
-    );
     let other = dir.join("other.json");
     let args: Vec<&str> = SMALL
         .iter()
@@ -805,11 +801,12 @@ fn merge_errors_name_the_files() {
         .chain(["--seed", "99", "--shard", "1/2"])
         .collect();
     std::fs::write(&other, mc(&parse(&args).expect("parses")).expect("runs")).expect("write");
-    let other = other.display().to_string();
-    let stderr = common::usage_error(&["mc", "merge", &files[0], &other]);
-    assert!(
-        stderr.contains("part-0.json") && stderr.contains("other.json"),
-        "{stderr}"
+    common::assert_merge_names(
+        "mc",
+        [&files[1], &files[0], &other.display().to_string()],
+        &dir,
+        "block 0",
+        "seed 1 against 99",
     );
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }

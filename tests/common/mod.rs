@@ -210,3 +210,34 @@ impl Edits {
         }
     }
 }
+
+/// Asserts what `hcs COMMAND merge` says, by the bad-input contract, of `part` given twice
+/// after `first` ("files: PART is given twice"), of a copy of `part` under another name in `dir`
+/// (`unit`, "block 0" or "replica 1", "appears in both PART and COPY") and of `first` with
+/// `other`, a part of another run ("come from different runs: " and `differs`).
+pub fn assert_merge_names(
+    command: &str,
+    [first, part, other]: [&str; 3],
+    dir: &std::path::Path,
+    unit: &str,
+    differs: &str,
+) {
+    let says = |args: &[&str], want: String| {
+        let stderr = usage_error(&[&[command, "merge"][..], args].concat());
+        assert!(stderr.ends_with(&want), "{stderr} does not end with {want}");
+    };
+    says(
+        &[first, part, part],
+        format!("files: {part} is given twice"),
+    );
+    let copy = dir.join("copy.json").display().to_string();
+    std::fs::copy(part, &copy).expect("copy");
+    says(
+        &[first, part, &copy],
+        format!("files: {unit} appears in both {part} and {copy}"),
+    );
+    says(
+        &[first, other],
+        format!("files: {first} and {other} come from different runs: {differs}"),
+    );
+}
