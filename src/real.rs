@@ -76,8 +76,12 @@ pub(crate) fn label(x: f64) -> String {
     }
 }
 
+/// The cells of a positive [`readout`] (one more for a minus sign, one more for an exponent
+/// below −99).
+pub(crate) const READOUT_CELLS: usize = 9;
+
 /// A value in a readout cell: 4 significant digits, exponent form outside [10⁻³, 10⁵), in at
-/// most 9 cells (one more for a minus sign, one more for an exponent below −99); `infinity`
+/// most [`READOUT_CELLS`] cells (one more for a minus sign, one more for an exponent below −99); `infinity`
 /// (the glyph: `∞` or `inf`) for ±∞, `-` for undefined.
 pub(crate) fn readout(x: f64, infinity: &str) -> String {
     if x.is_infinite() {
@@ -99,6 +103,33 @@ pub(crate) fn readout(x: f64, infinity: &str) -> String {
     } else {
         format!("{x:.3e}")
     }
+}
+
+/// `x` in exponent form with up to `decimals` mantissa decimals, fewer where the exponent needs
+/// the room, in at most `cells` cells, so that the exponent is never cut: `1.00e-5`,
+/// `1.0e-10`, `1e-305`.
+pub(crate) fn exponent_in(x: f64, decimals: usize, cells: usize) -> String {
+    (0..=decimals)
+        .rev()
+        .map(|d| format!("{x:.d$e}"))
+        .find(|t| t.chars().count() <= cells)
+        .unwrap_or_else(|| format!("{x:.0e}"))
+}
+
+/// `text`, a parameter `x` as shown in at most `cells` cells, unless it reads 1 for an `x`
+/// other than 1: then `x` by its distance from 1, `1−1e-9`, `1+1e-7` (`1-1e-9` without
+/// `unicode`). At 1 each parameter has an edge that its text must not cross: h = 1 is outside
+/// h's domain [0, 1), ξ* = 1 is the critical point, α = 1 elastic.
+pub(crate) fn apart_from_one(x: f64, text: String, unicode: bool, cells: usize) -> String {
+    if x == 1.0 || text.parse::<f64>() != Ok(1.0) {
+        return text;
+    }
+    let side = match (x < 1.0, unicode) {
+        (true, true) => "−",
+        (true, false) => "-",
+        (false, _) => "+",
+    };
+    format!("1{side}{}", exponent_in((x - 1.0).abs(), 1, cells - 2))
 }
 
 /// `#[serde(serialize_with = "crate::real::json")]` for a field that may be infinite.
@@ -140,8 +171,11 @@ mod tests {
     fn readouts_fit_nine_cells() {
         let values = [0.0, 1e-3, 0.012345, 1.0, 99999.0, 1e5, 1e-99, f64::MAX];
         for x in values.into_iter().chain([f64::INFINITY]) {
-            assert!(readout(x, "inf").chars().count() <= 9, "{x}");
-            assert!(readout(-x, "inf").chars().count() <= 10, "{x}");
+            assert!(readout(x, "inf").chars().count() <= READOUT_CELLS, "{x}");
+            assert!(
+                readout(-x, "inf").chars().count() <= READOUT_CELLS + 1,
+                "{x}"
+            );
         }
         assert_eq!(readout(-1e-300, "inf"), "-1.000e-300");
         assert_eq!(readout(1.23456, "∞"), "1.235");

@@ -55,7 +55,7 @@ fn snapshot_is_the_frame_and_plain_hcs_prints_it_when_piped() {
 }
 
 /// The h and ξ* value fields keep their exponents at any size (the mantissa gives up digits),
-/// and a value next to 1 does not read 1.
+/// and a value next to 1 does not read 1 (there, nor in the order parameter's title).
 #[test]
 fn slider_values_keep_their_exponent() {
     let x = scratch("exponent");
@@ -80,6 +80,19 @@ fn slider_values_keep_their_exponent() {
             );
         }
     }
+    let o = hcs(
+        &x,
+        &[
+            "snapshot",
+            "--color",
+            "never",
+            "--size",
+            "120x40",
+            "--xi",
+            "0.9999999",
+        ],
+    );
+    assert!(stdout(&o).contains("ξ* = 1−1.0e-7"), "{}", stdout(&o));
 }
 
 /// The Monte Carlo scene's snapshot and export bound the work they wait for: at parameters

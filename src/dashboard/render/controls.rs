@@ -76,34 +76,7 @@ fn short(x: f64, ctx: &Ctx) -> String {
 /// `x` in exponent form with up to `decimals` mantissa decimals, fewer where the exponent needs
 /// the room, so that the exponent is never cut: `1.00e-5`, `1.0e-10`, `1e-305`.
 fn exponent_form(x: f64, decimals: usize) -> String {
-    exponent_in(x, decimals, VALUE_CELLS)
-}
-
-/// [`exponent_form`] in at most `cells` cells.
-fn exponent_in(x: f64, decimals: usize, cells: usize) -> String {
-    (0..=decimals)
-        .rev()
-        .map(|d| format!("{x:.d$e}"))
-        .find(|t| t.chars().count() <= cells)
-        .unwrap_or_else(|| format!("{x:.0e}"))
-}
-
-/// `text`, the value field of `v`, unless it reads 1 for a `v` other than 1: then `v` by its
-/// distance from 1, `1−1e-9`, `1+1e-7`. At 1 each control has an edge that its text must not
-/// cross: h = 1 is outside h's domain [0, 1), ξ* = 1 is the critical point, α = 1 elastic.
-fn apart_from_one(v: f64, text: String, unicode: bool) -> String {
-    if v == 1.0 || text.parse::<f64>() != Ok(1.0) {
-        return text;
-    }
-    let side = match (v < 1.0, unicode) {
-        (true, true) => "−",
-        (true, false) => "-",
-        (false, _) => "+",
-    };
-    format!(
-        "1{side}{}",
-        exponent_in((v - 1.0).abs(), 1, VALUE_CELLS - 2)
-    )
+    real::exponent_in(x, decimals, VALUE_CELLS)
 }
 
 fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
@@ -116,7 +89,7 @@ fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
         Format::Exponent(d) => exponent_form(v, d),
         Format::Fixed(d) => format!("{v:.d$}"),
     };
-    apart_from_one(v, text, ctx.unicode())
+    real::apart_from_one(v, text, ctx.unicode(), VALUE_CELLS)
 }
 
 /// The run's parameters as drawn, for a scene with a run of its own.
@@ -299,7 +272,7 @@ mod tests {
             (1.0, fixed(1.0), true, "1.0000"),
             (0.9994, exponent_form(0.9994, 2), true, "9.99e-1"),
         ] {
-            let got = apart_from_one(v, text, unicode);
+            let got = real::apart_from_one(v, text, unicode, VALUE_CELLS);
             assert_eq!(got, shown, "{v:e}");
             assert!(got.chars().count() <= VALUE_CELLS, "{got}");
         }

@@ -109,7 +109,12 @@ pub(crate) fn panel(d: &Data, ctx: &Ctx) -> Panel {
             "Order parameter {}(h), {} = {}",
             g.phi_s,
             g.xi,
-            real::readout(xi, g.infinity)
+            real::apart_from_one(
+                xi,
+                real::readout(xi, g.infinity),
+                ctx.unicode(),
+                real::READOUT_CELLS,
+            )
         ),
         short_title: Some(format!("{}(h)", g.phi_s)),
         x: AxisSpec {
