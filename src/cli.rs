@@ -51,9 +51,11 @@ pub enum Command {
     Demo(crate::dashboard::DemoArgs),
     /// Print the frame the dashboard would draw (plain text unless colour is asked for).
     Snapshot(crate::dashboard::SnapshotArgs),
-    /// Draw the paper's Fig. N (1-12) as text, or write its plotted series as CSV or JSON.
+    /// Draw the paper's Fig. N (1-12) as text or SVG, or write its plotted series as CSV or
+    /// JSON.
     Figure(commands::figure::FigureArgs),
-    /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON.
+    /// Write the data of a dashboard scene (or figure) at the given parameters as CSV or JSON,
+    /// or draw it as SVG.
     Export(crate::dashboard::export::ExportArgs),
     /// Print the shell completion script for SHELL on stdout (README, "Install on a cluster").
     Completions(CompletionsArgs),

@@ -94,7 +94,9 @@ pub(crate) fn readout(x: f64, infinity: &str) -> String {
     if x.is_nan() {
         return "-".into();
     }
-    let a = x.abs();
+    // The magnitude after rounding to 4 significant digits, so that a value just below a power
+    // of ten that rounds up to it is written as that power is (−99.99999: −100.0, not −100.00).
+    let a = format!("{x:.3e}").parse::<f64>().unwrap_or(x).abs();
     if a == 0.0 {
         "0".into()
     } else if (1e-3..1e5).contains(&a) {
@@ -179,6 +181,18 @@ mod tests {
         }
         assert_eq!(readout(-1e-300, "inf"), "-1.000e-300");
         assert_eq!(readout(1.23456, "∞"), "1.235");
+        // Rounding up to a power of ten gives that power's digits.
+        for (x, shown) in [
+            (-99.99999, "-100.0"),
+            (0.999999, "1.000"),
+            (9.9999, "10.00"),
+            (0.00999999, "0.01000"),
+            (99999.9, "1.000e5"),
+            (0.000999999, "0.001000"),
+            (99.94, "99.94"),
+        ] {
+            assert_eq!(readout(x, "∞"), shown, "{x}");
+        }
         assert_eq!(readout(f64::NEG_INFINITY, "∞"), "-∞");
         assert_eq!(readout(f64::NAN, "∞"), "-");
     }

@@ -1077,3 +1077,34 @@ fn each_scene_keeps_its_own_chart_page() {
     press(&mut app, KeyCode::Char('8'));
     assert!(title(&app).contains("charts 2/"), "{}", title(&app));
 }
+
+/// A scene's pager counts the charts it draws, whatever its computations gave: at h = 3e-8,
+/// below the Fokker–Planck solver's range, scene 5 still draws three (the two of the solver
+/// empty, saying why), as at h = 1e-2.
+#[test]
+fn a_scene_draws_as_many_charts_as_its_pager_counts() {
+    use hcs::dashboard::render::Ctx;
+    use hcs::dashboard::scenes::Scene;
+    let theme = Theme::builtin_default();
+    for scene in [
+        Scene::MaxEntropy,
+        Scene::Kinetic,
+        Scene::Deterministic,
+        Scene::Critical,
+        Scene::Distribution,
+    ] {
+        for (xi, h) in [(1.2, 3e-8), (1.1, 1e-2), (0.5, 0.0)] {
+            let c = Collision::default();
+            let mut k = preset_knobs(0, &c, 1.0);
+            hcs::dashboard::update::set(&mut k, &c, Control::Xi, xi).unwrap();
+            hcs::dashboard::update::set(&mut k, &c, Control::H, h).unwrap();
+            let mut app = App::new(k, c, vec![theme.clone()], 0, MarkerKind::Braille);
+            app.open_scene(scene, None);
+            app.headless();
+            app.poll_background(true);
+            let view = app.scene_view();
+            let drawn = view.data(&Ctx::of(&app, &theme)).len();
+            assert_eq!(view.charts(), drawn, "{scene:?} at ξ* = {xi}, h = {h}");
+        }
+    }
+}

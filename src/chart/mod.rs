@@ -163,14 +163,22 @@ pub struct Mark {
 }
 
 /// A note in lines that `fits`: the note, or, when it is too wide, the note broken after each
-/// colon, and a part that still does not fit broken between words ([`wrap_words`]).
+/// colon when every part then fits, else the whole note broken between words ([`wrap_words`]:
+/// no line left with a word or two before a colon).
 pub(crate) fn note_lines(note: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
     if fits(note) {
         return vec![note.to_string()];
     }
-    note.split_inclusive(':')
-        .flat_map(|part| wrap_words(part, &fits))
-        .collect()
+    let parts: Vec<String> = note
+        .split_inclusive(':')
+        .map(|part| part.trim().to_string())
+        .filter(|part| !part.is_empty())
+        .collect();
+    if parts.iter().all(|part| fits(part)) {
+        parts
+    } else {
+        wrap_words(note, fits)
+    }
 }
 
 /// `text` broken between words into lines that `fits`, each as long as it can be (a word too
@@ -246,7 +254,8 @@ fn param_map<S: Serializer>(params: &[(String, f64)], ser: S) -> Result<S::Ok, S
 mod tests {
     use super::*;
 
-    /// A note is one line when it fits, else broken after colons, then between words.
+    /// A note is one line when it fits, else broken after colons when the parts fit, else
+    /// between words.
     #[test]
     fn notes_break_after_colons_then_between_words() {
         let within = |cells: usize| move |line: &str| line.chars().count() <= cells;
@@ -256,9 +265,18 @@ mod tests {
             note_lines(note, within(30)),
             ["h > 0.1:", "Fokker–Planck off by > 1 %"]
         );
+        // A part too wide for a line: the whole note between words, not a colon's short line.
         assert_eq!(
             note_lines(note, within(14)),
             ["h > 0.1:", "Fokker–Planck", "off by > 1 %"]
+        );
+        assert_eq!(
+            note_lines("a note of width ~√h: short", within(12)),
+            ["a note of", "width ~√h:", "short"]
+        );
+        assert_eq!(
+            note_lines("a long note of width ~√h: and more words", within(16)),
+            ["a long note of", "width ~√h: and", "more words"]
         );
         // A word wider than the room stays whole, on its own line.
         assert_eq!(

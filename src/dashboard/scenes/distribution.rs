@@ -192,26 +192,30 @@ impl Default for Distribution {
 }
 
 impl Distribution {
-    /// The Fokker–Planck panels: the result, or a placeholder saying in its note why there is
-    /// none yet.
+    /// The Fokker–Planck panels: the result, or in their places two empty panels whose notes
+    /// say why there is none yet (so that the scene's charts stay the same three).
     fn fp_panels(&self) -> Vec<Panel> {
-        let placeholder = |why: String| Panel {
+        let placeholder = |title: &str, x: &str, y: &str, why: &str| Panel {
             equal_scale: false,
             short_title: None,
-            note: Some(why),
-            title: figures::FOKKER_PLANCK.into(),
-            x: linear("φ", [0.0, 1.0]),
-            y: linear("φP", [0.0, 1.0]),
+            note: Some(why.to_string()),
+            title: format!("{title}, {}", figures::FOKKER_PLANCK),
+            x: linear(x, [0.0, 1.0]),
+            y: linear(y, [0.0, 1.0]),
             curves: Vec::new(),
             marks: Vec::new(),
             marks_label: None,
             now: None,
         };
-        match (&self.result, &self.pending) {
-            (Some(Ok(p)), None) => p.clone(),
-            (Some(Err(e)), None) => vec![placeholder(e.clone())],
-            _ => vec![placeholder("Fokker–Planck: computing...".into())],
-        }
+        let why = match (&self.result, &self.pending) {
+            (Some(Ok(p)), None) => return p.clone(),
+            (Some(Err(e)), None) => e.as_str(),
+            _ => "Fokker–Planck: computing...",
+        };
+        vec![
+            placeholder("φP(φ, s)", "φ", "φP", why),
+            placeholder("f0(v0)", "v0", "f0", why),
+        ]
     }
 }
 
@@ -279,8 +283,9 @@ mod tests {
             .sum()
     }
 
-    /// A relaxation refused (h below the solver's range) draws an empty panel whose note, not its
-    /// title (cut to the panel's width), gives the reason.
+    /// A relaxation refused (h below the solver's range) draws empty panels in the places of the
+    /// two it would draw, whose notes, not their titles (cut to the panel's width), give the
+    /// reason.
     #[test]
     fn a_refused_relaxation_says_why_in_its_note() {
         let refused = relaxation(1.2, 3e-8, 1.0);
@@ -292,9 +297,16 @@ mod tests {
             ..Distribution::default()
         };
         let panels = scene.fp_panels();
-        assert_eq!(panels.len(), 1);
-        assert_eq!(panels[0].title, figures::FOKKER_PLANCK);
-        assert_eq!(panels[0].note.as_deref(), Some(why.as_str()));
+        let computed = relaxation(0.9, 1e-2, 1.0).unwrap();
+        assert_eq!(
+            panels.len(),
+            computed.len(),
+            "the scene's charts stay three"
+        );
+        for p in &panels {
+            assert!(p.title.ends_with(figures::FOKKER_PLANCK), "{}", p.title);
+            assert_eq!(p.note.as_deref(), Some(why.as_str()));
+        }
         assert!(why.contains("1e-7"), "{why}");
     }
 
