@@ -558,8 +558,9 @@ fn merge_refuses_a_part_with_non_finite_estimates() {
 /// Merge refuses a part that is not what a run writes, by the bad-input contract, naming the
 /// file and what is wrong, before any estimate is computed from it (a block's array shortened
 /// once panicked in the estimates): each array of a block shortened, emptied and lengthened, a
-/// count that the others contradict, a string where a number goes, blocks out of order,
-/// repeated or of another shard, and a config or "complete" that its tally belies.
+/// count that the others contradict, a Σφ² its φ's rule out, a string where a number goes,
+/// blocks out of order, repeated or of another shard, and a config or "complete" that its
+/// tally belies.
 #[test]
 fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
     let (dir, files) = shard_files("malformed", 2);
@@ -626,6 +627,12 @@ fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
         "phi_sq",
         Value::Null,
         "not an `hcs mc` output: invalid type: null",
+    );
+    // In range, but fewer than its φ's allow (Cauchy–Schwarz).
+    edits.block(
+        "phi_sq",
+        Value::from(0.0),
+        "block 1's phi_sq is 0, below the (Σφ)²/n",
     );
     edits.block(
         "index",

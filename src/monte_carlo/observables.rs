@@ -150,8 +150,9 @@ impl BlockTally {
     /// `layout` with `bins` bins, as a sentence naming it: an array's length other than the
     /// run's, another particle count, more stationary collisions than collisions or more
     /// collisions than candidates, a histogram that does not count each particle's L + 1
-    /// stationary samples once, or a negative sum of squares (φ, φ², the φ autocorrelation's
-    /// products of φ's, the MSD); `None` when it fits.
+    /// stationary samples once, a negative sum of squares (φ, φ², the φ autocorrelation's
+    /// products of φ's, the MSD), or a Σφ² below (Σφ)²/n for its n stationary samples; `None`
+    /// when it fits.
     pub(crate) fn misfit(
         &self,
         name: &str,
@@ -206,7 +207,7 @@ impl BlockTally {
             ("phi_acf", &self.phi_acf[..]),
             ("msd", &self.msd[..]),
         ];
-        squares.into_iter().find_map(|(field, sums)| {
+        let negative = squares.into_iter().find_map(|(field, sums)| {
             let (k, x) = sums.iter().enumerate().find(|(_, x)| **x < 0.0)?;
             let at = if field == "phi_sq" {
                 field.to_owned()
@@ -216,6 +217,26 @@ impl BlockTally {
             Some(format!(
                 "{name}'s {at} is {x}, below 0 for a sum of squares"
             ))
+        });
+        if negative.is_some() {
+            return negative;
+        }
+        // Cauchy–Schwarz: the n = particles · (L + 1) stationary samples of φ, summing to Σφ,
+        // have Σφ² ≥ (Σφ)²/n (equality only when all are equal; the slack is the sums'
+        // rounding).
+        let sum: f64 = self
+            .phi
+            .get(layout.relax..)
+            .unwrap_or_default()
+            .iter()
+            .sum();
+        let least = sum * sum / samples as f64;
+        (self.phi_sq < least * (1.0 - 1e-9)).then(|| {
+            format!(
+                "{name}'s phi_sq is {}, below the (Σφ)²/n = {} that its {samples} stationary \
+                 samples of φ allow",
+                self.phi_sq, least
+            )
         })
     }
 }
