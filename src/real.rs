@@ -80,9 +80,9 @@ pub(crate) fn label(x: f64) -> String {
 /// below −99).
 pub(crate) const READOUT_CELLS: usize = 9;
 
-/// A value in a readout cell: 4 significant digits, exponent form outside [10⁻³, 10⁵), in at
-/// most [`READOUT_CELLS`] cells (one more for a minus sign, one more for an exponent below −99); `infinity`
-/// (the glyph: `∞` or `inf`) for ±∞, `-` for undefined.
+/// A value in a readout cell: 4 significant digits (as rounded: −99.99999 is `-100.0`), exponent
+/// form outside [10⁻³, 10⁵), in at most [`READOUT_CELLS`] cells; `infinity` (the glyph: `∞` or
+/// `inf`) for ±∞, `-` for undefined.
 pub(crate) fn readout(x: f64, infinity: &str) -> String {
     if x.is_infinite() {
         return if x > 0.0 {

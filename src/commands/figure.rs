@@ -44,7 +44,8 @@ pub struct FigureArgs {
 #[derive(Debug, Clone, Copy, Args)]
 pub struct Framing {
     /// With --format svg: the panels alone, without the heading above them and the caption
-    /// below (for a paper, whose own caption says them; the SVG's <title> keeps the heading).
+    /// below (for a paper, whose own caption says them; the SVG's title element keeps the
+    /// heading).
     #[arg(long)]
     pub(crate) bare: bool,
 }

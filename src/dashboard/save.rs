@@ -64,8 +64,9 @@ pub fn scene_data(app: &App) -> SceneData {
 }
 
 /// The scene's data as an SVG figure of `width` × `height` px: the scene's panels, titled by
-/// the scene, with the parameters as the caption (without both unless `framed`) (those given as [`real::label`]s, those
-/// computed or measured, δ and the measured ξ*, as [`real::readout`]s).
+/// the scene, with the parameters as the caption (those given as [`real::label`]s, those
+/// computed or measured, δ and the measured ξ*, as [`real::readout`]s); the panels alone
+/// unless `framed`.
 pub fn svg(data: &SceneData, width: u32, height: u32, framed: bool) -> String {
     let xi = match data.xi_measured {
         Some(m) => format!(

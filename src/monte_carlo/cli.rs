@@ -249,10 +249,10 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
 }
 
 /// Runs `hcs mc sweep`: validates every point first (bad input: nothing is run; a shard with no
-/// point is warned of), then runs the points of its shard in turn and gives `emit` each point's line, the `hcs mc` object with
-/// `"sweep"` (the point's index, the number of points and the range), until `emit` says
-/// `Break` (the output's reader is gone). A point's "not stationary" warning ends naming its
-/// ξ*, as its errors do.
+/// point is warned of), then runs the points of its shard in turn and gives `emit` each point's
+/// line, the `hcs mc` object with `"sweep"` (the point's index, the number of points and the
+/// range), until `emit` says `Break` (the output's reader is gone). A point's "not stationary"
+/// warning ends naming its ξ*, as its errors do.
 ///
 /// # Errors
 /// As [`run`]: code 2 for bad input (naming the flag, and the point's ξ*), 130 when cancelled;
