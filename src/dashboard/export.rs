@@ -62,8 +62,8 @@ fn parse_scene(name: &str) -> Option<(Scene, Option<u8>)> {
 ///
 /// # Errors
 /// A usage [`Error`] for an unknown scene, parameters outside the model's domain, parameter
-/// flags for a scene that runs its own ([`super::start::refuse_fixed`]), or `--size` with a
-/// data format.
+/// flags for a scene that runs its own ([`super::start::refuse_fixed`]), or `--size` or
+/// `--bare` with a data format.
 pub fn run(args: &ExportArgs) -> Result<String, Error> {
     if args.size.is_some() && args.format != Format::Svg {
         return Err(Error::usage(Size::NOT_FOR_DATA));
