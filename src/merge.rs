@@ -101,6 +101,23 @@ impl<S, C: Blocks> Part<S, C> {
     }
 }
 
+/// Any hcs shard: an object with a tally and a build, read without holding either.
+#[derive(Deserialize)]
+struct AnyShard {
+    #[serde(rename = "tally")]
+    _tally: serde::de::IgnoredAny,
+    #[serde(rename = "hcs")]
+    _hcs: serde::de::IgnoredAny,
+}
+
+/// A shard's config alone (the rest skipped): a part whose config is not a `C` is another
+/// command's.
+#[derive(Deserialize)]
+struct ConfigOf<C> {
+    #[serde(rename = "config")]
+    _config: C,
+}
+
 /// Reads and parses `files` as outputs of `command` (such as "hcs mc"), one after the other:
 /// each must be a regular file, given once, the texts together within `budget`, all from one
 /// build unless `allow_mixed`, each what a run writes ([`Part::check`]: its tally passes
@@ -146,8 +163,19 @@ where
             seen.push((real, path));
         }
         read += text.len() as f64;
-        let part: Part<S, C> = serde_json::from_str(&text)
-            .map_err(|e| format!("files: {name}: not an `{command}` output: {e}"))?;
+        let part: Part<S, C> = serde_json::from_str(&text).map_err(|e| {
+            // A shard of the other simulation (`hcs md` given to `hcs mc merge`, or back) has
+            // its own tally, which the error alone ("missing field `xi`") would not say.
+            let shard_of_another = serde_json::from_str::<AnyShard>(&text).is_ok()
+                && serde_json::from_str::<ConfigOf<C>>(&text).is_err();
+            let hint = if shard_of_another {
+                " (a shard of another command? each merges its own: `hcs mc merge` the parts \
+                 of `hcs mc`, `hcs md merge` those of `hcs md`)"
+            } else {
+                ""
+            };
+            format!("files: {name}: not an `{command}` output{hint}: {e}")
+        })?;
         drop(text);
         part.check()
             .map_err(|why| format!("files: {name}: {why}"))?;

@@ -800,3 +800,32 @@ fn every_number_and_count_flag_says_its_range_for_a_bad_text_as_for_a_value_out_
     common::assert_one_range(&["md", "--mass-ratio", "5"], "--alpha", &["x"], Some("2"));
     common::assert_one_range(&["md", "--alpha", "0.9"], "--mass-ratio", &["x"], Some("0"));
 }
+
+/// A shard given to the other simulation's merge is refused with a pointer to the right one.
+#[test]
+fn a_shard_given_to_the_other_merge_says_which_merges_it() {
+    let dir = std::env::temp_dir().join(format!("hcs-md-cross-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (md_part, mc_part) = (dir.join("md.json"), dir.join("mc.json"));
+    let md_args: Vec<&str> = ["md"]
+        .into_iter()
+        .chain(SMALL)
+        .chain(["--replicas", "2", "--shard", "0/2"])
+        .collect();
+    let mc_args: Vec<&str> = "mc --xi 1.2 --h 0.3 --particles 40 --blocks 4 --s-max 4 --shard 0/2"
+        .split(' ')
+        .collect();
+    for (args, path) in [(&md_args[..], &md_part), (&mc_args[..], &mc_part)] {
+        let out = common::hcs(args);
+        assert!(out.status.success(), "{args:?}");
+        std::fs::write(path, out.stdout).expect("write");
+    }
+    for (merge, part, other) in [
+        ("mc", &md_part, "`hcs md merge`"),
+        ("md", &mc_part, "`hcs mc merge`"),
+    ] {
+        let stderr = common::usage_error(&[merge, "merge", &part.display().to_string()]);
+        assert!(stderr.contains(other), "hcs {merge} merge: {stderr}");
+    }
+    std::fs::remove_dir_all(&dir).expect("cleanup");
+}
