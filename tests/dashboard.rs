@@ -5,6 +5,8 @@
 //! Snapshots live in tests/snapshots/. A mismatch fails the test; run with INSTA_UPDATE=no in
 //! CI so that nothing is written, and review changes locally with `cargo insta review`.
 
+mod common;
+
 use hcs::chart::ascii::ascii_of;
 use hcs::dashboard::app::{Control, PRESETS};
 use hcs::dashboard::render::frame;
@@ -1094,12 +1096,7 @@ fn a_scene_draws_as_many_charts_as_its_pager_counts() {
         Scene::Distribution,
     ] {
         for (xi, h) in [(1.2, 3e-8), (1.1, 1e-2), (0.5, 0.0)] {
-            let c = Collision::default();
-            let mut k = preset_knobs(0, &c, 1.0);
-            hcs::dashboard::update::set(&mut k, &c, Control::Xi, xi).unwrap();
-            hcs::dashboard::update::set(&mut k, &c, Control::H, h).unwrap();
-            let mut app = App::new(k, c, vec![theme.clone()], 0, MarkerKind::Braille);
-            app.open_scene(scene, None);
+            let mut app = common::dashboard_at(scene, xi, h);
             app.headless();
             app.poll_background(true);
             let view = app.scene_view();
