@@ -67,7 +67,7 @@ fn every_size_from_the_minimum_up_draws_the_whole_dashboard() {
             "Parameters",
             "Readouts",
             "ξ*",
-            "φ_s",
+            "φ̄_s",
             "τ*",
             "ω_D",
             "D*",
@@ -165,7 +165,14 @@ fn find(buf: &Buffer, needle: &str) -> (u16, u16) {
     let area = buf.area;
     for y in 0..area.height {
         let row: Vec<&str> = (0..area.width).map(|x| buf[(x, y)].symbol()).collect();
-        let n: Vec<String> = needle.chars().map(String::from).collect();
+        // One cell a character, with its combining marks (U+0300 … U+036F) in the same cell.
+        let mut n: Vec<String> = Vec::new();
+        for c in needle.chars() {
+            match n.last_mut() {
+                Some(last) if ('\u{300}'..='\u{36f}').contains(&c) => last.push(c),
+                _ => n.push(c.into()),
+            }
+        }
         for x in 0..row.len().saturating_sub(n.len() - 1) {
             if (0..n.len()).all(|i| row[x + i] == n[i]) {
                 return (x as u16, y);
@@ -223,9 +230,9 @@ fn each_theme_paints_each_role_where_it_belongs() {
             "{} track",
             theme.name
         );
-        // Every chart cell drawn by a curve has one of the curve colours; the φ_s legend
+        // Every chart cell drawn by a curve has one of the curve colours; the φ̄_s legend
         // sample has the curve colour.
-        let (x, y) = find(&buf, "━━ φ_s");
+        let (x, y) = find(&buf, "━━ φ̄_s");
         assert_eq!(
             fg((x, y)),
             theme.color(Role::Curve),
@@ -409,7 +416,7 @@ fn typed_h_zero_is_the_end_stop_and_alpha_lock_refuses_it() {
     assert_eq!((app.knobs.h, app.knobs.alpha), (0.0, Some(1.0)));
     let t = text(&app, 120, 40);
     assert!(
-        t.contains("h = 0: φ_s = 1.9") && t.contains("(off axis)"),
+        t.contains("h = 0: φ̄_s = 1.9") && t.contains("(off axis)"),
         "{t}"
     );
 }
@@ -818,7 +825,7 @@ fn the_demo_sweeps_through_the_transition_then_tours_the_figures() {
     let step = interval / SWEEP_TICKS;
     demo::start(&mut app, interval, false, t0);
     assert_eq!(app.knobs.xi, SWEEP.0);
-    assert!(text(&app, 100, 30).contains("normal phase: φ_s ∝ h"));
+    assert!(text(&app, 100, 30).contains("normal phase: φ̄_s ∝ h"));
     // Nothing is due before the first step.
     assert!(!demo::tick(&mut app, t0 + step / 2));
     let mut now = t0;
@@ -926,7 +933,7 @@ fn presentation_mode_shows_one_chart_large_in_every_scene() {
             assert!(t.contains("z back"), "{w}x{h}\n{t}");
             // No sliders: the readouts stay, the parameter panel's controls go.
             assert!(!t.contains("lock: ξ*"), "{w}x{h}\n{t}");
-            assert!(t.contains("φ_s") && t.contains("τ*"), "{w}x{h}\n{t}");
+            assert!(t.contains("φ̄_s") && t.contains("τ*"), "{w}x{h}\n{t}");
             if i == 0 {
                 insta::assert_snapshot!(format!("present_scene_1_{w}x{h}"), t);
             }

@@ -38,7 +38,13 @@ fn snapshot_is_the_frame_and_plain_hcs_prints_it_when_piped() {
     assert!(snap.status.success());
     let text = stdout(&snap);
     assert_eq!(text.lines().count(), 30);
-    assert!(text.lines().all(|l| l.chars().count() <= 100));
+    // A line's width in cells: its characters less the combining marks (the bar of φ̄).
+    let cells = |l: &str| {
+        l.chars()
+            .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
+            .count()
+    };
+    assert!(text.lines().all(|l| cells(l) <= 100));
     assert!(text.contains("Parameters") && text.contains("1.00e-3") && text.contains("1.100"));
     assert!(!text.contains('\x1b'), "plain unless colour is asked for");
     let piped = hcs(&x, &["--xi", "1.1", "--h", "1e-3"]);
@@ -254,7 +260,7 @@ fn snapshot_draws_the_scene_asked_for() {
     assert!(snap(&["--scene", "4"]).contains("4/9 critical"));
     let fig = snap(&["--figure", "9"]);
     assert!(
-        fig.contains("6/9 figure") && fig.contains("φ_0s versus ξ*"),
+        fig.contains("6/9 figure") && fig.contains("φ̄_0s versus ξ*"),
         "{fig}"
     );
     assert_eq!(fig, snap(&["--scene", "6", "--figure", "9"]));

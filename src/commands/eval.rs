@@ -187,7 +187,7 @@ fn overflow_check(
     let overflow = if h > 0.0 && h < half && resolved.mass_ratio.is_none() {
         Some("m0/m = (1+α0)/(2h) − 1")
     } else if h > 0.0 && energy_ratio.is_some_and(|e| !e.is_finite()) {
-        Some("ε0/ε = (m0/m) φ_s")
+        Some("ε0/ε = (m0/m) φ̄_s")
     } else if omega > 0.0 && diffusion::diffusion(omega).is_some_and(|d| !d.is_finite()) {
         Some("D* = 1/(3ω_D)")
     } else {

@@ -259,10 +259,10 @@ pub(crate) fn caption(xi: f64, h: f64, unicode: bool) -> &'static str {
     match (in_critical_domain(xi, h), Phase::of(xi), unicode) {
         (true, _, true) | (false, Phase::Critical, true) => "critical: χ and τ* peak",
         (true, _, false) | (false, Phase::Critical, false) => "critical: chi and tau* peak",
-        (false, Phase::Normal, true) => "normal phase: φ_s ∝ h",
-        (false, Phase::Normal, false) => "normal phase: phi_s ~ h",
-        (false, Phase::Ordered, true) => "ordered: φ_s → ξ*² − 1",
-        (false, Phase::Ordered, false) => "ordered: phi_s -> xi*^2 - 1",
+        (false, Phase::Normal, true) => "normal phase: φ̄_s ∝ h",
+        (false, Phase::Normal, false) => "normal phase: phibar_s ~ h",
+        (false, Phase::Ordered, true) => "ordered: φ̄_s → ξ*² − 1",
+        (false, Phase::Ordered, false) => "ordered: phibar_s -> xi*^2 - 1",
     }
 }
 
@@ -292,10 +292,10 @@ mod tests {
 
     #[test]
     fn captions_follow_the_phase_and_the_critical_domain() {
-        assert_eq!(caption(0.5, 1e-2, true), "normal phase: φ_s ∝ h");
+        assert_eq!(caption(0.5, 1e-2, true), "normal phase: φ̄_s ∝ h");
         assert_eq!(caption(0.95, 1e-2, true), "critical: χ and τ* peak");
         assert_eq!(caption(1.0, 1e-2, true), "critical: χ and τ* peak");
-        assert_eq!(caption(1.2, 1e-2, true), "ordered: φ_s → ξ*² − 1");
+        assert_eq!(caption(1.2, 1e-2, true), "ordered: φ̄_s → ξ*² − 1");
         assert!(caption(1.2, 1e-2, false).is_ascii());
     }
 }

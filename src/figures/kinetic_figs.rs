@@ -70,7 +70,7 @@ fn fig8(samples: usize) -> Figure {
 fn fig9(samples: usize) -> Figure {
     let xs = linspace(XI_RANGE[0], XI_RANGE[1], samples);
     let curves = vec![
-        curve("φ_0s", &[], Stroke::Solid, &xs, deterministic::phi_0s),
+        curve("φ̄_0s", &[], Stroke::Solid, &xs, deterministic::phi_0s),
         curve(
             "ξ*² − 1 (max. entropy)",
             &[("h", 0.0)],
@@ -81,7 +81,7 @@ fn fig9(samples: usize) -> Figure {
     ];
     figure(
         9,
-        panel("φ_0s versus ξ*", linear("ξ*", XI_RANGE), "φ_0s", curves),
+        panel("φ̄_0s versus ξ*", linear("ξ*", XI_RANGE), "φ̄_0s", curves),
     )
 }
 

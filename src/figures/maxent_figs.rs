@@ -142,7 +142,7 @@ fn inv_tau(s: &Stationary) -> f64 {
 }
 
 fn fig1(samples: usize) -> Figure {
-    super::figure(1, vec![versus_h("φ_s versus h", "φ_s", phi_s, samples)])
+    super::figure(1, vec![versus_h("φ̄_s versus h", "φ̄_s", phi_s, samples)])
 }
 
 /// The intercepts of ξ0*(φ) at field h with the line ξ*: (φ_s, ξ*) where ξ0*(φ_s) = ξ*
@@ -152,7 +152,7 @@ fn intercept(xi: f64, h: f64) -> Option<Mark> {
     let on_curve = (maxent::xi0(h, phi) - xi).abs() <= 1e-9;
     let shown = (FIG2_PHI[0]..=FIG2_PHI[1]).contains(&phi);
     (on_curve && shown).then(|| Mark {
-        label: format!("φ_s(ξ* = {}, h = {})", real::label(xi), real::label(h)),
+        label: format!("φ̄_s(ξ* = {}, h = {})", real::label(xi), real::label(h)),
         x: phi,
         y: xi,
         symbol: None,
@@ -182,8 +182,8 @@ fn fig2(samples: usize) -> Figure {
         .flat_map(|&(h, _)| XIS.iter().filter_map(move |&(xi, _)| intercept(xi, h)))
         .collect();
     let mut p = panel(
-        "ξ0*(φ) and the lines ξ*",
-        linear("φ", FIG2_PHI),
+        "ξ0*(φ̄) and the lines ξ*",
+        linear("φ̄", FIG2_PHI),
         linear("ξ0*", FIG2_Y),
         curves,
     );
@@ -236,11 +236,11 @@ fn fig3(samples: usize) -> Figure {
         3,
         vec![
             panel(
-                "φ_s versus h",
+                "φ̄_s versus h",
                 h_axis(),
                 AxisSpec {
                     bounds: yp,
-                    ..log("φ_s", 0, 0)
+                    ..log("φ̄_s", 0, 0)
                 },
                 phi,
             ),
@@ -303,8 +303,8 @@ fn fig6(samples: usize) -> Figure {
     super::figure(
         6,
         vec![panel(
-            "Φ versus φ",
-            linear("φ", FIG6_PHI),
+            "Φ versus φ̄",
+            linear("φ̄", FIG6_PHI),
             linear("Φ", y),
             curves,
         )],

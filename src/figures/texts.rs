@@ -13,37 +13,37 @@ pub struct Text {
 pub(crate) const TEXTS: [Text; 12] = [
     // Fig. 1
     Text {
-        title: "Order parameter φ_s versus h",
-        caption: "Ratio of mean square velocities, φ_s, as a function of the mass ratio \
+        title: "Order parameter φ̄_s versus h",
+        caption: "Ratio of mean square velocities, φ̄_s, as a function of the mass ratio \
                   parameter h for ξ* = 0.9, 1, and 1.1.",
         explanation: "Below ξ* = 1 the impurity's mean square velocity vanishes with the mass \
-                      ratio, φ_s ≈ h/(1 − ξ*), as with elastic collisions. Above ξ* = 1 it \
-                      stays finite as h → 0 (φ_s → ξ*² − 1): the ordered phase. At ξ* = 1, \
-                      φ_s ≈ (2h)^½.",
+                      ratio, φ̄_s ≈ h/(1 − ξ*), as with elastic collisions. Above ξ* = 1 it \
+                      stays finite as h → 0 (φ̄_s → ξ*² − 1): the ordered phase. At ξ* = 1, \
+                      φ̄_s ≈ (2h)^½.",
     },
     // Fig. 2
     Text {
-        title: "Graphical solution ξ* = ξ0*(φ_s)",
-        caption: "Plot of ξ0*(φ), Eq. (2.6), for h = 10⁻² (dotted line), h = 10⁻³ (dashed \
+        title: "Graphical solution ξ* = ξ0*(φ̄_s)",
+        caption: "Plot of ξ0*(φ̄), Eq. (2.6), for h = 10⁻² (dotted line), h = 10⁻³ (dashed \
                   line), and h = 0 (solid line). The intercepts of the curves with the \
                   horizontal lines ξ* = 0.9, 1, and 1.1 give the corresponding values of \
-                  φ_s(ξ*, h) (circles).",
-        explanation: "The impurity's cooling rate ξ0*(φ) must equal the fluid's, ξ*: each \
+                  φ̄_s(ξ*, h) (circles).",
+        explanation: "The impurity's cooling rate ξ0*(φ̄) must equal the fluid's, ξ*: each \
                       circle is a stationary state. At h > 0 every line meets its curve once. \
-                      At h = 0 the curve is (1 + φ)^½, which starts at 1: a line above 1 meets \
-                      it at φ = ξ*² − 1 (ordered phase); a line below 1 never meets it, and \
-                      φ_s = 0 (normal phase).",
+                      At h = 0 the curve is (1 + φ̄)^½, which starts at 1: a line above 1 meets \
+                      it at φ̄ = ξ*² − 1 (ordered phase); a line below 1 never meets it, and \
+                      φ̄_s = 0 (normal phase).",
     },
     // Fig. 3
     Text {
-        title: "φ_s and ε0/ε versus h at fixed α",
-        caption: "Ratio of mean square velocities, φ_s, and of mean kinetic energies, ε0/ε, \
+        title: "φ̄_s and ε0/ε versus h at fixed α",
+        caption: "Ratio of mean square velocities, φ̄_s, and of mean kinetic energies, ε0/ε, \
                   as functions of the mass ratio parameter h for α = 1, 0.95, and 0.99. \
                   [Sec. II: α0 = 1, σ = σ0, g = g0 = 1; the dotted lines for α = 1 are \
                   equipartition.]",
         explanation: "At a fixed restitution α < 1 the control parameter ξ* grows as 1/h, so a \
-                      light enough mass ratio always reaches the ordered phase: φ_s ~ h⁻² and \
-                      ε0/ε ~ h⁻³, a sharp break from equipartition (α = 1: φ_s = h/(1 − h), \
+                      light enough mass ratio always reaches the ordered phase: φ̄_s ~ h⁻² and \
+                      ε0/ε ~ h⁻³, a sharp break from equipartition (α = 1: φ̄_s = h/(1 − h), \
                       ε0/ε = 1).",
     },
     // Fig. 4
@@ -67,10 +67,10 @@ pub(crate) const TEXTS: [Text; 12] = [
     },
     // Fig. 6
     Text {
-        title: "Variational free energy Φ(ξ*, 0; φ)",
-        caption: "Variational free energy Φ(ξ*, h = 0; φ) for ξ* = 0.9, 1, and 1.1.",
+        title: "Variational free energy Φ(ξ*, 0; φ̄)",
+        caption: "Variational free energy Φ(ξ*, h = 0; φ̄) for ξ* = 0.9, 1, and 1.1.",
         explanation: "A Landau free energy: its minimum is the stationary state. For ξ* ≤ 1 it \
-                      sits at φ = 0; for ξ* > 1 it moves to φ = ξ*² − 1 and Φ there is \
+                      sits at φ̄ = 0; for ξ* > 1 it moves to φ̄ = ξ*² − 1 and Φ there is \
                       negative. The dynamics (2.24) runs downhill in Φ.",
     },
     // Fig. 7
@@ -93,10 +93,10 @@ pub(crate) const TEXTS: [Text; 12] = [
     },
     // Fig. 9
     Text {
-        title: "Deterministic limit φ_0s(ξ*)",
-        caption: "Plot of the order parameter in the deterministic limit, φ_0s, as a function of ξ*. \
-         The dashed line is the maximum entropy estimate φ_s = ξ*² − 1 of Sec. II.",
-        explanation: "With the noise switched off (h = 0) the kinetic theory has φ_0s = 0 up to ξ* = 1 and \
+        title: "Deterministic limit φ̄_0s(ξ*)",
+        caption: "Plot of the order parameter in the deterministic limit, φ̄_0s, as a function of ξ*. \
+         The dashed line is the maximum entropy estimate φ̄_s = ξ*² − 1 of Sec. II.",
+        explanation: "With the noise switched off (h = 0) the kinetic theory has φ̄_0s = 0 up to ξ* = 1 and \
          the root of γ*(φ) = ξ* above: the same two phases as the phenomenological theory, \
          with a different slope (1/γ*′(0) = 10/3 instead of 2).",
     },
@@ -112,7 +112,7 @@ pub(crate) const TEXTS: [Text; 12] = [
         title: "Critical scaling η̄_s(δ) and Δη_s(δ)",
         caption: "Plot of η̄_s(δ) (solid line) and Δη_s (dotted line). The dashed line represents the \
          phenomenological approximation η̄_s(δ) → δ + (δ² + 2)^½, Eq. (2.9b).",
-        explanation: "Near the critical point φ_s = h^½ η̄_s(δ) with δ = (ξ* − 1)/h^½: one curve for every \
+        explanation: "Near the critical point φ̄_s = h^½ η̄_s(δ) with δ = (ξ* − 1)/h^½: one curve for every \
          small h. η̄_s goes from n1*(0)/|δ| (normal) through λ1^½ ≈ 1.56 to δ/γ*′(0) \
          (ordered); the relative width Δη_s/η̄_s falls from (2/3)^½ to 0.",
     },
@@ -121,7 +121,7 @@ pub(crate) const TEXTS: [Text; 12] = [
         title: "Stationary distribution P*_s(x)",
         caption: "Plot of the normalized distribution function P*_s(x) for δ ≡ (ξ* − 1)/h^½ = −∞ \
          (···), −1 (–··–), 0 (–·–), 2 (– –), and 5 (—).",
-        explanation: "The shape of the impurity's energy distribution about its mean (x = φ/φ_s): \
+        explanation: "The shape of the impurity's energy distribution about its mean (x = φ/φ̄_s): \
          Maxwell–Boltzmann in the normal phase (δ = −∞), a sharp Gaussian about x = 1 deep \
          in the ordered phase; the crossover is continuous.",
     },

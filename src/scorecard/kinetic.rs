@@ -155,7 +155,7 @@ pub fn computations() -> Vec<Computation> {
             )],
         },
         Computation {
-            name: "φ_0s(ξ*)",
+            name: "φ̄_0s(ξ*)",
             target: 1e-12,
             cases: det_rows.iter().map(|r| (vec![r.xi], r.phi_0s)).collect(),
             methods: vec![

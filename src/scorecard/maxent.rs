@@ -101,7 +101,7 @@ pub fn computations() -> Vec<Computation> {
             ],
         },
         Computation {
-            name: "free energy Φ(φ_s)",
+            name: "free energy Φ(φ̄_s)",
             target: 1e-12,
             cases: free_energy,
             methods: vec![

@@ -122,7 +122,7 @@ pub fn computations() -> Vec<Computation> {
                 ),
                 Method::new(
                     "subtraction",
-                    "Φ(φ(s)) − Φ(φ_s) (2.12), same φ(s)",
+                    "Φ(φ(s)) − Φ(φ̄_s) (2.12), same φ(s)",
                     false,
                     |x| {
                         let (xi, h) = (x[0], x[1]);

@@ -54,7 +54,7 @@ pub struct Glyphs {
 const UNICODE: Glyphs = Glyphs {
     xi: "ξ*",
     alpha: "α",
-    phi_s: "φ_s",
+    phi_s: "φ̄_s",
     phi0: "φ0",
     tau: "τ*",
     inv_tau: "1/τ*",
@@ -69,7 +69,7 @@ const UNICODE: Glyphs = Glyphs {
 const ASCII: Glyphs = Glyphs {
     xi: "xi*",
     alpha: "alpha",
-    phi_s: "phi_s",
+    phi_s: "phibar_s",
     phi0: "phi0",
     tau: "tau*",
     inv_tau: "1/tau*",

@@ -949,13 +949,13 @@ mod tests {
         assert_eq!(get("σ0/σ"), s.sigma_ratio);
         let (xi, h) = (config.xi_theory(), config.h());
         let phi = maxent::stationary(Params::new(xi, h).unwrap()).phi;
-        for (name, want) in [("h (2.3)", h), ("ξ* (2.6)", xi), ("φ_s", phi)] {
+        for (name, want) in [("h (2.3)", h), ("ξ* (2.6)", xi), ("φ̄_s", phi)] {
             let got = get(name);
             assert!((got / want - 1.0).abs() < 5e-4, "{name}: {got} vs {want}");
         }
-        // The knobs' own readout would be φ_s at (0.5, 10⁻⁴), far from the run's.
+        // The knobs' own readout would be φ̄_s at (0.5, 10⁻⁴), far from the run's.
         let knob_phi = maxent::stationary(Params::new(0.5, 1e-4).unwrap()).phi;
-        assert!((get("φ_s") / knob_phi - 1.0).abs() > 0.5);
+        assert!((get("φ̄_s") / knob_phi - 1.0).abs() > 0.5);
         // Before the run has two blocks, what it measures is not yet known.
         let measured = rows.iter().find(|(n, _)| n == "ξ* MD").unwrap();
         assert_eq!(measured.1, "…");

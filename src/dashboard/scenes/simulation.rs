@@ -379,7 +379,7 @@ pub fn theory(h: f64) -> Vec<Curve> {
             fokker_planck::stationary_mean(xi, h).unwrap_or(f64::NAN)
         }),
         // 0 below ξ* = 1: off a log axis, so a break.
-        figures::curve("φ_0s (h = 0)", &[("h", 0.0)], Stroke::Dotted, &xs, |xi| {
+        figures::curve("φ̄_0s (h = 0)", &[("h", 0.0)], Stroke::Dotted, &xs, |xi| {
             let phi = deterministic::phi_0s(xi);
             if phi > 0.0 { phi } else { f64::NAN }
         }),
