@@ -19,9 +19,49 @@ fn text_of(n: roxmltree::Node) -> String {
         .replace('\u{200B}', "")
 }
 
-/// A label as the SVG's text reads: sub- and superscript marks dropped (`φ_s` → `φs`,
-/// `e^(-2s/τ*)` → `e-2s/τ*`).
+/// A label's numbers as the SVG sets them, word by word: `-1` as `−1`, `1e-3` as `10^(−3)`,
+/// `2.5e6` as `2.5×10^(6)` (a word that parses as a number, less trailing `)` and `,`).
+fn numbers_set(label: &str) -> String {
+    let word = |w: &str| {
+        let core = w.trim_end_matches([')', ',']);
+        let tail = &w[core.len()..];
+        let (sign, bare) = match core.strip_prefix('-') {
+            Some(b) if b.starts_with(|c: char| c.is_ascii_digit() || c == '∞' || c == '.') => {
+                ("\u{2212}", b)
+            }
+            _ => ("", core),
+        };
+        match bare.split_once('e') {
+            Some((m, e)) if bare.parse::<f64>().is_ok() && !m.is_empty() => {
+                let e = e.trim_start_matches('+').replace('-', "\u{2212}");
+                let m = if m == "1" {
+                    String::new()
+                } else {
+                    format!("{m}×")
+                };
+                format!("{sign}{m}10^({e}){tail}")
+            }
+            _ => format!("{sign}{bare}{tail}"),
+        }
+    };
+    // A sign inside parentheses too: e^(-2s/τ*).
+    let mut signed = String::new();
+    let mut rest = label;
+    while let Some(k) = rest.find("(-") {
+        let after = &rest[k + 2..];
+        let sign = after.starts_with(|c: char| c.is_ascii_digit() || c == '∞' || c == '.');
+        signed.push_str(&rest[..k]);
+        signed.push_str(if sign { "(\u{2212}" } else { "(-" });
+        rest = after;
+    }
+    signed.push_str(rest);
+    signed.split(' ').map(word).collect::<Vec<_>>().join(" ")
+}
+
+/// A label as the SVG's text reads: its numbers set ([`numbers_set`]), sub- and superscript
+/// marks dropped (`φ_s` → `φs`, `e^(-2s/τ*)` → `e−2s/τ*`).
 fn as_read(label: &str) -> String {
+    let label = numbers_set(label);
     let mut out = String::new();
     let mut chars = label.chars().peekable();
     let mut open = 0;

@@ -110,11 +110,72 @@ fn pieces(label: &str) -> Vec<Piece<'_>> {
     out
 }
 
-/// A label as SVG text content ([`pieces`]): each sub- or superscript a `<tspan>` shifted by
-/// `dy` and shifted back after.
+/// A label's numbers as a paper sets them: a sign as the minus −, and a number in exponent form
+/// (the terminal's `1e-3`, `2.5e6`) as 10^(−3), 2.5×10^(6). A number is a run of digits with at
+/// most one `.` that no letter, digit or `.` adjoins; a sign is a `-` before a digit, `.` or ∞
+/// at the start or after a space, `(`, `=`, `,` or `[` (so `n1*-like` and `x−y` stay as they are).
+fn typeset(label: &str) -> String {
+    let chars: Vec<char> = label.chars().collect();
+    let word = |c: Option<&char>| c.is_some_and(|c| c.is_alphanumeric() || *c == '.');
+    let digits = |from: usize| (from..chars.len()).find(|&k| !chars[k].is_ascii_digit());
+    let mut out = String::with_capacity(label.len());
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        let opens = i == 0 || matches!(chars[i - 1], ' ' | '(' | '=' | ',' | '[');
+        if c == '-'
+            && opens
+            && chars
+                .get(i + 1)
+                .is_some_and(|d| d.is_ascii_digit() || *d == '.' || *d == '∞')
+        {
+            out.push('\u{2212}');
+            i += 1;
+            continue;
+        }
+        if c.is_ascii_digit() && !word(i.checked_sub(1).map(|k| &chars[k])) {
+            // The mantissa: digits, optionally a '.' and more digits.
+            let mut end = digits(i).unwrap_or(chars.len());
+            if chars.get(end) == Some(&'.') {
+                end = digits(end + 1).unwrap_or(chars.len());
+            }
+            let sign = usize::from(matches!(chars.get(end + 1), Some('-' | '+')));
+            let exp_from = end + 1 + sign;
+            let exp_end = digits(exp_from).unwrap_or(chars.len());
+            let exponent =
+                chars.get(end) == Some(&'e') && exp_end > exp_from && !word(chars.get(exp_end));
+            if exponent {
+                let mantissa: String = chars[i..end].iter().collect();
+                let power: String = chars[exp_from..exp_end].iter().collect();
+                let minus = if chars[end + 1] == '-' {
+                    "\u{2212}"
+                } else {
+                    ""
+                };
+                if mantissa != "1" {
+                    out.push_str(&mantissa);
+                    out.push('×');
+                }
+                let _ = write!(out, "10^({minus}{power})");
+                i = exp_end;
+                continue;
+            }
+            out.extend(&chars[i..end]);
+            i = end;
+            continue;
+        }
+        out.push(c);
+        i += 1;
+    }
+    out
+}
+
+/// A label as SVG text content ([`pieces`] of it [`typeset`]): each sub- or superscript a
+/// `<tspan>` shifted by `dy` and shifted back after.
 pub(crate) fn rich(label: &str) -> String {
     let mut out = String::new();
-    for piece in pieces(label) {
+    let label = typeset(label);
+    for piece in pieces(&label) {
         let (run, dy) = match piece {
             Piece::Text(c) => {
                 out.push_str(&escape(c.encode_utf8(&mut [0; 4])));
@@ -610,7 +671,7 @@ fn text_px(text: &str, font_px: f64) -> f64 {
             .map_or(WIDEST, |k| OTHERS[k].1),
     };
     let em = |run: &str| -> f64 { run.chars().map(|c| f64::from(width(c))).sum() };
-    let total: f64 = pieces(text)
+    let total: f64 = pieces(&typeset(text))
         .into_iter()
         .map(|p| match p {
             Piece::Text(c) => f64::from(width(c)),
@@ -727,9 +788,28 @@ mod tests {
             rich("φ_s"),
             "φ<tspan dy=\"0.3em\" font-size=\"75%\">s</tspan><tspan dy=\"-0.3em\">\u{200B}</tspan>"
         );
-        assert!(rich("e^(-2s/τ*)").contains(">-2s/τ*</tspan>"));
+        assert!(rich("e^(-2s/τ*)").contains(">\u{2212}2s/τ*</tspan>"));
         assert_eq!(rich("a < b & c"), "a &lt; b &amp; c");
         assert!(decade_text(-8).contains(">\u{2212}8</tspan>"));
+    }
+
+    #[test]
+    fn numbers_are_set_as_in_print() {
+        for (label, set) in [
+            ("h = 1e-3", "h = 10^(−3)"),
+            ("δ = -1, -∞ and -0.5", "δ = −1, −∞ and −0.5"),
+            ("N = 2.5e6", "N = 2.5×10^(6)"),
+            ("1 − 1e-6", "1 − 10^(−6)"),
+            ("x = 1e+20)", "x = 10^(20))"),
+            ("h = 0.01", "h = 0.01"),
+            // Not numbers: in words, after letters, an exponent with no digits.
+            ("n1*-like DP45 rtol 1e-9x", "n1*-like DP45 rtol 1e-9x"),
+            ("x-1 e-3 1e 1e-", "x-1 e-3 1e 1e-"),
+        ] {
+            assert_eq!(typeset(label), set, "{label}");
+        }
+        // The width the legend reserves is the width drawn.
+        assert_eq!(text_px("h = 1e-3", 11.0), text_px("h = 10^(−3)", 11.0));
     }
 
     #[test]
