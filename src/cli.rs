@@ -90,6 +90,7 @@ pub struct BenchArgs {
 
 /// Entry point of the binary.
 pub(crate) fn main() -> ExitCode {
+    crate::term::decide_colour_here();
     let color = if crate::term::color_from_env() {
         clap::ColorChoice::Auto
     } else {

@@ -46,6 +46,14 @@ pub(crate) fn color_from_env() -> bool {
         && std::env::var_os("TERM").is_none_or(|t| t != "dumb")
 }
 
+/// Leaves the choice of colour to [`use_color`] alone. crossterm reads NO_COLOR too and, when
+/// it is set, writes every colour change as an empty SGR (`ESC[m`), a reset of bold and reverse
+/// as well: `--color always` under NO_COLOR then lost its colours and the focus highlight with
+/// them. With colour off the renderer asks for no colour but the default.
+pub(crate) fn decide_colour_here() {
+    ratatui::crossterm::style::Colored::set_ansi_color_disabled(false);
+}
+
 /// `text` in 7-bit ASCII: Greek letters by name (ξ → xi, φ → phi), mathematical signs by
 /// their ASCII forms (− → -, ≤ → <=, √ → sqrt, ² → ^2, … → ...), a combining macron as `bar`
 /// (η̄ → etabar), and `?` for anything else outside ASCII. A name is kept apart from a letter

@@ -162,6 +162,21 @@ fn colour_only_when_asked_and_never_with_ascii_bytes() {
         ],
     ));
     assert!(always.contains("\x1b["), "ANSI with --color always");
+    // NO_COLOR yields to --color always: colours (38;5;…) and the focus in reverse video (7).
+    let forced = Command::new(env!("CARGO_BIN_EXE_hcs"))
+        .args([
+            "snapshot", "--h", "0.01", "--xi", "0.9", "--color", "always",
+        ])
+        .env("XDG_CONFIG_HOME", &x)
+        .env("TERM", "xterm-256color")
+        .env("NO_COLOR", "1")
+        .output()
+        .unwrap();
+    let forced = stdout(&forced);
+    assert!(
+        forced.contains("\x1b[38;5;") && forced.contains("\x1b[7m"),
+        "NO_COLOR with --color always"
+    );
     let never = stdout(&hcs(
         &x,
         &["snapshot", "--h", "0.01", "--xi", "0.9", "--color", "never"],
