@@ -4,9 +4,10 @@
 //! panels' borders: what a projector must still show).
 //!
 //! The 16 ANSI colours are taken as xterm's default palette and the 256-colour indices as
-//! xterm's cube and grey ramp. A `reset` background is the terminal's own: black for `default`
-//! and `high-contrast`, white for `light`; a `reset` foreground is the terminal's own text
-//! colour, which the terminal keeps legible on its own background, and is not checked.
+//! xterm's cube and grey ramp. Every shipped theme with colours paints its own background
+//! (`default` and `high-contrast` black, `light` white), so the contrast holds whatever the
+//! terminal's background is; a `reset` pair of foreground and background (`monochrome`) is the
+//! terminal's own, which the terminal keeps legible, and is not checked.
 
 use super::{BUILTIN, Role, Theme};
 use ratatui::style::Color;
@@ -120,12 +121,15 @@ fn every_builtin_theme_meets_wcag_contrast_on_its_own_background() {
     let mut failures = Vec::new();
     for (name, text) in BUILTIN {
         let t = Theme::parse(name, text, None).unwrap();
-        let terminal_bg = if name == "light" {
-            (255, 255, 255)
-        } else {
-            (0, 0, 0)
+        let Some(bg) = rgb(t.color(Role::Background)) else {
+            // On the terminal's own background only the terminal's own colours are sure.
+            for (role, role_name, _) in super::ROLES {
+                if t.color(role) != Color::Reset {
+                    failures.push(format!("{name}.{role_name} on the terminal's background"));
+                }
+            }
+            continue;
         };
-        let bg = rgb(t.color(Role::Background)).unwrap_or(terminal_bg);
         let checks = TEXT
             .iter()
             .map(|&r| (r, 4.5))
