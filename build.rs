@@ -1,5 +1,6 @@
-//! Records the git commit the binary is built from, for `hcs --version` and the `"hcs"` object of
-//! every JSON document (src/provenance.rs reads it as the environment variable `HCS_COMMIT`).
+//! Records the git commit the binary is built from and the target it is built for, for `hcs
+//! --version` and the `"hcs"` object of every JSON document (src/provenance.rs reads them as the
+//! environment variables `HCS_COMMIT` and `HCS_TARGET`).
 //!
 //! The commit is `git rev-parse --short=12 HEAD`, with `-dirty` appended when a tracked file
 //! differs from it. It is `unknown` when git is not installed or the package is not the top
@@ -30,6 +31,10 @@ fn main() {
         _ => from_git().unwrap_or_else(|| "unknown".to_owned()),
     };
     println!("cargo::rustc-env=HCS_COMMIT={commit}");
+    // The target triple (its last part the C library: gnu, musl): builds of one commit for
+    // different targets may differ in the last bits of what the platform's maths library gives.
+    let target = std::env::var("TARGET").unwrap_or_else(|_| "unknown".to_owned());
+    println!("cargo::rustc-env=HCS_TARGET={target}");
 }
 
 /// The output of `git ARGS` run in the package directory, trimmed; `None` if git is missing or

@@ -1,11 +1,12 @@
-//! Which build made an output: the package version and the git commit (build.rs), for
-//! `hcs --version` and for the `"hcs"` object of every JSON document the program writes.
+//! Which build made an output: the package version, the git commit and the target triple
+//! (build.rs), for `hcs --version` and for the `"hcs"` object of every JSON document the
+//! program writes.
 //!
 //! Every JSON document is written through [`json`] (or [`json_with`]), which adds one key to
 //! the document's top-level object, after its own keys:
 //!
 //! ```json
-//! "hcs": {"version": "0.1.0", "commit": "1a2b3c4d5e6f"}
+//! "hcs": {"version": "0.1.0", "commit": "1a2b3c4d5e6f", "target": "x86_64-unknown-linux-gnu"}
 //! ```
 //!
 //! A document that is a list of objects (`hcs critical`, `hcs kinetic --phi …`) is written
@@ -13,7 +14,10 @@
 //! every existing key keeps its place.
 //!
 //! The commit is 12 hex digits, with `-dirty` when the build's tree had changes to tracked
-//! files, or `unknown` for a build without git (a tarball); see build.rs.
+//! files, or `unknown` for a build without git (a tarball); see build.rs. The target tells
+//! apart builds of one commit for different platforms (a static musl build for older nodes and
+//! the glibc one), whose maths libraries may differ in the last bit of a result, so that their
+//! shards are not merged as one build's.
 
 use serde::{Deserialize, Serialize};
 
@@ -23,11 +27,17 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// The git commit of the build (see the module docs).
 pub const COMMIT: &str = env!("HCS_COMMIT");
 
-/// What `hcs --version` prints after the program's name: `0.1.0 (commit 1a2b3c4d5e6f)`.
+/// The target triple of the build (see the module docs).
+pub const TARGET: &str = env!("HCS_TARGET");
+
+/// What `hcs --version` prints after the program's name:
+/// `0.1.0 (commit 1a2b3c4d5e6f, x86_64-unknown-linux-gnu)`.
 pub(crate) const LONG_VERSION: &str = concat!(
     env!("CARGO_PKG_VERSION"),
     " (commit ",
     env!("HCS_COMMIT"),
+    ", ",
+    env!("HCS_TARGET"),
     ")"
 );
 
@@ -36,6 +46,13 @@ pub(crate) const LONG_VERSION: &str = concat!(
 pub(crate) struct Provenance {
     pub(crate) version: String,
     pub(crate) commit: String,
+    /// Absent from the outputs of builds before it was recorded: `unknown`.
+    #[serde(default = "unknown")]
+    pub(crate) target: String,
+}
+
+fn unknown() -> String {
+    "unknown".to_owned()
 }
 
 impl Provenance {
@@ -44,14 +61,19 @@ impl Provenance {
         Self {
             version: VERSION.to_owned(),
             commit: COMMIT.to_owned(),
+            target: TARGET.to_owned(),
         }
     }
 }
 
 impl std::fmt::Display for Provenance {
-    /// `0.1.0 (commit 1a2b3c4d5e6f)`.
+    /// `0.1.0 (commit 1a2b3c4d5e6f, x86_64-unknown-linux-gnu)`.
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{} (commit {})", self.version, self.commit)
+        write!(
+            f,
+            "{} (commit {}, {})",
+            self.version, self.commit, self.target
+        )
     }
 }
 
@@ -108,8 +130,9 @@ mod tests {
     #[test]
     fn the_object_comes_after_the_documents_own_keys() {
         let text = json(&Doc { a: 1.5, b: "x" }, Layout::Compact);
-        let expected =
-            format!(r#"{{"a":1.5,"b":"x","hcs":{{"version":"{VERSION}","commit":"{COMMIT}"}}}}"#);
+        let expected = format!(
+            r#"{{"a":1.5,"b":"x","hcs":{{"version":"{VERSION}","commit":"{COMMIT}","target":"{TARGET}"}}}}"#
+        );
         assert_eq!(text, expected);
     }
 

@@ -1,5 +1,5 @@
 //! Every output names the build that made it: `hcs --version` gives the version and the git
-//! commit, every JSON document carries `"hcs": {"version", "commit"}`, and `hcs mc merge`
+//! commit, every JSON document carries `"hcs": {"version", "commit", "target"}`, and `hcs mc merge`
 //! refuses parts of different builds unless told otherwise.
 
 mod common;
@@ -68,7 +68,9 @@ fn version_names_the_commit() {
         .split("(commit ")
         .nth(1)
         .and_then(|r| r.split(')').next())
-        .unwrap_or_else(|| panic!("no commit in {text}"));
+        .and_then(|r| r.split_once(", "))
+        .unwrap_or_else(|| panic!("no commit and target in {text}"));
+    let (commit, target) = commit;
     let hex = commit.trim_end_matches("-dirty");
     if in_git {
         assert!(
@@ -80,7 +82,10 @@ fn version_names_the_commit() {
     let hcs = this_build();
     assert_eq!(hcs["version"], env!("CARGO_PKG_VERSION"));
     assert_eq!(hcs["commit"], commit);
-    assert_eq!(hcs.as_object().unwrap().len(), 2);
+    // The target is the triple the tests were built for: arch-vendor-os[-env].
+    assert_eq!(hcs["target"], target);
+    assert!(target.split('-').count() >= 3, "{text}");
+    assert_eq!(hcs.as_object().unwrap().len(), 3);
 }
 
 /// Each JSON-writing command: the object (or each object of a list) has `"hcs"`, the build's.
@@ -187,6 +192,17 @@ fn merge_refuses_parts_of_different_builds() {
     let builds = merged["mixed_builds"].as_array().expect("mixed_builds");
     assert_eq!(builds.len(), 2);
     assert_eq!(builds[1]["commit"], "0123456789ab");
+
+    // The same commit built for another target (a static musl build for older nodes).
+    let mut c = b.clone();
+    c["hcs"] = a["hcs"].clone();
+    c["hcs"]["target"] = Value::from("x86_64-unknown-linux-musl-or-other");
+    std::fs::write(&second, c.to_string()).unwrap();
+    let stderr = common::usage_error(&["mc", "merge", &f, &s]);
+    assert!(
+        stderr.contains("x86_64-unknown-linux-musl-or-other") && stderr.contains("shard-b.json"),
+        "{stderr}"
+    );
 
     // A part without the object (made before outputs named their build).
     b.as_object_mut().unwrap().remove("hcs");
