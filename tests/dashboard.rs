@@ -431,7 +431,10 @@ fn alpha_unreachable_is_said_and_keeps_xi() {
     update(&mut app, Action::EntryCommit);
     assert_eq!((app.knobs.xi, app.knobs.alpha), (30.0, None));
     let t = text(&app, 120, 40);
-    assert!(t.contains("α unreachable") && t.contains("unreach"), "{t}");
+    // The status says why; the value field a whole word.
+    assert!(t.contains("α unreachable"), "{t}");
+    let row = t.lines().find(|l| l.contains("│ α ")).unwrap();
+    assert!(row.contains(" none ") && !row.contains("unreach"), "{row}");
     // The lock cannot move to an unreachable α.
     update(&mut app, Action::ToggleLock);
     assert_eq!(app.knobs.lock, Lock::Xi);

@@ -841,10 +841,8 @@ fn s_saves_into_the_working_directory() {
     press(&mut app, ratatui::crossterm::event::KeyCode::Char('s'));
     press(&mut app, ratatui::crossterm::event::KeyCode::Char('s'));
     let (msg, _) = app.message.clone().unwrap();
-    assert!(
-        msg.contains("hcs-critical-002.json") && msg.contains("hcs-critical-002.txt"),
-        "{msg}"
-    );
+    // One name for the three (at 80 columns "saved ./a.json, ./a.svg and …" hid the third).
+    assert!(msg.ends_with("hcs-critical-002.{json,svg,txt}"), "{msg}");
     for f in [
         "001.json", "001.svg", "001.txt", "002.json", "002.svg", "002.txt",
     ] {

@@ -107,8 +107,9 @@ pub fn save_scene(app: &mut App) {
     };
     let frame = crate::snapshot::plain(&super::render::frame(app, w, h));
     match save(app, &frame, &app.save_dir) {
-        Ok([j, v, t]) => app.say(
-            format!("saved {}, {} and {}", j.display(), v.display(), t.display()),
+        // The three share their stem: one name, as a shell would expand it, fits 80 columns.
+        Ok([j, ..]) => app.say(
+            format!("saved {}.{{json,svg,txt}}", j.with_extension("").display()),
             Tone::Info,
         ),
         Err(e) => app.say(format!("could not save: {e}"), Tone::Warning),

@@ -80,8 +80,9 @@ fn exponent_form(x: f64, decimals: usize) -> String {
 }
 
 fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
+    // No α ∈ [0, 1] gives this ξ* at this h: a whole word that fits, not "unreachable" cut.
     let Some(v) = control.value(k) else {
-        return "unreach".into();
+        return "none".into();
     };
     let text = match control.spec().format {
         Format::Short => short(v, ctx),
