@@ -81,6 +81,30 @@ fn axes() {
     assert_eq!(chart(&panel(Vec::new()), 30, 9), Buffer::with_lines(AXES));
 }
 
+/// In ASCII each curve is drawn in its legend sample's character: a solid line in `*`, a
+/// dashed one in `-`, so that without colour they stay apart where they run.
+#[test]
+fn ascii_curves_are_drawn_in_their_own_characters() {
+    let curve = |y: f64, stroke| Curve {
+        role: Role::Auto,
+        label: String::new(),
+        params: Vec::new(),
+        stroke,
+        points: vec![[0.0, y], [1.0, y]],
+    };
+    let drawn = chart(
+        &panel(vec![curve(0.5, Stroke::Solid), curve(0.02, Stroke::Dashed)]),
+        30,
+        9,
+    );
+    // The plot's cells, right of the y axis.
+    let row = |y: u16| (6..29).map(|x| drawn[(x, y)].symbol()).collect::<String>();
+    let rows: Vec<String> = (1..6).map(row).collect();
+    let solid = rows.iter().find(|r| r.contains('*')).expect("a row of *");
+    let dashed = rows.iter().find(|r| r.contains('-')).expect("a row of -");
+    assert!(!solid.contains('-') && !dashed.contains('*'), "{rows:#?}");
+}
+
 #[test]
 fn legend() {
     // Points below the y range: nothing is plotted, the legend alone is drawn.
@@ -98,7 +122,7 @@ fn legend() {
     // Over the axes, in the emptiest corner (all are: the first, top right), each stroke's
     // sample and name.
     let mut want = AXES;
-    want[1] = "│ 1e0┤         == theory     │";
+    want[1] = "│ 1e0┤         ** theory     │";
     want[2] = "│    │         -- Monte Carlo│";
     assert_eq!(chart(&panel(curves), 30, 9), Buffer::with_lines(want));
 }

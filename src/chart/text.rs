@@ -29,7 +29,7 @@ use ratatui::layout::Rect;
 use ratatui::style::{Color, Modifier, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::canvas::{Canvas, Painter, Shape};
+use ratatui::widgets::canvas::{Canvas, Context, Painter, Shape};
 use ratatui::widgets::{Block, Borders, Widget};
 
 /// One axis: title, bounds (plotted coordinates) and scale.
@@ -72,14 +72,21 @@ impl Stroke {
             (Stroke::Dotted, true) => "┈┈",
             (Stroke::DashDot, true) => "━·",
             (Stroke::DashDotDot, true) => "━:",
-            (Stroke::Solid, false) => "==",
+            (Stroke::Solid, false) => "**",
             (Stroke::Dashed, false) => "--",
-            (Stroke::Dotted, false) => "..",
-            (Stroke::DashDot, false) => "-.",
-            (Stroke::DashDotDot, false) => "-:",
+            (Stroke::Dotted, false) => "::",
+            (Stroke::DashDot, false) => "oo",
+            (Stroke::DashDotDot, false) => "~~",
             (Stroke::Points, true) => "··",
-            (Stroke::Points, false) => "::",
+            (Stroke::Points, false) => "..",
         }
+    }
+
+    /// The character an ASCII chart draws the stroke's dots with, its legend sample's: without
+    /// Unicode's dashes and dots every curve is told apart by its character as well as by its
+    /// pattern (and, with colour, its colour).
+    fn ascii_mark(self) -> &'static str {
+        &self.sample(false)[..1]
     }
 }
 
@@ -111,7 +118,7 @@ impl Series<'_> {
                 if unicode {
                     format!("━{u}")
                 } else {
-                    format!("={}", a.chars().next().unwrap_or('*'))
+                    format!("*{}", a.chars().next().unwrap_or('*'))
                 }
             }
         }
@@ -432,6 +439,17 @@ struct Polyline<'a> {
     pattern: Option<&'static [bool]>,
 }
 
+impl<'a> Polyline<'a> {
+    /// The line of a series: its points, colour and stroke pattern.
+    fn of(s: &Series<'a>) -> Self {
+        Self {
+            points: s.points,
+            color: s.color,
+            pattern: s.stroke.pattern(),
+        }
+    }
+}
+
 impl Shape for Polyline<'_> {
     fn draw(&self, painter: &mut Painter) {
         let (xb, yb) = painter.bounds();
@@ -477,6 +495,11 @@ impl Shape for Polyline<'_> {
             }
         }
     }
+}
+
+/// A canvas over the bounds `x`, `y` drawing with `marker`.
+fn canvas<'a, F: Fn(&mut Context)>(marker: Marker, x: [f64; 2], y: [f64; 2]) -> Canvas<'a, F> {
+    Canvas::default().marker(marker).x_bounds(x).y_bounds(y)
 }
 
 /// The ratatui marker for a marker kind (ASCII uses dots, transliterated afterwards).
@@ -532,25 +555,40 @@ impl Plot<'_> {
         };
         let marker = canvas_marker(ctx.marker);
         let series = &self.series;
-        Canvas::default()
-            .marker(marker)
-            .background_color(th.color(Ink::Background))
-            .x_bounds(self.x.bounds)
-            .y_bounds(self.y.bounds)
-            .paint(|c| {
-                // A later layer covers an earlier one where both have dots: the dashed and
-                // dotted guides first, so the solid curves stay whole where they meet them.
-                let guides = series.iter().filter(|s| s.stroke != Stroke::Solid);
-                for s in guides.chain(series.iter().filter(|s| s.stroke == Stroke::Solid)) {
-                    c.draw(&Polyline {
-                        points: s.points,
-                        color: s.color,
-                        pattern: s.stroke.pattern(),
-                    });
-                    c.layer();
+        // A later layer covers an earlier one where both have dots: the dashed and dotted
+        // guides first, so the solid curves stay whole where they meet them.
+        let guides = series.iter().filter(|s| s.stroke != Stroke::Solid);
+        let layers: Vec<&Series> = guides
+            .chain(series.iter().filter(|s| s.stroke == Stroke::Solid))
+            .collect();
+        let (xb, yb) = (self.x.bounds, self.y.bounds);
+        if ctx.unicode() {
+            canvas(marker, xb, yb)
+                .background_color(th.color(Ink::Background))
+                .paint(|c| {
+                    for s in &layers {
+                        c.draw(&Polyline::of(s));
+                        c.layer();
+                    }
+                })
+                .render(plot, buf);
+        } else {
+            // One curve at a time into a scratch buffer, its dots set in its own character.
+            canvas::<fn(&mut Context)>(marker, xb, yb)
+                .background_color(th.color(Ink::Background))
+                .render(plot, buf);
+            for s in layers {
+                let mut scratch = Buffer::empty(plot);
+                canvas(marker, xb, yb)
+                    .paint(|c| c.draw(&Polyline::of(s)))
+                    .render(plot, &mut scratch);
+                for pos in plot.positions() {
+                    if scratch[pos].symbol() != " " {
+                        buf[pos].set_symbol(s.stroke.ascii_mark()).set_fg(s.color);
+                    }
                 }
-            })
-            .render(plot, buf);
+            }
+        }
         self.render_glyphs(plot, buf, ctx);
         self.render_axes(used, plot, label_w, buf, ctx);
         self.render_marks(plot, buf, ctx);
