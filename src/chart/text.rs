@@ -502,7 +502,8 @@ fn canvas<'a, F: Fn(&mut Context)>(marker: Marker, x: [f64; 2], y: [f64; 2]) -> 
     Canvas::default().marker(marker).x_bounds(x).y_bounds(y)
 }
 
-/// The ratatui marker for a marker kind (ASCII uses dots, transliterated afterwards).
+/// The ratatui marker for a marker kind (ASCII draws dots, set afterwards in each curve's
+/// [`Stroke::ascii_mark`]).
 fn canvas_marker(m: MarkerKind) -> Marker {
     use MarkerKind as K;
     match m {
