@@ -534,8 +534,8 @@ fn trim_newline(mut s: String) -> String {
 
 /// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
 /// 4 s with --quick, errors included). On a terminal, stderr shows which method is being
-/// measured, of how many, and about how long is left ([`crate::progress`]); Ctrl-C stops it
-/// with exit code 130.
+/// measured, of how many, and about how long is left ([`crate::progress`]); Ctrl-C or SIGTERM
+/// stops it with exit code 130 or 143 ([`crate::error::signal_status`]).
 fn bench(args: &BenchArgs) -> String {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let computations = crate::scorecard::computations();
@@ -562,9 +562,12 @@ fn bench(args: &BenchArgs) -> String {
             line
         }
     };
-    let interrupted = || {
-        crate::term::error("hcs bench: interrupted");
-        std::process::exit(130);
+    let interrupted = |signal: i32| {
+        crate::term::error(&format!(
+            "hcs bench: interrupted ({})",
+            crate::error::signal_name(signal)
+        ));
+        std::process::exit(i32::from(crate::error::signal_status(signal)));
     };
     let rows = crate::progress::while_working(status, interrupted, || {
         crate::scorecard::measure(&computations, budget, &|i| {

@@ -1,7 +1,7 @@
 //! One line of progress on stderr for long work (`hcs mc`, `hcs md`, `hcs bench`): drawn only
 //! when stderr is a terminal, redrawn in place five times a second, cut to the terminal's width,
-//! and erased when the work ends, and on Ctrl-C (SIGINT) or SIGTERM, before the program stops. A
-//! second Ctrl-C stops the program at once.
+//! and erased when the work ends, and on Ctrl-C (SIGINT) or SIGTERM, before the program stops
+//! with 128 + the signal's number (130, 143). A second Ctrl-C stops the program at once.
 //!
 //! The line is written by hand rather than with a progress crate (indicatif): what the commands
 //! need is one redrawn line and an ETA, and the part a crate does not do — erasing the line when
@@ -9,7 +9,7 @@
 
 use std::io::{IsTerminal, Write};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use signal_hook::consts::{SIGINT, SIGTERM};
@@ -56,32 +56,46 @@ pub(crate) fn warn_if_long(what: &str, core_seconds: f64) {
     }
 }
 
+/// The signals that cancel a run while its line is drawn: Ctrl-C and SIGTERM (`kill`, a batch
+/// system ending a job). SIGHUP keeps its default action, which ends the process as a shell
+/// reports it (129) with nothing to erase on a terminal that has gone, and which `nohup` sets
+/// to ignored: a handler here would undo that.
+const CANCELLING: [i32; 2] = [SIGINT, SIGTERM];
+
 /// Runs `work` on this thread while another redraws `status(elapsed)` on stderr, if stderr is a
 /// terminal (otherwise `work` runs alone, and signals keep their default action).
 ///
-/// On SIGINT or SIGTERM the line is erased and `interrupted` is called once (it cancels the
-/// work, or ends the process); nothing is drawn after that. The signal handlers are removed
-/// when `work` returns.
+/// On SIGINT or SIGTERM the line is erased and `interrupted(signal)` is called once with the
+/// signal's number (it cancels the work, or ends the process); nothing is drawn after that. A
+/// second such signal ends the process at once with [`crate::error::signal_status`] of it. The
+/// signal handlers are removed when `work` returns.
 pub(crate) fn while_working<T>(
     status: impl Fn(Duration) -> String + Sync,
-    interrupted: impl Fn() + Sync,
+    interrupted: impl Fn(i32) + Sync,
     work: impl FnOnce() -> T,
 ) -> T {
     if !std::io::stderr().is_terminal() {
         return work();
     }
+    // Set by the first signal; a signal that finds it set ends the process.
     let signalled = Arc::new(AtomicBool::new(false));
+    // The number of the last signal received, 0 before any.
+    let which = Arc::new(AtomicUsize::new(0));
     let mut handlers = Vec::new();
-    for signal in [SIGINT, SIGTERM] {
-        // The first registration ends the process on a signal that finds the flag already set
-        // (a second Ctrl-C); the second sets the flag.
+    for signal in CANCELLING {
+        // In this order: the shutdown sees the flag as it was before this signal.
         for registered in [
             signal_hook::flag::register_conditional_shutdown(
                 signal,
-                128 + signal,
+                i32::from(crate::error::signal_status(signal)),
                 Arc::clone(&signalled),
             ),
             signal_hook::flag::register(signal, Arc::clone(&signalled)),
+            signal_hook::flag::register_usize(
+                signal,
+                Arc::clone(&which),
+                usize::try_from(signal).unwrap_or(0),
+            ),
         ] {
             // Without a handler the signal keeps its default action: the work stops, the line
             // stays. Not worth refusing the work over.
@@ -95,9 +109,10 @@ pub(crate) fn while_working<T>(
             let mut drawn_at: Option<Instant> = None;
             let mut err = std::io::stderr();
             while !done.load(Ordering::Relaxed) {
-                if signalled.load(Ordering::Relaxed) {
+                let signal = which.load(Ordering::Relaxed);
+                if signal != 0 {
                     erase(&mut err);
-                    interrupted();
+                    interrupted(i32::try_from(signal).unwrap_or(SIGINT));
                     break;
                 }
                 if drawn_at.is_none_or(|t| t.elapsed() >= REDRAW) {
@@ -119,6 +134,30 @@ pub(crate) fn while_working<T>(
         signal_hook::low_level::unregister(id);
     }
     out
+}
+
+/// A simulation's run under `control` ([`while_working`]): `work`'s result, or, when SIGINT or
+/// SIGTERM cancelled it, [`crate::error::Error::cancelled`] naming `what` ("Monte Carlo"), with
+/// 128 + the signal's number as its exit code.
+///
+/// # Errors
+/// The cancellation, as above.
+pub(crate) fn cancellable<T>(
+    what: &str,
+    control: &crate::control::Control,
+    status: impl Fn(Duration) -> String + Sync,
+    work: impl FnOnce() -> Result<T, crate::control::Cancelled>,
+) -> Result<T, crate::error::Error> {
+    let by = AtomicUsize::new(0);
+    let interrupted = |signal: i32| {
+        by.store(usize::try_from(signal).unwrap_or(0), Ordering::Relaxed);
+        control.cancel();
+    };
+    // The drawing thread that stored the signal has been joined when while_working returns.
+    while_working(status, interrupted, work).map_err(|crate::control::Cancelled| {
+        let signal = i32::try_from(by.load(Ordering::Relaxed)).unwrap_or(0);
+        crate::error::Error::cancelled(what, if signal == 0 { SIGINT } else { signal })
+    })
 }
 
 /// Erases the progress line.

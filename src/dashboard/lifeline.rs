@@ -161,7 +161,9 @@ impl Lifeline {
             leave(self.mouse);
         }
         self.finish();
-        std::process::exit(128 + self.ended_by.load(Ordering::SeqCst));
+        std::process::exit(i32::from(crate::error::signal_status(
+            self.ended_by.load(Ordering::SeqCst),
+        )));
     }
 
     /// The signal that ended the dashboard (SIGHUP for a lost terminal), if one did.

@@ -316,7 +316,7 @@ fn run(
     let ended_by = super::terminal::run(app, !args.no_mouse, changed, finish)
         .map_err(|e| Error::failure(format!("terminal: {e}")))?;
     // As the shell reports a process a signal ended: 128 + its number.
-    Ok(ended_by.map_or(0, |sig| 128 + u8::try_from(sig).unwrap_or(0)))
+    Ok(ended_by.map_or(0, crate::error::signal_status))
 }
 
 /// `hcs demo` on a terminal: the dashboard running itself ([`super::demo`]) at the field

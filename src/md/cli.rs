@@ -146,7 +146,8 @@ fn footprint(config: &Config, blocks: usize, boxes: usize) -> f64 {
 /// Runs `hcs md` (or `hcs md merge`) and returns the JSON for stdout.
 ///
 /// # Errors
-/// Code 2 and a message naming the flag (or file) for bad input; code 130 if cancelled.
+/// Code 2 and a message naming the flag (or file) for bad input; 128 + the signal's
+/// number if a signal cancelled the run (130 for Ctrl-C, 143 for SIGTERM).
 pub fn run(args: &MdArgs) -> Result<String, Error> {
     match &args.command {
         Some(MdCommand::Merge(m)) => merge(&m.files, m.allow_mixed_builds, &m.budget),
@@ -275,8 +276,7 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
     }
     let control = Control::new();
     let total = collisions as u64;
-    let tally = with_progress(&control, total, || simulate(&config, shard, &control))
-        .map_err(|Cancelled| Error::cancelled("molecular dynamics"))?;
+    let tally = with_progress(&control, total, || simulate(&config, shard, &control))?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     Ok(render(&tally, shard, &Provenance::this_build(), None))
 }
@@ -382,8 +382,12 @@ fn render(
 }
 
 /// Runs `work` with a progress line on stderr when stderr is a terminal: collisions done, the
-/// rate and the time left; Ctrl-C cancels the run.
-fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> T {
+/// rate and the time left; Ctrl-C or SIGTERM cancels the run.
+fn with_progress<T>(
+    control: &Control,
+    total: u64,
+    work: impl FnOnce() -> Result<T, Cancelled>,
+) -> Result<T, Error> {
     let status = |elapsed: Duration| {
         let n = control.collisions() as f64;
         let total = total as f64;
@@ -395,5 +399,5 @@ fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> 
             n,
         )
     };
-    crate::progress::while_working(status, || control.cancel(), work)
+    crate::progress::cancellable("molecular dynamics", control, status, work)
 }

@@ -202,8 +202,8 @@ fn footprint(config: &Config, blocks: usize, threads: usize) -> f64 {
 /// Runs `hcs mc` (or `hcs mc merge`) and returns the JSON for stdout.
 ///
 /// # Errors
-/// [`Error`] with code 2 and a message naming the parameter (or file) for bad input; code 130
-/// if the run was cancelled.
+/// [`Error`] with code 2 and a message naming the parameter (or file) for bad input; 128 + the
+/// signal's number if a signal cancelled the run (130 for Ctrl-C, 143 for SIGTERM).
 pub fn run(args: &McArgs) -> Result<String, Error> {
     match &args.command {
         Some(McCommand::Merge(m)) => merge(&m.files, m.allow_mixed_builds, &m.budget),
@@ -255,7 +255,8 @@ fn sweep_points(range: &str) -> Result<Vec<f64>, Error> {
 /// warning ends naming its ξ*, as its errors do.
 ///
 /// # Errors
-/// As [`run`]: code 2 for bad input (naming the flag, and the point's ξ*), 130 when cancelled;
+/// As [`run`]: code 2 for bad input (naming the flag, and the point's ξ*), 128 + the
+/// signal's number when one cancelled it;
 /// `emit`'s own error.
 pub fn sweep(
     args: &SweepArgs,
@@ -378,12 +379,12 @@ fn warn_if_long(events: f64) {
     );
 }
 
-/// Runs the blocks of `shard` with the progress bar; Ctrl-C cancels (code 130).
+/// Runs the blocks of `shard` with the progress bar; Ctrl-C or SIGTERM cancels it (code 130 or
+/// 143, [`Error::cancelled`]).
 fn run_checked(config: &Config, shard: Shard) -> Result<Tally, Error> {
     let control = Control::new();
     let total = config.shard_particles(shard);
     with_progress(&control, total, || simulate(config, shard, &control))
-        .map_err(|Cancelled| Error::cancelled("Monte Carlo"))
 }
 
 /// Merges the parts in `files`. When blocks are missing the merge still succeeds (a deliberate
@@ -477,8 +478,12 @@ fn render(
 }
 
 /// Runs `work` with a progress bar on stderr when stderr is a terminal ([`crate::progress`]):
-/// particles done, the collision rate and the time left; Ctrl-C cancels the run.
-fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> T {
+/// particles done, the collision rate and the time left; Ctrl-C or SIGTERM cancels the run.
+fn with_progress<T>(
+    control: &Control,
+    total: u64,
+    work: impl FnOnce() -> Result<T, Cancelled>,
+) -> Result<T, Error> {
     let status = |elapsed: Duration| {
         let n = control.particles_done();
         crate::progress::line(
@@ -489,7 +494,7 @@ fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> 
             control.collisions() as f64,
         )
     };
-    crate::progress::while_working(status, || control.cancel(), work)
+    crate::progress::cancellable("Monte Carlo", control, status, work)
 }
 
 #[cfg(test)]
