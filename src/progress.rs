@@ -166,9 +166,21 @@ fn erase(err: &mut std::io::Stderr) {
     let _ = err.flush();
 }
 
-/// The terminal's width in columns (80 when it cannot be read).
+/// The width of a terminal that does not say: it cannot be read, or reads 0 (a pty whose size
+/// was never set, such as `script`'s without `stty cols`).
+const DEFAULT_WIDTH: usize = 80;
+
+/// The terminal's width in columns ([`DEFAULT_WIDTH`] when it cannot be read or is 0).
 fn width() -> usize {
-    ratatui::crossterm::terminal::size().map_or(80, |(w, _)| usize::from(w))
+    columns(ratatui::crossterm::terminal::size().ok().map(|(w, _)| w))
+}
+
+/// The width to draw in for a terminal that reports `reported` columns.
+fn columns(reported: Option<u16>) -> usize {
+    match reported {
+        Some(w) if w > 0 => usize::from(w),
+        _ => DEFAULT_WIDTH,
+    }
 }
 
 /// Columns left free at the end of the line: the terminal's echo of Ctrl-C (`^C`) lands there,
@@ -252,6 +264,14 @@ mod tests {
         assert_eq!(eta(ten, 0.0, 4.0), None);
         assert_eq!(eta(ten, 1.0, 4.0), Some(Duration::from_secs(30)));
         assert_eq!(eta(ten, 4.0, 4.0), Some(Duration::ZERO));
+    }
+
+    #[test]
+    fn a_terminal_of_no_width_is_drawn_at_80_columns() {
+        assert_eq!(columns(Some(0)), 80);
+        assert_eq!(columns(None), 80);
+        assert_eq!(columns(Some(100)), 100);
+        assert_eq!(columns(Some(1)), 1);
     }
 
     #[test]

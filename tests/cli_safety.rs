@@ -541,3 +541,78 @@ fn a_long_run_says_so_when_no_progress_line_shows_it() {
         );
     }
 }
+
+/// `hcs mc` with its stderr on a fresh pseudo-terminal, whose size was never set (0 columns,
+/// as `script` gives without `stty cols`): the progress bar is drawn at 80 columns, and
+/// SIGTERM cancels the run with exit status 143 (128 + 15), not Ctrl-C's 130, erasing the bar
+/// and naming the signal; nothing reaches stdout.
+#[cfg(unix)]
+#[test]
+fn sigterm_cancels_a_run_on_a_terminal_with_143() {
+    use rustix::pty::{OpenptFlags, grantpt, openpt, ptsname, unlockpt};
+    use std::io::Read;
+    use std::sync::{Arc, Mutex};
+    use std::time::{Duration, Instant};
+    let master = openpt(OpenptFlags::RDWR | OpenptFlags::NOCTTY).expect("a pty");
+    grantpt(&master).unwrap();
+    unlockpt(&master).unwrap();
+    let name = ptsname(&master, Vec::new()).unwrap();
+    let slave = std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(name.to_str().unwrap())
+        .unwrap();
+    let out = std::env::temp_dir().join(format!("hcs-sigterm-{}.json", std::process::id()));
+    let mut child = {
+        let mut command = Command::new(bin());
+        command
+            .args(["mc", "--xi", "1", "--h", "0.001", "--particles", "100000"])
+            .env("RAYON_NUM_THREADS", "1")
+            .stdin(Stdio::null())
+            .stdout(File::create(&out).unwrap())
+            .stderr(Stdio::from(slave));
+        command.spawn().expect("hcs runs")
+        // The command, holding the pty's other end, is dropped here: the reader ends with it.
+    };
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let reader = {
+        let seen = Arc::clone(&seen);
+        let mut master = File::from(master);
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 4096];
+            // EIO once the child, the last holder of the pty's other end, has gone.
+            while let Ok(n) = master.read(&mut buf) {
+                if n == 0 {
+                    break;
+                }
+                seen.lock().unwrap().extend_from_slice(&buf[..n]);
+            }
+        })
+    };
+    let text = || String::from_utf8_lossy(&seen.lock().unwrap()).into_owned();
+    let start = Instant::now();
+    while !text().contains("/100000 particles") {
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "no bar in 30 s: {:?}",
+            text()
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let killed = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .expect("kill runs");
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    reader.join().unwrap();
+    let screen = text();
+    assert_eq!(status.code(), Some(143), "{screen:?}");
+    let last = screen.rsplit("\x1b[2K").next().unwrap_or_default();
+    assert!(
+        last.contains("error: the Monte Carlo run was cancelled (SIGTERM)"),
+        "the bar was not erased before the error: {screen:?}"
+    );
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "");
+    std::fs::remove_file(&out).unwrap();
+}

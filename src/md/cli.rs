@@ -243,10 +243,10 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
     if events > args.max_events {
         return Err(Error::usage(format!(
             "--max-events: this run is about {events:.1e} events ({collisions:.1e} collisions \
-             and {:.1e} cell crossings each), above --max-events {:e}; lower --collisions, \
-             --s-max or --replicas, raise --density, split it with --shard, or raise \
-             --max-events",
-            per_collision - 1.0,
+             and {} cell crossings per collision), above --max-events {:e}; lower \
+             --collisions, --s-max or --replicas, raise --density, split it with --shard, or \
+             raise --max-events",
+            crate::real::readout(per_collision - 1.0, "∞"),
             args.max_events
         )));
     }
