@@ -406,7 +406,10 @@ const ENVIRONMENT: &[(&str, &str)] = &[
     ),
     (
         "RAYON_NUM_THREADS",
-        "the threads of hcs mc and hcs md (default: one a core)",
+        "the threads of hcs mc and hcs md: a whole number from 1 to 65535, or unset or 0 for one \
+         a core the process may use (anything else is refused, exit code 2); at most one a \
+         block of the shard (hcs mc) or a replica (hcs md), which each run on one thread: the \
+         rest would sit idle, and a run that asks for more says so",
     ),
 ];
 

@@ -25,6 +25,7 @@ pub mod shard;
 pub mod snapshot;
 pub mod term;
 pub mod theme;
+pub(crate) mod threads;
 
 /// Runs the command line and returns the process exit code.
 pub fn run() -> std::process::ExitCode {

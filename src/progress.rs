@@ -63,7 +63,8 @@ pub(crate) fn warn_if_long(what: &str, core_seconds: f64) {
 const CANCELLING: [i32; 2] = [SIGINT, SIGTERM];
 
 /// Runs `work` on this thread while another redraws `status(elapsed)` on stderr, if stderr is a
-/// terminal (otherwise `work` runs alone, and signals keep their default action).
+/// terminal and that thread can be started (otherwise `work` runs alone, and signals keep
+/// their default action).
 ///
 /// On SIGINT or SIGTERM the line is erased and `interrupted(signal)` is called once with the
 /// signal's number (it cancels the work, or ends the process); nothing is drawn after that. A
@@ -103,8 +104,11 @@ pub(crate) fn while_working<T>(
         }
     }
     let done = AtomicBool::new(false);
+    // `Err(work)` when the drawing thread could not be started (a limit on threads): the work
+    // then runs after the scope, without the line and with the signals' default actions.
     let out = std::thread::scope(|scope| {
-        scope.spawn(|| {
+        let drawing = std::thread::Builder::new().name("hcs-progress".into());
+        let started = drawing.spawn_scoped(scope, || {
             let start = Instant::now();
             let mut drawn_at: Option<Instant> = None;
             let mut err = std::io::stderr();
@@ -126,14 +130,17 @@ pub(crate) fn while_working<T>(
             }
             erase(&mut err);
         });
+        if started.is_err() {
+            return Err(work);
+        }
         let out = work();
         done.store(true, Ordering::Relaxed);
-        out
+        Ok(out)
     });
     for id in handlers {
         signal_hook::low_level::unregister(id);
     }
-    out
+    out.unwrap_or_else(|work| work())
 }
 
 /// A simulation's run under `control` ([`while_working`]): `work`'s result, or, when SIGINT or

@@ -616,3 +616,61 @@ fn sigterm_cancels_a_run_on_a_terminal_with_143() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "");
     std::fs::remove_file(&out).unwrap();
 }
+
+/// Under a limit of 2 tasks (a pids cgroup of its own: the main thread and one more), `hcs mc`
+/// and `hcs md` run to the end with one warning line instead of rayon's panic (exit code 101).
+/// It needs a pids cgroup it may create (root, with cgroup v1's pids hierarchy or cgroup v2's
+/// pids controller); elsewhere it says so and passes.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_limit_on_threads_gives_fewer_threads_not_a_panic() {
+    let v1 = std::path::Path::new("/sys/fs/cgroup/pids");
+    let v2 = std::path::Path::new("/sys/fs/cgroup");
+    let v2_pids = std::fs::read_to_string(v2.join("cgroup.subtree_control"))
+        .is_ok_and(|c| c.split_whitespace().any(|w| w == "pids"));
+    let parent = if v1.join("cgroup.procs").exists() {
+        v1
+    } else if v2_pids {
+        v2
+    } else {
+        eprintln!("skipped: no pids cgroup hierarchy to make a limit in");
+        return;
+    };
+    let group = parent.join(format!("hcs-test-{}", std::process::id()));
+    if std::fs::create_dir(&group).is_err() || std::fs::write(group.join("pids.max"), "2").is_err()
+    {
+        eprintln!("skipped: cannot make a pids cgroup in {}", parent.display());
+        let _ = std::fs::remove_dir(&group);
+        return;
+    }
+    let runs = [
+        "mc --xi 1 --h 0.5 --particles 200 --blocks 8 --s-max 2",
+        "md --alpha 0.9 --mass-ratio 10 --n 100 --collisions 1e5 --replicas 4",
+    ];
+    let outputs: Vec<_> = runs
+        .iter()
+        .map(|args| {
+            let script = format!(
+                "echo $$ > '{}'; exec '{}' {args} > /dev/null",
+                group.join("cgroup.procs").display(),
+                bin()
+            );
+            Command::new("sh")
+                .args(["-c", &script])
+                .env("RAYON_NUM_THREADS", "4")
+                .output()
+                .expect("sh runs")
+        })
+        .collect();
+    std::fs::remove_dir(&group).expect("the cgroup is empty once its processes have ended");
+    for (args, out) in runs.iter().zip(outputs) {
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{args}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{args}: {stderr}");
+        let warned = stderr
+            .lines()
+            .filter(|l| l.starts_with("warning: could not start 4 threads ("))
+            .count();
+        assert_eq!(warned, 1, "{args}: {stderr}");
+    }
+}

@@ -74,7 +74,8 @@ pub struct MdArgs {
     /// Blocks per replica for the error bars, in [2, 10000].
     #[arg(long, default_value_t = 8, value_parser = count_of::<usize>(super::range::BLOCKS))]
     pub(crate) blocks: usize,
-    /// Independent replicas, run in parallel (and the unit of sharding), in [1, 10000].
+    /// Independent replicas, run in parallel one a thread (and the unit of sharding: threads
+    /// beyond a shard's replicas would sit idle), in [1, 10000].
     #[arg(long, default_value_t = 1, value_parser = count_of::<usize>(super::range::REPLICAS))]
     pub(crate) replicas: usize,
     /// Seed of the random starts.
@@ -156,6 +157,7 @@ pub fn run(args: &MdArgs) -> Result<String, Error> {
 }
 
 fn run_simulation(args: &MdArgs) -> Result<String, Error> {
+    let asked = crate::threads::asked()?;
     let missing = |name: &str| Error::usage(format!("--{name} is missing"));
     let mut spec = Spec::new(
         args.alpha.ok_or_else(|| missing("alpha"))?,
@@ -218,7 +220,8 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
         )));
     }
     let replicas = shard.blocks(config.replicas()).count();
-    let boxes = replicas.min(rayon::current_num_threads());
+    let threads = crate::threads::start(asked, replicas)?;
+    let boxes = threads.count();
     args.budget
         .check(
             &format!(
@@ -274,9 +277,12 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
             100.0 * super::DEFAULT_SHARE
         ));
     }
+    threads.warn_idle(replicas, "replicas", "--replicas", shard.count());
     let control = Control::new();
     let total = collisions as u64;
-    let tally = with_progress(&control, total, || simulate(&config, shard, &control))?;
+    let tally = with_progress(&control, total, || {
+        threads.install(|| simulate(&config, shard, &control))
+    })?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     Ok(render(&tally, shard, &Provenance::this_build(), None))
 }

@@ -29,6 +29,7 @@ use crate::budget::{Budget, JSON_F64};
 use crate::error::Error;
 use crate::merge::Part;
 use crate::provenance::{Layout, Provenance};
+use crate::threads::Threads;
 use hcs_model::params::XI_DOMAIN;
 
 /// Arguments of `hcs mc`.
@@ -73,7 +74,8 @@ pub struct RunFlags {
     /// Grid intervals on [0, s-max].
     #[arg(long, default_value_t = 200, value_parser = count_of::<usize>(super::range::POINTS))]
     pub(crate) points: usize,
-    /// Blocks of particles for the error bars (and the unit of sharding).
+    /// Blocks of particles for the error bars (and the unit of sharding and of parallel work:
+    /// a shard runs its blocks one a thread, so threads beyond its blocks would sit idle).
     #[arg(long, default_value_t = 32, value_parser = count_of::<usize>(super::range::BLOCKS))]
     pub(crate) blocks: usize,
     /// Seed of the random streams.
@@ -279,17 +281,28 @@ pub fn sweep(
             shard.count()
         ));
     }
+    let asked = crate::threads::asked()?;
+    let xis = &xis;
+    let at = |p: usize| move |e: Error| e.map(|m| format!("{m}{}", at_point(xis[p])));
     let configs = mine
         .iter()
-        .map(|&p| {
-            checked(xis[p], args.h, &args.run, Shard::ALL)
-                .map_err(|e| e.map(|m| format!("{m}{}", at_point(xis[p]))))
-        })
+        .map(|&p| validated(xis[p], args.h, &args.run, Shard::ALL).map_err(at(p)))
         .collect::<Result<Vec<_>, _>>()?;
-    warn_if_long(configs.iter().map(|(_, events)| events).sum());
+    // Every point runs all its blocks; they have the same number.
+    let blocks = args.run.blocks;
+    let threads = crate::threads::start(asked, blocks)?;
+    let events = mine
+        .iter()
+        .zip(&configs)
+        .map(|(&p, config)| checked(config, &args.run, Shard::ALL, &threads).map_err(at(p)))
+        .sum::<Result<f64, _>>()?;
+    if !mine.is_empty() {
+        threads.warn_idle(blocks, "blocks", "--blocks", 1);
+    }
+    warn_if_long(events);
     let provenance = Provenance::this_build();
-    for (&p, (config, _)) in mine.iter().zip(&configs) {
-        let tally = run_checked(config, Shard::ALL)?;
+    for (&p, config) in mine.iter().zip(&configs) {
+        let tally = run_checked(config, Shard::ALL, &threads)?;
         let point = SweepPoint {
             point: p,
             points: xis.len(),
@@ -315,17 +328,35 @@ fn run_simulation(args: &McArgs) -> Result<String, Error> {
         .shard
         .parse()
         .map_err(|e| Error::usage(format!("--shard: {e}")))?;
-    let (config, events) = checked(xi, h, &args.run, shard)?;
+    let asked = crate::threads::asked()?;
+    let config = validated(xi, h, &args.run, shard)?;
+    let blocks = shard.blocks(config.blocks()).count();
+    let threads = crate::threads::start(asked, blocks)?;
+    let events = checked(&config, &args.run, shard, &threads)?;
+    threads.warn_idle(blocks, "blocks", "--blocks", shard.count());
     warn_if_long(events);
-    let tally = run_checked(&config, shard)?;
+    let tally = run_checked(&config, shard, &threads)?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     render(&tally, shard, &Provenance::this_build(), None, None)
 }
 
-/// The run at (ξ*, h) with `flags`, validated, and its `shard` checked against the blocks, the
-/// memory budget and `--max-events`; with the shard's estimated events.
-fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<(Config, f64), Error> {
-    let spec = Spec {
+/// The run at (ξ*, h) with `flags`, validated, and its `shard` checked against the blocks.
+fn validated(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<Config, Error> {
+    let spec = spec(xi, h, flags);
+    let config = spec.validate().map_err(Error::from)?;
+    if 2 * shard.count() > config.blocks() {
+        return Err(Error::usage(format!(
+            "--shard: n = {} needs at least 2 blocks per shard (blocks = {})",
+            shard.count(),
+            config.blocks()
+        )));
+    }
+    Ok(config)
+}
+
+/// The [`Spec`] of the run at (ξ*, h) with `flags`.
+fn spec(xi: f64, h: f64, flags: &RunFlags) -> Spec {
+    Spec {
         xi,
         h,
         phi0: flags.phi0,
@@ -338,23 +369,26 @@ fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<(Config, f
         seed: flags.seed,
         hist_bins: flags.hist_bins,
         hist_max: flags.hist_max,
-    };
-    let config = spec.validate().map_err(Error::from)?;
-    if 2 * shard.count() > config.blocks() {
-        return Err(Error::usage(format!(
-            "--shard: n = {} needs at least 2 blocks per shard (blocks = {})",
-            shard.count(),
-            config.blocks()
-        )));
     }
+}
+
+/// The [`validated`] run `config` of `shard` checked against the memory budget (with the
+/// buffers of `threads`) and `--max-events`; its estimated events.
+fn checked(
+    config: &Config,
+    flags: &RunFlags,
+    shard: Shard,
+    threads: &Threads,
+) -> Result<f64, Error> {
+    let spec = config.spec();
     let total = config.shard_particles(shard);
     let blocks = shard.blocks(config.blocks()).count();
-    let threads = rayon::current_num_threads();
+    let threads = threads.count();
     flags
         .budget
         .check(
             &format!("--blocks × (--points + --hist-bins), with --points × {threads} threads,"),
-            footprint(&config, blocks, threads),
+            footprint(config, blocks, threads),
         )
         .map_err(Error::usage)?;
     crate::args::max_events(flags.max_events)?;
@@ -368,7 +402,7 @@ fn checked(xi: f64, h: f64, flags: &RunFlags, shard: Shard) -> Result<(Config, f
             flags.max_events
         )));
     }
-    Ok((config, events))
+    Ok(events)
 }
 
 /// [`crate::progress::warn_if_long`] for a run (or sweep) of `events` in all.
@@ -381,10 +415,12 @@ fn warn_if_long(events: f64) {
 
 /// Runs the blocks of `shard` with the progress bar; Ctrl-C or SIGTERM cancels it (code 130 or
 /// 143, [`Error::cancelled`]).
-fn run_checked(config: &Config, shard: Shard) -> Result<Tally, Error> {
+fn run_checked(config: &Config, shard: Shard, threads: &Threads) -> Result<Tally, Error> {
     let control = Control::new();
     let total = config.shard_particles(shard);
-    with_progress(&control, total, || simulate(config, shard, &control))
+    with_progress(&control, total, || {
+        threads.install(|| simulate(config, shard, &control))
+    })
 }
 
 /// Merges the parts in `files`. When blocks are missing the merge still succeeds (a deliberate

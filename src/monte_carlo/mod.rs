@@ -64,7 +64,7 @@
 //! #!/bin/bash
 //! #SBATCH --job-name=hcs-mc --array=0-15 --cpus-per-task=8 --time=01:00:00
 //! export RAYON_NUM_THREADS=$SLURM_CPUS_PER_TASK
-//! hcs mc --xi 1.5 --h 0.01 --particles 1000000 --s-max 100 --blocks 64 --seed 42 \
+//! hcs mc --xi 1.5 --h 0.01 --particles 1000000 --s-max 100 --blocks 128 --seed 42 \
 //!     --shard "$SLURM_ARRAY_TASK_ID/16" > part-$SLURM_ARRAY_TASK_ID.json
 //! # afterwards: sbatch --dependency=afterok:<jobid> --wrap 'hcs mc merge part-*.json > mc.json'
 //! ```
@@ -72,9 +72,14 @@
 //! With GNU parallel on a few hosts (`{#}` counts from 1):
 //!
 //! ```text
-//! seq 0 15 | parallel -S host1,host2 'hcs mc --xi 1.5 --h 0.01 --particles 1000000 \
-//!     --blocks 64 --seed 42 --shard {}/16 > part-{}.json' && hcs mc merge part-*.json > mc.json
+//! seq 0 15 | parallel -S host1,host2 'RAYON_NUM_THREADS=1 hcs mc --xi 1.5 --h 0.01 \
+//!     --particles 1000000 --blocks 64 --seed 42 --shard {}/16 > part-{}.json' \
+//!     && hcs mc merge part-*.json > mc.json
 //! ```
+//!
+//! A shard runs its blocks one a thread ([`run`]), so it keeps at most as many threads busy as
+//! it has blocks: 16 shards of 8 CPUs need `--blocks` ≥ 128; GNU parallel runs one job a core,
+//! so each job gets one thread ([`crate::threads`]).
 //!
 //! Every shard must use the same parameters, `--particles`, `--blocks` and `--seed`
 //! (`merge` checks it); each shard needs at least two blocks (n ≤ blocks/2).
