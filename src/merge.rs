@@ -140,15 +140,16 @@ where
     let mut parts: Vec<Part<S, C>> = Vec::with_capacity(files.len());
     let mut seen: Vec<(PathBuf, &PathBuf)> = Vec::with_capacity(files.len());
     let mut read = 0.0;
+    let (limit, _) = budget.limit(0);
     for path in files {
         let name = path.display().to_string();
-        let cap = (budget.max_memory - read).max(0.0).min(u64::MAX as f64) as u64;
+        let cap = (limit - read).max(0.0).min(u64::MAX as f64) as u64;
         let text = read_regular(path, cap).map_err(|e| match e {
             ReadError::NotFound => format!("files: {name}: no such file"),
             ReadError::Refused(why) if why.starts_with("larger than") => format!(
                 "files: {name}: {why}, with the other files above the limit of {} \
                  (--max-memory)",
-                crate::budget::show(budget.max_memory)
+                crate::budget::show(limit)
             ),
             ReadError::Refused(why) => format!("files: {name}: {why}"),
         })?;

@@ -149,6 +149,16 @@ pub(crate) fn start(asked: Asked, units: usize) -> Result<Threads, Error> {
     }
     .min(units.max(1));
     let mut n = wanted;
+    if let Some((most, limit)) = crate::budget::most_threads(&crate::budget::system_limits())
+        && most < n
+    {
+        crate::term::warning(&format!(
+            "starting {most} threads, not {wanted}: the stacks of more would take over half of \
+             what {} leaves",
+            limit.describe()
+        ));
+        n = most;
+    }
     let mut first_error = None;
     let fallback = |count: usize, error: &Option<String>, alone: bool| {
         let runs = if alone {
@@ -169,7 +179,7 @@ pub(crate) fn start(asked: Asked, units: usize) -> Result<Threads, Error> {
             .build()
         {
             Ok(pool) => {
-                if n < wanted {
+                if first_error.is_some() {
                     fallback(n, &first_error, false);
                 }
                 return Ok(Threads {

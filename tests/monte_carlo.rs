@@ -1070,3 +1070,42 @@ fn every_number_and_count_flag_says_its_range_for_a_bad_text_as_for_a_value_out_
     common::assert_one_range(&["mc", "--h", "0.1"], "--xi", &["x"], Some("-1"));
     common::assert_one_range(&["mc", "--xi", "1"], "--h", &["x"], Some("0"));
 }
+
+/// Under `ulimit -v 500000` (500000 kB, below the 2 GB default of --max-memory) a run estimated
+/// at 703 MB is refused by its estimate, naming the limit that set the budget, instead of ending
+/// in the allocator's abort (exit status 134); a run within the budget runs.
+#[test]
+fn the_default_budget_follows_ulimit_v() {
+    let run = |sizes: &str| {
+        let args: Vec<String> = format!("mc --xi 1 --h 0.5 --particles 1000 {sizes}")
+            .split(' ')
+            .map(str::to_owned)
+            .collect();
+        under_ulimit(
+            500_000,
+            &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        )
+    };
+    let out = run("--blocks 200 --points 20000");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    if stderr.contains("ulimit") && !stderr.contains("ulimit -v 500000 kB") {
+        eprintln!("skipped: sh cannot set ulimit -v here: {stderr}");
+        return;
+    }
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.starts_with(
+            "error: --max-memory: --blocks × (--points + --hist-bins), with --points × 2 \
+             threads, needs ~703 MB; the budget is 300 MB (from ulimit -v 500000 kB"
+        ),
+        "{stderr}"
+    );
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    let out = run("--blocks 4");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

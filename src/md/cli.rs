@@ -223,12 +223,13 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
     let threads = crate::threads::start(asked, replicas)?;
     let boxes = threads.count();
     args.budget
-        .check(
+        .check_threads(
             &format!(
                 "--n with {boxes} {} at once, and --replicas × --blocks × --hist-bins,",
                 if boxes == 1 { "box" } else { "boxes" }
             ),
             footprint(&config, replicas * config.blocks(), boxes),
+            boxes,
         )
         .map_err(Error::usage)?;
     let least = least_collisions(&config);

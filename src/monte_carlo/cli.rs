@@ -386,9 +386,10 @@ fn checked(
     let threads = threads.count();
     flags
         .budget
-        .check(
+        .check_threads(
             &format!("--blocks × (--points + --hist-bins), with --points × {threads} threads,"),
             footprint(config, blocks, threads),
+            threads,
         )
         .map_err(Error::usage)?;
     crate::args::max_events(flags.max_events)?;
