@@ -407,7 +407,10 @@ const ENVIRONMENT: &[(&str, &str)] = &[
     ),
     (
         "RAYON_NUM_THREADS",
-        "the threads of hcs mc and hcs md (default: one a core)",
+        "the threads of hcs mc and hcs md: a whole number from 1 to 65535, or unset or 0 for one \
+         a core the process may use (anything else is refused, exit code 2); at most one a \
+         block of the shard (hcs mc) or a replica (hcs md), which each run on one thread: the \
+         rest would sit idle, and a run that asks for more says so",
     ),
 ];
 
@@ -535,8 +538,8 @@ fn trim_newline(mut s: String) -> String {
 
 /// Runs the bench: the timing budget is shared out among the methods (30 s in all by default,
 /// 4 s with --quick, errors included). On a terminal, stderr shows which method is being
-/// measured, of how many, and about how long is left ([`crate::progress`]); Ctrl-C stops it
-/// with exit code 130.
+/// measured, of how many, and about how long is left ([`crate::progress`]); Ctrl-C or SIGTERM
+/// stops it with exit code 130 or 143 ([`crate::error::signal_status`]).
 fn bench(args: &BenchArgs) -> String {
     use std::sync::atomic::{AtomicUsize, Ordering};
     let computations = crate::scorecard::computations();
@@ -563,9 +566,12 @@ fn bench(args: &BenchArgs) -> String {
             line
         }
     };
-    let interrupted = || {
-        crate::term::error("hcs bench: interrupted");
-        std::process::exit(130);
+    let interrupted = |signal: i32| {
+        crate::term::error(&format!(
+            "hcs bench: interrupted ({})",
+            crate::error::signal_name(signal)
+        ));
+        std::process::exit(i32::from(crate::error::signal_status(signal)));
     };
     let rows = crate::progress::while_working(status, interrupted, || {
         crate::scorecard::measure(&computations, budget, &|i| {

@@ -74,7 +74,8 @@ pub struct MdArgs {
     /// Blocks per replica for the error bars, in [2, 10000].
     #[arg(long, default_value_t = 8, value_parser = count_of::<usize>(super::range::BLOCKS))]
     pub(crate) blocks: usize,
-    /// Independent replicas, run in parallel (and the unit of sharding), in [1, 10000].
+    /// Independent replicas, run in parallel one a thread (and the unit of sharding: threads
+    /// beyond a shard's replicas would sit idle), in [1, 10000].
     #[arg(long, default_value_t = 1, value_parser = count_of::<usize>(super::range::REPLICAS))]
     pub(crate) replicas: usize,
     /// Seed of the random starts.
@@ -146,7 +147,8 @@ fn footprint(config: &Config, blocks: usize, boxes: usize) -> f64 {
 /// Runs `hcs md` (or `hcs md merge`) and returns the JSON for stdout.
 ///
 /// # Errors
-/// Code 2 and a message naming the flag (or file) for bad input; code 130 if cancelled.
+/// Code 2 and a message naming the flag (or file) for bad input; 128 + the signal's
+/// number if a signal cancelled the run (130 for Ctrl-C, 143 for SIGTERM).
 pub fn run(args: &MdArgs) -> Result<String, Error> {
     match &args.command {
         Some(MdCommand::Merge(m)) => merge(&m.files, m.allow_mixed_builds, &m.budget),
@@ -155,6 +157,7 @@ pub fn run(args: &MdArgs) -> Result<String, Error> {
 }
 
 fn run_simulation(args: &MdArgs) -> Result<String, Error> {
+    let asked = crate::threads::asked()?;
     let missing = |name: &str| Error::usage(format!("--{name} is missing"));
     let mut spec = Spec::new(
         args.alpha.ok_or_else(|| missing("alpha"))?,
@@ -217,14 +220,16 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
         )));
     }
     let replicas = shard.blocks(config.replicas()).count();
-    let boxes = replicas.min(rayon::current_num_threads());
+    let threads = crate::threads::start(asked, replicas)?;
+    let boxes = threads.count();
     args.budget
-        .check(
+        .check_threads(
             &format!(
                 "--n with {boxes} {} at once, and --replicas × --blocks × --hist-bins,",
                 if boxes == 1 { "box" } else { "boxes" }
             ),
             footprint(&config, replicas * config.blocks(), boxes),
+            boxes,
         )
         .map_err(Error::usage)?;
     let least = least_collisions(&config);
@@ -242,10 +247,10 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
     if events > args.max_events {
         return Err(Error::usage(format!(
             "--max-events: this run is about {events:.1e} events ({collisions:.1e} collisions \
-             and {:.1e} cell crossings each), above --max-events {:e}; lower --collisions, \
-             --s-max or --replicas, raise --density, split it with --shard, or raise \
-             --max-events",
-            per_collision - 1.0,
+             and {} cell crossings per collision), above --max-events {:e}; lower \
+             --collisions, --s-max or --replicas, raise --density, split it with --shard, or \
+             raise --max-events",
+            crate::real::readout(per_collision - 1.0, "∞"),
             args.max_events
         )));
     }
@@ -273,10 +278,12 @@ fn run_simulation(args: &MdArgs) -> Result<String, Error> {
             100.0 * super::DEFAULT_SHARE
         ));
     }
+    threads.warn_idle(replicas, "replicas", "--replicas", shard.count());
     let control = Control::new();
     let total = collisions as u64;
-    let tally = with_progress(&control, total, || simulate(&config, shard, &control))
-        .map_err(|Cancelled| Error::cancelled("molecular dynamics"))?;
+    let tally = with_progress(&control, total, || {
+        threads.install(|| simulate(&config, shard, &control))
+    })?;
     let shard = (shard != Shard::ALL).then(|| shard.to_string());
     Ok(render(&tally, shard, &Provenance::this_build(), None))
 }
@@ -382,8 +389,12 @@ fn render(
 }
 
 /// Runs `work` with a progress line on stderr when stderr is a terminal: collisions done, the
-/// rate and the time left; Ctrl-C cancels the run.
-fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> T {
+/// rate and the time left; Ctrl-C or SIGTERM cancels the run.
+fn with_progress<T>(
+    control: &Control,
+    total: u64,
+    work: impl FnOnce() -> Result<T, Cancelled>,
+) -> Result<T, Error> {
     let status = |elapsed: Duration| {
         let n = control.collisions() as f64;
         let total = total as f64;
@@ -395,5 +406,5 @@ fn with_progress<T>(control: &Control, total: u64, work: impl FnOnce() -> T) -> 
             n,
         )
     };
-    crate::progress::while_working(status, || control.cancel(), work)
+    crate::progress::cancellable("molecular dynamics", control, status, work)
 }
