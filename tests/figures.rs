@@ -806,6 +806,28 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
     );
 }
 
+/// `q` quits from the gallery and from the tour, as on the dashboard and in the demo; Esc only
+/// leaves them.
+#[test]
+fn q_quits_from_the_gallery_and_the_tour() {
+    use hcs::dashboard::update::Effect;
+    use ratatui::crossterm::event::KeyCode as K;
+    for open in ['g', 'T'] {
+        let mut app = app_at(0.9, 1e-2);
+        press(&mut app, K::Char(open));
+        assert!(app.gallery.is_some(), "{open}");
+        assert_eq!(
+            press(&mut app, K::Char('q')),
+            Some(Effect::Quit),
+            "{open} then q"
+        );
+        let mut app = app_at(0.9, 1e-2);
+        press(&mut app, K::Char(open));
+        assert_eq!(press(&mut app, K::Esc), None, "{open} then Esc");
+        assert!(app.gallery.is_none(), "{open} then Esc leaves");
+    }
+}
+
 /// A figure with more panels than a small window holds pages with `c` in the tour, and the
 /// footer says so: nothing of it is out of reach at 80×24.
 #[test]

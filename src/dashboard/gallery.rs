@@ -2,11 +2,11 @@
 //!
 //! The gallery lists the figures with the selected one's caption; ↑↓ (or ←→) choose, Enter
 //! opens the figure as the figure scene (whose sliders move its parameters), `t` starts the
-//! tour there, Esc closes. The tour shows one figure at a time over the whole window, large
+//! tour there, Esc (or `g`) closes, `q` quits as everywhere. The tour shows one figure at a time over the whole window, large
 //! and uncluttered for a projector, with a short explanation, and moves to the next figure by
 //! itself every [`DEFAULT_INTERVAL`] (the demo's interval in `hcs demo`); Space pauses and
 //! resumes that, → or Enter next, ← previous (either waits a whole interval again), Esc leaves
-//! the tour on that figure's scene.
+//! the tour on that figure's scene, `q` quits.
 
 use super::app::App;
 use super::demo::{DEFAULT_INTERVAL, Timer};

@@ -108,10 +108,6 @@ fn key(app: &App, k: &KeyEvent) -> Option<Action> {
         (None, Some(_)) => Modes::TOUR,
         (None, None) => Modes::DASHBOARD,
     };
-    if mode != Modes::ENTRY && app.demo.is_some() && k.code == KeyCode::Char('q') {
-        // In the demo q quits, even in its tour (where it would close the tour).
-        return Some(Action::Quit);
-    }
     keymap::lookup(mode, k).or(match k.code {
         // Typing: the characters of a number.
         KeyCode::Char(c)

@@ -28,6 +28,8 @@ impl Modes {
     /// Every mode.
     pub(crate) const ALL: Modes = Modes(15);
     const GALLERY: Modes = Modes(4 | 8);
+    /// The dashboard, the gallery and the tour: every mode but typing a value.
+    const VIEWS: Modes = Modes(1 | 4 | 8);
     const TYPING: Modes = Modes(1 | 2);
 
     /// Whether every mode of `other` is in `self`.
@@ -281,7 +283,8 @@ pub static ROWS: [Row; 21] = [
         help: |_| "quit (Esc closes)".into(),
         hints: &[hint("q", "q", "quit")],
         bindings: &[
-            char('q', D, Action::Quit),
+            // q quits from the gallery and the tour too (Esc leaves them).
+            char('q', Modes::VIEWS, Action::Quit),
             // Raw mode turns the terminal's signal keys into keys: Ctrl-C and Ctrl-\ quit
             // (SIGINT and SIGQUIT would); crossterm reads Ctrl-\ as Ctrl-4.
             with(
@@ -355,7 +358,6 @@ pub static ROWS: [Row; 21] = [
         hints: &[browse("Esc", "Esc", "close")],
         bindings: &[
             gallery(KeyCode::Esc, Modes::GALLERY, Move::Close),
-            gallery(KeyCode::Char('q'), Modes::GALLERY, Move::Close),
             gallery(KeyCode::Char('g'), Modes::GALLERY, Move::Close),
         ],
     },
