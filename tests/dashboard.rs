@@ -374,18 +374,23 @@ fn typed_entry_accepts_refuses_and_cancels() {
 }
 
 #[test]
-fn the_terminals_signal_keys_quit_or_suspend_in_raw_mode() {
+fn the_terminals_signal_keys_quit_as_their_signals_or_suspend_in_raw_mode() {
     let ctrl = |c| Event::Key(KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL));
     let app = app_at(0, MarkerKind::Braille);
-    // Ctrl-\\ arrives as itself or, from some terminals, as Ctrl-4 (both are byte 0x1c).
-    for c in ['c', '\\', '4'] {
+    // They quit as their signals would (exit status 128 + SIGINT, 128 + SIGQUIT). Ctrl-\\
+    // arrives as itself or, from some terminals, as Ctrl-4 (both are byte 0x1c).
+    for (c, sig) in [('c', 2), ('\\', 3), ('4', 3)] {
         assert_eq!(
             input::action(&app, &ctrl(c)),
-            Some(Action::Quit),
+            Some(Action::Interrupt(sig)),
             "Ctrl-{c}"
         );
     }
     let mut app = app_at(0, MarkerKind::Braille);
+    assert_eq!(
+        input::handle(&mut app, &ctrl('c')).effect,
+        Some(Effect::Interrupted(2))
+    );
     assert_eq!(
         input::handle(&mut app, &ctrl('z')),
         Outcome {

@@ -1,7 +1,8 @@
 //! End to end: the real `hcs` binary in a tmux pane. Keys go in with send-keys, the screen
 //! comes out with capture-pane; the window is resized to below the minimum and back; after
-//! `q`, after every signal that ends it and across a stop (SIGTSTP, Ctrl-Z) the pane must be out
-//! of the alternate screen with mouse reporting off and `stty -a` as before; a killed session or
+//! `q`, after every signal that ends it and after its key (Ctrl-C typed exits 130 as SIGINT
+//! does), and across a stop (SIGTSTP, Ctrl-Z) the pane must be out of the alternate screen with
+//! mouse reporting off and `stty -a` as before; a killed session or
 //! server must end the process within 2 s with the settings saved (to
 //! $XDG_CONFIG_HOME/hcs/config.toml); a lone Esc never quits.
 //!
@@ -446,8 +447,29 @@ fn no_mouse_leaves_mouse_reporting_off() {
     t.wait_for("Parameters");
     assert_eq!(t.flag("mouse_any_flag"), "0");
     t.keys(&["C-c"]);
-    t.wait_for("HCS-EXIT=0");
+    // "HCS-EXIT=$?" is on the screen from the typed command: wait for a printed code.
+    let screen = t.wait_for("HCS-EXIT=1");
+    assert!(screen.contains("HCS-EXIT=130"), "{screen}");
     assert_restored(&t);
+}
+
+/// Ctrl-C and Ctrl-\ typed as keys (raw mode sends them as keys, not signals) end the dashboard
+/// as SIGINT and SIGQUIT would: exit status 130 and 131, the terminal restored, as `hcs --help`
+/// says of Ctrl-C.
+#[test]
+fn a_signal_key_exits_as_its_signal_would() {
+    if !tmux_available() {
+        return;
+    }
+    for (key, status) in [("C-c", 130), ("C-\\", 131)] {
+        let t = Tmux::new(&format!("sigkey{status}"));
+        t.start();
+        start_dashboard(&t, "--no-save");
+        t.keys(&[key]);
+        t.wait_for(&format!("HCS-EXIT={status}"));
+        assert_restored(&t);
+        assert_modes_restored(&t);
+    }
 }
 
 /// `hcs ARGS` on a terminal: its progress bar on stderr shows the time left and `counted`;

@@ -11,6 +11,7 @@ use super::gallery::{Mode as Gallery, Move};
 use super::render::Glyphs;
 use super::update::Action;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use signal_hook::consts::{SIGINT, SIGQUIT};
 
 /// The modes a binding works in, as a set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -285,25 +286,26 @@ pub static ROWS: [Row; 21] = [
         bindings: &[
             // q quits from the gallery and the tour too (Esc leaves them).
             char('q', Modes::VIEWS, Action::Quit),
-            // Raw mode turns the terminal's signal keys into keys: Ctrl-C and Ctrl-\ quit
-            // (SIGINT and SIGQUIT would); crossterm reads Ctrl-\ as Ctrl-4.
+            // Raw mode turns the terminal's signal keys into keys: Ctrl-C and Ctrl-\ quit as
+            // SIGINT and SIGQUIT would, exit status 130 and 131; crossterm reads Ctrl-\ as
+            // Ctrl-4.
             with(
                 KeyModifiers::CONTROL,
                 KeyCode::Char('c'),
                 Modes::ALL,
-                Action::Quit,
+                Action::Interrupt(SIGINT),
             ),
             with(
                 KeyModifiers::CONTROL,
                 KeyCode::Char('\\'),
                 Modes::ALL,
-                Action::Quit,
+                Action::Interrupt(SIGQUIT),
             ),
             with(
                 KeyModifiers::CONTROL,
                 KeyCode::Char('4'),
                 Modes::ALL,
-                Action::Quit,
+                Action::Interrupt(SIGQUIT),
             ),
             key(KeyCode::Esc, Modes::TYPING, Action::Escape),
         ],

@@ -74,7 +74,8 @@ impl Drop for Restore {
 /// terminal goes away, restores the terminal, and runs `finish` (once, whichever thread gets
 /// there first: see [`Lifeline`]). `changed` sees the state after every change, so that what
 /// `finish` saves is current even when the lifeline has to finish for a stuck loop. Returns the
-/// signal that ended the dashboard (SIGHUP for a lost terminal), `None` when the user quit.
+/// signal that ended the dashboard (SIGHUP for a lost terminal; SIGINT or SIGQUIT for Ctrl-C or
+/// Ctrl-\ typed as keys), `None` when the user quit.
 ///
 /// # Errors
 /// Terminal I/O errors (the terminal is restored and `finish` run first).
@@ -106,7 +107,8 @@ pub fn run(
     })();
     lifeline.left_loop();
     lifeline.finish();
-    outcome.map(|()| lifeline.ended_by())
+    // A signal that came from outside, else one whose key was typed (Ctrl-C in raw mode).
+    outcome.map(|key| lifeline.ended_by().or(key))
 }
 
 /// Draws a frame at the terminal's size; a size the app does not know yet reaches it first,
@@ -128,12 +130,12 @@ fn event_loop(
     app: &mut App,
     lifeline: &Arc<Lifeline>,
     changed: &mut impl FnMut(&App),
-) -> io::Result<()> {
+) -> io::Result<Option<i32>> {
     let mut dirty = true;
     let mut split = input::SplitEscape::default();
     loop {
         if lifeline.stopping() {
-            return Ok(());
+            return Ok(None);
         }
         if lifeline.take_redraw() {
             // Back from a stop: the screen is the shell's; draw every cell again.
@@ -168,7 +170,8 @@ fn event_loop(
             }
         }
         match effect {
-            Some(Effect::Quit) => return Ok(()),
+            Some(Effect::Quit) => return Ok(None),
+            Some(Effect::Interrupted(sig)) => return Ok(Some(sig)),
             Some(Effect::Suspend) => lifeline.suspend(),
             Some(Effect::Save) => {
                 super::save::save_scene(app);

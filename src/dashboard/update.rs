@@ -56,6 +56,10 @@ pub enum Action {
     /// Save the current scene's data and a text snapshot (`s`).
     Save,
     Quit,
+    /// A signal's key typed in raw mode, where the terminal sends it as a key rather than the
+    /// signal (Ctrl-C for SIGINT, Ctrl-\ for SIGQUIT): quit as the signal would, with exit
+    /// status 128 + its number.
+    Interrupt(i32),
     /// Give the terminal back and stop the process until it is continued (Ctrl-Z).
     Suspend,
     /// The terminal is this size (columns, rows): the frame is drawn at it and the mouse hit
@@ -90,6 +94,9 @@ pub enum Effect {
     Save,
     /// End the dashboard.
     Quit,
+    /// End the dashboard as signal N would have (a signal's key, [`Action::Interrupt`]): the
+    /// process exits with status 128 + N.
+    Interrupted(i32),
     /// Give the terminal back and stop the process until it is continued.
     Suspend,
 }
@@ -179,6 +186,7 @@ fn change(app: &mut App, action: Action, effect: &mut Option<Effect>) -> bool {
             }
             // Keys that change only the view leave the demo running.
             Action::Quit
+            | Action::Interrupt(_)
             | Action::Suspend
             | Action::Resize(..)
             | Action::Gallery(_)
@@ -225,7 +233,7 @@ fn change(app: &mut App, action: Action, effect: &mut Option<Effect>) -> bool {
                 app.say("entry cancelled", Tone::Info);
                 return true;
             }
-            Action::Quit | Action::Suspend | Action::Resize(..) => {}
+            Action::Quit | Action::Interrupt(_) | Action::Suspend | Action::Resize(..) => {}
             // Other keys are ignored while typing.
             _ => return false,
         }
@@ -262,6 +270,7 @@ fn change(app: &mut App, action: Action, effect: &mut Option<Effect>) -> bool {
         Action::Escape if app.help => app.help = false,
         Action::Escape => return false,
         Action::Quit => *effect = Some(Effect::Quit),
+        Action::Interrupt(sig) => *effect = Some(Effect::Interrupted(sig)),
         Action::Suspend => {
             *effect = Some(Effect::Suspend);
             return false;
@@ -420,6 +429,10 @@ mod tests {
         );
         std::fs::remove_dir(&dir).unwrap();
         assert_eq!(update(&mut app, Action::Quit).effect, Some(Effect::Quit));
+        assert_eq!(
+            update(&mut app, Action::Interrupt(2)).effect,
+            Some(Effect::Interrupted(2))
+        );
         assert_eq!(
             update(&mut app, Action::Resize(80, 24)),
             Outcome {
