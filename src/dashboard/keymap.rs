@@ -75,7 +75,9 @@ pub(crate) fn pair(h: &Hint, unicode: bool) -> String {
     format!(" {} {} ", h.keys(unicode), h.word)
 }
 
-/// A row of the keymap: one line of the help overlay, or keys of the gallery not listed there.
+/// A row of the keymap: one line of the help overlay, or keys of the gallery and the tour whose
+/// names the help overlay has in other rows (the test `the_help_names_every_key` checks that
+/// every key of the keymap is named there).
 #[derive(Debug, Clone, Copy)]
 pub struct Row {
     /// The keys as the help overlay names them, in Unicode and in ASCII (`None`: not listed).
@@ -87,9 +89,14 @@ pub struct Row {
 }
 
 impl Row {
-    /// Whether every key of the row on the dashboard moves the knobs ([`Action::moves_knobs`]):
-    /// keys that do not act on a scene running parameters of its own.
+    /// Whether every key of the row on the dashboard moves the knobs ([`Action::moves_knobs`]),
+    /// or the row's keys work only while typing a value: keys that do not act on a scene running
+    /// parameters of its own.
     pub(crate) fn moves_knobs(&self) -> bool {
+        // Keys of typing a value only (Backspace) edit a knob's value.
+        if !self.bindings.is_empty() && self.bindings.iter().all(|b| b.modes == Modes::ENTRY) {
+            return true;
+        }
         let mut on = self
             .bindings
             .iter()
@@ -151,7 +158,7 @@ const fn gallery(code: KeyCode, modes: Modes, m: Move) -> Binding {
 }
 
 /// The keymap, in the order of the help overlay.
-pub static ROWS: [Row; 21] = [
+pub static ROWS: [Row; 22] = [
     Row {
         keys: Some(("Tab ⇧Tab ↑ ↓", "Tab S-Tab Up Dn")),
         help: |_| "select a control".into(),
@@ -191,8 +198,17 @@ pub static ROWS: [Row; 21] = [
             key(KeyCode::Enter, D, Action::BeginEntry),
             char('e', D, Action::BeginEntry),
             key(KeyCode::Enter, Modes::ENTRY, Action::EntryCommit),
-            key(KeyCode::Backspace, Modes::ENTRY, Action::EntryBackspace),
         ],
+    },
+    Row {
+        keys: Some(("Backspace", "Backspace")),
+        help: |_| "erase a typed digit".into(),
+        hints: &[],
+        bindings: &[key(
+            KeyCode::Backspace,
+            Modes::ENTRY,
+            Action::EntryBackspace,
+        )],
     },
     Row {
         keys: Some(("l", "l")),
@@ -201,16 +217,13 @@ pub static ROWS: [Row; 21] = [
         bindings: &[char('l', D, Action::ToggleLock)],
     },
     Row {
-        keys: Some(("r", "r")),
-        help: |_| "reset to the start".into(),
-        hints: &[],
-        bindings: &[char('r', D, Action::Reset)],
-    },
-    Row {
-        keys: Some(("p", "p")),
-        help: |_| "next preset (paper)".into(),
+        keys: Some(("r p", "r p")),
+        help: |_| "reset; next preset".into(),
         hints: &[hint("p", "p", "preset")],
-        bindings: &[char('p', D, Action::NextPreset)],
+        bindings: &[
+            char('r', D, Action::Reset),
+            char('p', D, Action::NextPreset),
+        ],
     },
     Row {
         keys: Some(("t", "t")),
@@ -280,8 +293,8 @@ pub static ROWS: [Row; 21] = [
         bindings: &[char('?', D, Action::ToggleHelp)],
     },
     Row {
-        keys: Some(("q Ctrl-C", "q Ctrl-C")),
-        help: |_| "quit (Esc closes)".into(),
+        keys: Some(("q Ctrl-C Ctrl-\\", "q Ctrl-C Ctrl-\\")),
+        help: |_| "quit".into(),
         hints: &[hint("q", "q", "quit")],
         bindings: &[
             // q quits from the gallery and the tour too (Esc leaves them).
@@ -307,12 +320,18 @@ pub static ROWS: [Row; 21] = [
                 Modes::ALL,
                 Action::Interrupt(SIGQUIT),
             ),
-            key(KeyCode::Esc, Modes::TYPING, Action::Escape),
         ],
     },
     Row {
-        keys: None,
-        help: |_| "suspend".into(),
+        keys: Some(("Esc", "Esc")),
+        help: |_| "close; cancel typing".into(),
+        hints: &[],
+        // Esc never quits: over a slow link an arrow key's ESC can arrive alone.
+        bindings: &[key(KeyCode::Esc, Modes::TYPING, Action::Escape)],
+    },
+    Row {
+        keys: Some(("Ctrl-Z", "Ctrl-Z")),
+        help: |_| "suspend (fg resumes)".into(),
         hints: &[],
         // Ctrl-Z suspends, as SIGTSTP would.
         bindings: &[with(
@@ -413,6 +432,7 @@ pub(crate) fn hints(mode: Modes, knobs: bool) -> Vec<Hint> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::term::MarkerKind;
 
     /// Each hint names keys of its row that work in the hint's mode, in both forms.
     #[test]
@@ -431,6 +451,72 @@ mod tests {
             .map(|h| h.word)
             .collect();
         assert_eq!(&dashboard[..2], ["quit", "help"]);
+    }
+
+    /// The name of `k` as the help overlay writes it, in Unicode or in ASCII (crossterm reads
+    /// Ctrl-\\ as Ctrl-4).
+    fn name(k: &Key, unicode: bool) -> String {
+        let ctrl = k.mods.contains(KeyModifiers::CONTROL);
+        let shift = k.mods.contains(KeyModifiers::SHIFT);
+        let pick = |u: &str, a: &str| {
+            if unicode {
+                u.to_string()
+            } else {
+                a.to_string()
+            }
+        };
+        let base = match k.code {
+            KeyCode::BackTab => pick("⇧Tab", "S-Tab"),
+            KeyCode::Tab => "Tab".into(),
+            KeyCode::Enter => "Enter".into(),
+            KeyCode::Esc => "Esc".into(),
+            KeyCode::Backspace => "Backspace".into(),
+            KeyCode::Up => pick("↑", "Up"),
+            KeyCode::Down => pick("↓", "Dn"),
+            KeyCode::Left => pick("←", "Left"),
+            KeyCode::Right => pick("→", "Right"),
+            KeyCode::Char(' ') => "Space".into(),
+            KeyCode::Char('4') if ctrl => "\\".into(),
+            KeyCode::Char(c) if ctrl => c.to_ascii_uppercase().to_string(),
+            KeyCode::Char(c) => c.to_string(),
+            other => panic!("no name for {other:?}"),
+        };
+        match (ctrl, shift) {
+            (true, _) => format!("Ctrl-{base}"),
+            (false, true) => pick(&format!("⇧{base}"), &format!("S-{base}")),
+            _ => base,
+        }
+    }
+
+    /// Every key of the keymap, in every mode, is named in the help overlay's column of keys
+    /// (a range `1-9` names each digit), in Unicode and in ASCII: the overlay cannot leave a
+    /// key out.
+    #[test]
+    fn the_help_names_every_key() {
+        for marker in [MarkerKind::Braille, MarkerKind::Ascii] {
+            let unicode = marker != MarkerKind::Ascii;
+            let rows = help_rows(&crate::dashboard::render::glyphs(marker), unicode);
+            let mut named: Vec<String> = Vec::new();
+            for (keys, ..) in &rows {
+                for token in keys.split_whitespace() {
+                    let ends: Vec<char> = token.chars().collect();
+                    match ends[..] {
+                        [a, '-', b] if a.is_ascii_digit() && b.is_ascii_digit() => {
+                            named.extend((a..=b).map(String::from));
+                        }
+                        _ => named.push(token.to_string()),
+                    }
+                }
+            }
+            for b in ROWS.iter().flat_map(|r| r.bindings) {
+                let n = name(&b.key, unicode);
+                assert!(
+                    named.contains(&n),
+                    "the help does not name {n} ({:?})",
+                    b.key
+                );
+            }
+        }
     }
 
     /// No key means two things in one mode (with the same modifiers).

@@ -1,4 +1,5 @@
-//! The help overlay (`?`), listing every key, and the short key panel under the readouts.
+//! The help overlay (`?`), listing every key of the keymap, and the short key panel under the
+//! readouts.
 
 use super::Ctx;
 use crate::theme::Role;
@@ -14,10 +15,12 @@ pub(crate) fn keys(ctx: &Ctx) -> Vec<(&'static str, String, bool)> {
     crate::dashboard::keymap::help_rows(&ctx.glyphs, ctx.unicode())
 }
 
-/// The help overlay, centred over `area`.
+/// The help overlay, centred over `area`: every row of the keymap, then a note on the time s
+/// when the window has the two rows more it takes.
 pub(crate) fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let keys = keys(ctx);
+    let note = keys.len() + 4 <= usize::from(area.height);
     let key_w = keys
         .iter()
         .map(|(k, ..)| k.chars().count())
@@ -34,17 +37,21 @@ pub(crate) fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
                 Span::styled(what.clone(), th.style(Role::Text)),
             ])
         })
-        .chain([
-            Line::raw(""),
-            Line::from(Span::styled(
-                if ctx.unicode() {
-                    " s: time, ds = ν_c dt (2.5), not a collision count"
-                } else {
-                    " s: time, ds = nu_c dt (2.5), not a collision count"
-                },
-                th.style(Role::Muted),
-            )),
-        ])
+        .chain(
+            [
+                Line::raw(""),
+                Line::from(Span::styled(
+                    if ctx.unicode() {
+                        " s: time, ds = ν_c dt (2.5), not a collision count"
+                    } else {
+                        " s: time, ds = nu_c dt (2.5), not a collision count"
+                    },
+                    th.style(Role::Muted),
+                )),
+            ]
+            .into_iter()
+            .filter(|_| note),
+        )
         .collect();
     let w = (lines.iter().map(Line::width).max().unwrap_or(0) as u16 + 3).min(area.width);
     let h = (lines.len() as u16 + 2).min(area.height);
@@ -106,6 +113,33 @@ pub(crate) fn hints(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
 mod tests {
     use super::*;
     use crate::term::MarkerKind;
+
+    /// The help overlay shows every row of the keymap whole, from the smallest window up, in
+    /// both glyph sets.
+    #[test]
+    fn the_help_overlay_shows_every_row() {
+        use crate::dashboard::update::{Action, preset_knobs, update};
+        let c = hcs_model::params::Collision::default();
+        for marker in [MarkerKind::Braille, MarkerKind::Ascii] {
+            let themes = vec![crate::theme::Theme::builtin_default()];
+            let mut app =
+                crate::dashboard::App::new(preset_knobs(0, &c, 1.0), c, themes, 0, marker);
+            update(&mut app, Action::ToggleHelp);
+            let g = super::super::glyphs(marker);
+            let rows = crate::dashboard::keymap::help_rows(&g, marker != MarkerKind::Ascii);
+            for (w, h) in [(60, 20), (80, 24), (160, 48)] {
+                let text = crate::snapshot::plain(&super::super::frame(&app, w, h));
+                for (k, what, _) in &rows {
+                    let k = crate::chart::text::label(k, marker != MarkerKind::Ascii);
+                    let what = crate::chart::text::label(what, marker != MarkerKind::Ascii);
+                    assert!(
+                        text.lines().any(|l| l.contains(&k) && l.contains(&what)),
+                        "{w}x{h}: {k} {what}\n{text}"
+                    );
+                }
+            }
+        }
+    }
 
     /// Every row of the key panel, its keys and what they do, fits the panel's width in both
     /// glyph sets: nothing is cut at the panel's edge.
