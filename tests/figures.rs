@@ -839,10 +839,10 @@ fn the_tour_pages_a_figure_that_does_not_fit() {
     let view = |app: &App| hcs::snapshot::plain(&hcs::dashboard::render::frame(app, 80, 24));
     let first = view(&app);
     assert!(first.contains("Fig. 5 of 12"), "{first}");
-    assert!(first.contains("c: charts 1/"), "{first}");
+    assert!(first.contains("c charts 1/"), "{first}");
     press(&mut app, K::Char('c'));
     let second = view(&app);
-    assert!(second.contains("c: charts 2/"), "{second}");
+    assert!(second.contains("c charts 2/"), "{second}");
     assert_ne!(first, second, "c shows the other charts");
     press(&mut app, K::Right);
     assert_eq!(

@@ -12,14 +12,16 @@ use super::app::App;
 use super::demo::{DEFAULT_INTERVAL, Timer};
 use super::render::Ctx;
 use super::scenes::Scene;
-use crate::chart::text::label;
+use crate::chart::grid::MIN_CHART;
+use crate::chart::text::{label, shorten};
 use crate::figures;
+use crate::figures::draw::wrapped;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget, Wrap};
+use ratatui::widgets::{Block, Borders, Clear, Paragraph, Widget};
 use std::time::Instant;
 
 /// Browsing the list, or touring.
@@ -113,7 +115,18 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let u = ctx.unicode();
     let w = area.width.saturating_sub(4).min(90);
-    let h = area.height.saturating_sub(2).min(24);
+    // The caption, wrapped inside a cell of padding each side as the list's rows have; the box
+    // grows (up to the whole window's height) when the caption needs more rows than it leaves.
+    let room = usize::from(w.saturating_sub(4));
+    let caption_text = label(figures::text(g.selected).caption, u);
+    let fixed = u16::from(figures::COUNT) + 3;
+    let need = wrapped(&caption_text, room, usize::MAX, u).len() as u16;
+    let h = area
+        .height
+        .saturating_sub(2)
+        .min(24)
+        .max(fixed + need)
+        .min(area.height);
     let rect = super::render::centered(area, w, h);
     Clear.render(rect, buf);
     let block = Block::default()
@@ -141,6 +154,7 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let lines: Vec<Line> = (1..=figures::COUNT)
         .map(|n| {
             let text = format!(" Fig. {n:>2}  {}", label(figures::text(n).title, u));
+            let text = shorten(&text, usize::from(list.width), u);
             if n == g.selected {
                 Line::from(Span::styled(
                     text,
@@ -152,15 +166,20 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         })
         .collect();
     Paragraph::new(lines).render(list, buf);
-    Paragraph::new(label(figures::text(g.selected).caption, u))
+    let block = Block::default()
+        .borders(Borders::TOP)
+        .border_style(th.style(Role::Border));
+    let text = block.inner(caption);
+    block.render(caption, buf);
+    let text = Rect {
+        x: text.x + 1,
+        width: text.width.saturating_sub(2),
+        ..text
+    };
+    let lines = wrapped(&caption_text, room, usize::from(text.height), u);
+    Paragraph::new(lines.into_iter().map(Line::from).collect::<Vec<_>>())
         .style(th.style(Role::Muted))
-        .wrap(Wrap { trim: true })
-        .block(
-            Block::default()
-                .borders(Borders::TOP)
-                .border_style(th.style(Role::Border)),
-        )
-        .render(caption, buf);
+        .render(text, buf);
 }
 
 fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
@@ -174,10 +193,20 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         width: area.width.saturating_sub(2 * margin),
         ..area
     };
+    let width = usize::from(inner.width);
+    // The explanation gets the rows its wrapped text needs, taken from the charts down to
+    // MIN_CHART's height, then the blank row under the title; what still does not fit ends in
+    // an ellipsis.
+    let text = label(figures::text(g.selected).explanation, u);
+    let need = wrapped(&text, width, usize::MAX, u).len() as u16;
+    // Title, the explanation's rule and the key line, around the charts and the explanation.
+    let room = inner.height.saturating_sub(3 + MIN_CHART.1);
+    let rows = need.min(room);
+    let gap = u16::from(room > rows);
     let [head, body, foot, keys] = Layout::vertical([
-        Constraint::Length(2),
+        Constraint::Length(1 + gap),
         Constraint::Fill(1),
-        Constraint::Length(5),
+        Constraint::Length(rows + 1),
         Constraint::Length(1),
     ])
     .areas(inner);
@@ -188,7 +217,7 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         label(figures::text(g.selected).title, u)
     );
     Paragraph::new(Line::from(Span::styled(
-        title,
+        shorten(&title, width, u),
         th.style(Role::Title).add_modifier(Modifier::BOLD),
     )))
     .centered()
@@ -196,17 +225,33 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let view = app.scene_view();
     view.render(body, buf, ctx, app.chart_page());
     let pages = super::scenes::page_hint(body, view.charts(), app.chart_page());
-    let text = figures::text(g.selected).explanation;
-    Paragraph::new(label(text, u))
+    let block = Block::default()
+        .borders(Borders::TOP)
+        .border_style(th.style(Role::Border));
+    let lines = wrapped(&text, width, usize::from(rows), u);
+    Paragraph::new(lines.into_iter().map(Line::from).collect::<Vec<_>>())
         .style(th.style(Role::Text).add_modifier(Modifier::BOLD))
-        .wrap(Wrap { trim: true })
-        .block(
-            Block::default()
-                .borders(Borders::TOP)
-                .border_style(th.style(Role::Border)),
-        )
+        .block(block)
         .render(foot, buf);
-    let advance = match g.timer {
+    let keys = Rect {
+        x: area.x,
+        width: area.width,
+        ..keys
+    };
+    Paragraph::new(Line::from(Span::styled(
+        label(&key_line(app, g, pages, usize::from(keys.width), u), u),
+        th.style(Role::Muted),
+    )))
+    .centered()
+    .render(keys, buf);
+}
+
+/// The tour's key line in at most `width` cells: the state of the timed advance, then the keys,
+/// shortened as the dashboard's hint line is ([`super::render::status::fit_hints`]): Esc, the
+/// way out, always whole, then Space, `c` when the figure pages (its page), → and ←, and `q`.
+fn key_line(app: &App, g: Gallery, pages: Option<String>, width: usize, u: bool) -> String {
+    let ended = app.demo.is_some_and(|d| d.stage == super::demo::Stage::End);
+    let (state, space) = match g.timer {
         Some(t) if !t.paused() => {
             let s = t.every.as_secs_f64();
             let every = if s.fract() == 0.0 {
@@ -214,24 +259,117 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             } else {
                 format!("{s:.1}")
             };
-            format!("a figure every {every} s   Space pause")
+            (format!("a figure every {every} s "), "pause")
         }
-        Some(_) if app.demo.is_some_and(|d| d.stage == super::demo::Stage::End) => {
-            "the end   Space again   q quit".into()
+        Some(_) if ended => ("the end ".into(), "again"),
+        Some(_) => ("paused ".into(), "resume"),
+        None => (String::new(), "pause"),
+    };
+    // The page hint " c: charts 1/2 " as the hint `c` "charts 1/2".
+    let charts = pages.map(|p| p.trim().trim_start_matches("c:").trim().to_string());
+    let (next, previous) = if u { ("→", "←") } else { ("Right", "Left") };
+    let mut hints = vec![("Esc", "leave the tour"), ("Space", space)];
+    if let Some(c) = charts.as_deref() {
+        hints.push(("c", c));
+    }
+    hints.extend([(next, "next"), (previous, "previous"), ("q", "quit")]);
+    let room = width.saturating_sub(state.chars().count());
+    let line = super::render::status::fit_hints(&hints, 1, room);
+    format!("{state}{}", line.trim_end())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dashboard::MarkerKind;
+
+    /// The words of `text` as one line.
+    fn words(text: &str) -> String {
+        text.split_whitespace().collect::<Vec<_>>().join(" ")
+    }
+
+    /// The rows of `frame` between the last rule and the line `below` from the bottom (0: the
+    /// last), as one line of words: the explanation as drawn.
+    fn after_rule(frame: &str, rule: &str, below: usize) -> String {
+        let lines: Vec<&str> = frame.lines().collect();
+        let end = lines.len() - below;
+        let start = lines[..end].iter().rposition(|l| l.contains(rule)).unwrap() + 1;
+        words(
+            &lines[start..end]
+                .iter()
+                .map(|l| l.trim())
+                .collect::<Vec<_>>()
+                .join(" "),
+        )
+    }
+
+    /// From 60×20 up, in Unicode and in ASCII, the tour shows each figure's explanation whole,
+    /// or (only below 80×24) its start ending in an ellipsis, never silently cut; its key line
+    /// always says how to leave, and fits the width. The gallery's caption is whole, or ends in
+    /// an ellipsis, and is indented as the list's rows are.
+    #[test]
+    fn the_tour_and_the_gallery_cut_no_text_silently() {
+        let c = hcs_model::params::Collision::default();
+        for marker in [MarkerKind::Braille, MarkerKind::Ascii] {
+            let u = marker != MarkerKind::Ascii;
+            let (rule, ellipsis) = if u {
+                ("────", "…")
+            } else {
+                ("----", "...")
+            };
+            let themes = vec![crate::theme::Theme::builtin_default()];
+            let knobs = crate::dashboard::update::preset_knobs(0, &c, 1.0);
+            let mut app = App::new(knobs, c, themes, 0, marker);
+            for n in 1..=figures::COUNT {
+                for (w, h) in [(60, 20), (70, 22), (80, 24), (160, 48)] {
+                    open_at(&mut app, Mode::Tour, n);
+                    let frame = crate::snapshot::plain(&super::super::render::frame(&app, w, h));
+                    let keys = frame.lines().last().unwrap();
+                    assert!(keys.contains("Esc leave the tour"), "{w}x{h}:\n{frame}");
+                    assert!(keys.trim_end().chars().count() <= usize::from(w));
+                    let whole = words(&label(figures::text(n).explanation, u));
+                    let shown = after_rule(&frame, rule, 1);
+                    let fits = shown == whole
+                        || (w < 80
+                            && shown.ends_with(ellipsis)
+                            && whole.starts_with(shown.trim_end_matches(ellipsis).trim_end()));
+                    assert!(fits, "Fig. {n} at {w}x{h}:\n{shown}\n{whole}\n{frame}");
+                    open_at(&mut app, Mode::Browse, n);
+                    let buf = super::super::render::frame(&app, w, h);
+                    let frame = crate::snapshot::plain(&buf);
+                    let cell = |x: u16, y: u16| buf[(x, y)].symbol().to_string();
+                    // The box's left border, its top corner, the rule under the list, the bottom.
+                    let bx = (w - (w - 4).min(90)) / 2;
+                    let bw = (w - 4).min(90);
+                    let corner = |y: u16, top: bool| {
+                        let c = cell(bx, y);
+                        c == "+" || c == if top { "┌" } else { "└" }
+                    };
+                    let titled = |y: u16| (0..w).map(|x| cell(x, y)).collect::<String>();
+                    let top = (0..h)
+                        .find(|&y| corner(y, true) && titled(y).contains("Gallery"))
+                        .unwrap();
+                    let rule = top + 1 + u16::from(figures::COUNT);
+                    let bottom = (rule..h).find(|&y| corner(y, false)).unwrap();
+                    let row = |y: u16| {
+                        (bx + 1..bx + bw - 1)
+                            .map(|x| cell(x, y))
+                            .collect::<String>()
+                    };
+                    let shown = words(&(rule + 1..bottom).map(row).collect::<Vec<_>>().join(" "));
+                    let whole = words(&label(figures::text(n).caption, u));
+                    let fits = shown == whole
+                        || (shown.ends_with(ellipsis)
+                            && whole.starts_with(shown.trim_end_matches(ellipsis).trim_end()));
+                    assert!(fits, "Fig. {n} at {w}x{h}:\n{shown}\n{whole}\n{frame}");
+                    let first = row(rule + 1);
+                    assert!(
+                        first.starts_with(' ') && !first.starts_with("  "),
+                        "the caption is indented as the list is:\n{frame}"
+                    );
+                    assert!(row(rule - 1).starts_with(" Fig. "), "{frame}");
+                }
+            }
         }
-        Some(_) => "paused   Space resume".into(),
-        None => String::new(),
-    };
-    let pages = pages.map_or_else(String::new, |p| format!("  {}", p.trim()));
-    let keys_text = if u {
-        format!("{advance}   → next   ← previous{pages}   Esc leave the tour")
-    } else {
-        format!("{advance}   Right next   Left previous{pages}   Esc leave the tour")
-    };
-    Paragraph::new(Line::from(Span::styled(
-        label(&keys_text, u),
-        th.style(Role::Muted),
-    )))
-    .centered()
-    .render(keys, buf);
+    }
 }

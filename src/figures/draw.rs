@@ -71,7 +71,7 @@ pub fn figure(f: &Figure, area: Rect, buf: &mut Buffer, ctx: &Look) {
 /// `text` wrapped at spaces into lines of at most `width` cells (a word longer than that on a
 /// line of its own), at most `rows` of them; where it takes more, the last row holds what is
 /// left [`shorten`]ed, so that it ends in an ellipsis.
-fn wrapped(text: &str, width: usize, rows: usize, unicode: bool) -> Vec<String> {
+pub(crate) fn wrapped(text: &str, width: usize, rows: usize, unicode: bool) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
     for word in text.split_whitespace() {
         match lines.last_mut() {

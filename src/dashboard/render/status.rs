@@ -147,16 +147,29 @@ fn demo_line(app: &App, ctx: &Ctx) -> Line<'static> {
 }
 
 /// The key hints in at most `width` cells: `q quit  ? help` first, then each key with what it
-/// does while the keys after it still fit alone, then the keys alone, as many as fit; on a
-/// scene with a run of its own, without the keys that move the knobs.
+/// does while the keys after it still fit alone, then the keys alone, as many as fit
+/// ([`fit_hints`]); on a scene with a run of its own, without the keys that move the knobs.
 pub fn hint_line(width: usize, ctx: &Ctx) -> String {
-    let hints = keymap::hints(Modes::DASHBOARD, ctx.fixed.is_none());
     let unicode = ctx.unicode();
-    let pair = |h: &Hint| keymap::pair(h, unicode);
-    let alone = |h: &Hint| format!(" {}", h.keys(unicode));
-    let mut line: String = hints[..2].iter().map(pair).collect();
+    let hints: Vec<(&str, &str)> = keymap::hints(Modes::DASHBOARD, ctx.fixed.is_none())
+        .iter()
+        .map(|h: &Hint| (h.keys(unicode), h.word))
+        .collect();
+    fit_hints(&hints, 2, width)
+}
+
+/// Hints as (keys, what they do) in at most `width` cells, each as ` keys what ` (the dashboard's
+/// hint line, the gallery's and the tour's): the first `keep` whole (even when they alone are
+/// wider), then each of the others with what it does while the keys of those after it still fit
+/// alone, then the keys alone, as many as fit. So the hints last in the list lose their words
+/// first, and then go.
+pub(crate) fn fit_hints(hints: &[(&str, &str)], keep: usize, width: usize) -> String {
+    let pair = |(k, w): &(&str, &str)| format!(" {k} {w} ");
+    let alone = |(k, _): &(&str, &str)| format!(" {k}");
+    let keep = keep.min(hints.len());
+    let mut line: String = hints[..keep].iter().map(pair).collect();
     let cells = |s: &str| s.chars().count();
-    for (i, h) in hints.iter().enumerate().skip(2) {
+    for (i, h) in hints.iter().enumerate().skip(keep) {
         let rest: usize = hints[i + 1..].iter().map(|h| cells(&alone(h))).sum();
         let (p, a) = (pair(h), alone(h));
         if cells(&line) + cells(&p) + rest <= width {
@@ -168,4 +181,28 @@ pub fn hint_line(width: usize, ctx: &Ctx) -> String {
         }
     }
     line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fit_hints;
+
+    /// The kept hints stay whole; the last ones lose their words first, then go; nothing is
+    /// cut inside a word.
+    #[test]
+    fn hints_shorten_from_the_end_and_keep_the_first() {
+        let hints = [("Esc", "leave"), ("Space", "pause"), ("→", "next")];
+        let whole = " Esc leave  Space pause  → next ";
+        assert_eq!(fit_hints(&hints, 1, 80), whole);
+        assert_eq!(fit_hints(&hints, 1, whole.chars().count()), whole);
+        assert_eq!(fit_hints(&hints, 1, 30), " Esc leave  Space pause  →");
+        assert_eq!(fit_hints(&hints, 1, 20), " Esc leave  Space →");
+        assert_eq!(fit_hints(&hints, 1, 17), " Esc leave  Space");
+        assert_eq!(fit_hints(&hints, 1, 16), " Esc leave ");
+        assert_eq!(
+            fit_hints(&hints, 1, 4),
+            " Esc leave ",
+            "the kept one stays whole"
+        );
+    }
 }
