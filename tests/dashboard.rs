@@ -961,6 +961,42 @@ fn presentation_mode_shows_one_chart_large_in_every_scene() {
     }
 }
 
+/// Presentation mode shows every knob the arrow keys move (ξ*, h, α, φ0), with the focus
+/// mark on the one they move, at every size, in Unicode and in ASCII; on the free-energy
+/// chart, which φ0 moves, too.
+#[test]
+fn presentation_mode_shows_every_knob_and_the_focus() {
+    for marker in [MarkerKind::Braille, MarkerKind::Ascii] {
+        let u = marker != MarkerKind::Ascii;
+        let names: [&str; 4] = if u {
+            ["ξ*", "h", "α", "φ0"]
+        } else {
+            ["xi*", "h", "alpha", "phi0"]
+        };
+        let mark = if u { "▶" } else { ">" };
+        let mut app = app_at(0, marker);
+        press(&mut app, KeyCode::Char('z'));
+        // The second chart of scene 1, the free-energy decay from φ0.
+        press(&mut app, KeyCode::Char('c'));
+        for focus in 0..4 {
+            for (w, h) in [(60, 20), (80, 24), (160, 48)] {
+                let t = text(&app, w, h);
+                assert!(t.contains("chart 2 of"), "{w}x{h}\n{t}");
+                for (i, name) in names.iter().enumerate() {
+                    let marked = format!("{mark}{name} ");
+                    let plain = format!(" {name} ");
+                    assert!(
+                        t.contains(&marked) == (i == focus) && (i == focus || t.contains(&plain)),
+                        "{w}x{h}, focus on {}: {name}\n{t}",
+                        names[focus]
+                    );
+                }
+            }
+            press(&mut app, KeyCode::Down);
+        }
+    }
+}
+
 #[test]
 fn the_hint_line_fits_every_width_and_keeps_quit_and_help() {
     let app = app_at(0, MarkerKind::Braille);

@@ -1,10 +1,11 @@
 //! Presentation mode (`z`): one chart of the current scene over the whole window, with the
-//! parameters and readouts beside it (below it in a narrow window), for the back of a room.
+//! knobs (every one the arrow keys move, the focused one marked ▶) and readouts beside it (below
+//! it in a narrow window, as many as its rows hold), for the back of a room.
 //! `c` shows the scene's next chart, `z` goes back to the dashboard.
 
 use super::{Ctx, readouts, status};
 use crate::chart::text::{Plotted, shorten};
-use crate::dashboard::app::App;
+use crate::dashboard::app::{App, Control};
 use crate::real;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
@@ -54,14 +55,21 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             Layout::horizontal([Constraint::Fill(1), Constraint::Length(SIDE)]).areas(body);
         (chart, Some(side), None)
     } else {
+        // Three rows for the knobs and the readouts where the chart keeps its minimum height.
+        let rows = if body.height >= crate::chart::grid::MIN_CHART.1 + 3 {
+            3
+        } else {
+            2
+        };
         let [chart, strip] =
-            Layout::vertical([Constraint::Fill(1), Constraint::Length(2)]).areas(body);
+            Layout::vertical([Constraint::Fill(1), Constraint::Length(rows)]).areas(body);
         (chart, None, Some(strip))
     };
     if let Some(p) = panels.get(k) {
         Plotted::new(p).render(chart, buf, &ctx.look());
     }
-    let (title, params) = parameters(app, ctx);
+    let (title, params, focus) = parameters(app, ctx);
+    let mark = if ctx.unicode() { "▶" } else { ">" };
     if let Some(side) = side {
         let [block, values] = Layout::vertical([
             Constraint::Length(params.len() as u16 + 2),
@@ -69,6 +77,14 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         ])
         .areas(side);
         readouts::list(&title, &params, block, buf, ctx);
+        if let Some(i) = focus {
+            buf.set_string(
+                block.x + 1,
+                block.y + 1 + i as u16,
+                mark,
+                th.style(Role::Focus),
+            );
+        }
         readouts::render(values, buf, ctx, &app.collision);
     }
     if let Some(strip) = strip {
@@ -76,10 +92,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         let pairs = params
             .into_iter()
             .chain(readouts::values(ctx, &app.collision, width));
-        let mut lines = [String::new(), String::new()];
+        let mut lines = vec![String::new(); usize::from(strip.height)];
         let mut row = 0;
-        for (name, value) in pairs {
-            let item = format!(" {name} {value} ");
+        for (i, (name, value)) in pairs.enumerate() {
+            let lead = if focus == Some(i) { mark } else { " " };
+            let item = format!("{lead}{name} {value} ");
             if lines[row].chars().count() + item.chars().count() > width {
                 row += 1;
                 if row == lines.len() {
@@ -100,16 +117,23 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     status::render(app, foot, buf, ctx);
 }
 
-/// The parameters panel's title and rows: ξ* and h as (name, value), or the run's parameters
-/// for a scene with a run of its own.
-fn parameters(app: &App, ctx: &Ctx) -> (String, Vec<(String, String)>) {
-    if let Some(fixed) = super::controls::fixed_rows(ctx) {
-        return fixed;
+/// The parameters panel's title, its rows as (name, value) and the row of the focused control:
+/// every knob the arrow keys move (ξ*, h, α, φ0; α "unreachable" where no α gives ξ*), or the
+/// run's parameters, without a focus, for a scene with a run of its own.
+fn parameters(app: &App, ctx: &Ctx) -> (String, Vec<(String, String)>, Option<usize>) {
+    if let Some((title, rows)) = super::controls::fixed_rows(ctx) {
+        return (title, rows, None);
     }
     let g = &ctx.glyphs;
-    let knobs = vec![
-        (g.xi.to_string(), real::readout(app.knobs.xi, g.infinity)),
-        ("h".to_string(), real::readout(app.knobs.h, g.infinity)),
-    ];
-    ("Parameters".into(), knobs)
+    let knobs = Control::ALL
+        .iter()
+        .map(|c| {
+            let value = c
+                .value(&app.knobs)
+                .map_or_else(|| "unreachable".into(), |v| real::readout(v, g.infinity));
+            ((c.spec().name)(g).to_string(), value)
+        })
+        .collect();
+    let focus = Control::ALL.iter().position(|&c| c == app.focus);
+    ("Parameters".into(), knobs, focus)
 }
