@@ -806,6 +806,28 @@ fn gallery_opens_figures_and_the_tour_steps_through_them() {
     );
 }
 
+/// `q` quits from the gallery and from the tour, as on the dashboard and in the demo; Esc only
+/// leaves them.
+#[test]
+fn q_quits_from_the_gallery_and_the_tour() {
+    use hcs::dashboard::update::Effect;
+    use ratatui::crossterm::event::KeyCode as K;
+    for open in ['g', 'T'] {
+        let mut app = app_at(0.9, 1e-2);
+        press(&mut app, K::Char(open));
+        assert!(app.gallery.is_some(), "{open}");
+        assert_eq!(
+            press(&mut app, K::Char('q')),
+            Some(Effect::Quit),
+            "{open} then q"
+        );
+        let mut app = app_at(0.9, 1e-2);
+        press(&mut app, K::Char(open));
+        assert_eq!(press(&mut app, K::Esc), None, "{open} then Esc");
+        assert!(app.gallery.is_none(), "{open} then Esc leaves");
+    }
+}
+
 /// A figure with more panels than a small window holds pages with `c` in the tour, and the
 /// footer says so: nothing of it is out of reach at 80×24.
 #[test]
@@ -817,10 +839,10 @@ fn the_tour_pages_a_figure_that_does_not_fit() {
     let view = |app: &App| hcs::snapshot::plain(&hcs::dashboard::render::frame(app, 80, 24));
     let first = view(&app);
     assert!(first.contains("Fig. 5 of 12"), "{first}");
-    assert!(first.contains("c: charts 1/"), "{first}");
+    assert!(first.contains("c charts 1/"), "{first}");
     press(&mut app, K::Char('c'));
     let second = view(&app);
-    assert!(second.contains("c: charts 2/"), "{second}");
+    assert!(second.contains("c charts 2/"), "{second}");
     assert_ne!(first, second, "c shows the other charts");
     press(&mut app, K::Right);
     assert_eq!(

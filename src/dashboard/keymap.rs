@@ -11,6 +11,7 @@ use super::gallery::{Mode as Gallery, Move};
 use super::render::Glyphs;
 use super::update::Action;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use signal_hook::consts::{SIGINT, SIGQUIT};
 
 /// The modes a binding works in, as a set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,6 +29,8 @@ impl Modes {
     /// Every mode.
     pub(crate) const ALL: Modes = Modes(15);
     const GALLERY: Modes = Modes(4 | 8);
+    /// The dashboard, the gallery and the tour: every mode but typing a value.
+    const VIEWS: Modes = Modes(1 | 4 | 8);
     const TYPING: Modes = Modes(1 | 2);
 
     /// Whether every mode of `other` is in `self`.
@@ -72,7 +75,9 @@ pub(crate) fn pair(h: &Hint, unicode: bool) -> String {
     format!(" {} {} ", h.keys(unicode), h.word)
 }
 
-/// A row of the keymap: one line of the help overlay, or keys of the gallery not listed there.
+/// A row of the keymap: one line of the help overlay, or keys of the gallery and the tour whose
+/// names the help overlay has in other rows (the test `the_help_names_every_key` checks that
+/// every key of the keymap is named there).
 #[derive(Debug, Clone, Copy)]
 pub struct Row {
     /// The keys as the help overlay names them, in Unicode and in ASCII (`None`: not listed).
@@ -84,9 +89,14 @@ pub struct Row {
 }
 
 impl Row {
-    /// Whether every key of the row on the dashboard moves the knobs ([`Action::moves_knobs`]):
-    /// keys that do not act on a scene running parameters of its own.
+    /// Whether every key of the row on the dashboard moves the knobs ([`Action::moves_knobs`]),
+    /// or the row's keys work only while typing a value: keys that do not act on a scene running
+    /// parameters of its own.
     pub(crate) fn moves_knobs(&self) -> bool {
+        // Keys of typing a value only (Backspace) edit a knob's value.
+        if !self.bindings.is_empty() && self.bindings.iter().all(|b| b.modes == Modes::ENTRY) {
+            return true;
+        }
         let mut on = self
             .bindings
             .iter()
@@ -148,7 +158,7 @@ const fn gallery(code: KeyCode, modes: Modes, m: Move) -> Binding {
 }
 
 /// The keymap, in the order of the help overlay.
-pub static ROWS: [Row; 21] = [
+pub static ROWS: [Row; 22] = [
     Row {
         keys: Some(("Tab ⇧Tab ↑ ↓", "Tab S-Tab Up Dn")),
         help: |_| "select a control".into(),
@@ -188,8 +198,17 @@ pub static ROWS: [Row; 21] = [
             key(KeyCode::Enter, D, Action::BeginEntry),
             char('e', D, Action::BeginEntry),
             key(KeyCode::Enter, Modes::ENTRY, Action::EntryCommit),
-            key(KeyCode::Backspace, Modes::ENTRY, Action::EntryBackspace),
         ],
+    },
+    Row {
+        keys: Some(("Backspace", "Backspace")),
+        help: |_| "erase a typed digit".into(),
+        hints: &[],
+        bindings: &[key(
+            KeyCode::Backspace,
+            Modes::ENTRY,
+            Action::EntryBackspace,
+        )],
     },
     Row {
         keys: Some(("l", "l")),
@@ -198,16 +217,13 @@ pub static ROWS: [Row; 21] = [
         bindings: &[char('l', D, Action::ToggleLock)],
     },
     Row {
-        keys: Some(("r", "r")),
-        help: |_| "reset to the start".into(),
-        hints: &[],
-        bindings: &[char('r', D, Action::Reset)],
-    },
-    Row {
-        keys: Some(("p", "p")),
-        help: |_| "next preset (paper)".into(),
+        keys: Some(("r p", "r p")),
+        help: |_| "reset; next preset".into(),
         hints: &[hint("p", "p", "preset")],
-        bindings: &[char('p', D, Action::NextPreset)],
+        bindings: &[
+            char('r', D, Action::Reset),
+            char('p', D, Action::NextPreset),
+        ],
     },
     Row {
         keys: Some(("t", "t")),
@@ -277,37 +293,45 @@ pub static ROWS: [Row; 21] = [
         bindings: &[char('?', D, Action::ToggleHelp)],
     },
     Row {
-        keys: Some(("q Ctrl-C", "q Ctrl-C")),
-        help: |_| "quit (Esc closes)".into(),
+        keys: Some(("q Ctrl-C Ctrl-\\", "q Ctrl-C Ctrl-\\")),
+        help: |_| "quit".into(),
         hints: &[hint("q", "q", "quit")],
         bindings: &[
-            char('q', D, Action::Quit),
-            // Raw mode turns the terminal's signal keys into keys: Ctrl-C and Ctrl-\ quit
-            // (SIGINT and SIGQUIT would); crossterm reads Ctrl-\ as Ctrl-4.
+            // q quits from the gallery and the tour too (Esc leaves them).
+            char('q', Modes::VIEWS, Action::Quit),
+            // Raw mode turns the terminal's signal keys into keys: Ctrl-C and Ctrl-\ quit as
+            // SIGINT and SIGQUIT would, exit status 130 and 131; crossterm reads Ctrl-\ as
+            // Ctrl-4.
             with(
                 KeyModifiers::CONTROL,
                 KeyCode::Char('c'),
                 Modes::ALL,
-                Action::Quit,
+                Action::Interrupt(SIGINT),
             ),
             with(
                 KeyModifiers::CONTROL,
                 KeyCode::Char('\\'),
                 Modes::ALL,
-                Action::Quit,
+                Action::Interrupt(SIGQUIT),
             ),
             with(
                 KeyModifiers::CONTROL,
                 KeyCode::Char('4'),
                 Modes::ALL,
-                Action::Quit,
+                Action::Interrupt(SIGQUIT),
             ),
-            key(KeyCode::Esc, Modes::TYPING, Action::Escape),
         ],
     },
     Row {
-        keys: None,
-        help: |_| "suspend".into(),
+        keys: Some(("Esc", "Esc")),
+        help: |_| "close; cancel typing".into(),
+        hints: &[],
+        // Esc never quits: over a slow link an arrow key's ESC can arrive alone.
+        bindings: &[key(KeyCode::Esc, Modes::TYPING, Action::Escape)],
+    },
+    Row {
+        keys: Some(("Ctrl-Z", "Ctrl-Z")),
+        help: |_| "suspend (fg resumes)".into(),
         hints: &[],
         // Ctrl-Z suspends, as SIGTSTP would.
         bindings: &[with(
@@ -355,7 +379,6 @@ pub static ROWS: [Row; 21] = [
         hints: &[browse("Esc", "Esc", "close")],
         bindings: &[
             gallery(KeyCode::Esc, Modes::GALLERY, Move::Close),
-            gallery(KeyCode::Char('q'), Modes::GALLERY, Move::Close),
             gallery(KeyCode::Char('g'), Modes::GALLERY, Move::Close),
         ],
     },
@@ -409,6 +432,7 @@ pub(crate) fn hints(mode: Modes, knobs: bool) -> Vec<Hint> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::term::MarkerKind;
 
     /// Each hint names keys of its row that work in the hint's mode, in both forms.
     #[test]
@@ -427,6 +451,72 @@ mod tests {
             .map(|h| h.word)
             .collect();
         assert_eq!(&dashboard[..2], ["quit", "help"]);
+    }
+
+    /// The name of `k` as the help overlay writes it, in Unicode or in ASCII (crossterm reads
+    /// Ctrl-\\ as Ctrl-4).
+    fn name(k: &Key, unicode: bool) -> String {
+        let ctrl = k.mods.contains(KeyModifiers::CONTROL);
+        let shift = k.mods.contains(KeyModifiers::SHIFT);
+        let pick = |u: &str, a: &str| {
+            if unicode {
+                u.to_string()
+            } else {
+                a.to_string()
+            }
+        };
+        let base = match k.code {
+            KeyCode::BackTab => pick("⇧Tab", "S-Tab"),
+            KeyCode::Tab => "Tab".into(),
+            KeyCode::Enter => "Enter".into(),
+            KeyCode::Esc => "Esc".into(),
+            KeyCode::Backspace => "Backspace".into(),
+            KeyCode::Up => pick("↑", "Up"),
+            KeyCode::Down => pick("↓", "Dn"),
+            KeyCode::Left => pick("←", "Left"),
+            KeyCode::Right => pick("→", "Right"),
+            KeyCode::Char(' ') => "Space".into(),
+            KeyCode::Char('4') if ctrl => "\\".into(),
+            KeyCode::Char(c) if ctrl => c.to_ascii_uppercase().to_string(),
+            KeyCode::Char(c) => c.to_string(),
+            other => panic!("no name for {other:?}"),
+        };
+        match (ctrl, shift) {
+            (true, _) => format!("Ctrl-{base}"),
+            (false, true) => pick(&format!("⇧{base}"), &format!("S-{base}")),
+            _ => base,
+        }
+    }
+
+    /// Every key of the keymap, in every mode, is named in the help overlay's column of keys
+    /// (a range `1-9` names each digit), in Unicode and in ASCII: the overlay cannot leave a
+    /// key out.
+    #[test]
+    fn the_help_names_every_key() {
+        for marker in [MarkerKind::Braille, MarkerKind::Ascii] {
+            let unicode = marker != MarkerKind::Ascii;
+            let rows = help_rows(&crate::dashboard::render::glyphs(marker), unicode);
+            let mut named: Vec<String> = Vec::new();
+            for (keys, ..) in &rows {
+                for token in keys.split_whitespace() {
+                    let ends: Vec<char> = token.chars().collect();
+                    match ends[..] {
+                        [a, '-', b] if a.is_ascii_digit() && b.is_ascii_digit() => {
+                            named.extend((a..=b).map(String::from));
+                        }
+                        _ => named.push(token.to_string()),
+                    }
+                }
+            }
+            for b in ROWS.iter().flat_map(|r| r.bindings) {
+                let n = name(&b.key, unicode);
+                assert!(
+                    named.contains(&n),
+                    "the help does not name {n} ({:?})",
+                    b.key
+                );
+            }
+        }
     }
 
     /// No key means two things in one mode (with the same modifiers).
