@@ -8,8 +8,8 @@
 //! a signal arrives, and turning the signal into a cancelled run — has to be written here anyway.
 
 use std::io::{IsTerminal, Write};
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, OnceLock};
 use std::time::{Duration, Instant};
 
 use signal_hook::consts::{SIGINT, SIGTERM};
@@ -78,6 +78,8 @@ pub(crate) fn while_working<T>(
     if !std::io::stderr().is_terminal() {
         return work();
     }
+    let outside = default_outside();
+    outside.store(false, Ordering::SeqCst);
     // Set by the first signal; a signal that finds it set ends the process.
     let signalled = Arc::new(AtomicBool::new(false));
     // The number of the last signal received, 0 before any.
@@ -140,7 +142,26 @@ pub(crate) fn while_working<T>(
     for id in handlers {
         signal_hook::low_level::unregister(id);
     }
+    outside.store(true, Ordering::SeqCst);
     out.unwrap_or_else(|work| work())
+}
+
+/// While set, [`CANCELLING`]'s signals take their default action (they end the process).
+/// signal-hook cannot give a signal back its default handler: once [`while_working`]'s actions
+/// are unregistered the signal would be ignored for the rest of the program (its output written
+/// to a slow pipe, or the work itself when the drawing thread could not start). A conditional
+/// default action, registered once, stands in for the default while the flag is set, outside
+/// `while_working`.
+fn default_outside() -> &'static Arc<AtomicBool> {
+    static FLAG: OnceLock<Arc<AtomicBool>> = OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(true));
+        for signal in CANCELLING {
+            // Without it the signal keeps its default action until the first registration.
+            let _ = signal_hook::flag::register_conditional_default(signal, Arc::clone(&flag));
+        }
+        flag
+    })
 }
 
 /// A simulation's run under `control` ([`while_working`]): `work`'s result, or, when SIGINT or
