@@ -4,10 +4,10 @@
 //! wins over the answer. The frame's title bar names the theme in use.
 #![cfg(unix)]
 
-use rustix::pty::{OpenptFlags, grantpt, openpt, ptsname, unlockpt};
-use std::fs::{File, OpenOptions};
+mod common;
+
 use std::io::{Read, Write};
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 /// How the far end of the pty behaves.
 #[derive(Clone, Copy)]
@@ -21,38 +21,22 @@ enum Far {
 /// Runs `hcs snapshot ARGS` on a fresh pty and returns what it wrote there and whether it asked
 /// for the background.
 fn on_pty(far: Far, args: &[&str]) -> (String, bool) {
-    let master = openpt(OpenptFlags::RDWR | OpenptFlags::NOCTTY).expect("a pty");
-    grantpt(&master).unwrap();
-    unlockpt(&master).unwrap();
-    let name = ptsname(&master, Vec::new()).unwrap();
-    let slave = || {
-        OpenOptions::new()
-            .read(true)
-            .write(true)
-            .open(name.to_str().unwrap())
-            .unwrap()
-    };
-    let mut child = Command::new(env!("CARGO_BIN_EXE_hcs"))
-        .arg("snapshot")
-        .args([
-            "--config",
-            "/dev/null",
-            "--color",
-            "never",
-            "--size",
-            "120x40",
-        ])
-        .args(args)
-        .env("TERM", "xterm-256color")
-        .env("LANG", "C.UTF-8")
-        .env_remove("COLORFGBG")
-        .env_remove("NO_COLOR")
-        .stdin(Stdio::from(slave()))
-        .stdout(Stdio::from(slave()))
-        .stderr(Stdio::from(slave()))
-        .spawn()
-        .expect("hcs runs");
-    let mut master = File::from(master);
+    let (mut master, end) = common::pty(None);
+    let mut child = common::spawn_on_pty(
+        Command::new(env!("CARGO_BIN_EXE_hcs"))
+            .arg("snapshot")
+            .args([
+                "--config",
+                "/dev/null",
+                "--color",
+                "never",
+                "--size",
+                "120x40",
+            ])
+            .args(args)
+            .env_remove("COLORFGBG"),
+        &end,
+    );
     let mut out = Vec::new();
     let mut asked = false;
     let mut buf = [0u8; 4096];

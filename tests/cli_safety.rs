@@ -549,19 +549,11 @@ fn a_long_run_says_so_when_no_progress_line_shows_it() {
 #[cfg(unix)]
 #[test]
 fn sigterm_cancels_a_run_on_a_terminal_with_143() {
-    use rustix::pty::{OpenptFlags, grantpt, openpt, ptsname, unlockpt};
     use std::io::Read;
     use std::sync::{Arc, Mutex};
     use std::time::{Duration, Instant};
-    let master = openpt(OpenptFlags::RDWR | OpenptFlags::NOCTTY).expect("a pty");
-    grantpt(&master).unwrap();
-    unlockpt(&master).unwrap();
-    let name = ptsname(&master, Vec::new()).unwrap();
-    let slave = std::fs::OpenOptions::new()
-        .read(true)
-        .write(true)
-        .open(name.to_str().unwrap())
-        .unwrap();
+    let (master, end) = common::pty(None);
+    let slave = common::open_pty_end(&end);
     let out = std::env::temp_dir().join(format!("hcs-sigterm-{}.json", std::process::id()));
     let mut child = {
         let mut command = Command::new(bin());
@@ -577,7 +569,7 @@ fn sigterm_cancels_a_run_on_a_terminal_with_143() {
     let seen = Arc::new(Mutex::new(Vec::new()));
     let reader = {
         let seen = Arc::clone(&seen);
-        let mut master = File::from(master);
+        let mut master = master;
         std::thread::spawn(move || {
             let mut buf = [0u8; 4096];
             // EIO once the child, the last holder of the pty's other end, has gone.

@@ -15,7 +15,9 @@
 //! - [`terminal`]: raw mode, alternate screen, mouse capture, panic hook, the event loop (which
 //!   carries out the effects);
 //! - [`job`]: background work on its own thread (the Fokker–Planck and Monte Carlo runs), polled;
-//! - [`lifeline`]: signals and the loss of the terminal, which end or pause the loop from outside.
+//! - [`lifeline`]: signals and the loss of the terminal, which end or pause the loop from outside;
+//! - [`pacing`]: a round trip to the terminal after each frame, so that one frame at a time is
+//!   on its way.
 
 pub mod app;
 pub mod control;
@@ -27,6 +29,7 @@ pub(crate) mod job;
 pub mod keymap;
 pub(crate) mod lifeline;
 pub mod memo;
+mod pacing;
 pub mod render;
 pub mod save;
 pub mod scenes;

@@ -8,15 +8,18 @@
 //! terminal itself goes away the lifeline ends the process within a second, saving the
 //! settings, even though crossterm's reader never returns then.
 //!
-//! The loop is event driven: it blocks in `poll`, drains every pending event, and draws once
-//! if something changed; an idle dashboard draws nothing (the poll wakes four times a second
-//! only to look at the lifeline's flags), a running demo or tour wakes it for its next
-//! timed step, and a live scene (a simulation shown as it runs) for its next frame. Each draw is wrapped in a synchronized update, so
+//! The loop is event driven: it blocks in `poll`, drains every pending event, draws once if
+//! something changed, and waits until the terminal has read the frame ([`super::pacing`]: a
+//! slow link never holds a queue of frames). An idle dashboard draws nothing (the poll wakes
+//! four times a second only to look at the lifeline's flags), a running demo or tour wakes it
+//! for its next timed step, and a live scene (a simulation shown as it runs) for its next
+//! frame. Each draw is wrapped in a synchronized update, so
 //! terminals that support it show whole frames.
 
 use super::app::App;
 use super::input;
 use super::lifeline::Lifeline;
+use super::pacing::{Output, Pacing};
 use super::render;
 use super::update::{Action, Effect, update};
 use ratatui::crossterm::cursor::{Hide, Show};
@@ -26,10 +29,13 @@ use ratatui::crossterm::terminal::{
     BeginSynchronizedUpdate, EndSynchronizedUpdate, EnterAlternateScreen, LeaveAlternateScreen,
     disable_raw_mode, enable_raw_mode,
 };
-use ratatui::{DefaultTerminal, Terminal, backend::CrosstermBackend};
+use ratatui::{Terminal, backend::CrosstermBackend};
 use std::io;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+/// The dashboard's terminal, whose frames are drawn into memory and sent by [`Pacing`].
+type Screen = Terminal<CrosstermBackend<Output>>;
 
 /// How long a poll waits before looking at the lifeline's flags again.
 const FLAG_CHECK: Duration = Duration::from_millis(250);
@@ -94,8 +100,9 @@ pub fn run(
         }));
         enter(mouse).inspect_err(|_| leave(mouse))?;
         let _restore = Restore { mouse };
-        let mut terminal = Terminal::new(CrosstermBackend::new(io::stdout()))?;
-        let outcome = event_loop(&mut terminal, app, &lifeline, &mut changed);
+        let output = Output::default();
+        let mut terminal = Terminal::new(CrosstermBackend::new(output.clone()))?;
+        let outcome = event_loop(&mut terminal, &output, app, &lifeline, &mut changed);
         // ratatui's `Drop` shows the cursor and, when that fails, reports it with `eprintln!`,
         // which panics when stderr is the same lost terminal (before the settings are saved).
         // So the cursor is shown here, and a terminal that cannot take it is not dropped: the
@@ -111,28 +118,42 @@ pub fn run(
     outcome.map(|key| lifeline.ended_by().or(key))
 }
 
-/// Draws a frame at the terminal's size; a size the app does not know yet reaches it first,
-/// as [`Action::Resize`] (a resize while stopped sends no event).
-fn draw(terminal: &mut DefaultTerminal, app: &mut App, lifeline: &Lifeline) -> io::Result<()> {
+/// Draws a frame at the terminal's size, then waits until the terminal has read it
+/// ([`Pacing`]); a size the app does not know yet reaches it first, as [`Action::Resize`] (a
+/// resize while stopped sends no event).
+fn draw(
+    terminal: &mut Screen,
+    output: &Output,
+    app: &mut App,
+    lifeline: &Lifeline,
+    pacing: &mut Pacing,
+) -> io::Result<()> {
     let size = terminal.size()?;
     if app.size != (size.width, size.height) {
         update(app, Action::Resize(size.width, size.height));
     }
-    let _screen = lifeline.screen();
-    execute!(terminal.backend_mut(), BeginSynchronizedUpdate)?;
+    output.hold();
+    let begun = execute!(terminal.backend_mut(), BeginSynchronizedUpdate);
     let completed = terminal.draw(|frame| render::draw(frame, app)).map(|_| ());
-    execute!(terminal.backend_mut(), EndSynchronizedUpdate)?;
-    completed
+    let ended = execute!(terminal.backend_mut(), EndSynchronizedUpdate);
+    let frame = output.release();
+    begun?;
+    completed?;
+    ended?;
+    pacing.send(&frame, (size.width, size.height), lifeline)
 }
 
 fn event_loop(
-    terminal: &mut DefaultTerminal,
+    terminal: &mut Screen,
+    output: &Output,
     app: &mut App,
     lifeline: &Arc<Lifeline>,
     changed: &mut impl FnMut(&App),
 ) -> io::Result<Option<i32>> {
     let mut dirty = true;
     let mut split = input::SplitEscape::default();
+    let size = terminal.size()?;
+    let mut pacing = Pacing::start((size.width, size.height), lifeline)?;
     loop {
         if lifeline.stopping() {
             return Ok(None);
@@ -143,7 +164,7 @@ fn event_loop(
             dirty = true;
         }
         if dirty {
-            draw(terminal, app, lifeline)?;
+            draw(terminal, output, app, lifeline, &mut pacing)?;
             changed(app);
             dirty = false;
         }
@@ -168,6 +189,13 @@ fn event_loop(
                     break;
                 }
             }
+        }
+        // Answers still on their way would reach the shell once the terminal is given back.
+        if matches!(
+            effect,
+            Some(Effect::Quit | Effect::Interrupted(_) | Effect::Suspend)
+        ) {
+            pacing.drain();
         }
         match effect {
             Some(Effect::Quit) => return Ok(None),

@@ -241,3 +241,51 @@ pub fn assert_merge_names(
         format!("files: {first} and {other} come from different runs: {differs}"),
     );
 }
+
+/// A fresh pseudo-terminal, `size` (columns, rows) when given: its master end, for the test to
+/// play the terminal, and the path of its other end, for [`open_pty_end`].
+#[cfg(unix)]
+pub fn pty(size: Option<(u16, u16)>) -> (std::fs::File, std::path::PathBuf) {
+    use rustix::pty::{OpenptFlags, grantpt, openpt, ptsname, unlockpt};
+    let master = openpt(OpenptFlags::RDWR | OpenptFlags::NOCTTY).expect("a pty");
+    grantpt(&master).unwrap();
+    unlockpt(&master).unwrap();
+    if let Some((ws_col, ws_row)) = size {
+        let size = rustix::termios::Winsize {
+            ws_row,
+            ws_col,
+            ws_xpixel: 0,
+            ws_ypixel: 0,
+        };
+        rustix::termios::tcsetwinsize(&master, size).unwrap();
+    }
+    let name = ptsname(&master, Vec::new()).unwrap();
+    let path = std::path::PathBuf::from(name.to_str().unwrap());
+    (std::fs::File::from(master), path)
+}
+
+/// The other end of a [`pty`], opened for reading and writing (a child's standard stream).
+#[cfg(unix)]
+pub fn open_pty_end(path: &std::path::Path) -> std::fs::File {
+    std::fs::OpenOptions::new()
+        .read(true)
+        .write(true)
+        .open(path)
+        .unwrap()
+}
+
+/// Starts `command` with all three standard streams on the other end of a [`pty`], as on a
+/// colour terminal in a UTF-8 locale (`NO_COLOR` removed).
+#[cfg(unix)]
+pub fn spawn_on_pty(command: &mut Command, end: &std::path::Path) -> std::process::Child {
+    use std::process::Stdio;
+    command
+        .env("TERM", "xterm-256color")
+        .env("LANG", "C.UTF-8")
+        .env_remove("NO_COLOR")
+        .stdin(Stdio::from(open_pty_end(end)))
+        .stdout(Stdio::from(open_pty_end(end)))
+        .stderr(Stdio::from(open_pty_end(end)))
+        .spawn()
+        .expect("hcs runs")
+}
