@@ -19,9 +19,8 @@ use clap::Args;
 pub(crate) const MAX_MEMORY: f64 = 2e9;
 
 /// What the program needs besides the data its sizes make, in bytes, under any limit: code,
-/// libraries, the main thread's stack and the allocator's own (measured: the smallest `ulimit
-/// -v` that runs a tiny `hcs mc` is 9.4 MB; 40 MB leaves room for the pages of a 31 MB binary
-/// that a cgroup counts once read).
+/// libraries, the main thread's stack and the allocator's own, with room for the pages of the
+/// binary that a cgroup counts once they are read (docs/performance/memory.md).
 pub(crate) const OWN: f64 = 40e6;
 
 /// What each worker thread needs under an address-space limit (`ulimit -v`, which counts
@@ -32,12 +31,9 @@ pub(crate) const THREAD_ADDRESS_SPACE: f64 = (66u64 << 20) as f64;
 /// A worker thread's stack (Rust's default, which rayon keeps), with its guard page.
 pub(crate) const THREAD_STACK: f64 = ((2u64 << 20) + 4096) as f64;
 
-/// The share of a limit, less [`OWN`] and the threads, that the estimates may fill. The
-/// estimates are upper bounds (measured under `ulimit -v`: `hcs mc --xi 1 --h 0.5 --particles
-/// 1000 --blocks 200 --points 20000`, estimated at 703 MB, runs from 549 MB of address space
-/// on; `--particles 2000 --blocks 2000 --points 2000`, 635 MB, from 544 MB; `hcs md --n
-/// 100000`, 34 MB, from 36.6 MB), so 90 % leaves a margin for the allocator's fragmentation
-/// and what no estimate counts.
+/// The share of a limit, less [`OWN`] and the threads, that the estimates may fill: the
+/// estimates are upper bounds, and the rest is a margin for the allocator's fragmentation and
+/// what no estimate counts (docs/performance/memory.md).
 pub(crate) const SHARE: f64 = 0.9;
 
 /// The `--max-memory` flag, shared by the commands that take sizes.
@@ -256,9 +252,9 @@ impl Budget {
             };
         }
         check(what, bytes, budget)?;
-        // A given --max-memory is the user's to give: the estimates are upper bounds (a run
-        // estimated at 703 MB ran in 549 MB of address space), so a run above what a limit
-        // leaves may still fit; it is warned of, not refused.
+        // A given --max-memory is the user's to give: the estimates are upper bounds
+        // (docs/performance/memory.md), so a run above what a limit leaves may still fit; it
+        // is warned of, not refused.
         if self.max_memory.is_some()
             && let Some(limit) = limits.iter().find(|l| bytes > l.budget(threads))
         {

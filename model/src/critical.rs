@@ -32,11 +32,10 @@
 //!   variance as a centred second moment (see `critical/moments.rs`).
 //!
 //! The default functions ([`eta_s`], [`width`], [`p_star`]) take in each region the faster
-//! method that meets the targets (measured in release, best of 5, on a loaded 2-core machine,
-//! by the ignored test `timing` in `model/tests/critical.rs`): the series (0.05–0.15 µs per
-//! call), the continued fraction (0.3 µs; 1.4 µs for P*_s, which adds two K calls) and, for
-//! 1 < a < 12, the quadrature (1.5–2.8 µs) rather than the I form's four Bessel calls
-//! (3.3–4.5 µs).
+//! method that meets the targets (timed by the ignored test `timing` in
+//! `model/tests/critical.rs`; the times are in docs/performance/model.md): the series, the
+//! continued fraction and, for 1 < a < 12, the quadrature rather than the I form's four Bessel
+//! calls.
 //!
 //! Accuracy (relative, against the mpmath table `assets/reference/critical.json`: 866 δ in
 //! [−1e4, 1e4], every 1/40 over |δ| ≤ 10 and every branch switch, and 224 P*_s points): default

@@ -6,8 +6,8 @@
 //! A call is one trajectory from s = 0 to the case's s, so the time per call is what one point
 //! of `hcs eval --s` costs. The naive methods integrate the textbook rate (2.7) in φ itself and
 //! take Δφ = φ − φ_s: however small their steps, Δφ then has a noise floor at ~1e-16 φ_s.
-//! (DP45 in φ at rtol 1e-12 is left out: it needs ~17 ms a point on the power law to s = 1e95,
-//! more than the whole `--quick` budget, and fails by the same floor.)
+//! (DP45 in φ at rtol 1e-12 is left out: on the power law to s = 1e95 it is too slow for
+//! `--quick`, and it fails by the same floor.)
 
 use super::{Cases, Computation, Method, rows};
 use hcs_model::ode::{Dopri5, Tolerance};

@@ -26,7 +26,7 @@
 //! The functions come from the complex-bessel crate (Amos' algorithm 644), measured against
 //! mpmath at the orders 1/4, 3/4 for x ∈ [1e-6, 1e4] by the test `complex_bessel_accuracy` in
 //! `model/tests/critical.rs`: relative error ≤ 4e-14 for e^(−x) I_ν (worst near x = 17) and
-//! ≤ 4e-14 for e^x K_ν (worst near x = 1.7); ≈ 0.3 µs (K) and 0.7 µs (I) per call.
+//! ≤ 4e-14 for e^x K_ν (worst near x = 1.7).
 
 use super::{Normalised, Shape};
 use complex_bessel::{besseli_scaled, besselk_scaled};

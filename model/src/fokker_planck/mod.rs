@@ -110,8 +110,8 @@ impl Coefficients for MaxEntropy {
 
 /// The discretised Fokker–Planck operator for one (ξ*, h) (or one set of [`Coefficients`]).
 ///
-/// Construction evaluates the coefficients at ~5N points (most of the cost: ~0.1 ms per 100
-/// cells for [`MaxEntropy`]); every query after that is O(N).
+/// Construction evaluates the coefficients at ~5N points (most of the cost, for
+/// [`MaxEntropy`]); every query after that is O(N).
 #[derive(Debug, Clone)]
 pub struct FokkerPlanck {
     discrete: grid::Discrete,
@@ -365,10 +365,9 @@ pub fn converged_rate<C: Coefficients + ?Sized>(c: &C) -> Option<f64> {
 /// assets/reference/fokker_planck_rate.json (9 cases: normal, critical and ordered phases, h
 /// from 1e−4 to 0.5): at most 4.7e−10, at (ξ*, h) = (0, 0.5); at most 7e−11 for h ≤ 1e−2. Against
 /// the same Romberg step from 800, 1600 and 3200 cells at h = 0.7, 0.9 and 0.99: at most
-/// 4.2e−10. (One Richardson step from 800 and 1600 cells, used before, was
-/// off by up to 1.4e−7, at h = 0.5, where the span is ~90 in ln φ and Δx⁴ is not negligible.)
-/// 2.9 ms per call (release, `hcs bench`; most of it the ~14000 evaluations of the kinetic
-/// functions and the bisections).
+/// 4.2e−10. One Richardson step from 800 and 1600 cells is not enough: off by up to 1.4e−7 at
+/// h = 0.5, where the span is ~90 in ln φ and Δx⁴ is not negligible. Most of the cost is the
+/// ~14000 evaluations of the kinetic functions and the bisections (`hcs bench` times it).
 ///
 /// # Errors
 /// As [`FokkerPlanck::new`].
@@ -379,8 +378,7 @@ pub fn relaxation_rate(xi: f64, h: f64) -> Result<f64, ParamError> {
 }
 
 /// The stationary mean φ̄_s(ξ*, h) of (3.4) for the maximum-entropy fluid, at
-/// [`DEFAULT_CELLS`]: relative error ≤ 1e−13 (measured) against the mpmath table, in ~0.1–0.3 ms
-/// (release build, median of 201 calls).
+/// [`DEFAULT_CELLS`]: relative error ≤ 1e−13 (measured) against the mpmath table.
 ///
 /// # Errors
 /// As [`FokkerPlanck::new`].
