@@ -213,12 +213,18 @@ fn clap_line(e: &clap::Error) -> String {
 ///   alone, so a missing value is still reported as missing.
 /// - A flag of the top level given before a subcommand (`hcs --xi 1.1 snapshot`) is refused by
 ///   name: the top-level flags are the dashboard's, and the subcommand would not see them.
+/// - `-h` or `--help` among the words of clap's `help` subcommand (`hcs help --help`, `hcs mc
+///   help merge -h`) asks, as after any other command, for the help of the command it follows:
+///   `help`'s own, as `hcs help help` prints it (clap would read the flag as the name of a
+///   command and refuse it). Words before it that name no command are left to clap's refusal.
 fn prepare(command: &clap::Command, args: Vec<OsString>) -> Result<Vec<OsString>, Error> {
     let mut out: Vec<OsString> = Vec::with_capacity(args.len());
     let mut current = command;
     let mut depth = 0;
     // Top-level flags seen before the first subcommand.
     let mut top_flags: Vec<String> = Vec::new();
+    // Where the word `help` of clap's help subcommand is in `out`, once it is given.
+    let mut help_at: Option<usize> = None;
     let mut args = args.into_iter();
     if let Some(program) = args.next() {
         out.push(program);
@@ -248,6 +254,15 @@ fn prepare(command: &clap::Command, args: Vec<OsString>) -> Result<Vec<OsString>
                 "{}: the field is --h; -h is help (alone, or --help)",
                 crate::term::quote(&given)
             )));
+        }
+        if let Some(at) = help_at {
+            if matches!(text.as_str(), "-h" | "--help") && names_commands(current, &out[at + 1..]) {
+                out.truncate(at + 1);
+                out.push("help".into());
+                return Ok(out);
+            }
+            out.push(arg);
+            continue;
         }
         if let Some(flag) = text.strip_prefix("--") {
             let (long, inline) = flag
@@ -281,6 +296,8 @@ fn prepare(command: &clap::Command, args: Vec<OsString>) -> Result<Vec<OsString>
                 }
                 continue;
             }
+        } else if text == "help" && is_help_subcommand(current) {
+            help_at = Some(out.len());
         } else if !text.starts_with('-')
             && let Some(sub) = current.find_subcommand(&text)
         {
@@ -329,6 +346,35 @@ fn misplaced(
     } else {
         format!("{flag}: a flag of the dashboard (plain `hcs`), not of `hcs {name}`")
     }
+}
+
+/// True when `help` given to `command` is the help subcommand clap adds to a command with
+/// subcommands (when it builds the command: before, `command.find_subcommand("help")` does not
+/// see it; after, it is the one without a help flag).
+fn is_help_subcommand(command: &clap::Command) -> bool {
+    command.has_subcommands()
+        && !command.is_disable_help_subcommand_set()
+        && command
+            .find_subcommand("help")
+            .is_none_or(clap::Command::is_disable_help_flag_set)
+}
+
+/// True when `words`, the arguments of `parent`'s help subcommand, name a command as that
+/// subcommand reads them: each a subcommand of the one before (the first of `parent`), the last
+/// possibly `help` itself; none names `parent`.
+fn names_commands(parent: &clap::Command, words: &[OsString]) -> bool {
+    let mut current = parent;
+    for (i, word) in words.iter().enumerate() {
+        let Some(word) = word.to_str() else {
+            return false;
+        };
+        if let Some(sub) = current.find_subcommand(word) {
+            current = sub;
+        } else if !(word == "help" && i + 1 == words.len() && is_help_subcommand(current)) {
+            return false;
+        }
+    }
+    true
 }
 
 /// A flag clap knows in any command: `--name`, `-h`, `-V` (a value that starts with `-` is

@@ -72,6 +72,50 @@ fn dash_h_with_a_value_is_refused_and_alone_is_help() {
     }
 }
 
+/// clap's `help` subcommand, at every level that has one (`hcs help`, `hcs mc help`, …), takes
+/// `-h` and `--help` as every other command does: its own help, what `help help` prints, on
+/// stdout with exit 0 and nothing on stderr, wherever among its words the flag comes; words
+/// before it that name no command are still refused.
+#[test]
+fn help_takes_help_as_every_command_does() {
+    let mut levels = 0;
+    for (path, c) in commands().into_iter().filter(|(_, c)| c.has_subcommands()) {
+        levels += 1;
+        let own = hcs(&with(&path, &["help", "help"]));
+        assert!(own.status.success(), "{path:?}");
+        let text = String::from_utf8_lossy(&own.stdout).into_owned();
+        let name: Vec<&str> = std::iter::once("hcs")
+            .chain(path.iter().map(String::as_str))
+            .collect();
+        let usage = format!("Usage: {} help [COMMAND]...", name.join(" "));
+        assert!(text.contains(&usage), "{path:?}: {text}");
+        let first = c.get_subcommands().next().expect("a subcommand").get_name();
+        for form in [
+            &["--help"][..],
+            &["-h"],
+            &[first, "--help"],
+            &["-h", first],
+            &["help", "-h"],
+        ] {
+            let args: Vec<&str> = with(&path, &["help"])
+                .into_iter()
+                .chain(form.iter().copied())
+                .collect();
+            let out = hcs(&args);
+            assert!(
+                out.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            assert_eq!(String::from_utf8_lossy(&out.stdout), text, "{args:?}");
+            assert!(out.stderr.is_empty(), "{args:?}");
+        }
+        let stderr = usage_error(&with(&path, &["help", "nosuch", "--help"]));
+        assert!(stderr.contains("nosuch"), "{path:?}: {stderr}");
+    }
+    assert_eq!(levels, 3, "hcs, hcs mc and hcs md have subcommands");
+}
+
 /// A top-level flag (the dashboard's) given before a subcommand is refused, naming the flag;
 /// it is never parsed and then ignored.
 #[test]
