@@ -8,8 +8,10 @@
 //! | value | JSON | CSV, text |
 //! |---|---|---|
 //! | finite x | the shortest decimal that reads back as x | the same |
-//! | +∞, −∞ (a divergence or a limit: χ and τ* at the critical point, δ at h = 0) | `"inf"`, `"-inf"` | `inf`, `-inf` |
-//! | undefined (a break in a curve, α_h at the critical point) | `null` | empty |
+//! | +∞, −∞ (a divergence or a limit: χ and τ* at the critical point, δ at h = 0, ξ0* at φ = 0 for h > 0) | `"inf"`, `"-inf"` | `inf`, `-inf` |
+//! | undefined (α_h at the critical point) | `null` | empty |
+//!
+//! A curve breaks at a value of either of the last two kinds, and its data keep which.
 //!
 //! JSON has no infinities and serde_json writes every non-finite double as `null`, which would
 //! make an infinite value and an undefined one look the same; a field that may be infinite is

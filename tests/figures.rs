@@ -25,12 +25,13 @@ fn param(c: &Curve, name: &str) -> f64 {
 }
 
 /// Every 20th point of `c` (and the last) has y = f(x) exactly: the figure plots the model's
-/// own function, nothing re-derived. NaN (a break in the curve) must match NaN.
+/// own function, nothing re-derived. A value that is not finite (a break in the curve) is
+/// the model's too: ±∞ where it is ±∞, NaN where it is NaN.
 fn check(c: &Curve, f: impl Fn(f64) -> f64) {
     let n = c.points.len();
     assert_eq!(n, figures::SAMPLES, "{}", c.label);
     for p in c.points.iter().step_by(20).chain(c.points.last()) {
-        let want = Some(f(p[0])).filter(|y| y.is_finite()).unwrap_or(f64::NAN);
+        let want = f(p[0]);
         assert!(
             p[1].to_bits() == want.to_bits() || (p[1].is_nan() && want.is_nan()),
             "{} at x = {}: {} vs the model's {}",
@@ -365,8 +366,16 @@ fn csv_num(s: &str) -> f64 {
     }
 }
 
+/// A number of the exported JSON: a JSON number, `"inf"` or `"-inf"`, or `null` (undefined).
 fn json_num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or(f64::NAN)
+    match v {
+        Value::Null => f64::NAN,
+        Value::String(s) if s == "inf" => f64::INFINITY,
+        Value::String(s) if s == "-inf" => f64::NEG_INFINITY,
+        v => v
+            .as_f64()
+            .unwrap_or_else(|| panic!("not a number of the export: {v}")),
+    }
 }
 
 fn same(a: f64, b: f64) -> bool {
@@ -430,6 +439,50 @@ fn csv_and_json_parse_and_match_each_other_and_the_model() {
     let json: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
     assert_eq!(json["panels"][0]["curves"][0]["params"]["delta"], "-inf");
     assert!(series(&f, Format::Csv).contains(",delta=-inf,"));
+}
+
+/// Fig. 2's ξ0*(φ̄) at φ̄ = 0 is −∞ for h > 0 (2.6): the export writes it as the program writes
+/// every infinity, `"-inf"` in JSON and `-inf` in CSV, not as the `null` of an undefined value,
+/// and the drawing breaks the curve there (no point drawn at an infinite pixel).
+#[test]
+fn fig2_writes_the_infinite_xi0_at_zero_as_minus_inf() {
+    let f = fig(2);
+    let json: Value = serde_json::from_str(&series(&f, Format::Json)).unwrap();
+    let curves = json["panels"][0]["curves"].as_array().unwrap();
+    let mut infinite = 0;
+    for (c, jc) in f.panels[0].curves.iter().zip(curves) {
+        let first = &jc["points"][0];
+        assert_eq!(first[0], 0.0, "{}", c.label);
+        let h = c.params.iter().find(|(k, _)| k == "h").map(|p| p.1);
+        if let Some(h) = h.filter(|&h| h > 0.0) {
+            assert_eq!(maxent::xi0(h, 0.0), f64::NEG_INFINITY);
+            assert_eq!(first[1], "-inf", "{}", c.label);
+            infinite += 1;
+        }
+        let points = jc["points"].as_array().unwrap();
+        assert!(points.iter().all(|p| !p[1].is_null()), "{}", c.label);
+    }
+    assert_eq!(infinite, 2, "the h = 10⁻² and 10⁻³ curves");
+    let csv = series(&f, Format::Csv);
+    let zero_rows: Vec<&str> = csv
+        .lines()
+        .filter(|l| l.contains(",curve,") && l.contains("ξ0*, h = 0.01"))
+        .take(1)
+        .collect();
+    assert!(zero_rows[0].ends_with(",0.0,-inf"), "{zero_rows:?}");
+    let svg = series(&f, Format::Svg);
+    let paths: Vec<&str> = svg
+        .split(" d=\"")
+        .skip(1)
+        .map(|rest| &rest[..rest.find('"').unwrap()])
+        .collect();
+    assert!(paths.len() >= curves.len());
+    assert!(
+        paths
+            .iter()
+            .all(|d| !d.is_empty() && !d.contains("inf") && !d.contains("NaN")),
+        "{paths:?}"
+    );
 }
 
 fn app_at(xi: f64, h: f64) -> App {

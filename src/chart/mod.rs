@@ -141,7 +141,8 @@ pub struct Curve {
     pub params: Vec<(String, f64)>,
     #[serde(serialize_with = "stroke_name")]
     pub stroke: Stroke,
-    /// (x, y) in data coordinates (NaN: a break in the curve).
+    /// (x, y) in data coordinates (a value that is not finite, ±∞ or NaN: a break in the drawn
+    /// curve).
     #[serde(serialize_with = "crate::real::json_points")]
     pub points: Vec<[f64; 2]>,
     #[serde(skip)]

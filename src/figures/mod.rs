@@ -169,8 +169,11 @@ pub(crate) fn logspace(lo: f64, hi: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// A curve of `f` over the samples `xs`. A value that is not finite (ξ0* = −∞ at φ = 0, the
-/// Dirac mass of P*_s at δ = +∞) is stored as NaN: a break in the curve, `null` in JSON.
+/// A curve of `f` over the samples `xs`, each value as `f` gives it. A value that is not
+/// finite is a break in the drawn curve; the data keep what it is ([`crate::real`]): ±∞, a
+/// limit (ξ0* = −∞ at φ = 0 for h > 0, the Dirac mass of P*_s at x = 1 for δ = +∞), is written
+/// `"-inf"`/`"inf"` in JSON and `-inf`/`inf` in CSV; NaN, a value that is undefined (α_h at the
+/// critical point), `null` and an empty field.
 pub(crate) fn curve(
     label: impl Into<String>,
     params: &[(&str, f64)],
@@ -183,13 +186,7 @@ pub(crate) fn curve(
         label: label.into(),
         params: params.iter().map(|(k, v)| ((*k).to_string(), *v)).collect(),
         stroke,
-        points: xs
-            .iter()
-            .map(|&x| {
-                let y = f(x);
-                [x, if y.is_finite() { y } else { f64::NAN }]
-            })
-            .collect(),
+        points: xs.iter().map(|&x| [x, f(x)]).collect(),
     }
 }
 

@@ -3,9 +3,9 @@
 //!
 //! CSV (RFC 4180, one header row): `source,panel,kind,index,label,stroke,params,x,y`, one row
 //! per point; `kind` is `curve`, `mark` or `now`; `params` is `name=value` pairs joined by `;`.
-//! Numbers follow [`crate::real`] in both: shortest round-trip, ±∞ as `inf`/`-inf`, a break in
-//! a curve as an empty CSV field or JSON `null`. JSON is the [`Figure`](super::Figure) or scene
-//! data itself.
+//! Numbers follow [`crate::real`] in both: shortest round-trip, ±∞ as `inf`/`-inf` (CSV) and
+//! `"inf"`/`"-inf"` (JSON), an undefined value as an empty CSV field or JSON `null`; a curve
+//! breaks at either. JSON is the [`Figure`](super::Figure) or scene data itself.
 
 use super::{Panel, stroke_label};
 use serde::Serialize;
