@@ -200,6 +200,32 @@ pub(crate) fn differences(a: &serde_json::Value, b: &serde_json::Value) -> Vec<S
         .collect()
 }
 
+/// The relative slack of the consistency checks of a block's sums ([`Blocks::misfit`]): sums
+/// that agree in exact arithmetic differ by their rounding, many orders of magnitude below it.
+pub(crate) const SLACK: f64 = 1e-9;
+
+/// The range that a histogram puts on the sum of the values it counts: `hist[i]` values in
+/// \[i w, (i+1) w) and `overflow` beyond the last bin, at w = `width`, sum to at least
+/// Σ i w `hist[i]` + overflow · bins · w and, with no overflow, less than Σ (i+1) w `hist[i]`
+/// (+∞ with some); widened by [`SLACK`].
+pub(crate) fn hist_sum_range(hist: &[u64], overflow: u64, width: f64) -> [f64; 2] {
+    let lower: f64 = hist
+        .iter()
+        .enumerate()
+        .map(|(i, &n)| i as f64 * width * n as f64)
+        .sum::<f64>()
+        + overflow as f64 * hist.len() as f64 * width;
+    let upper = if overflow > 0 {
+        f64::INFINITY
+    } else {
+        hist.iter()
+            .enumerate()
+            .map(|(i, &n)| (i + 1) as f64 * width * n as f64)
+            .sum()
+    };
+    [lower * (1.0 - SLACK), upper * (1.0 + SLACK)]
+}
+
 /// The sums of some blocks of one run, in index order: what a shard writes and a merge
 /// combines. The JSON is `{"config": …, "blocks": […]}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -221,8 +221,11 @@ fn shard_files(tag: &str) -> (std::path::PathBuf, Vec<String>) {
 
 /// Merge refuses a part that is not what a run writes, by the bad-input contract, naming the
 /// file and what is wrong: the histogram shortened, emptied and lengthened, a count that the
-/// others contradict, a string where a number goes, a replica not whole or another shard's,
-/// and a config that its tally belies.
+/// others or the config contradict (impurity samples, collisions, samples against τ), sums in
+/// range that the others rule out (a histogram whose bins cannot hold Σφ, Σφ² outside
+/// [(Σφ)²/n, (Σφ)²], ⟨v⁴⟩/⟨v²⟩² below 1, ⟨|v|⟩/v_rms above 1, an energy fraction other than
+/// its Σφ makes, a positive energy loss), a string where a number goes, a replica not whole or
+/// another shard's, and a config that its tally belies.
 #[test]
 fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
     let (dir, files) = shard_files("malformed");
@@ -269,6 +272,55 @@ fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
         "tau",
         Value::from(-1.0),
         "block 4 (replica 1)'s tau is -1, below 0",
+    );
+    // Sums each in range and the counts right, but mutually absurd.
+    let number = |e: &common::Edits, field: &str| e.number(&format!("/tally/blocks/0/{field}"));
+    let fluid = edits.count("/tally/blocks/0/fluid_collisions");
+    edits.block(
+        "fluid_collisions",
+        Value::from(fluid + 1),
+        "block 4 (replica 1)'s fluid_collisions and impurity_collisions are",
+    );
+    edits.block(
+        "fluid_loss",
+        Value::from(1.0),
+        "block 4 (replica 1)'s fluid_loss is 1, above 0",
+    );
+    assert!(samples > 2);
+    edits.block(
+        "tau",
+        Value::from(3.0 * number(&edits, "tau")),
+        &format!("block 4 (replica 1) has {samples} samples, where its tau of"),
+    );
+    let counted = hist
+        .iter()
+        .map(|c| c.as_u64().expect("a count"))
+        .sum::<u64>();
+    let mut top = vec![0; n];
+    top[n - 1] = counted;
+    edits.block("hist", Value::from(top), "block 4 (replica 1)'s phi is");
+    let phi = number(&edits, "phi");
+    for phi_sq in [0.0, 4.0 * phi * phi] {
+        edits.block(
+            "phi_sq",
+            Value::from(phi_sq),
+            "block 4 (replica 1)'s phi_sq is",
+        );
+    }
+    edits.block(
+        "fourth",
+        Value::from(0.5 * samples as f64),
+        "block 4 (replica 1)'s fourth is",
+    );
+    edits.block(
+        "speed",
+        Value::from(2.0 * samples as f64),
+        "block 4 (replica 1)'s speed is",
+    );
+    edits.block(
+        "energy_fraction",
+        Value::from(2.0 * number(&edits, "energy_fraction")),
+        "block 4 (replica 1)'s energy_fraction is",
     );
     edits.block(
         "phi",

@@ -558,9 +558,11 @@ fn merge_refuses_a_part_with_non_finite_estimates() {
 /// Merge refuses a part that is not what a run writes, by the bad-input contract, naming the
 /// file and what is wrong, before any estimate is computed from it (a block's array shortened
 /// once panicked in the estimates): each array of a block shortened, emptied and lengthened, a
-/// count that the others contradict, a Σφ² its φ's rule out, a string where a number goes,
-/// blocks out of order, repeated or of another shard, and a config or "complete" that its
-/// tally belies.
+/// count that the others contradict, sums in range that the others rule out (a Σφ² below
+/// (Σφ)²/n, a histogram whose bins cannot hold its Σφ, a velocity correlation beyond
+/// Cauchy–Schwarz, φ's autocorrelation at 0 other than Σφ² or above it at a lag), a string
+/// where a number goes, blocks out of order, repeated or of another shard, and a config or
+/// "complete" that its tally belies.
 #[test]
 fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
     let (dir, files) = shard_files("malformed", 2);
@@ -633,6 +635,58 @@ fn merge_refuses_a_malformed_part_naming_the_file_and_the_fault() {
         "phi_sq",
         Value::from(0.0),
         "block 1's phi_sq is 0, below the (Σφ)²/n",
+    );
+    // Sums each in range and the counts right, but mutually absurd.
+    let relax = edits.count("/tally/config/relax") as usize;
+    let bins = edits
+        .at("/tally/blocks/0/hist")
+        .as_array()
+        .expect("an array")
+        .len();
+    let hist: Vec<u64> = (0..bins)
+        .map(|i| edits.count(&format!("/tally/blocks/0/hist/{i}")))
+        .collect();
+    // Every sample moved to the last bin: the same count, but far more than the block's Σφ.
+    let mut top = vec![0; hist.len()];
+    top[hist.len() - 1] = hist.iter().sum::<u64>();
+    edits.block(
+        "hist",
+        Value::from(top),
+        &format!("block 1's phi[{relax}..] sums to"),
+    );
+    let (at_relax, next) = (
+        edits.number(&format!("/tally/blocks/0/phi/{relax}")),
+        edits.number(&format!("/tally/blocks/0/phi/{}", relax + 1)),
+    );
+    assert!(at_relax > 0.0 && next > 0.0);
+    edits.block(
+        "vacf/1",
+        Value::from(at_relax + next),
+        "block 1's vacf[1] is",
+    );
+    edits.block(
+        "vacf/1",
+        Value::from(-(at_relax + next)),
+        "block 1's vacf[1] is -",
+    );
+    let phi_sq = edits.number("/tally/blocks/0/phi_sq");
+    edits.block(
+        "phi_acf/0",
+        Value::from(2.0 * phi_sq),
+        "block 1's phi_acf[0] is",
+    );
+    assert!(
+        edits
+            .at("/tally/blocks/0/phi_acf")
+            .as_array()
+            .expect("an array")
+            .len()
+            > 1
+    );
+    edits.block(
+        "phi_acf/1",
+        Value::from(2.0 * edits.number("/tally/blocks/0/phi_acf/0")),
+        "block 1's phi_acf[1] is",
     );
     edits.block(
         "index",

@@ -563,6 +563,18 @@ impl Config {
         }
     }
 
+    /// τ between two samples: the time of N/2 collisions at the predicted rate
+    /// ([`Self::collision_rate`]).
+    pub(crate) fn sample_step(&self) -> f64 {
+        0.5 * self.spec.fluid as f64 / self.collision_rate()
+    }
+
+    /// The collisions of block `block` of a replica (its index within the replica, from 0; the
+    /// warm-up excluded) ([`cuts`]).
+    pub(crate) fn block_collisions(&self, block: usize) -> u64 {
+        cut(self, block + 1) - cut(self, block)
+    }
+
     /// Predicted collisions per unit τ (Enskog, Maxwellian fluid at the impurities' T0 = T):
     /// N/2 · n π σ² g √2 ⟨v⟩ + K n π σ̄² g0 ⟨v⟩ (1 + m/m0)^½, with ⟨v⟩/v_rms = (8/3π)^½.
     pub(crate) fn collision_rate(&self) -> f64 {
@@ -622,14 +634,16 @@ impl Config {
 
 /// The collisions that end the warm-up and each block of a replica: ⌊C·w⌋ then equal parts.
 fn cuts(config: &Config) -> Vec<u64> {
+    (0..=config.spec.blocks).map(|k| cut(config, k)).collect()
+}
+
+/// The collisions of a replica at the end of its `k`th stretch ([`cuts`]): the warm-up's,
+/// ⌊C·w⌋, for k = 0, then that of block k − 1, ⌊C·w⌋ + ⌊(C − ⌊C·w⌋) k/B⌋.
+fn cut(config: &Config, k: usize) -> u64 {
     let c = config.spec.collisions;
     let warm = (c as f64 * config.spec.warmup).floor() as u64;
     let b = config.spec.blocks as u64;
-    let mut out = vec![warm];
-    out.extend(
-        (1..=b).map(|k| warm + (u128::from(c - warm) * u128::from(k) / u128::from(b)) as u64),
-    );
-    out
+    warm + (u128::from(c - warm) * k as u128 / u128::from(b)) as u64
 }
 
 /// The start of replica `replica`: a random subset of the sites of an fcc lattice, Maxwellian
@@ -705,11 +719,7 @@ impl crate::shard::Blocks for Config {
     /// Its histogram's length and the counts and sums that follow from it
     /// ([`BlockTally::misfit`]).
     fn misfit(&self, b: &BlockTally) -> Option<String> {
-        b.misfit(
-            &self.block_name(b.index),
-            self.spec.hist_bins,
-            self.spec.impurities,
-        )
+        b.misfit(&self.block_name(b.index), self)
     }
 }
 

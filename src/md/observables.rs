@@ -64,6 +64,7 @@ use super::events::{dot, sub};
 use super::pages::Arrays;
 use super::system::System;
 use crate::monte_carlo::observables::STATIONARITY_Z;
+use crate::shard::{SLACK, hist_sum_range};
 
 /// The fluid an impurity keeps out of the density mode at wave number `k` (module docs): n (4π/3)
 /// σ̄³ F(kσ̄), F(y) = 3(sin y − y cos y)/y³ (the sphere's form factor), by its series 1 − y²/10 +
@@ -332,11 +333,20 @@ impl BlockTally {
         self.impurity_exchange += c.impurity_exchange;
     }
 
-    /// What is wrong with this block as the block `name` of a run with `bins` bins and
-    /// `impurities` impurities, as a sentence naming it: another histogram length, impurity
-    /// samples other than samples × impurities, a histogram that does not count each impurity
-    /// sample once, or a negative sum of non-negative terms; `None` when it fits.
-    pub(crate) fn misfit(&self, name: &str, bins: usize, impurities: u64) -> Option<String> {
+    /// What is wrong with this block as the block `name` of a run of `config`, as a sentence
+    /// naming it and the field: another histogram length; impurity samples other than samples ×
+    /// impurities; a histogram that does not count each impurity sample once; a negative sum of
+    /// non-negative terms, or a positive fluid_loss (each term ΔE/E ≤ 0); collisions other
+    /// than the block's share of the run's ([`Config::block_collisions`]); samples other than
+    /// its τ allows, within one of τ/[`Config::sample_step`]; or sums that their terms' bounds
+    /// rule out: Σφ outside what the histogram allows ([`hist_sum_range`]), Σφ² outside
+    /// [(Σφ)²/n, (Σφ)²] (Cauchy–Schwarz over the n impurity samples, and φ ≥ 0), fourth below
+    /// samples (each ⟨v⁴⟩/⟨v²⟩² ≥ 1), speed above samples (each ⟨|v|⟩/v_rms ≤ 1), or an
+    /// energy_fraction other than (m0/m)/N · Σφ (each sample's K0/K is (m0/m)/N times its
+    /// Σφ). `None` when it fits; sums that agree in exact arithmetic may differ by [`SLACK`].
+    pub(crate) fn misfit(&self, name: &str, config: &Config) -> Option<String> {
+        let bins = config.hist_bins();
+        let impurities = config.impurities() as u64;
         if self.hist.len() != bins {
             return Some(format!(
                 "{name}'s hist has {} values, its config asks for {bins}",
@@ -371,12 +381,75 @@ impl BlockTally {
             ("energy_fraction", self.energy_fraction),
             ("tau", self.tau),
         ];
-        non_negative
-            .into_iter()
-            .find(|(_, x)| *x < 0.0)
-            .map(|(field, x)| {
-                format!("{name}'s {field} is {x}, below 0 for a sum of non-negative terms")
-            })
+        if let Some((field, x)) = non_negative.into_iter().find(|(_, x)| *x < 0.0) {
+            return Some(format!(
+                "{name}'s {field} is {x}, below 0 for a sum of non-negative terms"
+            ));
+        }
+        if self.fluid_loss > 0.0 {
+            return Some(format!(
+                "{name}'s fluid_loss is {}, above 0 for a sum of energy losses",
+                self.fluid_loss
+            ));
+        }
+        let block = self.index % config.blocks().max(1);
+        let runs = config.block_collisions(block);
+        let collided = u128::from(self.fluid_collisions) + u128::from(self.impurity_collisions);
+        if collided != u128::from(runs) {
+            return Some(format!(
+                "{name}'s fluid_collisions and impurity_collisions are {} and {}, {collided} in \
+                 all, where its config runs {runs} collisions in it",
+                self.fluid_collisions, self.impurity_collisions
+            ));
+        }
+        let step = config.sample_step();
+        let expected = self.tau / step;
+        if (self.samples as f64 - expected).abs() > 1.0 + SLACK * expected {
+            return Some(format!(
+                "{name} has {} samples, where its tau of {} holds {expected} sample steps of {step}",
+                self.samples, self.tau
+            ));
+        }
+        let [lo, hi] = hist_sum_range(&self.hist, self.hist_overflow, config.bin_width());
+        if !(lo..=hi).contains(&self.phi) {
+            return Some(format!(
+                "{name}'s phi is {}, outside the [{lo}, {hi}] that its hist allows",
+                self.phi
+            ));
+        }
+        let n = self.impurity_samples.max(1) as f64;
+        let square = self.phi * self.phi;
+        let (least, most) = (square / n * (1.0 - SLACK), square * (1.0 + SLACK));
+        if !(least..=most).contains(&self.phi_sq) {
+            return Some(format!(
+                "{name}'s phi_sq is {}, outside the [(Σφ)²/n, (Σφ)²] = [{}, {square}] that its \
+                 phi allows over {n} impurity samples",
+                self.phi_sq,
+                square / n
+            ));
+        }
+        let count = self.samples as f64;
+        if self.fourth < count * (1.0 - SLACK) {
+            return Some(format!(
+                "{name}'s fourth is {}, below its {count} samples (each ⟨v⁴⟩/⟨v²⟩² ≥ 1)",
+                self.fourth
+            ));
+        }
+        if self.speed > count * (1.0 + SLACK) {
+            return Some(format!(
+                "{name}'s speed is {}, above its {count} samples (each ⟨|v|⟩/v_rms ≤ 1)",
+                self.speed
+            ));
+        }
+        let physics = config.physics();
+        let fraction = physics.mass0 / physics.fluid as f64 * self.phi;
+        if (self.energy_fraction - fraction).abs() > SLACK * fraction {
+            return Some(format!(
+                "{name}'s energy_fraction is {}, where its phi makes (m0/m)/N · Σφ = {fraction}",
+                self.energy_fraction
+            ));
+        }
+        None
     }
 
     /// The sums as one vector (counts as f64, exact below 2⁵³), histogram last.

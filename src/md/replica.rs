@@ -33,8 +33,8 @@ impl<A: Arrays> Replica<A> {
         let sys = start_in(config, replica);
         let fluid = sys.physics().fluid as f64;
         Self {
-            dtau: 0.5 * fluid / config.collision_rate(),
-            next_sample: 0.5 * fluid / config.collision_rate(),
+            dtau: config.sample_step(),
+            next_sample: config.sample_step(),
             target: 3.0 * fluid,
             samples: 0,
             collisions: 0,

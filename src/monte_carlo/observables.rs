@@ -44,6 +44,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::bath::dot;
+use crate::shard::{SLACK, hist_sum_range};
 
 /// The velocity autocorrelation below which the MSD slope is reported as D*.
 pub(crate) const DECORRELATED: f64 = 0.05;
@@ -147,12 +148,17 @@ impl BlockTally {
     }
 
     /// What is wrong with this block as the block `name` of `particles` particles of a run on
-    /// `layout` with `bins` bins, as a sentence naming it: an array's length other than the
-    /// run's, another particle count, more stationary collisions than collisions or more
-    /// collisions than candidates, a histogram that does not count each particle's L + 1
+    /// `layout` with `bins` bins, as a sentence naming it and the field: an array's length other
+    /// than the run's, another particle count, more stationary collisions than collisions or
+    /// more collisions than candidates, a histogram that does not count each particle's L + 1
     /// stationary samples once, a negative sum of squares (φ, φ², the φ autocorrelation's
-    /// products of φ's, the MSD), or a Σφ² below (Σφ)²/n for its n stationary samples; `None`
-    /// when it fits.
+    /// products of φ's, the MSD), or sums that their terms' bounds rule out: a Σφ² below
+    /// (Σφ)²/n for its n stationary samples (Cauchy–Schwarz), a stationary Σφ outside what the
+    /// histogram allows ([`hist_sum_range`]), a `vacf[j]` beyond `(phi[k_r] phi[k_r + j])^½`
+    /// (Cauchy–Schwarz over the particles), a `phi_acf[0]` other than `phi_sq` (both Σφ² over
+    /// the stationary samples) or a `phi_acf[i]` above `phi_acf[0]` (Cauchy–Schwarz over the
+    /// times).
+    /// `None` when it fits; sums that agree in exact arithmetic may differ by [`SLACK`].
     pub(crate) fn misfit(
         &self,
         name: &str,
@@ -231,13 +237,46 @@ impl BlockTally {
             .iter()
             .sum();
         let least = sum * sum / samples as f64;
-        (self.phi_sq < least * (1.0 - 1e-9)).then(|| {
-            format!(
+        if self.phi_sq < least * (1.0 - SLACK) {
+            return Some(format!(
                 "{name}'s phi_sq is {}, below the (Σφ)²/n = {} that its {samples} stationary \
                  samples of φ allow",
                 self.phi_sq, least
-            )
-        })
+            ));
+        }
+        let [lo, hi] = hist_sum_range(&self.hist, self.hist_overflow, layout.bin_width);
+        if !(lo..=hi).contains(&sum) {
+            return Some(format!(
+                "{name}'s phi[{}..] sums to {sum}, outside the [{lo}, {hi}] that its hist allows",
+                layout.relax
+            ));
+        }
+        let at_relax = self.phi[layout.relax];
+        let beyond = self.vacf.iter().enumerate().find(|&(j, c)| {
+            let most = (at_relax * self.phi[layout.relax + j]).sqrt();
+            c.abs() > most * (1.0 + SLACK)
+        });
+        if let Some((j, c)) = beyond {
+            return Some(format!(
+                "{name}'s vacf[{j}] is {c}, beyond the (phi[{}] phi[{}])^½ = {} that its \
+                 velocities allow",
+                layout.relax,
+                layout.relax + j,
+                (at_relax * self.phi[layout.relax + j]).sqrt()
+            ));
+        }
+        let zero = self.phi_acf[0];
+        if (zero - self.phi_sq).abs() > SLACK * self.phi_sq {
+            return Some(format!(
+                "{name}'s phi_acf[0] is {zero}, where its phi_sq, the same sum, is {}",
+                self.phi_sq
+            ));
+        }
+        self.phi_acf
+            .iter()
+            .enumerate()
+            .find(|&(_, a)| *a > zero * (1.0 + SLACK))
+            .map(|(i, a)| format!("{name}'s phi_acf[{i}] is {a}, above its phi_acf[0] = {zero}"))
     }
 }
 

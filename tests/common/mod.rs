@@ -185,6 +185,16 @@ impl Edits {
             .push((pointer.to_owned(), value, says.to_owned()));
     }
 
+    /// The count at `pointer` in the part.
+    pub fn count(&self, pointer: &str) -> u64 {
+        self.at(pointer).as_u64().expect("a count")
+    }
+
+    /// The number at `pointer` in the part.
+    pub fn number(&self, pointer: &str) -> f64 {
+        self.at(pointer).as_f64().expect("a number")
+    }
+
     /// [`Edits::edit`] of `field` of the part's first block.
     pub fn block(&mut self, field: &str, value: serde_json::Value, says: &str) {
         self.edit(&format!("/tally/blocks/0/{field}"), value, says);
