@@ -23,13 +23,19 @@ pub(crate) const MAX_MEMORY: f64 = 2e9;
 /// binary that a cgroup counts once they are read (docs/performance/memory.md).
 pub(crate) const OWN: f64 = 40e6;
 
-/// What each worker thread needs under an address-space limit (`ulimit -v`, which counts
-/// address space reserved, not memory used): its 2 MiB stack and the 64 MiB glibc reserves for
-/// its malloc arena. Under `ulimit -d` and a cgroup only the stack counts ([`THREAD_STACK`]).
-pub(crate) const THREAD_ADDRESS_SPACE: f64 = (66u64 << 20) as f64;
+/// A worker thread's stack: Rust's default, which rayon keeps.
+const STACK: u64 = 2 << 20;
 
-/// A worker thread's stack (Rust's default, which rayon keeps), with its guard page.
-pub(crate) const THREAD_STACK: f64 = ((2u64 << 20) + 4096) as f64;
+/// The address space glibc reserves for each thread's malloc arena.
+const MALLOC_ARENA: u64 = 64 << 20;
+
+/// What each worker thread needs under an address-space limit (`ulimit -v`, which counts
+/// address space reserved, not memory used): its stack and its malloc arena. Under `ulimit -d`
+/// and a cgroup only the stack counts ([`THREAD_STACK`]).
+pub(crate) const THREAD_ADDRESS_SPACE: f64 = (STACK + MALLOC_ARENA) as f64;
+
+/// A worker thread's stack, with its guard page.
+pub(crate) const THREAD_STACK: f64 = (STACK + 4096) as f64;
 
 /// The share of a limit, less [`OWN`] and the threads, that the estimates may fill: the
 /// estimates are upper bounds, and the rest is a margin for the allocator's fragmentation and
@@ -40,12 +46,29 @@ pub(crate) const SHARE: f64 = 0.9;
 #[derive(Debug, Clone, Copy, Default, Args)]
 pub(crate) struct Budget {
     /// Refuse to start when the data held and printed is estimated above this many bytes
-    /// (a number with an optional k, M, G or T suffix, powers of 1000; inf for no limit)
-    /// [default: 2G, or less under a memory limit: 90 % of the smallest of ulimit -v,
-    /// ulimit -d and the cgroup's memory limit, less 40 MB for the program and each thread's
-    /// stack (and, under ulimit -v, its 64 MiB malloc arena)].
+    /// (its help, with the default, is [`help`]'s).
     #[arg(long, value_name = "BYTES", value_parser = parse)]
     pub(crate) max_memory: Option<f64>,
+}
+
+/// The id clap gives the `--max-memory` argument.
+pub(crate) const FLAG_ID: &str = "max_memory";
+
+/// The help of `--max-memory`, with the default it takes from [`MAX_MEMORY`], [`SHARE`],
+/// [`OWN`] and the threads' needs.
+pub(crate) fn help() -> String {
+    format!(
+        "Refuse to start when the data held and printed is estimated above this many bytes (a \
+         number with an optional k, M, G or T suffix, powers of 1000; inf for no limit) \
+         [default: {}, or less under a memory limit: {} % of the smallest of ulimit -v, ulimit \
+         -d and the cgroup's memory limit, less {} for the program and each thread's {} MiB \
+         stack (and, under ulimit -v, its {} MiB malloc arena)]",
+        show(MAX_MEMORY),
+        SHARE * 100.0,
+        show(OWN),
+        STACK >> 20,
+        MALLOC_ARENA >> 20
+    )
 }
 
 /// A limit on the memory of this process, set outside it.

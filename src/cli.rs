@@ -297,6 +297,13 @@ fn prepare(command: &clap::Command, args: Vec<OsString>) -> Result<Vec<OsString>
                 continue;
             }
         } else if text == "help" && is_help_subcommand(current) {
+            if depth == 0
+                && let Some(flag) = top_flags.first()
+            {
+                return Err(Error::usage(format!(
+                    "{flag}: a flag of the dashboard (plain `hcs`), not of `hcs help`"
+                )));
+            }
             help_at = Some(out.len());
         } else if !text.starts_with('-')
             && let Some(sub) = current.find_subcommand(&text)
@@ -460,13 +467,30 @@ const ENVIRONMENT: &[(&str, &str)] = &[
     ),
 ];
 
-/// The program's commands as clap parses them: [`Cli`], with [`after_help`] at the end of
-/// every command's `--help`.
+/// The program's commands as clap parses them: [`definitions`], with [`after_help`] at the end
+/// of every command's `--help`.
 fn command() -> clap::Command {
     fn ending(c: clap::Command) -> clap::Command {
         c.after_long_help(after_help()).mut_subcommands(ending)
     }
-    ending(Cli::command())
+    ending(definitions())
+}
+
+/// [`Cli`] with the helps that are made from the program's constants
+/// ([`crate::budget::help`]), for parsing, the man page and the completions alike.
+fn definitions() -> clap::Command {
+    fn helps(c: clap::Command) -> clap::Command {
+        let c = if c
+            .get_arguments()
+            .any(|a| a.get_id() == crate::budget::FLAG_ID)
+        {
+            c.mut_arg(crate::budget::FLAG_ID, |a| a.help(crate::budget::help()))
+        } else {
+            c
+        };
+        c.mut_subcommands(helps)
+    }
+    helps(Cli::command())
 }
 
 /// The end of every command's `--help`: [`EXIT_STATUS`] and [`ENVIRONMENT`], as the man page
@@ -511,7 +535,7 @@ fn roff(text: &str) -> String {
 /// The completion script for `shell`, from the clap definitions.
 fn completions(shell: clap_complete::Shell) -> String {
     let mut script = Vec::new();
-    clap_complete::generate(shell, &mut Cli::command(), "hcs", &mut script);
+    clap_complete::generate(shell, &mut definitions(), "hcs", &mut script);
     trim_newline(String::from_utf8_lossy(&script).into_owned())
 }
 
@@ -520,7 +544,7 @@ fn completions(shell: clap_complete::Shell) -> String {
 /// page `hcs man` prints documents the whole program (clap_mangen's own page would list
 /// `hcs-eval(1)` and the like, pages that nothing installs).
 fn man() -> String {
-    let mut cli = Cli::command();
+    let mut cli = definitions();
     cli.build();
     let top = clap_mangen::Man::new(cli.clone());
     let mut page = Vec::new();

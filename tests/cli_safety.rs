@@ -137,8 +137,10 @@ fn every_top_level_flag_before_every_subcommand_is_refused_by_name() {
         } else {
             vec![&flag]
         };
-        for sub in root.get_subcommands() {
-            let args: Vec<&str> = given.iter().copied().chain([sub.get_name()]).collect();
+        // clap's own `help` too, which it adds when it builds the command.
+        let names = root.get_subcommands().map(clap::Command::get_name);
+        for sub in names.chain(["help"]) {
+            let args: Vec<&str> = given.iter().copied().chain([sub]).collect();
             assert_usage_error(&args, &flag);
         }
     }
@@ -708,5 +710,41 @@ fn a_limit_on_threads_gives_fewer_threads_not_a_panic() {
             .filter(|l| l.starts_with("warning: could not start 4 threads ("))
             .count();
         assert_eq!(warned, 1, "{args}: {stderr}");
+    }
+}
+
+/// Every command that takes `--max-memory` says the same of it in its `--help`, with the
+/// default the program computes (the help is made from the budget's constants, not from the
+/// flag's doc comment).
+#[test]
+fn every_max_memory_help_is_the_one_made_from_the_budget() {
+    let mut helps = Vec::new();
+    for (path, c) in commands() {
+        if !c
+            .get_arguments()
+            .any(|a| a.get_long() == Some("max-memory"))
+        {
+            continue;
+        }
+        let out = hcs(&with(&path, &["--help"]));
+        let text = String::from_utf8(out.stdout).unwrap();
+        let (_, after) = text
+            .split_once("--max-memory <BYTES>\n")
+            .unwrap_or_else(|| panic!("no --max-memory in `hcs {}` --help", path.join(" ")));
+        let paragraph: Vec<&str> = after
+            .lines()
+            .take_while(|l| !l.trim().is_empty())
+            .map(str::trim)
+            .collect();
+        helps.push((path.join(" "), paragraph.join(" ")));
+    }
+    assert!(helps.len() >= 3, "{helps:?}");
+    let (first, text) = &helps[0];
+    assert!(
+        text.contains("[default: ") && text.contains("% of the smallest of ulimit -v"),
+        "hcs {first}: {text}"
+    );
+    for (path, other) in &helps {
+        assert_eq!(other, text, "hcs {path} and hcs {first} differ");
     }
 }
