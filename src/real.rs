@@ -114,7 +114,7 @@ pub(crate) fn exponent_in(x: f64, decimals: usize, cells: usize) -> String {
     (0..=decimals)
         .rev()
         .map(|d| format!("{x:.d$e}"))
-        .find(|t| t.chars().count() <= cells)
+        .find(|t| crate::term::cells(t) <= cells)
         .unwrap_or_else(|| format!("{x:.0e}"))
 }
 
@@ -173,9 +173,12 @@ mod tests {
     fn readouts_fit_nine_cells() {
         let values = [0.0, 1e-3, 0.012345, 1.0, 99999.0, 1e5, 1e-99, f64::MAX];
         for x in values.into_iter().chain([f64::INFINITY]) {
-            assert!(readout(x, "inf").chars().count() <= READOUT_CELLS, "{x}");
             assert!(
-                readout(-x, "inf").chars().count() <= READOUT_CELLS + 1,
+                crate::term::cells(&readout(x, "inf")) <= READOUT_CELLS,
+                "{x}"
+            );
+            assert!(
+                crate::term::cells(&readout(-x, "inf")) <= READOUT_CELLS + 1,
                 "{x}"
             );
         }

@@ -54,6 +54,26 @@ pub(crate) fn decide_colour_here() {
     ratatui::crossterm::style::Colored::set_ansi_color_disabled(false);
 }
 
+/// The cells `text` takes on a terminal, as ratatui's buffer draws it: a combining mark (the bar
+/// of φ̄) takes none, a wide character two. Every width of drawn text is measured with this.
+pub(crate) fn cells(text: &str) -> usize {
+    unicode_width::UnicodeWidthStr::width(text)
+}
+
+/// The longest start of `text` in at most `width` [`cells`], with the combining marks that
+/// follow its last character (so that φ̄ is never cut from its bar).
+pub(crate) fn head_in(text: &str, width: usize) -> &str {
+    let mut used = 0;
+    for (i, c) in text.char_indices() {
+        let w = unicode_width::UnicodeWidthChar::width(c).unwrap_or(0);
+        if w > 0 && used + w > width {
+            return &text[..i];
+        }
+        used += w;
+    }
+    text
+}
+
 /// `text` in 7-bit ASCII: Greek letters by name (ξ → xi, φ → phi), mathematical signs by
 /// their ASCII forms (− → -, ≤ → <=, √ → sqrt, ² → ^2, … → ...), a combining macron as `bar`
 /// (η̄ → etabar), and `?` for anything else outside ASCII. A name is kept apart from a letter
@@ -326,6 +346,18 @@ pub fn use_color(mode: ColorMode, tty: bool) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The bar of φ̄ (U+0304 after φ) takes no cell, and a start of the text keeps it with its φ.
+    #[test]
+    fn a_combining_bar_takes_no_cell() {
+        assert_eq!("φ̄_s".chars().count(), 4);
+        assert_eq!(cells("φ̄_s"), 3);
+        assert_eq!(cells("φ̄_s ≈ (2h)^½"), 12);
+        assert_eq!(head_in("φ̄_s", 1), "φ̄");
+        assert_eq!(head_in("φ̄_s", 2), "φ̄_");
+        assert_eq!(head_in("φ̄_s", 0), "");
+        assert_eq!(head_in("ab", 5), "ab");
+    }
 
     #[test]
     fn ascii_is_chosen_for_plain_terminals_and_locales() {

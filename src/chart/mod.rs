@@ -258,7 +258,7 @@ mod tests {
     /// between words.
     #[test]
     fn notes_break_after_colons_then_between_words() {
-        let within = |cells: usize| move |line: &str| line.chars().count() <= cells;
+        let within = |width: usize| move |line: &str| crate::term::cells(line) <= width;
         let note = "h > 0.1: Fokker–Planck off by > 1 %";
         assert_eq!(note_lines(note, within(40)), [note]);
         assert_eq!(

@@ -652,7 +652,7 @@ fn fit_text(text: &str, room: f64, font_px: f64) -> String {
     if text_px(text, font_px) <= room {
         return text.to_string();
     }
-    (1..text.chars().count())
+    (1..crate::term::cells(text))
         .rev()
         .map(|n| shorten(text, n, true))
         .find(|s| text_px(s, font_px) <= room)

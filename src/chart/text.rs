@@ -22,7 +22,7 @@ impl Look<'_> {
 
 use super::grid::{grid, layout};
 use super::{AxisSpec, CELL_ASPECT, Panel, Role, Scale, Stroke, fit};
-use crate::term::MarkerKind;
+use crate::term::{MarkerKind, cells, head_in};
 use crate::theme::{Role as Ink, Theme};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -212,29 +212,27 @@ pub struct Plot<'a> {
 /// ellipsis (`…`, or `...` in ASCII; after a number, a space before it where it fits); a first
 /// word longer than the width is cut inside.
 pub(crate) fn shorten(text: &str, width: usize, unicode: bool) -> String {
-    if text.chars().count() <= width {
+    if cells(text) <= width {
         return text.to_string();
     }
-    let (ellipsis, cells) = if unicode { ("…", 1) } else { ("...", 3) };
-    let room = width.saturating_sub(cells);
-    let mut cut: String = text.chars().take(room + 1).collect();
+    let ellipsis = if unicode { "…" } else { "..." };
+    let room = width.saturating_sub(cells(ellipsis));
+    let mut cut = head_in(text, room + 1).to_string();
     if cut.ends_with([',', ';', ':']) {
         // The first `room` cells end a word.
         cut.pop();
         cut.push(' ');
     }
     // A whole clause (up to a comma) when that keeps at least half the room, else whole words.
-    let clause = cut
-        .rfind(", ")
-        .filter(|&i| cut[..i].chars().count() * 2 >= room);
+    let clause = cut.rfind(", ").filter(|&i| cells(&cut[..i]) * 2 >= room);
     let head = match clause.or_else(|| cut.rfind(' ')) {
         Some(i) if i > 0 => cut[..i]
             .trim_end_matches([',', ';', ':', '=', ' '])
             .to_string(),
-        _ => cut.chars().take(room).collect(),
+        _ => head_in(&cut, room).to_string(),
     };
     // After a number a space, where it fits, so that the ellipsis is not read as its digits.
-    let gap = head.ends_with(|c: char| c.is_ascii_digit()) && head.chars().count() < room;
+    let gap = head.ends_with(|c: char| c.is_ascii_digit()) && cells(&head) < room;
     format!("{head}{}{ellipsis}", if gap { " " } else { "" })
 }
 
@@ -344,7 +342,7 @@ fn ticks(axis: &Axis, cells: u16, unicode: bool, along_x: bool) -> Vec<(f64, Opt
         Scale::Log => {
             let (a, b) = (lo.ceil() as i32, hi.floor() as i32);
             let width = (a..=b)
-                .map(|e| decade_label(e, unicode).chars().count())
+                .map(|e| crate::term::cells(&decade_label(e, unicode)))
                 .max()
                 .unwrap_or(1) as f64;
             let need = if along_x { width + 1.0 } else { 2.0 };
@@ -519,7 +517,7 @@ impl Plot<'_> {
         let th = ctx.theme;
         let unicode = ctx.unicode();
         let room = usize::from(area.width).saturating_sub(4);
-        let title = if self.title.chars().count() <= room {
+        let title = if cells(&self.title) <= room {
             self.title.clone()
         } else {
             shorten(&self.short_title, room, unicode)
@@ -609,7 +607,7 @@ impl Plot<'_> {
         let lines = self.note_lines(plot);
         self.render_legend(plot, lines.len() as u16, legend, buf, ctx);
         for (k, line) in lines.iter().enumerate() {
-            let w = line.chars().count() as u16 + 2;
+            let w = cells(line) as u16 + 2;
             let x = plot.x + plot.width.saturating_sub(w) / 2;
             buf.set_stringn(
                 x,
@@ -628,9 +626,7 @@ impl Plot<'_> {
         let Some(note) = &self.note else {
             return Vec::new();
         };
-        let parts = super::note_lines(note, |line| {
-            line.chars().count() + 2 <= usize::from(plot.width)
-        });
+        let parts = super::note_lines(note, |line| cells(line) + 2 <= usize::from(plot.width));
         if parts.len() < usize::from(plot.height) {
             parts
         } else {
@@ -668,7 +664,7 @@ impl Plot<'_> {
         let label_w_at = |rows: u16| {
             ticks(&self.y, rows, unicode, false)
                 .iter()
-                .filter_map(|(_, l)| l.as_ref().map(|l| l.chars().count()))
+                .filter_map(|(_, l)| l.as_ref().map(|l| cells(l)))
                 .max()
                 .unwrap_or(1) as u16
         };
@@ -787,7 +783,7 @@ impl Plot<'_> {
             let row = plot.y + cell_of(v, self.y.bounds, plot.height, true);
             buf[(axis_x, row)].set_symbol("┤").set_style(axis_style);
             if let Some(l) = label {
-                let w = l.chars().count() as u16;
+                let w = cells(&l) as u16;
                 buf.set_string(inner.x + label_w - w, row, l, label_style);
             }
         }
@@ -797,7 +793,7 @@ impl Plot<'_> {
             let col = plot.x + cell_of(v, self.x.bounds, plot.width, false);
             buf[(col, axis_y)].set_symbol("┬").set_style(axis_style);
             if let Some(l) = label {
-                let w = l.chars().count() as u16;
+                let w = cells(&l) as u16;
                 let start = col
                     .saturating_sub(w / 2)
                     .clamp(inner.x, inner.right().saturating_sub(w));
@@ -869,8 +865,8 @@ impl Plot<'_> {
         let rows = (entries.len() + symbols.len()) as u16;
         let width = entries
             .iter()
-            .map(|s| s.name.chars().count())
-            .chain(symbols.iter().map(|(.., name)| name.chars().count()))
+            .map(|s| cells(&s.name))
+            .chain(symbols.iter().map(|(.., name)| cells(name)))
             .max()
             .unwrap_or(0) as u16
             + 3;
@@ -1359,8 +1355,19 @@ mod tests {
         assert_eq!(shorten(t, 16, false), "Order...");
         assert_eq!(shorten("Supercalifragilistic", 8, true), "Superca…");
         for w in 0..40 {
-            assert!(shorten(t, w, true).chars().count() <= w.max(1), "{w}");
+            assert!(cells(&shorten(t, w, true)) <= w.max(1), "{w}");
         }
+    }
+
+    /// A title with φ̄ (φ and a combining bar, one cell) that fits exactly is kept whole, and
+    /// one cell fewer cuts it after a whole word, the bar kept with its φ.
+    #[test]
+    fn a_barred_phi_takes_one_cell_in_a_title() {
+        let t = "Order parameter φ̄_s(h), ξ* = 0.9000";
+        let w = t.chars().count() - 1;
+        assert_eq!(shorten(t, w, true), t);
+        assert_eq!(shorten(t, w - 1, true), "Order parameter φ̄_s(h)…");
+        assert_eq!(shorten("φ̄_sφ̄_sφ̄_s", 5, true), "φ̄_sφ̄…");
     }
 
     #[test]

@@ -16,6 +16,7 @@ use crate::chart::grid::MIN_CHART;
 use crate::chart::text::{label, shorten};
 use crate::figures;
 use crate::figures::draw::wrapped;
+use crate::term::cells;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -273,7 +274,7 @@ fn key_line(app: &App, g: Gallery, pages: Option<String>, width: usize, u: bool)
         hints.push(("c", c));
     }
     hints.extend([(next, "next"), (previous, "previous"), ("q", "quit")]);
-    let room = width.saturating_sub(state.chars().count());
+    let room = width.saturating_sub(cells(&state));
     let line = super::render::status::fit_hints(&hints, 1, room);
     format!("{state}{}", line.trim_end())
 }
@@ -326,7 +327,7 @@ mod tests {
                     let frame = crate::snapshot::plain(&super::super::render::frame(&app, w, h));
                     let keys = frame.lines().last().unwrap();
                     assert!(keys.contains("Esc leave the tour"), "{w}x{h}:\n{frame}");
-                    assert!(keys.trim_end().chars().count() <= usize::from(w));
+                    assert!(cells(keys.trim_end()) <= usize::from(w));
                     let whole = words(&label(figures::text(n).explanation, u));
                     let shown = after_rule(&frame, rule, 1);
                     let fits = shown == whole

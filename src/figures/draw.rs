@@ -5,6 +5,7 @@ use super::{Figure, Panel};
 use crate::chart::ascii;
 use crate::chart::grid::{grid, layout};
 use crate::chart::text::{Look, label, panels, shorten};
+use crate::term::cells;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -43,7 +44,7 @@ pub fn figure(f: &Figure, area: Rect, buf: &mut Buffer, ctx: &Look) {
         String::new()
     };
     let width = usize::from(area.width);
-    let room = width.saturating_sub(note.chars().count());
+    let room = width.saturating_sub(cells(&note));
     buf.set_stringn(
         area.x,
         area.y,
@@ -75,7 +76,7 @@ pub(crate) fn wrapped(text: &str, width: usize, rows: usize, unicode: bool) -> V
     let mut lines: Vec<String> = Vec::new();
     for word in text.split_whitespace() {
         match lines.last_mut() {
-            Some(line) if line.chars().count() + 1 + word.chars().count() <= width => {
+            Some(line) if cells(line) + 1 + cells(word) <= width => {
                 line.push(' ');
                 line.push_str(word);
             }
@@ -109,6 +110,19 @@ mod tests {
         }
     }
 
+    /// A line with φ̄ (φ and a combining bar, one cell) that fits the width exactly stays one
+    /// line; one cell narrower, its last word goes to the next.
+    #[test]
+    fn a_barred_phi_takes_one_cell_in_a_wrap() {
+        let text = "At ξ* = 1, φ̄_s ≈ (2h)^½ and φ̄_0s = 0";
+        let width = text.chars().count() - 2;
+        assert_eq!(wrapped(text, width, 2, true), [text]);
+        assert_eq!(
+            wrapped(text, width - 1, 2, true),
+            ["At ξ* = 1, φ̄_s ≈ (2h)^½ and φ̄_0s =", "0"]
+        );
+    }
+
     #[test]
     fn a_caption_too_long_for_its_rows_ends_in_an_ellipsis() {
         let text = "Inverse susceptibility, expansion coefficient and heat capacity as functions";
@@ -116,7 +130,7 @@ mod tests {
         assert_eq!(whole.join(" "), text, "{whole:?}");
         let cut = wrapped(text, 30, 2, true);
         assert_eq!(cut.len(), 2);
-        assert!(cut.iter().all(|l| l.chars().count() <= 30), "{cut:?}");
+        assert!(cut.iter().all(|l| cells(l) <= 30), "{cut:?}");
         assert!(cut[1].ends_with('…'), "{cut:?}");
         // Every word kept is in its place.
         let kept = cut.join(" ");

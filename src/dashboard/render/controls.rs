@@ -120,7 +120,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             break;
         }
         let focused = app.focus == control;
-        let name: String = (control.spec().name)(g).chars().take(5).collect();
+        let name = crate::term::head_in((control.spec().name)(g), 5);
         let mark = if focused {
             if ctx.unicode() { "▶" } else { ">" }
         } else {

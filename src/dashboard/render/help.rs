@@ -2,6 +2,7 @@
 //! readouts.
 
 use super::Ctx;
+use crate::term::cells;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -21,11 +22,7 @@ pub(crate) fn overlay(area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     let th = ctx.theme;
     let keys = keys(ctx);
     let note = keys.len() + 4 <= usize::from(area.height);
-    let key_w = keys
-        .iter()
-        .map(|(k, ..)| k.chars().count())
-        .max()
-        .unwrap_or(0);
+    let key_w = keys.iter().map(|(k, ..)| cells(k)).max().unwrap_or(0);
     let lines: Vec<Line> = keys
         .iter()
         .map(|(k, what, _)| {
@@ -150,7 +147,7 @@ mod tests {
             let g = super::super::glyphs(marker);
             let unicode = marker != MarkerKind::Ascii;
             for (k, what, _) in crate::dashboard::keymap::help_rows(&g, unicode) {
-                let width = 2 + k.chars().count().max(KEY_COLUMN) + what.chars().count();
+                let width = 2 + cells(k).max(KEY_COLUMN) + cells(&what);
                 assert!(width <= inner, "{k} {what}: {width} columns of {inner}");
             }
         }

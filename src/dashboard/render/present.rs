@@ -7,6 +7,7 @@ use super::{Ctx, readouts, status};
 use crate::chart::text::{Plotted, shorten};
 use crate::dashboard::app::{App, Control};
 use crate::real;
+use crate::term::cells;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -46,8 +47,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         shorten(&title, usize::from(head.width), ctx.unicode()),
         th.style(Role::Title).add_modifier(Modifier::BOLD),
     );
-    let kw = keys.chars().count() as u16;
-    if head.width >= title.chars().count() as u16 + kw {
+    let kw = cells(keys) as u16;
+    if head.width >= cells(&title) as u16 + kw {
         buf.set_string(head.right() - kw, head.y, keys, th.style(Role::Muted));
     }
     let (chart, side, strip) = if area.width >= SIDE_FROM {
@@ -97,7 +98,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         for (i, (name, value)) in pairs.enumerate() {
             let lead = if focus == Some(i) { mark } else { " " };
             let item = format!("{lead}{name} {value} ");
-            if lines[row].chars().count() + item.chars().count() > width {
+            if cells(&lines[row]) + cells(&item) > width {
                 row += 1;
                 if row == lines.len() {
                     break;

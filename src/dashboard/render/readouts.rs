@@ -6,6 +6,7 @@
 use super::Ctx;
 use crate::dashboard::memo::Current;
 use crate::real;
+use crate::term::cells;
 use crate::theme::Role;
 use hcs_model::maxent;
 use hcs_model::params::Collision;
@@ -117,7 +118,7 @@ fn phase_text(st: &maxent::Stationary, room: usize) -> String {
     [", critical domain", ", crit. domain", ", crit."]
         .iter()
         .map(|tail| format!("{name}{tail}"))
-        .find(|t| t.chars().count() <= room)
+        .find(|t| cells(t) <= room)
         .unwrap_or_else(|| name.to_string())
 }
 
@@ -138,8 +139,6 @@ pub(crate) fn list(
         if y >= area.bottom().saturating_sub(1) {
             break;
         }
-        // Cells, not chars: a combining mark (the bar of φ̄) takes none.
-        let cells = |s: &str| Span::raw(s).width();
         let pad = usize::from(inner_w).saturating_sub(cells(name) + cells(value) + 2);
         let line = Line::from(vec![
             Span::styled(format!(" {name}"), th.style(Role::Muted)),

@@ -4,6 +4,7 @@ use super::Ctx;
 use crate::dashboard::app::{App, Tone};
 use crate::dashboard::keymap::{self, Hint, Modes};
 use crate::dashboard::scenes::Scene;
+use crate::term::cells;
 use crate::theme::Role;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -32,11 +33,10 @@ pub(crate) fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: O
     let list: usize = Scene::ALL
         .iter()
         .enumerate()
-        .map(|(i, s)| format!(" {} {} ", i + 1, s.title()).chars().count())
+        .map(|(i, s)| cells(&format!(" {} {} ", i + 1, s.title())))
         .sum();
     // What the scene list may use: the width less " hcs ", the page hint and the right text.
-    let room = usize::from(area.width)
-        .saturating_sub(5 + pages.map_or(0, |p| p.chars().count()) + right.chars().count());
+    let room = usize::from(area.width).saturating_sub(5 + pages.map_or(0, cells) + cells(&right));
     if area.width >= 100 && list + SUBTITLE.len() <= room {
         spans.push(Span::styled(SUBTITLE, th.style(Role::Muted)));
     }
@@ -67,9 +67,9 @@ pub(crate) fn title(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx, pages: O
             th.style(Role::Focus).add_modifier(Modifier::REVERSED),
         ));
     }
-    let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+    let used: usize = spans.iter().map(|s| cells(&s.content)).sum();
     buf.set_line(area.x, area.y, &Line::from(spans), area.width);
-    let w = right.chars().count() as u16;
+    let w = cells(&right) as u16;
     if usize::from(area.width) >= used + usize::from(w) {
         buf.set_string(area.right() - w, area.y, right, th.style(Role::Muted));
     }
@@ -168,7 +168,6 @@ pub(crate) fn fit_hints(hints: &[(&str, &str)], keep: usize, width: usize) -> St
     let alone = |(k, _): &(&str, &str)| format!(" {k}");
     let keep = keep.min(hints.len());
     let mut line: String = hints[..keep].iter().map(pair).collect();
-    let cells = |s: &str| s.chars().count();
     for (i, h) in hints.iter().enumerate().skip(keep) {
         let rest: usize = hints[i + 1..].iter().map(|h| cells(&alone(h))).sum();
         let (p, a) = (pair(h), alone(h));
@@ -185,7 +184,7 @@ pub(crate) fn fit_hints(hints: &[(&str, &str)], keep: usize, width: usize) -> St
 
 #[cfg(test)]
 mod tests {
-    use super::fit_hints;
+    use super::{cells, fit_hints};
 
     /// The kept hints stay whole; the last ones lose their words first, then go; nothing is
     /// cut inside a word.
@@ -194,7 +193,7 @@ mod tests {
         let hints = [("Esc", "leave"), ("Space", "pause"), ("→", "next")];
         let whole = " Esc leave  Space pause  → next ";
         assert_eq!(fit_hints(&hints, 1, 80), whole);
-        assert_eq!(fit_hints(&hints, 1, whole.chars().count()), whole);
+        assert_eq!(fit_hints(&hints, 1, cells(whole)), whole);
         assert_eq!(fit_hints(&hints, 1, 30), " Esc leave  Space pause  →");
         assert_eq!(fit_hints(&hints, 1, 20), " Esc leave  Space →");
         assert_eq!(fit_hints(&hints, 1, 17), " Esc leave  Space");

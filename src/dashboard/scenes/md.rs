@@ -895,7 +895,7 @@ mod tests {
         crate::snapshot::plain(&frame)
             .lines()
             .skip(1)
-            .map(|l| l.chars().take(usize::from(panel.width)).collect::<String>())
+            .map(|l| crate::term::head_in(l, usize::from(panel.width)).to_string())
             .filter_map(|l| {
                 let inner = l.trim_matches(['│', '|']).trim();
                 let (name, value) = inner.split_once("  ")?;
