@@ -139,10 +139,7 @@ fn browse(g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             th.style(Role::Title).add_modifier(Modifier::BOLD),
         ))
         .title_bottom(Line::from(Span::styled(
-            super::keymap::hints(super::keymap::Modes::BROWSE, true)
-                .iter()
-                .map(|h| super::keymap::pair(h, u))
-                .collect::<String>(),
+            key_hints(usize::from(w.saturating_sub(2)), u),
             th.style(Role::Muted),
         )));
     let inner = block.inner(rect);
@@ -247,6 +244,17 @@ fn tour(app: &App, g: Gallery, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
     .render(keys, buf);
 }
 
+/// The gallery's key line on its bottom border, in at most `width` cells: shortened as the
+/// dashboard's ([`super::render::status::mode_hints`]; Esc close and q quit whole), and a key
+/// left without its word kept apart from the border's line by a space where it fits.
+fn key_hints(width: usize, u: bool) -> String {
+    let mut line = super::render::status::mode_hints(super::keymap::Modes::BROWSE, true, width, u);
+    if !line.ends_with(' ') && cells(&line) < width {
+        line.push(' ');
+    }
+    line
+}
+
 /// The tour's key line in at most `width` cells: the state of the timed advance, then the keys,
 /// shortened as the dashboard's hint line is ([`super::render::status::fit_hints`]): Esc, the
 /// way out, always whole, then Space, `c` when the figure pages (its page), → and ←, and `q`.
@@ -282,7 +290,7 @@ fn key_line(app: &App, g: Gallery, pages: Option<String>, width: usize, u: bool)
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::dashboard::MarkerKind;
+    use crate::dashboard::{MarkerKind, keymap};
 
     /// The words of `text` as one line.
     fn words(text: &str) -> String {
@@ -307,7 +315,8 @@ mod tests {
     /// From 60×20 up, in Unicode and in ASCII, the tour shows each figure's explanation whole,
     /// or (only below 80×24) its start ending in an ellipsis, never silently cut; its key line
     /// always says how to leave, and fits the width. The gallery's caption is whole, or ends in
-    /// an ellipsis, and is indented as the list's rows are.
+    /// an ellipsis, and is indented as the list's rows are; its key line starts with the ways
+    /// out (Esc close, q quit) and cuts no word.
     #[test]
     fn the_tour_and_the_gallery_cut_no_text_silently() {
         let c = hcs_model::params::Collision::default();
@@ -369,6 +378,31 @@ mod tests {
                         "the caption is indented as the list is:\n{frame}"
                     );
                     assert!(row(rule - 1).starts_with(" Fig. "), "{frame}");
+                    // The key line on the bottom border: the ways out whole, then only whole
+                    // keys and words of the gallery's hints.
+                    let keys = row(bottom);
+                    let keys = keys.trim_end_matches(['─', '-']);
+                    assert!(keys.starts_with(" Esc close  q quit "), "{frame}");
+                    assert!(
+                        keys.ends_with(' ') || cells(keys) == usize::from(bw - 2),
+                        "a space before the border's line:\n{frame}"
+                    );
+                    let hints = keymap::hints(keymap::Modes::BROWSE, true);
+                    let known: Vec<&str> = hints
+                        .iter()
+                        .flat_map(|h| [h.keys(u), h.word])
+                        .flat_map(str::split_whitespace)
+                        .collect();
+                    for token in keys.split_whitespace() {
+                        assert!(known.contains(&token), "{token:?} in {keys:?}:\n{frame}");
+                    }
+                    let all: String = hints
+                        .iter()
+                        .map(|h| format!(" {} {} ", h.keys(u), h.word))
+                        .collect();
+                    if cells(&all) <= usize::from(bw - 2) {
+                        assert_eq!(keys, all, "every hint whole where they fit:\n{frame}");
+                    }
                 }
             }
         }

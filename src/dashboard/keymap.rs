@@ -70,11 +70,6 @@ impl Hint {
     }
 }
 
-/// A hint as a hint line shows it: ` keys word `.
-pub(crate) fn pair(h: &Hint, unicode: bool) -> String {
-    format!(" {} {} ", h.keys(unicode), h.word)
-}
-
 /// A row of the keymap: one line of the help overlay, or keys of the gallery and the tour whose
 /// names the help overlay has in other rows (the test `the_help_names_every_key` checks that
 /// every key of the keymap is named there).
@@ -295,7 +290,11 @@ pub static ROWS: [Row; 22] = [
     Row {
         keys: Some(("q Ctrl-C Ctrl-\\", "q Ctrl-C Ctrl-\\")),
         help: |_| "quit".into(),
-        hints: &[hint("q", "q", "quit")],
+        // The hint on the dashboard and in the gallery's list (q quits there too).
+        hints: &[Hint {
+            modes: Modes(Modes::DASHBOARD.0 | Modes::BROWSE.0),
+            ..hint("q", "q", "quit")
+        }],
         bindings: &[
             // q quits from the gallery and the tour too (Esc leaves them).
             char('q', Modes::VIEWS, Action::Quit),
@@ -410,14 +409,16 @@ pub(crate) fn help_rows(g: &Glyphs, unicode: bool) -> Vec<(&'static str, String,
         .collect()
 }
 
-/// The hints of `mode` in table order, except that on the dashboard quit and then help come
-/// first (so that the shortest hint line still says how to quit and where the rest is);
-/// without the rows that move the knobs unless `knobs`.
+/// The hints of `mode` in table order, except that the ways out come first (so that the
+/// shortest hint line still says how to leave and where the rest is): in the gallery Esc
+/// (close), then quit, then on the dashboard help; without the rows that move the knobs unless
+/// `knobs`.
 pub(crate) fn hints(mode: Modes, knobs: bool) -> Vec<Hint> {
     let rank = |r: &Row| match r.bindings.first().map(|b| b.action) {
-        Some(Action::Quit) => 0,
-        Some(Action::ToggleHelp) => 1,
-        _ => 2,
+        Some(Action::Gallery(Move::Close)) => 0,
+        Some(Action::Quit) => 1,
+        Some(Action::ToggleHelp) => 2,
+        _ => 3,
     };
     let mut rows: Vec<&Row> = ROWS.iter().collect();
     rows.retain(|r| knobs || !r.moves_knobs());

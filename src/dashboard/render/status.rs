@@ -148,10 +148,16 @@ fn demo_line(app: &App, ctx: &Ctx) -> Line<'static> {
 
 /// The key hints in at most `width` cells: `q quit  ? help` first, then each key with what it
 /// does while the keys after it still fit alone, then the keys alone, as many as fit
-/// ([`fit_hints`]); on a scene with a run of its own, without the keys that move the knobs.
+/// ([`mode_hints`]); on a scene with a run of its own, without the keys that move the knobs.
 pub fn hint_line(width: usize, ctx: &Ctx) -> String {
-    let unicode = ctx.unicode();
-    let hints: Vec<(&str, &str)> = keymap::hints(Modes::DASHBOARD, ctx.fixed.is_none())
+    mode_hints(Modes::DASHBOARD, ctx.fixed.is_none(), width, ctx.unicode())
+}
+
+/// The hints of `mode` ([`keymap::hints`], with the keys that move the knobs when `knobs`) in
+/// at most `width` cells ([`fit_hints`]): the first two, the ways out (the dashboard's quit and
+/// help, the gallery's Esc and quit), whole, the others as they fit.
+pub(crate) fn mode_hints(mode: Modes, knobs: bool, width: usize, unicode: bool) -> String {
+    let hints: Vec<(&str, &str)> = keymap::hints(mode, knobs)
         .iter()
         .map(|h: &Hint| (h.keys(unicode), h.word))
         .collect();
