@@ -93,6 +93,32 @@ fn value_text(control: Control, k: &Knobs, ctx: &Ctx) -> String {
     real::apart_from_one(v, text, ctx.unicode(), VALUE_CELLS)
 }
 
+/// The mark before the focused control, here and in presentation mode.
+pub(crate) fn focus_mark(ctx: &Ctx) -> &'static str {
+    if ctx.unicode() { "▶" } else { ">" }
+}
+
+/// The mark of the locked one of ξ* and α, at the end of its row.
+const LOCK_MARK: &str = "L";
+
+/// Whether `control` is the locked one of ξ* and α (the one that moving h keeps).
+pub(crate) fn locked(control: Control, lock: Lock) -> bool {
+    matches!(
+        (control, lock),
+        (Control::Xi, Lock::Xi) | (Control::Alpha, Lock::Alpha)
+    )
+}
+
+/// The lock mark as the locked control's row shows it, here and in presentation mode.
+pub(crate) fn lock_mark(ctx: &Ctx) -> Span<'static> {
+    Span::styled(
+        LOCK_MARK,
+        ctx.theme
+            .style(Role::Lock)
+            .add_modifier(Modifier::BOLD | Modifier::REVERSED),
+    )
+}
+
 /// The run's parameters as drawn, for a scene with a run of its own.
 pub(crate) fn fixed_rows(ctx: &Ctx) -> Option<(String, Vec<(String, String)>)> {
     let f = ctx.fixed.as_ref()?;
@@ -121,11 +147,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
         }
         let focused = app.focus == control;
         let name = crate::term::head_in((control.spec().name)(g), 5);
-        let mark = if focused {
-            if ctx.unicode() { "▶" } else { ">" }
-        } else {
-            " "
-        };
+        let mark = if focused { focus_mark(ctx) } else { " " };
         let name_style = if focused {
             th.style(Role::Focus).add_modifier(Modifier::BOLD)
         } else {
@@ -165,18 +187,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             style,
         );
         slider(control, k, r, buf, ctx);
-        let locked = matches!(
-            (control, k.lock),
-            (Control::Xi, Lock::Xi) | (Control::Alpha, Lock::Alpha)
-        );
-        if locked {
-            buf.set_string(
-                r.right() - 1,
-                r.y,
-                "L",
-                th.style(Role::Lock)
-                    .add_modifier(Modifier::BOLD | Modifier::REVERSED),
-            );
+        if locked(control, k.lock) {
+            buf.set_span(r.right() - 1, r.y, &lock_mark(ctx), 1);
         }
     }
     let lock_row = area.y + 1 + Control::ALL.len() as u16;
@@ -186,7 +198,10 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             Lock::Alpha => g.alpha,
         };
         let line = Line::from(vec![
-            Span::styled(" L", th.style(Role::Lock).add_modifier(Modifier::BOLD)),
+            Span::styled(
+                format!(" {LOCK_MARK}"),
+                th.style(Role::Lock).add_modifier(Modifier::BOLD),
+            ),
             Span::styled(
                 format!(" lock: {locked} (l toggles)"),
                 th.style(Role::Muted),
