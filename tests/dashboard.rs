@@ -138,6 +138,14 @@ fn ascii_mode_is_pure_7_bit() {
             assert!(text(&app, w, h).is_ascii(), "help overlay at {w}x{h}");
         }
     }
+    // A message that names a symbol (the lock's) spells it out.
+    let mut app = app_at(0, MarkerKind::Ascii);
+    update(&mut app, Action::ToggleLock);
+    let t = text(&app, 120, 40);
+    assert!(
+        t.is_ascii() && t.contains("lock: alpha (moving h re-derives xi*)"),
+        "{t}"
+    );
 }
 
 #[test]

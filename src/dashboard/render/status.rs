@@ -102,7 +102,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, ctx: &Ctx) {
             };
             // Cut to the width after a whole word, ending in "…", rather than clipped.
             let fitted = crate::chart::text::shorten(
-                &format!(" {text}"),
+                &format!(" {}", ctx.text(text)),
                 usize::from(area.width),
                 ctx.unicode(),
             );
