@@ -400,6 +400,50 @@ fn stop_and_continue_give_the_terminal_back_and_take_it_again() {
     assert_modes_restored(&t);
 }
 
+/// Stops and continues while a live scene draws frames (scene 9, the molecular dynamics) never
+/// leave a frame on the shell's screen nor the terminal out of raw mode after `fg`: a frame
+/// drawn while the process stops or goes on again is not written, and nothing turns raw mode
+/// off behind the resume. Eight rounds: each went wrong in about one of three (the frame) and
+/// one of eight (the mode) before.
+#[test]
+fn stops_during_a_live_scene_leave_no_frame_on_the_shell_and_raw_mode_on() {
+    if !tmux_available() {
+        return;
+    }
+    let t = Tmux::new("tstp-live");
+    t.start();
+    let pid = start_dashboard(&t, "--no-save");
+    t.keys(&["9"]);
+    t.wait_for("MD run");
+    let tty = t.flag("pane_tty");
+    let braille = |s: &str| s.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c));
+    for round in 0..8 {
+        t.keys(&["C-z"]);
+        wait_state(&pid, &[Some('T')], Duration::from_secs(5));
+        std::thread::sleep(Duration::from_millis(300));
+        let shell = t.screen();
+        assert!(
+            !braille(&shell),
+            "round {round}: a frame on the shell's screen:\n{shell}"
+        );
+        t.keys(&["fg", "Enter"]);
+        wait_state(&pid, &[Some('S'), Some('R')], Duration::from_secs(5));
+        t.wait_for("MD run");
+        std::thread::sleep(Duration::from_millis(500));
+        let modes = Command::new("stty")
+            .args(["-a", "-F", &tty])
+            .output()
+            .unwrap();
+        let modes = String::from_utf8_lossy(&modes.stdout);
+        assert!(
+            modes.contains("-icanon") && modes.contains("-echo "),
+            "round {round}: not in raw mode after fg:\n{modes}"
+        );
+    }
+    t.keys(&["q"]);
+    wait_state(&pid, &[None, Some('Z')], Duration::from_secs(5));
+}
+
 #[test]
 fn an_arrow_key_split_over_a_slow_link_does_not_quit() {
     if !tmux_available() {

@@ -31,6 +31,7 @@
 
 use crate::dashboard::lifeline::Lifeline;
 use ratatui::crossterm::cursor::{MoveTo, RestorePosition, SavePosition, position};
+use ratatui::crossterm::terminal::is_raw_mode_enabled;
 use ratatui::crossterm::{event, queue};
 use std::cell::RefCell;
 use std::io::{self, Write};
@@ -164,7 +165,11 @@ impl Pacing {
         let mut rest = frame;
         while !rest.is_empty() {
             if !self.on || lifeline.stopping() {
+                // As in `ask`: only onto the dashboard's screen.
                 let _screen = lifeline.screen();
+                if !is_raw_mode_enabled()? {
+                    return Ok(());
+                }
                 let mut out = io::stdout();
                 out.write_all(rest)?;
                 return out.flush();
@@ -233,25 +238,33 @@ impl Pacing {
 
     /// Writes `bytes` and one question after them, the cursor at `tag`; returns whether the
     /// answer read was one to a question at `tag`, and how long it took. The answer read may
-    /// be a late one to an earlier question; none within 2 s leaves the question open.
+    /// be a late one to an earlier question; none within 2 s leaves the question open. Out of
+    /// raw mode (the terminal given back for a stop) it writes and asks nothing.
     fn ask(
         &mut self,
         bytes: &[u8],
         tag: (u16, u16),
         lifeline: &Lifeline,
     ) -> io::Result<(bool, Duration)> {
-        {
-            let _screen = lifeline.screen();
-            let mut out = io::stdout();
-            out.write_all(bytes)?;
-            queue!(out, SavePosition, MoveTo(tag.0, tag.1))?;
-            out.flush()?;
+        // The bytes and the question under the screen lock, and only in raw mode, that is
+        // while the terminal is the dashboard's: a suspend or a resume (which take the lock to
+        // give the terminal back or take it again) never comes between; a frame drawn while
+        // the process was stopping or going on again is not written onto the shell's screen
+        // (the resume redraws everything); and crossterm's `position`, which turns raw mode on
+        // and off around its read when it finds it off, never undoes a resume's raw mode.
+        let _screen = lifeline.screen();
+        if !is_raw_mode_enabled()? {
+            return Ok((true, Duration::ZERO));
         }
+        let mut out = io::stdout();
+        out.write_all(bytes)?;
+        queue!(out, SavePosition, MoveTo(tag.0, tag.1))?;
+        out.flush()?;
         self.open += 1;
         let asked = Instant::now();
         let answer = position();
         let waited = asked.elapsed();
-        queue!(io::stdout(), RestorePosition)?;
+        queue!(out, RestorePosition)?;
         let Ok(at) = answer else {
             return Ok((false, waited));
         };
