@@ -4,7 +4,8 @@
 usage: relay.py RATE LOG BUFFER -- cmd args...
 RATE: bytes per second (0: unlimited). LOG: a file of "time bytes" per write to stdout.
 BUFFER: bytes the relay itself reads ahead from the pty (models an ssh window; 0: none,
-the pty's own kernel buffer is the only one). Input from stdin goes to the pty at once.
+the pty's own kernel buffer is the only one). Input from stdin goes to the pty at once, and
+a resize of the outer terminal to the pty.
 """
 import os, pty, sys, time, select, tty, termios, fcntl, struct, signal
 
@@ -16,6 +17,12 @@ if pid == 0:
     os.execvp(cmd[0], cmd)
 fcntl.ioctl(fd, termios.TIOCSWINSZ, struct.pack("HHHH", rows, cols, 0, 0))
 os.kill(pid, signal.SIGWINCH)
+def _winch(*_):
+    """The outer terminal's new size goes to the pty, as sshd passes a window change on."""
+    c, r = os.get_terminal_size(0)
+    fcntl.ioctl(fd, termios.TIOCSWINSZ, struct.pack("HHHH", r, c, 0, 0))
+    os.kill(pid, signal.SIGWINCH)
+signal.signal(signal.SIGWINCH, _winch)
 old = termios.tcgetattr(0)
 tty.setraw(0)
 out = sys.stdout.fileno()
