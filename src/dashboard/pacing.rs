@@ -26,8 +26,11 @@
 //!   times a frame); the earlier question's answer comes later and is read, as stale, by a
 //!   later wait. With more than [`UNANSWERED_MOST`] questions open the terminal is not asked
 //!   again;
-//! - when the dashboard ends or stops with questions open, [`Pacing::drain`] reads their
-//!   answers, so that they do not reach the shell as typed text.
+//! - when the dashboard is quit or stopped by a key (`q`, Ctrl-C, Ctrl-Z) with questions
+//!   open, [`Pacing::drain`] reads their answers, so that they do not reach the shell as typed
+//!   text. A signal from outside ends or stops it without (its handler is not the loop), so
+//!   an answer still on its way then can reach the shell; questions stay open only after a
+//!   wait gave up, that is on a link that took over 2 s for one piece.
 
 use crate::dashboard::lifeline::Lifeline;
 use ratatui::crossterm::cursor::{MoveTo, RestorePosition, SavePosition, position};
