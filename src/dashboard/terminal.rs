@@ -13,8 +13,8 @@
 //! slow link never holds a queue of frames). An idle dashboard draws nothing (the poll wakes
 //! four times a second only to look at the lifeline's flags), a running demo or tour wakes it
 //! for its next timed step, and a live scene (a simulation shown as it runs) for its next
-//! frame. Each draw is wrapped in a synchronized update, so
-//! terminals that support it show whole frames.
+//! frame. Each draw is wrapped in a synchronized update, so terminals that support it show
+//! whole frames.
 
 use super::app::App;
 use super::input;
