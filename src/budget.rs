@@ -60,7 +60,7 @@ pub(crate) fn help() -> String {
     format!(
         "Refuse to start when the data held and printed is estimated above this many bytes (a \
          number with an optional k, M, G or T suffix, powers of 1000; inf for no limit) \
-         [default: {}, or less under a memory limit: {} % of the smallest of ulimit -v, ulimit \
+         [default: {}, or less under a memory limit: {:.0} % of the smallest of ulimit -v, ulimit \
          -d and the cgroup's memory limit, less {} for the program and each thread's {} MiB \
          stack (and, under ulimit -v, its {} MiB malloc arena)]",
         show(MAX_MEMORY),
