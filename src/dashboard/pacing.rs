@@ -39,6 +39,7 @@ use ratatui::crossterm::{event, queue};
 use std::cell::RefCell;
 use std::io::{self, Write};
 use std::rc::Rc;
+use std::sync::MutexGuard;
 use std::time::{Duration, Instant};
 
 /// How many questions the cursor's column tells apart (columns 1 to 8 of the second row).
@@ -168,14 +169,7 @@ impl Pacing {
         let mut rest = frame;
         while !rest.is_empty() {
             if !self.on || lifeline.stopping() {
-                // As in `ask`: only onto the dashboard's screen.
-                let _screen = lifeline.screen();
-                if !is_raw_mode_enabled()? {
-                    return Ok(());
-                }
-                let mut out = io::stdout();
-                out.write_all(rest)?;
-                return out.flush();
+                return write_owned(rest, lifeline).map(drop);
             }
             let piece = self.piece();
             let (now, later) = rest.split_at(cut(rest, piece));
@@ -249,18 +243,13 @@ impl Pacing {
         tag: (u16, u16),
         lifeline: &Lifeline,
     ) -> io::Result<(bool, Duration)> {
-        // The bytes and the question under the screen lock, and only in raw mode, that is
-        // while the terminal is the dashboard's: a suspend or a resume (which take the lock to
-        // give the terminal back or take it again) never comes between; a frame drawn while
-        // the process was stopping or going on again is not written onto the shell's screen
-        // (the resume redraws everything); and crossterm's `position`, which turns raw mode on
-        // and off around its read when it finds it off, never undoes a resume's raw mode.
-        let _screen = lifeline.screen();
-        if !is_raw_mode_enabled()? {
+        // The question under the same lock as the bytes: a suspend or a resume never comes
+        // between, and crossterm's `position`, which turns raw mode on and off around its read
+        // when it finds it off, never undoes a resume's raw mode.
+        let Some(_screen) = write_owned(bytes, lifeline)? else {
             return Ok((true, Duration::ZERO));
-        }
+        };
         let mut out = io::stdout();
-        out.write_all(bytes)?;
         queue!(out, SavePosition, MoveTo(tag.0, tag.1))?;
         out.flush()?;
         self.open += 1;
@@ -302,6 +291,25 @@ impl Pacing {
         }
         self.open = 0;
     }
+}
+
+/// Writes `bytes` to the terminal while it is the dashboard's, that is in raw mode, under the
+/// screen lock (which a suspend and a resume take to give the terminal back and take it
+/// again), and returns the lock for what is to follow; `None`, writing nothing, while the
+/// terminal is the shell's: a frame drawn as the process stops or goes on again is dropped
+/// (the resume redraws everything).
+///
+/// # Errors
+/// The terminal could not be written to.
+fn write_owned<'l>(bytes: &[u8], lifeline: &'l Lifeline) -> io::Result<Option<MutexGuard<'l, ()>>> {
+    let screen = lifeline.screen();
+    if !is_raw_mode_enabled()? {
+        return Ok(None);
+    }
+    let mut out = io::stdout();
+    out.write_all(bytes)?;
+    out.flush()?;
+    Ok(Some(screen))
 }
 
 /// Where to cut `bytes` for a piece of about `most` bytes: nowhere when they are at most a
